@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.24)
+project(exotendon VERSION 0.1.0 LANGUAGES CXX)
+
+# Simbody 3.7's headers do not compile as C++20 (ambiguous operator== with g++ 12).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Debian builds libSimTK* without NDEBUG, and SimTK::CacheEntryInfo changes layout with it:
+# code compiled with -DNDEBUG crashes in realizeTopology(). Strip it from every configuration.
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+    string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " CMAKE_CXX_FLAGS_${config}
+                         "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+
+option(EXOTENDON_WERROR "Treat warnings in exotendon's own code as errors" ON)
+option(EXOTENDON_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(EXOTENDON_BUILD_BENCH "Build the Google Benchmarks" ON)
+
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+
+add_library(exotendon_warnings INTERFACE)
+target_compile_options(exotendon_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${EXOTENDON_WERROR}>:-Werror>)
+
+# The library: one folder per layer under src/exotendon (see docs/ARCHITECTURE.md).
+file(GLOB_RECURSE EXOTENDON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/exotendon/*.cpp)
+add_library(exotendon ${EXOTENDON_SOURCES})
+target_include_directories(exotendon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_link_libraries(exotendon PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json exotendon_warnings)
+target_compile_definitions(exotendon PUBLIC
+    EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(exotendon_app apps/exotendon/main.cpp)
+set_target_properties(exotendon_app PROPERTIES OUTPUT_NAME exotendon)
+target_link_libraries(exotendon_app PRIVATE exotendon CLI11::CLI11 nlohmann_json::nlohmann_json
+                      exotendon_warnings)
+
+if(EXOTENDON_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED CONFIG)
+    include(GoogleTest)
+    file(GLOB EXOTENDON_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+    add_executable(exotendon_tests ${EXOTENDON_TESTS})
+    target_link_libraries(exotendon_tests PRIVATE exotendon GTest::gtest_main
+                          nlohmann_json::nlohmann_json exotendon_warnings)
+    target_compile_definitions(exotendon_tests PRIVATE
+        EXOTENDON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        EXOTENDON_APP="$<TARGET_FILE:exotendon_app>")
+    add_dependencies(exotendon_tests exotendon_app)
+    gtest_discover_tests(exotendon_tests DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
+
+if(EXOTENDON_BUILD_BENCH)
+    find_package(benchmark REQUIRED CONFIG)
+    file(GLOB EXOTENDON_BENCHES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+    if(EXOTENDON_BENCHES)
+        add_executable(exotendon_bench ${EXOTENDON_BENCHES})
+        target_link_libraries(exotendon_bench PRIVATE exotendon benchmark::benchmark
+                              exotendon_warnings)
+    endif()
+endif()

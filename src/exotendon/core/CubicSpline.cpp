@@ -1,0 +1,129 @@
+#include "exotendon/core/CubicSpline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace exotendon {
+
+namespace {
+// Thomas algorithm for lo_i x_{i−1} + di_i x_i + up_i x_{i+1} = rhs_i (diagonally dominant).
+std::vector<double> solveTridiagonal(const std::vector<double>& lo, std::vector<double> di,
+                                     const std::vector<double>& up, std::vector<double> rhs) {
+    const std::size_t n = di.size();
+    for (std::size_t i = 1; i < n; ++i) {
+        const double w = lo[i] / di[i - 1];
+        di[i] -= w * up[i - 1];
+        rhs[i] -= w * rhs[i - 1];
+    }
+    std::vector<double> x(n);
+    x[n - 1] = rhs[n - 1] / di[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) x[i] = (rhs[i] - up[i] * x[i + 1]) / di[i];
+    return x;
+}
+
+// Cyclic tridiagonal system (lo_0 couples x_{n−1}, up_{n−1} couples x_0), by Sherman-Morrison.
+std::vector<double> solveCyclicTridiagonal(const std::vector<double>& lo, std::vector<double> di,
+                                           const std::vector<double>& up,
+                                           const std::vector<double>& rhs) {
+    const std::size_t n = di.size();
+    const double gamma = -di[0], alpha = up[n - 1], beta = lo[0];
+    di[0] -= gamma;
+    di[n - 1] -= alpha * beta / gamma;
+    std::vector<double> u(n, 0.0);
+    u[0] = gamma, u[n - 1] = alpha;
+    std::vector<double> loT = lo, upT = up;
+    loT[0] = 0, upT[n - 1] = 0;
+    const std::vector<double> x = solveTridiagonal(loT, di, upT, rhs);
+    const std::vector<double> z = solveTridiagonal(loT, di, upT, u);
+    const double factor = (x[0] + beta * x[n - 1] / gamma) / (1 + z[0] + beta * z[n - 1] / gamma);
+    std::vector<double> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = x[i] - factor * z[i];
+    return out;
+}
+}  // namespace
+
+CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic,
+                         double period)
+    : x_(std::move(x)), y_(std::move(y)), periodic_(periodic), period_(period) {
+    if (x_.size() != y_.size()) throw std::invalid_argument("CubicSpline: size mismatch");
+    if (x_.size() < 4) throw std::invalid_argument("CubicSpline: needs at least 4 points");
+    for (std::size_t i = 1; i < x_.size(); ++i)
+        if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("CubicSpline: x not increasing");
+    if (periodic_) {
+        if (!(period_ > x_.back() - x_.front()))
+            throw std::invalid_argument("CubicSpline: period must exceed the sampled span");
+        x_.push_back(x_.front() + period_);
+        y_.push_back(y_.front());
+    }
+    // Unknowns: second derivatives m_i at the knots. Interior equations (i = 1 … n−2)
+    //   h_{i−1} m_{i−1} + 2(h_{i−1} + h_i) m_i + h_i m_{i+1} = 6(d_i − d_{i−1}),  d_i = Δy_i / h_i.
+    const std::size_t n = x_.size();
+    std::vector<double> h(n - 1), d(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) h[i] = x_[i + 1] - x_[i], d[i] = (y_[i + 1] - y_[i]) / h[i];
+    m_.assign(n, 0.0);
+    if (periodic_) {
+        // m_{n−1} = m_0: a cyclic system in m_0 … m_{n−2}, wrapping h_{−1} = h_{n−2}.
+        const std::size_t k = n - 1;
+        std::vector<double> lo(k), di(k), up(k), rhs(k);
+        for (std::size_t i = 0; i < k; ++i) {
+            const std::size_t im = (i + k - 1) % k;
+            lo[i] = h[im], di[i] = 2 * (h[im] + h[i]), up[i] = h[i], rhs[i] = 6 * (d[i] - d[im]);
+        }
+        const std::vector<double> m = solveCyclicTridiagonal(lo, di, up, rhs);
+        std::copy(m.begin(), m.end(), m_.begin());
+        m_[n - 1] = m_[0];
+        return;
+    }
+    // Not-a-knot, (m_1 − m_0)/h_0 = (m_2 − m_1)/h_1, gives m_0 = ((h_0+h_1) m_1 − h_0 m_2)/h_1;
+    // substituted into the first interior row (and likewise at the other end) this leaves a
+    // diagonally dominant tridiagonal system in m_1 … m_{n−2}.
+    const std::size_t k = n - 2;
+    std::vector<double> lo(k, 0.0), di(k), up(k, 0.0), rhs(k);
+    for (std::size_t r = 0; r < k; ++r) {
+        const std::size_t i = r + 1;
+        lo[r] = h[i - 1], di[r] = 2 * (h[i - 1] + h[i]), up[r] = h[i], rhs[r] = 6 * (d[i] - d[i - 1]);
+    }
+    const double h0 = h[0], h1 = h[1], ha = h[n - 3], hb = h[n - 2];
+    di[0] += h0 * (h0 + h1) / h1, up[0] -= h0 * h0 / h1, lo[0] = 0;
+    di[k - 1] += hb * (ha + hb) / ha, lo[k - 1] -= hb * hb / ha, up[k - 1] = 0;
+    const std::vector<double> m = solveTridiagonal(lo, di, up, rhs);
+    std::copy(m.begin(), m.end(), m_.begin() + 1);
+    m_[0] = ((h0 + h1) * m_[1] - h0 * m_[2]) / h1;
+    m_[n - 1] = ((ha + hb) * m_[n - 2] - hb * m_[n - 3]) / ha;
+}
+
+std::size_t CubicSpline::locate(double& x) const {
+    if (periodic_) x = x_.front() + std::fmod(std::fmod(x - x_.front(), period_) + period_, period_);
+    const auto it = std::upper_bound(x_.begin(), x_.end(), x);
+    const std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
+    return std::min(i, x_.size() - 2);
+}
+
+double CubicSpline::operator()(double x) const {
+    const std::size_t i = locate(x);
+    const double h = x_[i + 1] - x_[i], s = x - x_[i], r = x_[i + 1] - x;
+    return (m_[i] * r * r * r + m_[i + 1] * s * s * s) / (6 * h) +
+           (y_[i] / h - m_[i] * h / 6) * r + (y_[i + 1] / h - m_[i + 1] * h / 6) * s;
+}
+
+double CubicSpline::derivative(double x) const {
+    const std::size_t i = locate(x);
+    const double h = x_[i + 1] - x_[i], s = x - x_[i], r = x_[i + 1] - x;
+    return (m_[i + 1] * s * s - m_[i] * r * r) / (2 * h) + (y_[i + 1] - y_[i]) / h -
+           (m_[i + 1] - m_[i]) * h / 6;
+}
+
+double CubicSpline::secondDerivative(double x) const {
+    const std::size_t i = locate(x);
+    const double h = x_[i + 1] - x_[i], s = x - x_[i];
+    return m_[i] + (m_[i + 1] - m_[i]) * s / h;
+}
+
+std::vector<double> CubicSpline::operator()(const std::vector<double>& xs) const {
+    std::vector<double> out(xs.size());
+    std::transform(xs.begin(), xs.end(), out.begin(), [this](double x) { return (*this)(x); });
+    return out;
+}
+
+}  // namespace exotendon

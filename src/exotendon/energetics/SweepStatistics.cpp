@@ -1,0 +1,71 @@
+#include "exotendon/energetics/SweepStatistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace exotendon {
+
+SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride) {
+    if (perStride.empty()) throw std::invalid_argument("summarizeStrides: no strides");
+    SummaryStatistics stats;
+    stats.strideCount = static_cast<int>(perStride.size());
+    const double n = static_cast<double>(perStride.size());
+    for (const auto& [name, member] : strideSummaryFields()) {
+        (void)name;
+        double sum = 0;
+        for (const StrideSummary& s : perStride) sum += s.*member;
+        const double mean = sum / n;
+        double squares = 0;
+        for (const StrideSummary& s : perStride) squares += (s.*member - mean) * (s.*member - mean);
+        stats.mean.*member = mean;
+        stats.sd.*member = perStride.size() > 1 ? std::sqrt(squares / (n - 1)) : 0.0;
+    }
+    return stats;
+}
+
+StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo) {
+    StrideSummary out = value;
+    for (const auto& [name, member] : strideSummaryFields()) {
+        (void)name;
+        if (member == &StrideSummary::kFraction || member == &StrideSummary::kExo ||
+            member == &StrideSummary::kRotational)
+            continue;
+        const double base = noExo.*member, v = value.*member;
+        out.*member = base != 0 ? v / base : (v == 0 ? 1.0 : 0.0);
+    }
+    return out;
+}
+
+SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>& c,
+                        double costNoExo) {
+    if (k.empty() || k.size() != c.size()) throw std::invalid_argument("findSweetSpot: bad grid");
+    SweetSpot s;
+    s.gridIndex = static_cast<std::size_t>(std::min_element(c.begin(), c.end()) - c.begin());
+    const std::size_t i = s.gridIndex;
+    s.kFraction = k[i];
+    s.cost = c[i];
+    s.costRelative = costNoExo != 0 ? c[i] / costNoExo : 0.0;
+    s.atGridEdge = i == 0 || i + 1 == k.size();
+    s.refinedKFraction = s.kFraction;
+    s.refinedCost = s.cost;
+    s.refinedCostRelative = s.costRelative;
+    if (s.atGridEdge) return s;
+    const double a = k[i] - k[i - 1], b = k[i] - k[i + 1];
+    const double fa = c[i] - c[i + 1], fb = c[i] - c[i - 1];
+    const double den = a * fa - b * fb;
+    if (den == 0) return s;  // three collinear points: keep the grid minimum
+    const double vertex = k[i] - 0.5 * (a * a * fa - b * b * fb) / den;
+    // Parabola through the three points (Lagrange form), evaluated at the vertex.
+    const double x0 = k[i - 1], x1 = k[i], x2 = k[i + 1];
+    const double value = c[i - 1] * (vertex - x1) * (vertex - x2) / ((x0 - x1) * (x0 - x2)) +
+                         c[i] * (vertex - x0) * (vertex - x2) / ((x1 - x0) * (x1 - x2)) +
+                         c[i + 1] * (vertex - x0) * (vertex - x1) / ((x2 - x0) * (x2 - x1));
+    s.refined = true;
+    s.refinedKFraction = vertex;
+    s.refinedCost = value;
+    s.refinedCostRelative = costNoExo != 0 ? value / costNoExo : 0.0;
+    return s;
+}
+
+}  // namespace exotendon

@@ -1,0 +1,78 @@
+#include "exotendon/sweep/Sweep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/model/Geometry.h"
+
+namespace exotendon {
+
+std::vector<double> normalizeStiffnessGrid(std::vector<double> k) {
+    if (k.empty()) throw InputError("the stiffness grid is empty");
+    for (double v : k)
+        if (!std::isfinite(v) || v < 0)
+            throw InputError("stiffness fractions must be finite and >= 0 (got " +
+                             std::to_string(v) + ")");
+    k.push_back(0.0);
+    std::sort(k.begin(), k.end());
+    k.erase(std::unique(k.begin(), k.end()), k.end());
+    return k;
+}
+
+SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
+                     const std::vector<Stride>& strides, const SweepOptions& options) {
+    if (strides.empty()) throw InputError("no stride to sweep");
+    SweepResult result;
+    result.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
+    result.tendonStiffness = params.muscle.tendonStiffness;
+    const std::size_t nk = result.kFractions.size();
+
+    for (const Stride& stride : strides) {
+        StrideSweep ss;
+        ss.stride = stride;
+        const std::string label = "stride " + std::to_string(stride.index);
+        ss.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
+                                     options.clutch, label);
+        for (const std::string& w : ss.clutch.warnings) result.warnings.push_back(w);
+        Geometry g = calcGeometry(model, stride.angle);
+        const InverseReplay replay(params.muscle, stride, std::move(g.length),
+                                   std::move(g.momentArm), ss.clutch);
+        ss.exoSlackLength = replay.exoSlackLength();
+        ss.meanMomentArm = replay.meanMomentArm();
+        StrideSeries series;
+        for (std::size_t j = 0; j < nk; ++j) {
+            const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
+            replay.run(kExo, series);
+            ss.summaries.push_back(summarizeStride(series, params.muscle, result.kFractions[j],
+                                                   ss.meanMomentArm, ss.compensationCost,
+                                                   params.body.mass, options.speed));
+            if (j == 0) ss.compensationCost = compensationCostOf(ss.summaries[0]);
+            if (options.keepSeries) ss.series.push_back(series);
+        }
+        result.strides.push_back(std::move(ss));
+    }
+
+    double rSum = 0;
+    for (const StrideSweep& ss : result.strides) rSum += ss.meanMomentArm;
+    result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
+    std::vector<double> meanCost(nk);
+    for (std::size_t j = 0; j < nk; ++j) {
+        std::vector<StrideSummary> atK;
+        for (const StrideSweep& ss : result.strides) atK.push_back(ss.summaries[j]);
+        result.statistics.push_back(summarizeStrides(atK));
+        meanCost[j] = result.statistics.back().mean.wTotal;
+    }
+    for (std::size_t j = 0; j < nk; ++j)
+        result.normalized.push_back(
+            normalizeTo(result.statistics[j].mean, result.statistics[0].mean));
+    result.sweetSpot = findSweetSpot(result.kFractions, meanCost, meanCost[0]);
+    if (result.sweetSpot.atGridEdge && nk > 1)
+        result.warnings.push_back(
+            "the minimum total metabolic cost lies at the edge of the stiffness grid (k_frac = " +
+            std::to_string(result.sweetSpot.kFraction) + "); widen the grid to bracket it");
+    return result;
+}
+
+}  // namespace exotendon

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// A stiffness sweep (SPEC §5-§7): every stride replayed on its own at every K_EXO of a grid,
+/// K_EXO = 0 always included (it gives the compensation cost C and the normalisation), summaries
+/// per stride and their mean ± SD over strides, and the sweet spot.
+
+#include <vector>
+
+#include "exotendon/core/Clutch.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/core/StrideSeries.h"
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/energetics/SweepStatistics.h"
+
+namespace exotendon {
+
+class AnkleModel;
+
+struct SweepOptions {
+    std::vector<double> stiffnessFractions;  ///< K_EXO / K_SEE grid [-], each ≥ 0
+    ClutchOptions clutch;                    ///< clutch rule (SPEC §5)
+    double speed = 0;                        ///< walking speed [m/s]; ≤ 0 = unknown
+    bool keepSeries = true;                  ///< keep every time series (for output files)
+};
+
+/// One stride's results at every stiffness of the (sorted, K_EXO = 0-first) grid.
+struct StrideSweep {
+    Stride stride;
+    ClutchTiming clutch;
+    double exoSlackLength = 0;               ///< L_EXO0 [m]
+    double meanMomentArm = 0;                ///< r̄ [m]
+    double compensationCost = 0;             ///< C [J/(N·m·s)]
+    std::vector<StrideSeries> series;        ///< per stiffness (empty if !keepSeries)
+    std::vector<StrideSummary> summaries;    ///< per stiffness
+};
+
+struct SweepResult {
+    std::vector<double> kFractions;          ///< sorted, unique, starts with 0
+    double tendonStiffness = 0;              ///< K_SEE [N/m]
+    std::vector<StrideSweep> strides;
+    std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
+    std::vector<StrideSummary> normalized;   ///< mean values / mean at K_EXO = 0, per stiffness
+    SweetSpot sweetSpot;                     ///< on the mean total cost
+    double meanMomentArm = 0;                ///< mean over strides of r̄ [m] (for N·m/rad)
+    Warnings warnings;
+};
+
+/// The stiffness grid as the sweep uses it: sorted, duplicates removed, 0 added if absent.
+/// Throws InputError for an empty grid or a negative or non-finite value.
+std::vector<double> normalizeStiffnessGrid(std::vector<double> fractions);
+
+/// Runs the sweep on `strides` with the skeleton of `model`.
+SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
+                     const std::vector<Stride>& strides, const SweepOptions& options);
+
+}  // namespace exotendon

@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Differences.h"
+
+namespace exotendon {
+namespace {
+
+std::vector<double> grid(std::size_t n, double dt) {
+    std::vector<double> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(i) * dt;
+    return t;
+}
+
+TEST(CoreDifferences, ExactForQuadraticsOnNonUniformGrid) {
+    std::vector<double> t = {0.0, 0.1, 0.25, 0.3, 0.5, 0.56, 0.7};
+    std::vector<double> y;
+    for (double x : t) y.push_back(3 * x * x - 2 * x + 1);
+    const std::vector<double> d = DifferenceOperator(t, false, 0.7).apply(y);
+    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(d[i], 6 * t[i] - 2, 1e-12) << i;
+}
+
+TEST(CoreDifferences, PeriodicSineIsSecondOrder) {
+    double previousError = 0;
+    for (std::size_t n : {100u, 200u, 400u}) {
+        const double period = 1.2;
+        const std::vector<double> t = grid(n, period / static_cast<double>(n));
+        std::vector<double> y;
+        for (double x : t) y.push_back(std::sin(2 * M_PI * x / period));
+        const std::vector<double> d = DifferenceOperator(t, true, period).apply(y);
+        double error = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            error = std::max(error, std::abs(d[i] - 2 * M_PI / period *
+                                                         std::cos(2 * M_PI * t[i] / period)));
+        if (previousError > 0) {
+            EXPECT_NEAR(previousError / error, 4.0, 0.05);
+        }
+        previousError = error;
+    }
+}
+
+TEST(CoreDifferences, LinearSoSumsAreKept) {
+    const std::vector<double> t = grid(50, 0.01);
+    std::vector<double> a, b, sum;
+    for (double x : t) {
+        a.push_back(std::exp(x) * 0.3);
+        b.push_back(std::cos(7 * x) * 1e-3);
+        sum.push_back(a.back() + b.back());
+    }
+    const DifferenceOperator d(t, false, 0);
+    const auto da = d.apply(a), db = d.apply(b), ds = d.apply(sum);
+    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(ds[i], da[i] + db[i], 1e-12 * std::abs(ds[i]) + 1e-15);
+}
+
+TEST(CoreDifferences, TrapezoidClosesPeriodicCycle) {
+    const std::vector<double> t = grid(4, 0.25);
+    const std::vector<double> y = {1, 2, 3, 4};
+    EXPECT_DOUBLE_EQ(integrateTrapezoid(t, y, false, 0.75), 0.25 * (1.5 + 2.5 + 3.5));
+    EXPECT_DOUBLE_EQ(integrateTrapezoid(t, y, true, 1.0), 0.25 * (1.5 + 2.5 + 3.5 + 2.5));
+    const std::vector<double> p = {-1, 1, -1, 1};
+    // pieces: max(p,0) = 0,1,0,1 → 0.25·(0.5·4) closed = 0.5
+    EXPECT_DOUBLE_EQ(integratePositivePart(t, p, true, 1.0), 0.5);
+    EXPECT_DOUBLE_EQ(integrateNegativePart(t, p, true, 1.0), -0.5);
+}
+
+TEST(CoreSpline, ReproducesCubicWithNotAKnotEnds) {
+    std::vector<double> x = {0.0, 0.3, 0.35, 0.9, 1.4, 2.0};
+    std::vector<double> y;
+    auto f = [](double v) { return 2 * v * v * v - v * v + 0.5 * v - 3; };
+    for (double v : x) y.push_back(f(v));
+    const CubicSpline s(x, y);
+    for (double v = 0; v <= 2.0; v += 0.01) {
+        EXPECT_NEAR(s(v), f(v), 1e-11);
+        EXPECT_NEAR(s.derivative(v), 6 * v * v - 2 * v + 0.5, 1e-10);
+        EXPECT_NEAR(s.secondDerivative(v), 12 * v - 2, 1e-9);
+    }
+}
+
+TEST(CoreSpline, PeriodicSplineWrapsSmoothly) {
+    const std::size_t n = 64;
+    const double period = 2.0;
+    const std::vector<double> x = grid(n, period / n);
+    std::vector<double> y;
+    for (double v : x) y.push_back(std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period));
+    const CubicSpline s(x, y, true, period);
+    for (double v = -1.0; v <= 3.0; v += 0.013) {
+        const double exact = std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period);
+        EXPECT_NEAR(s(v), exact, 2e-4) << v;
+    }
+    EXPECT_NEAR(s.derivative(period - 1e-12), s.derivative(0.0), 1e-8);
+    EXPECT_NEAR(s.secondDerivative(period - 1e-12), s.secondDerivative(0.0), 1e-6);
+}
+
+}  // namespace
+}  // namespace exotendon
