@@ -33,8 +33,8 @@ TEST(CoreDifferences, PeriodicSineIsSecondOrder) {
         const std::vector<double> d = DifferenceOperator(t, true, period).apply(y);
         double error = 0;
         for (std::size_t i = 0; i < n; ++i)
-            error = std::max(error, std::abs(d[i] - 2 * M_PI / period *
-                                                         std::cos(2 * M_PI * t[i] / period)));
+            error = std::max(
+                error, std::abs(d[i] - 2 * M_PI / period * std::cos(2 * M_PI * t[i] / period)));
         if (previousError > 0) {
             EXPECT_NEAR(previousError / error, 4.0, 0.05);
         }
@@ -52,7 +52,8 @@ TEST(CoreDifferences, LinearSoSumsAreKept) {
     }
     const DifferenceOperator d(t, false, 0);
     const auto da = d.apply(a), db = d.apply(b), ds = d.apply(sum);
-    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(ds[i], da[i] + db[i], 1e-12 * std::abs(ds[i]) + 1e-15);
+    for (std::size_t i = 0; i < t.size(); ++i)
+        EXPECT_NEAR(ds[i], da[i] + db[i], 1e-12 * std::abs(ds[i]) + 1e-15);
 }
 
 TEST(CoreDifferences, TrapezoidClosesPeriodicCycle) {
@@ -84,10 +85,12 @@ TEST(CoreSpline, PeriodicSplineWrapsSmoothly) {
     const double period = 2.0;
     const std::vector<double> x = grid(n, period / n);
     std::vector<double> y;
-    for (double v : x) y.push_back(std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period));
+    for (double v : x)
+        y.push_back(std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period));
     const CubicSpline s(x, y, true, period);
     for (double v = -1.0; v <= 3.0; v += 0.013) {
-        const double exact = std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period);
+        const double exact =
+            std::sin(2 * M_PI * v / period) + 0.2 * std::cos(6 * M_PI * v / period);
         EXPECT_NEAR(s(v), exact, 2e-4) << v;
     }
     EXPECT_NEAR(s.derivative(period - 1e-12), s.derivative(0.0), 1e-8);

@@ -9,7 +9,7 @@ namespace exotendon {
 namespace {
 
 class CoreMuscle : public ::testing::Test {
-protected:
+  protected:
     MuscleParams p = test::baselineParams().muscle;
 };
 

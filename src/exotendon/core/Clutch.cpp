@@ -44,9 +44,9 @@ std::vector<AngleMinimum> findAngleMinima(const std::vector<double>& angle, bool
     // A periodic signal is scanned starting at its highest sample (which no minimum contains),
     // with that sample appended again, so a minimum that straddles the seam is seen whole.
     const std::size_t shift =
-        periodic ? static_cast<std::size_t>(std::max_element(angle.begin(), angle.end()) -
-                                            angle.begin())
-                 : 0;
+        periodic
+            ? static_cast<std::size_t>(std::max_element(angle.begin(), angle.end()) - angle.begin())
+            : 0;
     const std::size_t m = periodic ? n + 1 : n;
     auto at = [&](std::size_t k) { return angle[(k + shift) % n]; };
     // A run of equal samples [i, j] is a minimum when both of its neighbours are higher.
@@ -76,7 +76,8 @@ ClutchTiming calcClutchTiming(const std::vector<double>& time, const std::vector
     ClutchTiming timing;
     timing.disengageIndex = n;
     for (const AngleMinimum& m : findAngleMinima(angle, periodic))
-        (m.prominence >= options.prominenceThreshold ? timing.accepted : timing.rejected).push_back(m);
+        (m.prominence >= options.prominenceThreshold ? timing.accepted : timing.rejected)
+            .push_back(m);
     auto percentOf = [&](std::size_t i) { return 100.0 * (time[i] - time.front()) / period; };
     auto firstAtPercent = [&](double pct) {
         std::size_t i = 0;
@@ -86,11 +87,10 @@ ClutchTiming calcClutchTiming(const std::vector<double>& time, const std::vector
 
     switch (options.engage.kind) {
         case Kind::Automatic: {
-            const auto it = std::find_if(timing.accepted.begin(), timing.accepted.end(),
-                                         [&](const AngleMinimum& m) {
-                                             return percentOf(m.index) <=
-                                                    100.0 * options.engageWindowFraction;
-                                         });
+            const auto it = std::find_if(
+                timing.accepted.begin(), timing.accepted.end(), [&](const AngleMinimum& m) {
+                    return percentOf(m.index) <= 100.0 * options.engageWindowFraction;
+                });
             if (it != timing.accepted.end()) {
                 timing.engageIndex = it->index;
             } else {
@@ -98,7 +98,8 @@ ClutchTiming calcClutchTiming(const std::vector<double>& time, const std::vector
                 timing.warnings.push_back(
                     strideLabel + ": no plantarflexion-to-dorsiflexion turn (prominence >= " +
                     formatDegrees(options.prominenceThreshold) + ") in the first " +
-                    std::to_string(static_cast<int>(std::lround(100 * options.engageWindowFraction))) +
+                    std::to_string(
+                        static_cast<int>(std::lround(100 * options.engageWindowFraction))) +
                     " % of the stride; the clutch engages at heel strike");
             }
             break;
@@ -108,31 +109,32 @@ ClutchTiming calcClutchTiming(const std::vector<double>& time, const std::vector
             break;
         case Kind::Angle: {
             std::size_t i = 1;
-            while (i < n && !(angle[i - 1] < options.engage.value && angle[i] >= options.engage.value))
+            while (i < n &&
+                   !(angle[i - 1] < options.engage.value && angle[i] >= options.engage.value))
                 ++i;
             timing.engageIndex = i;
             break;
         }
     }
     if (timing.engageIndex >= n) {
-        timing.warnings.push_back(strideLabel + ": the engage condition is never met; the clutch "
-                                                "stays disengaged over the whole stride");
+        timing.warnings.push_back(strideLabel +
+                                  ": the engage condition is never met; the clutch "
+                                  "stays disengaged over the whole stride");
         timing.engageIndex = n;
         return timing;
     }
 
     switch (options.disengage.kind) {
         case Kind::Automatic: {
-            const auto it = std::find_if(timing.accepted.begin(), timing.accepted.end(),
-                                         [&](const AngleMinimum& m) {
-                                             return m.index > timing.engageIndex;
-                                         });
+            const auto it =
+                std::find_if(timing.accepted.begin(), timing.accepted.end(),
+                             [&](const AngleMinimum& m) { return m.index > timing.engageIndex; });
             if (it != timing.accepted.end()) timing.disengageIndex = it->index;
             break;
         }
         case Kind::Percent:
-            timing.disengageIndex = std::max(firstAtPercent(options.disengage.value),
-                                             timing.engageIndex + 1);
+            timing.disengageIndex =
+                std::max(firstAtPercent(options.disengage.value), timing.engageIndex + 1);
             break;
         case Kind::Angle: {
             std::size_t i = timing.engageIndex + 1;

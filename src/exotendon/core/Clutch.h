@@ -21,8 +21,8 @@ namespace exotendon {
 
 /// A local minimum of the ankle angle.
 struct AngleMinimum {
-    std::size_t index;   ///< sample index (middle sample of a flat minimum)
-    double prominence;   ///< topographic prominence of −θ at the minimum [rad]
+    std::size_t index;  ///< sample index (middle sample of a flat minimum)
+    double prominence;  ///< topographic prominence of −θ at the minimum [rad]
 };
 
 /// All local minima of θ with their prominences, in sample order. Non-periodic signals have no
@@ -43,17 +43,17 @@ struct ClutchEventSpec {
 
 /// Options of the clutch rule.
 struct ClutchOptions {
-    double prominenceThreshold;        ///< minimum prominence of a turning point [rad] (1° default)
-    double engageWindowFraction = 0.3; ///< engaging minimum must lie in this first fraction [-]
-    ClutchEventSpec engage;            ///< automatic unless the user places it
-    ClutchEventSpec disengage;         ///< automatic unless the user places it
+    double prominenceThreshold;  ///< minimum prominence of a turning point [rad] (1° default)
+    double engageWindowFraction = 0.3;  ///< engaging minimum must lie in this first fraction [-]
+    ClutchEventSpec engage;             ///< automatic unless the user places it
+    ClutchEventSpec disengage;          ///< automatic unless the user places it
 };
 
 /// When the spring is engaged within one stride.
 struct ClutchTiming {
-    std::size_t engageIndex = 0;     ///< first engaged sample
-    std::size_t disengageIndex = 0;  ///< first disengaged sample after engagement (== N: never)
-    bool engagedAtHeelStrike = false;///< no early-stance minimum: engaged at sample 0
+    std::size_t engageIndex = 0;         ///< first engaged sample
+    std::size_t disengageIndex = 0;      ///< first disengaged sample after engagement (== N: never)
+    bool engagedAtHeelStrike = false;    ///< no early-stance minimum: engaged at sample 0
     std::vector<AngleMinimum> accepted;  ///< minima with prominence ≥ threshold
     std::vector<AngleMinimum> rejected;  ///< minima below the threshold (reported, ignored)
     Warnings warnings;

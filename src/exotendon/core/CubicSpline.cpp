@@ -43,8 +43,7 @@ std::vector<double> solveCyclicTridiagonal(const std::vector<double>& lo, std::v
 }
 }  // namespace
 
-CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic,
-                         double period)
+CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic, double period)
     : x_(std::move(x)), y_(std::move(y)), periodic_(periodic), period_(period) {
     if (x_.size() != y_.size()) throw std::invalid_argument("CubicSpline: size mismatch");
     if (x_.size() < 4) throw std::invalid_argument("CubicSpline: needs at least 4 points");
@@ -60,7 +59,8 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
     //   h_{i−1} m_{i−1} + 2(h_{i−1} + h_i) m_i + h_i m_{i+1} = 6(d_i − d_{i−1}),  d_i = Δy_i / h_i.
     const std::size_t n = x_.size();
     std::vector<double> h(n - 1), d(n - 1);
-    for (std::size_t i = 0; i + 1 < n; ++i) h[i] = x_[i + 1] - x_[i], d[i] = (y_[i + 1] - y_[i]) / h[i];
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        h[i] = x_[i + 1] - x_[i], d[i] = (y_[i + 1] - y_[i]) / h[i];
     m_.assign(n, 0.0);
     if (periodic_) {
         // m_{n−1} = m_0: a cyclic system in m_0 … m_{n−2}, wrapping h_{−1} = h_{n−2}.
@@ -82,7 +82,8 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
     std::vector<double> lo(k, 0.0), di(k), up(k, 0.0), rhs(k);
     for (std::size_t r = 0; r < k; ++r) {
         const std::size_t i = r + 1;
-        lo[r] = h[i - 1], di[r] = 2 * (h[i - 1] + h[i]), up[r] = h[i], rhs[r] = 6 * (d[i] - d[i - 1]);
+        lo[r] = h[i - 1], di[r] = 2 * (h[i - 1] + h[i]), up[r] = h[i],
+        rhs[r] = 6 * (d[i] - d[i - 1]);
     }
     const double h0 = h[0], h1 = h[1], ha = h[n - 3], hb = h[n - 2];
     di[0] += h0 * (h0 + h1) / h1, up[0] -= h0 * h0 / h1, lo[0] = 0;
@@ -94,7 +95,8 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
 }
 
 std::size_t CubicSpline::locate(double& x) const {
-    if (periodic_) x = x_.front() + std::fmod(std::fmod(x - x_.front(), period_) + period_, period_);
+    if (periodic_)
+        x = x_.front() + std::fmod(std::fmod(x - x_.front(), period_) + period_, period_);
     const auto it = std::upper_bound(x_.begin(), x_.end(), x);
     const std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
     return std::min(i, x_.size() - 2);
@@ -103,8 +105,8 @@ std::size_t CubicSpline::locate(double& x) const {
 double CubicSpline::operator()(double x) const {
     const std::size_t i = locate(x);
     const double h = x_[i + 1] - x_[i], s = x - x_[i], r = x_[i + 1] - x;
-    return (m_[i] * r * r * r + m_[i + 1] * s * s * s) / (6 * h) +
-           (y_[i] / h - m_[i] * h / 6) * r + (y_[i + 1] / h - m_[i + 1] * h / 6) * s;
+    return (m_[i] * r * r * r + m_[i + 1] * s * s * s) / (6 * h) + (y_[i] / h - m_[i] * h / 6) * r +
+           (y_[i + 1] / h - m_[i + 1] * h / 6) * s;
 }
 
 double CubicSpline::derivative(double x) const {

@@ -13,7 +13,7 @@ namespace exotendon {
 /// that is one cycle (the first point is not repeated at the end). Outside the knots a
 /// non-periodic spline extrapolates its end cubic; a periodic one wraps.
 class CubicSpline {
-public:
+  public:
     /// x strictly increasing, at least 4 points; period > x.back() − x.front() when periodic.
     CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic = false,
                 double period = 0);
@@ -27,7 +27,7 @@ public:
     /// values at every point of `xs`
     std::vector<double> operator()(const std::vector<double>& xs) const;
 
-private:
+  private:
     std::size_t locate(double& x) const;  // wraps x when periodic; returns the interval index
     std::vector<double> x_, y_, m_;       // knots (periodic: with the closing knot), values, y''
     bool periodic_;

@@ -18,7 +18,8 @@ DifferenceOperator::DifferenceOperator(const std::vector<double>& t, bool period
         w1_[i] = (h2 - h1) / (h1 * h2), j1_[i] = i;
         w2_[i] = h1 / (h2 * (h1 + h2)), j2_[i] = ip;
     };
-    for (std::size_t i = 1; i + 1 < n; ++i) central(i, i - 1, i + 1, t[i] - t[i - 1], t[i + 1] - t[i]);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        central(i, i - 1, i + 1, t[i] - t[i - 1], t[i + 1] - t[i]);
     if (periodic) {
         central(0, n - 1, 1, t[0] + period - t[n - 1], t[1] - t[0]);
         central(n - 1, n - 2, 0, t[n - 1] - t[n - 2], t[0] + period - t[n - 1]);
@@ -56,14 +57,15 @@ double trapezoid(const std::vector<double>& t, const std::vector<double>& y, boo
     if (t.size() != y.size()) throw std::invalid_argument("integrateTrapezoid: size mismatch");
     if (t.empty()) return 0;
     double sum = 0;
-    for (std::size_t i = 1; i < t.size(); ++i) sum += 0.5 * (t[i] - t[i - 1]) * (f(y[i]) + f(y[i - 1]));
+    for (std::size_t i = 1; i < t.size(); ++i)
+        sum += 0.5 * (t[i] - t[i - 1]) * (f(y[i]) + f(y[i - 1]));
     if (periodic) sum += 0.5 * (t.front() + period - t.back()) * (f(y.front()) + f(y.back()));
     return sum;
 }
 }  // namespace
 
-double integrateTrapezoid(const std::vector<double>& t, const std::vector<double>& y,
-                          bool periodic, double period) {
+double integrateTrapezoid(const std::vector<double>& t, const std::vector<double>& y, bool periodic,
+                          double period) {
     return trapezoid(t, y, periodic, period, [](double v) { return v; });
 }
 

@@ -15,7 +15,7 @@ namespace exotendon {
 /// t_N = t_0 + period) for one periodic stride. The weights are computed once per grid; being
 /// linear, the operator keeps identities such as V_MTU = V_SEE + V_CE to rounding.
 class DifferenceOperator {
-public:
+  public:
     /// `time` strictly increasing with at least 3 samples; `period` [s] is used only when
     /// periodic (> time.back() − time.front()).
     DifferenceOperator(const std::vector<double>& time, bool periodic, double period);
@@ -27,7 +27,7 @@ public:
 
     std::size_t size() const { return w0_.size(); }
 
-private:
+  private:
     // out_i = w0_i·y[j0_i] + w1_i·y[j1_i] + w2_i·y[j2_i]
     std::vector<double> w0_, w1_, w2_;
     std::vector<std::size_t> j0_, j1_, j2_;

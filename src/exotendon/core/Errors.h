@@ -17,7 +17,7 @@ using Warnings = std::vector<std::string>;
 /// what() names the file, the line (1-based, 0 if not applicable), the column (name or 1-based
 /// index) and what was expected.
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, std::size_t line, std::string column, const std::string& message)
         : std::runtime_error(format(file, line, column, message)),
           file_(std::move(file)),
@@ -30,7 +30,7 @@ public:
     std::size_t line() const { return line_; }
     const std::string& column() const { return column_; }
 
-private:
+  private:
     static std::string format(const std::string& file, std::size_t line, const std::string& column,
                               const std::string& message) {
         std::string where = file;
@@ -46,21 +46,21 @@ private:
 /// A model parameter that is missing, of the wrong type or non-physical. what() names the key
 /// (e.g. "muscle.max_isometric_force_N") and the file when known.
 class ModelParameterError : public std::runtime_error {
-public:
+  public:
     ModelParameterError(std::string key, const std::string& message, const std::string& file = "")
         : std::runtime_error((file.empty() ? "" : file + ": ") + "model parameter '" + key +
                              "': " + message),
           key_(std::move(key)) {}
     const std::string& key() const { return key_; }
 
-private:
+  private:
     std::string key_;
 };
 
 /// A numerical failure (integrator, root finding, non-finite result): what() gives the time and
 /// the state where it happened.
 class NumericalError : public std::runtime_error {
-public:
+  public:
     explicit NumericalError(const std::string& message) : std::runtime_error(message) {}
 };
 

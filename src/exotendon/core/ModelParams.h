@@ -11,29 +11,29 @@ namespace exotendon {
 
 /// Hill-type curve constants of the `geyer2010` set (Geyer & Herr 2010), SPEC §4.
 struct CurveParams {
-    std::string curveSet;        ///< name of the curve set; only "geyer2010" so far
-    double flWidth;              ///< w: width of the active force-length curve [1/L_CE0]
-    double flResidual;           ///< f_L at L_CE = L_CE0·(1 ± w), i.e. c = ln(flResidual) [-]
-    double fvShapeK;             ///< K: curvature of the force-velocity curve [-]
-    double fvEccentricN;         ///< N: eccentric force plateau of f_V [-]
-    double fvEccentricSlope;     ///< 7.56: eccentric slope factor [-]
+    std::string curveSet;     ///< name of the curve set; only "geyer2010" so far
+    double flWidth;           ///< w: width of the active force-length curve [1/L_CE0]
+    double flResidual;        ///< f_L at L_CE = L_CE0·(1 ± w), i.e. c = ln(flResidual) [-]
+    double fvShapeK;          ///< K: curvature of the force-velocity curve [-]
+    double fvEccentricN;      ///< N: eccentric force plateau of f_V [-]
+    double fvEccentricSlope;  ///< 7.56: eccentric slope factor [-]
 };
 
 /// The lumped plantarflexor muscle-tendon unit (SPEC §2). Pennation: none.
 struct MuscleParams {
-    double maxIsometricForce;        ///< F_max [N]
-    double maxShorteningVelocity;    ///< V_max > 0 [m/s]
-    double optimalFascicleLength;    ///< L_CE0 [m]
-    double tendonSlackLength;        ///< L_SEE0 [m]
-    double tendonStiffness;          ///< K_SEE, linear [N/m]
+    double maxIsometricForce;      ///< F_max [N]
+    double maxShorteningVelocity;  ///< V_max > 0 [m/s]
+    double optimalFascicleLength;  ///< L_CE0 [m]
+    double tendonSlackLength;      ///< L_SEE0 [m]
+    double tendonStiffness;        ///< K_SEE, linear [N/m]
     CurveParams curves;
 };
 
 /// Skeleton and MTU path (SPEC §3). The origin height follows from the rest length:
 /// h = sqrt(L_MTU0² − d²), so that L_MTU(θ = 0) = L_MTU0.
 struct GeometryParams {
-    double mtuRestLength;            ///< L_MTU0 = path length at θ = 0 [m]
-    double insertionPosterior;       ///< d: insertion posterior of the ankle centre, foot frame [m]
+    double mtuRestLength;       ///< L_MTU0 = path length at θ = 0 [m]
+    double insertionPosterior;  ///< d: insertion posterior of the ankle centre, foot frame [m]
 
     /// origin height h above the ankle centre on the shank axis [m]
     double originHeight() const {
@@ -45,26 +45,26 @@ struct GeometryParams {
 /// fraction of body mass; length a fraction of height (or given); the centre of mass and the
 /// radius of gyration about it are fractions of segment length (Winter 2009, Table 4.1).
 struct BodyParams {
-    double mass;                     ///< body mass [kg]
-    double height;                   ///< body height [m]
-    double shankLength;              ///< L_SHANK [m]
-    double shankMassFraction;        ///< shank mass / body mass [-]
-    double shankComFraction;         ///< shank COM from the knee / shank length [-]
-    double shankGyrationFraction;    ///< shank radius of gyration about its COM / length [-]
-    double footMassFraction;         ///< foot mass / body mass [-]
-    double footLengthFraction;       ///< foot length / body height [-]
-    double footComFraction;          ///< foot COM anterior of the ankle / foot length [-]
-    double footGyrationFraction;     ///< foot radius of gyration about its COM / foot length [-]
-    std::string anthropometrySource; ///< where the fractions come from (free text; may be empty)
+    double mass;                      ///< body mass [kg]
+    double height;                    ///< body height [m]
+    double shankLength;               ///< L_SHANK [m]
+    double shankMassFraction;         ///< shank mass / body mass [-]
+    double shankComFraction;          ///< shank COM from the knee / shank length [-]
+    double shankGyrationFraction;     ///< shank radius of gyration about its COM / length [-]
+    double footMassFraction;          ///< foot mass / body mass [-]
+    double footLengthFraction;        ///< foot length / body height [-]
+    double footComFraction;           ///< foot COM anterior of the ankle / foot length [-]
+    double footGyrationFraction;      ///< foot radius of gyration about its COM / foot length [-]
+    std::string anthropometrySource;  ///< where the fractions come from (free text; may be empty)
 };
 
 /// Everything a model file holds.
 struct ModelParams {
-    std::string name;                ///< e.g. "M_bio"
+    std::string name;  ///< e.g. "M_bio"
     BodyParams body;
     MuscleParams muscle;
     GeometryParams geometry;
-    std::string description;         ///< free text (may be empty)
+    std::string description;  ///< free text (may be empty)
 };
 
 }  // namespace exotendon

@@ -7,8 +7,8 @@
 namespace exotendon {
 
 double activeForceLength(const MuscleParams& p, double fascicleLength) {
-    const double x = (fascicleLength - p.optimalFascicleLength) /
-                     (p.curves.flWidth * p.optimalFascicleLength);
+    const double x =
+        (fascicleLength - p.optimalFascicleLength) / (p.curves.flWidth * p.optimalFascicleLength);
     const double ax = std::abs(x);
     return std::exp(std::log(p.curves.flResidual) * ax * ax * ax);
 }
@@ -41,8 +41,8 @@ double inverseForceVelocity(const MuscleParams& p, double fv) {
 
 double parallelElasticForce(const MuscleParams& p, double fascicleLength) {
     if (fascicleLength <= p.optimalFascicleLength) return 0;
-    const double x = (fascicleLength - p.optimalFascicleLength) /
-                     (p.curves.flWidth * p.optimalFascicleLength);
+    const double x =
+        (fascicleLength - p.optimalFascicleLength) / (p.curves.flWidth * p.optimalFascicleLength);
     return p.maxIsometricForce * x * x;
 }
 

@@ -21,7 +21,8 @@ double activeForceLength(const MuscleParams& p, double fascicleLength);
 double forceVelocity(const MuscleParams& p, double fascicleVelocity);
 
 /// Inverse of forceVelocity on its monotonic range: the V_CE [m/s] at which f_V = fv.
-///   fv < 1: V_CE = V_max (fv − 1)/(1 + K·fv);   fv ≥ 1: V_CE = V_max (fv − 1)/((N − 1) + s·K(N − fv)).
+///   fv < 1: V_CE = V_max (fv − 1)/(1 + K·fv);   fv ≥ 1: V_CE = V_max (fv − 1)/((N − 1) + s·K(N −
+///   fv)).
 /// Requires −1/K < fv < forceVelocityPlateau(p); outside it the result is ±infinity.
 double inverseForceVelocity(const MuscleParams& p, double fv);
 
@@ -44,10 +45,11 @@ double contractileForce(const MuscleParams& p, double activation, double fascicl
 
 /// Outcome of inverting F_MTU = a·F_max·f_L·f_V + F_PE for the activation (SPEC §6.4).
 struct ActivationSolution {
-    double activation;      ///< a ∈ [0, 1] [-]
-    double passiveExcess;   ///< F_PE − F_MTU where the muscle is passively over-stretched, else 0 [N]
-    double forceDeficit;    ///< F_MTU − F_PE − F_max·f_L·max(f_V, 0) where a = 1 is not enough [N]
-    bool feasible;          ///< false where forceDeficit > 0
+    double activation;  ///< a ∈ [0, 1] [-]
+    double
+        passiveExcess;  ///< F_PE − F_MTU where the muscle is passively over-stretched, else 0 [N]
+    double forceDeficit;  ///< F_MTU − F_PE − F_max·f_L·max(f_V, 0) where a = 1 is not enough [N]
+    bool feasible;        ///< false where forceDeficit > 0
 };
 
 /// Activation that makes the CE carry `force` [N] at the given length [m] and velocity [m/s]:

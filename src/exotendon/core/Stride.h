@@ -16,9 +16,9 @@ struct Stride {
     std::vector<double> angle;     ///< ankle angle θ [rad], dorsiflexion positive
     std::vector<double> pfMoment;  ///< net ankle moment m_PF [N·m], plantarflexion positive
     bool periodic = false;         ///< true: the samples are one cycle that repeats
-    double period = 0;             ///< periodic: cycle duration [s]; else time.back() − time.front()
-    int index = 1;                 ///< 1-based stride number within its trial
-    std::string source;            ///< where it came from (file names, window), for reports
+    double period = 0;   ///< periodic: cycle duration [s]; else time.back() − time.front()
+    int index = 1;       ///< 1-based stride number within its trial
+    std::string source;  ///< where it came from (file names, window), for reports
 
     std::size_t size() const { return time.size(); }
     /// duration of the stride [s] (the period when periodic)

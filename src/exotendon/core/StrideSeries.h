@@ -14,11 +14,11 @@ namespace exotendon {
 
 struct StrideSeries {
     // --- the stride
-    std::vector<double> time;           ///< [s]
-    std::vector<double> angle;          ///< θ [rad], dorsiflexion positive
-    bool periodic = false;              ///< one periodic cycle (integrals close around it)
-    double period = 0;                  ///< stride duration [s]
-    double exoStiffness = 0;            ///< K_EXO [N/m]
+    std::vector<double> time;   ///< [s]
+    std::vector<double> angle;  ///< θ [rad], dorsiflexion positive
+    bool periodic = false;      ///< one periodic cycle (integrals close around it)
+    double period = 0;          ///< stride duration [s]
+    double exoStiffness = 0;    ///< K_EXO [N/m]
     // --- moments
     std::vector<double> pfMomentTotal;  ///< m_PF_total = max(0, m_PF) [N·m]
     std::vector<double> dfMomentData;   ///< dorsiflexing part of the data, max(0, −m_PF) [N·m]
@@ -26,31 +26,31 @@ struct StrideSeries {
     std::vector<double> pfMomentMtu;    ///< plantarflexor MTU moment m_PF_mtu [N·m]
     std::vector<double> dfMomentMtu;    ///< compensatory dorsiflexor moment m_DF_mtu [N·m]
     // --- geometry and element lengths
-    std::vector<double> momentArm;      ///< r = dL_MTU/dθ [m]
-    std::vector<double> mtuLength;      ///< L_MTU = L_EXO [m]
-    std::vector<double> tendonLength;   ///< L_SEE [m]
-    std::vector<double> fascicleLength; ///< L_CE [m]
+    std::vector<double> momentArm;       ///< r = dL_MTU/dθ [m]
+    std::vector<double> mtuLength;       ///< L_MTU = L_EXO [m]
+    std::vector<double> tendonLength;    ///< L_SEE [m]
+    std::vector<double> fascicleLength;  ///< L_CE [m]
     // --- velocities (one difference operator, SPEC §6.3)
-    std::vector<double> mtuVelocity;      ///< V_MTU = V_EXO [m/s]
-    std::vector<double> tendonVelocity;   ///< V_SEE [m/s]
-    std::vector<double> fascicleVelocity; ///< V_CE [m/s]
+    std::vector<double> mtuVelocity;       ///< V_MTU = V_EXO [m/s]
+    std::vector<double> tendonVelocity;    ///< V_SEE [m/s]
+    std::vector<double> fascicleVelocity;  ///< V_CE [m/s]
     // --- forces
-    std::vector<double> exoEngaged;       ///< 1 while the clutch is engaged, else 0 [-]
-    std::vector<double> exoForce;         ///< F_EXO [N]
-    std::vector<double> mtuForce;         ///< F_MTU = F_SEE [N]
-    std::vector<double> passiveForce;     ///< F_PE [N]
-    std::vector<double> activeForce;      ///< CE active force produced, a·F_max·f_L·f_V [N]
-    std::vector<double> forceLength;      ///< f_L [-]
-    std::vector<double> forceVelocity;    ///< f_V [-]
-    std::vector<double> activation;       ///< a ∈ [0, 1] [-]
-    std::vector<double> passiveExcess;    ///< F_PE − F_MTU where over-stretched, else 0 [N]
-    std::vector<double> forceDeficit;     ///< unmet force where a = 1 is not enough, else 0 [N]
+    std::vector<double> exoEngaged;     ///< 1 while the clutch is engaged, else 0 [-]
+    std::vector<double> exoForce;       ///< F_EXO [N]
+    std::vector<double> mtuForce;       ///< F_MTU = F_SEE [N]
+    std::vector<double> passiveForce;   ///< F_PE [N]
+    std::vector<double> activeForce;    ///< CE active force produced, a·F_max·f_L·f_V [N]
+    std::vector<double> forceLength;    ///< f_L [-]
+    std::vector<double> forceVelocity;  ///< f_V [-]
+    std::vector<double> activation;     ///< a ∈ [0, 1] [-]
+    std::vector<double> passiveExcess;  ///< F_PE − F_MTU where over-stretched, else 0 [N]
+    std::vector<double> forceDeficit;   ///< unmet force where a = 1 is not enough, else 0 [N]
     // --- powers (SPEC §7)
-    std::vector<double> mtuPower;         ///< F_MTU·(−V_MTU) [W]
-    std::vector<double> fasciclePower;    ///< CE: F_MTU·(−V_CE) [W]
-    std::vector<double> tendonPower;      ///< SEE: F_MTU·(−V_SEE) [W]
-    std::vector<double> exoPower;         ///< F_EXO·(−V_EXO) [W]
-    std::vector<double> metabolicPower;   ///< CE metabolic power P_met [W]
+    std::vector<double> mtuPower;        ///< F_MTU·(−V_MTU) [W]
+    std::vector<double> fasciclePower;   ///< CE: F_MTU·(−V_CE) [W]
+    std::vector<double> tendonPower;     ///< SEE: F_MTU·(−V_SEE) [W]
+    std::vector<double> exoPower;        ///< F_EXO·(−V_EXO) [W]
+    std::vector<double> metabolicPower;  ///< CE metabolic power P_met [W]
 
     std::size_t size() const { return time.size(); }
 };

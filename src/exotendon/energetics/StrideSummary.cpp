@@ -87,8 +87,8 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
     r.kRotational = s.exoStiffness * meanMomentArm * meanMomentArm;
     for (std::size_t i = 0; i < s.size(); ++i) {
         r.peakTotalForce = std::max(r.peakTotalForce, s.mtuForce[i] + s.exoForce[i]);
-        r.maxFascicleStrain = std::max(r.maxFascicleStrain,
-                                       s.fascicleLength[i] / muscle.optimalFascicleLength);
+        r.maxFascicleStrain =
+            std::max(r.maxFascicleStrain, s.fascicleLength[i] / muscle.optimalFascicleLength);
     }
     r.peakExoForce = maxOf(s.exoForce);
     r.peakActiveForce = maxOf(s.activeForce);

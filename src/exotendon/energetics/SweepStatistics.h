@@ -25,15 +25,15 @@ StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo
 
 /// The stiffness of minimum mean total metabolic cost.
 struct SweetSpot {
-    std::size_t gridIndex = 0;     ///< index of the grid minimum
-    double kFraction = 0;          ///< grid minimum, K_EXO / K_SEE [-]
-    double cost = 0;               ///< mean W_total there [J]
-    double costRelative = 0;       ///< cost / cost at K_EXO = 0 [-]
-    bool refined = false;          ///< an interior minimum refined by a parabola
-    double refinedKFraction = 0;   ///< vertex of the parabola through the minimum's neighbours [-]
-    double refinedCost = 0;        ///< parabola value at the vertex [J]
-    double refinedCostRelative = 0;///< refinedCost / cost at K_EXO = 0 [-]
-    bool atGridEdge = false;       ///< the minimum is the first or last grid point
+    std::size_t gridIndex = 0;    ///< index of the grid minimum
+    double kFraction = 0;         ///< grid minimum, K_EXO / K_SEE [-]
+    double cost = 0;              ///< mean W_total there [J]
+    double costRelative = 0;      ///< cost / cost at K_EXO = 0 [-]
+    bool refined = false;         ///< an interior minimum refined by a parabola
+    double refinedKFraction = 0;  ///< vertex of the parabola through the minimum's neighbours [-]
+    double refinedCost = 0;       ///< parabola value at the vertex [J]
+    double refinedCostRelative = 0;  ///< refinedCost / cost at K_EXO = 0 [-]
+    bool atGridEdge = false;         ///< the minimum is the first or last grid point
 };
 
 /// Sweet spot of mean costs `cost[i]` at stiffness fractions `kFraction[i]` (increasing);

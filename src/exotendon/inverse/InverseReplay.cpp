@@ -24,10 +24,11 @@ InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
         throw InputError(stride_.source, 0, "", "stride and geometry have different sample counts");
     for (std::size_t i = 0; i < n; ++i)
         if (!(momentArm_[i] > 0))
-            throw InputError(stride_.source, 0, "",
-                             "non-positive plantarflexion moment arm at t = " +
-                                 std::to_string(stride_.time[i]) + " s (ankle angle outside the "
-                                 "range the MTU path supports)");
+            throw InputError(
+                stride_.source, 0, "",
+                "non-positive plantarflexion moment arm at t = " + std::to_string(stride_.time[i]) +
+                    " s (ankle angle outside the "
+                    "range the MTU path supports)");
     difference_.apply(mtuLength_, mtuVelocity_);
     meanMomentArm_ =
         integrateTrapezoid(stride_.time, momentArm_, stride_.periodic, stride_.period) /
@@ -53,12 +54,12 @@ void InverseReplay::run(double kExo, StrideSeries& s) const {
     s.momentArm = momentArm_;
     s.mtuLength = mtuLength_;
     s.mtuVelocity = mtuVelocity_;
-    for (auto* v : {&s.pfMomentTotal, &s.dfMomentData, &s.exoMoment, &s.pfMomentMtu,
-                    &s.dfMomentMtu, &s.tendonLength, &s.fascicleLength, &s.exoEngaged,
-                    &s.exoForce, &s.mtuForce, &s.passiveForce, &s.activeForce, &s.forceLength,
-                    &s.forceVelocity, &s.activation, &s.passiveExcess, &s.forceDeficit,
-                    &s.mtuPower, &s.fasciclePower, &s.tendonPower, &s.exoPower,
-                    &s.metabolicPower})
+    for (auto* v :
+         {&s.pfMomentTotal, &s.dfMomentData,   &s.exoMoment,   &s.pfMomentMtu,   &s.dfMomentMtu,
+          &s.tendonLength,  &s.fascicleLength, &s.exoEngaged,  &s.exoForce,      &s.mtuForce,
+          &s.passiveForce,  &s.activeForce,    &s.forceLength, &s.forceVelocity, &s.activation,
+          &s.passiveExcess, &s.forceDeficit,   &s.mtuPower,    &s.fasciclePower, &s.tendonPower,
+          &s.exoPower,      &s.metabolicPower})
         v->resize(n);
 
     for (std::size_t i = 0; i < n; ++i) {

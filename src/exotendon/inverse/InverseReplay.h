@@ -24,7 +24,7 @@
 namespace exotendon {
 
 class InverseReplay {
-public:
+  public:
     /// `mtuLength` [m] and `momentArm` [m] per sample of `stride` (from the skeleton); the moment
     /// arm must be positive everywhere. Throws InputError on mismatched sizes or r ≤ 0.
     InverseReplay(const MuscleParams& muscle, const Stride& stride, std::vector<double> mtuLength,
@@ -42,7 +42,7 @@ public:
     const ClutchTiming& clutch() const { return clutch_; }
     const Stride& stride() const { return stride_; }
 
-private:
+  private:
     MuscleParams muscle_;
     Stride stride_;
     std::vector<double> mtuLength_, momentArm_, mtuVelocity_;

@@ -28,21 +28,21 @@ struct SweepOptions {
 struct StrideSweep {
     Stride stride;
     ClutchTiming clutch;
-    double exoSlackLength = 0;               ///< L_EXO0 [m]
-    double meanMomentArm = 0;                ///< r̄ [m]
-    double compensationCost = 0;             ///< C [J/(N·m·s)]
-    std::vector<StrideSeries> series;        ///< per stiffness (empty if !keepSeries)
-    std::vector<StrideSummary> summaries;    ///< per stiffness
+    double exoSlackLength = 0;             ///< L_EXO0 [m]
+    double meanMomentArm = 0;              ///< r̄ [m]
+    double compensationCost = 0;           ///< C [J/(N·m·s)]
+    std::vector<StrideSeries> series;      ///< per stiffness (empty if !keepSeries)
+    std::vector<StrideSummary> summaries;  ///< per stiffness
 };
 
 struct SweepResult {
-    std::vector<double> kFractions;          ///< sorted, unique, starts with 0
-    double tendonStiffness = 0;              ///< K_SEE [N/m]
+    std::vector<double> kFractions;  ///< sorted, unique, starts with 0
+    double tendonStiffness = 0;      ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
-    std::vector<StrideSummary> normalized;   ///< mean values / mean at K_EXO = 0, per stiffness
-    SweetSpot sweetSpot;                     ///< on the mean total cost
-    double meanMomentArm = 0;                ///< mean over strides of r̄ [m] (for N·m/rad)
+    std::vector<StrideSummary> normalized;      ///< mean values / mean at K_EXO = 0, per stiffness
+    SweetSpot sweetSpot;                        ///< on the mean total cost
+    double meanMomentArm = 0;                   ///< mean over strides of r̄ [m] (for N·m/rad)
     Warnings warnings;
 };
 

@@ -1,0 +1,193 @@
+#include "exotendon/gait/Strides.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "exotendon/core/CubicSpline.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon {
+
+namespace {
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+void warnIfSparse(const Stride& s, Warnings& warnings) {
+    if (s.size() < 1000)
+        warnings.push_back("stride " + std::to_string(s.index) + " has " +
+                           std::to_string(s.size()) +
+                           " samples; the stiff tendon amplifies difference errors on sparse "
+                           "data: consider --resample 1000");
+}
+}  // namespace
+
+std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& heelStrikes,
+                               std::size_t resample, Warnings& warnings) {
+    std::vector<double> hs;
+    for (double t : heelStrikes) {
+        if (t < trial.time.front() || t > trial.time.back())
+            warnings.push_back("heel strike at " + fixed(t, 4) + " s lies outside the trial (" +
+                               fixed(trial.time.front(), 4) + "-" + fixed(trial.time.back(), 4) +
+                               " s); skipped");
+        else
+            hs.push_back(t);
+    }
+    std::sort(hs.begin(), hs.end());
+    if (hs.size() < 2)
+        throw InputError(trial.source, 0, "",
+                         "need at least two heel strikes inside the trial to cut a stride (found " +
+                             std::to_string(hs.size()) +
+                             "); give --heel-strikes, a GRF file with two or more, or --periodic");
+    std::optional<CubicSpline> angleSpline, momentSpline;
+    if (resample > 0) {
+        angleSpline.emplace(trial.time, trial.angle);
+        momentSpline.emplace(trial.time, trial.pfMoment);
+    }
+    std::vector<Stride> strides;
+    for (std::size_t k = 0; k + 1 < hs.size(); ++k) {
+        Stride s;
+        s.index = static_cast<int>(k) + 1;
+        s.periodic = false;
+        if (resample > 0) {
+            if (resample < 4) throw InputError("--resample needs at least 4 points");
+            for (std::size_t j = 0; j < resample; ++j) {
+                const double t = j + 1 == resample
+                                     ? hs[k + 1]
+                                     : hs[k] + (hs[k + 1] - hs[k]) * static_cast<double>(j) /
+                                                   static_cast<double>(resample - 1);
+                s.time.push_back(t);
+                s.angle.push_back((*angleSpline)(t));
+                s.pfMoment.push_back((*momentSpline)(t));
+            }
+        } else {
+            for (std::size_t i = 0; i < trial.time.size(); ++i) {
+                if (trial.time[i] < hs[k] - 1e-12 || trial.time[i] > hs[k + 1] + 1e-12) continue;
+                s.time.push_back(trial.time[i]);
+                s.angle.push_back(trial.angle[i]);
+                s.pfMoment.push_back(trial.pfMoment[i]);
+            }
+        }
+        if (s.size() < 4)
+            throw InputError(trial.source, 0, "",
+                             "stride " + std::to_string(s.index) + " (" + fixed(hs[k], 4) + "-" +
+                                 fixed(hs[k + 1], 4) + " s) has fewer than 4 samples");
+        s.period = s.time.back() - s.time.front();
+        s.source =
+            trial.source + ", heel strikes " + fixed(hs[k], 4) + "-" + fixed(hs[k + 1], 4) + " s";
+        warnIfSparse(s, warnings);
+        strides.push_back(std::move(s));
+    }
+    return strides;
+}
+
+Stride periodicStride(std::vector<double> time, std::vector<double> angle,
+                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings) {
+    Stride s;
+    s.periodic = true;
+    s.source = source;
+    const std::size_t n = time.size();
+    if (n < 5) throw InputError(source, 0, "", "a periodic stride needs at least 5 samples");
+    auto same = [](double a, double b) {
+        return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
+    };
+    double period;
+    if (same(angle.front(), angle.back()) && same(pfMoment.front(), pfMoment.back())) {
+        period = time.back() - time.front();
+        time.pop_back(), angle.pop_back(), pfMoment.pop_back();
+        warnings.push_back(source + ": the last sample repeats the first; dropped (period " +
+                           fixed(period, 6) + " s)");
+    } else {
+        period = (time.back() - time.front()) * static_cast<double>(n) / static_cast<double>(n - 1);
+    }
+    const double dt = period / static_cast<double>(time.size());
+    for (std::size_t i = 1; i < time.size(); ++i)
+        if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt + 1e-9)
+            throw InputError(source, 0, "time",
+                             "a periodic stride needs a uniform time grid (step at sample " +
+                                 std::to_string(i + 1) + " is " + fixed(time[i] - time[i - 1], 6) +
+                                 " s, expected " + fixed(dt, 6) + " s); resample it first");
+    s.time = std::move(time), s.angle = std::move(angle), s.pfMoment = std::move(pfMoment);
+    s.period = period;
+    warnIfSparse(s, warnings);
+    return s;
+}
+
+Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings) {
+    const Table t = readTable(path);
+    warnings.insert(warnings.end(), t.warnings.begin(), t.warnings.end());
+    const bool hasRad = t.hasColumn("ankle_angle"), hasDeg = t.hasColumn("ankle_angle_deg");
+    if (hasRad && hasDeg)
+        throw InputError(path, 0, "ankle_angle",
+                         "both ankle_angle and ankle_angle_deg are present; keep one");
+    std::vector<double> angle = angleInRadians(t, hasDeg ? "ankle_angle_deg" : "ankle_angle");
+    if (t.labels.front() != "time")
+        throw InputError(path, 0, t.labels.front(),
+                         "the first column of a stride CSV must be 'time' [s]");
+    const std::vector<double>& moment = t.column("pf_moment");
+    if (periodic) {
+        Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings);
+        return s;
+    }
+    Stride s;
+    s.time = t.time(), s.angle = std::move(angle), s.pfMoment = moment;
+    s.periodic = false;
+    s.period = s.time.back() - s.time.front();
+    s.source = path;
+    if (s.size() < 4) throw InputError(path, 0, "", "a stride needs at least 4 samples");
+    warnIfSparse(s, warnings);
+    return s;
+}
+
+Stride resampleStride(const Stride& stride, std::size_t n) {
+    if (n < 4) throw InputError("--resample needs at least 4 points");
+    const CubicSpline angle(stride.time, stride.angle, stride.periodic, stride.period);
+    const CubicSpline moment(stride.time, stride.pfMoment, stride.periodic, stride.period);
+    Stride out = stride;
+    out.time.resize(n);
+    const double t0 = stride.time.front();
+    const double span = stride.periodic ? stride.period : stride.time.back() - t0;
+    const double steps = static_cast<double>(stride.periodic ? n : n - 1);
+    for (std::size_t j = 0; j < n; ++j) out.time[j] = t0 + span * static_cast<double>(j) / steps;
+    if (!stride.periodic) out.time.back() = stride.time.back();
+    out.angle = angle(out.time);
+    out.pfMoment = moment(out.time);
+    return out;
+}
+
+StrideAverage averageStrides(const std::vector<Stride>& strides, std::size_t n) {
+    if (strides.empty()) throw InputError("no strides to average");
+    StrideAverage avg;
+    avg.percent.resize(n);
+    std::vector<Stride> resampled;
+    for (const Stride& s : strides) {
+        resampled.push_back(resampleStride(s, n));
+        avg.meanDuration += s.period / static_cast<double>(strides.size());
+    }
+    const bool periodic = strides.front().periodic;
+    const double m = static_cast<double>(strides.size());
+    for (auto* v : {&avg.angleMean, &avg.angleSd, &avg.momentMean, &avg.momentSd})
+        v->assign(n, 0.0);
+    for (std::size_t j = 0; j < n; ++j) {
+        avg.percent[j] = 100.0 * static_cast<double>(j) / static_cast<double>(periodic ? n : n - 1);
+        for (const Stride& s : resampled) {
+            avg.angleMean[j] += s.angle[j] / m;
+            avg.momentMean[j] += s.pfMoment[j] / m;
+        }
+        if (strides.size() < 2) continue;
+        for (const Stride& s : resampled) {
+            avg.angleSd[j] += (s.angle[j] - avg.angleMean[j]) * (s.angle[j] - avg.angleMean[j]);
+            avg.momentSd[j] +=
+                (s.pfMoment[j] - avg.momentMean[j]) * (s.pfMoment[j] - avg.momentMean[j]);
+        }
+        avg.angleSd[j] = std::sqrt(avg.angleSd[j] / (m - 1));
+        avg.momentSd[j] = std::sqrt(avg.momentSd[j] / (m - 1));
+    }
+    return avg;
+}
+
+}  // namespace exotendon

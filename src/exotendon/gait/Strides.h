@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// Strides from a trial (SPEC §1, §6.3, §10): cut at heel strikes, the whole trial as one
+/// periodic stride, or read from a stride CSV; optional cubic resampling; averaging.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/gait/Trial.h"
+
+namespace exotendon {
+
+/// Strides between consecutive heel strikes `heelStrikes` [s] (at least two, inside the trial).
+/// resample = 0: each stride keeps the trial's own samples from the first at or after its heel
+/// strike to the last at or before the next (non-periodic). resample = N: N points spanning
+/// exactly [HS_k, HS_{k+1}], both ends included, by cubic spline through the trial. Heel strikes
+/// outside the trial's time range are skipped with a warning. Warns when a stride has fewer than
+/// 1000 samples (the stiff tendon amplifies difference errors on sparse data).
+std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& heelStrikes,
+                               std::size_t resample, Warnings& warnings);
+
+/// The whole trial as one periodic stride, period N·Δt (the grid must be uniform to 1e-6
+/// relative). A last sample that repeats the first (same angle and moment) is dropped with a
+/// warning, and then the period is t_{N−1} − t_0 of the original samples.
+Stride periodicStride(std::vector<double> time, std::vector<double> angle,
+                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings);
+
+/// A stride CSV with columns `time` [s], `ankle_angle` [rad] or `ankle_angle_deg` [deg] and
+/// `pf_moment` [N·m, plantarflexion positive]; periodic or not, used sample for sample.
+Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings);
+
+/// `stride` resampled to n points by cubic spline: periodic strides to n points of a uniform
+/// grid over one period (no repeated end), others to n points spanning the same interval.
+Stride resampleStride(const Stride& stride, std::size_t n);
+
+/// Mean ± SD (n − 1) of several strides on a common grid of n points over 0-100 % of each
+/// stride (each resampled first).
+struct StrideAverage {
+    std::vector<double> percent;               ///< stride phase [%]
+    std::vector<double> angleMean, angleSd;    ///< [rad]
+    std::vector<double> momentMean, momentSd;  ///< [N·m]
+    double meanDuration = 0;                   ///< [s]
+};
+StrideAverage averageStrides(const std::vector<Stride>& strides, std::size_t n);
+
+}  // namespace exotendon

@@ -1,0 +1,100 @@
+#include "exotendon/gait/Trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "exotendon/core/CubicSpline.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+std::vector<double> angleInRadians(const Table& table, const std::string& name) {
+    const std::size_t j = table.columnIndex(name);
+    std::vector<double> angle = table.columns[j];
+    const std::string& label = table.labels[j];
+    const bool degrees = table.inDegrees.has_value() ? *table.inDegrees : endsWith(label, "_deg");
+    if (degrees) {
+        for (double& a : angle) a *= M_PI / 180.0;
+        return angle;
+    }
+    const auto extreme = std::max_element(
+        angle.begin(), angle.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+    if (std::abs(*extreme) > M_PI / 2) {
+        const std::string claim = table.inDegrees.has_value()
+                                      ? "the header says inDegrees=no"
+                                      : "a CSV angle column without the _deg suffix is in radians";
+        throw InputError(table.source, 0, label,
+                         "data row " + std::to_string(extreme - angle.begin() + 1) +
+                             ": ankle angle of " + std::to_string(*extreme) + " rad (" +
+                             std::to_string(*extreme * 180 / M_PI) + " deg) is not anatomical; " +
+                             claim +
+                             ", but the values look like degrees. Fix the header "
+                             "(inDegrees=yes) or name the column with a _deg suffix");
+    }
+    return angle;
+}
+
+Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
+                const TrialColumns& columns) {
+    if (columns.side != 'r' && columns.side != 'l')
+        throw InputError(std::string("side must be r or l (got '") + columns.side + "')");
+    const std::string side(1, columns.side);
+    const std::string angleName =
+        columns.angleColumn.empty() ? "ankle_angle_" + side : columns.angleColumn;
+    const std::string momentName =
+        columns.momentColumn.empty() ? "ankle_angle_" + side + "_moment" : columns.momentColumn;
+
+    const Table kin = readTable(kinematicsPath);
+    const Table id = readTable(momentsPath);
+    Trial trial;
+    for (const Table* t : {&kin, &id})
+        trial.warnings.insert(trial.warnings.end(), t->warnings.begin(), t->warnings.end());
+    const std::vector<double> angle = angleInRadians(kin, angleName);
+    const std::vector<double>& moment = id.column(momentName);  // inDegrees never applies
+    const std::vector<double>& tk = kin.time();
+    const std::vector<double>& tm = id.time();
+
+    // Files written by one pipeline share a time base up to rounding (subject01's ID times are
+    // offset by 5e-7 s from its IK times): equal within 0.1 % of the smallest step counts as one.
+    double minStep = tk[1] - tk[0];
+    for (std::size_t i = 1; i < tk.size(); ++i) minStep = std::min(minStep, tk[i] - tk[i - 1]);
+    const double tolerance = 1e-3 * minStep;
+    const double start = std::max(tk.front(), tm.front()) - tolerance;
+    const double end = std::min(tk.back(), tm.back()) + tolerance;
+    if (!(end > start + 2 * tolerance))
+        throw InputError(momentsPath, 0, "time",
+                         "the moment file's time range does not overlap the kinematics file's");
+    const bool sameBase = tk.size() == tm.size() &&
+                          std::equal(tk.begin(), tk.end(), tm.begin(), [&](double a, double b) {
+                              return std::abs(a - b) <= tolerance;
+                          });
+    std::optional<CubicSpline> momentSpline;
+    if (!sameBase) {
+        momentSpline.emplace(tm, moment);
+        trial.warnings.push_back("the moments (" + momentsPath +
+                                 ") are sampled differently from the kinematics; interpolated "
+                                 "(cubic) onto the kinematics time base");
+    }
+    for (std::size_t i = 0; i < tk.size(); ++i) {
+        if (tk[i] < start || tk[i] > end) continue;
+        trial.time.push_back(tk[i]);
+        trial.angle.push_back(angle[i]);
+        trial.pfMoment.push_back(-(sameBase ? moment[i] : (*momentSpline)(tk[i])));
+    }
+    if (trial.time.size() < 4)
+        throw InputError(kinematicsPath, 0, "time",
+                         "fewer than 4 samples where kinematics and moments overlap");
+    trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
+                   momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";
+    return trial;
+}
+
+}  // namespace exotendon

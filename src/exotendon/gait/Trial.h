@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// A walking trial: ankle angle and plantarflexion moment of one leg on one time base, read from
+/// the motion files users have (SPEC §1, §10).
+///
+/// Units and signs are never guessed: an OpenSim file's `inDegrees=yes` converts the *angle*
+/// column from degrees (never a moment, force or translation); a CSV angle column is in radians
+/// unless its name ends in `_deg`. An angle column whose magnitude exceeds 90° when read as
+/// radians is refused (it is almost surely in degrees). Moments from OpenSim inverse dynamics are
+/// dorsiflexion-positive; m_PF = −(file value).
+
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+
+namespace exotendon {
+
+struct Table;
+
+struct Trial {
+    std::vector<double> time;      ///< [s], strictly increasing
+    std::vector<double> angle;     ///< θ [rad], dorsiflexion positive
+    std::vector<double> pfMoment;  ///< m_PF [N·m], plantarflexion positive
+    std::string source;            ///< file names and columns used
+    Warnings warnings;
+};
+
+/// Which columns to take. Empty names mean the defaults for `side`: `ankle_angle_<side>` and
+/// `ankle_angle_<side>_moment` (OpenSim names; full-path labels such as
+/// `/jointset/ankle_r/ankle_angle_r/value` match too).
+struct TrialColumns {
+    char side = 'r';           ///< 'r' or 'l'
+    std::string angleColumn;   ///< overrides the angle column name
+    std::string momentColumn;  ///< overrides the moment column name
+};
+
+/// Angle column `name` of `table` in radians (SPEC §1: converted only where the file says
+/// degrees). Throws InputError naming the file and column when radians are claimed but the
+/// values exceed 90°.
+std::vector<double> angleInRadians(const Table& table, const std::string& name);
+
+/// Reads kinematics (IK .mot/.sto or CSV) and moments (ID .sto, OpenSim sign) and puts them on the
+/// kinematics time base over the window both cover (cubic interpolation of the moment when the
+/// time bases differ, with a note in `warnings`).
+Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
+                const TrialColumns& columns);
+
+}  // namespace exotendon

@@ -1,0 +1,374 @@
+#include "exotendon/io/ModelFile.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// What a leaf key holds and which values are valid.
+enum class Rule { Positive, Fraction, AboveOne, Text, OptionalText, Format };
+
+struct Leaf {
+    const char* key;  ///< dotted key
+    Rule rule;
+    double& (*number)(ModelParams&);
+    std::string& (*text)(ModelParams&);
+};
+
+Leaf num(const char* key, Rule rule, double& (*f)(ModelParams&)) { return {key, rule, f, nullptr}; }
+Leaf str(const char* key, Rule rule, std::string& (*f)(ModelParams&)) {
+    return {key, rule, nullptr, f};
+}
+
+/// Every key of a model file, in file order.
+const std::vector<Leaf>& leaves() {
+    using P = ModelParams;
+    static const std::vector<Leaf> all = {
+        {"format", Rule::Format, nullptr, nullptr},
+        str("name", Rule::Text, [](P& p) -> std::string& { return p.name; }),
+        str("description", Rule::OptionalText, [](P& p) -> std::string& { return p.description; }),
+        num("body.mass_kg", Rule::Positive, [](P& p) -> double& { return p.body.mass; }),
+        num("body.height_m", Rule::Positive, [](P& p) -> double& { return p.body.height; }),
+        num("body.shank_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.body.shankLength; }),
+        str("body.anthropometry_source", Rule::OptionalText,
+            [](P& p) -> std::string& { return p.body.anthropometrySource; }),
+        num("body.shank_mass_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.body.shankMassFraction; }),
+        num("body.shank_com_fraction_from_knee", Rule::Fraction,
+            [](P& p) -> double& { return p.body.shankComFraction; }),
+        num("body.shank_gyration_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.body.shankGyrationFraction; }),
+        num("body.foot_mass_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.body.footMassFraction; }),
+        num("body.foot_length_fraction_of_height", Rule::Fraction,
+            [](P& p) -> double& { return p.body.footLengthFraction; }),
+        num("body.foot_com_fraction_from_ankle", Rule::Fraction,
+            [](P& p) -> double& { return p.body.footComFraction; }),
+        num("body.foot_gyration_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.body.footGyrationFraction; }),
+        num("muscle.max_isometric_force_N", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.maxIsometricForce; }),
+        num("muscle.max_shortening_velocity_m_per_s", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.maxShorteningVelocity; }),
+        num("muscle.optimal_fascicle_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.optimalFascicleLength; }),
+        num("muscle.tendon_slack_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.tendonSlackLength; }),
+        num("muscle.tendon_stiffness_N_per_m", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.tendonStiffness; }),
+        str("muscle.curves.set", Rule::Text,
+            [](P& p) -> std::string& { return p.muscle.curves.curveSet; }),
+        num("muscle.curves.force_length_width", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.curves.flWidth; }),
+        num("muscle.curves.force_length_residual", Rule::Fraction,
+            [](P& p) -> double& { return p.muscle.curves.flResidual; }),
+        num("muscle.curves.force_velocity_K", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.curves.fvShapeK; }),
+        num("muscle.curves.force_velocity_eccentric_N", Rule::AboveOne,
+            [](P& p) -> double& { return p.muscle.curves.fvEccentricN; }),
+        num("muscle.curves.force_velocity_eccentric_slope", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.curves.fvEccentricSlope; }),
+        num("geometry.mtu_rest_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.geometry.mtuRestLength; }),
+        num("geometry.insertion_posterior_m", Rule::Positive,
+            [](P& p) -> double& { return p.geometry.insertionPosterior; }),
+    };
+    return all;
+}
+
+const std::vector<std::string> kCurveSets = {"geyer2010"};
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+}
+
+/// "a.b.c" -> JSON pointer "/a/b/c"
+Json::json_pointer pointer(const std::string& dotted) {
+    std::string p = "/" + dotted;
+    std::replace(p.begin(), p.end(), '.', '/');
+    return Json::json_pointer(p);
+}
+
+/// true if `dotted` is a leaf key or an object on the way to one
+bool isKnown(const std::string& dotted) {
+    for (const Leaf& leaf : leaves()) {
+        const std::string key = leaf.key;
+        if (key == dotted || key.rfind(dotted + ".", 0) == 0) return true;
+    }
+    return false;
+}
+
+/// Collects the dotted keys under `object` (prefix `prefix`) that no Leaf expects.
+void findUnknown(const Json& object, const std::string& prefix, std::vector<std::string>& out) {
+    for (const auto& item : object.items()) {
+        const std::string key = prefix.empty() ? item.key() : prefix + "." + item.key();
+        if (!isKnown(key)) {
+            out.push_back(key);
+        } else if (item.value().is_object()) {
+            findUnknown(item.value(), key, out);
+        }
+    }
+}
+
+/// The keys a Leaf expects directly under `prefix` (for the unknown-key message).
+std::vector<std::string> expectedKeys(const std::string& prefix) {
+    std::vector<std::string> keys;
+    for (const Leaf& leaf : leaves()) {
+        std::string key = leaf.key;
+        if (!prefix.empty()) {
+            if (key.rfind(prefix + ".", 0) != 0) continue;
+            key = key.substr(prefix.size() + 1);
+        }
+        key = key.substr(0, key.find('.'));
+        if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    }
+    return keys;
+}
+
+/// The value at `dotted`, nullptr if absent; throws if a parent is not an object.
+const Json* lookup(const Json& root, const std::string& dotted, const std::string& file) {
+    const Json* node = &root;
+    std::size_t begin = 0;
+    while (true) {
+        const std::size_t dot = dotted.find('.', begin);
+        const std::string name = dotted.substr(begin, dot - begin);
+        if (!node->is_object()) {
+            throw ModelParameterError(dotted.substr(0, begin - 1),
+                                      std::string("expected an object, got ") + node->type_name(),
+                                      file);
+        }
+        const auto it = node->find(name);
+        if (it == node->end()) return nullptr;
+        node = &*it;
+        if (dot == std::string::npos) return node;
+        begin = dot + 1;
+    }
+}
+
+void checkNumber(const std::string& key, Rule rule, double v, const std::string& file) {
+    const std::string got = ", got " + detail::formatNumber(v);
+    if (!std::isfinite(v)) throw ModelParameterError(key, "must be finite" + got, file);
+    if (rule == Rule::Positive && !(v > 0.0))
+        throw ModelParameterError(key, "must be > 0" + got, file);
+    if (rule == Rule::Fraction && !(v > 0.0 && v < 1.0))
+        throw ModelParameterError(key, "must be a fraction in (0, 1)" + got, file);
+    if (rule == Rule::AboveOne && !(v > 1.0))
+        throw ModelParameterError(key, "must be > 1" + got, file);
+}
+
+std::string describe(const Json& value) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return std::string(value.type_name()) + " " + text;
+}
+
+/// Relations between parameters (the key named is the one to fix).
+void checkRelations(const ModelParams& p, const std::string& file) {
+    const double mtu = p.geometry.mtuRestLength;
+    const std::string vsMtu =
+        " must be < geometry.mtu_rest_length_m = " + detail::formatNumber(mtu);
+    if (std::find(kCurveSets.begin(), kCurveSets.end(), p.muscle.curves.curveSet) ==
+        kCurveSets.end()) {
+        throw ModelParameterError(
+            "muscle.curves.set",
+            "unknown curve set '" + p.muscle.curves.curveSet + "'; supported: " + join(kCurveSets),
+            file);
+    }
+    if (!(p.body.shankLength < p.body.height)) {
+        throw ModelParameterError(
+            "body.shank_length_m",
+            detail::formatNumber(p.body.shankLength) +
+                " must be < body.height_m = " + detail::formatNumber(p.body.height),
+            file);
+    }
+    if (!(p.geometry.insertionPosterior < mtu)) {
+        throw ModelParameterError("geometry.insertion_posterior_m",
+                                  detail::formatNumber(p.geometry.insertionPosterior) + vsMtu,
+                                  file);
+    }
+    if (!(p.muscle.optimalFascicleLength < mtu)) {
+        throw ModelParameterError("muscle.optimal_fascicle_length_m",
+                                  detail::formatNumber(p.muscle.optimalFascicleLength) + vsMtu,
+                                  file);
+    }
+    if (!(p.muscle.tendonSlackLength < mtu)) {
+        throw ModelParameterError("muscle.tendon_slack_length_m",
+                                  detail::formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
+    }
+    const double expected = mtu - p.muscle.optimalFascicleLength;
+    if (!(std::abs(p.muscle.tendonSlackLength - expected) <= 1e-6)) {
+        throw ModelParameterError(
+            "muscle.tendon_slack_length_m",
+            "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
+                " but optimal_fascicle_length_m + tendon_slack_length_m must equal "
+                "geometry.mtu_rest_length_m within 1e-6 m (SPEC §2): expected " +
+                detail::formatNumber(expected) + " = " + detail::formatNumber(mtu) + " - " +
+                detail::formatNumber(p.muscle.optimalFascicleLength),
+            file);
+    }
+}
+
+/// Parses JSON, refusing keys given twice in one object (nlohmann keeps the last silently).
+Json parseStrict(const std::string& text, const std::string& file) {
+    struct Frame {
+        std::string path;
+        std::set<std::string> keys;
+        std::string lastKey;
+    };
+    std::vector<Frame> stack;
+    const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        if (event == E::object_start || event == E::array_start) {
+            std::string path;
+            if (!stack.empty()) {
+                const Frame& parent = stack.back();
+                path = parent.path.empty() ? parent.lastKey : parent.path + "." + parent.lastKey;
+            }
+            stack.push_back({path, {}, ""});
+        } else if (event == E::object_end || event == E::array_end) {
+            stack.pop_back();
+        } else if (event == E::key && !stack.empty()) {
+            Frame& frame = stack.back();
+            frame.lastKey = parsed.get<std::string>();
+            if (!frame.keys.insert(frame.lastKey).second) {
+                throw ModelParameterError(
+                    frame.path.empty() ? frame.lastKey : frame.path + "." + frame.lastKey,
+                    "given twice", file);
+            }
+        }
+        return true;
+    };
+    try {
+        return Json::parse(text, callback);
+    } catch (const Json::parse_error& e) {
+        const std::size_t pos = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+        const std::size_t line = 1 + std::count(text.begin(), text.begin() + pos, '\n');
+        const std::size_t lineStart = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+        const std::size_t column =
+            pos == 0 ? 1 : pos - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
+        std::string message = e.what();
+        const std::size_t colon = message.find(": ");
+        if (colon != std::string::npos) message = message.substr(colon + 2);
+        throw InputError(file, line, std::to_string(column), "JSON syntax error: " + message);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(file, 0, "", std::string("invalid JSON: ") + e.what());
+    }
+}
+
+}  // namespace
+
+ModelParams parseModelJson(const std::string& text, const std::string& sourceName) {
+    const Json root = parseStrict(text, sourceName);
+    if (!root.is_object())
+        throw InputError(sourceName, 0, "", "a model file must hold a JSON object { ... }");
+    const Json* format = lookup(root, "format", sourceName);
+    if (!format) throw ModelParameterError("format", "missing (required)", sourceName);
+    if (!format->is_string() || format->get<std::string>() != kModelFormat) {
+        throw ModelParameterError(
+            "format",
+            "unsupported format " + describe(*format) + "; expected \"" + kModelFormat + "\"",
+            sourceName);
+    }
+    std::vector<std::string> unknown;
+    findUnknown(root, "", unknown);
+    if (!unknown.empty()) {
+        const std::size_t dot = unknown.front().rfind('.');
+        const std::string parent = dot == std::string::npos ? "" : unknown.front().substr(0, dot);
+        throw ModelParameterError(unknown.front(),
+                                  "unknown key(s): " + join(unknown) + "; the keys of " +
+                                      (parent.empty() ? "the top level" : "'" + parent + "'") +
+                                      " are: " + join(expectedKeys(parent)),
+                                  sourceName);
+    }
+
+    ModelParams p{};
+    for (const Leaf& leaf : leaves()) {
+        if (leaf.rule == Rule::Format) continue;
+        const Json* value = lookup(root, leaf.key, sourceName);
+        if (!value) {
+            if (leaf.rule == Rule::OptionalText) continue;
+            throw ModelParameterError(leaf.key, "missing (required)", sourceName);
+        }
+        if (leaf.number) {
+            if (!value->is_number()) {
+                throw ModelParameterError(leaf.key, "expected a number, got " + describe(*value),
+                                          sourceName);
+            }
+            const double v = value->get<double>();
+            checkNumber(leaf.key, leaf.rule, v, sourceName);
+            leaf.number(p) = v;
+        } else {
+            if (!value->is_string()) {
+                throw ModelParameterError(leaf.key, "expected a string, got " + describe(*value),
+                                          sourceName);
+            }
+            leaf.text(p) = value->get<std::string>();
+            if (leaf.rule == Rule::Text && leaf.text(p).empty())
+                throw ModelParameterError(leaf.key, "must not be empty", sourceName);
+        }
+    }
+    checkRelations(p, sourceName);
+    return p;
+}
+
+ModelParams loadModelFile(const std::string& path) {
+    const std::vector<std::string> lines = detail::readLines(path);
+    std::string text;
+    for (const std::string& line : lines) text += line + "\n";
+    return parseModelJson(text, path);
+}
+
+std::string modelToJson(const ModelParams& params) {
+    ModelParams p = params;  // the accessors take a non-const reference
+    Json root = Json::object();
+    for (const Leaf& leaf : leaves()) {
+        if (leaf.rule == Rule::Format) {
+            root[pointer(leaf.key)] = kModelFormat;
+        } else if (leaf.number) {
+            root[pointer(leaf.key)] = leaf.number(p);
+        } else if (leaf.rule != Rule::OptionalText || !leaf.text(p).empty()) {
+            root[pointer(leaf.key)] = leaf.text(p);
+        }
+    }
+    return root.dump(2) + "\n";
+}
+
+void saveModelFile(const std::string& path, const ModelParams& params) {
+    ModelParams p = params;
+    for (const Leaf& leaf : leaves()) {
+        if (leaf.number && !std::isfinite(leaf.number(p))) {
+            throw ModelParameterError(
+                leaf.key, "is " + detail::formatNumber(leaf.number(p)) + "; refusing to save",
+                path);
+        }
+    }
+    const std::string text = modelToJson(params);
+    parseModelJson(text, path);  // validate: never write a file that would not load
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        throw InputError(path, 0, "",
+                         std::string("cannot open file for writing: ") + std::strerror(errno));
+    }
+    out << text;
+    out.close();
+    if (!out) throw InputError(path, 0, "", "write failed (disk full?)");
+}
+
+}  // namespace exotendon

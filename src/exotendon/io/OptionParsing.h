@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Parsers of command-line values that carry meaning (SPEC §5, §7): the stiffness grid, clutch
+/// event placements and lists of times. Each throws InputError naming the option and saying what
+/// was expected.
+
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Clutch.h"
+
+namespace exotendon {
+
+/// Stiffness grid as fractions of K_SEE: `start:step:stop` (inclusive of stop within 1e-9·step;
+/// at most 100 001 points) or a comma-separated list (`0,0.2,0.5`). Values must be finite and
+/// ≥ 0; a range needs step > 0 and stop ≥ start.
+std::vector<double> parseStiffnessGrid(const std::string& text);
+
+/// A clutch event: `PCT` or `PCT%` (stride percentage, 0 ≤ PCT < 100) or `ANGLEdeg` (ankle angle
+/// in degrees, dorsiflexion positive, e.g. `-2deg`), or `auto`. `option` names the option in
+/// errors (e.g. "--engage").
+ClutchEventSpec parseClutchEvent(const std::string& text, const std::string& option);
+
+/// Comma-separated finite numbers (e.g. heel-strike times [s]); `option` names it in errors.
+std::vector<double> parseNumberList(const std::string& text, const std::string& option);
+
+}  // namespace exotendon

@@ -1,0 +1,273 @@
+#include "exotendon/io/Table.h"
+
+#include <locale.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <clocale>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/StorageFile.h"
+
+namespace exotendon {
+
+namespace {
+
+constexpr std::size_t kMaxListed = 40;
+
+std::string listColumns(const std::vector<std::string>& labels) {
+    std::string out;
+    const std::size_t n = std::min(labels.size(), kMaxListed);
+    for (std::size_t j = 0; j < n; ++j) out += (j ? ", " : "") + labels[j];
+    if (labels.size() > n) {
+        out += ", ... (" + std::to_string(labels.size() - n) + " more, " +
+               std::to_string(labels.size()) + " columns in all)";
+    }
+    return out;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// The segment before the last one of an OpenSim 4 path ("/a/b/coord/value" -> "coord").
+std::string coordinateSegment(const std::string& label) {
+    const std::size_t last = label.rfind('/');
+    if (last == std::string::npos || last == 0) return "";
+    const std::size_t prev = label.rfind('/', last - 1);
+    if (prev == std::string::npos) return "";
+    return label.substr(prev + 1, last - prev - 1);
+}
+
+/// Column indices matching userName, from the most specific rule that matches anything.
+std::vector<std::size_t> findColumns(const std::vector<std::string>& labels,
+                                     const std::string& userName) {
+    std::vector<std::size_t> exact, suffix, value, coordinate;
+    for (std::size_t j = 0; j < labels.size(); ++j) {
+        const std::string& label = labels[j];
+        if (label == userName) exact.push_back(j);
+        if (userName.empty() || label.empty() || label.front() != '/') continue;
+        if (endsWith(label, "/" + userName)) suffix.push_back(j);
+        if (coordinateSegment(label) == userName) {
+            coordinate.push_back(j);
+            if (endsWith(label, "/value")) value.push_back(j);
+        }
+    }
+    for (auto* tier : {&exact, &suffix, &value, &coordinate})
+        if (!tier->empty()) return *tier;
+    return {};
+}
+
+#if defined(__GLIBC__)
+double strtodC(const char* begin, char** end) {
+    static const locale_t cLocale = newlocale(LC_ALL_MASK, "C", locale_t(nullptr));
+    return strtod_l(begin, end, cLocale);
+}
+#else
+double strtodC(const char* begin, char** end) { return std::strtod(begin, end); }
+#endif
+
+}  // namespace
+
+std::size_t Table::columnIndex(const std::string& userName) const {
+    const std::vector<std::size_t> found = findColumns(labels, userName);
+    if (found.size() == 1) return found.front();
+    if (found.empty()) {
+        throw InputError(source, 0, userName,
+                         "no column '" + userName + "'; the columns are: " + listColumns(labels));
+    }
+    std::vector<std::string> candidates;
+    for (std::size_t j : found) candidates.push_back(labels[j]);
+    throw InputError(source, 0, userName,
+                     "column name '" + userName + "' is ambiguous; it matches: " +
+                         listColumns(candidates) + " (type the full label)");
+}
+
+bool Table::hasColumn(const std::string& userName) const {
+    return findColumns(labels, userName).size() == 1;
+}
+
+const std::vector<double>& Table::column(const std::string& userName) const {
+    return columns.at(columnIndex(userName));
+}
+
+const std::vector<double>& Table::time() const {
+    if (columns.empty()) throw InputError(source, 0, "", "the table has no columns (no time)");
+    return columns.front();
+}
+
+std::optional<std::string> Table::headerValue(const std::string& key) const {
+    std::optional<std::string> value;
+    for (const auto& [k, v] : header)
+        if (k == key) value = v;
+    return value;
+}
+
+Table readTable(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".sto" || ext == ".mot") return readStorage(path);
+    if (ext == ".csv" || ext == ".txt") return readCsv(path);
+    for (const std::string& line : detail::readLines(path))
+        if (detail::trim(line) == "endheader") return readStorage(path);
+    return readCsv(path);
+}
+
+namespace detail {
+
+std::string trim(const std::string& s) {
+    const char* ws = " \t\r\n";
+    const std::size_t b = s.find_first_not_of(ws);
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
+std::vector<std::string> readLines(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path, 0, "", "is a folder, expected a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw InputError(path, 0, "",
+                         std::string("cannot open file for reading: ") + std::strerror(errno));
+    }
+    std::vector<std::string> lines;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        lines.push_back(std::move(line));
+    }
+    if (in.bad()) throw InputError(path, lines.size() + 1, "", "read error");
+    if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
+    return lines;
+}
+
+double parseNumber(const std::string& cell, const std::string& file, std::size_t line,
+                   const std::string& column) {
+    if (cell.empty()) throw InputError(file, line, column, "empty cell, expected a number");
+    char* end = nullptr;
+    const double value = strtodC(cell.c_str(), &end);
+    if (end != cell.c_str() + cell.size() || std::isspace(static_cast<unsigned char>(cell[0]))) {
+        throw InputError(file, line, column, "'" + cell + "' is not a number");
+    }
+    if (!std::isfinite(value)) {
+        throw InputError(file, line, column,
+                         "value '" + cell + "' is not finite; NaN and infinite values are refused");
+    }
+    return value;
+}
+
+void checkLabels(const Table& t, std::size_t labelLine) {
+    std::unordered_map<std::string, std::size_t> seen;
+    for (std::size_t j = 0; j < t.labels.size(); ++j) {
+        const std::string& label = t.labels[j];
+        if (label.empty()) {
+            throw InputError(t.source, labelLine, std::to_string(j + 1),
+                             "empty column label (column " + std::to_string(j + 1) + ")");
+        }
+        const auto [it, inserted] = seen.emplace(label, j);
+        if (!inserted) {
+            throw InputError(t.source, labelLine, label,
+                             "duplicate column label '" + label + "' (columns " +
+                                 std::to_string(it->second + 1) + " and " + std::to_string(j + 1) +
+                                 ")");
+        }
+    }
+}
+
+void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t first,
+               std::size_t labelLine, std::vector<std::string> (*split)(const std::string& line)) {
+    const std::size_t n = t.labels.size();
+    t.columns.assign(n, {});
+    std::vector<std::size_t> rowLines;
+    std::size_t blankInside = 0;  // line of a blank line followed by data
+    std::size_t lastBlank = 0;
+    for (std::size_t k = first; k < lines.size(); ++k) {
+        const std::size_t lineNo = k + 1;
+        const std::string line = trim(lines[k]);
+        if (line.empty()) {
+            lastBlank = lineNo;
+            continue;
+        }
+        if (lastBlank && !blankInside) blankInside = lastBlank;
+        const std::vector<std::string> cells = split(line);
+        if (cells.size() != n) {
+            throw InputError(t.source, lineNo, "",
+                             "row has " + std::to_string(cells.size()) + " values, expected " +
+                                 std::to_string(n) + " (one per column label on line " +
+                                 std::to_string(labelLine) + ")");
+        }
+        for (std::size_t j = 0; j < n; ++j)
+            t.columns[j].push_back(parseNumber(cells[j], t.source, lineNo, t.labels[j]));
+        rowLines.push_back(lineNo);
+    }
+    if (blankInside) {
+        t.warnings.push_back(t.source + ":" + std::to_string(blankInside) +
+                             ": blank line between data rows (skipped)");
+    }
+    if (rowLines.size() < 2) {
+        throw InputError(
+            t.source, rowLines.empty() ? labelLine : rowLines.front(), "",
+            "found " + std::to_string(rowLines.size()) + " data row(s), at least 2 are needed");
+    }
+    const std::vector<double>& time = t.columns.front();
+    for (std::size_t i = 1; i < time.size(); ++i) {
+        if (time[i] > time[i - 1]) continue;
+        const std::string what = time[i] == time[i - 1] ? "duplicate time " : "time decreases: ";
+        throw InputError(t.source, rowLines[i], t.labels.front(),
+                         what + formatNumber(time[i]) + " on line " + std::to_string(rowLines[i]) +
+                             " after " + formatNumber(time[i - 1]) + " on line " +
+                             std::to_string(rowLines[i - 1]) + "; time must increase strictly");
+    }
+}
+
+std::size_t checkWritable(const std::string& path, const std::vector<std::string>& labels,
+                          const std::vector<const std::vector<double>*>& columns,
+                          const std::string& forbidden) {
+    if (labels.size() != columns.size() || labels.empty()) {
+        throw std::invalid_argument("writing " + path + ": " + std::to_string(labels.size()) +
+                                    " labels for " + std::to_string(columns.size()) + " columns");
+    }
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+        if (labels[j].empty() || labels[j].find_first_of(forbidden) != std::string::npos) {
+            throw std::invalid_argument("writing " + path + ": column label '" + labels[j] +
+                                        "' is empty or has a character the format cannot hold");
+        }
+        if (!columns[j] || columns[j]->size() != columns.front()->size()) {
+            throw std::invalid_argument("writing " + path + ": column '" + labels[j] +
+                                        "' is missing or has a different length");
+        }
+    }
+    const std::size_t rows = columns.front()->size();
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+        for (std::size_t i = 0; i < rows; ++i) {
+            if (std::isfinite((*columns[j])[i])) continue;
+            throw NumericalError("refusing to write " + path + ": column '" + labels[j] +
+                                 "', row " + std::to_string(i + 1) + " is " +
+                                 formatNumber((*columns[j])[i]) +
+                                 " (non-finite values are never written)");
+        }
+    }
+    return rows;
+}
+
+std::string formatNumber(double value) {
+    std::array<char, 64> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    return std::string(buffer.data(), result.ptr);
+}
+
+}  // namespace detail
+
+}  // namespace exotendon

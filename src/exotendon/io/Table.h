@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// A table of time series as read from an OpenSim Storage (.sto/.mot) or CSV file: column labels,
+/// one vector of values per column (time first) and what the header said. Values are as in the
+/// file (no unit conversion here): `inDegrees` tells the caller what the file claims.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+
+namespace exotendon {
+
+/// A rectangular table of finite numbers with strictly increasing time in column 0.
+struct Table {
+    std::string source;                        ///< file path as given to the reader
+    std::string name;                          ///< first header line of a .sto; file stem for a CSV
+    std::vector<std::string> labels;           ///< all column labels, time first
+    std::vector<std::vector<double>> columns;  ///< columns[j][i]: column j, row i (file units)
+    std::optional<bool> inDegrees;  ///< `inDegrees=yes|no` from the header; nullopt if absent
+    /// `key=value` header lines in file order (keys and values trimmed).
+    std::vector<std::pair<std::string, std::string>> header;
+    /// CSV: `#` lines before the label line (text after `#`, trimmed). Storage: header lines
+    /// that are neither the name nor `key=value` (free text).
+    std::vector<std::string> comments;
+    Warnings warnings;  ///< non-fatal problems found while reading
+
+    /// number of data rows
+    std::size_t rowCount() const { return columns.empty() ? 0 : columns.front().size(); }
+    /// number of columns, time included
+    std::size_t columnCount() const { return labels.size(); }
+
+    /// Index of the column a user means by `userName`: the exact label if there is one;
+    /// otherwise an OpenSim 4 path label that ends in `/userName`, or whose coordinate segment
+    /// (the one before the state variable) is `userName`, preferring `.../userName/value`.
+    /// Case-sensitive. Throws InputError listing the existing columns (no match) or the
+    /// candidates (ambiguous).
+    std::size_t columnIndex(const std::string& userName) const;
+    /// true if columnIndex(userName) would find exactly one column
+    bool hasColumn(const std::string& userName) const;
+    /// the values of column columnIndex(userName)
+    const std::vector<double>& column(const std::string& userName) const;
+    /// column 0 [s]
+    const std::vector<double>& time() const;
+    /// value of the header key `key` (last occurrence), nullopt if absent
+    std::optional<std::string> headerValue(const std::string& key) const;
+};
+
+/// Reads a table, choosing the format by extension (case-insensitive): .sto/.mot Storage
+/// (readStorage), .csv/.txt CSV (readCsv); any other extension: Storage if the file has an
+/// `endheader` line, else CSV.
+Table readTable(const std::string& path);
+
+/// Helpers shared by the readers and writers in io/ (not meant for other layers).
+namespace detail {
+
+/// `s` without leading and trailing spaces, tabs, CR and LF
+std::string trim(const std::string& s);
+
+/// All lines of a text file, CR of CRLF endings and a UTF-8 byte-order mark removed. Throws
+/// InputError if the file is missing, a folder or unreadable.
+std::vector<std::string> readLines(const std::string& path);
+
+/// Parses a whole cell as a number (strtod in the C locale, the whole cell must be consumed).
+/// Throws InputError(file, line, column, ...) for an empty, non-numeric or non-finite cell.
+double parseNumber(const std::string& cell, const std::string& file, std::size_t line,
+                   const std::string& column);
+
+/// Fills t.columns from the rows lines[first...] (1-based line number = index + 1), splitting
+/// each with `split`; blank lines are skipped. Then checks the table: same count of values as
+/// labels in every row, at least 2 rows, strictly increasing time. `labelLine` is the 1-based
+/// line of the labels (for messages).
+void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t first,
+               std::size_t labelLine, std::vector<std::string> (*split)(const std::string& line));
+
+/// Throws InputError if a label is empty or appears twice.
+void checkLabels(const Table& t, std::size_t labelLine);
+
+/// Checks the arguments of a writer: as many labels as columns, equal lengths, labels usable
+/// in the format (no characters in `forbidden`); throws NumericalError naming column and row
+/// for a non-finite value. Returns the row count.
+std::size_t checkWritable(const std::string& path, const std::vector<std::string>& labels,
+                          const std::vector<const std::vector<double>*>& columns,
+                          const std::string& forbidden);
+
+/// Shortest text that reads back as exactly `value` (std::to_chars)
+std::string formatNumber(double value);
+
+}  // namespace detail
+
+}  // namespace exotendon

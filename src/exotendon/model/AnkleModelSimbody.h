@@ -1,0 +1,102 @@
+#pragma once
+/// @file
+/// The Simbody side of AnkleModel (its private implementation, published for the layers that
+/// add Simbody force elements or integrate the system, SPEC §8). Includes Simbody.h: include it
+/// only from sources that need Simbody. Frames, signs, stations and segment properties are
+/// documented in model/AnkleModel.h.
+///
+/// Adding force elements: add them to updForces() (e.g. a SimTK::Force::Custom using getFoot(),
+/// getShank(), getOriginInShank(), getInsertionInFoot()), then call realizeTopology(). The model
+/// also notices a stale topology by itself (System topology version vs. its states') and
+/// re-realizes it before its next computation, so its own path computations keep working.
+
+#include <Simbody.h>
+
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/model/AnkleModel.h"
+
+namespace exotendon {
+
+/// Mass properties of the two segments, derived from BodyParams (SI).
+struct SegmentProperties {
+    double shankLength;           ///< [m]
+    double shankMass;             ///< [kg]
+    double shankComHeight;        ///< COM above the ankle centre [m]
+    double shankInertiaAboutCom;  ///< central moment, isotropic [kg·m²]
+    double footLength;            ///< [m]
+    double footMass;              ///< [kg]
+    double footComAnterior;       ///< COM anterior of the ankle centre (foot +x) [m]
+    double footInertiaAboutCom;   ///< central moment, isotropic [kg·m²]
+};
+
+/// Length and moment arm of the MTU path (what a Position-stage State determines).
+struct PathGeometry {
+    double length;     ///< L_MTU [m]
+    double momentArm;  ///< r = dL_MTU/dθ [m]; > 0 = plantarflexion moment arm
+};
+
+class AnkleModelSimbody {
+  public:
+    /// Validates the parameters (ModelParameterError naming the key) and builds the system.
+    explicit AnkleModelSimbody(const ModelParams& params);
+    AnkleModelSimbody(const AnkleModelSimbody&) = delete;
+    AnkleModelSimbody& operator=(const AnkleModelSimbody&) = delete;
+
+    const ModelParams& getParams() const { return params_; }
+    const SegmentProperties& getSegments() const { return segments_; }
+
+    const SimTK::MultibodySystem& getSystem() const { return system_; }
+    SimTK::MultibodySystem& updSystem() { return system_; }
+    const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
+    SimTK::SimbodyMatterSubsystem& updMatter() { return matter_; }
+    const SimTK::GeneralForceSubsystem& getForces() const { return forces_; }
+    SimTK::GeneralForceSubsystem& updForces() { return forces_; }
+
+    SimTK::MobilizedBodyIndex getShankIndex() const { return shankIndex_; }
+    SimTK::MobilizedBodyIndex getFootIndex() const { return footIndex_; }
+    /// the shank, a MobilizedBody::Weld to Ground
+    const SimTK::MobilizedBody& getShank() const;
+    /// the foot's pin; q = θ [rad], u = θ̇ [rad/s], dorsiflexion positive
+    const SimTK::MobilizedBody::Pin& getFoot() const;
+
+    /// MTU origin O = (0, h, 0) in the shank frame [m]
+    const SimTK::Vec3& getOriginInShank() const { return originInShank_; }
+    /// MTU insertion I = (−d, 0, 0) in the foot frame [m]
+    const SimTK::Vec3& getInsertionInFoot() const { return insertionInFoot_; }
+
+    /// Realizes the system's topology (again) and refreshes the model's default and scratch
+    /// States; call it after adding force elements. Invalidates States made before.
+    void realizeTopology() const;
+    /// The default State (θ = 0, θ̇ = 0), topology-realized; refreshed first if stale.
+    const SimTK::State& getDefaultState() const;
+
+    /// From a State realized to at least Stage::Position: L_MTU = |p_I − p_O| from Simbody's
+    /// station locations in Ground, and r = ê·(J_I − J_O)·e_u, ê = (p_I − p_O)/L_MTU, from
+    /// Simbody's station Jacobians times the unit speed e_u of the foot's pin: the lengthening
+    /// velocity at θ̇ = 1 (the State's own u is not used).
+    PathGeometry calcPathGeometry(const SimTK::State& state) const;
+    /// As calcPathGeometry(), plus dL_MTU/dt = ê·(v_I − v_O) from Simbody's station velocities;
+    /// the State must be realized to at least Stage::Velocity.
+    PathKinematics calcPathKinematics(const SimTK::State& state) const;
+    /// Sets q = θ [rad], u = θ̇ [rad/s] in the scratch State, realizes Velocity and returns
+    /// calcPathKinematics() of it. NOT thread-safe (mutates the scratch State).
+    PathKinematics calcPathKinematics(double angle, double angularVelocity) const;
+
+  private:
+    void refreshIfStale() const;
+    SimTK::Vec3 calcPathVector(const SimTK::State& state) const;  ///< p_I − p_O in Ground [m]
+
+    ModelParams params_;
+    SegmentProperties segments_;
+    SimTK::MultibodySystem system_;
+    SimTK::SimbodyMatterSubsystem matter_;
+    SimTK::GeneralForceSubsystem forces_;
+    SimTK::MobilizedBodyIndex shankIndex_;
+    SimTK::MobilizedBodyIndex footIndex_;
+    SimTK::Vec3 originInShank_;
+    SimTK::Vec3 insertionInFoot_;
+    mutable SimTK::State defaultState_;
+    mutable SimTK::State scratchState_;
+};
+
+}  // namespace exotendon

@@ -1,0 +1,43 @@
+#include "exotendon/model/Geometry.h"
+
+#include <cmath>
+#include <string>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/AnkleModelSimbody.h"
+
+namespace exotendon {
+
+Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle) {
+    const AnkleModelSimbody& simbody = model.getSimbody();
+    const SimTK::MobilizedBody::Pin& foot = simbody.getFoot();
+    SimTK::State state = simbody.getDefaultState();
+
+    Geometry geometry;
+    geometry.length.reserve(angle.size());
+    geometry.momentArm.reserve(angle.size());
+    for (std::size_t i = 0; i < angle.size(); ++i) {
+        if (!std::isfinite(angle[i]))
+            throw InputError("ankle angle at sample " + std::to_string(i) + " is not finite");
+        foot.setOneQ(state, 0, angle[i]);
+        simbody.getSystem().realize(state, SimTK::Stage::Position);
+        const PathGeometry path = simbody.calcPathGeometry(state);
+        geometry.length.push_back(path.length);
+        geometry.momentArm.push_back(path.momentArm);
+    }
+    return geometry;
+}
+
+double closedFormLength(const GeometryParams& geometry, double angle) {
+    const double h = geometry.originHeight();
+    const double d = geometry.insertionPosterior;
+    return std::sqrt(h * h + d * d + 2.0 * h * d * std::sin(angle));
+}
+
+double closedFormMomentArm(const GeometryParams& geometry, double angle) {
+    return geometry.originHeight() * geometry.insertionPosterior * std::cos(angle) /
+           closedFormLength(geometry, angle);
+}
+
+}  // namespace exotendon

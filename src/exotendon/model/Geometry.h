@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// MTU path length and moment arm over a series of ankle angles (SPEC §3, §6.1), computed from
+/// the Simbody system of an AnkleModel, plus the closed form of the same geometry.
+///
+/// Closed form (law of cosines). With the origin O = (0, h, 0) and the insertion at rest
+/// (−d, 0, 0) turned by θ about z, I(θ) = (−d·cos θ, −d·sin θ, 0), so
+///     L_MTU(θ)² = h² + d² + 2·h·d·sin θ,        r(θ) = dL_MTU/dθ = h·d·cos θ / L_MTU(θ),
+/// with h = sqrt(L_MTU0² − d²) (so L_MTU(0) = L_MTU0 and r(0) = h·d/L_MTU0 ≈ 0.0407 m for M_bio).
+/// closedFormLength() and closedFormMomentArm() exist ONLY to test the Simbody path and to
+/// document it; the project's path (calcGeometry(), AnkleModel::calcPathKinematics()) comes
+/// from Simbody.
+
+#include <vector>
+
+#include "exotendon/core/ModelParams.h"
+
+namespace exotendon {
+
+class AnkleModel;
+
+/// Path geometry per sample.
+struct Geometry {
+    std::vector<double> length;     ///< L_MTU [m]
+    std::vector<double> momentArm;  ///< r = dL_MTU/dθ [m]; > 0 = plantarflexion moment arm
+};
+
+/// L_MTU and r at every angle θ [rad] (dorsiflexion positive). Per sample: sets q = θ in a State
+/// of its own, realizes Stage::Position, and takes L_MTU from Simbody's station locations and r
+/// from Simbody's station Jacobians (AnkleModelSimbody::calcPathGeometry()): one Position-stage
+/// realize per sample, no Velocity stage. Works on a copy of the default State, not on the
+/// model's scratch State. Throws InputError for a non-finite angle (naming the 0-based sample).
+Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle);
+
+/// L_MTU(θ) = sqrt(h² + d² + 2·h·d·sin θ) [m]. For tests and documentation only (see above).
+double closedFormLength(const GeometryParams& geometry, double angle);
+
+/// r(θ) = h·d·cos θ / L_MTU(θ) [m]. For tests and documentation only (see above).
+double closedFormMomentArm(const GeometryParams& geometry, double angle);
+
+}  // namespace exotendon

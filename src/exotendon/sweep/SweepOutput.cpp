@@ -1,0 +1,311 @@
+#include "exotendon/sweep/SweepOutput.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon {
+
+namespace {
+constexpr double kDeg = M_PI / 180;
+
+// Fields that also get _sd and _rel columns in summary.csv.
+const std::vector<std::string>& keyFields() {
+    static const std::vector<std::string> names = {"peak_total_force_N",
+                                                   "peak_exo_force_N",
+                                                   "peak_ce_active_force_N",
+                                                   "peak_ce_passive_force_N",
+                                                   "max_ce_strain",
+                                                   "int_activation",
+                                                   "w_pos_mtu_J",
+                                                   "w_pos_ce_J",
+                                                   "w_pos_see_J",
+                                                   "w_pos_exo_J",
+                                                   "w_met_J",
+                                                   "w_comp_J",
+                                                   "w_total_J",
+                                                   "met_power_W"};
+    return names;
+}
+
+std::string fmt(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+void writeTable(const std::string& path, const std::vector<std::string>& labels,
+                const std::vector<std::vector<double>>& rows) {
+    std::vector<std::vector<double>> columns(labels.size(), std::vector<double>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = 0; j < labels.size(); ++j) columns[j][i] = rows[i][j];
+    std::vector<const std::vector<double>*> pointers;
+    for (const auto& c : columns) pointers.push_back(&c);
+    // The summary tables are not time series: CSV's first column is k_frac (or stride).
+    std::ofstream out(path);
+    if (!out) throw InputError(path, 0, "", "cannot open for writing");
+    for (std::size_t j = 0; j < labels.size(); ++j) out << (j ? "," : "") << labels[j];
+    out << '\n';
+    for (const auto& row : rows) {
+        for (std::size_t j = 0; j < row.size(); ++j) {
+            if (!std::isfinite(row[j]))
+                throw NumericalError(path + ": non-finite value in column " + labels[j]);
+            out << (j ? "," : "") << detail::formatNumber(row[j]);
+        }
+        out << '\n';
+    }
+    if (!out.flush()) throw InputError(path, 0, "", "write failed");
+}
+
+nlohmann::json clutchJson(const StrideSweep& s) {
+    const Stride& st = s.stride;
+    const std::size_t n = st.size();
+    auto event = [&](std::size_t i) {
+        nlohmann::json e;
+        if (i >= n) return nlohmann::json(nullptr);
+        e["sample"] = i;
+        e["time_s"] = st.time[i];
+        e["percent"] = st.percent(i);
+        e["angle_deg"] = st.angle[i] / kDeg;
+        return e;
+    };
+    nlohmann::json j;
+    j["engage"] = event(s.clutch.engageIndex);
+    j["disengage"] = event(s.clutch.disengageIndex);
+    j["engaged_at_heel_strike"] = s.clutch.engagedAtHeelStrike;
+    j["exo_slack_length_m"] = std::isfinite(s.exoSlackLength) ? nlohmann::json(s.exoSlackLength)
+                                                              : nlohmann::json(nullptr);
+    for (const auto* list : {&s.clutch.accepted, &s.clutch.rejected}) {
+        nlohmann::json arr = nlohmann::json::array();
+        for (const AngleMinimum& m : *list)
+            arr.push_back({{"time_s", st.time[m.index]},
+                           {"percent", st.percent(m.index)},
+                           {"angle_deg", st.angle[m.index] / kDeg},
+                           {"prominence_deg", m.prominence / kDeg}});
+        j[list == &s.clutch.accepted ? "minima_accepted" : "minima_rejected"] = arr;
+    }
+    return j;
+}
+
+// Where along the stride (first-last % of samples with v > 0) and how much (max).
+nlohmann::json flagJson(const StrideSeries& s, const std::vector<double>& v, const Stride& st) {
+    nlohmann::json j = nlohmann::json::array();
+    std::size_t i = 0;
+    while (i < v.size()) {
+        if (!(v[i] > 0)) {
+            ++i;
+            continue;
+        }
+        std::size_t k = i;
+        double peak = 0;
+        while (k < v.size() && v[k] > 0) peak = std::max(peak, v[k]), ++k;
+        j.push_back({{"from_percent", st.percent(i)},
+                     {"to_percent", st.percent(k - 1)},
+                     {"from_time_s", s.time[i]},
+                     {"to_time_s", s.time[k - 1]},
+                     {"samples", k - i},
+                     {"max_N", peak}});
+        i = k;
+    }
+    return j;
+}
+}  // namespace
+
+std::string seriesStem(int strideIndex, double kFraction) {
+    return "stride" + std::to_string(strideIndex) + "_k" + fmt("%.3f", kFraction);
+}
+
+Warnings writeSweep(const std::string& outDir, const SweepResult& r, const ModelParams& params,
+                    const SweepInputs& inputs) {
+    AtomicDirectory dir(outDir);
+    const auto& fields = strideSummaryFields();
+    std::vector<std::string> labels;
+    for (const auto& f : fields) labels.push_back(f.first);
+
+    // summary.csv
+    std::vector<std::string> summaryLabels = labels;
+    summaryLabels.push_back("n_strides");
+    for (const std::string& k : keyFields()) summaryLabels.push_back(k + "_sd");
+    for (const std::string& k : keyFields()) summaryLabels.push_back(k + "_rel");
+    auto member = [&](const std::string& name) {
+        for (const auto& f : fields)
+            if (name == f.first) return f.second;
+        throw std::logic_error("unknown summary field " + name);
+    };
+    std::vector<std::vector<double>> rows;
+    for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
+        const SummaryStatistics& st = r.statistics[j];
+        std::vector<double> row;
+        for (const auto& f : fields) row.push_back(st.mean.*(f.second));
+        row.push_back(st.strideCount);
+        for (const std::string& k : keyFields()) row.push_back(st.sd.*member(k));
+        for (const std::string& k : keyFields()) row.push_back(r.normalized[j].*member(k));
+        rows.push_back(std::move(row));
+    }
+    writeTable(dir.file("summary.csv"), summaryLabels, rows);
+
+    // strides.csv
+    std::vector<std::string> strideLabels = {"stride"};
+    strideLabels.insert(strideLabels.end(), labels.begin(), labels.end());
+    rows.clear();
+    for (const StrideSweep& s : r.strides)
+        for (const StrideSummary& sum : s.summaries) {
+            std::vector<double> row = {static_cast<double>(s.stride.index)};
+            for (const auto& f : fields) row.push_back(sum.*(f.second));
+            rows.push_back(std::move(row));
+        }
+    writeTable(dir.file("strides.csv"), strideLabels, rows);
+
+    // series/
+    std::filesystem::create_directories(dir.path() / "series");
+    for (const StrideSweep& s : r.strides)
+        for (std::size_t j = 0; j < s.series.size(); ++j) {
+            const StrideSeries& series = s.series[j];
+            std::vector<std::string> cl;
+            std::vector<const std::vector<double>*> cv;
+            for (const SeriesColumn& c : seriesColumns(series))
+                cl.push_back(c.label), cv.push_back(c.values);
+            const std::string stem = "series/" + seriesStem(s.stride.index, r.kFractions[j]);
+            writeStorage(dir.file(stem + ".sto"),
+                         "exotendon_" + seriesStem(s.stride.index, r.kFractions[j]), cl, cv, false,
+                         {{"k_frac", detail::formatNumber(r.kFractions[j])},
+                          {"k_exo_N_per_m", detail::formatNumber(series.exoStiffness)},
+                          {"stride", std::to_string(s.stride.index)},
+                          {"periodic", s.stride.periodic ? "yes" : "no"}});
+            writeCsv(dir.file(stem + ".csv"), cl, cv);
+        }
+
+    // summary.json
+    nlohmann::json j;
+    j["program"] = "exotendon sweep";
+    j["inputs"] = {{"description", inputs.description},
+                   {"files", inputs.files},
+                   {"model_file", inputs.modelFile},
+                   {"command", inputs.command},
+                   {"heel_strikes_s", inputs.heelStrikes},
+                   {"moment_scale", inputs.momentScale},
+                   {"speed_m_per_s",
+                    inputs.speed > 0 ? nlohmann::json(inputs.speed) : nlohmann::json(nullptr)},
+                   {"prominence_threshold_deg", inputs.prominenceThreshold / kDeg},
+                   {"engage", inputs.engage},
+                   {"disengage", inputs.disengage},
+                   {"resample", inputs.resample}};
+    j["model"] = nlohmann::json::parse(modelToJson(params));
+    j["stiffness_fractions"] = r.kFractions;
+    j["tendon_stiffness_N_per_m"] = r.tendonStiffness;
+    j["mean_moment_arm_m"] = r.meanMomentArm;
+    nlohmann::json strides = nlohmann::json::array();
+    nlohmann::json flags = nlohmann::json::array();
+    for (const StrideSweep& s : r.strides) {
+        strides.push_back({{"stride", s.stride.index},
+                           {"source", s.stride.source},
+                           {"periodic", s.stride.periodic},
+                           {"start_time_s", s.stride.time.front()},
+                           {"duration_s", s.stride.duration()},
+                           {"samples", s.stride.size()},
+                           {"mean_moment_arm_m", s.meanMomentArm},
+                           {"compensation_cost_J_per_Nms", s.compensationCost},
+                           {"clutch", clutchJson(s)}});
+        for (std::size_t k = 0; k < s.series.size(); ++k) {
+            const StrideSeries& series = s.series[k];
+            const nlohmann::json infeasible = flagJson(series, series.forceDeficit, s.stride);
+            const nlohmann::json passive = flagJson(series, series.passiveExcess, s.stride);
+            if (infeasible.empty() && passive.empty()) continue;
+            flags.push_back({{"stride", s.stride.index},
+                             {"k_frac", r.kFractions[k]},
+                             {"infeasible", infeasible},
+                             {"passive_excess", passive}});
+        }
+    }
+    j["strides"] = strides;
+    j["flags"] = flags;
+    const SweetSpot& ss = r.sweetSpot;
+    const double kSee = r.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
+    j["sweet_spot"] = {{"grid",
+                        {{"k_frac", ss.kFraction},
+                         {"percent_k_see", 100 * ss.kFraction},
+                         {"k_exo_N_per_mm", ss.kFraction * kSee / 1000},
+                         {"k_rot_Nm_per_rad", ss.kFraction * kSee * rr},
+                         {"w_total_J", ss.cost},
+                         {"cost_relative_to_no_exo", ss.costRelative}}},
+                       {"refined",
+                        {{"k_frac", ss.refinedKFraction},
+                         {"percent_k_see", 100 * ss.refinedKFraction},
+                         {"k_exo_N_per_mm", ss.refinedKFraction * kSee / 1000},
+                         {"k_rot_Nm_per_rad", ss.refinedKFraction * kSee * rr},
+                         {"w_total_J", ss.refinedCost},
+                         {"cost_relative_to_no_exo", ss.refinedCostRelative}}},
+                       {"parabolic_refinement", ss.refined},
+                       {"at_grid_edge", ss.atGridEdge}};
+    Warnings warnings = r.warnings;
+    warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
+    j["warnings"] = warnings;
+    {
+        std::ofstream out(dir.file("summary.json"));
+        out << j.dump(2) << '\n';
+        if (!out.flush()) throw InputError(dir.file("summary.json"), 0, "", "write failed");
+    }
+    dir.commit();
+    return dir.warnings();
+}
+
+std::string describeSweep(const SweepResult& r, const ModelParams& params) {
+    std::ostringstream o;
+    for (const StrideSweep& s : r.strides) {
+        const Stride& st = s.stride;
+        o << "stride " << st.index << " (" << fmt("%.3f", st.duration()) << " s, " << st.size()
+          << " samples): clutch ";
+        if (s.clutch.engageIndex < st.size())
+            o << "engages at " << fmt("%.1f", st.percent(s.clutch.engageIndex)) << " % ("
+              << fmt("%.3f", st.time[s.clutch.engageIndex]) << " s, "
+              << fmt("%.1f", st.angle[s.clutch.engageIndex] / kDeg) << " deg)";
+        else
+            o << "never engages";
+        if (s.clutch.disengageIndex < st.size())
+            o << ", disengages at " << fmt("%.1f", st.percent(s.clutch.disengageIndex)) << " % ("
+              << fmt("%.3f", st.time[s.clutch.disengageIndex]) << " s, "
+              << fmt("%.1f", st.angle[s.clutch.disengageIndex] / kDeg) << " deg)";
+        o << "; " << s.clutch.rejected.size() << " minima below the prominence threshold ignored\n";
+    }
+    const SweetSpot& ss = r.sweetSpot;
+    const double kSee = params.muscle.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
+    o << "sweet spot: k = " << fmt("%.3f", ss.refinedKFraction) << " K_SEE ("
+      << fmt("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
+      << fmt("%.0f", ss.refinedKFraction * kSee * rr) << " N m/rad), total metabolic cost "
+      << fmt("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
+      << (ss.refined ? " (parabolic refinement; grid minimum " + fmt("%.3f", ss.kFraction) + ")"
+          : ss.atGridEdge ? " (at the grid edge)"
+                          : "")
+      << "\n";
+    bool any = false;
+    for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
+        const StrideSummary& m = r.statistics[j].mean;
+        if (m.nInfeasible > 0 || m.nPassiveExcess > 0) {
+            if (!any) o << "deviations from moment invariance:\n";
+            any = true;
+            o << "  k = " << fmt("%.3f", r.kFractions[j]) << ": ";
+            if (m.nInfeasible > 0)
+                o << "infeasible " << fmt("%.0f", m.nInfeasible) << " samples ("
+                  << fmt("%.3f", m.infeasibleDuration) << " s, max deficit "
+                  << fmt("%.0f", m.maxForceDeficit) << " N) ";
+            if (m.nPassiveExcess > 0)
+                o << "passive excess " << fmt("%.0f", m.nPassiveExcess) << " samples ("
+                  << fmt("%.3f", m.passiveExcessDuration) << " s, max "
+                  << fmt("%.0f", m.maxPassiveExcess) << " N)";
+            o << "\n";
+        }
+    }
+    if (!any) o << "no infeasible or passive-excess samples at any stiffness\n";
+    return o.str();
+}
+
+}  // namespace exotendon

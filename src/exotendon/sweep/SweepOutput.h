@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Writes a SweepResult to an output folder (SPEC §10):
+///   summary.csv   one row per stiffness: mean over strides of every StrideSummary field (the
+///                 required columns first), then n_strides, then `<field>_sd` and `<field>_rel`
+///                 (mean normalised to K_EXO = 0) for the main quantities;
+///   strides.csv   the same fields per stride (column `stride` first);
+///   summary.json  inputs, model parameters, clutch times per stride, C, warnings, infeasible
+///                 and passive-excess flags, the sweet spot;
+///   series/stride<S>_k<K>.sto|.csv   every time series of StrideSeries per stride and stiffness.
+/// The folder is written through an AtomicDirectory: complete, or not at all.
+
+#include <string>
+#include <vector>
+
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace exotendon {
+
+/// What the run was given, for summary.json.
+struct SweepInputs {
+    std::string description;          ///< e.g. "default stride (data/default_stride.csv)"
+    std::vector<std::string> files;   ///< input files
+    std::string modelFile;            ///< model file path
+    std::string command;              ///< the command line
+    std::vector<double> heelStrikes;  ///< [s], if any
+    double momentScale = 1;           ///< factor applied to the moments (model mass / subject)
+    double speed = 0;                 ///< [m/s], 0 = unknown
+    double prominenceThreshold = 0;   ///< [rad]
+    std::string engage = "auto", disengage = "auto";
+    std::size_t resample = 0;  ///< 0 = none
+};
+
+/// The sweep written to `outDir` (replacing an existing folder whole). Returns the warnings of
+/// the write itself.
+Warnings writeSweep(const std::string& outDir, const SweepResult& result, const ModelParams& params,
+                    const SweepInputs& inputs);
+
+/// File name stem of the series of stride `strideIndex` at stiffness fraction `kFraction`,
+/// e.g. "stride1_k0.100".
+std::string seriesStem(int strideIndex, double kFraction);
+
+/// The human summary printed on stdout: clutch times, sweet spot, infeasible or passive-excess
+/// conditions.
+std::string describeSweep(const SweepResult& result, const ModelParams& params);
+
+}  // namespace exotendon

@@ -1,0 +1,319 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "exotendon/io/ModelFile.h"
+#include "support/TestParams.h"
+
+namespace exotendon {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kBaseline = std::string(EXOTENDON_SOURCE_DIR) + "/models/baseline.json";
+
+json baselineJson() {
+    std::ifstream in(kBaseline);
+    return json::parse(in);
+}
+
+fs::path freshDir() {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir =
+        fs::temp_directory_path() / ("exotendon_io_model_" + test + "_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+/// "/muscle/curves/set" -> "muscle.curves.set"
+std::string dotted(const std::string& pointer) {
+    std::string key = pointer.substr(1);
+    for (char& c : key)
+        if (c == '/') c = '.';
+    return key;
+}
+
+/// The ModelParameterError that parsing `j` must raise.
+ModelParameterError parameterError(const json& j) {
+    try {
+        parseModelJson(j.dump(2), "test.json");
+    } catch (const ModelParameterError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "accepted:\n" << j.dump(2);
+    return ModelParameterError("none", "");
+}
+
+void expectSame(const ModelParams& a, const ModelParams& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.description, b.description);
+    EXPECT_EQ(a.body.mass, b.body.mass);
+    EXPECT_EQ(a.body.height, b.body.height);
+    EXPECT_EQ(a.body.shankLength, b.body.shankLength);
+    EXPECT_EQ(a.body.shankMassFraction, b.body.shankMassFraction);
+    EXPECT_EQ(a.body.shankComFraction, b.body.shankComFraction);
+    EXPECT_EQ(a.body.shankGyrationFraction, b.body.shankGyrationFraction);
+    EXPECT_EQ(a.body.footMassFraction, b.body.footMassFraction);
+    EXPECT_EQ(a.body.footLengthFraction, b.body.footLengthFraction);
+    EXPECT_EQ(a.body.footComFraction, b.body.footComFraction);
+    EXPECT_EQ(a.body.footGyrationFraction, b.body.footGyrationFraction);
+    EXPECT_EQ(a.body.anthropometrySource, b.body.anthropometrySource);
+    EXPECT_EQ(a.muscle.maxIsometricForce, b.muscle.maxIsometricForce);
+    EXPECT_EQ(a.muscle.maxShorteningVelocity, b.muscle.maxShorteningVelocity);
+    EXPECT_EQ(a.muscle.optimalFascicleLength, b.muscle.optimalFascicleLength);
+    EXPECT_EQ(a.muscle.tendonSlackLength, b.muscle.tendonSlackLength);
+    EXPECT_EQ(a.muscle.tendonStiffness, b.muscle.tendonStiffness);
+    EXPECT_EQ(a.muscle.curves.curveSet, b.muscle.curves.curveSet);
+    EXPECT_EQ(a.muscle.curves.flWidth, b.muscle.curves.flWidth);
+    EXPECT_EQ(a.muscle.curves.flResidual, b.muscle.curves.flResidual);
+    EXPECT_EQ(a.muscle.curves.fvShapeK, b.muscle.curves.fvShapeK);
+    EXPECT_EQ(a.muscle.curves.fvEccentricN, b.muscle.curves.fvEccentricN);
+    EXPECT_EQ(a.muscle.curves.fvEccentricSlope, b.muscle.curves.fvEccentricSlope);
+    EXPECT_EQ(a.geometry.mtuRestLength, b.geometry.mtuRestLength);
+    EXPECT_EQ(a.geometry.insertionPosterior, b.geometry.insertionPosterior);
+}
+
+TEST(IoModelFile, BaselineHasTheValuesOfSpecSection2) {
+    const ModelParams p = loadModelFile(kBaseline);
+    EXPECT_EQ(p.name, "M_bio");
+    EXPECT_EQ(p.body.mass, 70.0);
+    EXPECT_EQ(p.body.height, 1.70);
+    EXPECT_EQ(p.body.shankLength, 0.40);
+    EXPECT_EQ(p.muscle.maxIsometricForce, 6000.0);
+    EXPECT_EQ(p.muscle.maxShorteningVelocity, 0.326);
+    EXPECT_EQ(p.geometry.mtuRestLength, 0.366);
+    EXPECT_EQ(p.muscle.optimalFascicleLength, 0.039528);
+    EXPECT_NEAR(p.muscle.optimalFascicleLength / p.geometry.mtuRestLength, 0.108, 1e-12);
+    EXPECT_EQ(p.muscle.tendonSlackLength, 0.326472);
+    EXPECT_EQ(p.muscle.tendonStiffness, 315.4e3);  // 315.4 N/mm
+    EXPECT_EQ(p.muscle.curves.curveSet, "geyer2010");
+    EXPECT_FALSE(p.description.empty());
+    EXPECT_TRUE(contains(p.body.anthropometrySource, "Winter"));
+    // and everything else as the hand-built test parameters
+    ModelParams expected = test::baselineParams();
+    expected.description = p.description;
+    expected.body.anthropometrySource = p.body.anthropometrySource;
+    expectSame(p, expected);
+}
+
+TEST(IoModelFile, SaveWritesTheLayoutOfTheBaselineFile) {
+    const json written = json::parse(modelToJson(loadModelFile(kBaseline)));
+    EXPECT_EQ(written, baselineJson());
+    const std::string text = modelToJson(loadModelFile(kBaseline));
+    EXPECT_EQ(text.rfind("{\n  \"format\": \"exotendon-model-1\",\n  \"name\": \"M_bio\",", 0), 0u)
+        << text;
+}
+
+TEST(IoModelFile, EveryParameterRoundTrips) {
+    const fs::path dir = freshDir();
+    ModelParams p = test::baselineParams();
+    p.name = "M_test \"quoted\" ünï";
+    p.description = "line one\nline two\ttab";
+    p.body.anthropometrySource = "made up";
+    // distinct values with long binary expansions
+    p.body.mass = 71.0 / 3.0;
+    p.body.height = 1.0 + 0.1 + 0.2 + 0.4;
+    p.body.shankLength = 0.4 + 1e-15;
+    p.body.shankMassFraction = 0.1 / 3.0;
+    p.body.shankComFraction = 0.43 + 1.0 / 7000.0;
+    p.body.shankGyrationFraction = 0.3 + 1e-17;
+    p.body.footMassFraction = 1.0 / 69.0;
+    p.body.footLengthFraction = 0.15 + 1.0 / 999.0;
+    p.body.footComFraction = 0.5 - 1e-9;
+    p.body.footGyrationFraction = 0.47 + 1.0 / 3e5;
+    p.muscle.maxIsometricForce = 6000.0 + 1.0 / 3.0;
+    p.muscle.maxShorteningVelocity = 0.3 + 1.0 / 37.0;
+    p.muscle.tendonStiffness = 3.0e5 + 1.0 / 7.0;
+    p.muscle.curves.flWidth = 0.56 + 1.0 / 3e3;
+    p.muscle.curves.flResidual = 0.05 + 1.0 / 3e4;
+    p.muscle.curves.fvShapeK = 5.0 + 1.0 / 9.0;
+    p.muscle.curves.fvEccentricN = 1.5 + 1.0 / 11.0;
+    p.muscle.curves.fvEccentricSlope = 7.56 + 1.0 / 13.0;
+    p.geometry.mtuRestLength = 0.366 + 1.0 / 3e4;
+    p.geometry.insertionPosterior = 0.041 + 1.0 / 3e5;
+    p.muscle.optimalFascicleLength = p.geometry.mtuRestLength * 0.108;
+    p.muscle.tendonSlackLength = p.geometry.mtuRestLength - p.muscle.optimalFascicleLength;
+    const std::string path = (dir / "model.json").string();
+    saveModelFile(path, p);
+    expectSame(loadModelFile(path), p);
+    expectSame(parseModelJson(modelToJson(p), "text"), p);
+    // empty optional strings are left out and come back empty
+    p.description.clear();
+    p.body.anthropometrySource.clear();
+    EXPECT_FALSE(contains(modelToJson(p), "description"));
+    EXPECT_FALSE(contains(modelToJson(p), "anthropometry_source"));
+    expectSame(parseModelJson(modelToJson(p), "text"), p);
+    fs::remove_all(dir);
+}
+
+TEST(IoModelFile, EveryNumericKeyRejectsInvalidValuesByName) {
+    const json base = baselineJson();
+    const json flat = base.flatten();
+    std::size_t numeric = 0;
+    for (const auto& item : flat.items()) {
+        if (!item.value().is_number()) continue;
+        ++numeric;
+        const std::string key = dotted(item.key());
+        const bool fraction = contains(key, "fraction") || contains(key, "residual");
+        std::vector<json> bad = {-1.0, 0.0, "1.0", nullptr, true, json::array({1.0}), -1e300};
+        if (fraction) bad.push_back(1.0);
+        if (fraction) bad.push_back(1.5);
+        if (contains(key, "eccentric_N")) bad.push_back(1.0);
+        for (const json& value : bad) {
+            SCOPED_TRACE(key + " = " + value.dump());
+            json j = base;
+            j[json::json_pointer(item.key())] = value;
+            const ModelParameterError e = parameterError(j);
+            EXPECT_EQ(e.key(), key) << e.what();
+            EXPECT_TRUE(contains(e.what(), "test.json")) << e.what();
+        }
+        json j = base;
+        j[json::json_pointer(item.key())] = "abc";
+        EXPECT_TRUE(contains(parameterError(j).what(), "expected a number, got string"));
+    }
+    EXPECT_EQ(numeric, 22u);
+}
+
+TEST(IoModelFile, MissingKeysAreNamed) {
+    const json base = baselineJson();
+    const json flat = base.flatten();  // a named object: items() refers to it
+    for (const auto& item : flat.items()) {
+        const std::string key = dotted(item.key());
+        json j = base;
+        const std::size_t slash = item.key().rfind('/');
+        j[json::json_pointer(item.key().substr(0, slash))].erase(item.key().substr(slash + 1));
+        if (key == "description" || key == "body.anthropometry_source") {
+            EXPECT_NO_THROW(parseModelJson(j.dump(), "test.json")) << key;
+            continue;
+        }
+        SCOPED_TRACE(key);
+        const ModelParameterError e = parameterError(j);
+        EXPECT_EQ(e.key(), key);
+        EXPECT_TRUE(contains(e.what(), "missing")) << e.what();
+    }
+    json j = base;
+    j.erase("geometry");
+    EXPECT_EQ(parameterError(j).key(), "geometry.mtu_rest_length_m");
+    j = base;
+    j["muscle"]["curves"] = 5;
+    EXPECT_EQ(parameterError(j).key(), "muscle.curves");
+}
+
+TEST(IoModelFile, UnknownAndDuplicateKeysAreNamed) {
+    json j = baselineJson();
+    j["body"]["mas_kg"] = 70.0;  // a typo
+    ModelParameterError e = parameterError(j);
+    EXPECT_EQ(e.key(), "body.mas_kg");
+    EXPECT_TRUE(contains(e.what(), "unknown key")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "mass_kg,")) << e.what();  // says what is expected
+
+    j = baselineJson();
+    j["exo_stiffness"] = 1.0;
+    j["muscle"]["curves"]["extra"] = 1.0;
+    e = parameterError(j);
+    EXPECT_EQ(e.key(), "exo_stiffness");
+    EXPECT_TRUE(contains(e.what(), "muscle.curves.extra")) << e.what();
+
+    const std::string twice =
+        R"({"format": "exotendon-model-1", "body": {"mass_kg": 1, "mass_kg": 2}})";
+    try {
+        parseModelJson(twice, "twice.json");
+        FAIL() << "duplicate key accepted";
+    } catch (const ModelParameterError& err) {
+        EXPECT_EQ(err.key(), "body.mass_kg");
+        EXPECT_TRUE(contains(err.what(), "given twice"));
+    }
+}
+
+TEST(IoModelFile, FormatAndCurveSet) {
+    json j = baselineJson();
+    j["format"] = "exotendon-model-2";
+    EXPECT_EQ(parameterError(j).key(), "format");
+    j.erase("format");
+    EXPECT_EQ(parameterError(j).key(), "format");
+    j = baselineJson();
+    j["muscle"]["curves"]["set"] = "hill1938";
+    const ModelParameterError e = parameterError(j);
+    EXPECT_EQ(e.key(), "muscle.curves.set");
+    EXPECT_TRUE(contains(e.what(), "geyer2010")) << e.what();
+    j["muscle"]["curves"]["set"] = 1;
+    EXPECT_EQ(parameterError(j).key(), "muscle.curves.set");
+    j = baselineJson();
+    j["name"] = "";
+    EXPECT_EQ(parameterError(j).key(), "name");
+}
+
+TEST(IoModelFile, GeometryRelationsAndTheTieRule) {
+    json j = baselineJson();
+    j["muscle"]["tendon_slack_length_m"] = 0.3265;
+    ModelParameterError e = parameterError(j);
+    EXPECT_EQ(e.key(), "muscle.tendon_slack_length_m");
+    EXPECT_TRUE(contains(e.what(), "expected 0.326472")) << e.what();
+
+    j["muscle"]["tendon_slack_length_m"] = 0.326472 + 0.9e-6;  // within the 1e-6 m tolerance
+    EXPECT_NO_THROW(parseModelJson(j.dump(), "ok.json"));
+
+    j = baselineJson();
+    j["geometry"]["insertion_posterior_m"] = 0.366;
+    EXPECT_EQ(parameterError(j).key(), "geometry.insertion_posterior_m");
+    j = baselineJson();
+    j["muscle"]["optimal_fascicle_length_m"] = 0.4;
+    EXPECT_EQ(parameterError(j).key(), "muscle.optimal_fascicle_length_m");
+    j = baselineJson();
+    j["muscle"]["tendon_slack_length_m"] = 0.5;
+    EXPECT_EQ(parameterError(j).key(), "muscle.tendon_slack_length_m");
+    j = baselineJson();
+    j["body"]["shank_length_m"] = 1.8;
+    EXPECT_EQ(parameterError(j).key(), "body.shank_length_m");
+}
+
+TEST(IoModelFile, SyntaxErrorsGiveLineAndColumn) {
+    const std::string text = "{\n  \"format\": \"exotendon-model-1\",\n  \"name\": ,\n}\n";
+    try {
+        parseModelJson(text, "bad.json");
+        FAIL() << "syntax error accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "bad.json");
+        EXPECT_EQ(e.line(), 3u);
+        EXPECT_EQ(e.column(), "11");
+        EXPECT_TRUE(contains(e.what(), "JSON syntax error")) << e.what();
+    }
+    EXPECT_THROW(parseModelJson("[1, 2]", "array.json"), InputError);
+    EXPECT_THROW(parseModelJson("", "empty.json"), InputError);
+    EXPECT_THROW(parseModelJson(R"({"format": 1e999})", "overflow.json"), InputError);
+}
+
+TEST(IoModelFile, FileErrors) {
+    const fs::path dir = freshDir();
+    EXPECT_THROW(loadModelFile((dir / "missing.json").string()), InputError);
+    ModelParams p = test::baselineParams();
+    EXPECT_THROW(saveModelFile((dir / "no" / "dir" / "m.json").string(), p), InputError);
+    p.muscle.tendonStiffness = std::numeric_limits<double>::quiet_NaN();
+    try {
+        saveModelFile((dir / "nan.json").string(), p);
+        FAIL() << "NaN saved";
+    } catch (const ModelParameterError& e) {
+        EXPECT_EQ(e.key(), "muscle.tendon_stiffness_N_per_m");
+    }
+    p = test::baselineParams();
+    p.body.mass = -70.0;
+    EXPECT_THROW(saveModelFile((dir / "neg.json").string(), p), ModelParameterError);
+    EXPECT_FALSE(fs::exists(dir / "nan.json"));
+    EXPECT_FALSE(fs::exists(dir / "neg.json"));
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace exotendon
