@@ -22,6 +22,7 @@ option(EXOTENDON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EXOTENDON_BUILD_BENCH "Build the Google Benchmarks" ON)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
@@ -34,8 +35,14 @@ target_compile_options(exotendon_warnings INTERFACE -Wall -Wextra -Wpedantic
 file(GLOB_RECURSE EXOTENDON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/exotendon/*.cpp)
 add_library(exotendon ${EXOTENDON_SOURCES})
 target_include_directories(exotendon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-target_link_libraries(exotendon PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json exotendon_warnings)
+# SimTKmath exports C symbols of its own old SUNDIALS copy (N_VNew_Serial, …). Link CVODE
+# statically, whole-archive, with its symbols hidden, so ours bind to SUNDIALS 6 whatever the
+# link order (STACK.md trap 2).
+target_link_libraries(exotendon
+    PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>" SimTKsimbody SimTKmath
+           SimTKcommon Eigen3::Eigen
+    PRIVATE nlohmann_json::nlohmann_json exotendon_warnings)
+target_link_options(exotendon INTERFACE "LINKER:--exclude-libs,libsundials_cvode.a")
 target_compile_definitions(exotendon PUBLIC
     EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

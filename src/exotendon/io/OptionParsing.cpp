@@ -47,7 +47,9 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
             throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
         const double count = std::floor((stop - start) / step + 1e-9) + 1;
         if (count > 100001) throw InputError(option + ": more than 100001 stiffnesses");
-        for (int i = 0; i < static_cast<int>(count); ++i) grid.push_back(start + step * i);
+        // Rounded to 12 decimals so that 0:0.1:1 gives 0.3, not 0.30000000000000004.
+        for (int i = 0; i < static_cast<int>(count); ++i)
+            grid.push_back(std::round((start + step * i) * 1e12) / 1e12);
     } else {
         for (const std::string& part : split(text, ','))
             grid.push_back(number(part, option, expected));

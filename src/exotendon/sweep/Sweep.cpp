@@ -41,15 +41,16 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                                    std::move(g.momentArm), ss.clutch);
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
-        StrideSeries series;
+        StrideSeries scratch;  // reused when the series are not kept
+        if (options.keepSeries) ss.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
+            StrideSeries& series = options.keepSeries ? ss.series[j] : scratch;
             replay.run(kExo, series);
             ss.summaries.push_back(summarizeStride(series, params.muscle, result.kFractions[j],
                                                    ss.meanMomentArm, ss.compensationCost,
                                                    params.body.mass, options.speed));
             if (j == 0) ss.compensationCost = compensationCostOf(ss.summaries[0]);
-            if (options.keepSeries) ss.series.push_back(series);
         }
         result.strides.push_back(std::move(ss));
     }

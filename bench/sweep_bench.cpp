@@ -1,0 +1,62 @@
+// Google Benchmarks of the stiffness sweep (issue: at most 100 ns per sample per stiffness on one
+// core, geometry included). Counter ns_per_sample = wall time / (samples × stiffnesses).
+#include <benchmark/benchmark.h>
+
+#include "exotendon/gait/Strides.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace {
+
+using namespace exotendon;
+
+struct Fixture {
+    ModelParams params = loadModelFile(std::string(EXOTENDON_SOURCE_DIR) + "/models/baseline.json");
+    AnkleModel model{params};
+    Stride stride;
+    Fixture() {
+        Warnings w;
+        stride =
+            loadStrideCsv(std::string(EXOTENDON_SOURCE_DIR) + "/data/default_stride.csv", true, w);
+    }
+};
+
+const Fixture& fixture() {
+    static const Fixture f;
+    return f;
+}
+
+void runSweepBench(benchmark::State& state, bool keepSeries) {
+    const Fixture& f = fixture();
+    SweepOptions options;
+    for (int i = 0; i <= 100; ++i) options.stiffnessFractions.push_back(0.01 * i);
+    options.clutch.prominenceThreshold = M_PI / 180;
+    options.keepSeries = keepSeries;
+    for (auto _ : state) {
+        SweepResult r = runSweep(f.model, f.params, {f.stride}, options);
+        benchmark::DoNotOptimize(r.sweetSpot.refinedKFraction);
+    }
+    const double work = static_cast<double>(f.stride.size()) * 101.0;
+    state.counters["ns_per_sample"] = benchmark::Counter(
+        work * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_Sweep(benchmark::State& state) { runSweepBench(state, false); }
+void BM_Sweep_KeepSeries(benchmark::State& state) { runSweepBench(state, true); }
+
+void BM_Geometry(benchmark::State& state) {
+    const Fixture& f = fixture();
+    for (auto _ : state) benchmark::DoNotOptimize(calcGeometry(f.model, f.stride.angle).length[0]);
+    state.counters["ns_per_sample"] = benchmark::Counter(
+        static_cast<double>(f.stride.size()) * 1e-9,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Sweep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sweep_KeepSeries)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Geometry)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,188 @@
+// End-to-end tests of `exotendon sweep`: run the real program and read back what it wrote.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/sweep/SweepOutput.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+
+namespace exotendon {
+namespace {
+
+using test::AppRun;
+using test::quote;
+using test::runApp;
+using test::sharedRaw;
+using test::TempDir;
+
+const std::vector<std::string> kRequiredColumns = {"k_frac",
+                                                   "k_exo_N_per_m",
+                                                   "k_rot_Nm_per_rad",
+                                                   "peak_total_force_N",
+                                                   "peak_exo_force_N",
+                                                   "peak_ce_active_force_N",
+                                                   "peak_ce_passive_force_N",
+                                                   "max_ce_strain",
+                                                   "int_activation",
+                                                   "w_pos_mtu_J",
+                                                   "w_pos_ce_J",
+                                                   "w_pos_see_J",
+                                                   "w_pos_exo_J",
+                                                   "w_met_J",
+                                                   "w_comp_J",
+                                                   "w_total_J",
+                                                   "n_infeasible",
+                                                   "n_passive_excess"};
+
+// Checks every output of a sweep folder; returns summary.json.
+nlohmann::json checkSweepFolder(const std::string& dir, std::size_t strides,
+                                std::size_t stiffnesses) {
+    const Table summary = readCsv(dir + "/summary.csv");
+    EXPECT_GE(summary.labels.size(), kRequiredColumns.size());
+    for (std::size_t j = 0; j < kRequiredColumns.size(); ++j)
+        EXPECT_EQ(summary.labels[j], kRequiredColumns[j]);
+    EXPECT_EQ(summary.rowCount(), stiffnesses);
+    EXPECT_EQ(summary.column("k_frac").front(), 0.0);
+    // k_exo = k_frac · K_SEE
+    for (std::size_t i = 0; i < summary.rowCount(); ++i)
+        EXPECT_NEAR(summary.column("k_exo_N_per_m")[i], summary.column("k_frac")[i] * 315400, 1e-6);
+
+    const std::string strideText = test::readText(dir + "/strides.csv");
+    std::size_t lines = 0;
+    for (char c : strideText) lines += c == '\n';
+    EXPECT_EQ(lines, 1 + strides * stiffnesses);
+    EXPECT_EQ(strideText.rfind("stride,k_frac,", 0), 0u);
+
+    const nlohmann::json j = nlohmann::json::parse(test::readText(dir + "/summary.json"));
+    EXPECT_EQ(j["strides"].size(), strides);
+    EXPECT_TRUE(j.contains("sweet_spot"));
+    EXPECT_TRUE(j["sweet_spot"]["refined"].contains("k_rot_Nm_per_rad"));
+    EXPECT_TRUE(j["model"]["muscle"].contains("tendon_stiffness_N_per_m"));
+    for (const auto& s : j["strides"]) {
+        EXPECT_TRUE(s["clutch"].contains("engage"));
+        EXPECT_GT(s["compensation_cost_J_per_Nms"].get<double>(), 0.0);
+    }
+
+    const auto ks = summary.column("k_frac");
+    for (const auto& s : j["strides"]) {
+        const int index = s["stride"].get<int>();
+        for (double k : ks) {
+            const std::string stem = dir + "/series/" + seriesStem(index, k);
+            const Table sto = readStorage(stem + ".sto");
+            const Table csv = readCsv(stem + ".csv");
+            EXPECT_EQ(sto.inDegrees, std::optional<bool>(false));
+            EXPECT_EQ(sto.labels, csv.labels);
+            EXPECT_EQ(sto.rowCount(), s["samples"].get<std::size_t>());
+            EXPECT_EQ(sto.columns, csv.columns);
+        }
+    }
+    // No temporary or backup folders are left beside the output.
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(dir).parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+    return j;
+}
+
+TEST(AppSweep, DefaultStride) {
+    TempDir tmp("exotendon-sweep");
+    const AppRun run = runApp("sweep --out " + quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("sweet spot"), std::string::npos);
+    EXPECT_NE(run.output.find("clutch engages at"), std::string::npos);
+    const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 11);
+    const auto& clutch = j["strides"][0]["clutch"];
+    EXPECT_NEAR(clutch["engage"]["percent"].get<double>(), 10.3, 1.0);
+    EXPECT_NEAR(clutch["disengage"]["percent"].get<double>(), 67.2, 1.0);
+    // Running again replaces the folder whole.
+    const AppRun again = runApp("sweep --stiffness 0,0.5 --out " + quote(tmp / "out"));
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    checkSweepFolder(tmp / "out", 1, 2);
+    EXPECT_FALSE(std::filesystem::exists(tmp / "out/series/stride1_k0.100.csv"));
+}
+
+TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {
+    TempDir tmp("exotendon-sweep");
+    const std::string d = sharedRaw(test::kSubject01);
+    const AppRun run = runApp(
+        "sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
+        quote(d + "subject01_walk_ID.sto") + " --grf " + quote(d + "subject01_walk_grf.mot") +
+        " --resample 1000 --scale-to-mass 72.6 --speed 1.13 --stiffness 0:0.25:1 --out " +
+        quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 5);
+    const auto& hs = j["inputs"]["heel_strikes_s"];
+    ASSERT_EQ(hs.size(), 2u);
+    EXPECT_NEAR(hs[0].get<double>(), 0.6182, 0.005);
+    EXPECT_NEAR(hs[1].get<double>(), 1.8522, 0.005);
+    EXPECT_NEAR(j["inputs"]["moment_scale"].get<double>(), 70 / 72.6, 1e-12);
+    EXPECT_NEAR(j["strides"][0]["clutch"]["engage"]["time_s"].get<double>(), 0.685, 1.0 / 60);
+    const Table summary = readCsv(tmp / "out/summary.csv");
+    EXPECT_GT(summary.column("met_cost_J_per_kg_m").front(), 0.0);
+}
+
+TEST(AppSweep, StrideCsvInDegrees) {
+    TempDir tmp("exotendon-sweep");
+    // A non-periodic stride CSV in degrees, made from the default stride.
+    const Table src = readCsv(test::sourceFile("data/default_stride.csv"));
+    std::vector<double> deg = src.column("ankle_angle");
+    for (double& a : deg) a *= 180 / M_PI;
+    writeCsv(tmp / "stride.csv", {"time", "ankle_angle_deg", "pf_moment"},
+             {&src.time(), &deg, &src.column("pf_moment")});
+    const AppRun run = runApp("sweep --stride " + quote(tmp / "stride.csv") +
+                              " --stiffness 0.2,0.4 --out " + quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 3);
+    EXPECT_FALSE(j["strides"][0]["periodic"].get<bool>());
+    // Same clutch as the periodic default (the angles are the same, in degrees).
+    EXPECT_NEAR(j["strides"][0]["clutch"]["engage"]["angle_deg"].get<double>(), -3.0, 0.1);
+}
+
+TEST(AppSweep, BadInputsGiveClearErrorsAndNoOutput) {
+    TempDir tmp("exotendon-sweep");
+    struct Case {
+        std::string args, fragment;
+        int code;
+    };
+    const std::string d = sharedRaw(test::kSubject01);
+    const std::vector<Case> cases = {
+        {"sweep --stiffness 0:-1:1", "step must be > 0", 2},
+        {"sweep --stiffness 0,abc", "'abc' is not a finite number", 2},
+        {"sweep --stride /nonexistent/stride.csv", "/nonexistent/stride.csv", 2},
+        {"sweep --engage 120", "outside [0, 100)", 2},
+        {"sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
+             quote(d + "subject01_walk_ID.sto"),
+         "exactly one of --grf, --heel-strikes or --periodic", 2},
+        {"sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
+             quote(d + "subject01_walk_ID.sto") + " --heel-strikes 0.7 --angle-column nope",
+         "ankle_angle_r", 2},
+    };
+    for (const Case& c : cases) {
+        const AppRun run = runApp(c.args + " --out " + quote(tmp / "out"));
+        EXPECT_EQ(run.exitCode, c.code) << c.args << "\n" << run.output;
+        EXPECT_NE(run.output.find(c.fragment), std::string::npos) << c.args << "\n" << run.output;
+        EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << c.args;
+    }
+}
+
+TEST(AppSweep, HelpListsSubcommands) {
+    const AppRun run = runApp("--help");
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_NE(run.output.find("sweep"), std::string::npos);
+    EXPECT_NE(run.output.find("info"), std::string::npos);
+}
+
+TEST(AppInfo, DescribesTheDefaultStride) {
+    const AppRun run = runApp("info");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("1000 samples (periodic)"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("moment arm"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace exotendon

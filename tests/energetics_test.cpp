@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/energetics/SweepStatistics.h"
+#include "support/TestParams.h"
+
+namespace exotendon {
+namespace {
+
+// A 4-sample periodic series with simple numbers (period 1 s, dt = 0.25 s).
+StrideSeries tinySeries() {
+    StrideSeries s;
+    s.time = {0, 0.25, 0.5, 0.75};
+    s.periodic = true;
+    s.period = 1.0;
+    s.exoStiffness = 1000;
+    const std::size_t n = 4;
+    for (
+        auto* v :
+        {&s.angle,       &s.pfMomentTotal,  &s.dfMomentData,     &s.exoMoment,    &s.pfMomentMtu,
+         &s.dfMomentMtu, &s.momentArm,      &s.mtuLength,        &s.tendonLength, &s.fascicleLength,
+         &s.mtuVelocity, &s.tendonVelocity, &s.fascicleVelocity, &s.exoEngaged,   &s.exoForce,
+         &s.mtuForce,    &s.passiveForce,   &s.activeForce,      &s.forceLength,  &s.forceVelocity,
+         &s.activation,  &s.passiveExcess,  &s.forceDeficit,     &s.mtuPower,     &s.fasciclePower,
+         &s.tendonPower, &s.exoPower,       &s.metabolicPower})
+        v->assign(n, 0.0);
+    s.mtuForce = {100, 300, 200, 0};
+    s.exoForce = {0, 50, 10, 0};
+    s.activeForce = {90, 310, 180, 0};
+    s.passiveForce = {10, 0, 20, 5};
+    s.fascicleLength = {0.039528, 0.041, 0.040, 0.038};
+    s.activation = {0.1, 0.5, 0.3, 0.0};
+    s.mtuPower = {10, -20, 30, 0};
+    s.fasciclePower = {-5, 5, 5, -5};
+    s.exoPower = {0, 4, -4, 0};
+    s.metabolicPower = {20, 60, 40, 0};
+    s.pfMomentMtu = {4, 12, 8, 0};
+    s.dfMomentMtu = {0, 0, 2, 2};
+    s.forceDeficit = {0, 7, 0, 0};
+    s.passiveExcess = {0, 0, 0, 5};
+    return s;
+}
+
+TEST(Energetics, SummaryByHand) {
+    const MuscleParams p = test::baselineParams().muscle;
+    const StrideSeries s = tinySeries();
+    // C = 2 J/(N·m·s); r̄ = 0.04 m.
+    const StrideSummary r = summarizeStride(s, p, 0.5, 0.04, 2.0, 70.0, 1.25);
+    EXPECT_DOUBLE_EQ(r.kRotational, 1000 * 0.04 * 0.04);
+    EXPECT_DOUBLE_EQ(r.peakTotalForce, 350);
+    EXPECT_DOUBLE_EQ(r.peakExoForce, 50);
+    EXPECT_DOUBLE_EQ(r.peakActiveForce, 310);
+    EXPECT_DOUBLE_EQ(r.peakPassiveForce, 20);
+    EXPECT_DOUBLE_EQ(r.maxFascicleStrain, 0.041 / 0.039528);
+    // Closed trapezoid with dt = 0.25 equals 0.25·Σ: ∫a = 0.25·0.9
+    EXPECT_DOUBLE_EQ(r.intActivation, 0.25 * 0.9);
+    EXPECT_DOUBLE_EQ(r.wPosMtu, 0.25 * 40);
+    EXPECT_DOUBLE_EQ(r.wNegMtu, -0.25 * 20);
+    EXPECT_DOUBLE_EQ(r.wPosCe, 0.25 * 10);
+    EXPECT_DOUBLE_EQ(r.wPosExo, 1.0);
+    EXPECT_DOUBLE_EQ(r.wNegExo, -1.0);
+    EXPECT_DOUBLE_EQ(r.wMet, 0.25 * 120);
+    EXPECT_DOUBLE_EQ(r.intPfMomentMtu, 0.25 * 24);
+    EXPECT_DOUBLE_EQ(r.intDfMomentMtu, 0.25 * 4);
+    EXPECT_DOUBLE_EQ(r.wComp, 2.0 * 0.25 * 4);
+    EXPECT_DOUBLE_EQ(r.wTotal, 30 + 2);
+    EXPECT_EQ(r.nInfeasible, 1);
+    EXPECT_DOUBLE_EQ(r.infeasibleDuration, 0.25);
+    EXPECT_EQ(r.nPassiveExcess, 1);
+    EXPECT_DOUBLE_EQ(r.maxForceDeficit, 7);
+    EXPECT_DOUBLE_EQ(r.metPower, 32);
+    EXPECT_DOUBLE_EQ(r.metPowerPerKg, 32 / 70.0);
+    EXPECT_DOUBLE_EQ(r.costOfTransport, 32 / (70 * 1.25));
+    EXPECT_DOUBLE_EQ(compensationCostOf(r), 30 / 6.0);
+}
+
+TEST(Energetics, StatisticsAndNormalisation) {
+    StrideSummary a, b;
+    a.wTotal = 10, b.wTotal = 14;
+    a.kFraction = b.kFraction = 0.3;
+    const SummaryStatistics st = summarizeStrides({a, b});
+    EXPECT_EQ(st.strideCount, 2);
+    EXPECT_DOUBLE_EQ(st.mean.wTotal, 12);
+    EXPECT_DOUBLE_EQ(st.sd.wTotal, std::sqrt(8.0));
+    EXPECT_DOUBLE_EQ(st.mean.kFraction, 0.3);
+    StrideSummary base;
+    base.wTotal = 20;
+    const StrideSummary rel = normalizeTo(st.mean, base);
+    EXPECT_DOUBLE_EQ(rel.wTotal, 0.6);
+    EXPECT_DOUBLE_EQ(rel.kFraction, 0.3);  // stiffness columns are kept
+    EXPECT_DOUBLE_EQ(rel.wComp, 1.0);      // 0/0 → 1
+}
+
+TEST(Energetics, SweetSpotParabolaFindsTheVertex) {
+    // c(k) = 3(k − 0.37)² + 1 on a non-uniform grid: the parabola is exact.
+    const std::vector<double> k = {0.0, 0.1, 0.25, 0.4, 0.6, 1.0};
+    std::vector<double> c;
+    for (double v : k) c.push_back(3 * (v - 0.37) * (v - 0.37) + 1);
+    const SweetSpot s = findSweetSpot(k, c, c[0]);
+    EXPECT_EQ(s.gridIndex, 3u);
+    EXPECT_TRUE(s.refined);
+    EXPECT_NEAR(s.refinedKFraction, 0.37, 1e-12);
+    EXPECT_NEAR(s.refinedCost, 1.0, 1e-12);
+    EXPECT_NEAR(s.refinedCostRelative, 1.0 / c[0], 1e-12);
+    EXPECT_FALSE(s.atGridEdge);
+    const SweetSpot edge = findSweetSpot({0, 0.5, 1}, {3, 2, 1}, 3);
+    EXPECT_TRUE(edge.atGridEdge);
+    EXPECT_FALSE(edge.refined);
+    EXPECT_DOUBLE_EQ(edge.kFraction, 1.0);
+}
+
+}  // namespace
+}  // namespace exotendon

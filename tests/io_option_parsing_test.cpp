@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace exotendon {
+namespace {
+
+TEST(IoOptionParsing, StiffnessRangeIsInclusiveAndListsParse) {
+    const auto g = parseStiffnessGrid("0:0.1:1");
+    ASSERT_EQ(g.size(), 11u);
+    EXPECT_NEAR(g.back(), 1.0, 1e-12);
+    EXPECT_EQ(parseStiffnessGrid("0.5, 0.2,0.9"), (std::vector<double>{0.5, 0.2, 0.9}));
+    EXPECT_EQ(parseStiffnessGrid("0:0.01:1").size(), 101u);
+}
+
+TEST(IoOptionParsing, BadGridsAreRefusedWithReason) {
+    for (const std::string bad :
+         {"", "1:0:2", "1:0.1:0", "0:0.1", "-0.1", "nan", "inf", "0,,1", "0:1e-9:1", "x:0.1:1"}) {
+        try {
+            parseStiffnessGrid(bad);
+            ADD_FAILURE() << "accepted '" << bad << "'";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("--stiffness"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(IoOptionParsing, SweepGridGetsZeroSortedUnique) {
+    EXPECT_EQ(normalizeStiffnessGrid({0.5, 0.2, 0.5}), (std::vector<double>{0.0, 0.2, 0.5}));
+    EXPECT_THROW(normalizeStiffnessGrid({}), InputError);
+}
+
+TEST(IoOptionParsing, ClutchEvents) {
+    EXPECT_EQ(parseClutchEvent("auto", "--engage").kind, ClutchEventSpec::Kind::Automatic);
+    const ClutchEventSpec pct = parseClutchEvent("12.5%", "--engage");
+    EXPECT_EQ(pct.kind, ClutchEventSpec::Kind::Percent);
+    EXPECT_DOUBLE_EQ(pct.value, 12.5);
+    EXPECT_EQ(parseClutchEvent("12", "--engage").kind, ClutchEventSpec::Kind::Percent);
+    const ClutchEventSpec angle = parseClutchEvent("-2deg", "--disengage");
+    EXPECT_EQ(angle.kind, ClutchEventSpec::Kind::Angle);
+    EXPECT_NEAR(angle.value, -2 * M_PI / 180, 1e-15);
+    for (const std::string bad : {"100", "-1", "abc", "95deg", "deg", ""})
+        EXPECT_THROW(parseClutchEvent(bad, "--engage"), InputError) << bad;
+}
+
+TEST(IoOptionParsing, NumberLists) {
+    EXPECT_EQ(parseNumberList("0.6182,1.8522", "--heel-strikes"),
+              (std::vector<double>{0.6182, 1.8522}));
+    EXPECT_THROW(parseNumberList("0.6,", "--heel-strikes"), InputError);
+}
+
+}  // namespace
+}  // namespace exotendon
