@@ -21,6 +21,13 @@ option(EXOTENDON_WERROR "Treat warnings in exotendon's own code as errors" ON)
 option(EXOTENDON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EXOTENDON_BUILD_BENCH "Build the Google Benchmarks" ON)
 
+option(EXOTENDON_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(EXOTENDON_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -46,7 +53,8 @@ target_link_options(exotendon INTERFACE "LINKER:--exclude-libs,libsundials_cvode
 target_compile_definitions(exotendon PUBLIC
     EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(exotendon_app apps/exotendon/main.cpp)
+file(GLOB EXOTENDON_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/exotendon/*.cpp)
+add_executable(exotendon_app ${EXOTENDON_APP_SOURCES})
 set_target_properties(exotendon_app PROPERTIES OUTPUT_NAME exotendon)
 target_link_libraries(exotendon_app PRIVATE exotendon CLI11::CLI11 nlohmann_json::nlohmann_json
                       exotendon_warnings)
@@ -76,3 +84,7 @@ if(EXOTENDON_BUILD_BENCH)
                               exotendon_warnings)
     endif()
 endif()
+
+# Fuzz targets (clang + libFuzzer) and the install/package rules live in their own files.
+include(cmake/Fuzz.cmake OPTIONAL)
+include(cmake/Install.cmake OPTIONAL)

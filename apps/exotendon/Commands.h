@@ -1,0 +1,63 @@
+#pragma once
+// The subcommands of the exotendon program. Each registers its options on the CLI11 app and a
+// function that runs it; main() parses, runs the chosen one and maps exceptions to exit codes.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
+
+namespace exotendon::app {
+
+/// A registered subcommand: its CLI11 node and what runs it (returns the exit code).
+struct Command {
+    CLI::App* cli;
+    std::function<int()> run;
+};
+
+/// Everything main() knows that commands may need.
+struct Context {
+    std::string argv0;    ///< the program's argv[0]
+    std::string command;  ///< the whole command line, for reports
+};
+
+/// Options that choose the model and the strides, shared by the subcommands.
+struct InputOptions {
+    std::string model;
+    std::string stride;
+    std::string kinematics, moments, grf, grfColumn, heelStrikes;
+    std::string side = "r", angleColumn, momentColumn;
+    bool periodic = false;
+    double grfThreshold = 20.0;
+    std::size_t resample = 0;
+    double scaleToMass = 0;
+
+    /// Adds the options to a subcommand.
+    void addTo(CLI::App& app);
+    /// The model file: --model or the installed/source models/baseline.json.
+    std::string modelPath(const Context& context) const;
+
+    /// What loadStrides() found besides the strides.
+    struct Loaded {
+        std::vector<Stride> strides;
+        std::vector<double> heelStrikes;  ///< [s], when cut at heel strikes
+        std::string description;          ///< what the input was
+        std::vector<std::string> files;   ///< input files read
+        Warnings warnings;
+    };
+    /// The strides to analyse, resampled and scaled as the options say.
+    Loaded loadStrides(const ModelParams& params, const Context& context) const;
+};
+
+/// "warning: …" lines on stderr.
+void printWarnings(const Warnings& warnings);
+/// printf-style formatting of one number.
+std::string fmt(const char* format, double value);
+
+Command addInfoCommand(CLI::App& app, const Context& context);
+Command addSweepCommand(CLI::App& app, const Context& context);
+
+}  // namespace exotendon::app

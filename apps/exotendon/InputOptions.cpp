@@ -1,0 +1,121 @@
+#include <cstdio>
+#include <iostream>
+
+#include "Commands.h"
+#include "exotendon/gait/HeelStrikes.h"
+#include "exotendon/gait/Strides.h"
+#include "exotendon/gait/Trial.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/Resources.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon::app {
+
+std::string fmt(const char* format, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, value);
+    return buf;
+}
+
+void printWarnings(const Warnings& warnings) {
+    for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+}
+
+void InputOptions::addTo(CLI::App& app) {
+    app.add_option("--model", model, "model file (JSON); default: models/baseline.json");
+    app.add_option("--stride", stride,
+                   "one stride as CSV: time [s], ankle_angle [rad] or ankle_angle_deg, "
+                   "pf_moment [N m, plantarflexion positive]");
+    app.add_option("--kinematics", kinematics, "inverse-kinematics file (.mot/.sto/.csv)");
+    app.add_option("--moments", moments, "inverse-dynamics file (.sto), OpenSim sign");
+    app.add_option("--side", side, "leg: r or l")->check(CLI::IsMember({"r", "l"}));
+    app.add_option("--angle-column", angleColumn,
+                   "ankle angle column (default ankle_angle_<side>)");
+    app.add_option("--moment-column", momentColumn,
+                   "ankle moment column (default ankle_angle_<side>_moment)");
+    app.add_option("--grf", grf,
+                   "ground reaction force file: heel strikes from its vertical force");
+    app.add_option("--grf-column", grfColumn, "vertical force column of the GRF file");
+    app.add_option("--grf-threshold", grfThreshold, "heel-strike force threshold [N]")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--heel-strikes", heelStrikes, "heel-strike times [s], comma-separated");
+    app.add_flag("--periodic", periodic, "the whole input is one periodic stride");
+    app.add_option("--resample", resample, "points per stride (cubic); 0 = use the samples");
+    app.add_option("--scale-to-mass", scaleToMass,
+                   "subject mass [kg]: moments are scaled by model mass / this")
+        ->check(CLI::PositiveNumber);
+}
+
+std::string InputOptions::modelPath(const Context& context) const {
+    return model.empty() ? findResource("models/baseline.json", context.argv0) : model;
+}
+
+InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
+                                               const Context& context) const {
+    Loaded out;
+    const bool trialInput = !kinematics.empty() || !moments.empty();
+    if (trialInput && !stride.empty())
+        throw InputError("give either --stride or --kinematics/--moments, not both");
+    if (!trialInput && (!grf.empty() || !heelStrikes.empty()))
+        throw InputError("--grf and --heel-strikes need --kinematics and --moments");
+    if (trialInput) {
+        if (kinematics.empty() || moments.empty())
+            throw InputError("--kinematics and --moments go together");
+        const int eventSources = !grf.empty() + !heelStrikes.empty() + periodic;
+        if (eventSources != 1)
+            throw InputError(
+                "with --kinematics/--moments give exactly one of --grf, --heel-strikes or "
+                "--periodic");
+        TrialColumns columns;
+        columns.side = side[0];
+        columns.angleColumn = angleColumn;
+        columns.momentColumn = momentColumn;
+        const Trial trial = loadTrial(kinematics, moments, columns);
+        out.warnings = trial.warnings;
+        out.files = {kinematics, moments};
+        out.description = trial.source;
+        if (periodic) {
+            out.strides.push_back(periodicStride(trial.time, trial.angle, trial.pfMoment,
+                                                 trial.source, out.warnings));
+        } else {
+            if (!grf.empty()) {
+                const Table g = readTable(grf);
+                out.warnings.insert(out.warnings.end(), g.warnings.begin(), g.warnings.end());
+                const std::string column =
+                    grfColumn.empty() ? defaultGrfColumn(g, side[0]) : grfColumn;
+                HeelStrikeOptions hs;
+                hs.threshold = grfThreshold;
+                out.heelStrikes = detectHeelStrikes(g.time(), g.column(column), hs);
+                out.files.push_back(grf);
+                out.description += ", heel strikes from " + grf + " [" + column + "]";
+                if (out.heelStrikes.size() < 2)
+                    throw InputError(grf, 0, column,
+                                     "found " + std::to_string(out.heelStrikes.size()) +
+                                         " heel strike(s) (vertical force rising through " +
+                                         fmt("%g", grfThreshold) +
+                                         " N); a stride needs two. Check --side, --grf-column or "
+                                         "--grf-threshold, or use --heel-strikes");
+            } else {
+                out.heelStrikes = parseNumberList(heelStrikes, "--heel-strikes");
+            }
+            out.strides = cutStrides(trial, out.heelStrikes, resample, out.warnings);
+        }
+    } else {
+        const bool useDefault = stride.empty();
+        const std::string path =
+            useDefault ? findResource("data/default_stride.csv", context.argv0) : stride;
+        out.strides.push_back(loadStrideCsv(path, useDefault || periodic, out.warnings));
+        out.files = {path};
+        out.description = useDefault ? "default stride (data/default_stride.csv: Rajagopal et al. "
+                                       "2016 trial, 1.25 m/s, scaled to 70 kg)"
+                                     : path;
+    }
+    if (resample > 0 && (!trialInput || periodic))
+        for (Stride& s : out.strides) s = resampleStride(s, resample);
+    if (scaleToMass > 0)
+        for (Stride& s : out.strides)
+            for (double& m : s.pfMoment) m *= params.body.mass / scaleToMass;
+    return out;
+}
+
+}  // namespace exotendon::app

@@ -1,0 +1,85 @@
+// exotendon sweep: inverse replay over a stiffness sweep with per-stride energetics.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/sweep/Sweep.h"
+#include "exotendon/sweep/SweepOutput.h"
+
+namespace exotendon::app {
+
+namespace {
+struct SweepCliOptions {
+    InputOptions in;
+    std::string stiffness = "0:0.1:1";
+    double prominenceDeg = 1.0;
+    std::string engage = "auto", disengage = "auto";
+    double speed = 0;
+    std::string out = "results";
+};
+
+int runSweepCommand(const SweepCliOptions& so, const Context& context) {
+    const std::string modelPath = so.in.modelPath(context);
+    const ModelParams params = loadModelFile(modelPath);
+    const AnkleModel model(params);
+    SweepOptions options;
+    options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+    options.clutch.prominenceThreshold = so.prominenceDeg * M_PI / 180;
+    options.clutch.engage = parseClutchEvent(so.engage, "--engage");
+    options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
+    options.speed = so.speed;
+    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
+              << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
+    SweepResult result = runSweep(model, params, loaded.strides, options);
+    result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    SweepInputs inputs;
+    inputs.description = loaded.description;
+    inputs.files = loaded.files;
+    inputs.heelStrikes = loaded.heelStrikes;
+    inputs.modelFile = modelPath;
+    inputs.command = context.command;
+    inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
+    inputs.speed = so.speed;
+    inputs.prominenceThreshold = options.clutch.prominenceThreshold;
+    inputs.engage = so.engage;
+    inputs.disengage = so.disengage;
+    inputs.resample = so.in.resample;
+    std::cout << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3
+              << " files\n";
+    const Warnings writeWarnings = writeSweep(so.out, result, params, inputs);
+    printWarnings(result.warnings);
+    printWarnings(writeWarnings);
+    std::cout << describeSweep(result, params) << "results: " << so.out
+              << "/ (summary.csv, strides.csv, summary.json, series/)\n";
+    return 0;
+}
+}  // namespace
+
+Command addSweepCommand(CLI::App& app, const Context& context) {
+    auto so = std::make_shared<SweepCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "sweep", "inverse replay over a stiffness sweep with per-stride energetics (SPEC 5-7)");
+    so->in.addTo(*cli);
+    cli->add_option("--stiffness", so->stiffness,
+                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
+        ->capture_default_str();
+    cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--engage", so->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
+        ->capture_default_str();
+    cli->add_option("--disengage", so->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
+        ->capture_default_str();
+    cli->add_option("--speed", so->speed, "walking speed [m/s], for cost per distance")
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
+        ->capture_default_str();
+    return {cli, [so, &context] { return runSweepCommand(*so, context); }};
+}
+
+}  // namespace exotendon::app
