@@ -15,6 +15,7 @@
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/AnkleModelSimbody.h"
 #include "exotendon/model/Geometry.h"
+#include "support/TestParams.h"
 
 namespace exotendon {
 namespace {
@@ -22,30 +23,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-/// The values of models/baseline.json (M_bio), typed in by hand.
-ModelParams baselineParams() {
-    ModelParams p;
-    p.name = "M_bio";
-    p.body.mass = 70.0;
-    p.body.height = 1.70;
-    p.body.shankLength = 0.40;
-    p.body.shankMassFraction = 0.0465;
-    p.body.shankComFraction = 0.433;
-    p.body.shankGyrationFraction = 0.302;
-    p.body.footMassFraction = 0.0145;
-    p.body.footLengthFraction = 0.152;
-    p.body.footComFraction = 0.50;
-    p.body.footGyrationFraction = 0.475;
-    p.muscle.maxIsometricForce = 6000.0;
-    p.muscle.maxShorteningVelocity = 0.326;
-    p.muscle.optimalFascicleLength = 0.039528;
-    p.muscle.tendonSlackLength = 0.326472;
-    p.muscle.tendonStiffness = 315400.0;
-    p.muscle.curves = {"geyer2010", 0.56, 0.05, 5.0, 1.5, 7.56};
-    p.geometry.mtuRestLength = 0.366;
-    p.geometry.insertionPosterior = 0.041;
-    return p;
-}
+using test::baselineParams;
 
 std::vector<double> anglesMinus30To30() {  // every 0.5°
     std::vector<double> angle;

@@ -30,8 +30,10 @@ std::string unquote(const std::string& s) {
 
 }  // namespace
 
-Table readCsv(const std::string& path) {
-    const std::vector<std::string> lines = detail::readLines(path);
+Table readCsv(const std::string& path) { return parseCsvText(detail::readText(path), path); }
+
+Table parseCsvText(const std::string& text, const std::string& path) {
+    const std::vector<std::string> lines = detail::splitLines(text);
     Table t;
     t.source = path;
     t.name = std::filesystem::path(path).stem().string();
@@ -64,21 +66,9 @@ void writeCsv(const std::string& path, const std::vector<std::string>& labels,
         if (comment.find_first_of("\r\n") != std::string::npos)
             throw std::invalid_argument("writing " + path + ": comment with a line break");
     }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw InputError(path, 0, "",
-                         std::string("cannot open file for writing: ") + std::strerror(errno));
-    }
+    std::ofstream out = detail::openForWriting(path);
     for (const std::string& comment : comments) out << "# " << comment << '\n';
-    for (std::size_t j = 0; j < labels.size(); ++j) out << (j ? "," : "") << labels[j];
-    out << '\n';
-    for (std::size_t i = 0; i < rows; ++i) {
-        for (std::size_t j = 0; j < columns.size(); ++j)
-            out << (j ? "," : "") << detail::formatNumber((*columns[j])[i]);
-        out << '\n';
-    }
-    out.close();
-    if (!out) throw InputError(path, 0, "", "write failed (disk full?)");
+    detail::writeDelimitedAndClose(out, path, labels, columns, rows, ',');
 }
 
 }  // namespace exotendon

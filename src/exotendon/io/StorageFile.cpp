@@ -61,7 +61,11 @@ void checkHint(Table& t, const char* key, std::optional<std::size_t> hint, std::
 }  // namespace
 
 Table readStorage(const std::string& path) {
-    const std::vector<std::string> lines = detail::readLines(path);
+    return parseStorageText(detail::readText(path), path);
+}
+
+Table parseStorageText(const std::string& text, const std::string& path) {
+    const std::vector<std::string> lines = detail::splitLines(text);
     Table t;
     t.source = path;
     bool nonBlank = false;
@@ -147,24 +151,12 @@ void writeStorage(const std::string& path, const std::string& name,
         }
     }
 
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw InputError(path, 0, "",
-                         std::string("cannot open file for writing: ") + std::strerror(errno));
-    }
+    std::ofstream out = detail::openForWriting(path);
     out << name << "\nversion=1\nnRows=" << rows << "\nnColumns=" << labels.size()
         << "\ninDegrees=" << (inDegrees ? "yes" : "no") << '\n';
     for (const auto& [key, value] : extraHeader) out << key << '=' << value << '\n';
     out << "endheader\n";
-    for (std::size_t j = 0; j < labels.size(); ++j) out << (j ? "\t" : "") << labels[j];
-    out << '\n';
-    for (std::size_t i = 0; i < rows; ++i) {
-        for (std::size_t j = 0; j < columns.size(); ++j)
-            out << (j ? "\t" : "") << detail::formatNumber((*columns[j])[i]);
-        out << '\n';
-    }
-    out.close();
-    if (!out) throw InputError(path, 0, "", "write failed (disk full?)");
+    detail::writeDelimitedAndClose(out, path, labels, columns, rows, '\t');
 }
 
 }  // namespace exotendon

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -114,14 +115,16 @@ std::optional<std::string> Table::headerValue(const std::string& key) const {
     return value;
 }
 
-Table readTable(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
+Table readTable(const std::string& path) { return parseTableText(detail::readText(path), path); }
+
+Table parseTableText(const std::string& text, const std::string& source) {
+    std::string ext = std::filesystem::path(source).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".sto" || ext == ".mot") return readStorage(path);
-    if (ext == ".csv" || ext == ".txt") return readCsv(path);
-    for (const std::string& line : detail::readLines(path))
-        if (detail::trim(line) == "endheader") return readStorage(path);
-    return readCsv(path);
+    if (ext == ".sto" || ext == ".mot") return parseStorageText(text, source);
+    if (ext == ".csv" || ext == ".txt") return parseCsvText(text, source);
+    for (const std::string& line : detail::splitLines(text))
+        if (detail::trim(line) == "endheader") return parseStorageText(text, source);
+    return parseCsvText(text, source);
 }
 
 namespace detail {
@@ -133,7 +136,7 @@ std::string trim(const std::string& s) {
     return s.substr(b, s.find_last_not_of(ws) - b + 1);
 }
 
-std::vector<std::string> readLines(const std::string& path) {
+std::string readText(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path, 0, "", "is a folder, expected a file");
@@ -142,16 +145,27 @@ std::vector<std::string> readLines(const std::string& path) {
         throw InputError(path, 0, "",
                          std::string("cannot open file for reading: ") + std::strerror(errno));
     }
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) throw InputError(path, 0, "", "read error");
+    return text;
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
     std::vector<std::string> lines;
-    std::string line;
-    while (std::getline(in, line)) {
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.find('\n', begin);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(begin, end - begin);
         if (!line.empty() && line.back() == '\r') line.pop_back();
         lines.push_back(std::move(line));
+        begin = end + 1;
     }
-    if (in.bad()) throw InputError(path, lines.size() + 1, "", "read error");
     if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
     return lines;
 }
+
+std::vector<std::string> readLines(const std::string& path) { return splitLines(readText(path)); }
 
 double parseNumber(const std::string& cell, const std::string& file, std::size_t line,
                    const std::string& column) {
@@ -260,6 +274,35 @@ std::size_t checkWritable(const std::string& path, const std::vector<std::string
         }
     }
     return rows;
+}
+
+std::ofstream openForWriting(const std::string& path) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        throw InputError(path, 0, "",
+                         std::string("cannot open file for writing: ") + std::strerror(errno));
+    }
+    return out;
+}
+
+void writeDelimitedAndClose(std::ofstream& out, const std::string& path,
+                            const std::vector<std::string>& labels,
+                            const std::vector<const std::vector<double>*>& columns,
+                            std::size_t rows, char separator) {
+    for (std::size_t j = 0; j < labels.size(); ++j) {
+        if (j) out << separator;
+        out << labels[j];
+    }
+    out << '\n';
+    for (std::size_t i = 0; i < rows; ++i) {
+        for (std::size_t j = 0; j < columns.size(); ++j) {
+            if (j) out << separator;
+            out << formatNumber((*columns[j])[i]);
+        }
+        out << '\n';
+    }
+    out.close();
+    if (!out) throw InputError(path, 0, "", "write failed (disk full?)");
 }
 
 std::string formatNumber(double value) {

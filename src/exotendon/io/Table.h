@@ -5,6 +5,7 @@
 /// file (no unit conversion here): `inDegrees` tells the caller what the file claims.
 
 #include <cstddef>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <utility>
@@ -54,14 +55,24 @@ struct Table {
 /// `endheader` line, else CSV.
 Table readTable(const std::string& path);
 
+/// Parses `text` as readTable would parse a file named `source` (same choice of format).
+Table parseTableText(const std::string& text, const std::string& source);
+
 /// Helpers shared by the readers and writers in io/ (not meant for other layers).
 namespace detail {
 
 /// `s` without leading and trailing spaces, tabs, CR and LF
 std::string trim(const std::string& s);
 
-/// All lines of a text file, CR of CRLF endings and a UTF-8 byte-order mark removed. Throws
-/// InputError if the file is missing, a folder or unreadable.
+/// The whole content of a file, bytes as they are. Throws InputError if the file is missing, a
+/// folder or unreadable.
+std::string readText(const std::string& path);
+
+/// The lines of `text` (split at LF; a last line without LF counts, an empty text has none), CR
+/// of CRLF endings and a leading UTF-8 byte-order mark removed.
+std::vector<std::string> splitLines(const std::string& text);
+
+/// splitLines(readText(path))
 std::vector<std::string> readLines(const std::string& path);
 
 /// Parses a whole cell as a number (strtod in the C locale, the whole cell must be consumed).
@@ -85,6 +96,16 @@ void checkLabels(const Table& t, std::size_t labelLine);
 std::size_t checkWritable(const std::string& path, const std::vector<std::string>& labels,
                           const std::vector<const std::vector<double>*>& columns,
                           const std::string& forbidden);
+
+/// Opens `path` for writing (binary, truncated); throws InputError naming it when it cannot.
+std::ofstream openForWriting(const std::string& path);
+
+/// Writes the label line and `rows` rows of `columns`, cells separated by `separator`, closes
+/// `out` and throws InputError naming `path` if anything failed.
+void writeDelimitedAndClose(std::ofstream& out, const std::string& path,
+                            const std::vector<std::string>& labels,
+                            const std::vector<const std::vector<double>*>& columns,
+                            std::size_t rows, char separator);
 
 /// Shortest text that reads back as exactly `value` (std::to_chars)
 std::string formatNumber(double value);

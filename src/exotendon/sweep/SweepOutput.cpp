@@ -43,6 +43,7 @@ std::string fmt(const char* format, double v) {
     return buf;
 }
 
+// A table of rows (k_frac or stride first, not time) written as CSV.
 void writeTable(const std::string& path, const std::vector<std::string>& labels,
                 const std::vector<std::vector<double>>& rows) {
     std::vector<std::vector<double>> columns(labels.size(), std::vector<double>(rows.size()));
@@ -50,20 +51,7 @@ void writeTable(const std::string& path, const std::vector<std::string>& labels,
         for (std::size_t j = 0; j < labels.size(); ++j) columns[j][i] = rows[i][j];
     std::vector<const std::vector<double>*> pointers;
     for (const auto& c : columns) pointers.push_back(&c);
-    // The summary tables are not time series: CSV's first column is k_frac (or stride).
-    std::ofstream out(path);
-    if (!out) throw InputError(path, 0, "", "cannot open for writing");
-    for (std::size_t j = 0; j < labels.size(); ++j) out << (j ? "," : "") << labels[j];
-    out << '\n';
-    for (const auto& row : rows) {
-        for (std::size_t j = 0; j < row.size(); ++j) {
-            if (!std::isfinite(row[j]))
-                throw NumericalError(path + ": non-finite value in column " + labels[j]);
-            out << (j ? "," : "") << detail::formatNumber(row[j]);
-        }
-        out << '\n';
-    }
-    if (!out.flush()) throw InputError(path, 0, "", "write failed");
+    writeCsv(path, labels, pointers);
 }
 
 nlohmann::json clutchJson(const StrideSweep& s) {
@@ -118,15 +106,29 @@ nlohmann::json flagJson(const StrideSeries& s, const std::vector<double>& v, con
     }
     return j;
 }
+// nlohmann::json writes NaN and infinity as null: refuse them instead (a deliberate null is a
+// null value, not a float). `where` is the JSON path so far.
+void checkFinite(const nlohmann::json& j, const std::string& where, const std::string& file) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>()))
+        throw NumericalError("refusing to write " + file + ": " + where + " is " +
+                             detail::formatNumber(j.get<double>()) +
+                             " (non-finite values are never written)");
+    if (j.is_object())
+        for (const auto& item : j.items())
+            checkFinite(item.value(), where + "/" + item.key(), file);
+    if (j.is_array())
+        for (std::size_t i = 0; i < j.size(); ++i)
+            checkFinite(j[i], where + "/" + std::to_string(i), file);
+}
 }  // namespace
 
 std::string seriesStem(int strideIndex, double kFraction) {
     return "stride" + std::to_string(strideIndex) + "_k" + fmt("%.3f", kFraction);
 }
 
-Warnings writeSweep(const std::string& outDir, const SweepResult& r, const ModelParams& params,
-                    const SweepInputs& inputs) {
-    AtomicDirectory dir(outDir);
+namespace {
+void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& params,
+                const SweepInputs& inputs) {
     const auto& fields = strideSummaryFields();
     std::vector<std::string> labels;
     for (const auto& f : fields) labels.push_back(f.first);
@@ -249,10 +251,28 @@ Warnings writeSweep(const std::string& outDir, const SweepResult& r, const Model
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
     j["warnings"] = warnings;
+    checkFinite(j, "", dir.file("summary.json"));
     {
         std::ofstream out(dir.file("summary.json"));
         out << j.dump(2) << '\n';
         if (!out.flush()) throw InputError(dir.file("summary.json"), 0, "", "write failed");
+    }
+}
+}  // namespace
+
+Warnings writeSweep(const std::string& outDir, const SweepResult& r, const ModelParams& params,
+                    const SweepInputs& inputs) {
+    AtomicDirectory dir(outDir);
+    // A failure while writing names the temporary folder, which is removed on the way out: say
+    // so, and that the target was not touched.
+    const std::string untouched = "; nothing was written to " + dir.target().string() +
+                                  " (a previous result there is unchanged)";
+    try {
+        writeFiles(dir, r, params, inputs);
+    } catch (const NumericalError& e) {
+        throw NumericalError(e.what() + untouched);
+    } catch (const InputError& e) {
+        throw InputError(e.what() + untouched);
     }
     dir.commit();
     return dir.warnings();
