@@ -91,7 +91,7 @@ nlohmann::json checkSweepFolder(const std::string& dir, std::size_t strides,
 
 TEST(AppSweep, DefaultStride) {
     TempDir tmp("exotendon-sweep");
-    const AppRun run = runApp("sweep --out " + quote(tmp / "out"));
+    const AppRun run = runApp("sweep --no-plots --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("sweet spot"), std::string::npos);
     EXPECT_NE(run.output.find("clutch engages at"), std::string::npos);
@@ -100,7 +100,7 @@ TEST(AppSweep, DefaultStride) {
     EXPECT_NEAR(clutch["engage"]["percent"].get<double>(), 10.3, 1.0);
     EXPECT_NEAR(clutch["disengage"]["percent"].get<double>(), 67.2, 1.0);
     // Running again replaces the folder whole.
-    const AppRun again = runApp("sweep --stiffness 0,0.5 --out " + quote(tmp / "out"));
+    const AppRun again = runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     checkSweepFolder(tmp / "out", 1, 2);
     EXPECT_FALSE(std::filesystem::exists(tmp / "out/series/stride1_k0.100.csv"));
@@ -112,7 +112,7 @@ TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {
     const AppRun run = runApp(
         "sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
         quote(d + "subject01_walk_ID.sto") + " --grf " + quote(d + "subject01_walk_grf.mot") +
-        " --resample 1000 --scale-to-mass 72.6 --speed 1.13 --stiffness 0:0.25:1 --out " +
+        " --resample 1000 --scale-to-mass 72.6 --speed 1.13 --stiffness 0:0.25:1 --no-plots --out " +
         quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 5);
@@ -134,7 +134,7 @@ TEST(AppSweep, StrideCsvInDegrees) {
     for (double& a : deg) a *= 180 / M_PI;
     writeCsv(tmp / "stride.csv", {"time", "ankle_angle_deg", "pf_moment"},
              {&src.time(), &deg, &src.column("pf_moment")});
-    const AppRun run = runApp("sweep --stride " + quote(tmp / "stride.csv") +
+    const AppRun run = runApp("sweep --no-plots --stride " + quote(tmp / "stride.csv") +
                               " --stiffness 0.2,0.4 --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 3);

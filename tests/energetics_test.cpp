@@ -90,7 +90,13 @@ TEST(Energetics, StatisticsAndNormalisation) {
     const StrideSummary rel = normalizeTo(st.mean, base);
     EXPECT_DOUBLE_EQ(rel.wTotal, 0.6);
     EXPECT_DOUBLE_EQ(rel.kFraction, 0.3);  // stiffness columns are kept
-    EXPECT_DOUBLE_EQ(rel.wComp, 1.0);      // 0/0 → 1
+    EXPECT_DOUBLE_EQ(rel.nInfeasible, 1.0);  // 0/0 → 1
+    StrideSummary withExo = st.mean;
+    withExo.wComp = 4, withExo.peakExoForce = 300;
+    base.peakTotalForce = 3000;
+    const StrideSummary relExo = normalizeTo(withExo, base);
+    EXPECT_DOUBLE_EQ(relExo.wComp, 4.0 / 20);             // by W_total at K_EXO = 0
+    EXPECT_DOUBLE_EQ(relExo.peakExoForce, 300.0 / 3000);  // by the peak total force
 }
 
 TEST(Energetics, SweetSpotParabolaFindsTheVertex) {

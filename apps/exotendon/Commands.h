@@ -57,7 +57,12 @@ void printWarnings(const Warnings& warnings);
 /// printf-style formatting of one number.
 std::string fmt(const char* format, double value);
 
+/// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency
+/// is reported on stderr and is not an error (the numerical outputs stand). Returns true if made.
+bool reportPlots(const std::string& outDir, const Context& context);
+
 Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);
+Command addPlotCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

@@ -7,6 +7,7 @@
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/report/Plot.h"
 #include "exotendon/sweep/Sweep.h"
 #include "exotendon/sweep/SweepOutput.h"
 
@@ -20,6 +21,7 @@ struct SweepCliOptions {
     std::string engage = "auto", disengage = "auto";
     double speed = 0;
     std::string out = "results";
+    bool noPlots = false;
 };
 
 int runSweepCommand(const SweepCliOptions& so, const Context& context) {
@@ -56,6 +58,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     printWarnings(writeWarnings);
     std::cout << describeSweep(result, params) << "results: " << so.out
               << "/ (summary.csv, strides.csv, summary.json, series/)\n";
+    if (!so.noPlots) reportPlots(so.out, context);
     return 0;
 }
 }  // namespace
@@ -79,6 +82,7 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         ->check(CLI::PositiveNumber);
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
+    cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
 }
 

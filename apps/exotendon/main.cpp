@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
 
     const std::vector<app::Command> commands = {app::addInfoCommand(app, context),
-                                                app::addSweepCommand(app, context)};
+                                                app::addSweepCommand(app, context),
+                                                app::addPlotCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

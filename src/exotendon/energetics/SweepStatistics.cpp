@@ -25,13 +25,22 @@ SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride) 
 }
 
 StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo) {
+    using S = StrideSummary;
+    // Quantities that are zero without an exo are normalised to their total counterpart.
+    const std::vector<std::pair<double S::*, double S::*>> counterpart = {
+        {&S::peakExoForce, &S::peakTotalForce},
+        {&S::wPosExo, &S::wPosMtu},
+        {&S::wNegExo, &S::wNegMtu},
+        {&S::wComp, &S::wTotal},
+        {&S::intDfMomentMtu, &S::intPfMomentMtu}};
     StrideSummary out = value;
     for (const auto& [name, member] : strideSummaryFields()) {
         (void)name;
-        if (member == &StrideSummary::kFraction || member == &StrideSummary::kExo ||
-            member == &StrideSummary::kRotational)
-            continue;
-        const double base = noExo.*member, v = value.*member;
+        if (member == &S::kFraction || member == &S::kExo || member == &S::kRotational) continue;
+        double S::*denominator = member;
+        for (const auto& [m, d] : counterpart)
+            if (m == member) denominator = d;
+        const double base = noExo.*denominator, v = value.*member;
         out.*member = base != 0 ? v / base : (v == 0 ? 1.0 : 0.0);
     }
     return out;

@@ -1,0 +1,36 @@
+// exotendon plot DIR: (re)make the figures and report.html of a sweep output folder.
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "exotendon/report/Plot.h"
+
+namespace exotendon::app {
+
+bool reportPlots(const std::string& outDir, const Context& context) {
+    std::cout << "making figures (matplotlib) ...\n" << std::flush;
+    PlotOutcome outcome;
+    try {
+        outcome = makePlots(outDir, defaultPlotScript(context.argv0));
+    } catch (const InputError& e) {  // the plot script is not installed
+        outcome.message = e.what();
+    }
+    (outcome.ok ? std::cout : std::cerr)
+        << (outcome.ok ? "" : "warning: ") << outcome.message << "\n";
+    return outcome.ok;
+}
+
+Command addPlotCommand(CLI::App& app, const Context& context) {
+    auto dir = std::make_shared<std::string>();
+    CLI::App* cli =
+        app.add_subcommand("plot", "make the figures and report.html of a sweep output folder");
+    cli->add_option("DIR", *dir, "output folder of exotendon sweep")->required();
+    return {cli, [dir, &context] {
+                const PlotOutcome outcome = makePlots(*dir, defaultPlotScript(context.argv0));
+                (outcome.ok ? std::cout : std::cerr) << outcome.message << "\n";
+                if (outcome.ok) return 0;
+                return outcome.exitCode == 2 ? 2 : 5;
+            }};
+}
+
+}  // namespace exotendon::app

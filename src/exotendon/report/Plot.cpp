@@ -1,0 +1,98 @@
+#include "exotendon/report/Plot.h"
+
+#include <spawn.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "exotendon/io/Resources.h"
+
+extern char** environ;
+
+namespace exotendon {
+
+std::string missingMatplotlibMessage(const std::string& python) {
+    return "exotendon plot: matplotlib is not available for " + python +
+           " (install python3-matplotlib)";
+}
+
+std::string plotPython(const std::string& python) {
+    const char* env = std::getenv("EXOTENDON_PYTHON");
+    if (env != nullptr && *env != '\0') return env;
+    return python.empty() ? kDefaultPython : python;
+}
+
+PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
+                      const std::string& python) {
+    const std::string interpreter = plotPython(python);
+    PlotOutcome outcome;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(scriptPath, ec)) {
+        outcome.message = "exotendon plot: plot script not found: " + scriptPath;
+        return outcome;
+    }
+
+    std::vector<std::string> args = {interpreter, scriptPath, "--quiet-missing-deps", "--", outDir};
+    std::vector<char*> argv;
+    for (std::string& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+
+    pid_t pid = 0;
+    const int spawnError =
+        ::posix_spawnp(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (spawnError != 0) {
+        outcome.message = missingMatplotlibMessage(interpreter) + ": cannot run " + interpreter +
+                          ": " + std::strerror(spawnError);
+        return outcome;
+    }
+
+    int status = 0;
+    pid_t waited = 0;
+    do {
+        waited = ::waitpid(pid, &status, 0);
+    } while (waited == -1 && errno == EINTR);
+    if (waited == -1) {
+        outcome.message =
+            std::string("exotendon plot: cannot wait for the plot script: ") + std::strerror(errno);
+        return outcome;
+    }
+
+    if (WIFEXITED(status)) {
+        outcome.exitCode = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+        outcome.exitCode = 128 + WTERMSIG(status);
+    }
+    // posix_spawnp of glibc reports a failed exec as an error above; other C libraries let the
+    // child exit with 127 instead.
+    if (outcome.exitCode == 127) {
+        outcome.message = missingMatplotlibMessage(interpreter) + ": cannot run " + interpreter;
+        return outcome;
+    }
+    if (outcome.exitCode == 0) {
+        outcome.ok = true;
+        const std::filesystem::path dir(outDir);
+        outcome.message = "figures: " + (dir / "figures").string() +
+                          ", report: " + (dir / "report.html").string();
+    } else if (outcome.exitCode == kPlotMissingDependencyExit) {
+        outcome.message = missingMatplotlibMessage(interpreter);
+    } else if (WIFSIGNALED(status)) {
+        outcome.message = "exotendon plot: the plot script was killed by signal " +
+                          std::to_string(WTERMSIG(status)) + "; figures not made";
+    } else {
+        outcome.message = "exotendon plot: figures not made (" + scriptPath + " exited with code " +
+                          std::to_string(outcome.exitCode) + ")";
+    }
+    return outcome;
+}
+
+std::string defaultPlotScript(const std::string& argv0) {
+    return findResource("scripts/plot_sweep.py", argv0);
+}
+
+}  // namespace exotendon

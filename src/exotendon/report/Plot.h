@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Figures and report of a sweep output folder (SPEC §10): runs scripts/plot_sweep.py with a
+/// Python interpreter that has matplotlib. The script writes `<outDir>/figures/*.svg|png` (all
+/// or none) and `<outDir>/report.html`; the numerical outputs are never touched, so a missing
+/// interpreter or matplotlib is reported (ok = false) and is not an error of the sweep.
+
+#include <string>
+
+namespace exotendon {
+
+/// Interpreter used when neither the caller nor $EXOTENDON_PYTHON names another: Debian's,
+/// which has python3-matplotlib.
+inline const std::string kDefaultPython = "/usr/bin/python3";
+
+/// Exit code of plot_sweep.py when matplotlib (or numpy) cannot be imported.
+inline constexpr int kPlotMissingDependencyExit = 3;
+
+/// What became of one plotting run.
+struct PlotOutcome {
+    bool ok = false;      ///< figures and report written
+    int exitCode = -1;    ///< the script's exit code; -1 if it was not started; 128 + signal
+    std::string message;  ///< one line for the user (what was written, or what went wrong)
+};
+
+/// "exotendon plot: matplotlib is not available for <python> (install python3-matplotlib)"
+std::string missingMatplotlibMessage(const std::string& python);
+
+/// The interpreter actually used: $EXOTENDON_PYTHON when set and not empty, else `python`.
+std::string plotPython(const std::string& python = kDefaultPython);
+
+/// Runs `<interpreter> <scriptPath> --quiet-missing-deps -- <outDir>` (posix_spawnp, no shell:
+/// any characters in the paths are fine; a name without '/' is looked up in PATH), waits for
+/// it and lets its stdout/stderr through. The interpreter is plotPython(python).
+///   ok = true                  exit code 0;
+///   missing interpreter        ok = false, exitCode -1, message = missingMatplotlibMessage(...)
+///                              followed by why it could not be started;
+///   matplotlib missing         ok = false, exitCode 3, message = missingMatplotlibMessage(...);
+///   missing script             ok = false, exitCode -1, message names the path;
+///   any other failure          ok = false, the script's exit code (2: not a sweep folder; its
+///                              own message is already on stderr), message says figures were
+///                              not made.
+/// Never throws for these conditions (std::bad_alloc aside).
+PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
+                      const std::string& python = kDefaultPython);
+
+/// Path of scripts/plot_sweep.py found by findResource (throws InputError listing the places
+/// searched when none has it). `argv0` is the program's argv[0] (may be empty).
+std::string defaultPlotScript(const std::string& argv0);
+
+}  // namespace exotendon
