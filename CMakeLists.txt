@@ -41,16 +41,26 @@ target_compile_options(exotendon_warnings INTERFACE -Wall -Wextra -Wpedantic
 # The library: one folder per layer under src/exotendon (see docs/ARCHITECTURE.md).
 file(GLOB_RECURSE EXOTENDON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/exotendon/*.cpp)
 add_library(exotendon ${EXOTENDON_SOURCES})
-target_include_directories(exotendon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_include_directories(exotendon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:include>)
+# Consumers (in this tree and of the installed package, cmake/Install.cmake) get C++17 and lose
+# NDEBUG in every C++ translation unit: -UNDEBUG comes after CMake's -DNDEBUG on the command line
+# (STACK.md traps 1 and 3).
+target_compile_features(exotendon PUBLIC cxx_std_17)
+target_compile_options(exotendon INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-UNDEBUG>)
 # SimTKmath exports C symbols of its own old SUNDIALS copy (N_VNew_Serial, …). Link CVODE
 # statically, whole-archive, with its symbols hidden, so ours bind to SUNDIALS 6 whatever the
 # link order (STACK.md trap 2).
 target_link_libraries(exotendon
     PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>" SimTKsimbody SimTKmath
            SimTKcommon Eigen3::Eigen
-    PRIVATE nlohmann_json::nlohmann_json exotendon_warnings)
+    # Build-only: header-only JSON and the warning flags need not reach the installed package
+    # (a static library's PRIVATE links are otherwise exported as $<LINK_ONLY:...>).
+    PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:exotendon_warnings>)
 target_link_options(exotendon INTERFACE "LINKER:--exclude-libs,libsundials_cvode.a")
-target_compile_definitions(exotendon PUBLIC
+# The source tree is the last place io/Resources.cpp looks for models/ and data/; tests and
+# benchmarks get the same definition below. PRIVATE: it must not reach installed consumers.
+target_compile_definitions(exotendon PRIVATE
     EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB EXOTENDON_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/exotendon/*.cpp)
@@ -68,6 +78,7 @@ if(EXOTENDON_BUILD_TESTS)
     target_link_libraries(exotendon_tests PRIVATE exotendon GTest::gtest_main
                           nlohmann_json::nlohmann_json exotendon_warnings)
     target_compile_definitions(exotendon_tests PRIVATE
+        EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         EXOTENDON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
         EXOTENDON_APP="$<TARGET_FILE:exotendon_app>")
     add_dependencies(exotendon_tests exotendon_app)
@@ -82,9 +93,14 @@ if(EXOTENDON_BUILD_BENCH)
         add_executable(exotendon_bench ${EXOTENDON_BENCHES})
         target_link_libraries(exotendon_bench PRIVATE exotendon benchmark::benchmark
                               exotendon_warnings)
+        target_compile_definitions(exotendon_bench PRIVATE
+            EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     endif()
 endif()
 
 # Fuzz targets (clang + libFuzzer) and the install/package rules live in their own files.
 include(cmake/Fuzz.cmake OPTIONAL)
 include(cmake/Install.cmake OPTIONAL)
+# Public headers: each compiles alone, the umbrella header lists them all; the Doxygen `doc` target.
+include(cmake/PublicHeaders.cmake OPTIONAL)
+include(cmake/Docs.cmake OPTIONAL)

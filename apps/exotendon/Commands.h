@@ -63,6 +63,7 @@ bool reportPlots(const std::string& outDir, const Context& context);
 
 Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);
+Command addForwardCommand(CLI::App& app, const Context& context);
 Command addPlotCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
 
     const std::vector<app::Command> commands = {app::addInfoCommand(app, context),
                                                 app::addSweepCommand(app, context),
-                                                app::addPlotCommand(app, context)};
+                                                app::addPlotCommand(app, context),
+                                                app::addForwardCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

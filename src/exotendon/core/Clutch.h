@@ -43,7 +43,8 @@ struct ClutchEventSpec {
 
 /// Options of the clutch rule.
 struct ClutchOptions {
-    double prominenceThreshold;  ///< minimum prominence of a turning point [rad] (1° default)
+    /// minimum prominence of a turning point [rad]; default 1° (the program's --prominence 1)
+    double prominenceThreshold = 0.017453292519943295;
     double engageWindowFraction = 0.3;  ///< engaging minimum must lie in this first fraction [-]
     ClutchEventSpec engage;             ///< automatic unless the user places it
     ClutchEventSpec disengage;          ///< automatic unless the user places it

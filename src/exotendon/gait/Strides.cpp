@@ -26,6 +26,26 @@ void warnIfSparse(const Stride& s, Warnings& warnings) {
 }
 }  // namespace
 
+void checkStrideSize(const std::string& source, const std::string& what, double duration,
+                     std::size_t samples) {
+    if (!(duration >= kMinStrideDuration))
+        throw InputError(source, 0, "",
+                         what + " lasts " + fixed(duration, 4) +
+                             " s; a stride must last at least " + fixed(kMinStrideDuration, 1) +
+                             " s (check the heel strikes and the time unit, seconds)");
+    if (samples < kMinStrideSamples)
+        throw InputError(source, 0, "",
+                         what + " has " + std::to_string(samples) +
+                             " samples; a stride needs at least " +
+                             std::to_string(kMinStrideSamples));
+}
+
+static void checkResample(std::size_t n) {
+    if (n < kMinStrideSamples)
+        throw InputError("--resample " + std::to_string(n) + ": needs at least " +
+                         std::to_string(kMinStrideSamples) + " points per stride");
+}
+
 std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& heelStrikes,
                                std::size_t resample, Warnings& warnings) {
     std::vector<double> hs;
@@ -43,6 +63,7 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
                          "need at least two heel strikes inside the trial to cut a stride (found " +
                              std::to_string(hs.size()) +
                              "); give --heel-strikes, a GRF file with two or more, or --periodic");
+    if (resample > 0) checkResample(resample);
     std::optional<CubicSpline> angleSpline, momentSpline;
     if (resample > 0) {
         angleSpline.emplace(trial.time, trial.angle);
@@ -53,8 +74,12 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
         Stride s;
         s.index = static_cast<int>(k) + 1;
         s.periodic = false;
+        const std::string what = "stride " + std::to_string(s.index) + " (heel strikes " +
+                                 fixed(hs[k], 4) + "-" + fixed(hs[k + 1], 4) + " s)";
+        std::size_t own = 0;  // the trial's samples inside the stride
+        for (double t : trial.time) own += t >= hs[k] - 1e-12 && t <= hs[k + 1] + 1e-12;
+        checkStrideSize(trial.source, what, hs[k + 1] - hs[k], own);
         if (resample > 0) {
-            if (resample < 4) throw InputError("--resample needs at least 4 points");
             for (std::size_t j = 0; j < resample; ++j) {
                 const double t = j + 1 == resample
                                      ? hs[k + 1]
@@ -72,10 +97,6 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
                 s.pfMoment.push_back(trial.pfMoment[i]);
             }
         }
-        if (s.size() < 4)
-            throw InputError(trial.source, 0, "",
-                             "stride " + std::to_string(s.index) + " (" + fixed(hs[k], 4) + "-" +
-                                 fixed(hs[k + 1], 4) + " s) has fewer than 4 samples");
         s.period = s.time.back() - s.time.front();
         s.source =
             trial.source + ", heel strikes " + fixed(hs[k], 4) + "-" + fixed(hs[k + 1], 4) + " s";
@@ -91,7 +112,11 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
     s.periodic = true;
     s.source = source;
     const std::size_t n = time.size();
-    if (n < 5) throw InputError(source, 0, "", "a periodic stride needs at least 5 samples");
+    if (n < kMinStrideSamples)
+        throw InputError(source, 0, "",
+                         "the periodic stride has " + std::to_string(n) +
+                             " samples; a stride needs at least " +
+                             std::to_string(kMinStrideSamples));
     auto same = [](double a, double b) {
         return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
     };
@@ -113,6 +138,7 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
                                  " s, expected " + fixed(dt, 6) + " s); resample it first");
     s.time = std::move(time), s.angle = std::move(angle), s.pfMoment = std::move(pfMoment);
     s.period = period;
+    checkStrideSize(source, "the periodic stride", s.period, s.size());
     warnIfSparse(s, warnings);
     return s;
 }
@@ -138,13 +164,13 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
     s.periodic = false;
     s.period = s.time.back() - s.time.front();
     s.source = path;
-    if (s.size() < 4) throw InputError(path, 0, "", "a stride needs at least 4 samples");
+    checkStrideSize(path, "the stride", s.period, s.size());
     warnIfSparse(s, warnings);
     return s;
 }
 
 Stride resampleStride(const Stride& stride, std::size_t n) {
-    if (n < 4) throw InputError("--resample needs at least 4 points");
+    checkResample(n);
     const CubicSpline angle(stride.time, stride.angle, stride.periodic, stride.period);
     const CubicSpline moment(stride.time, stride.pfMoment, stride.periodic, stride.period);
     Stride out = stride;

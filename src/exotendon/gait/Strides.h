@@ -13,27 +13,45 @@
 
 namespace exotendon {
 
+/// The shortest stride accepted [s]. Human strides last about 0.8-1.6 s even when running; a
+/// "stride" below 0.2 s is two heel strikes of one contact, a wrong threshold or a wrong time
+/// unit. Shorter strides are refused (InputError naming the stride, its heel strikes and span).
+inline constexpr double kMinStrideDuration = 0.2;
+/// The fewest samples a stride may have (the trial's own samples inside it, also when it is
+/// resampled; and the fewest --resample points). Fewer are refused: the clutch rule, the
+/// turning points and the difference operator mean nothing on a handful of points.
+inline constexpr std::size_t kMinStrideSamples = 10;
+
+/// Throws InputError (naming `source` and what was expected) unless the stride lasts at least
+/// kMinStrideDuration and has at least kMinStrideSamples samples.
+void checkStrideSize(const std::string& source, const std::string& what, double duration,
+                     std::size_t samples);
+
 /// Strides between consecutive heel strikes `heelStrikes` [s] (at least two, inside the trial).
 /// resample = 0: each stride keeps the trial's own samples from the first at or after its heel
 /// strike to the last at or before the next (non-periodic). resample = N: N points spanning
 /// exactly [HS_k, HS_{k+1}], both ends included, by cubic spline through the trial. Heel strikes
 /// outside the trial's time range are skipped with a warning. Warns when a stride has fewer than
-/// 1000 samples (the stiff tendon amplifies difference errors on sparse data).
+/// 1000 samples (the stiff tendon amplifies difference errors on sparse data). Refuses a stride
+/// shorter than kMinStrideDuration or with fewer than kMinStrideSamples trial samples.
 std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& heelStrikes,
                                std::size_t resample, Warnings& warnings);
 
 /// The whole trial as one periodic stride, period N·Δt (the grid must be uniform to 1e-6
 /// relative). A last sample that repeats the first (same angle and moment) is dropped with a
-/// warning, and then the period is t_{N−1} − t_0 of the original samples.
+/// warning, and then the period is t_{N−1} − t_0 of the original samples. At least
+/// kMinStrideSamples samples and kMinStrideDuration.
 Stride periodicStride(std::vector<double> time, std::vector<double> angle,
                       std::vector<double> pfMoment, const std::string& source, Warnings& warnings);
 
 /// A stride CSV with columns `time` [s], `ankle_angle` [rad] or `ankle_angle_deg` [deg] and
-/// `pf_moment` [N·m, plantarflexion positive]; periodic or not, used sample for sample.
+/// `pf_moment` [N·m, plantarflexion positive]; periodic or not, used sample for sample. At least
+/// kMinStrideSamples samples and kMinStrideDuration.
 Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings);
 
 /// `stride` resampled to n points by cubic spline: periodic strides to n points of a uniform
-/// grid over one period (no repeated end), others to n points spanning the same interval.
+/// grid over one period (no repeated end), others to n points spanning the same interval;
+/// n ≥ kMinStrideSamples.
 Stride resampleStride(const Stride& stride, std::size_t n);
 
 /// Mean ± SD (n − 1) of several strides on a common grid of n points over 0-100 % of each

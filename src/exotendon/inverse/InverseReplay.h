@@ -23,6 +23,23 @@
 
 namespace exotendon {
 
+/// The replay of one stride, set up once (geometry, clutch timing, difference operator) and run
+/// at any number of stiffnesses.
+///
+/// Example:
+/// @code
+/// const ModelParams params = loadModelFile("models/baseline.json");
+/// const AnkleModel model(params);
+/// Warnings warnings;
+/// const Stride stride = loadStrideCsv("data/default_stride.csv", true, warnings);
+/// const Geometry g = calcGeometry(model, stride.angle);
+/// const ClutchTiming clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic,
+///                                              stride.period, ClutchOptions{}, "stride 1");
+/// const InverseReplay replay(params.muscle, stride, g.length, g.momentArm, clutch);
+/// const StrideSeries noExo = replay.run(0.0);
+/// const StrideSeries half = replay.run(0.5 * params.muscle.tendonStiffness);  // K_EXO [N/m]
+/// // half.activation, half.mtuForce, half.exoForce, ...: one value per sample of the stride
+/// @endcode
 class InverseReplay {
   public:
     /// `mtuLength` [m] and `momentArm` [m] per sample of `stride` (from the skeleton); the moment

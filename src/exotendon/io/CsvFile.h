@@ -19,6 +19,10 @@ namespace exotendon {
 /// non-numeric, NaN or infinite cell, non-increasing time, fewer than 2 data rows.
 Table readCsv(const std::string& path);
 
+/// Parses the text of a CSV file as readCsv does (readCsv reads the file and calls this);
+/// `source` names it in messages, becomes Table::source and gives Table::name (its stem).
+Table parseCsvText(const std::string& text, const std::string& source);
+
 /// Writes `comments` as `# ...` lines, the labels and the rows, comma-separated; labels[0] /
 /// columns[0] are time [s]. Numbers are written with the shortest text that reads back
 /// bitwise. Throws NumericalError (column, row) for a non-finite value before anything is

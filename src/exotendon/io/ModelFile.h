@@ -27,6 +27,13 @@ inline constexpr const char* kModelFormat = "exotendon-model-1";
 
 /// Reads and validates a model file. Throws InputError if it cannot be read or is not JSON,
 /// ModelParameterError for an invalid parameter.
+///
+/// Example:
+/// @code
+/// ModelParams params = loadModelFile("models/baseline.json");  // M_bio of SPEC §2
+/// params.muscle.tendonStiffness *= 1.5;                        // K_SEE [N/m]
+/// saveModelFile("stiff_tendon.json", params);                  // validates, then writes
+/// @endcode
 ModelParams loadModelFile(const std::string& path);
 
 /// Parses and validates model JSON text; `sourceName` (a file name) is used in messages.

@@ -43,6 +43,11 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
         const double start = number(p[0], option, expected), step = number(p[1], option, expected),
                      stop = number(p[2], option, expected);
         if (!(step > 0)) throw InputError(option + ": the step must be > 0 (got " + p[1] + ")");
+        for (double v : {start, stop})  // before the rounding below, which overflows near 1e296
+            if (std::abs(v) > kMaxStiffnessFraction)
+                throw InputError(option + ": " + detail::trim(v == start ? p[0] : p[2]) +
+                                 " is above the largest stiffness fraction, " +
+                                 detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
         if (stop < start)
             throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
         const double count = std::floor((stop - start) / step + 1e-9) + 1;
@@ -54,10 +59,16 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
         for (const std::string& part : split(text, ','))
             grid.push_back(number(part, option, expected));
     }
-    for (double v : grid)
+    for (double& v : grid) {
         if (v < 0)
             throw InputError(option + ": stiffness fractions must be >= 0 (got " +
-                             std::to_string(v) + ")");
+                             detail::formatNumber(v) + ")");
+        if (v > kMaxStiffnessFraction)
+            throw InputError(option + ": stiffness fraction " + detail::formatNumber(v) +
+                             " is above the largest, " +
+                             detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
+        v += 0.0;  // -0 -> +0
+    }
     return grid;
 }
 

@@ -11,9 +11,13 @@
 
 namespace exotendon {
 
+/// The largest stiffness fraction accepted (100 × K_SEE ≈ 31.5 kN/mm: far beyond any
+/// exoskeleton; SPEC §5 sweeps 0 … 1). A bound keeps K_EXO·ΔL finite downstream.
+inline constexpr double kMaxStiffnessFraction = 100.0;
+
 /// Stiffness grid as fractions of K_SEE: `start:step:stop` (inclusive of stop within 1e-9·step;
-/// at most 100 001 points) or a comma-separated list (`0,0.2,0.5`). Values must be finite and
-/// ≥ 0; a range needs step > 0 and stop ≥ start.
+/// at most 100 001 points) or a comma-separated list (`0,0.2,0.5`). Values must be finite,
+/// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start.
 std::vector<double> parseStiffnessGrid(const std::string& text);
 
 /// A clutch event: `PCT` or `PCT%` (stride percentage, 0 ≤ PCT < 100) or `ANGLEdeg` (ankle angle

@@ -25,7 +25,19 @@ namespace exotendon {
 /// for: a missing or unreadable file, an empty file, no `endheader`, no label line, an empty or
 /// duplicate label, a row with the wrong count of values, a non-numeric, NaN or infinite cell,
 /// time that does not increase strictly, fewer than 2 data rows.
+///
+/// Example:
+/// @code
+/// const Table ik = readStorage("subject01_walk_IK.mot");
+/// const std::vector<double>& t = ik.time();                   // [s]
+/// const std::vector<double>& q = ik.column("ankle_angle_r");  // file units: see inDegrees
+/// const bool degrees = ik.inDegrees.value_or(false);          // what the header claims
+/// @endcode
 Table readStorage(const std::string& path);
+
+/// Parses the text of a .sto/.mot file as readStorage does (readStorage reads the file and calls
+/// this); `source` names it in messages and becomes Table::source.
+Table parseStorageText(const std::string& text, const std::string& source);
 
 /// Writes an OpenSim-readable Storage file (version=1): `name`, `version=1`, `nRows`,
 /// `nColumns` (time included), `inDegrees=yes|no`, the `extraHeader` key=value lines,

@@ -183,6 +183,9 @@ double parseNumber(const std::string& cell, const std::string& file, std::size_t
 }
 
 void checkLabels(const Table& t, std::size_t labelLine) {
+    // A line of only vertical tabs or form feeds is not blank to trim() but splits into nothing.
+    if (t.labels.empty())
+        throw InputError(t.source, labelLine, "", "no column labels (expected time first)");
     std::unordered_map<std::string, std::size_t> seen;
     for (std::size_t j = 0; j < t.labels.size(); ++j) {
         const std::string& label = t.labels[j];

@@ -53,6 +53,12 @@ struct Table {
 /// Reads a table, choosing the format by extension (case-insensitive): .sto/.mot Storage
 /// (readStorage), .csv/.txt CSV (readCsv); any other extension: Storage if the file has an
 /// `endheader` line, else CSV.
+///
+/// Example:
+/// @code
+/// const Table id = readTable("subject01_walk_ID.sto");  // or a .csv with the same labels
+/// const std::vector<double>& m = id.column("ankle_angle_r_moment");  // [N·m], as in the file
+/// @endcode
 Table readTable(const std::string& path);
 
 /// Parses `text` as readTable would parse a file named `source` (same choice of format).
@@ -87,7 +93,7 @@ double parseNumber(const std::string& cell, const std::string& file, std::size_t
 void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t first,
                std::size_t labelLine, std::vector<std::string> (*split)(const std::string& line));
 
-/// Throws InputError if a label is empty or appears twice.
+/// Throws InputError if there are no labels, or a label is empty or appears twice.
 void checkLabels(const Table& t, std::size_t labelLine);
 
 /// Checks the arguments of a writer: as many labels as columns, equal lengths, labels usable

@@ -54,6 +54,14 @@ struct PathKinematics {
 
 /// The ankle skeleton and MTU path as a Simbody system (SPEC §3). Movable, not copyable; a
 /// moved-from AnkleModel may only be destroyed or assigned to.
+///
+/// Example:
+/// @code
+/// const AnkleModel model(loadModelFile("models/baseline.json"));
+/// const PathKinematics k = model.calcPathKinematics(10 * M_PI / 180, 0.5);  // θ, θ̇ [rad, rad/s]
+/// // k.length [m], k.momentArm [m], k.lengtheningVelocity = k.momentArm·0.5 [m/s]
+/// const Geometry g = calcGeometry(model, stride.angle);  // L_MTU and r at every sample
+/// @endcode
 class AnkleModel {
   public:
     /// Builds and topology-realizes the Simbody system. Validates the body and geometry

@@ -51,6 +51,17 @@ struct SweepResult {
 std::vector<double> normalizeStiffnessGrid(std::vector<double> fractions);
 
 /// Runs the sweep on `strides` with the skeleton of `model`.
+///
+/// Example:
+/// @code
+/// SweepOptions options;
+/// options.stiffnessFractions = {0, 0.25, 0.5, 0.75, 1};  // K_EXO / K_SEE
+/// options.keepSeries = false;                             // summaries only
+/// const SweepResult r = runSweep(model, params, strides, options);
+/// for (std::size_t j = 0; j < r.kFractions.size(); ++j)
+///     std::cout << r.kFractions[j] << ": " << r.statistics[j].mean.wTotal << " J\n";
+/// std::cout << "sweet spot: " << r.sweetSpot.refinedKFraction << " K_SEE\n";
+/// @endcode
 SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options);
 

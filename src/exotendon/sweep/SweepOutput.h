@@ -7,7 +7,8 @@
 ///   strides.csv   the same fields per stride (column `stride` first);
 ///   summary.json  inputs, model parameters, clutch times per stride, C, warnings, infeasible
 ///                 and passive-excess flags, the sweet spot;
-///   series/stride<S>_k<K>.sto|.csv   every time series of StrideSeries per stride and stiffness.
+///   `series/stride<S>_k<K>.sto|.csv`   every time series of StrideSeries per stride and
+///                 stiffness.
 /// The folder is written through an AtomicDirectory: complete, or not at all.
 
 #include <string>
@@ -34,6 +35,15 @@ struct SweepInputs {
 
 /// The sweep written to `outDir` (replacing an existing folder whole). Returns the warnings of
 /// the write itself.
+///
+/// Example:
+/// @code
+/// SweepInputs inputs;
+/// inputs.description = "default stride";
+/// inputs.modelFile = "models/baseline.json";
+/// const Warnings written = writeSweep("results/default", result, params, inputs);
+/// std::cout << describeSweep(result, params);  // clutch times, sweet spot, deviations
+/// @endcode
 Warnings writeSweep(const std::string& outDir, const SweepResult& result, const ModelParams& params,
                     const SweepInputs& inputs);
 

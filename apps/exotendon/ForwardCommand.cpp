@@ -1,0 +1,168 @@
+// exotendon forward: forward simulation (Simbody elements, CVODE) with per-stride energetics.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "exotendon/forward/ForwardOutput.h"
+#include "exotendon/forward/ForwardSimulation.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace exotendon::app {
+
+namespace {
+struct ForwardCliOptions {
+    InputOptions in;
+    std::string mode = "prescribed";
+    std::string stiffness = "0:0.1:1";
+    std::string activationFromK = "0";
+    std::string activationFile;
+    int strides = 1;
+    double rtol = 1e-6, atol = 1e-8;
+    double tauAct = 0.010, tauDeact = 0.040;
+    double prominenceDeg = 1.0;
+    double speed = 0;
+    std::string out = "results-forward";
+};
+
+// A neural signal from a file with `time` and an `activation` or `excitation` column.
+NeuralSignal loadNeuralSignal(const std::string& path, const Stride& stride) {
+    const Table t = readTable(path);
+    const bool hasA = t.hasColumn("activation"), hasU = t.hasColumn("excitation");
+    if (hasA == hasU)
+        throw InputError(path, 0, "",
+                         "needs exactly one of the columns 'activation' or 'excitation'");
+    const std::vector<double>& v = t.column(hasA ? "activation" : "excitation");
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (v[i] < 0 || v[i] > 1)
+            throw InputError(path, i + 1, hasA ? "activation" : "excitation",
+                             "values must lie in [0, 1]");
+    if (t.time().size() < 4) throw InputError(path, 0, "", "needs at least 4 rows");
+    const bool periodic = stride.periodic && t.time().back() - t.time().front() < stride.period;
+    return NeuralSignal(hasA ? NeuralSignalKind::Activation : NeuralSignalKind::Excitation,
+                        t.time(), v, periodic, stride.period);
+}
+
+int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
+    const std::string modelPath = fo.in.modelPath(context);
+    const ModelParams params = loadModelFile(modelPath);
+    const AnkleModel model(params);
+    ForwardOptions options;
+    if (fo.mode != "prescribed" && fo.mode != "free")
+        throw InputError("--mode must be prescribed or free (got '" + fo.mode + "')");
+    options.mode = fo.mode == "free" ? ForwardMode::Free : ForwardMode::Prescribed;
+    options.integrator.relativeTolerance = fo.rtol;
+    options.integrator.absoluteTolerance = fo.atol;
+    options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
+    options.clutch.prominenceThreshold = fo.prominenceDeg * M_PI / 180;
+    options.strideCount = fo.strides;
+    const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
+    ActivationSource source;
+    std::string activationText;
+    if (!fo.activationFile.empty()) {
+        if (loaded.strides.size() != 1)
+            throw InputError("--activation FILE needs a single stride input");
+        source.kind = ActivationSource::Kind::Signal;
+        source.signal = loadNeuralSignal(fo.activationFile, loaded.strides[0]);
+        activationText = std::string(source.signal.isExcitation() ? "excitation" : "activation") +
+                         " from " + fo.activationFile;
+    } else if (fo.activationFromK == "same") {
+        source.kind = ActivationSource::Kind::InverseSameK;
+        activationText = "inverse replay at the simulated stiffness";
+    } else {
+        source.kind = ActivationSource::Kind::Inverse;
+        source.inverseKFraction = parseNumberList(fo.activationFromK, "--activation-from-k").at(0);
+        if (source.inverseKFraction < 0) throw InputError("--activation-from-k must be >= 0");
+        activationText = "inverse replay at k = " + fmt("%g", source.inverseKFraction) + " K_SEE";
+    }
+    const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
+    std::cout << "forward (" << fo.mode << "): " << loaded.strides.size() << " stride(s) x "
+              << fo.strides << " in a row, " << grid.size()
+              << " stiffnesses, activation: " << activationText << "\n";
+    const auto start = std::chrono::steady_clock::now();
+    auto progress = [&](std::size_t done, std::size_t total, const std::string& line) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (elapsed > 1.0)  // progress only for runs that take more than a second
+            std::cerr << "[" << done << "/" << total << ", " << fmt("%.1f", elapsed) << " s] "
+                      << line << "\n";
+    };
+    ForwardResult result =
+        runForward(model, params, loaded.strides, grid, source, options, fo.speed, progress);
+    result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    ForwardInputs inputs;
+    inputs.common.description = loaded.description;
+    inputs.common.files = loaded.files;
+    if (!fo.activationFile.empty()) inputs.common.files.push_back(fo.activationFile);
+    inputs.common.heelStrikes = loaded.heelStrikes;
+    inputs.common.modelFile = modelPath;
+    inputs.common.command = context.command;
+    inputs.common.momentScale = fo.in.scaleToMass > 0 ? params.body.mass / fo.in.scaleToMass : 1.0;
+    inputs.common.speed = fo.speed;
+    inputs.common.prominenceThreshold = options.clutch.prominenceThreshold;
+    inputs.common.resample = fo.in.resample;
+    inputs.activation = activationText;
+    inputs.options = options;
+    const Warnings writeWarnings = writeForward(fo.out, result, params, inputs);
+    printWarnings(result.warnings);
+    printWarnings(writeWarnings);
+    std::cout << describeForward(result, params) << "results: " << fo.out
+              << "/ (summary.csv, strides.csv, events.csv, summary.json, series/)\n";
+    return 0;
+}
+}  // namespace
+
+Command addForwardCommand(CLI::App& app, const Context& context) {
+    auto fo = std::make_shared<ForwardCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "forward",
+        "forward simulation (Simbody force elements, SUNDIALS CVODE) with per-stride energetics "
+        "(SPEC 8)");
+    fo->in.addTo(*cli);
+    cli->add_option("--mode", fo->mode, "prescribed (theta from the data) or free (foot rotates)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"prescribed", "free"}));
+    cli->add_option("--stiffness", fo->stiffness,
+                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
+        ->capture_default_str();
+    auto* fromK = cli->add_option("--activation-from-k", fo->activationFromK,
+                                  "activation of the inverse replay at this K/K_SEE, or 'same' "
+                                  "(the simulated stiffness; reproduces the inverse)")
+                      ->capture_default_str();
+    cli->add_option("--activation", fo->activationFile,
+                    "CSV/.sto with time and 'activation' (used as given) or 'excitation' "
+                    "(through the activation dynamics)")
+        ->excludes(fromK);
+    cli->add_option("--strides", fo->strides, "strides in a row (periodic input)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--rtol", fo->rtol, "CVODE relative tolerance")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--atol", fo->atol, "CVODE absolute tolerance (normalised states)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--tau-act", fo->tauAct, "activation time constant [s]")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--tau-deact", fo->tauDeact, "deactivation time constant [s]")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--prominence", fo->prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
+        ->capture_default_str();
+    return {cli, [fo, &context] { return runForwardCommand(*fo, context); }};
+}
+
+}  // namespace exotendon::app

@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// The whole public API of exotendon in one include: `#include <exotendon/exotendon.h>`.
+///
+/// Data flows one way, one folder (layer) per step, each depending only on the ones above it:
+/// files (io/) → stride (gait/, core/Stride.h) → model (model/) → inverse replay over a
+/// stiffness sweep (inverse/, sweep/) or forward simulation (forward/) → per-stride energetics
+/// (energetics/) → output folder (sweep/SweepOutput.h) and figures (report/). The overview page
+/// of the API reference (docs/overview.md) describes the layers.
+///
+/// Everything is in namespace exotendon; SI units throughout (angles in rad, moments in N·m,
+/// plantarflexion moment positive, dorsiflexion angle positive). Bad input throws the types of
+/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key),
+/// NumericalError. There is no global state.
+///
+/// This header includes model/AnkleModelSimbody.h (and others) and therefore Simbody.h (about
+/// 3.5 s of compile time); include the individual headers to avoid that. Targets that include it
+/// must be compiled as C++17 without NDEBUG: linking the CMake target exotendon::exotendon arranges
+/// both.
+///
+/// Every header under src/exotendon/ must be listed here (tests/headers_test.cpp checks it).
+///
+/// Example: a stiffness sweep on the default stride, printing the sweet spot.
+/// @code
+/// #include <exotendon/exotendon.h>
+/// #include <iostream>
+///
+/// int main() {
+///     using namespace exotendon;
+///     const std::string share = "/usr/local/share/exotendon";  // CMake: ${exotendon_DATA_DIR}
+///     const ModelParams params = loadModelFile(share + "/models/baseline.json");
+///     const AnkleModel model(params);
+///     Warnings warnings;
+///     const Stride stride = loadStrideCsv(share + "/data/default_stride.csv", true, warnings);
+///     SweepOptions options;
+///     for (int i = 0; i <= 10; ++i) options.stiffnessFractions.push_back(0.1 * i);
+///     const SweepResult result = runSweep(model, params, {stride}, options);
+///     std::cout << describeSweep(result, params);  // clutch times, "sweet spot: k = ..."
+/// }
+/// @endcode
+
+// core/: pure physics on parameter structs, no Simbody, no I/O
+#include "exotendon/core/ActivationDynamics.h"
+#include "exotendon/core/Clutch.h"
+#include "exotendon/core/ClutchEvents.h"
+#include "exotendon/core/ContractionDynamics.h"
+#include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Differences.h"
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Muscle.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/core/StrideSeries.h"
+
+// io/: Storage and CSV files, model files, options, output folders, installed resources
+#include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/Resources.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+
+// gait/: trials, heel strikes, strides
+#include "exotendon/gait/HeelStrikes.h"
+#include "exotendon/gait/Strides.h"
+#include "exotendon/gait/Trial.h"
+
+// model/: the Simbody shank-foot system, the MTU path, the muscle and clutch-spring elements
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/AnkleModelSimbody.h"
+#include "exotendon/model/ClutchSpringForce.h"
+#include "exotendon/model/Geometry.h"
+#include "exotendon/model/MuscleForce.h"
+
+// inverse/: the inverse replay of one stride
+#include "exotendon/inverse/InverseReplay.h"
+
+// forward/: the CVODE integrator and the forward simulation of a stride
+#include "exotendon/forward/CvodeIntegrator.h"
+#include "exotendon/forward/ForwardModel.h"
+#include "exotendon/forward/ForwardOutput.h"
+#include "exotendon/forward/ForwardSimulation.h"
+#include "exotendon/forward/OdeSystem.h"
+#include "exotendon/forward/PathTable.h"
+#include "exotendon/forward/SimbodyForwardModel.h"
+#include "exotendon/forward/StrideSignals.h"
+
+// energetics/: per-stride work and metabolic cost, statistics, sweet spot
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/energetics/SweepStatistics.h"
+
+// sweep/: the stiffness sweep over strides and its output folder
+#include "exotendon/sweep/Sweep.h"
+#include "exotendon/sweep/SweepOutput.h"
+
+// calibrate/: fitting the morphological parameters and an activation pattern to walking data
+
+// report/: figures from written outputs
+#include "exotendon/report/Plot.h"

@@ -1,0 +1,173 @@
+#include "exotendon/forward/ForwardModel.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "exotendon/core/Errors.h"
+
+namespace exotendon {
+
+namespace {
+std::string fmt(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+}  // namespace
+
+std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>& crossing) {
+    static const char* names[3] = {"activation capacity a*f_L", "demand above f_V lower range",
+                                   "demand below the eccentric plateau"};
+    std::string why;
+    for (int k = 0; k < 3; ++k)
+        if (crossing[k] != 0)
+            why += std::string(why.empty() ? "" : ", ") + names[k] +
+                   (crossing[k] > 0 ? " (yes)" : " (no)");
+    return std::string("muscle: ") +
+           (to == ContractionBranch::Active ? "active branch" : "passive branch") + " [" + why +
+           "]";
+}
+
+ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
+                           std::shared_ptr<const StrideSignals> signals)
+    : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
+    if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
+    if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
+        throw std::invalid_argument("ForwardModel: free mode needs the foot inertia");
+    const int base = config_.mode == ForwardMode::Free ? 2 : 0;
+    fascicleIndex_ = base;
+    activationIndex_ = config_.neural.isExcitation() ? base + 1 : -1;
+    stateCount_ = static_cast<std::size_t>(base + (config_.neural.isExcitation() ? 2 : 1));
+}
+
+std::string ForwardModel::getStateName(std::size_t i) const {
+    const int k = static_cast<int>(i);
+    if (config_.mode == ForwardMode::Free && k == 0) return "ankle_angle_rad";
+    if (config_.mode == ForwardMode::Free && k == 1) return "ankle_velocity_rad_per_s";
+    if (k == fascicleIndex_) return "fascicle_length_over_L_CE0";
+    if (k == activationIndex_) return "activation";
+    return OdeSystem::getStateName(i);
+}
+
+ForwardSample ForwardModel::calcSample(double t, const double* y) const {
+    const MuscleParams& p = config_.muscle;
+    ForwardSample s{};
+    s.time = t;
+    if (config_.mode == ForwardMode::Free) {
+        s.angle = y[0], s.angularVelocity = y[1];
+    } else {
+        s.angle = signals_->getAngle(t), s.angularVelocity = signals_->getAngularVelocity(t);
+    }
+    const PathTable::Value path = path_->calcPath(s.angle);
+    s.mtuLength = path.length, s.momentArm = path.momentArm;
+    s.mtuVelocity = path.momentArm * s.angularVelocity;
+    s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
+    const double input = config_.neural.getValue(t);
+    s.excitation = config_.neural.isExcitation() ? input : 0.0;
+    s.activation = activationIndex_ >= 0 ? y[activationIndex_] : input;
+    const ContractionResult c = calcContraction(p, config_.contraction, branch_, s.activation,
+                                                s.fascicleLength, s.mtuLength, s.mtuVelocity);
+    s.fascicleVelocity = c.fascicleVelocity;
+    s.tendonForce = c.tendonForce, s.passiveForce = c.passiveForce;
+    s.activeForce = c.activeForce, s.forceLength = c.forceLength, s.forceVelocity = c.forceVelocity;
+    s.exoEngaged = clutch_.isEngaged();
+    s.exoForce =
+        exoSpringForce(config_.exoStiffness, s.mtuLength, clutch_.slackLength, s.exoEngaged);
+    s.exoMoment = s.exoForce * s.momentArm;
+    const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
+                                            s.momentArm * s.passiveForce);
+    s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.branch = branch_;
+    return s;
+}
+
+void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
+    const ForwardSample s = calcSample(t, y);
+    if (config_.mode == ForwardMode::Free) {
+        const AnkleMoments m{s.dfBaseline, s.dfCompensation,
+                             config_.footInertia * signals_->getAngularAcceleration(t) +
+                                 signals_->getPlantarflexionMoment(t),
+                             s.pfDemand};
+        ydot[0] = s.angularVelocity;
+        ydot[1] =
+            calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce, s.exoForce, m);
+    }
+    ydot[fascicleIndex_] = s.fascicleVelocity / config_.muscle.optimalFascicleLength;
+    if (activationIndex_ >= 0)
+        ydot[activationIndex_] =
+            calcActivationRate(config_.activationTimeConstants, s.excitation, s.activation);
+}
+
+void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
+    const double angle = config_.mode == ForwardMode::Free ? y[0] : signals_->getAngle(t);
+    g[0] = calcClutchWitness(config_.mode == ForwardMode::Free ? y[1]
+                                                               : signals_->getAngularVelocity(t));
+    const double activation =
+        activationIndex_ >= 0 ? y[activationIndex_] : config_.neural.getValue(t);
+    const auto w = calcContractionWitnesses(
+        config_.muscle, config_.contraction, branch_, activation,
+        y[fascicleIndex_] * config_.muscle.optimalFascicleLength, path_->calcPath(angle).length);
+    for (int k = 0; k < kContractionWitnessCount; ++k) g[1 + k] = w[k];
+}
+
+std::vector<std::string> ForwardModel::handleWitnessEvents(double t, double* y,
+                                                           const std::vector<int>& crossing) {
+    std::vector<std::string> log;
+    const ForwardSample s = calcSample(t, y);
+    if (crossing[0] != 0) {
+        const ClutchTransition tr =
+            applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
+        if (tr == ClutchTransition::Engaged)
+            log.push_back("clutch engaged (theta " + fmt("%.2f", s.angle * 180 / M_PI) +
+                          " deg, L_EXO0 " + fmt("%.5f", clutch_.slackLength) + " m)");
+        else if (tr == ClutchTransition::Released)
+            log.push_back("clutch released (theta " + fmt("%.2f", s.angle * 180 / M_PI) +
+                          " deg, F_EXO before " + fmt("%.1f", s.exoForce) + " N)");
+    }
+    const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
+    if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {
+        const ContractionBranch next =
+            selectContractionBranch(config_.muscle, config_.contraction, branch_, s.activation,
+                                    s.fascicleLength, s.mtuLength, muscleCrossing);
+        if (next != branch_) {
+            branch_ = next;
+            log.push_back(describeBranchSwitch(next, muscleCrossing));
+        }
+    }
+    return log;
+}
+
+double ForwardModel::getNextScheduledTime(double t) const {
+    if (!signals_->isPeriodic()) return std::numeric_limits<double>::infinity();
+    return calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t, false);
+}
+
+std::vector<std::string> ForwardModel::handleScheduledEvent(double t, double* y) {
+    const ForwardSample s = calcSample(t, y);
+    const ClutchTransition tr = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
+    std::string text = "heel strike: clutch armed";
+    if (tr == ClutchTransition::Released) text = "heel strike: clutch released and re-armed";
+    if (tr == ClutchTransition::Engaged)
+        text = "heel strike: clutch engaged (no early-stance turn)";
+    return {text};
+}
+
+std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, double activation) {
+    std::vector<double> y(stateCount_);
+    if (config_.mode == ForwardMode::Free) {
+        y[0] = signals_->getAngle(t0);
+        y[1] = signals_->getAngularVelocity(t0);
+    }
+    y[fascicleIndex_] = fascicleLength / config_.muscle.optimalFascicleLength;
+    if (activationIndex_ >= 0) y[activationIndex_] = activation;
+    clutch_ = ClutchEventState{};
+    const double angle = config_.mode == ForwardMode::Free ? y[0] : signals_->getAngle(t0);
+    const double mtuLength = path_->calcPath(angle).length;
+    applyHeelStrike(config_.clutch, clutch_, t0, angle, mtuLength);
+    const double a = activationIndex_ >= 0 ? activation : config_.neural.getValue(t0);
+    branch_ =
+        initialContractionBranch(config_.muscle, config_.contraction, a, fascicleLength, mtuLength);
+    return y;
+}
+
+}  // namespace exotendon

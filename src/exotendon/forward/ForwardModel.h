@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// The fast forward model (SPEC §8): the plantarflexor MTU, the clutched exo spring and, in free
+/// mode, the foot, as an OdeSystem for CvodeIntegrator. Its right-hand side calls the same core
+/// functions as the Simbody force elements (core/ContractionDynamics.h,
+/// core/ActivationDynamics.h, core/ClutchEvents.h, forward/StrideSignals.h) and takes the path
+/// from a PathTable sampled from the Simbody system, so it never realizes Simbody;
+/// forward/SimbodyForwardModel.h is the Simbody system of record that it is tested against.
+///
+/// Continuous state (normalised for sensible tolerances):
+///   prescribed mode: [L_CE/L_CE0, (a)]             θ(t), θ̇(t) from the data's spline;
+///   free mode:       [θ, θ̇, L_CE/L_CE0, (a)]       θ [rad], θ̇ [rad/s];
+/// a is a state only with an excitation input (activation dynamics); an activation input is used
+/// as given. Discrete state: the contraction branch and the clutch (ClutchEventState).
+/// Witnesses: [θ̇ (clutch turning points), w₀, w₁, w₂ (contraction branch)]. Scheduled events:
+/// heel strikes at t_0 + k·T (k ≥ 1) for a periodic stride.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/ActivationDynamics.h"
+#include "exotendon/core/ClutchEvents.h"
+#include "exotendon/core/ContractionDynamics.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/forward/OdeSystem.h"
+#include "exotendon/forward/PathTable.h"
+#include "exotendon/forward/StrideSignals.h"
+
+namespace exotendon {
+
+enum class ForwardMode {
+    Prescribed,  ///< θ(t) follows the data; only the muscle integrates
+    Free         ///< the foot rotates under the moments of StrideSignals.h
+};
+
+/// Everything the forward model is made of besides geometry and data.
+struct ForwardModelConfig {
+    ForwardMode mode = ForwardMode::Prescribed;
+    MuscleParams muscle{};
+    ContractionOptions contraction;
+    ActivationTimeConstants activationTimeConstants;
+    NeuralSignal neural;      ///< activation or excitation input
+    double exoStiffness = 0;  ///< K_EXO [N/m]
+    ClutchEventRule clutch;   ///< guard and timing of the clutch events
+    double footInertia = 0;   ///< I_foot about the ankle [kg·m²] (free mode)
+};
+
+/// Every quantity of the model at one instant (SI; signs as in StrideSeries).
+struct ForwardSample {
+    double time, angle, angularVelocity;
+    double mtuLength, momentArm, mtuVelocity;
+    double fascicleLength, fascicleVelocity, activation, excitation;
+    double tendonForce, passiveForce, activeForce, forceLength, forceVelocity;
+    double exoForce, exoMoment;
+    bool exoEngaged;
+    double pfDemand, dfBaseline, dfCompensation;
+    ContractionBranch branch;
+};
+
+class ForwardModel : public OdeSystem {
+  public:
+    ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
+                 std::shared_ptr<const StrideSignals> signals);
+
+    std::size_t getStateCount() const override { return stateCount_; }
+    std::size_t getWitnessCount() const override { return 1 + kContractionWitnessCount; }
+    std::string getStateName(std::size_t i) const override;
+    void calcDerivative(double t, const double* y, double* ydot) override;
+    void calcWitnesses(double t, const double* y, double* g) override;
+    std::vector<std::string> handleWitnessEvents(double t, double* y,
+                                                 const std::vector<int>& crossing) override;
+    double getNextScheduledTime(double t) const override;
+    std::vector<std::string> handleScheduledEvent(double t, double* y) override;
+
+    /// Initial continuous state at t0 [s]: θ, θ̇ from the data (free mode), fascicle length
+    /// [m], activation [-] (used with an excitation input). Also sets the discrete state: the
+    /// heel strike at t0 (clutch armed) and the starting contraction branch.
+    std::vector<double> initialize(double t0, double fascicleLength, double activation);
+
+    /// All quantities at (t, y) in the current discrete state.
+    ForwardSample calcSample(double t, const double* y) const;
+
+    ContractionBranch getBranch() const { return branch_; }
+    const ClutchEventState& getClutchState() const { return clutch_; }
+    const ForwardModelConfig& getConfig() const { return config_; }
+    const StrideSignals& getSignals() const { return *signals_; }
+
+    /// index of θ in the state (free mode), of L_CE/L_CE0, of a (excitation input; else −1)
+    int getAngleIndex() const { return config_.mode == ForwardMode::Free ? 0 : -1; }
+    int getFascicleIndex() const { return fascicleIndex_; }
+    int getActivationIndex() const { return activationIndex_; }
+
+  private:
+    ForwardModelConfig config_;
+    std::shared_ptr<const PathTable> path_;
+    std::shared_ptr<const StrideSignals> signals_;
+    std::size_t stateCount_;
+    int fascicleIndex_, activationIndex_;
+    ContractionBranch branch_ = ContractionBranch::Passive;
+    ClutchEventState clutch_;
+};
+
+/// A short text for the event log of a contraction-branch switch.
+std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>& crossing);
+
+}  // namespace exotendon

@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Writes a ForwardResult to an output folder (SPEC §10), like the sweep's:
+///   summary.csv   one row per stiffness: mean over all simulated strides of every StrideSummary
+///                 field, n_strides, `<field>_sd` and `<field>_rel` of the main quantities, then
+///                 the angle deviation from the data (free mode) and the integrator statistics
+///                 summed over the stiffness's runs;
+///   strides.csv   per simulated stride (`stride`, `repeat` columns first), with its deviation;
+///   events.csv    every event the integrator acted on: stride, k_frac, time, what;
+///   summary.json  inputs, model, options (mode, tolerances, time constants, contraction
+///                 thresholds), clutch timing of the data, integrator statistics and event log
+///                 per run, the sweet spot, warnings;
+///   series/stride<S>_k<K>_n<R>.sto|.csv  every time series of simulated stride R.
+/// Written through an AtomicDirectory: complete, or not at all.
+
+#include <string>
+
+#include "exotendon/forward/ForwardSimulation.h"
+#include "exotendon/sweep/SweepOutput.h"
+
+namespace exotendon {
+
+/// Description of the run for summary.json.
+struct ForwardInputs {
+    SweepInputs common;      ///< input files, model, command line, clutch options
+    std::string activation;  ///< where the neural input came from
+    ForwardOptions options;
+};
+
+/// Writes `result` to `outDir` (replacing an existing folder whole); returns the write's warnings.
+Warnings writeForward(const std::string& outDir, const ForwardResult& result,
+                      const ModelParams& params, const ForwardInputs& inputs);
+
+/// The stdout summary: per run the steps and events with times, the kinematic deviation in free
+/// mode, and the sweet spot.
+std::string describeForward(const ForwardResult& result, const ModelParams& params);
+
+}  // namespace exotendon

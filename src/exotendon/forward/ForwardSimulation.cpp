@@ -1,0 +1,211 @@
+#include "exotendon/forward/ForwardSimulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Muscle.h"
+#include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace exotendon {
+
+StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const MuscleParams& muscle,
+                              bool periodic, double period, double exoStiffness) {
+    StrideSeries s;
+    s.periodic = periodic;
+    s.period = period;
+    s.exoStiffness = exoStiffness;
+    for (const ForwardSample& x : samples) {
+        s.time.push_back(x.time);
+        s.angle.push_back(x.angle);
+        s.pfMomentTotal.push_back(x.pfDemand);
+        s.dfMomentData.push_back(x.dfBaseline);
+        s.exoMoment.push_back(x.exoMoment);
+        s.pfMomentMtu.push_back(x.momentArm * x.tendonForce);
+        s.dfMomentMtu.push_back(x.dfCompensation);
+        s.momentArm.push_back(x.momentArm);
+        s.mtuLength.push_back(x.mtuLength);
+        s.tendonLength.push_back(x.mtuLength - x.fascicleLength);
+        s.fascicleLength.push_back(x.fascicleLength);
+        s.mtuVelocity.push_back(x.mtuVelocity);
+        s.tendonVelocity.push_back(x.mtuVelocity - x.fascicleVelocity);
+        s.fascicleVelocity.push_back(x.fascicleVelocity);
+        s.exoEngaged.push_back(x.exoEngaged ? 1.0 : 0.0);
+        s.exoForce.push_back(x.exoForce);
+        s.mtuForce.push_back(x.tendonForce);
+        s.passiveForce.push_back(x.passiveForce);
+        s.activeForce.push_back(x.activeForce);
+        s.forceLength.push_back(x.forceLength);
+        s.forceVelocity.push_back(x.forceVelocity);
+        s.activation.push_back(x.activation);
+        s.passiveExcess.push_back(0.0);
+        s.forceDeficit.push_back(0.0);
+        s.mtuPower.push_back(-x.tendonForce * x.mtuVelocity);
+        s.fasciclePower.push_back(-x.tendonForce * x.fascicleVelocity);
+        s.tendonPower.push_back(-x.tendonForce * (x.mtuVelocity - x.fascicleVelocity));
+        s.exoPower.push_back(-x.exoForce * x.mtuVelocity);
+        s.metabolicPower.push_back(metabolicPower(muscle, x.activation, x.fascicleVelocity));
+    }
+    return s;
+}
+
+ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
+                           const NeuralSignal& neural, double exoStiffness,
+                           double initialFascicleLength, double initialActivation,
+                           const ForwardOptions& options) {
+    if (options.strideCount < 1) throw InputError("--strides must be at least 1");
+    if (options.strideCount > 1 && !stride.periodic)
+        throw InputError(stride.source, 0, "",
+                         "several strides in a row need a periodic stride (--periodic or the "
+                         "default stride); this one was cut from a trial");
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModelConfig config;
+    config.mode = options.mode;
+    config.muscle = muscle;
+    config.contraction = options.contraction;
+    config.activationTimeConstants = options.activationTimeConstants;
+    config.neural = neural;
+    config.exoStiffness = exoStiffness;
+    config.clutch =
+        makeClutchEventRule(clutch, stride.time, stride.period, options.clutch,
+                            options.mode == ForwardMode::Free ? ClutchGuard::AngleDrop
+                                                              : ClutchGuard::DataTurningPoints);
+    config.footInertia = footInertia;
+    ForwardModel model(config, path, signals);
+    CvodeIntegrator integrator(model, options.integrator);
+    const double t0 = stride.time.front();
+    std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
+    integrator.initialize(t0, y);
+
+    ForwardRun run;
+    std::vector<ForwardSample> samples(stride.size());
+    for (int k = 0; k < options.strideCount; ++k) {
+        const double shift = k * stride.period;
+        double maxDev = 0, sumSq = 0;
+        for (std::size_t i = 0; i < stride.size(); ++i) {
+            const double t = stride.time[i] + shift;
+            if (t > integrator.getTime()) integrator.advanceTo(t, y);
+            samples[i] = model.calcSample(t, y.data());
+            const double dev = samples[i].angle - stride.angle[i];
+            maxDev = std::max(maxDev, std::abs(dev));
+            sumSq += dev * dev;
+        }
+        run.strides.push_back(
+            makeStrideSeries(samples, muscle, stride.periodic, stride.period, exoStiffness));
+        run.maxAngleDeviation.push_back(maxDev);
+        run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(stride.size())));
+    }
+    // A periodic run ends at the next heel strike (the first sample of the stride after).
+    if (stride.periodic) integrator.advanceTo(t0 + options.strideCount * stride.period, y);
+    run.stats = integrator.getStats();
+    run.events = integrator.getEvents();
+    return run;
+}
+
+namespace {
+std::string fmt(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+}  // namespace
+
+ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
+                         const std::vector<Stride>& strides, const std::vector<double>& kFractions,
+                         const ActivationSource& source, const ForwardOptions& options,
+                         double speed, const ForwardProgress& progress) {
+    if (strides.empty()) throw InputError("no stride to simulate");
+    ForwardResult result;
+    result.mode = options.mode;
+    result.kFractions = normalizeStiffnessGrid(kFractions);
+    result.tendonStiffness = params.muscle.tendonStiffness;
+    const std::size_t nk = result.kFractions.size();
+    const auto path = std::make_shared<const PathTable>(model);
+    const double footInertia = model.getFootInertiaAboutAnkle();
+    const std::size_t total = strides.size() * nk;
+    std::size_t done = 0;
+
+    for (const Stride& stride : strides) {
+        ForwardStrideResult fs;
+        fs.stride = stride;
+        const std::string label = "stride " + std::to_string(stride.index);
+        if (stride.size() < 4)
+            throw InputError(stride.source, 0, "",
+                             label + " has " + std::to_string(stride.size()) +
+                                 " samples; the forward simulation needs at least 4");
+        for (std::size_t i = 1; i < stride.size(); ++i)
+            if (!(stride.time[i] > stride.time[i - 1]))
+                throw InputError(stride.source, 0, "",
+                                 label + ": sample times must increase strictly (sample " +
+                                     std::to_string(i) + ")");
+        if (!(stride.period > 0) ||
+            (stride.periodic && !(stride.period > stride.time.back() - stride.time.front())))
+            throw InputError(stride.source, 0, "", label + " has zero duration");
+        fs.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
+                                     options.clutch, label);
+        for (const std::string& w : fs.clutch.warnings) result.warnings.push_back(w);
+        Geometry g = calcGeometry(model, stride.angle);
+        const InverseReplay replay(params.muscle, stride, std::move(g.length),
+                                   std::move(g.momentArm), fs.clutch);
+        fs.meanMomentArm = replay.meanMomentArm();
+        for (std::size_t j = 0; j < nk; ++j) {
+            const double kFrac = result.kFractions[j];
+            const double kExo = kFrac * params.muscle.tendonStiffness;
+            const StrideSeries inverse = replay.run(kExo);
+            NeuralSignal neural = source.signal;
+            if (source.kind != ActivationSource::Kind::Signal) {
+                const double kInv = source.kind == ActivationSource::Kind::InverseSameK
+                                        ? kExo
+                                        : source.inverseKFraction * params.muscle.tendonStiffness;
+                const StrideSeries drive = kInv == kExo ? inverse : replay.run(kInv);
+                neural = NeuralSignal(NeuralSignalKind::Activation, stride.time, drive.activation,
+                                      stride.periodic, stride.period);
+            }
+            const double a0 = neural.getValue(stride.time.front());
+            ForwardCondition c;
+            c.kFraction = kFrac;
+            c.run = simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
+                                    kExo, inverse.fascicleLength.front(), a0, options);
+            for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
+                const double cost = j == 0 ? 0.0 : fs.compensationCost[s];
+                c.summaries.push_back(summarizeStride(c.run.strides[s], params.muscle, kFrac,
+                                                      fs.meanMomentArm, cost, params.body.mass,
+                                                      speed));
+                if (j == 0) fs.compensationCost.push_back(compensationCostOf(c.summaries.back()));
+            }
+            ++done;
+            if (progress)
+                progress(done, total,
+                         label + ", k = " + fmt("%.3f", kFrac) + ": " +
+                             std::to_string(c.run.stats.steps) + " steps, " +
+                             std::to_string(c.run.events.size()) + " events");
+            fs.conditions.push_back(std::move(c));
+        }
+        result.strides.push_back(std::move(fs));
+    }
+
+    double rSum = 0;
+    for (const ForwardStrideResult& fs : result.strides) rSum += fs.meanMomentArm;
+    result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
+    std::vector<double> meanCost(nk);
+    for (std::size_t j = 0; j < nk; ++j) {
+        std::vector<StrideSummary> atK;
+        for (const ForwardStrideResult& fs : result.strides)
+            atK.insert(atK.end(), fs.conditions[j].summaries.begin(),
+                       fs.conditions[j].summaries.end());
+        result.statistics.push_back(summarizeStrides(atK));
+        meanCost[j] = result.statistics.back().mean.wTotal;
+    }
+    for (std::size_t j = 0; j < nk; ++j)
+        result.normalized.push_back(
+            normalizeTo(result.statistics[j].mean, result.statistics[0].mean));
+    result.sweetSpot = findSweetSpot(result.kFractions, meanCost, meanCost[0]);
+    return result;
+}
+
+}  // namespace exotendon

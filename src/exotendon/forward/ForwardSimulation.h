@@ -1,0 +1,122 @@
+#pragma once
+/// @file
+/// Forward simulation of strides (SPEC §8) and their energetics (§7).
+///
+/// simulateStrides() integrates the fast ForwardModel with CvodeIntegrator over N strides in a
+/// row (a periodic stride repeats; the clutch re-arms at every heel strike; each simulated stride
+/// starts from the previous one's end state) and fills one StrideSeries per simulated stride on
+/// the stride's own sample grid (shifted by k·T), from the integrator's interpolated state:
+/// lengths, forces and the element velocities come from the model (V_MTU = r·θ̇ from the path,
+/// V_CE from the contraction dynamics, V_SEE = V_MTU − V_CE), not from differences.
+/// runForward() does that for every stride of a trial and every stiffness of a grid (K_EXO = 0
+/// always included: it gives the compensation cost C and the normalisation) and summarises each
+/// simulated stride with summarizeStride() (energetics/StrideSummary.h).
+///
+/// In the forward StrideSeries: m_PF_mtu = r·F_SEE (the muscle's moment as simulated),
+/// m_DF_mtu = the compensation max(0, m_EXO − m_PF_total) of StrideSignals.h, m_PF_total and the
+/// baseline dorsiflexor moment are the data's; passive excess and force deficit are inverse-replay
+/// notions and are 0.
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/ActivationDynamics.h"
+#include "exotendon/core/Clutch.h"
+#include "exotendon/core/ContractionDynamics.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/core/StrideSeries.h"
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/energetics/SweepStatistics.h"
+#include "exotendon/forward/CvodeIntegrator.h"
+#include "exotendon/forward/ForwardModel.h"
+#include "exotendon/forward/PathTable.h"
+
+namespace exotendon {
+
+class AnkleModel;
+
+struct ForwardOptions {
+    ForwardMode mode = ForwardMode::Prescribed;
+    CvodeOptions integrator;
+    ContractionOptions contraction;
+    ActivationTimeConstants activationTimeConstants;
+    ClutchOptions clutch{1.0 * M_PI / 180, 0.3, {}, {}};  ///< SPEC §5 (prominence 1°, 30 %)
+    int strideCount = 1;  ///< strides in a row (> 1 needs a periodic stride)
+};
+
+/// One forward run of one input stride at one stiffness.
+struct ForwardRun {
+    std::vector<StrideSeries> strides;      ///< per simulated stride
+    IntegratorStats stats;                  ///< over the whole run
+    std::vector<IntegratorEvent> events;    ///< every event acted on
+    std::vector<double> maxAngleDeviation;  ///< per simulated stride: max |θ − θ_data| [rad]
+    std::vector<double> rmsAngleDeviation;  ///< per simulated stride [rad]
+};
+
+/// Simulates `options.strideCount` strides of `stride` at K_EXO = `exoStiffness` [N/m] with the
+/// neural input `neural`, starting from fascicle length `initialFascicleLength` [m] and (with an
+/// excitation input) activation `initialActivation` [-]. `clutch` is the clutch timing of the
+/// data (calcClutchTiming), `footInertia` the foot's inertia about the ankle [kg·m²].
+ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
+                           const NeuralSignal& neural, double exoStiffness,
+                           double initialFascicleLength, double initialActivation,
+                           const ForwardOptions& options);
+
+/// The StrideSeries of a list of samples (one simulated stride).
+StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const MuscleParams& muscle,
+                              bool periodic, double period, double exoStiffness);
+
+/// Where the neural input comes from.
+struct ActivationSource {
+    enum class Kind {
+        Inverse,       ///< the inverse replay's activation at K = inverseKFraction·K_SEE
+        InverseSameK,  ///< the inverse replay's activation at the simulated stiffness
+        Signal         ///< a given activation or excitation signal (e.g. from a file)
+    };
+    Kind kind = Kind::Inverse;
+    double inverseKFraction = 0;  ///< K / K_SEE [-] for Kind::Inverse
+    NeuralSignal signal;          ///< for Kind::Signal
+};
+
+/// One input stride at one stiffness.
+struct ForwardCondition {
+    double kFraction = 0;
+    ForwardRun run;
+    std::vector<StrideSummary> summaries;  ///< per simulated stride
+};
+
+struct ForwardStrideResult {
+    Stride stride;
+    ClutchTiming clutch;
+    double meanMomentArm = 0;                  ///< r̄ of the data's angles [m]
+    std::vector<double> compensationCost;      ///< C per simulated stride [J/(N·m·s)]
+    std::vector<ForwardCondition> conditions;  ///< per stiffness
+};
+
+struct ForwardResult {
+    ForwardMode mode = ForwardMode::Prescribed;
+    std::vector<double> kFractions;  ///< sorted, starts with 0
+    double tendonStiffness = 0;      ///< K_SEE [N/m]
+    std::vector<ForwardStrideResult> strides;
+    std::vector<SummaryStatistics> statistics;  ///< per stiffness, over all simulated strides
+    std::vector<StrideSummary> normalized;      ///< per stiffness, mean / mean at K_EXO = 0
+    SweetSpot sweetSpot;
+    double meanMomentArm = 0;
+    Warnings warnings;
+};
+
+/// Called after every condition: (strides done, strides total, a line of text).
+using ForwardProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
+
+/// Forward simulations of every stride at every stiffness fraction of `kFractions`.
+ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
+                         const std::vector<Stride>& strides, const std::vector<double>& kFractions,
+                         const ActivationSource& source, const ForwardOptions& options,
+                         double speed, const ForwardProgress& progress = {});
+
+}  // namespace exotendon

@@ -1,0 +1,51 @@
+#include "exotendon/forward/PathTable.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+
+namespace exotendon {
+
+namespace {
+std::vector<double> angleGrid(double lo, double hi, double step) {
+    if (!(hi > lo) || !(step > 0)) throw std::invalid_argument("PathTable: bad angle grid");
+    const auto n = static_cast<std::size_t>(std::ceil((hi - lo) / step)) + 1;
+    std::vector<double> grid(std::max<std::size_t>(n, 4));
+    for (std::size_t i = 0; i < grid.size(); ++i)
+        grid[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(grid.size() - 1);
+    return grid;
+}
+
+}  // namespace
+
+PathTable::PathTable(const AnkleModel& model, double minAngle, double maxAngle, double step)
+    : PathTable(minAngle, maxAngle, angleGrid(minAngle, maxAngle, step), model) {}
+
+PathTable::PathTable(double minAngle, double maxAngle, const std::vector<double>& grid,
+                     const AnkleModel& model)
+    : PathTable(minAngle, maxAngle, grid, calcGeometry(model, grid)) {}
+
+PathTable::PathTable(double minAngle, double maxAngle, const std::vector<double>& grid,
+                     Geometry geometry)
+    : minAngle_(minAngle),
+      maxAngle_(maxAngle),
+      length_(grid, std::move(geometry.length)),
+      momentArm_(grid, std::move(geometry.momentArm)) {}
+
+PathTable::PathTable(const AnkleModel& model)
+    : PathTable(model, -85 * M_PI / 180, 85 * M_PI / 180, 0.25 * M_PI / 180) {}
+
+PathTable::Value PathTable::calcPath(double angle) const {
+    if (!(angle >= minAngle_ && angle <= maxAngle_))
+        throw NumericalError("ankle angle " + std::to_string(angle * 180 / M_PI) +
+                             " deg left the tabulated range of the MTU path [" +
+                             std::to_string(minAngle_ * 180 / M_PI) + ", " +
+                             std::to_string(maxAngle_ * 180 / M_PI) + "] deg");
+    return {length_(angle), momentArm_(angle)};
+}
+
+}  // namespace exotendon

@@ -1,0 +1,35 @@
+#include "exotendon/forward/StrideSignals.h"
+
+#include <algorithm>
+
+#include "exotendon/core/Errors.h"
+
+namespace exotendon {
+
+namespace {
+const Stride& checked(const Stride& s) {
+    if (s.size() < 4 || s.angle.size() != s.size() || s.pfMoment.size() != s.size())
+        throw InputError(s.source, 0, "",
+                         "the forward simulation needs a stride of at least 4 samples (got " +
+                             std::to_string(s.size()) + ")");
+    if (!(s.period > 0)) throw InputError(s.source, 0, "", "the stride has zero duration");
+    return s;
+}
+}  // namespace
+
+StrideSignals::StrideSignals(const Stride& stride)
+    : angle_(checked(stride).time, stride.angle, stride.periodic, stride.period),
+      moment_(stride.time, stride.pfMoment, stride.periodic, stride.period),
+      start_(stride.time.front()),
+      period_(stride.period),
+      periodic_(stride.periodic) {}
+
+AnkleMoments calcAnkleMoments(const StrideSignals& signals, double footInertia, double t,
+                              double exoMoment, double passiveMoment) {
+    const double mPf = signals.getPlantarflexionMoment(t);
+    const double demand = std::max(0.0, mPf);
+    return {std::max(0.0, -mPf), std::max(0.0, exoMoment + passiveMoment - demand),
+            footInertia * signals.getAngularAcceleration(t) + mPf, demand};
+}
+
+}  // namespace exotendon

@@ -1,0 +1,157 @@
+#include "exotendon/model/ClutchSpringForce.h"
+
+#include <cmath>
+#include <limits>
+
+namespace exotendon {
+
+class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
+  public:
+    Impl(const SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
+         double stiffness, const ClutchEventRule& rule)
+        : forces_(forces), model_(model), stiffness_(stiffness), rule_(rule) {}
+
+    void realizeTopology(SimTK::State& state) const override {
+        const ClutchEventState initial;
+        stateIndex_ = forces_.allocateDiscreteVariable(
+            state, SimTK::Stage::Dynamics, new SimTK::Value<SimTK::Vec4>(encode(initial)));
+    }
+
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        const PathGeometry path = model_.calcPathGeometry(state);
+        const ClutchEventState clutch = getClutchState(state);
+        const double force =
+            exoSpringForce(stiffness_, path.length, clutch.slackLength, clutch.isEngaged());
+        model_.getFoot().applyOneMobilityForce(state, 0, -path.momentArm * force, mobilityForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+    static SimTK::Vec4 encode(const ClutchEventState& c) {
+        return {static_cast<double>(c.phase), c.slackLength, c.strideStart, c.peakAngle};
+    }
+    static ClutchEventState decode(const SimTK::Vec4& v) {
+        ClutchEventState c;
+        c.phase = static_cast<ClutchPhase>(static_cast<int>(v[0]));
+        c.slackLength = v[1], c.strideStart = v[2], c.peakAngle = v[3];
+        return c;
+    }
+    ClutchEventState getClutchState(const SimTK::State& state) const {
+        return decode(
+            SimTK::Value<SimTK::Vec4>::downcast(forces_.getDiscreteVariable(state, stateIndex_))
+                .get());
+    }
+    void setClutchState(SimTK::State& state, const ClutchEventState& c) const {
+        SimTK::Value<SimTK::Vec4>::updDowncast(forces_.updDiscreteVariable(state, stateIndex_))
+            .upd() = encode(c);
+    }
+
+    const SimTK::GeneralForceSubsystem& forces_;
+    const AnkleModelSimbody& model_;
+    double stiffness_;
+    ClutchEventRule rule_;
+    mutable SimTK::DiscreteVariableIndex stateIndex_;
+};
+
+namespace {
+// Simbody localizes a trigger's zero to within this window [s] (its default, 0.1, is coarse).
+constexpr double kEventLocalizationWindow = 1e-6;
+
+class TurnTrigger : public SimTK::TriggeredEventHandler {
+  public:
+    TurnTrigger(const ClutchSpringForce& spring, const AnkleModelSimbody& model)
+        : SimTK::TriggeredEventHandler(SimTK::Stage::Dynamics), spring_(spring), model_(model) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(true);
+        getTriggerInfo().setRequiredLocalizationTimeWindow(kEventLocalizationWindow);
+    }
+    SimTK::Real getValue(const SimTK::State& state) const override {
+        return calcClutchWitness(model_.getFoot().getOneU(state, 0));
+    }
+    void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+        spring_.applyAngleTurn(state, getValue(state) > 0 ? +1 : -1);
+    }
+
+  private:
+    ClutchSpringForce spring_;
+    const AnkleModelSimbody& model_;
+};
+
+class HeelStrikeSchedule : public SimTK::ScheduledEventHandler {
+  public:
+    HeelStrikeSchedule(const ClutchSpringForce& spring, double t0, double period)
+        : spring_(spring), t0_(t0), period_(period) {}
+    SimTK::Real getNextEventTime(const SimTK::State& state, bool includeCurrent) const override {
+        return calcNextHeelStrike(t0_, period_, state.getTime(), includeCurrent);
+    }
+    void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+        spring_.applyHeelStrike(state);
+    }
+
+  private:
+    ClutchSpringForce spring_;
+    double t0_, period_;
+};
+}  // namespace
+
+ClutchSpringForce::ClutchSpringForce(SimTK::GeneralForceSubsystem& forces,
+                                     const AnkleModelSimbody& model, double exoStiffness,
+                                     const ClutchEventRule& rule)
+    : SimTK::Force::Custom(forces, new Impl(forces, model, exoStiffness, rule)) {}
+
+const ClutchSpringForce::Impl& ClutchSpringForce::getImpl() const {
+    return static_cast<const Impl&>(getImplementation());
+}
+double ClutchSpringForce::getStiffness() const { return getImpl().stiffness_; }
+const ClutchEventRule& ClutchSpringForce::getRule() const { return getImpl().rule_; }
+ClutchEventState ClutchSpringForce::getClutchState(const SimTK::State& state) const {
+    return getImpl().getClutchState(state);
+}
+void ClutchSpringForce::setClutchState(SimTK::State& state, const ClutchEventState& c) const {
+    getImpl().setClutchState(state, c);
+}
+
+double ClutchSpringForce::calcSpringForce(const SimTK::State& state) const {
+    const ClutchEventState c = getClutchState(state);
+    return exoSpringForce(getImpl().stiffness_, getImpl().model_.calcPathGeometry(state).length,
+                          c.slackLength, c.isEngaged());
+}
+
+ClutchTransition ClutchSpringForce::applyHeelStrike(SimTK::State& state) const {
+    const Impl& m = getImpl();
+    m.model_.getSystem().realize(state, SimTK::Stage::Position);
+    ClutchEventState c = getClutchState(state);
+    const ClutchTransition tr = exotendon::applyHeelStrike(m.rule_, c, state.getTime(),
+                                                           m.model_.getFoot().getOneQ(state, 0),
+                                                           m.model_.calcPathGeometry(state).length);
+    setClutchState(state, c);
+    return tr;
+}
+
+ClutchTransition ClutchSpringForce::applyAngleTurn(SimTK::State& state, int direction) const {
+    const Impl& m = getImpl();
+    m.model_.getSystem().realize(state, SimTK::Stage::Position);
+    ClutchEventState c = getClutchState(state);
+    const ClutchTransition tr = exotendon::applyAngleTurn(m.rule_, c, state.getTime(), direction,
+                                                          m.model_.getFoot().getOneQ(state, 0),
+                                                          m.model_.calcPathGeometry(state).length);
+    setClutchState(state, c);
+    return tr;
+}
+
+ClutchSpringForce::Handlers ClutchSpringForce::addEventHandlers(SimTK::MultibodySystem& system,
+                                                                double t0, double period,
+                                                                bool periodic) const {
+    Handlers h{};
+    auto* turn = new TurnTrigger(*this, getImpl().model_);
+    system.addEventHandler(turn);
+    h.turn = turn;
+    if (periodic) {
+        auto* hs = new HeelStrikeSchedule(*this, t0, period);
+        system.addEventHandler(hs);
+        h.heelStrike = hs;
+    }
+    return h;
+}
+
+}  // namespace exotendon

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The exoskeleton spring behind its ratchet clutch as a Simbody force element (SPEC §5, §8): a
+/// SimTK::Force::Custom along the MTU's line of action (L_EXO = L_MTU, same moment arm r).
+///
+/// Discrete state (Simbody discrete variables it allocates in realizeTopology, invalidating
+/// Stage::Dynamics): the clutch phase and L_EXO0, plus the bookkeeping of the event rule
+/// (core/ClutchEvents.h: stride start, highest angle since the last counted turn). It changes
+/// only in this element's event handlers (addEventHandlers()):
+///   - a scheduled heel strike at t_0 + k·T (k ≥ 1, periodic strides): applyHeelStrike();
+///   - a trigger on the witness θ̇ (required stage Dynamics; rising = plantar→dorsiflexion turn,
+///     falling = maximum): applyAngleTurn(), which engages (L_EXO0 = L_MTU now) or releases.
+/// Force while engaged: F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ (core exoSpringForce), applied as the
+/// mobility torque −r·F_EXO on the pin (it plantarflexes). Any integrator that honours Simbody's
+/// event handlers (a TimeStepper, or CvodeIntegrator through forward/SimbodyForwardModel.h) gets
+/// the same clutch.
+
+#include <Simbody.h>
+
+#include "exotendon/core/ClutchEvents.h"
+#include "exotendon/model/AnkleModelSimbody.h"
+
+namespace exotendon {
+
+class ClutchSpringForce : public SimTK::Force::Custom {
+  public:
+    /// K_EXO [N/m] ≥ 0; `rule` from makeClutchEventRule().
+    ClutchSpringForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
+                      double exoStiffness, const ClutchEventRule& rule);
+    ClutchSpringForce() = default;
+
+    double getStiffness() const;  ///< K_EXO [N/m]
+    const ClutchEventRule& getRule() const;
+
+    ClutchEventState getClutchState(const SimTK::State& state) const;
+    void setClutchState(SimTK::State& state, const ClutchEventState& clutch) const;
+
+    /// F_EXO [N] (State realized to Position).
+    double calcSpringForce(const SimTK::State& state) const;
+
+    /// The heel strike at the State's time (realizes Position). Returns the transition.
+    ClutchTransition applyHeelStrike(SimTK::State& state) const;
+    /// A zero of θ̇ at the State's time, `direction` +1 rising / −1 falling (realizes Position).
+    ClutchTransition applyAngleTurn(SimTK::State& state, int direction) const;
+
+    /// Adds the θ̇ trigger and, for a periodic stride starting at t0 [s] with period T [s], the
+    /// heel-strike schedule t0 + k·T (k ≥ 1) to `system`, which owns them.
+    struct Handlers {
+        const SimTK::TriggeredEventHandler* turn;
+        const SimTK::ScheduledEventHandler* heelStrike;  ///< null when not periodic
+    };
+    Handlers addEventHandlers(SimTK::MultibodySystem& system, double t0, double period,
+                              bool periodic) const;
+
+  private:
+    class Impl;
+    const Impl& getImpl() const;
+};
+
+}  // namespace exotendon

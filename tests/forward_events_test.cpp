@@ -1,0 +1,159 @@
+// Clutch events at the turning points of the interpolated angle, a continuous spring force at
+// engagement, several strides in a row, and the free ankle following the data (issue 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "exotendon/forward/CvodeIntegrator.h"
+#include "exotendon/forward/ForwardSimulation.h"
+#include "exotendon/gait/Strides.h"
+#include "exotendon/gait/Trial.h"
+#include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+#include "support/Paths.h"
+#include "support/TestParams.h"
+
+namespace exotendon {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+Stride defaultStride() {
+    Warnings w;
+    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
+}
+
+// The zero of θ̇ of the stride's spline between samples i − 2 and i + 2 (bisection).
+double turningPoint(const StrideSignals& s, const Stride& stride, std::size_t i) {
+    double lo = stride.time[i - 2], hi = stride.time[i + 2];
+    EXPECT_LT(s.getAngularVelocity(lo), 0);
+    EXPECT_GT(s.getAngularVelocity(hi), 0);
+    for (int k = 0; k < 80; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (s.getAngularVelocity(mid) < 0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+TEST(ForwardEvents, ClutchAtTurningPointsOfTheInterpolatedAngle) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    const Stride stride = defaultStride();
+    ForwardOptions options;
+    const ClutchTiming clutch = calcClutchTiming(stride.time, stride.angle, true, stride.period,
+                                                 options.clutch, "stride 1");
+    ASSERT_LT(clutch.disengageIndex, stride.size());
+    const StrideSignals signals(stride);
+    const double tEngage = turningPoint(signals, stride, clutch.engageIndex);
+    const double tRelease = turningPoint(signals, stride, clutch.disengageIndex);
+
+    Geometry g = calcGeometry(model, stride.angle);
+    const InverseReplay replay(params.muscle, stride, g.length, g.momentArm, clutch);
+    const double kExo = 0.2 * params.muscle.tendonStiffness;
+    const StrideSeries inv = replay.run(kExo);
+    const NeuralSignal neural(NeuralSignalKind::Activation, stride.time, inv.activation, true,
+                              stride.period);
+    const auto path = std::make_shared<const PathTable>(model);
+    for (ForwardMode mode : {ForwardMode::Prescribed, ForwardMode::Free}) {
+        options.mode = mode;
+        const ForwardRun run =
+            simulateStrides(params.muscle, path, stride, clutch, model.getFootInertiaAboutAnkle(),
+                            neural, kExo, inv.fascicleLength[0], 0, options);
+        std::vector<IntegratorEvent> engaged, released;
+        for (const IntegratorEvent& e : run.events) {
+            if (e.what.rfind("clutch engaged", 0) == 0) engaged.push_back(e);
+            if (e.what.rfind("clutch released", 0) == 0) released.push_back(e);
+        }
+        ASSERT_EQ(engaged.size(), 1u);
+        ASSERT_EQ(released.size(), 1u);
+        std::printf("%s: engaged at %.6f s (turning point %.6f s), released at %.6f s (%.6f s)\n",
+                    mode == ForwardMode::Free ? "free" : "prescribed", engaged[0].time, tEngage,
+                    released[0].time, tRelease);
+        EXPECT_NEAR(engaged[0].time, tEngage, 1e-3);
+        EXPECT_NEAR(released[0].time, tRelease, 1e-3);
+        if (mode == ForwardMode::Prescribed) {  // exactly the spline's turning points
+            EXPECT_NEAR(engaged[0].time, tEngage, 1e-8);
+            EXPECT_NEAR(released[0].time, tRelease, 1e-8);
+        }
+    }
+
+    // Continuity at engagement: L_EXO0 = L_MTU(t*), so F_EXO is 0 on both sides of t*.
+    options.mode = ForwardMode::Prescribed;
+    ForwardModelConfig config;
+    config.muscle = params.muscle;
+    config.neural = neural;
+    config.exoStiffness = kExo;
+    config.clutch = makeClutchEventRule(clutch, stride.time, stride.period, options.clutch,
+                                        ClutchGuard::DataTurningPoints);
+    ForwardModel fm(config, path, std::make_shared<const StrideSignals>(stride));
+    CvodeIntegrator integrator(fm, options.integrator);
+    std::vector<double> y = fm.initialize(stride.time[0], inv.fascicleLength[0], 0);
+    integrator.initialize(stride.time[0], y);
+    integrator.advanceTo(tEngage - 1e-4, y);
+    EXPECT_FALSE(fm.getClutchState().isEngaged());
+    EXPECT_EQ(fm.calcSample(integrator.getTime(), y.data()).exoForce, 0.0);
+    integrator.advanceTo(tEngage + 1e-4, y);
+    ASSERT_TRUE(fm.getClutchState().isEngaged());
+    EXPECT_NEAR(fm.getClutchState().slackLength, path->calcPath(signals.getAngle(tEngage)).length,
+                1e-12);
+    const ForwardSample after = fm.calcSample(integrator.getTime(), y.data());
+    // 0.1 ms after the turn the spring has stretched by ½·r·θ̈·(0.1 ms)² only: with r < 0.045 m
+    // and |θ̈| < 200 rad/s², less than 4.5e-8 m, i.e. < 3 mN at K_EXO = 0.2·K_SEE
+    EXPECT_GE(after.exoForce, 0.0);
+    EXPECT_LT(after.exoForce, kExo * 4.5e-8);
+}
+
+TEST(ForwardEvents, SeveralStridesRearmTheClutchAndGiveEnergetics) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    ForwardOptions options;
+    options.strideCount = 3;
+    ActivationSource source;  // the inverse's activation at K = 0: a wearer who does not adapt
+    const ForwardResult r =
+        runForward(model, params, {defaultStride()}, {0.0, 0.4}, source, options, 1.25);
+    const ForwardCondition& c = r.strides.at(0).conditions.at(1);
+    ASSERT_EQ(c.run.strides.size(), 3u);
+    ASSERT_EQ(c.summaries.size(), 3u);
+    int engagements = 0, heelStrikes = 0;
+    for (const IntegratorEvent& e : c.run.events) {
+        engagements += e.what.rfind("clutch engaged", 0) == 0;
+        heelStrikes += e.what.rfind("heel strike", 0) == 0;
+    }
+    EXPECT_EQ(engagements, 3);
+    EXPECT_EQ(heelStrikes, 3);  // after strides 1, 2 and 3
+    for (const StrideSummary& s : c.summaries) {
+        EXPECT_GT(s.wMet, 1.0);
+        EXPECT_GT(s.peakExoForce, 100.0);
+        EXPECT_GT(s.costOfTransport, 0.0);
+    }
+    // Prescribed kinematics and a periodic input: every simulated stride is the same.
+    EXPECT_NEAR(c.summaries[2].wMet, c.summaries[1].wMet, 1e-4 * c.summaries[1].wMet);
+    // The non-adapting wearer plus the exo: more plantarflexor + exo force than the demand.
+    EXPECT_GT(r.statistics[1].mean.peakTotalForce, r.statistics[0].mean.peakTotalForce);
+    EXPECT_EQ(r.statistics[1].strideCount, 3);
+}
+
+TEST(ForwardEvents, FreeAnkleFollowsTheDataAtZeroStiffness) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    ForwardOptions options;
+    options.mode = ForwardMode::Free;
+    ActivationSource source;  // baseline activation (inverse at K = 0)
+    const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                  test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});
+    Warnings w;
+    const Stride subject01 = cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
+    for (const Stride& stride : {defaultStride(), subject01}) {
+        const ForwardResult r = runForward(model, params, {stride}, {0.0}, source, options, 0.0);
+        const ForwardRun& run = r.strides[0].conditions[0].run;
+        std::printf("free ankle, K = 0: max deviation %.4f deg, RMS %.4f deg, %ld steps\n",
+                    run.maxAngleDeviation[0] / kDeg, run.rmsAngleDeviation[0] / kDeg,
+                    run.stats.steps);
+        EXPECT_LE(run.maxAngleDeviation[0], 0.5 * kDeg);
+    }
+}
+
+}  // namespace
+}  // namespace exotendon
