@@ -35,10 +35,9 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/exotendon/" DESTINATION include/exo
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/models/" DESTINATION "${EXOTENDON_INSTALL_DATADIR}/models")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/" DESTINATION "${EXOTENDON_INSTALL_DATADIR}/data")
-if(EXISTS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py")
-    install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
-            DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")
-endif()
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py"
+        DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")
 
 install(EXPORT exotendonTargets NAMESPACE exotendon:: FILE exotendonTargets.cmake
         DESTINATION "${EXOTENDON_INSTALL_CMAKEDIR}")

@@ -65,5 +65,6 @@ Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);
 Command addForwardCommand(CLI::App& app, const Context& context);
 Command addPlotCommand(CLI::App& app, const Context& context);
+Command addCalibrateCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

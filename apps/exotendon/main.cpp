@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
     const std::vector<app::Command> commands = {app::addInfoCommand(app, context),
                                                 app::addSweepCommand(app, context),
                                                 app::addPlotCommand(app, context),
-                                                app::addForwardCommand(app, context)};
+                                                app::addForwardCommand(app, context),
+                                                app::addCalibrateCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -95,6 +95,10 @@
 #include "exotendon/sweep/SweepOutput.h"
 
 // calibrate/: fitting the morphological parameters and an activation pattern to walking data
+#include "exotendon/calibrate/ActivationPattern.h"
+#include "exotendon/calibrate/Calibration.h"
+#include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/calibrate/Identifiability.h"
 
 // report/: figures from written outputs
 #include "exotendon/report/Plot.h"

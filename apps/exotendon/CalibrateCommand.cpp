@@ -1,0 +1,184 @@
+// exotendon calibrate: fit the morphological parameters and an activation pattern to walking data
+// (SPEC 9; docs/calibration.md).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "exotendon/calibrate/Calibration.h"
+#include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/Resources.h"
+#include "exotendon/report/Plot.h"
+
+namespace exotendon::app {
+
+namespace {
+struct CalibrateCliOptions {
+    InputOptions in;
+    std::string fascicle, fascicleColumn;
+    bool fascicleNormalized = false;
+    std::size_t nodes = 8;
+    std::size_t maxEvaluations = 3000;
+    double timeBudget = 0;
+    unsigned seed = 1;
+    int restarts = 0;
+    bool fitRestLength = false;
+    double fascicleWeight = 1.0, ascendingWeight = 1.0, isometricWeight = 0.0,
+           smoothnessWeight = 1e-4;
+    double rtol = 1e-7, atol = 1e-9;
+    double prominenceDeg = 1.0;
+    bool noPlots = false;
+    std::string out = "results-calibration";
+};
+
+std::string paramLine(const std::vector<CalibrationParameter>& ps) {
+    std::string s;
+    for (const CalibrationParameter& p : ps) {
+        if (!p.fitted) continue;
+        s += " " + p.name + " = " +
+             (p.unit == "N/m" ? fmt("%.1f N/mm", p.value / 1000)
+                              : fmt("%.5g", p.value) + (p.unit == "m" ? " m" : ""));
+    }
+    return s;
+}
+
+int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
+    const std::string modelPath = co.in.modelPath(context);
+    const ModelParams start = loadModelFile(modelPath);
+    const InputOptions::Loaded loaded = co.in.loadStrides(start, context);
+    printWarnings(loaded.warnings);
+    if (co.fascicleColumn.empty() != co.fascicle.empty())
+        throw InputError("--fascicle and --fascicle-column go together");
+    FascicleSeries fascicle;
+    if (!co.fascicle.empty())
+        fascicle = loadFascicleSeries(co.fascicle, co.fascicleColumn, co.fascicleNormalized);
+
+    CalibrationOptions o;
+    o.nodeCount = co.nodes;
+    o.maxEvaluations = co.maxEvaluations;
+    o.timeBudget = co.timeBudget;
+    o.seed = co.seed;
+    o.restarts = co.restarts;
+    o.fitRestLength = co.fitRestLength;
+    o.weights = {co.fascicleWeight, co.ascendingWeight, co.isometricWeight, co.smoothnessWeight};
+    o.forward.integrator.relativeTolerance = co.rtol;
+    o.forward.integrator.absoluteTolerance = co.atol;
+    o.forward.clutch.prominenceThreshold = co.prominenceDeg * M_PI / 180;
+
+    std::cout << "calibrating on " << loaded.strides.size() << " stride(s), " << co.nodes
+              << " activation nodes, K_SEE and L_CE0/L_MTU0"
+              << (co.fitRestLength ? " and L_MTU0" : " (L_MTU0 held)")
+              << (co.fascicle.empty() ? ", moment only" : ", moment and fascicle lengths")
+              << "; budget " << co.maxEvaluations << " evaluations"
+              << (co.timeBudget > 0 ? fmt(", %g s", co.timeBudget) : std::string()) << "\n"
+              << std::flush;
+    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+    auto progress = [&](const CalibrationProgress& p) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::milliseconds(500)) return;
+        last = now;
+        std::cerr << "[iter " << p.iteration << ", " << p.evaluations << " evals, "
+                  << fmt("%.1f s", p.seconds)
+                  << (p.start ? ", restart " + std::to_string(p.start) : std::string())
+                  << "] J = " << fmt("%.4g", p.objective)
+                  << ", best J = " << fmt("%.4g", p.best.objective) << " (moment RMS "
+                  << fmt("%.2f", 100 * p.best.momentRmsRelative)
+                  << " % of peak):" << paramLine(p.bestParameters) << "\n";
+    };
+    const CalibrationResult result =
+        calibrate(start, loaded.strides, co.fascicle.empty() ? nullptr : &fascicle, o, progress);
+    printWarnings(result.warnings);
+
+    CalibrationInputs inputs;
+    inputs.description = loaded.description;
+    inputs.files = loaded.files;
+    if (!co.fascicle.empty()) inputs.files.push_back(co.fascicle);
+    inputs.heelStrikes = loaded.heelStrikes;
+    inputs.modelFile = modelPath;
+    inputs.command = context.command;
+    inputs.fascicleFile = co.fascicle;
+    inputs.fascicleColumn = co.fascicleColumn;
+    inputs.fascicleNormalized = co.fascicleNormalized;
+    inputs.resample = co.in.resample;
+    const Warnings writeWarnings = writeCalibration(co.out, result, o, inputs);
+    printWarnings(writeWarnings);
+    std::cout << describeCalibration(result) << "results: " << co.out
+              << "/ (model.json, calibration.json, activation_pattern.csv, fit.csv)\n";
+    if (!co.noPlots) {
+        std::cout << "making figures (matplotlib) ...\n" << std::flush;
+        PlotOutcome outcome;
+        try {
+            outcome = makePlots(co.out, findResource("scripts/plot_calibration.py", context.argv0));
+        } catch (const InputError& e) {  // the plot script is not installed
+            outcome.message = e.what();
+        }
+        if (!outcome.ok) std::cerr << "warning: " << outcome.message << "\n";
+    }
+    return 0;
+}
+}  // namespace
+
+Command addCalibrateCommand(CLI::App& app, const Context& context) {
+    auto co = std::make_shared<CalibrateCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "calibrate",
+        "fit K_SEE, L_CE0/L_MTU0 (and L_MTU0) and an activation pattern to a trial's "
+        "plantarflexion moment (SPEC 9)");
+    co->in.addTo(*cli);
+    cli->add_option("--fascicle", co->fascicle,
+                    "measured fascicle lengths (CSV/.sto/.mot, time in the first column, on the "
+                    "trial's time base)");
+    cli->add_option("--fascicle-column", co->fascicleColumn, "column of the fascicle file");
+    cli->add_flag("--fascicle-normalized", co->fascicleNormalized,
+                  "the fascicle values are L_CE/L_CE0 (default: metres)");
+    cli->add_option("--nodes", co->nodes, "activation pattern nodes over the stride")
+        ->capture_default_str()
+        ->check(CLI::Range(static_cast<std::size_t>(ActivationPattern::kMinNodes),
+                           static_cast<std::size_t>(ActivationPattern::kMaxNodes)));
+    cli->add_option("--max-evaluations", co->maxEvaluations,
+                    "forward simulations the optimiser may spend")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--time-budget", co->timeBudget,
+                    "wall-clock limit of the optimisation [s] (makes the result timing-dependent)")
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--seed", co->seed, "seed of the random restarts")->capture_default_str();
+    cli->add_option("--restarts", co->restarts,
+                    "extra starts with K_SEE and L_CE0/L_MTU0 drawn within their bounds")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_flag("--fit-rest-length", co->fitRestLength,
+                  "also fit L_MTU0 (the origin height); held at the model's value by default");
+    cli->add_option("--fascicle-weight", co->fascicleWeight, "w_L of the fascicle term")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--ascending-weight", co->ascendingWeight,
+                    "w_asc of the ascending-limb penalty")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--isometric-weight", co->isometricWeight,
+                    "w_iso of the near-isometric stance penalty")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--smoothness-weight", co->smoothnessWeight,
+                    "w_s of the activation-node smoothness term")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--rtol", co->rtol, "CVODE relative tolerance")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--atol", co->atol, "CVODE absolute tolerance (normalised states)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cli->add_option("--prominence", co->prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--out", co->out, "output folder (replaced whole when complete)")
+        ->capture_default_str();
+    cli->add_flag("--no-plots", co->noPlots, "do not make the figures");
+    return {cli, [co, &context] { return runCalibrateCommand(*co, context); }};
+}
+
+}  // namespace exotendon::app

@@ -1,0 +1,114 @@
+#include "exotendon/calibrate/Identifiability.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace exotendon {
+
+bool IdentifiabilityReport::morphologicalIdentifiable() const {
+    return std::all_of(parameters.begin(), parameters.end(), [](const ParameterIdentifiability& p) {
+        return !p.relative || p.identifiable;
+    });
+}
+
+IdentifiabilityReport analyzeIdentifiability(const ScaledObjective& objective,
+                                             const std::vector<double>& z, double value,
+                                             const std::vector<ParameterSpec>& specs,
+                                             const IdentifiabilityOptions& options) {
+    const std::size_t n = z.size();
+    if (specs.size() != n) throw std::invalid_argument("analyzeIdentifiability: sizes differ");
+    IdentifiabilityReport report;
+    report.objective = value;
+    report.objectiveTolerance = std::max(options.relativeObjectiveTolerance * std::abs(value),
+                                         options.absoluteObjectiveTolerance);
+    const double dJ = report.objectiveTolerance;
+
+    // Free coordinates and their steps.
+    std::vector<std::size_t> free;
+    std::vector<double> step(n, 0.0);
+    report.parameters.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ParameterIdentifiability& p = report.parameters[i];
+        p.name = specs[i].name;
+        p.relative = specs[i].relative;
+        p.value = specs[i].lower + z[i] * (specs[i].upper - specs[i].lower);
+        const double room = std::min(z[i], 1.0 - z[i]);
+        if (room < options.step / 10) {
+            p.atBound = true;
+            p.note = "at bound";
+            continue;
+        }
+        step[i] = std::min(options.step, room);
+        free.push_back(i);
+    }
+    const std::size_t m = free.size();
+    auto eval = [&](std::vector<double> x) {
+        ++report.evaluations;
+        return objective(x);
+    };
+    Eigen::MatrixXd H =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    for (std::size_t a = 0; a < m; ++a) {
+        const std::size_t i = free[a];
+        std::vector<double> zp = z, zm = z;
+        zp[i] += step[i];
+        zm[i] -= step[i];
+        H(a, a) = (eval(zp) - 2 * value + eval(zm)) / (step[i] * step[i]);
+        for (std::size_t b = 0; b < a; ++b) {
+            const std::size_t j = free[b];
+            std::vector<double> pp = z, pm = z, mp = z, mm = z;
+            pp[i] += step[i], pp[j] += step[j];
+            pm[i] += step[i], pm[j] -= step[j];
+            mp[i] -= step[i], mp[j] += step[j];
+            mm[i] -= step[i], mm[j] -= step[j];
+            H(a, b) = H(b, a) =
+                (eval(pp) - eval(pm) - eval(mp) + eval(mm)) / (4 * step[i] * step[j]);
+        }
+    }
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(H.rows(), H.cols());
+    if (m > 0) {
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
+        const double floor = 2 * dJ;
+        Eigen::VectorXd lambda = eig.eigenvalues().cwiseMax(floor);
+        report.conditionNumber = lambda.maxCoeff() / lambda.minCoeff();
+        S = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
+            eig.eigenvectors().transpose();
+    }
+    for (std::size_t a = 0; a < m; ++a) {
+        const std::size_t i = free[a];
+        ParameterIdentifiability& p = report.parameters[i];
+        const double range = specs[i].upper - specs[i].lower;
+        const double dz = std::min(1.0, std::sqrt(2 * dJ * S(a, a)));
+        p.uncertainty = dz * range;
+        p.relativeUncertainty = p.value != 0 ? p.uncertainty / std::abs(p.value) : INFINITY;
+        p.curvature = H(a, a);
+        const double vif = H(a, a) * S(a, a);
+        p.multipleCorrelation = vif > 1 ? std::sqrt(1 - 1 / vif) : 0.0;
+        for (std::size_t b = 0; b < m; ++b) {
+            if (b == a) continue;
+            const double c = S(a, b) / std::sqrt(S(a, a) * S(b, b));
+            if (std::abs(c) > std::abs(p.maxCorrelation)) {
+                p.maxCorrelation = c;
+                p.mostCorrelatedWith = specs[free[b]].name;
+            }
+        }
+        if (specs[i].relative ? p.relativeUncertainty > options.maxRelativeUncertainty
+                              : p.uncertainty > options.maxAbsoluteUncertainty) {
+            p.identifiable = false;
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "not identifiable: J rises by less than %.3g over +/-%.3g (%.3g %%)", dJ,
+                          p.uncertainty, 100 * p.relativeUncertainty);
+            p.note =
+                buf + (p.mostCorrelatedWith.empty() ? std::string()
+                                                    : "; trades off with " + p.mostCorrelatedWith);
+        }
+    }
+    // At-bound parameters are held by their constraint; their verdict stays "identifiable".
+    return report;
+}
+
+}  // namespace exotendon

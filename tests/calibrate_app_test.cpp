@@ -1,0 +1,85 @@
+// `exotendon calibrate` on the default cycle and on subject01's stride (issue 7): the run ends
+// with a feasible activation and a reported moment RMS error, and the fitted model file loads
+// and sweeps. Runs the real program (EXOTENDON_APP) with a modest evaluation budget.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "exotendon/calibrate/Calibration.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/Table.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+
+namespace exotendon {
+namespace {
+
+void checkOutput(const test::TempDir& dir, const std::string& inputArgs) {
+    const std::string out = dir / "cal";
+    const test::AppRun run = test::runApp(
+        "calibrate " + inputArgs + " --max-evaluations 300 --no-plots --out " + test::quote(out));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("moment RMS error"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("[iter "), std::string::npos) << run.output;  // progress lines
+
+    const nlohmann::json j = nlohmann::json::parse(test::readText(out + "/calibration.json"));
+    EXPECT_TRUE(j.at("activation_feasible").get<bool>());
+    const double rms = j.at("moment_rms_percent_of_peak").get<double>();
+    std::printf("%s: moment RMS %.3g %% of peak, %d evaluations\n", inputArgs.c_str(), rms,
+                j.at("evaluations").get<int>());
+    EXPECT_GT(rms, 0.0);
+    EXPECT_LT(rms, j.at("start").at("moment_rms_percent_of_peak").get<double>());
+    EXPECT_LE(j.at("evaluations").get<int>(), 300);
+    EXPECT_EQ(j.at("parameters").size(), 3u);
+    EXPECT_TRUE(j.at("identifiability").at("parameters").size() > 2);
+
+    const ModelParams fitted = loadModelFile(out + "/model.json");
+    EXPECT_NEAR(fitted.muscle.optimalFascicleLength + fitted.muscle.tendonSlackLength,
+                fitted.geometry.mtuRestLength, 1e-9);
+    const Table fit = readTable(out + "/activation_pattern.csv");
+    for (double a : fit.column("activation")) {
+        EXPECT_GE(a, 0.0);
+        EXPECT_LE(a, 1.0);
+    }
+
+    const test::AppRun sweep =
+        test::runApp("sweep " + inputArgs + " --no-plots --stiffness 0,0.5 --model " +
+                     test::quote(out + "/model.json") + " --out " + test::quote(dir / "sweep"));
+    EXPECT_EQ(sweep.exitCode, 0) << sweep.output;
+    EXPECT_NE(sweep.output.find("sweet spot"), std::string::npos) << sweep.output;
+}
+
+TEST(CalibrateApp, DefaultCycle) {
+    const test::TempDir dir("exotendon-calibrate-default");
+    checkOutput(dir, "");
+}
+
+TEST(CalibrateApp, Subject01Stride) {
+    const test::TempDir dir("exotendon-calibrate-s01");
+    const std::string s = test::sharedRaw(test::kSubject01);
+    checkOutput(dir, "--kinematics " + test::quote(s + "subject01_walk_IK.mot") + " --moments " +
+                         test::quote(s + "subject01_walk_ID.sto") +
+                         " --heel-strikes 0.6182,1.8522 --resample 1000");
+}
+
+TEST(CalibrateApp, FasciclesNeedTheirColumnAndUnits) {
+    const test::TempDir dir("exotendon-calibrate-bad");
+    const test::AppRun run =
+        test::runApp("calibrate --fascicle x.csv --no-plots --out " + test::quote(dir / "cal"));
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+}
+
+// The ultrasound example: normalised fibre lengths (≈ 0.9); read as metres it is refused.
+TEST(CalibrateFascicleFile, NormalisedUltrasoundFile) {
+    const std::string f =
+        test::sharedRaw("luis-exo-calibration/DataDigitalized/ultrasoundFiles.mot");
+    const FascicleSeries s = loadFascicleSeries(f, "soleus", true);
+    EXPECT_EQ(s.time.size(), s.value.size());
+    EXPECT_GT(s.time.size(), 100u);
+    EXPECT_NEAR(s.value.front(), 0.8847457627, 1e-9);
+    EXPECT_THROW(loadFascicleSeries(f, "soleus", false), InputError);
+    EXPECT_THROW(loadFascicleSeries(f, "nope", true), InputError);
+}
+
+}  // namespace
+}  // namespace exotendon
