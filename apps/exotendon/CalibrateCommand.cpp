@@ -8,6 +8,7 @@
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/report/Plot.h"
@@ -38,8 +39,8 @@ std::string paramLine(const std::vector<CalibrationParameter>& ps) {
     for (const CalibrationParameter& p : ps) {
         if (!p.fitted) continue;
         s += " " + p.name + " = " +
-             (p.unit == "N/m" ? fmt("%.1f N/mm", p.value / 1000)
-                              : fmt("%.5g", p.value) + (p.unit == "m" ? " m" : ""));
+             (p.unit == "N/m" ? formatValue("%.1f N/mm", p.value / 1000)
+                              : formatValue("%.5g", p.value) + (p.unit == "m" ? " m" : ""));
     }
     return s;
 }
@@ -72,7 +73,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
               << (co.fitRestLength ? " and L_MTU0" : " (L_MTU0 held)")
               << (co.fascicle.empty() ? ", moment only" : ", moment and fascicle lengths")
               << "; budget " << co.maxEvaluations << " evaluations"
-              << (co.timeBudget > 0 ? fmt(", %g s", co.timeBudget) : std::string()) << "\n"
+              << (co.timeBudget > 0 ? formatValue(", %g s", co.timeBudget) : std::string()) << "\n"
               << std::flush;
     auto last = std::chrono::steady_clock::now() - std::chrono::seconds(10);
     auto progress = [&](const CalibrationProgress& p) {
@@ -80,11 +81,11 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
         if (now - last < std::chrono::milliseconds(500)) return;
         last = now;
         std::cerr << "[iter " << p.iteration << ", " << p.evaluations << " evals, "
-                  << fmt("%.1f s", p.seconds)
+                  << formatValue("%.1f s", p.seconds)
                   << (p.start ? ", restart " + std::to_string(p.start) : std::string())
-                  << "] J = " << fmt("%.4g", p.objective)
-                  << ", best J = " << fmt("%.4g", p.best.objective) << " (moment RMS "
-                  << fmt("%.2f", 100 * p.best.momentRmsRelative)
+                  << "] J = " << formatValue("%.4g", p.objective)
+                  << ", best J = " << formatValue("%.4g", p.best.objective) << " (moment RMS "
+                  << formatValue("%.2f", 100 * p.best.momentRmsRelative)
                   << " % of peak):" << paramLine(p.bestParameters) << "\n";
     };
     const CalibrationResult result =

@@ -54,8 +54,6 @@ struct InputOptions {
 
 /// "warning: …" lines on stderr.
 void printWarnings(const Warnings& warnings);
-/// printf-style formatting of one number.
-std::string fmt(const char* format, double value);
 
 /// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency
 /// is reported on stderr and is not an error (the numerical outputs stand). Returns true if made.

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "Commands.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/forward/ForwardOutput.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/io/CsvFile.h"
@@ -80,7 +81,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
         source.kind = ActivationSource::Kind::Inverse;
         source.inverseKFraction = parseNumberList(fo.activationFromK, "--activation-from-k").at(0);
         if (source.inverseKFraction < 0) throw InputError("--activation-from-k must be >= 0");
-        activationText = "inverse replay at k = " + fmt("%g", source.inverseKFraction) + " K_SEE";
+        activationText =
+            "inverse replay at k = " + formatValue("%g", source.inverseKFraction) + " K_SEE";
     }
     const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
     std::cout << "forward (" << fo.mode << "): " << loaded.strides.size() << " stride(s) x "
@@ -91,8 +93,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (elapsed > 1.0)  // progress only for runs that take more than a second
-            std::cerr << "[" << done << "/" << total << ", " << fmt("%.1f", elapsed) << " s] "
-                      << line << "\n";
+            std::cerr << "[" << done << "/" << total << ", " << formatValue("%.1f", elapsed)
+                      << " s] " << line << "\n";
     };
     ForwardResult result =
         runForward(model, params, loaded.strides, grid, source, options, fo.speed, progress);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "Commands.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -25,12 +26,13 @@ Command addInfoCommand(CLI::App& app, const Context& context) {
                           << "input: " << loaded.description << "\n";
                 auto range = [](const std::vector<double>& v, double scale, const char* f) {
                     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-                    return fmt(f, *lo * scale) + " .. " + fmt(f, *hi * scale);
+                    return formatValue(f, *lo * scale) + " .. " + formatValue(f, *hi * scale);
                 };
                 for (const Stride& s : loaded.strides) {
                     const Geometry g = calcGeometry(model, s.angle);
-                    std::cout << "stride " << s.index << ": " << fmt("%.4f", s.duration()) << " s, "
-                              << s.size() << " samples" << (s.periodic ? " (periodic)" : "") << "\n"
+                    std::cout << "stride " << s.index << ": " << formatValue("%.4f", s.duration())
+                              << " s, " << s.size() << " samples"
+                              << (s.periodic ? " (periodic)" : "") << "\n"
                               << "  ankle angle      " << range(s.angle, 180 / M_PI, "%.2f")
                               << " deg\n"
                               << "  PF moment        " << range(s.pfMoment, 1, "%.1f") << " N m\n"

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "Commands.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/gait/HeelStrikes.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/gait/Trial.h"
@@ -10,12 +11,6 @@
 #include "exotendon/io/Table.h"
 
 namespace exotendon::app {
-
-std::string fmt(const char* format, double value) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, value);
-    return buf;
-}
 
 void printWarnings(const Warnings& warnings) {
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -92,7 +87,7 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                     throw InputError(grf, 0, column,
                                      "found " + std::to_string(out.heelStrikes.size()) +
                                          " heel strike(s) (vertical force rising through " +
-                                         fmt("%g", grfThreshold) +
+                                         formatValue("%g", grfThreshold) +
                                          " N); a stride needs two. Check --side, --grf-column or "
                                          "--grf-threshold, or use --heel-strikes");
             } else {

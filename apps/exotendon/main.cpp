@@ -16,11 +16,10 @@ int main(int argc, char** argv) {
     context.command = "exotendon";
     for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
 
-    const std::vector<app::Command> commands = {app::addInfoCommand(app, context),
-                                                app::addSweepCommand(app, context),
-                                                app::addPlotCommand(app, context),
-                                                app::addForwardCommand(app, context),
-                                                app::addCalibrateCommand(app, context)};
+    const std::vector<app::Command> commands = {
+        app::addInfoCommand(app, context), app::addSweepCommand(app, context),
+        app::addPlotCommand(app, context), app::addForwardCommand(app, context),
+        app::addCalibrateCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

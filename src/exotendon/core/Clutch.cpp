@@ -4,16 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "exotendon/core/Format.h"
+
 namespace exotendon {
 
 namespace {
 constexpr double kDegree = M_PI / 180.0;
 
-std::string formatDegrees(double rad) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f deg", rad / kDegree);
-    return buf;
-}
+std::string formatDegrees(double rad) { return formatValue("%.2f deg", rad / kDegree); }
 
 // Prominence of the minimum of θ at i (a peak of −θ): walk each way until θ drops strictly below
 // θ_i (or the signal ends / the walk has gone once around the cycle), keeping the highest −θ

@@ -77,4 +77,21 @@ SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>&
     return s;
 }
 
+StiffnessSummary summarizeStiffnessGrid(
+    const std::vector<double>& kFractions,
+    const std::vector<std::vector<StrideSummary>>& perStiffness) {
+    if (kFractions.empty() || perStiffness.size() != kFractions.size())
+        throw std::invalid_argument("summarizeStiffnessGrid: grid and summaries differ");
+    StiffnessSummary out;
+    std::vector<double> meanCost;
+    for (const std::vector<StrideSummary>& atK : perStiffness) {
+        out.statistics.push_back(summarizeStrides(atK));
+        meanCost.push_back(out.statistics.back().mean.wTotal);
+    }
+    for (const SummaryStatistics& st : out.statistics)
+        out.normalized.push_back(normalizeTo(st.mean, out.statistics.front().mean));
+    out.sweetSpot = findSweetSpot(kFractions, meanCost, meanCost.front());
+    return out;
+}
+
 }  // namespace exotendon

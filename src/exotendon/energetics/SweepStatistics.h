@@ -46,4 +46,19 @@ struct SweetSpot {
 SweetSpot findSweetSpot(const std::vector<double>& kFraction, const std::vector<double>& cost,
                         double costNoExo);
 
+/// Everything a stiffness grid yields over strides: per stiffness the statistics over strides and
+/// the means normalised to K_EXO = 0 (the first grid point), and the sweet spot of the mean total
+/// cost.
+struct StiffnessSummary {
+    std::vector<SummaryStatistics> statistics;  ///< per stiffness
+    std::vector<StrideSummary> normalized;      ///< per stiffness, mean / mean at K_EXO = 0
+    SweetSpot sweetSpot;
+};
+
+/// Summary of `perStiffness[j]` (every stride's summary at stiffness `kFractions[j]`; the grid
+/// increasing and starting at 0).
+StiffnessSummary summarizeStiffnessGrid(
+    const std::vector<double>& kFractions,
+    const std::vector<std::vector<StrideSummary>>& perStiffness);
+
 }  // namespace exotendon

@@ -4,16 +4,9 @@
 #include <cstdio>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 
 namespace exotendon {
-
-namespace {
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-}  // namespace
 
 std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>& crossing) {
     static const char* names[3] = {"activation capacity a*f_L", "demand above f_V lower range",
@@ -118,11 +111,11 @@ std::vector<std::string> ForwardModel::handleWitnessEvents(double t, double* y,
         const ClutchTransition tr =
             applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
         if (tr == ClutchTransition::Engaged)
-            log.push_back("clutch engaged (theta " + fmt("%.2f", s.angle * 180 / M_PI) +
-                          " deg, L_EXO0 " + fmt("%.5f", clutch_.slackLength) + " m)");
+            log.push_back("clutch engaged (theta " + formatValue("%.2f", s.angle * 180 / M_PI) +
+                          " deg, L_EXO0 " + formatValue("%.5f", clutch_.slackLength) + " m)");
         else if (tr == ClutchTransition::Released)
-            log.push_back("clutch released (theta " + fmt("%.2f", s.angle * 180 / M_PI) +
-                          " deg, F_EXO before " + fmt("%.1f", s.exoForce) + " N)");
+            log.push_back("clutch released (theta " + formatValue("%.2f", s.angle * 180 / M_PI) +
+                          " deg, F_EXO before " + formatValue("%.1f", s.exoForce) + " N)");
     }
     const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
     if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -17,12 +18,6 @@ namespace exotendon {
 
 namespace {
 constexpr double kDeg = M_PI / 180;
-
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
 
 const std::vector<std::string>& keyFields() {
     static const std::vector<std::string> names = {
@@ -233,23 +228,25 @@ std::string describeForward(const ForwardResult& r, const ModelParams& params) {
     for (const ForwardStrideResult& fs : r.strides)
         for (const ForwardCondition& c : fs.conditions) {
             const IntegratorStats& s = c.run.stats;
-            o << "stride " << fs.stride.index << ", k = " << fmt("%.3f", c.kFraction) << " ("
-              << c.run.strides.size() << " in a row): " << s.steps << " steps, " << s.rhsEvaluations
-              << " RHS, " << s.jacobianEvaluations << " Jacobians, " << s.errorTestFailures
-              << " error-test failures";
+            o << "stride " << fs.stride.index << ", k = " << formatValue("%.3f", c.kFraction)
+              << " (" << c.run.strides.size() << " in a row): " << s.steps << " steps, "
+              << s.rhsEvaluations << " RHS, " << s.jacobianEvaluations << " Jacobians, "
+              << s.errorTestFailures << " error-test failures";
             if (free) {
                 double dev = 0;
                 for (double d : c.run.maxAngleDeviation) dev = std::max(dev, d);
-                o << "; max angle deviation from the data " << fmt("%.3f", dev / kDeg) << " deg";
+                o << "; max angle deviation from the data " << formatValue("%.3f", dev / kDeg)
+                  << " deg";
             }
             o << "\n";
             for (const IntegratorEvent& e : c.run.events)
-                o << "    " << fmt("%9.5f", e.time) << " s  " << e.what << "\n";
+                o << "    " << formatValue("%9.5f", e.time) << " s  " << e.what << "\n";
         }
     const SweetSpot& ss = r.sweetSpot;
-    o << "lowest total metabolic cost at k = " << fmt("%.3f", ss.refinedKFraction) << " K_SEE ("
-      << fmt("%.1f", ss.refinedKFraction * params.muscle.tendonStiffness / 1000) << " N/mm), "
-      << fmt("%.1f", 100 * ss.refinedCostRelative) << " % of no exo\n";
+    o << "lowest total metabolic cost at k = " << formatValue("%.3f", ss.refinedKFraction)
+      << " K_SEE ("
+      << formatValue("%.1f", ss.refinedKFraction * params.muscle.tendonStiffness / 1000)
+      << " N/mm), " << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo\n";
     return o.str();
 }
 

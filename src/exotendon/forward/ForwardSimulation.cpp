@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/core/Muscle.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/model/AnkleModel.h"
@@ -107,14 +108,6 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
     return run;
 }
 
-namespace {
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-}  // namespace
-
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,
                          const ActivationSource& source, const ForwardOptions& options,
@@ -181,7 +174,7 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             ++done;
             if (progress)
                 progress(done, total,
-                         label + ", k = " + fmt("%.3f", kFrac) + ": " +
+                         label + ", k = " + formatValue("%.3f", kFrac) + ": " +
                              std::to_string(c.run.stats.steps) + " steps, " +
                              std::to_string(c.run.events.size()) + " events");
             fs.conditions.push_back(std::move(c));
@@ -192,19 +185,15 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     double rSum = 0;
     for (const ForwardStrideResult& fs : result.strides) rSum += fs.meanMomentArm;
     result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
-    std::vector<double> meanCost(nk);
-    for (std::size_t j = 0; j < nk; ++j) {
-        std::vector<StrideSummary> atK;
-        for (const ForwardStrideResult& fs : result.strides)
-            atK.insert(atK.end(), fs.conditions[j].summaries.begin(),
-                       fs.conditions[j].summaries.end());
-        result.statistics.push_back(summarizeStrides(atK));
-        meanCost[j] = result.statistics.back().mean.wTotal;
-    }
+    std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
-        result.normalized.push_back(
-            normalizeTo(result.statistics[j].mean, result.statistics[0].mean));
-    result.sweetSpot = findSweetSpot(result.kFractions, meanCost, meanCost[0]);
+        for (const ForwardStrideResult& fs : result.strides)
+            perStiffness[j].insert(perStiffness[j].end(), fs.conditions[j].summaries.begin(),
+                                   fs.conditions[j].summaries.end());
+    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness);
+    result.statistics = std::move(summary.statistics);
+    result.normalized = std::move(summary.normalized);
+    result.sweetSpot = summary.sweetSpot;
     return result;
 }
 

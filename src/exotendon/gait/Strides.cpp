@@ -6,16 +6,12 @@
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
 
 namespace {
-std::string fixed(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
 
 void warnIfSparse(const Stride& s, Warnings& warnings) {
     if (s.size() < 1000)
@@ -30,8 +26,9 @@ void checkStrideSize(const std::string& source, const std::string& what, double 
                      std::size_t samples) {
     if (!(duration >= kMinStrideDuration))
         throw InputError(source, 0, "",
-                         what + " lasts " + fixed(duration, 4) +
-                             " s; a stride must last at least " + fixed(kMinStrideDuration, 1) +
+                         what + " lasts " + formatValue("%.4f", duration) +
+                             " s; a stride must last at least " +
+                             formatValue("%.1f", kMinStrideDuration) +
                              " s (check the heel strikes and the time unit, seconds)");
     if (samples < kMinStrideSamples)
         throw InputError(source, 0, "",
@@ -51,9 +48,10 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
     std::vector<double> hs;
     for (double t : heelStrikes) {
         if (t < trial.time.front() || t > trial.time.back())
-            warnings.push_back("heel strike at " + fixed(t, 4) + " s lies outside the trial (" +
-                               fixed(trial.time.front(), 4) + "-" + fixed(trial.time.back(), 4) +
-                               " s); skipped");
+            warnings.push_back("heel strike at " + formatValue("%.4f", t) +
+                               " s lies outside the trial (" +
+                               formatValue("%.4f", trial.time.front()) + "-" +
+                               formatValue("%.4f", trial.time.back()) + " s); skipped");
         else
             hs.push_back(t);
     }
@@ -75,7 +73,8 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
         s.index = static_cast<int>(k) + 1;
         s.periodic = false;
         const std::string what = "stride " + std::to_string(s.index) + " (heel strikes " +
-                                 fixed(hs[k], 4) + "-" + fixed(hs[k + 1], 4) + " s)";
+                                 formatValue("%.4f", hs[k]) + "-" + formatValue("%.4f", hs[k + 1]) +
+                                 " s)";
         std::size_t own = 0;  // the trial's samples inside the stride
         for (double t : trial.time) own += t >= hs[k] - 1e-12 && t <= hs[k + 1] + 1e-12;
         checkStrideSize(trial.source, what, hs[k + 1] - hs[k], own);
@@ -98,8 +97,8 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
             }
         }
         s.period = s.time.back() - s.time.front();
-        s.source =
-            trial.source + ", heel strikes " + fixed(hs[k], 4) + "-" + fixed(hs[k + 1], 4) + " s";
+        s.source = trial.source + ", heel strikes " + formatValue("%.4f", hs[k]) + "-" +
+                   formatValue("%.4f", hs[k + 1]) + " s";
         warnIfSparse(s, warnings);
         strides.push_back(std::move(s));
     }
@@ -125,7 +124,7 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
         period = time.back() - time.front();
         time.pop_back(), angle.pop_back(), pfMoment.pop_back();
         warnings.push_back(source + ": the last sample repeats the first; dropped (period " +
-                           fixed(period, 6) + " s)");
+                           formatValue("%.6f", period) + " s)");
     } else {
         period = (time.back() - time.front()) * static_cast<double>(n) / static_cast<double>(n - 1);
     }
@@ -134,8 +133,9 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
         if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt + 1e-9)
             throw InputError(source, 0, "time",
                              "a periodic stride needs a uniform time grid (step at sample " +
-                                 std::to_string(i + 1) + " is " + fixed(time[i] - time[i - 1], 6) +
-                                 " s, expected " + fixed(dt, 6) + " s); resample it first");
+                                 std::to_string(i + 1) + " is " +
+                                 formatValue("%.6f", time[i] - time[i - 1]) + " s, expected " +
+                                 formatValue("%.6f", dt) + " s); resample it first");
     s.time = std::move(time), s.angle = std::move(angle), s.pfMoment = std::move(pfMoment);
     s.period = period;
     checkStrideSize(source, "the periodic stride", s.period, s.size());

@@ -58,17 +58,13 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     double rSum = 0;
     for (const StrideSweep& ss : result.strides) rSum += ss.meanMomentArm;
     result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
-    std::vector<double> meanCost(nk);
-    for (std::size_t j = 0; j < nk; ++j) {
-        std::vector<StrideSummary> atK;
-        for (const StrideSweep& ss : result.strides) atK.push_back(ss.summaries[j]);
-        result.statistics.push_back(summarizeStrides(atK));
-        meanCost[j] = result.statistics.back().mean.wTotal;
-    }
+    std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
-        result.normalized.push_back(
-            normalizeTo(result.statistics[j].mean, result.statistics[0].mean));
-    result.sweetSpot = findSweetSpot(result.kFractions, meanCost, meanCost[0]);
+        for (const StrideSweep& ss : result.strides) perStiffness[j].push_back(ss.summaries[j]);
+    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness);
+    result.statistics = std::move(summary.statistics);
+    result.normalized = std::move(summary.normalized);
+    result.sweetSpot = summary.sweetSpot;
     if (result.sweetSpot.atGridEdge && nk > 1)
         result.warnings.push_back(
             "the minimum total metabolic cost lies at the edge of the stiffness grid (k_frac = " +

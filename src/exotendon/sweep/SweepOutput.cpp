@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -35,12 +36,6 @@ const std::vector<std::string>& keyFields() {
                                                    "w_total_J",
                                                    "met_power_W"};
     return names;
-}
-
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
 }
 
 // A table of rows (k_frac or stride first, not time) written as CSV.
@@ -123,7 +118,7 @@ void checkFinite(const nlohmann::json& j, const std::string& where, const std::s
 }  // namespace
 
 std::string seriesStem(int strideIndex, double kFraction) {
-    return "stride" + std::to_string(strideIndex) + "_k" + fmt("%.3f", kFraction);
+    return "stride" + std::to_string(strideIndex) + "_k" + formatValue("%.3f", kFraction);
 }
 
 namespace {
@@ -282,27 +277,28 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     std::ostringstream o;
     for (const StrideSweep& s : r.strides) {
         const Stride& st = s.stride;
-        o << "stride " << st.index << " (" << fmt("%.3f", st.duration()) << " s, " << st.size()
-          << " samples): clutch ";
+        o << "stride " << st.index << " (" << formatValue("%.3f", st.duration()) << " s, "
+          << st.size() << " samples): clutch ";
         if (s.clutch.engageIndex < st.size())
-            o << "engages at " << fmt("%.1f", st.percent(s.clutch.engageIndex)) << " % ("
-              << fmt("%.3f", st.time[s.clutch.engageIndex]) << " s, "
-              << fmt("%.1f", st.angle[s.clutch.engageIndex] / kDeg) << " deg)";
+            o << "engages at " << formatValue("%.1f", st.percent(s.clutch.engageIndex)) << " % ("
+              << formatValue("%.3f", st.time[s.clutch.engageIndex]) << " s, "
+              << formatValue("%.1f", st.angle[s.clutch.engageIndex] / kDeg) << " deg)";
         else
             o << "never engages";
         if (s.clutch.disengageIndex < st.size())
-            o << ", disengages at " << fmt("%.1f", st.percent(s.clutch.disengageIndex)) << " % ("
-              << fmt("%.3f", st.time[s.clutch.disengageIndex]) << " s, "
-              << fmt("%.1f", st.angle[s.clutch.disengageIndex] / kDeg) << " deg)";
+            o << ", disengages at " << formatValue("%.1f", st.percent(s.clutch.disengageIndex))
+              << " % (" << formatValue("%.3f", st.time[s.clutch.disengageIndex]) << " s, "
+              << formatValue("%.1f", st.angle[s.clutch.disengageIndex] / kDeg) << " deg)";
         o << "; " << s.clutch.rejected.size() << " minima below the prominence threshold ignored\n";
     }
     const SweetSpot& ss = r.sweetSpot;
     const double kSee = params.muscle.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
-    o << "sweet spot: k = " << fmt("%.3f", ss.refinedKFraction) << " K_SEE ("
-      << fmt("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
-      << fmt("%.0f", ss.refinedKFraction * kSee * rr) << " N m/rad), total metabolic cost "
-      << fmt("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
-      << (ss.refined ? " (parabolic refinement; grid minimum " + fmt("%.3f", ss.kFraction) + ")"
+    o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
+      << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
+      << formatValue("%.0f", ss.refinedKFraction * kSee * rr) << " N m/rad), total metabolic cost "
+      << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
+      << (ss.refined
+              ? " (parabolic refinement; grid minimum " + formatValue("%.3f", ss.kFraction) + ")"
           : ss.atGridEdge ? " (at the grid edge)"
                           : "")
       << "\n";
@@ -312,15 +308,15 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
         if (m.nInfeasible > 0 || m.nPassiveExcess > 0) {
             if (!any) o << "deviations from moment invariance:\n";
             any = true;
-            o << "  k = " << fmt("%.3f", r.kFractions[j]) << ": ";
+            o << "  k = " << formatValue("%.3f", r.kFractions[j]) << ": ";
             if (m.nInfeasible > 0)
-                o << "infeasible " << fmt("%.0f", m.nInfeasible) << " samples ("
-                  << fmt("%.3f", m.infeasibleDuration) << " s, max deficit "
-                  << fmt("%.0f", m.maxForceDeficit) << " N) ";
+                o << "infeasible " << formatValue("%.0f", m.nInfeasible) << " samples ("
+                  << formatValue("%.3f", m.infeasibleDuration) << " s, max deficit "
+                  << formatValue("%.0f", m.maxForceDeficit) << " N) ";
             if (m.nPassiveExcess > 0)
-                o << "passive excess " << fmt("%.0f", m.nPassiveExcess) << " samples ("
-                  << fmt("%.3f", m.passiveExcessDuration) << " s, max "
-                  << fmt("%.0f", m.maxPassiveExcess) << " N)";
+                o << "passive excess " << formatValue("%.0f", m.nPassiveExcess) << " samples ("
+                  << formatValue("%.3f", m.passiveExcessDuration) << " s, max "
+                  << formatValue("%.0f", m.maxPassiveExcess) << " N)";
             o << "\n";
         }
     }
