@@ -109,11 +109,12 @@ TEST(AppSweep, DefaultStride) {
 TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {
     TempDir tmp("exotendon-sweep");
     const std::string d = sharedRaw(test::kSubject01);
-    const AppRun run = runApp(
-        "sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
-        quote(d + "subject01_walk_ID.sto") + " --grf " + quote(d + "subject01_walk_grf.mot") +
-        " --resample 1000 --scale-to-mass 72.6 --speed 1.13 --stiffness 0:0.25:1 --no-plots --out " +
-        quote(tmp / "out"));
+    const AppRun run = runApp("sweep --kinematics " + quote(d + "subject01_walk_IK.mot") +
+                              " --moments " + quote(d + "subject01_walk_ID.sto") + " --grf " +
+                              quote(d + "subject01_walk_grf.mot") +
+                              " --resample 1000 --scale-to-mass 72.6 --speed 1.13 --stiffness "
+                              "0:0.25:1 --no-plots --out " +
+                              quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 5);
     const auto& hs = j["inputs"]["heel_strikes_s"];
@@ -167,6 +168,13 @@ TEST(AppSweep, BadInputsGiveClearErrorsAndNoOutput) {
         EXPECT_EQ(run.exitCode, c.code) << c.args << "\n" << run.output;
         EXPECT_NE(run.output.find(c.fragment), std::string::npos) << c.args << "\n" << run.output;
         EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << c.args;
+    }
+}
+
+TEST(AppSweep, CommandLineSyntaxErrorsExitWithTwo) {
+    for (const std::string args : {"sweep --resample abc", "sweep --no-such-option", "nonsense"}) {
+        const AppRun run = runApp(args);
+        EXPECT_EQ(run.exitCode, 2) << args << "\n" << run.output;
     }
 }
 

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // --help and --version exit 0; every command-line error is bad input (2), as documented.
+        return app.exit(e) == 0 ? 0 : 2;
     }
     try {
         for (const app::Command& c : commands)
