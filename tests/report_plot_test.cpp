@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -325,13 +326,23 @@ TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
     EXPECT_TRUE(leftovers(out).empty());
 }
 
-TEST(ReportPlot, PythonWithoutMatplotlibLeavesTheNumbersIntact) {
-    const std::string pyenv = "/root/.pyenv/shims/python3";
-    if (!fs::exists(pyenv)) GTEST_SKIP() << pyenv << " does not exist";
-    const std::string probe = quote(pyenv) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) GTEST_SKIP() << pyenv << " has matplotlib";
+// A python3 without matplotlib: Debian's interpreter with its site packages switched off (-S),
+// behind a wrapper script in `dir`. Skips the test if that interpreter can still import it.
+std::string pythonWithoutMatplotlib(const TempDir& dir) {
+    const std::string path = dir / "python3";
+    {
+        std::ofstream script(path);
+        script << "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n";
+    }
+    fs::permissions(path, fs::perms::owner_all);
+    const std::string probe = quote(path) + " -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) ADD_FAILURE() << path << " still imports matplotlib";
+    return path;
+}
 
+TEST(ReportPlot, PythonWithoutMatplotlibLeavesTheNumbersIntact) {
     TempDir tmp("exotendon_report_plot_nompl");
+    const std::string pyenv = pythonWithoutMatplotlib(tmp);
     const fs::path out = tmp.path() / "sweep";
     ScopedEnv env("EXOTENDON_PYTHON", pyenv);
     runSweep("", out);
@@ -348,11 +359,8 @@ TEST(ReportPlot, PythonWithoutMatplotlibLeavesTheNumbersIntact) {
 }
 
 TEST(ReportPlot, ScriptReportsMissingMatplotlibOnStderrWithExitCode3) {
-    const std::string pyenv = "/root/.pyenv/shims/python3";
-    if (!fs::exists(pyenv)) GTEST_SKIP() << pyenv << " does not exist";
-    const std::string probe = quote(pyenv) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) GTEST_SKIP() << pyenv << " has matplotlib";
     TempDir tmp("exotendon_report_plot_stderr");
+    const std::string pyenv = pythonWithoutMatplotlib(tmp);
     const std::string log = tmp / "stderr.txt";
     const std::string command = quote(pyenv) + " " + quote(plotScript()) + " " +
                                 quote(tmp.path().string()) + " 2>" + quote(log);
