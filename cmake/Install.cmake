@@ -37,6 +37,7 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/models/" DESTINATION "${EXOTENDON_INSTA
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/" DESTINATION "${EXOTENDON_INSTALL_DATADIR}/data")
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/plot_common.py"
         DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")
 
 install(EXPORT exotendonTargets NAMESPACE exotendon:: FILE exotendonTargets.cmake

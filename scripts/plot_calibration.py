@@ -23,13 +23,15 @@ import os
 import shutil
 import sys
 
+import plot_common
+from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
+
 PROG = "exotendon calibrate (figures)"
 STEMS = ("moment_fit", "fascicle_strain")
 
 
 def fail(message, code):
-    sys.stderr.write(f"{PROG}: {message}\n")
-    sys.exit(code)
+    plot_common.fail(PROG, message, code)
 
 
 def read_fit(path):
@@ -128,31 +130,13 @@ def make_all(outdir, plt):
 
 
 def main(argv):
-    options, args = [], []
-    rest = argv[1:]
-    while rest:
-        arg = rest.pop(0)
-        if arg == "--":
-            args += rest
-            break
-        (options if arg.startswith("-") and arg != "-" else args).append(arg)
-    unknown = [o for o in options if o != "--quiet-missing-deps"]
-    if unknown or len(args) != 1:
-        fail("usage: plot_calibration.py [--quiet-missing-deps] [--] OUTDIR", 2)
+    outdir, quiet_deps = parse_command_line(PROG, "plot_calibration.py", argv)
+    imported = import_matplotlib(PROG, quiet_deps)
+    if imported is None:
+        return MISSING_MATPLOTLIB_EXIT
+    plt = imported[1]
     try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        import numpy  # noqa: F401 (matplotlib needs it; checked here for the exit code)
-    except Exception:
-        if "--quiet-missing-deps" not in options:
-            sys.stderr.write(f"{PROG}: matplotlib is not available for {sys.executable} "
-                             "(install python3-matplotlib)\n")
-        return 3
-    matplotlib.rcParams["svg.hashsalt"] = "exotendon"
-    matplotlib.rcParams["svg.fonttype"] = "none"
-    try:
-        make_all(os.path.abspath(args[0]), plt)
+        make_all(os.path.abspath(outdir), plt)
     except OSError as e:
         fail(str(e), 1)
     return 0

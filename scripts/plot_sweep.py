@@ -34,6 +34,9 @@ import re
 import shutil
 import sys
 
+import plot_common
+from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
+
 PROG = "exotendon plot"
 FIGURE_STEMS = ("moments", "peak_forces", "fascicle_strain", "powers", "positive_work",
                 "activation_cost")
@@ -48,8 +51,7 @@ class NotASweep(Exception):
 
 
 def fail(message, code):
-    sys.stderr.write(f"{PROG}: {message}\n")
-    sys.exit(code)
+    plot_common.fail(PROG, message, code)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -855,33 +857,15 @@ def make_all(outdir):
 
 
 def main(argv):
-    options, args = [], []
-    rest = argv[1:]
-    while rest:
-        arg = rest.pop(0)
-        if arg == "--":
-            args += rest
-            break
-        (options if arg.startswith("-") and arg != "-" else args).append(arg)
-    unknown = [o for o in options if o != "--quiet-missing-deps"]
-    if unknown or len(args) != 1:
-        fail("usage: plot_sweep.py [--quiet-missing-deps] [--] OUTDIR"
-             + (f" (unknown option {unknown[0]})" if unknown else ""), 2)
-    quiet_deps = "--quiet-missing-deps" in options
+    outdir, quiet_deps = parse_command_line(PROG, "plot_sweep.py", argv)
     global matplotlib, plt, np
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        import numpy as np
-    except Exception:  # ImportError, or a broken installation
-        if not quiet_deps:
-            sys.stderr.write(f"{PROG}: matplotlib is not available for {sys.executable} "
-                             "(install python3-matplotlib)\n")
-        return 3
+    imported = import_matplotlib(PROG, quiet_deps)
+    if imported is None:
+        return MISSING_MATPLOTLIB_EXIT
+    matplotlib, plt, np = imported
     setup_matplotlib()
     try:
-        make_all(os.path.abspath(args[0]))
+        make_all(os.path.abspath(outdir))
     except NotASweep as e:
         fail(str(e), 2)
     except OSError as e:
