@@ -89,7 +89,7 @@ TEST(Energetics, StatisticsAndNormalisation) {
     base.wTotal = 20;
     const StrideSummary rel = normalizeTo(st.mean, base);
     EXPECT_DOUBLE_EQ(rel.wTotal, 0.6);
-    EXPECT_DOUBLE_EQ(rel.kFraction, 0.3);  // stiffness columns are kept
+    EXPECT_DOUBLE_EQ(rel.kFraction, 0.3);    // stiffness columns are kept
     EXPECT_DOUBLE_EQ(rel.nInfeasible, 1.0);  // 0/0 → 1
     StrideSummary withExo = st.mean;
     withExo.wComp = 4, withExo.peakExoForce = 300;
