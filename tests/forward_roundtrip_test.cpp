@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/gait/Strides.h"
@@ -92,6 +93,27 @@ Stride subject01Resampled() {
     return cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
 }
 
+// K_EXO = 0: force and fascicle length within 1e-3 (of peak force, of L_CE0) everywhere.
+void expectNoExoRoundTrip(const Stride& stride) {
+    const RoundTrip rt = roundTrip(stride, 0.0);
+    EXPECT_EQ(rt.infeasible, 0u);
+    EXPECT_GT(rt.compared, 700u);
+    EXPECT_LE(rt.maxForceError, 1e-3);
+    EXPECT_LE(rt.maxLengthError, 1e-3);
+}
+
+// With the clutch: within 1e-3 away from the exo-slack instant (±3 samples), 1e-2 everywhere.
+void expectClutchRoundTrip(const Stride& stride, std::initializer_list<double> kFractions) {
+    for (double k : kFractions) {
+        const RoundTrip rt = roundTrip(stride, k);
+        ASSERT_EQ(rt.infeasible, 0u) << "k " << k;
+        EXPECT_LE(rt.maxForceErrorAway, 1e-3) << "k " << k;
+        EXPECT_LE(rt.maxLengthErrorAway, 1e-3) << "k " << k;
+        EXPECT_LE(rt.maxForceError, 1e-2) << "k " << k;
+        EXPECT_LE(rt.maxLengthError, 1e-2) << "k " << k;
+    }
+}
+
 // Tolerances (issue 4): ≤ 1e-3 at K_EXO = 0; with the clutch ≤ 1e-3 away from the exo-slack
 // instant and ≤ 1e-2 everywhere. STACK.md measured 2e-4 (K = 0) and 4e-4–6e-4 away / 6.6e-3
 // near the slack instant on a prototype: the error is the inverse's difference operator smearing
@@ -100,42 +122,16 @@ Stride subject01Resampled() {
 // reproduce its force; on the default stride it is infeasible in push-off from k = 0.3 on (the
 // difference operator's smear near the exo-slack instant demands shortening beyond a = 1), so
 // the default stride is tested at 0.1 and 0.2 and subject01 at 0.3 and 0.8.
-TEST(ForwardRoundTrip, DefaultStrideNoExo) {
-    const RoundTrip rt = roundTrip(defaultStride(), 0.0);
-    EXPECT_EQ(rt.infeasible, 0u);
-    EXPECT_GT(rt.compared, 700u);
-    EXPECT_LE(rt.maxForceError, 1e-3);
-    EXPECT_LE(rt.maxLengthError, 1e-3);
-}
+TEST(ForwardRoundTrip, DefaultStrideNoExo) { expectNoExoRoundTrip(defaultStride()); }
 
 TEST(ForwardRoundTrip, DefaultStrideWithClutch) {
-    for (double k : {0.1, 0.2}) {
-        const RoundTrip rt = roundTrip(defaultStride(), k);
-        ASSERT_EQ(rt.infeasible, 0u) << "k " << k;
-        EXPECT_LE(rt.maxForceErrorAway, 1e-3) << "k " << k;
-        EXPECT_LE(rt.maxLengthErrorAway, 1e-3) << "k " << k;
-        EXPECT_LE(rt.maxForceError, 1e-2) << "k " << k;
-        EXPECT_LE(rt.maxLengthError, 1e-2) << "k " << k;
-    }
+    expectClutchRoundTrip(defaultStride(), {0.1, 0.2});
 }
 
-TEST(ForwardRoundTrip, Subject01ResampledNoExo) {
-    const RoundTrip rt = roundTrip(subject01Resampled(), 0.0);
-    EXPECT_EQ(rt.infeasible, 0u);
-    EXPECT_GT(rt.compared, 700u);
-    EXPECT_LE(rt.maxForceError, 1e-3);
-    EXPECT_LE(rt.maxLengthError, 1e-3);
-}
+TEST(ForwardRoundTrip, Subject01ResampledNoExo) { expectNoExoRoundTrip(subject01Resampled()); }
 
 TEST(ForwardRoundTrip, Subject01ResampledWithClutch) {
-    for (double k : {0.3, 0.8}) {
-        const RoundTrip rt = roundTrip(subject01Resampled(), k);
-        ASSERT_EQ(rt.infeasible, 0u) << "k " << k;
-        EXPECT_LE(rt.maxForceErrorAway, 1e-3) << "k " << k;
-        EXPECT_LE(rt.maxLengthErrorAway, 1e-3) << "k " << k;
-        EXPECT_LE(rt.maxForceError, 1e-2) << "k " << k;
-        EXPECT_LE(rt.maxLengthError, 1e-2) << "k " << k;
-    }
+    expectClutchRoundTrip(subject01Resampled(), {0.3, 0.8});
 }
 
 }  // namespace

@@ -8,9 +8,13 @@
 #include <string>
 
 #include "exotendon/io/CsvFile.h"
+#include "support/ReaderChecks.h"
 
 namespace exotendon {
 namespace {
+
+using test::contains;
+using test::sameBits;
 
 namespace fs = std::filesystem;
 
@@ -25,27 +29,6 @@ fs::path freshDir() {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
-}
-
-bool sameBits(double a, double b) {
-    std::uint64_t x = 0, y = 0;
-    std::memcpy(&x, &a, sizeof x);
-    std::memcpy(&y, &b, sizeof y);
-    return x == y;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-InputError csvError(const std::string& path) {
-    try {
-        readCsv(path);
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError for " << path;
-    return InputError("none");
 }
 
 TEST(IoCsv, CommentsQuotedLabelsAndValues) {
@@ -71,31 +54,18 @@ TEST(IoCsv, RealGaitCycleFile) {
     EXPECT_EQ(t.column("RightBeltSpeed_Std").back(), 0.00458125090321842);
 }
 
-struct BadCase {
-    const char* file;
-    std::size_t line;
-    const char* column;
-    const char* fragment;
-};
-
 TEST(IoCsv, MalformedFilesGiveLineAndReason) {
-    const BadCase cases[] = {
-        {"ragged.csv", 3, "", "row has 2 values, expected 3"},
-        {"non_numeric.csv", 3, "b", "'abc' is not a number"},
-        {"inf.csv", 3, "a", "'inf' is not finite"},
-        {"duplicate_time.csv", 4, "time", "duplicate time 1 on line 4 after 1 on line 3"},
-        {"comment_only.csv", 0, "", "no label line"},
-        {"empty.sto", 0, "", "file is empty"},
-        {"missing.csv", 0, "", "cannot open file for reading"},
-    };
-    for (const BadCase& c : cases) {
-        SCOPED_TRACE(c.file);
-        const InputError e = csvError(data(c.file));
-        EXPECT_EQ(e.file(), data(c.file));
-        EXPECT_EQ(e.line(), c.line);
-        EXPECT_EQ(e.column(), c.column);
-        EXPECT_TRUE(contains(e.what(), c.fragment)) << e.what();
-    }
+    test::expectBadFiles(
+        [](const std::string& p) { return readCsv(p); }, data,
+        {
+            {"ragged.csv", 3, "", "row has 2 values, expected 3"},
+            {"non_numeric.csv", 3, "b", "'abc' is not a number"},
+            {"inf.csv", 3, "a", "'inf' is not finite"},
+            {"duplicate_time.csv", 4, "time", "duplicate time 1 on line 4 after 1 on line 3"},
+            {"comment_only.csv", 0, "", "no label line"},
+            {"empty.sto", 0, "", "file is empty"},
+            {"missing.csv", 0, "", "cannot open file for reading"},
+        });
 }
 
 TEST(IoCsv, WriteReadRoundTripIsBitwise) {

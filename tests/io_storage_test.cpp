@@ -11,9 +11,13 @@
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
+#include "support/ReaderChecks.h"
 
 namespace exotendon {
 namespace {
+
+using test::contains;
+using test::sameBits;
 
 namespace fs = std::filesystem;
 
@@ -33,26 +37,8 @@ fs::path freshDir() {
     return dir;
 }
 
-bool sameBits(double a, double b) {
-    std::uint64_t x = 0, y = 0;
-    std::memcpy(&x, &a, sizeof x);
-    std::memcpy(&y, &b, sizeof y);
-    return x == y;
-}
-
-/// Runs readStorage(path) and returns the InputError it must throw.
 InputError storageError(const std::string& path) {
-    try {
-        readStorage(path);
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError for " << path;
-    return InputError("none");
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
+    return test::readerError([](const std::string& p) { return readStorage(p); }, path);
 }
 
 TEST(IoStorage, RajagopalCoordinates) {
@@ -224,36 +210,23 @@ TEST(IoStorage, MissingColumnListsTheColumns) {
     }
 }
 
-struct BadCase {
-    const char* file;
-    std::size_t line;
-    const char* column;
-    const char* fragment;
-};
-
 TEST(IoStorage, MalformedFilesGiveLineAndReason) {
-    const BadCase cases[] = {
-        {"no_endheader.sto", 6, "", "no 'endheader' line"},
-        {"no_labels.sto", 4, "", "no column label line"},
-        {"ragged.sto", 6, "", "row has 2 values, expected 3"},
-        {"non_numeric.sto", 7, "b", "'4x' is not a number"},
-        {"nan.sto", 6, "a", "'nan' is not finite"},
-        {"overflow.sto", 6, "a", "'1e999' is not finite"},
-        {"decreasing.sto", 7, "time", "time decreases: 0.25 on line 7 after 0.5 on line 6"},
-        {"duplicate_time.sto", 7, "time", "duplicate time 0.5 on line 7 after 0.5 on line 6"},
-        {"empty.sto", 0, "", "file is empty"},
-        {"does_not_exist.sto", 0, "", "cannot open file for reading"},
-        {"one_row.sto", 5, "", "found 1 data row(s), at least 2"},
-        {"duplicate_label.sto", 4, "a", "duplicate column label 'a' (columns 2 and 4)"},
-    };
-    for (const BadCase& c : cases) {
-        SCOPED_TRACE(c.file);
-        const InputError e = storageError(data(c.file));
-        EXPECT_EQ(e.file(), data(c.file));
-        EXPECT_EQ(e.line(), c.line);
-        EXPECT_EQ(e.column(), c.column);
-        EXPECT_TRUE(contains(e.what(), c.fragment)) << e.what();
-    }
+    test::expectBadFiles(
+        [](const std::string& p) { return readStorage(p); }, data,
+        {
+            {"no_endheader.sto", 6, "", "no 'endheader' line"},
+            {"no_labels.sto", 4, "", "no column label line"},
+            {"ragged.sto", 6, "", "row has 2 values, expected 3"},
+            {"non_numeric.sto", 7, "b", "'4x' is not a number"},
+            {"nan.sto", 6, "a", "'nan' is not finite"},
+            {"overflow.sto", 6, "a", "'1e999' is not finite"},
+            {"decreasing.sto", 7, "time", "time decreases: 0.25 on line 7 after 0.5 on line 6"},
+            {"duplicate_time.sto", 7, "time", "duplicate time 0.5 on line 7 after 0.5 on line 6"},
+            {"empty.sto", 0, "", "file is empty"},
+            {"does_not_exist.sto", 0, "", "cannot open file for reading"},
+            {"one_row.sto", 5, "", "found 1 data row(s), at least 2"},
+            {"duplicate_label.sto", 4, "a", "duplicate column label 'a' (columns 2 and 4)"},
+        });
     EXPECT_TRUE(contains(storageError(data("")).what(), "is a folder"));
 }
 
