@@ -67,7 +67,7 @@ TEST(CalibrateRecovery, RecoversTendonStiffnessAndFascicleFraction) {
     ModelParams start = s.truth;
     const double rho = s.truth.muscle.optimalFascicleLength / s.truth.geometry.mtuRestLength;
     start = applyMorphology(s.truth, 1.25 * s.truth.muscle.tendonStiffness, 0.85 * rho,
-                            s.truth.geometry.mtuRestLength);
+                            s.truth.geometry.mtuRestLength, 1.0);
     CalibrationOptions o;
     o.maxEvaluations = 1500;
     std::size_t reports = 0;
@@ -89,7 +89,7 @@ TEST(CalibrateRecovery, RecoversTendonStiffnessAndFascicleFraction) {
 TEST(CalibrateIdentifiability, FlagsTendonStiffnessWithMomentAloneAndFlexiblePattern) {
     const Synthetic& s = synthetic();
     const ModelParams start = applyMorphology(s.truth, 1.25 * s.truth.muscle.tendonStiffness, 0.108,
-                                              s.truth.geometry.mtuRestLength);
+                                              s.truth.geometry.mtuRestLength, 1.0);
     CalibrationOptions o;
     o.maxEvaluations = 1500;
     o.nodeCount = 16;

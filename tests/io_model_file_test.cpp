@@ -255,15 +255,23 @@ TEST(IoModelFile, FormatAndCurveSet) {
     EXPECT_EQ(parameterError(j).key(), "name");
 }
 
-TEST(IoModelFile, GeometryRelationsAndTheTieRule) {
+TEST(IoModelFile, GeometryRelationsAndTheTendonSlackLengthBound) {
+    // §2: L_SEE0 is free of L_MTU0 − L_CE0 within L_MTU0 − L_SEE0 ∈ [0.5, 1.5]·L_CE0, i.e.
+    // L_SEE0 ∈ [0.366 − 1.5·0.039528, 0.366 − 0.5·0.039528] = [0.306708, 0.346236] m.
     json j = baselineJson();
-    j["muscle"]["tendon_slack_length_m"] = 0.3265;
+    j["muscle"]["tendon_slack_length_m"] = 0.3265;  // differs from L_MTU0 − L_CE0: allowed
+    EXPECT_EQ(parseModelJson(j.dump(), "ok.json").muscle.tendonSlackLength, 0.3265);
+    j["muscle"]["tendon_slack_length_m"] = 0.306709;  // just inside the lower bound
+    EXPECT_NO_THROW(parseModelJson(j.dump(), "ok.json"));
+    j["muscle"]["tendon_slack_length_m"] = 0.346235;  // just inside the upper bound
+    EXPECT_NO_THROW(parseModelJson(j.dump(), "ok.json"));
+    j["muscle"]["tendon_slack_length_m"] = 0.3067;  // unloaded fascicle 1.5002 L_CE0
     ModelParameterError e = parameterError(j);
     EXPECT_EQ(e.key(), "muscle.tendon_slack_length_m");
-    EXPECT_TRUE(contains(e.what(), "expected 0.326472")) << e.what();
-
-    j["muscle"]["tendon_slack_length_m"] = 0.326472 + 0.9e-6;  // within the 1e-6 m tolerance
-    EXPECT_NO_THROW(parseModelJson(j.dump(), "ok.json"));
+    EXPECT_TRUE(contains(e.what(), "outside [0.5, 1.5] L_CE0")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "[0.306708, 0.346236] m")) << e.what();
+    j["muscle"]["tendon_slack_length_m"] = 0.34624;  // unloaded fascicle 0.4999 L_CE0
+    EXPECT_EQ(parameterError(j).key(), "muscle.tendon_slack_length_m");
 
     j = baselineJson();
     j["geometry"]["insertion_posterior_m"] = 0.366;

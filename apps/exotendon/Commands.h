@@ -8,6 +8,7 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ModelParams.h"
+#include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 
 namespace exotendon::app {
@@ -51,6 +52,11 @@ struct InputOptions {
     /// The strides to analyse, resampled and scaled as the options say.
     Loaded loadStrides(const ModelParams& params, const Context& context) const;
 };
+
+/// Registers `--passive-excess deviate|compensate` (§6.4) on a subcommand, stored in `policy`.
+void addPassiveExcessOption(CLI::App& app, std::string& policy);
+/// The policy named by the option's value.
+PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy);
 
 /// "warning: …" lines on stderr.
 void printWarnings(const Warnings& warnings);

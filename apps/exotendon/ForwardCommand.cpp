@@ -31,6 +31,7 @@ struct ForwardCliOptions {
     double prominenceDeg = 1.0;
     double speed = 0;
     std::string out = "results-forward";
+    std::string passiveExcess = "deviate";
 };
 
 // A neural signal from a file with `time` and an `activation` or `excitation` column.
@@ -64,6 +65,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
     options.clutch.prominenceThreshold = fo.prominenceDeg * M_PI / 180;
     options.strideCount = fo.strides;
+    options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
     ActivationSource source;
     std::string activationText;
@@ -162,6 +164,7 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
         ->check(CLI::NonNegativeNumber);
     cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
         ->check(CLI::PositiveNumber);
+    addPassiveExcessOption(*cli, fo->passiveExcess);
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     return {cli, [fo, &context] { return runForwardCommand(*fo, context); }};

@@ -16,6 +16,20 @@ void printWarnings(const Warnings& warnings) {
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
 }
 
+void addPassiveExcessOption(CLI::App& app, std::string& policy) {
+    app.add_option("--passive-excess", policy,
+                   "where passive muscle force exceeds the demand: deviate (reported, not costed) "
+                   "or compensate (the dorsiflexors cancel it, costed in W_comp)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"deviate", "compensate"}));
+}
+
+PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy) {
+    if (policy == "deviate") return PassiveExcessPolicy::Deviate;
+    if (policy == "compensate") return PassiveExcessPolicy::Compensate;
+    throw InputError("--passive-excess must be deviate or compensate (got '" + policy + "')");
+}
+
 void InputOptions::addTo(CLI::App& app) {
     app.add_option("--model", model, "model file (JSON); default: models/baseline.json");
     app.add_option("--stride", stride,

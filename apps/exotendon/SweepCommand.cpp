@@ -22,6 +22,7 @@ struct SweepCliOptions {
     double speed = 0;
     std::string out = "results";
     bool noPlots = false;
+    std::string passiveExcess = "deviate";
 };
 
 int runSweepCommand(const SweepCliOptions& so, const Context& context) {
@@ -34,6 +35,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     options.clutch.engage = parseClutchEvent(so.engage, "--engage");
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
     options.speed = so.speed;
+    options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
               << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
@@ -82,6 +84,7 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         ->check(CLI::PositiveNumber);
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
+    addPassiveExcessOption(*cli, so->passiveExcess);
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
 }

@@ -50,6 +50,7 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
+#include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
 
@@ -88,6 +89,7 @@
 #include "exotendon/forward/StrideSignals.h"
 
 // energetics/: per-stride work and metabolic cost, statistics, sweet spot
+#include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 

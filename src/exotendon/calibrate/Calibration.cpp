@@ -18,14 +18,16 @@
 namespace exotendon {
 
 ModelParams applyMorphology(const ModelParams& start, double tendonStiffness,
-                            double fascicleFraction, double restLength) {
+                            double fascicleFraction, double restLength,
+                            double unloadedFascicleFraction) {
     ModelParams p = start;
     const double vmaxRatio =
         start.muscle.maxShorteningVelocity / start.muscle.optimalFascicleLength;
     p.geometry.mtuRestLength = restLength;
     p.muscle.tendonStiffness = tendonStiffness;
     p.muscle.optimalFascicleLength = fascicleFraction * restLength;
-    p.muscle.tendonSlackLength = restLength - p.muscle.optimalFascicleLength;
+    p.muscle.tendonSlackLength =
+        restLength - unloadedFascicleFraction * p.muscle.optimalFascicleLength;
     p.muscle.maxShorteningVelocity = vmaxRatio * p.muscle.optimalFascicleLength;
     return p;
 }
@@ -71,6 +73,48 @@ struct PathEntry {
 PathEntry makePath(const ModelParams& params) {
     const AnkleModel model(params);
     return {std::make_shared<const PathTable>(model), model.getFootInertiaAboutAnkle()};
+}
+
+// The inverse replay of `stride` at K_EXO = 0 with the geometry of `path` (tabulated: cheap
+// enough for every objective evaluation).
+StrideSeries replayNoExo(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
+                         const ClutchTiming& clutch) {
+    std::vector<double> length(stride.size()), arm(stride.size());
+    for (std::size_t i = 0; i < stride.size(); ++i) {
+        const PathTable::Value v = path.path->calcPath(stride.angle[i]);
+        length[i] = v.length, arm[i] = v.momentArm;
+    }
+    return InverseReplay(muscle, stride, std::move(length), std::move(arm), clutch).run(0.0);
+}
+
+// Index of the last sample of stance (BaselineConditions.h).
+std::size_t stanceEndIndex(const std::vector<double>& demand, double loadedFraction) {
+    const double peak = *std::max_element(demand.begin(), demand.end());
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < demand.size(); ++i)
+        if (demand[i] >= loadedFraction * peak) end = i;
+    return end;
+}
+
+// Σ_i (s₁ᵢ² + s₂ᵢ² + s₃ᵢ²) of P_b (Calibration.h) over one stride's K_EXO = 0 replay.
+double baselinePenaltySum(const MuscleParams& m, const StrideSeries& s, std::size_t stanceEnd,
+                          double margin) {
+    const double l0 = m.optimalFascicleLength;
+    double sum = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const double strain = s.fascicleLength[i] / l0;
+        const double s1 = i <= stanceEnd ? std::max(0.0, strain - (1 - margin)) : 0.0;
+        const double s2 =
+            std::max(0.0, strain - 1 -
+                              m.curves.flWidth * std::sqrt(s.mtuForce[i] / m.maxIsometricForce) +
+                              margin);
+        const double capacity = m.maxIsometricForce * s.forceLength[i] * std::max(s.forceVelocity[i], 0.0);
+        const double s3 =
+            std::max(0.0, s.mtuForce[i] - s.passiveForce[i] - (1 - margin) * capacity) /
+            m.maxIsometricForce;
+        sum += s1 * s1 + s2 * s2 + s3 * s3;
+    }
+    return sum;
 }
 
 ForwardOptions prescribed(ForwardOptions f) {
@@ -131,6 +175,7 @@ struct StrideData {
     std::vector<double> demand;    // max(0, m_PF)
     std::vector<double> fascicle;  // measured, NaN where none
     std::vector<char> loaded;
+    std::size_t stanceEnd = 0;  // last sample of stance (BaselineConditions.h)
 };
 
 // The calibration problem in scaled coordinates z ∈ [0, 1]^n: morphological parameters first
@@ -146,12 +191,16 @@ class Problem {
                       start.geometry.insertionPosterior * start.geometry.insertionPosterior);
         const double restMax = std::min(b.restLengthMax, knee - 1e-6);
         const double rho = start.muscle.optimalFascicleLength / start.geometry.mtuRestLength;
+        const double unloaded = (start.geometry.mtuRestLength - start.muscle.tendonSlackLength) /
+                                start.muscle.optimalFascicleLength;
         morph_ = {
             {"K_SEE", "N/m", start.muscle.tendonStiffness, start.muscle.tendonStiffness,
              b.tendonStiffnessMin, b.tendonStiffnessMax, true},
             {"L_CE0/L_MTU0", "-", rho, rho, b.fascicleFractionMin, b.fascicleFractionMax, true},
             {"L_MTU0", "m", start.geometry.mtuRestLength, start.geometry.mtuRestLength,
-             b.restLengthMin, restMax, options.fitRestLength}};
+             b.restLengthMin, restMax, options.fitRestLength},
+            {"(L_MTU0-L_SEE0)/L_CE0", "-", unloaded, unloaded, b.unloadedFascicleMin,
+             b.unloadedFascicleMax, options.fitTendonSlackLength}};
         for (CalibrationParameter& p : morph_) {
             if (!(p.lower < p.upper))
                 throw InputError("calibration bounds of " + p.name + " are empty");
@@ -178,8 +227,10 @@ class Problem {
             data_.push_back(std::move(d));
         }
         if (!(peak_ > 0)) throw InputError("the strides have no plantarflexion moment to fit");
-        for (StrideData& d : data_)
+        for (StrideData& d : data_) {
             for (double m : d.demand) d.loaded.push_back(m >= options.loadedFraction * peak_);
+            d.stanceEnd = stanceEndIndex(d.demand, options.loadedFraction);
+        }
         if (fascicle && withFascicle < 4)
             throw InputError(fascicle->source, 0, fascicle->column,
                              "the fascicle series (t = " + std::to_string(fascicle->time.front()) +
@@ -220,7 +271,7 @@ class Problem {
     }
     ModelParams modelAt(const std::vector<double>& z) const {
         const std::vector<CalibrationParameter> p = parametersAt(z);
-        return applyMorphology(start_, p[0].value, p[1].value, p[2].value);
+        return applyMorphology(start_, p[0].value, p[1].value, p[2].value, p[3].value);
     }
     ActivationPattern patternAt(const std::vector<double>& z) const {
         std::vector<double> v(z.begin() + static_cast<std::ptrdiff_t>(morphCount()), z.end());
@@ -253,11 +304,15 @@ class Problem {
         const ModelParams params = modelAt(z);
         const ActivationPattern pattern = patternAt(z);
         CalibrationTerms t;
-        double sumM = 0, sumL = 0, sumAsc = 0, sumIso = 0;
+        double sumM = 0, sumL = 0, sumAsc = 0, sumIso = 0, sumBase = 0;
         std::size_t n = 0, nLoaded = 0;
         try {
             const PathEntry& path = pathFor(params);
             for (const StrideData& d : data_) {
+                if (options_.weights.baseline > 0)
+                    sumBase += baselinePenaltySum(
+                        params.muscle, replayNoExo(params.muscle, path, d.stride, d.clutch),
+                        d.stanceEnd, options_.baselineMargin);
                 const StrideSeries s =
                     runStride(params.muscle, path, d.stride, d.clutch, pattern, forward_);
                 const MuscleParams& m = params.muscle;
@@ -298,6 +353,14 @@ class Problem {
             fascicleSamples_ ? std::sqrt(sumL / static_cast<double>(fascicleSamples_)) : 0.0;
         t.ascendingPenalty = nLoaded ? sumAsc / static_cast<double>(nLoaded) : 0.0;
         t.isometricPenalty = nLoaded ? sumIso / static_cast<double>(nLoaded) : 0.0;
+        t.baselinePenalty = sumBase / static_cast<double>(n);
+        double prior = 0;
+        for (std::size_t j = 0; j < fittedIndex_.size(); ++j) {
+            const CalibrationParameter& q = morph_[fittedIndex_[j]];
+            const double d = z[j] - (q.start - q.lower) / (q.upper - q.lower);
+            prior += d * d;
+        }
+        t.priorPenalty = fittedIndex_.empty() ? 0.0 : prior / static_cast<double>(fittedIndex_.size());
         const std::vector<double>& a = pattern.values();
         const std::size_t N = a.size();
         double rs = 0;
@@ -313,7 +376,8 @@ class Problem {
         t.objective = t.momentRmsRelative * t.momentRmsRelative +
                       w.fascicle * t.fascicleRms * t.fascicleRms +
                       w.ascendingLimb * t.ascendingPenalty + w.isometric * t.isometricPenalty +
-                      w.smoothness * t.smoothness;
+                      w.smoothness * t.smoothness + w.baseline * t.baselinePenalty +
+                      w.prior * t.priorPenalty;
         if (!std::isfinite(t.objective)) {
             t.failed = true;
             t.objective = kFailedObjective;
@@ -497,6 +561,22 @@ StrideFit simulateCalibrationStride(const ModelParams& params, const Stride& str
     return makeFit(stride, s, params.muscle);
 }
 
+std::vector<BaselineConditions> checkBaselineConditions(const ModelParams& params,
+                                                        const std::vector<Stride>& strides,
+                                                        double loadedFraction) {
+    const AnkleModel model(params);
+    std::vector<BaselineConditions> out;
+    for (const Stride& stride : strides) {
+        Geometry g = calcGeometry(model, stride.angle);
+        const ClutchTiming neverEngaged{};  // K_EXO = 0: the clutch plays no part
+        const InverseReplay replay(params.muscle, stride, std::move(g.length),
+                                   std::move(g.momentArm), neverEngaged);
+        out.push_back(calcBaselineConditions(replay.run(0.0), params.muscle.optimalFascicleLength,
+                                             loadedFraction));
+    }
+    return out;
+}
+
 CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>& strides,
                             const FascicleSeries* fascicle, const CalibrationOptions& options,
                             const CalibrationProgressFn& progress) {
@@ -533,6 +613,8 @@ CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>&
     result.terms = problem.evaluate(best, &result.fits);
     if (result.terms.failed)
         throw NumericalError("the forward simulation fails at the calibrated parameters");
+    result.startConditions = checkBaselineConditions(start, strides, options.loadedFraction);
+    result.conditions = checkBaselineConditions(result.fitted, strides, options.loadedFraction);
     if (options.analyzeIdentifiability) {
         const auto t0 = Clock::now();
         result.identifiability = analyzeIdentifiability(

@@ -10,15 +10,18 @@
 ///   ρ = L_CE0/L_MTU0 [-]           bounds 0.06–0.20;
 ///   L_MTU0 [m] (only if fitRestLength; fixed by default) bounds 0.30 m to the largest rest
 ///                                  length whose origin lies on the shank, sqrt(L_SHANK² + d²);
+///   u = (L_MTU0 − L_SEE0)/L_CE0 [-] (unless fitTendonSlackLength is off) bounds 0.5–1.5 (§2: the
+///                                  unloaded fascicle length at θ = 0, in L_CE0; M_bio has 1);
 ///   N activation nodes a_k ∈ [0, 1] (calibrate/ActivationPattern.h), hard bounds.
-/// Tied: L_CE0 = ρ·L_MTU0, L_SEE0 = L_MTU0 − L_CE0 (SPEC §2), V_max = (V_max/L_CE0)_start·L_CE0
+/// Tied: L_CE0 = ρ·L_MTU0, L_SEE0 = L_MTU0 − u·L_CE0, V_max = (V_max/L_CE0)_start·L_CE0
 /// (the ratio of the start model is kept). Everything else comes from the start model. When
 /// L_MTU0 changes, the skeleton (origin height) and its PathTable are rebuilt (cached per value).
 ///
 /// Objective (every stride simulated with its own clutch timing at K_EXO = 0, activation input,
 /// initial L_CE from the data's force at heel strike: L_CE = L_MTU − L_SEE0 − max(0,
 /// m_PF)/(r·K_SEE)):
-///   J = e_M² + w_L·e_L² + w_asc·P_asc + w_iso·P_iso + w_s·R_s          (all dimensionless)
+///   J = e_M² + w_L·e_L² + w_asc·P_asc + w_iso·P_iso + w_s·R_s + w_b·P_b + w_p·P_p
+///                                                                       (all dimensionless)
 ///   e_M = RMS_i(r·F_SEE − max(0, m_PF)) / max_i max(0, m_PF)          moment error / peak
 ///   e_L = RMS over samples with fascicle data of (L_CE − L_meas)/L_CE0,start   (lengths in m)
 ///         or of (L_CE/L_CE0 − ℓ_meas)                                  (normalised data)
@@ -26,6 +29,18 @@
 ///           0.1 by default: f_L ≥ 0.98 up to 1.1·L_CE0, so only the descending limb proper costs)
 ///   P_iso = mean over loaded samples of (V_CE/V_max)²                  (near-isometric stance)
 ///   R_s = mean_k (a_{k−1} − 2a_k + a_{k+1})²                           (node smoothness)
+///   P_b = mean_i (s₁ᵢ² + s₂ᵢ² + s₃ᵢ²)      the baseline conditions of §9 (BaselineConditions.h)
+///         on the inverse replay at K_EXO = 0 of the candidate model (every stride, every
+///         sample i; x⁺ = max(0, x), L_CE the replay's fascicle length, F its force, F_PE, f_L,
+///         f_V, margin μ_b):
+///         s₁ = (L_CE/L_CE0 − (1 − μ_b))⁺ in stance                          (ascending limb)
+///         s₂ = ((L_CE − L_CE0)/L_CE0 − w·√(F/F_max) + μ_b)⁺  (F_PE(L_CE) ≤ F: no passive excess)
+///         s₃ = (F − F_PE − (1 − μ_b)·F_max·f_L·max(f_V, 0))⁺/F_max        (no force deficit)
+///         The margin makes the strict conditions hold at the optimum of a penalised J.
+///   P_p = mean over the fitted morphological parameters of (z − z_start)², z scaled to [0, 1]
+///         between the bounds: a weak prior towards the start model (M_bio) that decides what
+///         the data leave undetermined (with the moment alone, K_SEE, ρ and u trade off), so
+///         the fit changes M_bio only as far as the data and the conditions ask.
 /// "Loaded" samples: max(0, m_PF) ≥ loadedFraction·peak (stance while the plantarflexors carry
 /// load). The squares make J smooth at a perfect fit (the RMS itself has a kink there), so the
 /// gradient and the curvature (Identifiability.h) are well defined; its minimiser with the
@@ -50,6 +65,7 @@
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Stride.h"
+#include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/forward/ForwardSimulation.h"
 
 namespace exotendon {
@@ -59,6 +75,8 @@ inline constexpr double kFailedObjective = 1e3;
 
 /// Literature ranges of the fitted parameters (docs/calibration.md gives the sources).
 struct CalibrationBounds {
+    double unloadedFascicleMin = 0.5;  ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
+    double unloadedFascicleMax = 1.5;  ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
     double tendonStiffnessMin = 188e3;  ///< K_SEE [N/m] (188 N/mm)
     double tendonStiffnessMax = 805e3;  ///< K_SEE [N/m] (805 N/mm)
     double fascicleFractionMin = 0.06;  ///< L_CE0/L_MTU0 [-]
@@ -73,6 +91,8 @@ struct CalibrationWeights {
     double ascendingLimb = 1.0;  ///< w_asc
     double isometric = 0.0;      ///< w_iso (off by default: it biases a fit that data determine)
     double smoothness = 1e-4;    ///< w_s
+    double baseline = 1e3;       ///< w_b (the baseline conditions of §9)
+    double prior = 1e-3;         ///< w_p (towards the start model)
 };
 
 /// Measured fascicle lengths: L_CE [m] or L_CE/L_CE0 [-], on the trial's time base [s].
@@ -89,7 +109,9 @@ FascicleSeries loadFascicleSeries(const std::string& path, const std::string& co
                                   bool normalized);
 
 struct CalibrationOptions {
-    bool fitRestLength = false;  ///< also fit L_MTU0 (fixed by default)
+    bool fitRestLength = false;        ///< also fit L_MTU0 (fixed by default)
+    bool fitTendonSlackLength = true;  ///< fit L_SEE0 (through u = (L_MTU0 − L_SEE0)/L_CE0)
+    double baselineMargin = 0.01;      ///< μ_b of P_b [-]
     std::size_t nodeCount = 8;   ///< activation nodes
     CalibrationBounds bounds;
     CalibrationWeights weights;
@@ -130,6 +152,8 @@ struct CalibrationTerms {
     double ascendingPenalty = 0;   ///< P_asc
     double isometricPenalty = 0;   ///< P_iso
     double smoothness = 0;         ///< R_s
+    double baselinePenalty = 0;    ///< P_b
+    double priorPenalty = 0;       ///< P_p
     bool failed = false;           ///< a simulation failed
 };
 
@@ -172,6 +196,9 @@ struct CalibrationResult {
     CalibrationTerms startTerms, terms;
     std::vector<StrideFit> fits;  ///< per stride, at the fitted point
     IdentifiabilityReport identifiability;
+    /// §9's baseline conditions per stride at K_EXO = 0 (inverse replay, Simbody geometry), for
+    /// the start model and the fitted one
+    std::vector<BaselineConditions> startConditions, conditions;
     double peakMoment = 0;              ///< max of max(0, m_PF) over all strides [N·m]
     std::size_t evaluations = 0;        ///< of the optimisation
     std::size_t iterations = 0;         ///< gradients
@@ -191,9 +218,17 @@ CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>&
                             const FascicleSeries* fascicle, const CalibrationOptions& options,
                             const CalibrationProgressFn& progress = {});
 
-/// The model with the morphological parameters (K_SEE, ρ, L_MTU0) applied to `start`: L_CE0,
-/// L_SEE0 tied, V_max scaled with L_CE0 (ratio of `start` kept).
+/// The model with the morphological parameters (K_SEE [N/m], ρ = L_CE0/L_MTU0 [-], L_MTU0 [m],
+/// u = (L_MTU0 − L_SEE0)/L_CE0 [-]) applied to `start`: L_CE0 = ρ·L_MTU0,
+/// L_SEE0 = L_MTU0 − u·L_CE0, V_max scaled with L_CE0 (ratio of `start` kept).
 ModelParams applyMorphology(const ModelParams& start, double tendonStiffness,
-                            double fascicleFraction, double restLength);
+                            double fascicleFraction, double restLength,
+                            double unloadedFascicleFraction);
+
+/// §9's baseline conditions of `params` on each of `strides` at K_EXO = 0: the inverse replay
+/// with the Simbody geometry, as a sweep computes it.
+std::vector<BaselineConditions> checkBaselineConditions(const ModelParams& params,
+                                                        const std::vector<Stride>& strides,
+                                                        double loadedFraction = 0.05);
 
 }  // namespace exotendon

@@ -41,7 +41,7 @@ ContractionResult calcContraction(const MuscleParams& p, const ContractionOption
             eq.slope * mtuVelocity + (eq.fascicleLength - fascicleLength) / o.passiveTimeConstant;
     }
     r.forceVelocity = forceVelocity(p, r.fascicleVelocity);
-    r.activeForce = activation * p.maxIsometricForce * r.forceLength * r.forceVelocity;
+    r.activeForce = activeFiberForce(p, activation, r.forceLength, r.forceVelocity);
     return r;
 }
 

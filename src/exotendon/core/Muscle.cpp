@@ -62,6 +62,10 @@ double contractileForce(const MuscleParams& p, double activation, double fascicl
            parallelElasticForce(p, fascicleLength);
 }
 
+double activeFiberForce(const MuscleParams& p, double activation, double fl, double fv) {
+    return activation * p.maxIsometricForce * fl * std::max(fv, 0.0);
+}
+
 ActivationSolution solveActivation(const MuscleParams& p, double force, double passiveForce,
                                    double fl, double fv) {
     const double activeDemand = force - passiveForce;

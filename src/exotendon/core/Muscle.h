@@ -43,6 +43,10 @@ double tendonLengthAtForce(const MuscleParams& p, double force);
 double contractileForce(const MuscleParams& p, double activation, double fascicleLength,
                         double fascicleVelocity);
 
+/// CE active force produced [N]: a·F_max·f_L·max(f_V, 0) (§6.4: never negative; beyond
+/// −V_max the muscle produces nothing rather than a pull in the wrong direction).
+double activeFiberForce(const MuscleParams& p, double activation, double fl, double fv);
+
 /// Outcome of inverting F_MTU = a·F_max·f_L·f_V + F_PE for the activation (SPEC §6.4).
 struct ActivationSolution {
     double activation;  ///< a ∈ [0, 1] [-]

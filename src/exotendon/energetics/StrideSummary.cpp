@@ -41,6 +41,8 @@ const std::vector<std::pair<const char*, double StrideSummary::*>>& strideSummar
         {"passive_excess_duration_s", &S::passiveExcessDuration},
         {"max_force_deficit_N", &S::maxForceDeficit},
         {"max_passive_excess_N", &S::maxPassiveExcess},
+        {"max_passive_excess_moment_Nm", &S::maxPassiveExcessMoment},
+        {"int_passive_excess_moment_Nms", &S::intPassiveExcessMoment},
         {"stride_duration_s", &S::strideDuration},
     };
     return fields;
@@ -107,6 +109,8 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
     std::tie(r.nPassiveExcess, r.passiveExcessDuration) = countAndDuration(s, s.passiveExcess);
     r.maxForceDeficit = maxOf(s.forceDeficit);
     r.maxPassiveExcess = maxOf(s.passiveExcess);
+    r.maxPassiveExcessMoment = maxOf(s.passiveExcessMoment);
+    r.intPassiveExcessMoment = integrate(s.passiveExcessMoment);
     r.strideDuration = s.period;
     r.metPower = r.wTotal / s.period;
     r.metPowerPerKg = r.metPower / bodyMass;

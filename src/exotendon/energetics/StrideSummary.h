@@ -42,7 +42,9 @@ struct StrideSummary {
     double infeasibleDuration = 0;     ///< time with a force deficit [s]
     double passiveExcessDuration = 0;  ///< time with passive excess [s]
     double maxForceDeficit = 0;        ///< [N]
-    double maxPassiveExcess = 0;       ///< [N]
+    double maxPassiveExcess = 0;       ///< peak passive excess force [N]
+    double maxPassiveExcessMoment = 0; ///< peak passive excess moment r·(F_MTU − demand) [N·m]
+    double intPassiveExcessMoment = 0; ///< ∫ passive excess moment dt [N·m·s]
     double strideDuration = 0;         ///< [s]
 };
 
@@ -50,8 +52,10 @@ struct StrideSummary {
 /// output order: the columns the issue requires first, then the others.
 const std::vector<std::pair<const char*, double StrideSummary::*>>& strideSummaryFields();
 
-/// Summary of one stride at one stiffness. `compensationCost` is C [J/(N·m·s)]; pass 0 for the
-/// K_EXO = 0 condition (whose m_DF_mtu is 0). `speed` [m/s] ≤ 0 means unknown.
+/// Summary of one stride at one stiffness. `compensationCost` is C [J/(N·m·s)] of the stride
+/// (compensationCostOf its K_EXO = 0 summary; the W_met and ∫m_PF_mtu that C needs do not depend
+/// on C, so the K_EXO = 0 condition is summarised once with any C, then again with its own).
+/// `speed` [m/s] ≤ 0 means unknown.
 StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle, double kFraction,
                               double meanMomentArm, double compensationCost, double bodyMass,
                               double speed);

@@ -68,7 +68,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
         exoSpringForce(config_.exoStiffness, s.mtuLength, clutch_.slackLength, s.exoEngaged);
     s.exoMoment = s.exoForce * s.momentArm;
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
-                                            s.momentArm * s.passiveForce);
+                                            s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
     s.branch = branch_;
     return s;

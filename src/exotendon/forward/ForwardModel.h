@@ -44,6 +44,7 @@ struct ForwardModelConfig {
     double exoStiffness = 0;  ///< K_EXO [N/m]
     ClutchEventRule clutch;   ///< guard and timing of the clutch events
     double footInertia = 0;   ///< I_foot about the ankle [kg·m²] (free mode)
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8 (free mode)
 };
 
 /// Every quantity of the model at one instant (SI; signs as in StrideSeries).

@@ -15,19 +15,28 @@
 namespace exotendon {
 
 StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const MuscleParams& muscle,
-                              bool periodic, double period, double exoStiffness) {
+                              bool periodic, double period, double exoStiffness,
+                              PassiveExcessPolicy policy) {
     StrideSeries s;
     s.periodic = periodic;
     s.period = period;
     s.exoStiffness = exoStiffness;
     for (const ForwardSample& x : samples) {
+        const double demand = std::max(0.0, x.pfDemand - x.exoMoment);
+        const double demandForce = demand / x.momentArm;
+        const double excess = passiveExcessForce(x.tendonForce, x.passiveForce, demandForce);
+        const double deficit =
+            x.activation >= 1.0 ? std::max(0.0, demandForce - x.tendonForce) : 0.0;
         s.time.push_back(x.time);
         s.angle.push_back(x.angle);
         s.pfMomentTotal.push_back(x.pfDemand);
         s.dfMomentData.push_back(x.dfBaseline);
         s.exoMoment.push_back(x.exoMoment);
+        s.pfMomentDemand.push_back(demand);
         s.pfMomentMtu.push_back(x.momentArm * x.tendonForce);
-        s.dfMomentMtu.push_back(x.dfCompensation);
+        s.dfMomentMtu.push_back(std::max(0.0, x.exoMoment - x.pfDemand) +
+                                (policy == PassiveExcessPolicy::Compensate ? x.momentArm * excess
+                                                                           : 0.0));
         s.momentArm.push_back(x.momentArm);
         s.mtuLength.push_back(x.mtuLength);
         s.tendonLength.push_back(x.mtuLength - x.fascicleLength);
@@ -43,8 +52,9 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
         s.forceLength.push_back(x.forceLength);
         s.forceVelocity.push_back(x.forceVelocity);
         s.activation.push_back(x.activation);
-        s.passiveExcess.push_back(0.0);
-        s.forceDeficit.push_back(0.0);
+        s.passiveExcess.push_back(excess);
+        s.passiveExcessMoment.push_back(x.momentArm * excess);
+        s.forceDeficit.push_back(deficit);
         s.mtuPower.push_back(-x.tendonForce * x.mtuVelocity);
         s.fasciclePower.push_back(-x.tendonForce * x.fascicleVelocity);
         s.tendonPower.push_back(-x.tendonForce * (x.mtuVelocity - x.fascicleVelocity));
@@ -77,6 +87,7 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                             options.mode == ForwardMode::Free ? ClutchGuard::AngleDrop
                                                               : ClutchGuard::DataTurningPoints);
     config.footInertia = footInertia;
+    config.passiveExcess = options.passiveExcess;
     ForwardModel model(config, path, signals);
     CvodeIntegrator integrator(model, options.integrator);
     const double t0 = stride.time.front();
@@ -87,18 +98,20 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
     std::vector<ForwardSample> samples(stride.size());
     for (int k = 0; k < options.strideCount; ++k) {
         const double shift = k * stride.period;
-        double maxDev = 0, sumSq = 0;
+        double maxDev = 0, maxDevTime = stride.time.front() + shift, sumSq = 0;
         for (std::size_t i = 0; i < stride.size(); ++i) {
             const double t = stride.time[i] + shift;
             if (t > integrator.getTime()) integrator.advanceTo(t, y);
             samples[i] = model.calcSample(t, y.data());
             const double dev = samples[i].angle - stride.angle[i];
-            maxDev = std::max(maxDev, std::abs(dev));
+            if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
             sumSq += dev * dev;
         }
         run.strides.push_back(
-            makeStrideSeries(samples, muscle, stride.periodic, stride.period, exoStiffness));
+            makeStrideSeries(samples, muscle, stride.periodic, stride.period, exoStiffness,
+                             options.passiveExcess));
         run.maxAngleDeviation.push_back(maxDev);
+        run.maxAngleDeviationTime.push_back(maxDevTime);
         run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(stride.size())));
     }
     // A periodic run ends at the next heel strike (the first sample of the stride after).
@@ -115,6 +128,7 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     if (strides.empty()) throw InputError("no stride to simulate");
     ForwardResult result;
     result.mode = options.mode;
+    result.passiveExcess = options.passiveExcess;
     result.kFractions = normalizeStiffnessGrid(kFractions);
     result.tendonStiffness = params.muscle.tendonStiffness;
     const std::size_t nk = result.kFractions.size();
@@ -149,13 +163,14 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
         for (std::size_t j = 0; j < nk; ++j) {
             const double kFrac = result.kFractions[j];
             const double kExo = kFrac * params.muscle.tendonStiffness;
-            const StrideSeries inverse = replay.run(kExo);
+            const StrideSeries inverse = replay.run(kExo, options.passiveExcess);
             NeuralSignal neural = source.signal;
             if (source.kind != ActivationSource::Kind::Signal) {
                 const double kInv = source.kind == ActivationSource::Kind::InverseSameK
                                         ? kExo
                                         : source.inverseKFraction * params.muscle.tendonStiffness;
-                const StrideSeries drive = kInv == kExo ? inverse : replay.run(kInv);
+                const StrideSeries drive =
+                    kInv == kExo ? inverse : replay.run(kInv, options.passiveExcess);
                 neural = NeuralSignal(NeuralSignalKind::Activation, stride.time, drive.activation,
                                       stride.periodic, stride.period);
             }
@@ -165,11 +180,12 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             c.run = simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
                                     kExo, inverse.fascicleLength.front(), a0, options);
             for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
-                const double cost = j == 0 ? 0.0 : fs.compensationCost[s];
-                c.summaries.push_back(summarizeStride(c.run.strides[s], params.muscle, kFrac,
-                                                      fs.meanMomentArm, cost, params.body.mass,
-                                                      speed));
-                if (j == 0) fs.compensationCost.push_back(compensationCostOf(c.summaries.back()));
+                const auto summarize = [&](double cost) {
+                    return summarizeStride(c.run.strides[s], params.muscle, kFrac,
+                                           fs.meanMomentArm, cost, params.body.mass, speed);
+                };
+                if (j == 0) fs.compensationCost.push_back(compensationCostOf(summarize(0.0)));
+                c.summaries.push_back(summarize(fs.compensationCost[s]));
             }
             ++done;
             if (progress)

@@ -12,10 +12,14 @@
 /// always included: it gives the compensation cost C and the normalisation) and summarises each
 /// simulated stride with summarizeStride() (energetics/StrideSummary.h).
 ///
-/// In the forward StrideSeries: m_PF_mtu = r·F_SEE (the muscle's moment as simulated),
-/// m_DF_mtu = the compensation max(0, m_EXO − m_PF_total) of StrideSignals.h, m_PF_total and the
-/// baseline dorsiflexor moment are the data's; passive excess and force deficit are inverse-replay
-/// notions and are 0.
+/// In the forward StrideSeries: m_PF_mtu = r·F_SEE (the muscle's moment as simulated), the demand
+/// max(0, m_PF_total − m_EXO) with m_PF_total and the baseline dorsiflexor moment the data's, and
+/// the deviations of §6.4 classified as in the inverse replay: passive excess F_SEE − demand where
+/// the simulated F_PE exceeds the demand (core/PassiveExcess.h), force deficit demand − F_SEE where
+/// the muscle is fully active (a = 1) and still short of the demand. m_DF_mtu = the exo's excess
+/// max(0, m_EXO − m_PF_total), plus r·(passive excess) under PassiveExcessPolicy::Compensate; so
+/// prescribed kinematics driven by the inverse replay's activation books the same quantities as
+/// the replay (§8, consistency).
 
 #include <cmath>
 #include <functional>
@@ -46,6 +50,7 @@ struct ForwardOptions {
     ActivationTimeConstants activationTimeConstants;
     ClutchOptions clutch{1.0 * M_PI / 180, 0.3, {}, {}};  ///< SPEC §5 (prominence 1°, 30 %)
     int strideCount = 1;  ///< strides in a row (> 1 needs a periodic stride)
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8
 };
 
 /// One forward run of one input stride at one stiffness.
@@ -54,6 +59,7 @@ struct ForwardRun {
     IntegratorStats stats;                  ///< over the whole run
     std::vector<IntegratorEvent> events;    ///< every event acted on
     std::vector<double> maxAngleDeviation;  ///< per simulated stride: max |θ − θ_data| [rad]
+    std::vector<double> maxAngleDeviationTime;  ///< per simulated stride: where it is [s]
     std::vector<double> rmsAngleDeviation;  ///< per simulated stride [rad]
 };
 
@@ -69,7 +75,8 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
 
 /// The StrideSeries of a list of samples (one simulated stride).
 StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const MuscleParams& muscle,
-                              bool periodic, double period, double exoStiffness);
+                              bool periodic, double period, double exoStiffness,
+                              PassiveExcessPolicy policy);
 
 /// Where the neural input comes from.
 struct ActivationSource {
@@ -100,6 +107,7 @@ struct ForwardStrideResult {
 
 struct ForwardResult {
     ForwardMode mode = ForwardMode::Prescribed;
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
     std::vector<double> kFractions;  ///< sorted, starts with 0
     double tendonStiffness = 0;      ///< K_SEE [N/m]
     std::vector<ForwardStrideResult> strides;

@@ -33,18 +33,21 @@ class AngleMotion : public SimTK::Motion::Custom::Implementation {
 class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
   public:
     AnkleMomentForce(const AnkleModelSimbody& model, std::shared_ptr<const StrideSignals> signals,
-                     const ClutchSpringForce& spring, const MuscleForce& muscle, double footInertia)
+                     const ClutchSpringForce& spring, const MuscleForce& muscle, double footInertia,
+                     PassiveExcessPolicy policy)
         : model_(model),
           signals_(std::move(signals)),
           spring_(spring),
           muscle_(muscle),
-          inertia_(footInertia) {}
+          inertia_(footInertia),
+          policy_(policy) {}
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
         const double r = model_.calcPathGeometry(state).momentArm;
         const double passive = muscle_.calcContraction(state).passiveForce;
         const AnkleMoments m = calcAnkleMoments(*signals_, inertia_, state.getTime(),
-                                                spring_.calcSpringForce(state) * r, r * passive);
+                                                spring_.calcSpringForce(state) * r, r * passive,
+                                                policy_);
         model_.getFoot().applyOneMobilityForce(
             state, 0, m.dfBaseline + m.dfCompensation + m.external, mobilityForces);
     }
@@ -56,6 +59,7 @@ class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
     ClutchSpringForce spring_;
     MuscleForce muscle_;
     double inertia_;
+    PassiveExcessPolicy policy_;
 };
 
 std::string describe(ClutchTransition tr) {
@@ -89,7 +93,8 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
         SimTK::Motion::Custom(foot, new AngleMotion(signals_));
     } else {
         SimTK::Force::Custom(sb.updForces(), new AnkleMomentForce(sb, signals_, spring_, muscle_,
-                                                                  config_.footInertia));
+                                                                  config_.footInertia,
+                                                                  config_.passiveExcess));
     }
     sb.realizeTopology();
 }
@@ -140,7 +145,7 @@ ForwardSample SimbodyForwardModel::calcSample(const SimTK::State& state) const {
     s.exoForce = spring_.calcSpringForce(state);
     s.exoMoment = s.exoForce * s.momentArm;
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, s.time, s.exoMoment,
-                                            s.momentArm * s.passiveForce);
+                                            s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
     s.branch = muscle_.getBranch(state);
     return s;

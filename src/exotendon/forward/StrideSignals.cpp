@@ -25,10 +25,11 @@ StrideSignals::StrideSignals(const Stride& stride)
       periodic_(stride.periodic) {}
 
 AnkleMoments calcAnkleMoments(const StrideSignals& signals, double footInertia, double t,
-                              double exoMoment, double passiveMoment) {
+                              double exoMoment, double passiveMoment, PassiveExcessPolicy policy) {
     const double mPf = signals.getPlantarflexionMoment(t);
     const double demand = std::max(0.0, mPf);
-    return {std::max(0.0, -mPf), std::max(0.0, exoMoment + passiveMoment - demand),
+    const double passive = policy == PassiveExcessPolicy::Compensate ? passiveMoment : 0.0;
+    return {std::max(0.0, -mPf), std::max(0.0, exoMoment + passive - demand),
             footInertia * signals.getAngularAcceleration(t) + mPf, demand};
 }
 

@@ -11,24 +11,25 @@
 /// Free-ankle equation of motion (θ dorsiflexion positive, all moments [N·m] in that sense):
 ///     I_foot·θ̈ = −r·F_SEE − r·F_EXO + M_DF + M_ext,
 ///     M_DF  = max(0, −m_PF(t))                       baseline dorsiflexor moment of the data
-///           + max(0, m_EXO + r·F_PE − max(0, m_PF(t)))  compensation when the passive
-///                                                    plantarflexing elements exceed the demand
+///           + max(0, m_EXO + c·r·F_PE − max(0, m_PF(t)))  compensation when the passive
+///                                                    plantarflexing elements exceed the demand,
+///     c = 1 under PassiveExcessPolicy::Compensate, 0 under Deviate (§8),
 ///     M_ext = I_foot·θ̈_data(t) − M_net,data(t),  M_net,data = −m_PF (OpenSim's ID sign),
 /// so with the inverse's activation at K_EXO = 0 the model's moments equal the data's and θ
 /// follows the data.
 ///
-/// The compensation generalises SPEC §6.2's "when the exo exceeds the demand" (m_EXO = r·F_EXO as
-/// simulated) to the muscle's parallel elastic element: where the inverse replay finds the
-/// muscle passively over-stretched (F_PE > F_MTU, "passive excess", 222 samples and up to 79 N
-/// on the default stride even at K_EXO = 0) the forward muscle carries F_PE, and the dorsiflexors
-/// hold what the passive elements add beyond the demand, as they hold the exo's excess. Without
-/// it the free foot deviates ≈ 6° from the data at K_EXO = 0. The active part of the muscle is
-/// never compensated: an activation that gives more than the demand moves the foot. m_PF is
-/// plantarflexion positive (SPEC §1), hence the minus signs of the plantarflexing elements.
+/// Under `deviate` (the default) only the exo's excess over the demand is compensated (§6.2): where
+/// the muscle is passively over-stretched (the inverse replay's passive branch, §6.4) the foot
+/// answers to the excess and departs from the data, and the departure is reported. Under
+/// `compensate` the dorsiflexors also hold what the muscle's parallel elastic element adds beyond
+/// the demand, as they hold the exo's excess. The active part of the muscle is never compensated:
+/// an activation that gives more than the demand moves the foot. m_PF is plantarflexion positive
+/// (§1), hence the minus signs of the plantarflexing elements.
 
 #include <vector>
 
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 
 namespace exotendon {
@@ -56,15 +57,16 @@ class StrideSignals {
 /// Moments of the free ankle besides the muscle and the exo (see the file comment) [N·m].
 struct AnkleMoments {
     double dfBaseline;      ///< max(0, −m_PF(t))
-    double dfCompensation;  ///< max(0, m_EXO + r·F_PE − max(0, m_PF(t)))
+    double dfCompensation;  ///< max(0, m_EXO + c·r·F_PE − max(0, m_PF(t)))
     double external;        ///< M_ext = I_foot·θ̈_data + m_PF(t)
     double pfDemand;        ///< m_PF_total = max(0, m_PF(t))
 };
 
 /// The moments at time t [s] given the simulated exo moment m_EXO = r·F_EXO [N·m], the passive
-/// muscle moment r·F_PE [N·m] and the foot's moment of inertia about the ankle [kg·m²].
+/// muscle moment r·F_PE [N·m] (compensated only under PassiveExcessPolicy::Compensate) and the
+/// foot's moment of inertia about the ankle [kg·m²].
 AnkleMoments calcAnkleMoments(const StrideSignals& signals, double footInertia, double t,
-                              double exoMoment, double passiveMoment);
+                              double exoMoment, double passiveMoment, PassiveExcessPolicy policy);
 
 /// θ̈ [rad/s²] of the free ankle: (−r·(F_SEE + F_EXO) + M_DF + M_ext)/I_foot.
 inline double calcAnkleAcceleration(double footInertia, double momentArm, double tendonForce,

@@ -4,10 +4,25 @@
 #include <cmath>
 #include <limits>
 
+#include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Muscle.h"
 
 namespace exotendon {
+
+namespace {
+// Substeps of the fully-active integration per sample interval (RK4; the contraction's time
+// constant at a = 1 is ≈ F_max·f_L·(df_V/dV)/K_SEE ≈ 0.4 ms for M_bio, so steps of ≈ 0.1 ms at
+// 1000 samples per stride are well inside RK4's stability range).
+constexpr int kFullyActiveSubsteps = 16;
+
+// dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
+// `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active branch).
+double fullyActiveVelocity(const MuscleParams& p, double lce, double mtu) {
+    return calcContraction(p, ContractionOptions{}, ContractionBranch::Active, 1.0, lce, mtu, 0.0)
+        .fascicleVelocity;
+}
+}  // namespace
 
 InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
                              std::vector<double> mtuLength, std::vector<double> momentArm,
@@ -37,13 +52,13 @@ InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
                                               : std::numeric_limits<double>::quiet_NaN();
 }
 
-StrideSeries InverseReplay::run(double exoStiffness) const {
+StrideSeries InverseReplay::run(double exoStiffness, PassiveExcessPolicy policy) const {
     StrideSeries out;
-    run(exoStiffness, out);
+    run(exoStiffness, policy, out);
     return out;
 }
 
-void InverseReplay::run(double kExo, StrideSeries& s) const {
+void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s) const {
     const MuscleParams& p = muscle_;
     const std::size_t n = stride_.size();
     s.time = stride_.time;
@@ -54,56 +69,120 @@ void InverseReplay::run(double kExo, StrideSeries& s) const {
     s.momentArm = momentArm_;
     s.mtuLength = mtuLength_;
     s.mtuVelocity = mtuVelocity_;
-    for (auto* v :
-         {&s.pfMomentTotal, &s.dfMomentData,   &s.exoMoment,   &s.pfMomentMtu,   &s.dfMomentMtu,
-          &s.tendonLength,  &s.fascicleLength, &s.exoEngaged,  &s.exoForce,      &s.mtuForce,
-          &s.passiveForce,  &s.activeForce,    &s.forceLength, &s.forceVelocity, &s.activation,
-          &s.passiveExcess, &s.forceDeficit,   &s.mtuPower,    &s.fasciclePower, &s.tendonPower,
-          &s.exoPower,      &s.metabolicPower})
+    for (auto* v : {&s.pfMomentTotal,  &s.dfMomentData,   &s.exoMoment,     &s.pfMomentDemand,
+                    &s.pfMomentMtu,    &s.dfMomentMtu,    &s.tendonLength,  &s.fascicleLength,
+                    &s.exoEngaged,     &s.exoForce,       &s.mtuForce,      &s.passiveForce,
+                    &s.activeForce,    &s.forceLength,    &s.forceVelocity, &s.activation,
+                    &s.passiveExcess,  &s.passiveExcessMoment, &s.forceDeficit, &s.mtuPower,
+                    &s.fasciclePower,  &s.tendonPower,    &s.exoPower,      &s.metabolicPower})
         v->resize(n);
 
+    std::vector<char> passive(n);
     for (std::size_t i = 0; i < n; ++i) {
         const bool engaged = clutch_.engaged(i);
         const double r = momentArm_[i];
         const double exoForce = exoSpringForce(kExo, mtuLength_[i], exoSlackLength_, engaged);
         const double exoMoment = exoForce * r;
         const double total = std::max(0.0, stride_.pfMoment[i]);
-        const double pfMtu = exoMoment < total ? total - exoMoment : 0.0;
-        const double force = pfMtu / r;  // r > 0 checked at construction
-        const double tendonLength = tendonLengthAtForce(p, force);
+        const double demand = exoMoment < total ? total - exoMoment : 0.0;
+        const double demandForce = demand / r;  // r > 0 checked at construction
+        const UnitState unit = calcUnitState(p, mtuLength_[i], demandForce);
+        const double excess = unit.passive ? unit.force - demandForce : 0.0;
+        passive[i] = unit.passive;
         s.exoEngaged[i] = engaged ? 1.0 : 0.0;
         s.exoForce[i] = exoForce;
         s.exoMoment[i] = exoMoment;
         s.pfMomentTotal[i] = total;
         s.dfMomentData[i] = std::max(0.0, -stride_.pfMoment[i]);
-        s.pfMomentMtu[i] = pfMtu;
-        s.dfMomentMtu[i] = exoMoment < total ? 0.0 : exoMoment - total;
-        s.mtuForce[i] = force;
-        s.tendonLength[i] = tendonLength;
-        s.fascicleLength[i] = mtuLength_[i] - tendonLength;
+        s.pfMomentDemand[i] = demand;
+        s.pfMomentMtu[i] = r * unit.force;
+        s.passiveExcess[i] = excess;
+        s.passiveExcessMoment[i] = r * excess;
+        s.dfMomentMtu[i] = (exoMoment < total ? 0.0 : exoMoment - total) +
+                           (policy == PassiveExcessPolicy::Compensate ? r * excess : 0.0);
+        s.mtuForce[i] = unit.force;
+        s.tendonLength[i] = unit.tendonLength;
+        s.fascicleLength[i] = unit.fascicleLength;
     }
+    std::vector<char> fullyActive(n, 0);
+    solveActivations(s, passive, fullyActive);
+    if (!replaceInfeasible(s, passive, fullyActive)) return;
+    solveActivations(s, passive, fullyActive);
+}
+
+void InverseReplay::solveActivations(StrideSeries& s, const std::vector<char>& passive,
+                                     const std::vector<char>& fullyActive) const {
+    const MuscleParams& p = muscle_;
+    const std::size_t n = stride_.size();
     difference_.apply(s.tendonLength, s.tendonVelocity);
     difference_.apply(s.fascicleLength, s.fascicleVelocity);
-
     for (std::size_t i = 0; i < n; ++i) {
         const double length = s.fascicleLength[i], velocity = s.fascicleVelocity[i];
         const double fl = activeForceLength(p, length);
         const double fv = forceVelocity(p, velocity);
-        const double passive = parallelElasticForce(p, length);
-        const ActivationSolution a = solveActivation(p, s.mtuForce[i], passive, fl, fv);
+        const double passiveForce = parallelElasticForce(p, length);
+        // On the passive branch the unit carries F_PE itself: a = 0, nothing to solve. On a
+        // fully active stretch the state came from integrating a = 1; the deficit is the demand
+        // it leaves unmet.
+        ActivationSolution a{0.0, 0.0, 0.0, true};
+        if (fullyActive[i]) {
+            const double demandForce = s.pfMomentDemand[i] / s.momentArm[i];
+            a = {1.0, 0.0, std::max(0.0, demandForce - s.mtuForce[i]), false};
+        } else if (!passive[i]) {
+            a = solveActivation(p, s.mtuForce[i], passiveForce, fl, fv);
+        }
         s.forceLength[i] = fl;
         s.forceVelocity[i] = fv;
-        s.passiveForce[i] = passive;
+        s.passiveForce[i] = passiveForce;
         s.activation[i] = a.activation;
-        s.passiveExcess[i] = a.passiveExcess;
         s.forceDeficit[i] = a.forceDeficit;
-        s.activeForce[i] = a.activation * p.maxIsometricForce * fl * fv;
+        // (fully active: the series equilibrium of the integration, F_MTU − F_PE, holds)
+        s.activeForce[i] = fullyActive[i] ? std::max(0.0, s.mtuForce[i] - passiveForce)
+                                          : activeFiberForce(p, a.activation, fl, fv);
         s.mtuPower[i] = -s.mtuForce[i] * s.mtuVelocity[i];
         s.fasciclePower[i] = -s.mtuForce[i] * velocity;
         s.tendonPower[i] = -s.mtuForce[i] * s.tendonVelocity[i];
         s.exoPower[i] = -s.exoForce[i] * s.mtuVelocity[i];
         s.metabolicPower[i] = metabolicPower(p, a.activation, velocity);
     }
+}
+
+bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
+                                      std::vector<char>& fullyActive) const {
+    const MuscleParams& p = muscle_;
+    const std::size_t n = stride_.size();
+    bool any = false;
+    for (std::size_t i0 = 0; i0 < n; ++i0) {
+        if (!(s.forceDeficit[i0] > 0) || fullyActive[i0]) continue;
+        any = true;
+        // From the last sample before the deficit (its demand state), the fascicle at a = 1
+        // shortens as fast as it can; the demand state resumes once it has caught up.
+        const std::size_t from = i0 > 0 ? i0 - 1 : 0;
+        double lce = s.fascicleLength[from];
+        if (i0 == 0) fullyActive[0] = 1;
+        for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
+            const double t0 = s.time[k - 1], t1 = s.time[k];
+            const double m0 = s.mtuLength[k - 1], m1 = s.mtuLength[k];
+            const double h = (t1 - t0) / kFullyActiveSubsteps;
+            const auto mtuAt = [&](double t) { return m0 + (m1 - m0) * (t - t0) / (t1 - t0); };
+            for (int step = 0; step < kFullyActiveSubsteps; ++step) {
+                const double t = t0 + step * h;
+                const double k1 = fullyActiveVelocity(p, lce, mtuAt(t));
+                const double k2 = fullyActiveVelocity(p, lce + 0.5 * h * k1, mtuAt(t + 0.5 * h));
+                const double k3 = fullyActiveVelocity(p, lce + 0.5 * h * k2, mtuAt(t + 0.5 * h));
+                const double k4 = fullyActiveVelocity(p, lce + h * k3, mtuAt(t + h));
+                lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+            }
+            const bool caughtUp = lce <= s.fascicleLength[k] && !(s.forceDeficit[k] > 0);
+            if (caughtUp || passive[k]) break;
+            fullyActive[k] = 1;
+            s.fascicleLength[k] = lce;
+            s.tendonLength[k] = s.mtuLength[k] - lce;
+            s.mtuForce[k] = tendonForce(p, s.tendonLength[k]);
+            s.pfMomentMtu[k] = s.momentArm[k] * s.mtuForce[k];
+        }
+    }
+    return any;
 }
 
 }  // namespace exotendon

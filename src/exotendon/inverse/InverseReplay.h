@@ -4,13 +4,23 @@
 /// moment are held invariant; for a given exoskeleton stiffness K_EXO every sample is solved for
 /// the muscle state that supplies what the spring does not.
 ///
-/// Per sample i (L_MTU, r from the Simbody skeleton, computed once per stride):
+/// Per sample i (L_MTU, r from the Simbody skeleton, computed once per stride), §6:
 ///   F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ while the clutch is engaged, m_EXO = F_EXO·r;
-///   m_PF_total = max(0, m_PF); if m_EXO < m_PF_total: m_PF_mtu = m_PF_total − m_EXO, m_DF_mtu = 0,
-///   else m_PF_mtu = 0 and the dorsiflexors supply m_DF_mtu = m_EXO − m_PF_total;
-///   F_MTU = m_PF_mtu / r;  L_SEE = L_SEE0 + F_MTU/K_SEE;  L_CE = L_MTU − L_SEE;
+///   m_PF_total = max(0, m_PF); the demand on the MTU is m_PF_total − m_EXO where positive, else 0
+///   and the dorsiflexors supply the compensation m_EXO − m_PF_total;
+///   the unit state carrying F = demand/r (core/PassiveExcess.h, calcUnitState):
+///     L_SEE = L_SEE0 + F/K_SEE, L_CE = L_MTU − L_SEE, or, where F_PE(L_CE) > F, the passive
+///     equilibrium F_MTU = F_SEE = F_PE > F (a = 0; the excess r·(F_MTU − F) is reported and,
+///     under PassiveExcessPolicy::Compensate, joins m_DF_mtu);
+///   m_PF_mtu = r·F_MTU (what the unit delivers);
 ///   V_x = D·L_x with the one DifferenceOperator of the stride (so V_MTU = V_SEE + V_CE);
-///   a from solveActivation (passive excess → a = 0; demand above a = 1 → a = 1, deficit reported);
+///   a from solveActivation; where the demand exceeds what a = 1 gives (infeasible), the muscle
+///     does its most: from the last feasible sample L_CE integrates the fully active contraction
+///     (a = 1, core/ContractionDynamics.h's active branch, RK4 on L_MTU interpolated linearly
+///     between samples) until it has caught up with the demand state (L_CE ≤ the demand's L_CE
+///     at a feasible sample); on those samples F_MTU = F_SEE(L_MTU − L_CE) < demand, the force
+///     deficit demand − F_MTU is reported, and velocities are differenced again — the state a
+///     forward simulation driven by this activation reaches (§8);
 ///   powers P = F·(−V) and the CE metabolic power P_met = a·F_max·V_max·f_met.
 
 #include <vector>
@@ -18,6 +28,7 @@
 #include "exotendon/core/Clutch.h"
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/ModelParams.h"
+#include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
 
@@ -47,10 +58,12 @@ class InverseReplay {
     InverseReplay(const MuscleParams& muscle, const Stride& stride, std::vector<double> mtuLength,
                   std::vector<double> momentArm, const ClutchTiming& clutch);
 
-    /// Every §6/§7 time series at exoskeleton stiffness `exoStiffness` [N/m] ≥ 0.
-    StrideSeries run(double exoStiffness) const;
+    /// Every §6/§7 time series at exoskeleton stiffness `exoStiffness` [N/m] ≥ 0, with the
+    /// passive excess treated by `policy`.
+    StrideSeries run(double exoStiffness,
+                     PassiveExcessPolicy policy = PassiveExcessPolicy::Deviate) const;
     /// Same, reusing the buffers of `out`.
-    void run(double exoStiffness, StrideSeries& out) const;
+    void run(double exoStiffness, PassiveExcessPolicy policy, StrideSeries& out) const;
 
     /// time-mean moment arm r̄ over the stride [m] (for the rotational stiffness K_EXO·r̄²)
     double meanMomentArm() const { return meanMomentArm_; }
@@ -60,6 +73,14 @@ class InverseReplay {
     const Stride& stride() const { return stride_; }
 
   private:
+    // Velocities by differences, then activation, forces and powers of every sample.
+    void solveActivations(StrideSeries& s, const std::vector<char>& passive,
+                          const std::vector<char>& fullyActive) const;
+    // Replaces each stretch of samples with a force deficit by the fully active state (see the
+    // file comment); returns false if there was none.
+    bool replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
+                           std::vector<char>& fullyActive) const;
+
     MuscleParams muscle_;
     Stride stride_;
     std::vector<double> mtuLength_, momentArm_, mtuVelocity_;

@@ -212,15 +212,20 @@ void checkRelations(const ModelParams& p, const std::string& file) {
         throw ModelParameterError("muscle.tendon_slack_length_m",
                                   detail::formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
     }
-    const double expected = mtu - p.muscle.optimalFascicleLength;
-    if (!(std::abs(p.muscle.tendonSlackLength - expected) <= 1e-6)) {
+    // §2: L_SEE0 is a parameter of its own, but the unloaded fascicle length at θ = 0 it
+    // implies, L_MTU0 − L_SEE0, must lie within [0.5, 1.5]·L_CE0.
+    const double unloaded = mtu - p.muscle.tendonSlackLength;
+    const double lce0 = p.muscle.optimalFascicleLength;
+    if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0)) {
         throw ModelParameterError(
             "muscle.tendon_slack_length_m",
             "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
-                " but optimal_fascicle_length_m + tendon_slack_length_m must equal "
-                "geometry.mtu_rest_length_m within 1e-6 m (SPEC §2): expected " +
-                detail::formatNumber(expected) + " = " + detail::formatNumber(mtu) + " - " +
-                detail::formatNumber(p.muscle.optimalFascicleLength),
+                " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
+                detail::formatNumber(unloaded) + " m = " +
+                detail::formatNumber(unloaded / lce0) +
+                " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
+                detail::formatNumber(mtu - 1.5 * lce0) + ", " +
+                detail::formatNumber(mtu - 0.5 * lce0) + "] m",
             file);
     }
 }

@@ -27,6 +27,7 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     SweepResult result;
     result.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
     result.tendonStiffness = params.muscle.tendonStiffness;
+    result.passiveExcess = options.passiveExcess;
     const std::size_t nk = result.kFractions.size();
 
     for (const Stride& stride : strides) {
@@ -46,11 +47,14 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
             StrideSeries& series = options.keepSeries ? ss.series[j] : scratch;
-            replay.run(kExo, series);
-            ss.summaries.push_back(summarizeStride(series, params.muscle, result.kFractions[j],
-                                                   ss.meanMomentArm, ss.compensationCost,
-                                                   params.body.mass, options.speed));
-            if (j == 0) ss.compensationCost = compensationCostOf(ss.summaries[0]);
+            replay.run(kExo, options.passiveExcess, series);
+            const auto summarize = [&] {
+                return summarizeStride(series, params.muscle, result.kFractions[j],
+                                       ss.meanMomentArm, ss.compensationCost, params.body.mass,
+                                       options.speed);
+            };
+            if (j == 0) ss.compensationCost = compensationCostOf(summarize());
+            ss.summaries.push_back(summarize());
         }
         result.strides.push_back(std::move(ss));
     }

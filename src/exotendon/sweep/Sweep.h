@@ -8,6 +8,7 @@
 
 #include "exotendon/core/Clutch.h"
 #include "exotendon/core/ModelParams.h"
+#include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
 #include "exotendon/energetics/StrideSummary.h"
@@ -22,6 +23,7 @@ struct SweepOptions {
     ClutchOptions clutch;                    ///< clutch rule (SPEC §5)
     double speed = 0;                        ///< walking speed [m/s]; ≤ 0 = unknown
     bool keepSeries = true;                  ///< keep every time series (for output files)
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4
 };
 
 /// One stride's results at every stiffness of the (sorted, K_EXO = 0-first) grid.
@@ -37,6 +39,7 @@ struct StrideSweep {
 
 struct SweepResult {
     std::vector<double> kFractions;  ///< sorted, unique, starts with 0
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
     double tendonStiffness = 0;      ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
