@@ -25,9 +25,9 @@ struct CalibrateCliOptions {
     double timeBudget = 0;
     unsigned seed = 1;
     int restarts = 0;
-    bool fitRestLength = false;
+    bool fitRestLength = false, holdTendonSlackLength = false;
     double fascicleWeight = 1.0, ascendingWeight = 1.0, isometricWeight = 0.0,
-           smoothnessWeight = 1e-4;
+           smoothnessWeight = 1e-4, baselineWeight = 1e3, priorWeight = 1e-3;
     double rtol = 1e-7, atol = 1e-9;
     double prominenceDeg = 1.0;
     bool noPlots = false;
@@ -46,7 +46,7 @@ std::string paramLine(const std::vector<CalibrationParameter>& ps) {
 }
 
 int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
-    const std::string modelPath = co.in.modelPath(context);
+    const std::string modelPath = co.in.modelPath(context, true);
     const ModelParams start = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = co.in.loadStrides(start, context);
     printWarnings(loaded.warnings);
@@ -63,13 +63,20 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     o.seed = co.seed;
     o.restarts = co.restarts;
     o.fitRestLength = co.fitRestLength;
-    o.weights = {co.fascicleWeight, co.ascendingWeight, co.isometricWeight, co.smoothnessWeight};
+    o.fitTendonSlackLength = !co.holdTendonSlackLength;
+    o.weights.fascicle = co.fascicleWeight;
+    o.weights.ascendingLimb = co.ascendingWeight;
+    o.weights.isometric = co.isometricWeight;
+    o.weights.smoothness = co.smoothnessWeight;
+    o.weights.baseline = co.baselineWeight;
+    o.weights.prior = co.priorWeight;
     o.forward.integrator.relativeTolerance = co.rtol;
     o.forward.integrator.absoluteTolerance = co.atol;
     o.forward.clutch.prominenceThreshold = co.prominenceDeg * M_PI / 180;
 
     std::cout << "calibrating on " << loaded.strides.size() << " stride(s), " << co.nodes
-              << " activation nodes, K_SEE and L_CE0/L_MTU0"
+              << " activation nodes, K_SEE, L_CE0/L_MTU0"
+              << (co.holdTendonSlackLength ? " (L_SEE0 held)" : ", L_SEE0")
               << (co.fitRestLength ? " and L_MTU0" : " (L_MTU0 held)")
               << (co.fascicle.empty() ? ", moment only" : ", moment and fascicle lengths")
               << "; budget " << co.maxEvaluations << " evaluations"
@@ -88,8 +95,9 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
                   << formatValue("%.2f", 100 * p.best.momentRmsRelative)
                   << " % of peak):" << paramLine(p.bestParameters) << "\n";
     };
-    const CalibrationResult result =
+    CalibrationResult result =
         calibrate(start, loaded.strides, co.fascicle.empty() ? nullptr : &fascicle, o, progress);
+    result.fitted.description += "; fitted to " + loaded.description;
     printWarnings(result.warnings);
 
     CalibrationInputs inputs;
@@ -125,8 +133,8 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     auto co = std::make_shared<CalibrateCliOptions>();
     CLI::App* cli = app.add_subcommand(
         "calibrate",
-        "fit K_SEE, L_CE0/L_MTU0 (and L_MTU0) and an activation pattern to a trial's "
-        "plantarflexion moment (SPEC 9)");
+        "fit K_SEE, L_CE0/L_MTU0, L_SEE0 (and L_MTU0) and an activation pattern to a trial's "
+        "plantarflexion moment under the baseline conditions (section 9)");
     co->in.addTo(*cli);
     cli->add_option("--fascicle", co->fascicle,
                     "measured fascicle lengths (CSV/.sto/.mot, time in the first column, on the "
@@ -152,6 +160,16 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
         ->check(CLI::NonNegativeNumber);
     cli->add_flag("--fit-rest-length", co->fitRestLength,
                   "also fit L_MTU0 (the origin height); held at the model's value by default");
+    cli->add_flag("--hold-tendon-slack-length", co->holdTendonSlackLength,
+                  "hold L_SEE0 at the model's value (fitted by default, section 9)");
+    cli->add_option("--baseline-weight", co->baselineWeight,
+                    "w_b of the baseline-condition penalty (section 9; 0 = off)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cli->add_option("--prior-weight", co->priorWeight,
+                    "w_p of the pull towards the start model's morphology")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     cli->add_option("--fascicle-weight", co->fascicleWeight, "w_L of the fascicle term")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);

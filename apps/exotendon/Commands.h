@@ -38,8 +38,13 @@ struct InputOptions {
 
     /// Adds the options to a subcommand.
     void addTo(CLI::App& app);
-    /// The model file: --model or the installed/source models/baseline.json.
-    std::string modelPath(const Context& context) const;
+    /// The model file: --model; else, on the embedded default stride, the model calibrated on it
+    /// (models/default_stride_calibrated.json), and on the user's own data M_bio
+    /// (models/baseline.json). `calibrationStart`: the model a calibration starts from (M_bio
+    /// unless --model).
+    std::string modelPath(const Context& context, bool calibrationStart = false) const;
+    /// true when no stride input is given (the embedded default stride)
+    bool usesDefaultStride() const { return stride.empty() && kinematics.empty() && moments.empty(); }
 
     /// What loadStrides() found besides the strides.
     struct Loaded {

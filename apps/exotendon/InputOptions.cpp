@@ -31,7 +31,9 @@ PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy) {
 }
 
 void InputOptions::addTo(CLI::App& app) {
-    app.add_option("--model", model, "model file (JSON); default: models/baseline.json");
+    app.add_option("--model", model,
+                   "model file (JSON); default: models/default_stride_calibrated.json on the "
+                   "embedded default stride, models/baseline.json (M_bio) on your own data");
     app.add_option("--stride", stride,
                    "one stride as CSV: time [s], ankle_angle [rad] or ankle_angle_deg, "
                    "pf_moment [N m, plantarflexion positive]");
@@ -55,8 +57,11 @@ void InputOptions::addTo(CLI::App& app) {
         ->check(CLI::PositiveNumber);
 }
 
-std::string InputOptions::modelPath(const Context& context) const {
-    return model.empty() ? findResource("models/baseline.json", context.argv0) : model;
+std::string InputOptions::modelPath(const Context& context, bool calibrationStart) const {
+    if (!model.empty()) return model;
+    if (usesDefaultStride() && !calibrationStart)
+        return findResource("models/default_stride_calibrated.json", context.argv0);
+    return findResource("models/baseline.json", context.argv0);
 }
 
 InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,

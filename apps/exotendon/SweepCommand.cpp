@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "Commands.h"
+#include "exotendon/calibrate/Calibration.h"
+#include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/model/AnkleModel.h"
@@ -23,11 +25,34 @@ struct SweepCliOptions {
     std::string out = "results";
     bool noPlots = false;
     std::string passiveExcess = "deviate";
+    bool calibrate = false;
 };
 
 int runSweepCommand(const SweepCliOptions& so, const Context& context) {
-    const std::string modelPath = so.in.modelPath(context);
-    const ModelParams params = loadModelFile(modelPath);
+    const std::string modelPath = so.in.modelPath(context, so.calibrate);
+    ModelParams params = loadModelFile(modelPath);
+    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    SweepInputs inputs;
+    if (so.calibrate) {
+        std::cout << "calibrating " << params.name << " on " << loaded.strides.size()
+                  << " stride(s) first (section 9; exotendon calibrate --help for the options)\n"
+                  << std::flush;
+        const CalibrationOptions co;
+        const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
+        printWarnings(fit.warnings);
+        std::cout << describeCalibration(fit);
+        params = fit.fitted;
+        params.description += "; fitted to " + loaded.description;
+        inputs.fittedModelJson = modelToJson(params);
+        CalibrationInputs ci;
+        ci.description = loaded.description;
+        ci.files = loaded.files;
+        ci.heelStrikes = loaded.heelStrikes;
+        ci.modelFile = modelPath;
+        ci.command = context.command;
+        ci.resample = so.in.resample;
+        inputs.calibrationJson = calibrationJson(fit, co, ci);
+    }
     const AnkleModel model(params);
     SweepOptions options;
     options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
@@ -36,16 +61,15 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
     options.speed = so.speed;
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
-    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
               << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
-    SweepInputs inputs;
     inputs.description = loaded.description;
     inputs.files = loaded.files;
     inputs.heelStrikes = loaded.heelStrikes;
-    inputs.modelFile = modelPath;
+    inputs.modelFile = so.calibrate ? so.out + "/model.json (fitted from " + modelPath + ")"
+                                    : modelPath;
     inputs.command = context.command;
     inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;
@@ -85,6 +109,9 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, so->passiveExcess);
+    cli->add_flag("--calibrate", so->calibrate,
+                  "fit the model to the input strides first (section 9), write it as model.json "
+                  "beside the results and sweep with it");
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
 }

@@ -609,6 +609,9 @@ CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>&
     const std::vector<double> best = tracker.bestZ().empty() ? z0 : tracker.bestZ();
     result.parameters = problem.parametersAt(best);
     result.fitted = problem.modelAt(best);
+    result.fitted.name = start.name + " calibrated";
+    result.fitted.description = "calibrated by exotendon calibrate from " + start.name +
+                                " (docs/calibration.md)";
     result.pattern = problem.patternAt(best);
     result.terms = problem.evaluate(best, &result.fits);
     if (result.terms.failed)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -45,7 +46,136 @@ nlohmann::json patternJson(const ActivationPattern& p) {
     return {{"periodic", p.periodic()}, {"nodes", nodes}};
 }
 
+nlohmann::json conditionsJson(const std::vector<BaselineConditions>& cs) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const BaselineConditions& c : cs)
+        a.push_back({{"met", c.met()},
+                     {"ascending_limb_met", c.ascendingLimbMet()},
+                     {"max_stance_strain", c.maxStanceStrain},
+                     {"max_stance_strain_time_s", c.maxStanceStrainTime},
+                     {"stance_end_time_s", c.stanceEndTime},
+                     {"no_passive_excess_met", c.noPassiveExcessMet()},
+                     {"passive_excess_samples", c.passiveExcessSamples},
+                     {"max_passive_excess_moment_Nm", c.maxPassiveExcessMoment},
+                     {"feasible_met", c.feasibleMet()},
+                     {"force_deficit_samples", c.forceDeficitSamples},
+                     {"max_force_deficit_N", c.maxForceDeficit}});
+    return a;
+}
 }  // namespace
+
+std::string calibrationJson(const CalibrationResult& r, const CalibrationOptions& o,
+                            const CalibrationInputs& in) {
+    nlohmann::json j;
+    j["format"] = "exotendon-calibration-1";
+    j["program"] = "exotendon calibrate";
+    j["inputs"] = {{"description", in.description},
+                   {"files", in.files},
+                   {"heel_strikes_s", in.heelStrikes},
+                   {"model_file", in.modelFile},
+                   {"command", in.command},
+                   {"resample", in.resample},
+                   {"fascicle_file", in.fascicleFile},
+                   {"fascicle_column", in.fascicleColumn},
+                   {"fascicle_normalized", in.fascicleNormalized},
+                   {"strides", r.fits.size()}};
+    nlohmann::json params = nlohmann::json::array();
+    for (const CalibrationParameter& p : r.parameters) {
+        const double span = p.upper - p.lower;
+        params.push_back({{"name", p.name},
+                          {"unit", p.unit},
+                          {"fitted", p.fitted},
+                          {"start", p.start},
+                          {"value", p.value},
+                          {"lower", p.lower},
+                          {"upper", p.upper},
+                          {"at_bound", p.fitted && (p.value - p.lower < 1e-3 * span ||
+                                                    p.upper - p.value < 1e-3 * span)}});
+    }
+    j["parameters"] = params;
+    const MuscleParams& m = r.fitted.muscle;
+    j["fitted_model"] = {{"tendon_stiffness_N_per_mm", m.tendonStiffness / 1000},
+                         {"optimal_fascicle_length_m", m.optimalFascicleLength},
+                         {"tendon_slack_length_m", m.tendonSlackLength},
+                         {"mtu_rest_length_m", r.fitted.geometry.mtuRestLength},
+                         {"origin_height_m", r.fitted.geometry.originHeight()},
+                         {"max_shortening_velocity_m_per_s", m.maxShorteningVelocity},
+                         {"model", nlohmann::json::parse(modelToJson(r.fitted))}};
+    j["activation_pattern"] = patternJson(r.pattern);
+    j["start_activation_pattern"] = patternJson(r.startPattern);
+    double amin = INFINITY, amax = -INFINITY;
+    for (const StrideFit& f : r.fits)
+        for (double a : f.activation) amin = std::min(amin, a), amax = std::max(amax, a);
+    j["activation_range"] = {amin, amax};
+    j["activation_feasible"] = amin >= 0 && amax <= 1;
+    j["start"] = termsJson(r.startTerms, r.peakMoment);
+    j["final"] = termsJson(r.terms, r.peakMoment);
+    j["baseline_conditions"] = {
+        {"definition",
+         "K_EXO = 0, inverse replay: max L_CE/L_CE0 <= 1 in stance, no passive excess, no force "
+         "deficit (docs/model.md section 9)"},
+        {"start", conditionsJson(r.startConditions)},
+        {"fitted", conditionsJson(r.conditions)}};
+    j["moment_rms_N_m"] = r.terms.momentRms;
+    j["moment_rms_percent_of_peak"] = 100 * r.terms.momentRmsRelative;
+    const CalibrationWeights& w = o.weights;
+    j["objective_definition"] =
+        "J = e_M^2 + w_L*e_L^2 + w_asc*P_asc + w_iso*P_iso + w_s*R_s + w_b*P_b + w_p*P_p "
+        "(docs/calibration.md)";
+    j["options"] = {{"nodes", r.pattern.size()},
+                    {"fit_mtu_rest_length", o.fitRestLength},
+                    {"fit_tendon_slack_length", o.fitTendonSlackLength},
+                    {"baseline_margin", o.baselineMargin},
+                    {"weights",
+                     {{"fascicle", w.fascicle},
+                      {"ascending_limb", w.ascendingLimb},
+                      {"isometric", w.isometric},
+                      {"smoothness", w.smoothness},
+                      {"baseline", w.baseline},
+                      {"prior", w.prior}}},
+                    {"loaded_fraction", o.loadedFraction},
+                    {"max_evaluations", o.maxEvaluations},
+                    {"time_budget_s", o.timeBudget},
+                    {"restarts", o.restarts},
+                    {"seed", o.seed},
+                    {"gradient_step", o.gradientStep},
+                    {"rtol", o.forward.integrator.relativeTolerance},
+                    {"atol", o.forward.integrator.absoluteTolerance},
+                    {"optimizer", "SimTK::Optimizer LBFGSB, central-difference gradient"}};
+    const IdentifiabilityReport& id = r.identifiability;
+    nlohmann::json ids = nlohmann::json::array();
+    for (const ParameterIdentifiability& p : id.parameters)
+        ids.push_back({{"name", p.name},
+                       {"value", p.value},
+                       {"uncertainty", num(p.uncertainty)},
+                       {"relative_uncertainty", num(p.relativeUncertainty)},
+                       {"curvature_scaled", num(p.curvature)},
+                       {"multiple_correlation", num(p.multipleCorrelation)},
+                       {"max_correlation", num(p.maxCorrelation)},
+                       {"most_correlated_with", p.mostCorrelatedWith},
+                       {"judged_relatively", p.relative},
+                       {"at_bound", p.atBound},
+                       {"identifiable", p.identifiable},
+                       {"note", p.note}});
+    j["identifiability"] = {
+        {"analysed", o.analyzeIdentifiability},
+        {"method", "finite-difference Hessian at the optimum (Identifiability.h)"},
+        {"objective_tolerance", id.objectiveTolerance},
+        {"condition_number", num(id.conditionNumber)},
+        {"evaluations", id.evaluations},
+        {"seconds", r.identifiabilitySeconds},
+        {"morphological_identifiable", id.morphologicalIdentifiable()},
+        {"parameters", ids}};
+    j["evaluations"] = r.evaluations;
+    j["iterations"] = r.iterations;
+    j["failed_evaluations"] = r.failedEvaluations;
+    j["seconds"] = r.seconds;
+    j["budget_exhausted"] = r.budgetExhausted;
+    j["status"] = r.status;
+    Warnings warnings = r.warnings;
+    j["warnings"] = warnings;
+    return j.dump(2) + "\n";
+}
 
 Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                           const CalibrationOptions& o, const CalibrationInputs& in) {
@@ -96,105 +226,7 @@ Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
         writeText(dir.file("fit.csv"), csv.str());
     }
 
-    // calibration.json
-    nlohmann::json j;
-    j["format"] = "exotendon-calibration-1";
-    j["program"] = "exotendon calibrate";
-    j["inputs"] = {{"description", in.description},
-                   {"files", in.files},
-                   {"heel_strikes_s", in.heelStrikes},
-                   {"model_file", in.modelFile},
-                   {"command", in.command},
-                   {"resample", in.resample},
-                   {"fascicle_file", in.fascicleFile},
-                   {"fascicle_column", in.fascicleColumn},
-                   {"fascicle_normalized", in.fascicleNormalized},
-                   {"strides", r.fits.size()}};
-    nlohmann::json params = nlohmann::json::array();
-    for (const CalibrationParameter& p : r.parameters) {
-        const double span = p.upper - p.lower;
-        params.push_back({{"name", p.name},
-                          {"unit", p.unit},
-                          {"fitted", p.fitted},
-                          {"start", p.start},
-                          {"value", p.value},
-                          {"lower", p.lower},
-                          {"upper", p.upper},
-                          {"at_bound", p.fitted && (p.value - p.lower < 1e-3 * span ||
-                                                    p.upper - p.value < 1e-3 * span)}});
-    }
-    j["parameters"] = params;
-    const MuscleParams& m = r.fitted.muscle;
-    j["fitted_model"] = {{"tendon_stiffness_N_per_mm", m.tendonStiffness / 1000},
-                         {"optimal_fascicle_length_m", m.optimalFascicleLength},
-                         {"tendon_slack_length_m", m.tendonSlackLength},
-                         {"mtu_rest_length_m", r.fitted.geometry.mtuRestLength},
-                         {"origin_height_m", r.fitted.geometry.originHeight()},
-                         {"max_shortening_velocity_m_per_s", m.maxShorteningVelocity},
-                         {"model", nlohmann::json::parse(modelToJson(r.fitted))}};
-    j["activation_pattern"] = patternJson(r.pattern);
-    j["start_activation_pattern"] = patternJson(r.startPattern);
-    double amin = INFINITY, amax = -INFINITY;
-    for (const StrideFit& f : r.fits)
-        for (double a : f.activation) amin = std::min(amin, a), amax = std::max(amax, a);
-    j["activation_range"] = {amin, amax};
-    j["activation_feasible"] = amin >= 0 && amax <= 1;
-    j["start"] = termsJson(r.startTerms, r.peakMoment);
-    j["final"] = termsJson(r.terms, r.peakMoment);
-    j["moment_rms_N_m"] = r.terms.momentRms;
-    j["moment_rms_percent_of_peak"] = 100 * r.terms.momentRmsRelative;
-    const CalibrationWeights& w = o.weights;
-    j["objective_definition"] =
-        "J = e_M^2 + w_L*e_L^2 + w_asc*P_asc + w_iso*P_iso + w_s*R_s (docs/calibration.md)";
-    j["options"] = {{"nodes", r.pattern.size()},
-                    {"fit_mtu_rest_length", o.fitRestLength},
-                    {"weights",
-                     {{"fascicle", w.fascicle},
-                      {"ascending_limb", w.ascendingLimb},
-                      {"isometric", w.isometric},
-                      {"smoothness", w.smoothness}}},
-                    {"loaded_fraction", o.loadedFraction},
-                    {"max_evaluations", o.maxEvaluations},
-                    {"time_budget_s", o.timeBudget},
-                    {"restarts", o.restarts},
-                    {"seed", o.seed},
-                    {"gradient_step", o.gradientStep},
-                    {"rtol", o.forward.integrator.relativeTolerance},
-                    {"atol", o.forward.integrator.absoluteTolerance},
-                    {"optimizer", "SimTK::Optimizer LBFGSB, central-difference gradient"}};
-    const IdentifiabilityReport& id = r.identifiability;
-    nlohmann::json ids = nlohmann::json::array();
-    for (const ParameterIdentifiability& p : id.parameters)
-        ids.push_back({{"name", p.name},
-                       {"value", p.value},
-                       {"uncertainty", num(p.uncertainty)},
-                       {"relative_uncertainty", num(p.relativeUncertainty)},
-                       {"curvature_scaled", num(p.curvature)},
-                       {"multiple_correlation", num(p.multipleCorrelation)},
-                       {"max_correlation", num(p.maxCorrelation)},
-                       {"most_correlated_with", p.mostCorrelatedWith},
-                       {"judged_relatively", p.relative},
-                       {"at_bound", p.atBound},
-                       {"identifiable", p.identifiable},
-                       {"note", p.note}});
-    j["identifiability"] = {
-        {"analysed", o.analyzeIdentifiability},
-        {"method", "finite-difference Hessian at the optimum (Identifiability.h)"},
-        {"objective_tolerance", id.objectiveTolerance},
-        {"condition_number", num(id.conditionNumber)},
-        {"evaluations", id.evaluations},
-        {"seconds", r.identifiabilitySeconds},
-        {"morphological_identifiable", id.morphologicalIdentifiable()},
-        {"parameters", ids}};
-    j["evaluations"] = r.evaluations;
-    j["iterations"] = r.iterations;
-    j["failed_evaluations"] = r.failedEvaluations;
-    j["seconds"] = r.seconds;
-    j["budget_exhausted"] = r.budgetExhausted;
-    j["status"] = r.status;
-    Warnings warnings = r.warnings;
-    j["warnings"] = warnings;
-    writeText(dir.file("calibration.json"), j.dump(2) + "\n");
+    writeText(dir.file("calibration.json"), calibrationJson(r, o, in));
     dir.commit();
     return dir.warnings();
 }
@@ -233,6 +265,14 @@ std::string describeCalibration(const CalibrationResult& r) {
             100 * p.relativeUncertainty,
             p.atBound ? "(at bound)" : (p.identifiable ? "identifiable" : p.note.c_str()));
         o << buf;
+    }
+    for (std::size_t s = 0; s < r.conditions.size(); ++s) {
+        const std::string broken = describeBrokenConditions(r.conditions[s]);
+        o << "baseline conditions at K_EXO = 0 (stride " << s + 1 << "): "
+          << (broken.empty() ? "met (max stance strain " +
+                                   formatValue("%.3f", r.conditions[s].maxStanceStrain) +
+                                   " L_CE0, no passive excess, no force deficit)\n"
+                             : "NOT met:\n" + broken);
     }
     std::size_t flagged = 0;
     for (const ParameterIdentifiability& p : r.identifiability.parameters)

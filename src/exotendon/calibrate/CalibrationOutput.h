@@ -42,6 +42,10 @@ struct CalibrationInputs {
 Warnings writeCalibration(const std::string& outDir, const CalibrationResult& result,
                           const CalibrationOptions& options, const CalibrationInputs& inputs);
 
+/// The text of calibration.json.
+std::string calibrationJson(const CalibrationResult& result, const CalibrationOptions& options,
+                            const CalibrationInputs& inputs);
+
 /// A few lines for the terminal: fitted values with bounds, errors, identifiability verdicts.
 std::string describeCalibration(const CalibrationResult& result);
 

@@ -74,7 +74,8 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
         head.push_back("n_strides");
         for (const std::string& k : keyFields()) head.push_back(k + "_sd");
         for (const std::string& k : keyFields()) head.push_back(k + "_rel");
-        for (const char* h : {"max_angle_deviation_deg", "steps", "rhs_evaluations",
+        for (const char* h : {"max_angle_deviation_deg", "max_angle_deviation_time_s", "steps",
+                              "rhs_evaluations",
                               "jacobian_evaluations", "error_test_failures", "events"})
             head.push_back(h);
         std::string text = csvLine(head);
@@ -85,16 +86,19 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
             row.push_back(std::to_string(st.strideCount));
             for (const std::string& k : keyFields()) row.push_back(num(st.sd.*member(k)));
             for (const std::string& k : keyFields()) row.push_back(num(r.normalized[j].*member(k)));
-            double dev = 0;
+            double dev = 0, where = 0;
             IntegratorStats sum;
             std::size_t events = 0;
             for (const ForwardStrideResult& fs : r.strides) {
                 const ForwardRun& run = fs.conditions[j].run;
-                for (double d : run.maxAngleDeviation) dev = std::max(dev, d);
+                for (std::size_t k = 0; k < run.maxAngleDeviation.size(); ++k)
+                    if (run.maxAngleDeviation[k] >= dev)
+                        dev = run.maxAngleDeviation[k], where = run.maxAngleDeviationTime[k];
                 sum += run.stats;
                 events += run.events.size();
             }
             row.push_back(num(free ? dev / kDeg : 0.0));
+            row.push_back(num(free ? where : 0.0));
             for (long v :
                  {sum.steps, sum.rhsEvaluations, sum.jacobianEvaluations, sum.errorTestFailures})
                 row.push_back(std::to_string(v));
@@ -109,6 +113,7 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
         for (const auto& f : fields) head.push_back(f.first);
         head.push_back("max_angle_deviation_deg");
         head.push_back("rms_angle_deviation_deg");
+        head.push_back("max_angle_deviation_time_s");
         std::string text = csvLine(head);
         std::string events = csvLine({"stride", "k_frac", "time_s", "event"});
         for (const ForwardStrideResult& fs : r.strides)
@@ -119,6 +124,7 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                     for (const auto& f : fields) row.push_back(num(c.summaries[s].*(f.second)));
                     row.push_back(num(free ? c.run.maxAngleDeviation[s] / kDeg : 0.0));
                     row.push_back(num(free ? c.run.rmsAngleDeviation[s] / kDeg : 0.0));
+                    row.push_back(num(free ? c.run.maxAngleDeviationTime[s] : 0.0));
                     text += csvLine(row);
                 }
                 for (const IntegratorEvent& e : c.run.events)
@@ -185,7 +191,10 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
             runs.push_back({{"k_frac", c.kFraction},
                             {"integrator", statsJson(c.run.stats)},
                             {"events", ev},
-                            {"max_angle_deviation_deg", free ? dev : nlohmann::json(nullptr)}});
+                            {"max_angle_deviation_deg", free ? dev : nlohmann::json(nullptr)},
+                            {"max_angle_deviation_time_s",
+                             free ? nlohmann::json(c.run.maxAngleDeviationTime)
+                                  : nlohmann::json(nullptr)}});
         }
         const Stride& st = fs.stride;
         auto sample = [&](std::size_t i) {
@@ -224,6 +233,7 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
 
 std::string describeForward(const ForwardResult& r, const ModelParams& params) {
     std::ostringstream o;
+    o << "model: " << params.name << "; passive excess: " << toString(r.passiveExcess) << "\n";
     const bool free = r.mode == ForwardMode::Free;
     for (const ForwardStrideResult& fs : r.strides)
         for (const ForwardCondition& c : fs.conditions) {
@@ -233,10 +243,12 @@ std::string describeForward(const ForwardResult& r, const ModelParams& params) {
               << s.rhsEvaluations << " RHS, " << s.jacobianEvaluations << " Jacobians, "
               << s.errorTestFailures << " error-test failures";
             if (free) {
-                double dev = 0;
-                for (double d : c.run.maxAngleDeviation) dev = std::max(dev, d);
+                double dev = 0, where = 0;
+                for (std::size_t k = 0; k < c.run.maxAngleDeviation.size(); ++k)
+                    if (c.run.maxAngleDeviation[k] >= dev)
+                        dev = c.run.maxAngleDeviation[k], where = c.run.maxAngleDeviationTime[k];
                 o << "; max angle deviation from the data " << formatValue("%.3f", dev / kDeg)
-                  << " deg";
+                  << " deg at t = " << formatValue("%.3f", where) << " s";
             }
             o << "\n";
             for (const IntegratorEvent& e : c.run.events)

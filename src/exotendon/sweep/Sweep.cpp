@@ -53,7 +53,10 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                                        ss.meanMomentArm, ss.compensationCost, params.body.mass,
                                        options.speed);
             };
-            if (j == 0) ss.compensationCost = compensationCostOf(summarize());
+            if (j == 0) {
+                ss.compensationCost = compensationCostOf(summarize());
+                ss.baseline = calcBaselineConditions(series, params.muscle.optimalFascicleLength);
+            }
             ss.summaries.push_back(summarize());
         }
         result.strides.push_back(std::move(ss));
@@ -69,6 +72,17 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     result.statistics = std::move(summary.statistics);
     result.normalized = std::move(summary.normalized);
     result.sweetSpot = summary.sweetSpot;
+    for (const StrideSweep& ss : result.strides) {
+        const std::string broken = describeBrokenConditions(ss.baseline);
+        if (broken.empty()) continue;
+        std::string text = "model '" + params.name + "' breaks the baseline conditions of §9 at "
+                           "K_EXO = 0 on stride " + std::to_string(ss.stride.index) + ": ";
+        for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
+        result.warnings.push_back(text +
+                                  "its results at K_EXO > 0 rest on a baseline the paper's model "
+                                  "does not have; fit the model to this walking first with "
+                                  "--calibrate (or exotendon calibrate, then --model)");
+    }
     if (result.sweetSpot.atGridEdge && nk > 1)
         result.warnings.push_back(
             "the minimum total metabolic cost lies at the edge of the stiffness grid (k_frac = " +

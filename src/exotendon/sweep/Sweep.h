@@ -11,6 +11,7 @@
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 
@@ -35,6 +36,7 @@ struct StrideSweep {
     double compensationCost = 0;           ///< C [J/(N·m·s)]
     std::vector<StrideSeries> series;      ///< per stiffness (empty if !keepSeries)
     std::vector<StrideSummary> summaries;  ///< per stiffness
+    BaselineConditions baseline;           ///< §9's conditions at K_EXO = 0 on this stride
 };
 
 struct SweepResult {

@@ -187,6 +187,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
     j["inputs"] = {{"description", inputs.description},
                    {"files", inputs.files},
                    {"model_file", inputs.modelFile},
+                   {"model_name", params.name},
+                   {"model_calibrated_here", !inputs.fittedModelJson.empty()},
+                   {"passive_excess_policy", toString(r.passiveExcess)},
                    {"command", inputs.command},
                    {"heel_strikes_s", inputs.heelStrikes},
                    {"moment_scale", inputs.momentScale},
@@ -211,6 +214,14 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
                            {"samples", s.stride.size()},
                            {"mean_moment_arm_m", s.meanMomentArm},
                            {"compensation_cost_J_per_Nms", s.compensationCost},
+                           {"baseline_conditions",
+                            {{"met", s.baseline.met()},
+                             {"max_stance_strain", s.baseline.maxStanceStrain},
+                             {"max_stance_strain_time_s", s.baseline.maxStanceStrainTime},
+                             {"passive_excess_samples", s.baseline.passiveExcessSamples},
+                             {"max_passive_excess_moment_Nm", s.baseline.maxPassiveExcessMoment},
+                             {"force_deficit_samples", s.baseline.forceDeficitSamples},
+                             {"max_force_deficit_N", s.baseline.maxForceDeficit}}},
                            {"clutch", clutchJson(s)}});
         for (std::size_t k = 0; k < s.series.size(); ++k) {
             const StrideSeries& series = s.series[k];
@@ -247,6 +258,14 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
     j["warnings"] = warnings;
     checkFinite(j, "", dir.file("summary.json"));
+    if (!inputs.fittedModelJson.empty()) {
+        std::ofstream model(dir.file("model.json"));
+        model << inputs.fittedModelJson;
+        if (!model.flush()) throw InputError(dir.file("model.json"), 0, "", "write failed");
+        std::ofstream cal(dir.file("calibration.json"));
+        cal << inputs.calibrationJson;
+        if (!cal.flush()) throw InputError(dir.file("calibration.json"), 0, "", "write failed");
+    }
     {
         std::ofstream out(dir.file("summary.json"));
         out << j.dump(2) << '\n';
@@ -275,6 +294,7 @@ Warnings writeSweep(const std::string& outDir, const SweepResult& r, const Model
 
 std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     std::ostringstream o;
+    o << "model: " << params.name << "; passive excess: " << toString(r.passiveExcess) << "\n";
     for (const StrideSweep& s : r.strides) {
         const Stride& st = s.stride;
         o << "stride " << st.index << " (" << formatValue("%.3f", st.duration()) << " s, "
@@ -316,7 +336,9 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
             if (m.nPassiveExcess > 0)
                 o << "passive excess " << formatValue("%.0f", m.nPassiveExcess) << " samples ("
                   << formatValue("%.3f", m.passiveExcessDuration) << " s, max "
-                  << formatValue("%.0f", m.maxPassiveExcess) << " N)";
+                  << formatValue("%.0f", m.maxPassiveExcess) << " N, "
+                  << formatValue("%.1f", m.maxPassiveExcessMoment) << " N m, "
+                  << formatValue("%.3f", m.intPassiveExcessMoment) << " N m s)";
             o << "\n";
         }
     }

@@ -31,6 +31,9 @@ struct SweepInputs {
     double prominenceThreshold = 0;   ///< [rad]
     std::string engage = "auto", disengage = "auto";
     std::size_t resample = 0;  ///< 0 = none
+    /// the model was fitted to these strides first (sweep --calibrate): written as model.json
+    /// and calibration.json (the given JSON texts) beside the results
+    std::string fittedModelJson, calibrationJson;
 };
 
 /// The sweep written to `outDir` (replacing an existing folder whole). Returns the warnings of
