@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
 #include "exotendon/sweep/SweepOutput.h"
@@ -49,9 +50,12 @@ nlohmann::json checkSweepFolder(const std::string& dir, std::size_t strides,
         EXPECT_EQ(summary.labels[j], kRequiredColumns[j]);
     EXPECT_EQ(summary.rowCount(), stiffnesses);
     EXPECT_EQ(summary.column("k_frac").front(), 0.0);
-    // k_exo = k_frac · K_SEE
+    const nlohmann::json j = nlohmann::json::parse(test::readText(dir + "/summary.json"));
+    // k_exo = k_frac · K_SEE of the model used
+    const double kSee = j["tendon_stiffness_N_per_m"].get<double>();
+    EXPECT_EQ(kSee, j["model"]["muscle"]["tendon_stiffness_N_per_m"].get<double>());
     for (std::size_t i = 0; i < summary.rowCount(); ++i)
-        EXPECT_NEAR(summary.column("k_exo_N_per_m")[i], summary.column("k_frac")[i] * 315400, 1e-6);
+        EXPECT_NEAR(summary.column("k_exo_N_per_m")[i], summary.column("k_frac")[i] * kSee, 1e-6);
 
     const std::string strideText = test::readText(dir + "/strides.csv");
     std::size_t lines = 0;
@@ -59,7 +63,6 @@ nlohmann::json checkSweepFolder(const std::string& dir, std::size_t strides,
     EXPECT_EQ(lines, 1 + strides * stiffnesses);
     EXPECT_EQ(strideText.rfind("stride,k_frac,", 0), 0u);
 
-    const nlohmann::json j = nlohmann::json::parse(test::readText(dir + "/summary.json"));
     EXPECT_EQ(j["strides"].size(), strides);
     EXPECT_TRUE(j.contains("sweet_spot"));
     EXPECT_TRUE(j["sweet_spot"]["refined"].contains("k_rot_Nm_per_rad"));
@@ -96,6 +99,17 @@ TEST(AppSweep, DefaultStride) {
     EXPECT_NE(run.output.find("sweet spot"), std::string::npos);
     EXPECT_NE(run.output.find("clutch engages at"), std::string::npos);
     const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 11);
+    // The main job uses the model calibrated on the default stride (§9): no passive excess and
+    // no force deficit at K_EXO = 0, and the summary names the model.
+    EXPECT_EQ(j["inputs"]["model_name"], "M_bio calibrated");
+    EXPECT_NE(j["inputs"]["model_file"].get<std::string>().find("default_stride_calibrated.json"),
+              std::string::npos);
+    EXPECT_TRUE(j["strides"][0]["baseline_conditions"]["met"].get<bool>());
+    EXPECT_NE(run.output.find("model: M_bio calibrated"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("breaks the baseline conditions"), std::string::npos);
+    const Table summary = readCsv(tmp / "out/summary.csv");
+    EXPECT_EQ(summary.column("n_passive_excess").front(), 0.0);
+    EXPECT_EQ(summary.column("n_infeasible").front(), 0.0);
     const auto& clutch = j["strides"][0]["clutch"];
     EXPECT_NEAR(clutch["engage"]["percent"].get<double>(), 10.3, 1.0);
     EXPECT_NEAR(clutch["disengage"]["percent"].get<double>(), 67.2, 1.0);
@@ -104,6 +118,45 @@ TEST(AppSweep, DefaultStride) {
     ASSERT_EQ(again.exitCode, 0) << again.output;
     checkSweepFolder(tmp / "out", 1, 2);
     EXPECT_FALSE(std::filesystem::exists(tmp / "out/series/stride1_k0.100.csv"));
+}
+
+TEST(AppSweep, BaselineModelOnSomeoneElsesWalkingSaysWhichConditionBreaks) {
+    TempDir tmp("exotendon-sweep");
+    const AppRun run = runApp("sweep --no-plots --stiffness 0 --model " +
+                              quote(test::sourceFile("models/baseline.json")) + " --out " +
+                              quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("model 'M_bio' breaks the baseline conditions"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("fascicles reach 1.097 L_CE0 in stance"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("--calibrate"), std::string::npos);
+    const nlohmann::json j = nlohmann::json::parse(test::readText(tmp / "out/summary.json"));
+    EXPECT_FALSE(j["strides"][0]["baseline_conditions"]["met"].get<bool>());
+    EXPECT_GT(j["strides"][0]["baseline_conditions"]["passive_excess_samples"].get<double>(), 100);
+    EXPECT_EQ(j["inputs"]["passive_excess_policy"], "deviate");
+}
+
+TEST(AppSweep, CalibrateThenSweepWritesTheFittedModel) {
+    TempDir tmp("exotendon-sweep");
+    const AppRun run = runApp("sweep --calibrate --passive-excess compensate --no-plots "
+                              "--stiffness 0,0.5 --model " +
+                              quote(test::sourceFile("models/baseline.json")) + " --out " +
+                              quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("calibrating M_bio"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("breaks the baseline conditions"), std::string::npos) << run.output;
+    const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 2);
+    EXPECT_TRUE(j["inputs"]["model_calibrated_here"].get<bool>());
+    EXPECT_EQ(j["inputs"]["model_name"], "M_bio calibrated");
+    EXPECT_EQ(j["inputs"]["passive_excess_policy"], "compensate");
+    EXPECT_TRUE(j["strides"][0]["baseline_conditions"]["met"].get<bool>());
+    // The fitted model beside the results loads and is the one the sweep used.
+    const ModelParams fitted = loadModelFile(tmp / "out/model.json");
+    EXPECT_EQ(fitted.muscle.tendonStiffness, j["tendon_stiffness_N_per_m"].get<double>());
+    const nlohmann::json cal = nlohmann::json::parse(test::readText(tmp / "out/calibration.json"));
+    EXPECT_TRUE(cal["baseline_conditions"]["fitted"][0]["met"].get<bool>());
+    EXPECT_FALSE(cal["baseline_conditions"]["start"][0]["met"].get<bool>());
 }
 
 TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {

@@ -30,12 +30,22 @@ void checkOutput(const test::TempDir& dir, const std::string& inputArgs) {
     EXPECT_GT(rms, 0.0);
     EXPECT_LT(rms, j.at("start").at("moment_rms_percent_of_peak").get<double>());
     EXPECT_LE(j.at("evaluations").get<int>(), 300);
-    EXPECT_EQ(j.at("parameters").size(), 3u);
-    EXPECT_TRUE(j.at("identifiability").at("parameters").size() > 2);
+    // K_SEE, L_CE0/L_MTU0, L_MTU0 (held) and (L_MTU0 − L_SEE0)/L_CE0 (§9: L_SEE0 fitted)
+    ASSERT_EQ(j.at("parameters").size(), 4u);
+    EXPECT_EQ(j.at("parameters")[3].at("name"), "(L_MTU0-L_SEE0)/L_CE0");
+    EXPECT_TRUE(j.at("parameters")[3].at("fitted").get<bool>());
+    EXPECT_TRUE(j.at("identifiability").at("parameters").size() > 3);
+    // The baseline conditions are reported for the start and the fitted model, with the numbers.
+    const auto& fittedConditions = j.at("baseline_conditions").at("fitted");
+    ASSERT_EQ(fittedConditions.size(), 1u);
+    EXPECT_TRUE(fittedConditions[0].contains("max_stance_strain"));
+    EXPECT_NE(run.output.find("baseline conditions at K_EXO = 0"), std::string::npos);
 
     const ModelParams fitted = loadModelFile(out + "/model.json");
-    EXPECT_NEAR(fitted.muscle.optimalFascicleLength + fitted.muscle.tendonSlackLength,
-                fitted.geometry.mtuRestLength, 1e-9);
+    EXPECT_EQ(fitted.name, "M_bio calibrated");
+    const double unloaded = (fitted.geometry.mtuRestLength - fitted.muscle.tendonSlackLength) /
+                            fitted.muscle.optimalFascicleLength;
+    EXPECT_NEAR(unloaded, j.at("parameters")[3].at("value").get<double>(), 1e-9);
     const Table fit = readTable(out + "/activation_pattern.csv");
     for (double a : fit.column("activation")) {
         EXPECT_GE(a, 0.0);

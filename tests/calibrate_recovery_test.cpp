@@ -70,12 +70,20 @@ TEST(CalibrateRecovery, RecoversTendonStiffnessAndFascicleFraction) {
                             s.truth.geometry.mtuRestLength, 1.0);
     CalibrationOptions o;
     o.maxEvaluations = 1500;
+    // The truth is M_bio, which breaks the baseline conditions on this stride (§9), and the
+    // start is off on purpose: the condition penalty and the prior towards the start would pull
+    // the fit away from the truth, so this test of the optimiser and the data term turns both
+    // off (CalibrateBaseline tests them). L_SEE0 is fitted and must be recovered too.
+    o.weights.baseline = 0;
+    o.weights.prior = 0;
     std::size_t reports = 0;
     const CalibrationResult r = calibrate(start, {s.stride}, &s.fascicle, o,
                                           [&](const CalibrationProgress&) { ++reports; });
     print(r);
     EXPECT_NEAR(r.fitted.muscle.tendonStiffness / s.truth.muscle.tendonStiffness, 1.0, 0.02);
     EXPECT_NEAR(r.parameters[1].value / rho, 1.0, 0.02);
+    ASSERT_EQ(r.parameters[3].name, "(L_MTU0-L_SEE0)/L_CE0");
+    EXPECT_NEAR(r.parameters[3].value, 1.0, 0.02);
     EXPECT_EQ(r.fitted.geometry.mtuRestLength, s.truth.geometry.mtuRestLength);
     EXPECT_LT(r.terms.momentRmsRelative, 0.01);
     EXPECT_TRUE(r.identifiability.morphologicalIdentifiable());
@@ -93,6 +101,8 @@ TEST(CalibrateIdentifiability, FlagsTendonStiffnessWithMomentAloneAndFlexiblePat
     CalibrationOptions o;
     o.maxEvaluations = 1500;
     o.nodeCount = 16;
+    o.weights.baseline = 0;  // the data term alone (see the test above)
+    o.weights.prior = 0;
     const CalibrationResult r = calibrate(start, {s.stride}, nullptr, o);
     print(r);
     EXPECT_LT(r.terms.momentRmsRelative, 0.01);

@@ -24,7 +24,8 @@ StrideSeries tinySeries() {
          &s.mtuVelocity, &s.tendonVelocity, &s.fascicleVelocity, &s.exoEngaged,   &s.exoForce,
          &s.mtuForce,    &s.passiveForce,   &s.activeForce,      &s.forceLength,  &s.forceVelocity,
          &s.activation,  &s.passiveExcess,  &s.forceDeficit,     &s.mtuPower,     &s.fasciclePower,
-         &s.tendonPower, &s.exoPower,       &s.metabolicPower})
+         &s.tendonPower, &s.exoPower,       &s.metabolicPower,   &s.pfMomentDemand,
+         &s.passiveExcessMoment})
         v->assign(n, 0.0);
     s.mtuForce = {100, 300, 200, 0};
     s.exoForce = {0, 50, 10, 0};
@@ -40,6 +41,7 @@ StrideSeries tinySeries() {
     s.dfMomentMtu = {0, 0, 2, 2};
     s.forceDeficit = {0, 7, 0, 0};
     s.passiveExcess = {0, 0, 0, 5};
+    s.passiveExcessMoment = {0, 0, 0, 0.2};
     return s;
 }
 
@@ -69,6 +71,9 @@ TEST(Energetics, SummaryByHand) {
     EXPECT_EQ(r.nInfeasible, 1);
     EXPECT_DOUBLE_EQ(r.infeasibleDuration, 0.25);
     EXPECT_EQ(r.nPassiveExcess, 1);
+    EXPECT_DOUBLE_EQ(r.maxPassiveExcess, 5);
+    EXPECT_DOUBLE_EQ(r.maxPassiveExcessMoment, 0.2);
+    EXPECT_DOUBLE_EQ(r.intPassiveExcessMoment, 0.25 * 0.2);
     EXPECT_DOUBLE_EQ(r.maxForceDeficit, 7);
     EXPECT_DOUBLE_EQ(r.metPower, 32);
     EXPECT_DOUBLE_EQ(r.metPowerPerKg, 32 / 70.0);

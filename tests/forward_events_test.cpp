@@ -42,6 +42,9 @@ TEST(ForwardEvents, ClutchAtTurningPointsOfTheInterpolatedAngle) {
     const AnkleModel model(params);
     const Stride stride = defaultStride();
     ForwardOptions options;
+    // M_bio has passive excess on this stride: under `compensate` the dorsiflexors hold it and
+    // the free foot follows the data, so the turning points are the data's (§8).
+    options.passiveExcess = PassiveExcessPolicy::Compensate;
     const ClutchTiming clutch = calcClutchTiming(stride.time, stride.angle, true, stride.period,
                                                  options.clutch, "stride 1");
     ASSERT_LT(clutch.disengageIndex, stride.size());
@@ -140,6 +143,10 @@ TEST(ForwardEvents, FreeAnkleFollowsTheDataAtZeroStiffness) {
     const AnkleModel model(params);
     ForwardOptions options;
     options.mode = ForwardMode::Free;
+    // M_bio breaks the baseline conditions on both strides (passive excess): under `compensate`
+    // the free ankle equation must reproduce the data (under `deviate` the foot answers to the
+    // excess: ForwardFreeMode tests in forward_summary_roundtrip_test.cpp).
+    options.passiveExcess = PassiveExcessPolicy::Compensate;
     ActivationSource source;  // baseline activation (inverse at K = 0)
     const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
                                   test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});

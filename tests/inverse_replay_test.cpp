@@ -49,8 +49,11 @@ TEST(InverseReplay, PerSampleIdentitiesOnRealData) {
         for (double v : s.mtuVelocity) vScale = std::max(vScale, std::abs(v));
         std::size_t activeFeasible = 0;
         for (std::size_t i = 0; i < s.size(); ++i) {
-            // Net moment conserved: m_PF_mtu + m_EXO − m_DF_mtu = m_PF_total.
-            EXPECT_NEAR(s.pfMomentMtu[i] + s.exoMoment[i] - s.dfMomentMtu[i], s.pfMomentTotal[i],
+            // Net moment conserved up to the reported deviations (§6.4):
+            // m_PF_mtu + m_EXO − m_DF_mtu = m_PF_total + r·(passive excess) − r·(force deficit).
+            EXPECT_NEAR(s.pfMomentMtu[i] + s.exoMoment[i] - s.dfMomentMtu[i],
+                        s.pfMomentTotal[i] + s.passiveExcessMoment[i] -
+                            s.momentArm[i] * s.forceDeficit[i],
                         1e-12 * (1 + s.pfMomentTotal[i]));
             // V_MTU = V_CE + V_SEE to rounding.
             EXPECT_NEAR(s.mtuVelocity[i], s.fascicleVelocity[i] + s.tendonVelocity[i],
@@ -138,7 +141,8 @@ TEST(InverseReplay, ExoAboveDemandIsCompensatedByDorsiflexors) {
     ClutchTiming clutch;
     clutch.engageIndex = 0;
     clutch.disengageIndex = 5;
-    const InverseReplay replay(p, stride, {0.366, 0.367, 0.368, 0.369, 0.370},
+    // MTU lengths short enough that the unloaded fascicle stays below L_CE0 (no passive branch).
+    const InverseReplay replay(p, stride, {0.362, 0.363, 0.364, 0.365, 0.366},
                                {0.04, 0.04, 0.04, 0.04, 0.04}, clutch);
     const StrideSeries s = replay.run(p.tendonStiffness);
     // Sample 2: F_EXO = 315400·0.002 = 630.8 N, m_EXO = 25.232 N·m > demand max(0, −3) = 0.

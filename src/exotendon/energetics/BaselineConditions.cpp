@@ -42,11 +42,11 @@ std::string describeBrokenConditions(const BaselineConditions& c) {
                " s; the ascending limb ends at 1)\n";
     if (!c.noPassiveExcessMet())
         out += "passive excess on " + formatValue("%.0f", c.passiveExcessSamples) +
-               " samples (peak " + formatValue("%.1f", c.maxPassiveExcessMoment) +
+               " samples (peak " + formatValue("%.4g", c.maxPassiveExcessMoment) +
                " N m): passive muscle force exceeds the demand\n";
     if (!c.feasibleMet())
         out += "force deficit on " + formatValue("%.0f", c.forceDeficitSamples) +
-               " samples (peak " + formatValue("%.1f", c.maxForceDeficit) +
+               " samples (peak " + formatValue("%.4g", c.maxForceDeficit) +
                " N): the demand exceeds what full activation gives\n";
     return out;
 }

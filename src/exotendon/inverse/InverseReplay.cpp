@@ -173,8 +173,9 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
                 const double k4 = fullyActiveVelocity(p, lce + h * k3, mtuAt(t + h));
                 lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
             }
-            const bool caughtUp = lce <= s.fascicleLength[k] && !(s.forceDeficit[k] > 0);
-            if (caughtUp || passive[k]) break;
+            // Caught up: the fascicle is as short as the demand needs (F_SEE ≥ demand), so the
+            // demand state resumes here.
+            if (lce <= s.fascicleLength[k] || passive[k]) break;
             fullyActive[k] = 1;
             s.fascicleLength[k] = lce;
             s.tendonLength[k] = s.mtuLength[k] - lce;
