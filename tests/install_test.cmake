@@ -59,6 +59,7 @@ run("cmake --install" out "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "
 # 2. layout
 file(GLOB_RECURSE headers RELATIVE "${SOURCE_DIR}/src" "${SOURCE_DIR}/src/exotendon/*.h")
 set(expected bin/exotendon share/exotendon/models/baseline.json
+    share/exotendon/models/default_stride_calibrated.json
     share/exotendon/data/default_stride.csv include/exotendon/exotendon.h)
 foreach(h IN LISTS headers)
     list(APPEND expected "include/${h}")
@@ -124,7 +125,7 @@ message(STATUS "NDEBUG rule carried to the consumer: ok")
 # 4. the examples, run from elsewhere
 run("sweep_default_stride" example_out "${example_build}/sweep_default_stride")
 expect_match("sweep_default_stride" "${example_out}"
-             "model: [^\n]*\\(${prefix_re}/share/exotendon/models/baseline.json\\)")
+             "model: [^\n]*\\(${prefix_re}/share/exotendon/models/default_stride_calibrated.json\\)")
 expect_match("sweep_default_stride" "${example_out}" "(^|\n)(sweet spot: k = [^\n]*)"
              example_sweet_spot)
 message(STATUS "example: ${example_sweet_spot}")
@@ -134,7 +135,7 @@ expect_match("custom_force" "${out}" "custom force: ok")
 # 5. the installed program, from elsewhere, without EXOTENDON_HOME
 run("exotendon info" out "${prefix}/bin/exotendon" info)
 expect_match("exotendon info" "${out}"
-             "model: [^\n]*\\(${prefix_real_re}/share/exotendon/models/baseline.json\\)")
+             "model: [^\n]*\\(${prefix_real_re}/share/exotendon/models/default_stride_calibrated.json\\)")
 expect_match("exotendon info" "${out}" "default stride")
 run("exotendon sweep" out "${prefix}/bin/exotendon" sweep --out "${run_dir}/results")
 foreach(f summary.csv strides.csv summary.json)

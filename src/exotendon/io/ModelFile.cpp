@@ -1,5 +1,7 @@
 #include "exotendon/io/ModelFile.h"
 
+#include "exotendon/core/Format.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -222,7 +224,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
             "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
                 detail::formatNumber(unloaded) + " m = " +
-                detail::formatNumber(unloaded / lce0) +
+                formatValue("%.3g", unloaded / lce0) +
                 " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
                 detail::formatNumber(mtu - 1.5 * lce0) + ", " +
                 detail::formatNumber(mtu - 0.5 * lce0) + "] m",
