@@ -122,9 +122,9 @@ TEST(AppSweep, DefaultStride) {
 
 TEST(AppSweep, BaselineModelOnSomeoneElsesWalkingSaysWhichConditionBreaks) {
     TempDir tmp("exotendon-sweep");
-    const AppRun run = runApp("sweep --no-plots --stiffness 0 --model " +
-                              quote(test::sourceFile("models/baseline.json")) + " --out " +
-                              quote(tmp / "out"));
+    const AppRun run =
+        runApp("sweep --no-plots --stiffness 0 --model " +
+               quote(test::sourceFile("models/baseline.json")) + " --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("model 'M_bio' breaks the baseline conditions"), std::string::npos)
         << run.output;
@@ -139,10 +139,10 @@ TEST(AppSweep, BaselineModelOnSomeoneElsesWalkingSaysWhichConditionBreaks) {
 
 TEST(AppSweep, CalibrateThenSweepWritesTheFittedModel) {
     TempDir tmp("exotendon-sweep");
-    const AppRun run = runApp("sweep --calibrate --passive-excess compensate --no-plots "
-                              "--stiffness 0,0.5 --model " +
-                              quote(test::sourceFile("models/baseline.json")) + " --out " +
-                              quote(tmp / "out"));
+    const AppRun run = runApp(
+        "sweep --calibrate --passive-excess compensate --no-plots "
+        "--stiffness 0,0.5 --model " +
+        quote(test::sourceFile("models/baseline.json")) + " --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("calibrating M_bio"), std::string::npos) << run.output;
     EXPECT_EQ(run.output.find("breaks the baseline conditions"), std::string::npos) << run.output;

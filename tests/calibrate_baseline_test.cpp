@@ -44,11 +44,11 @@ TEST(CalibrateBaseline, CalibrationOnTheDefaultStrideMeetsTheConditions) {
     const CalibrationResult& r = defaultCalibration();
     ASSERT_EQ(r.conditions.size(), 1u);
     const BaselineConditions& c = r.conditions[0];
-    std::printf("fitted: K_SEE %.1f N/mm, L_CE0 %.5f m, L_SEE0 %.5f m; stance strain %.3f, "
-                "moment RMS %.2f %% of peak\n",
-                r.fitted.muscle.tendonStiffness / 1000, r.fitted.muscle.optimalFascicleLength,
-                r.fitted.muscle.tendonSlackLength, c.maxStanceStrain,
-                100 * r.terms.momentRmsRelative);
+    std::printf(
+        "fitted: K_SEE %.1f N/mm, L_CE0 %.5f m, L_SEE0 %.5f m; stance strain %.3f, "
+        "moment RMS %.2f %% of peak\n",
+        r.fitted.muscle.tendonStiffness / 1000, r.fitted.muscle.optimalFascicleLength,
+        r.fitted.muscle.tendonSlackLength, c.maxStanceStrain, 100 * r.terms.momentRmsRelative);
     EXPECT_TRUE(c.met()) << describeBrokenConditions(c);
     EXPECT_LE(c.maxStanceStrain, 1.0);
     EXPECT_EQ(c.passiveExcessSamples, 0);

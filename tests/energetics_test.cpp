@@ -17,15 +17,36 @@ StrideSeries tinySeries() {
     s.period = 1.0;
     s.exoStiffness = 1000;
     const std::size_t n = 4;
-    for (
-        auto* v :
-        {&s.angle,       &s.pfMomentTotal,  &s.dfMomentData,     &s.exoMoment,    &s.pfMomentMtu,
-         &s.dfMomentMtu, &s.momentArm,      &s.mtuLength,        &s.tendonLength, &s.fascicleLength,
-         &s.mtuVelocity, &s.tendonVelocity, &s.fascicleVelocity, &s.exoEngaged,   &s.exoForce,
-         &s.mtuForce,    &s.passiveForce,   &s.activeForce,      &s.forceLength,  &s.forceVelocity,
-         &s.activation,  &s.passiveExcess,  &s.forceDeficit,     &s.mtuPower,     &s.fasciclePower,
-         &s.tendonPower, &s.exoPower,       &s.metabolicPower,   &s.pfMomentDemand,
-         &s.passiveExcessMoment})
+    for (auto* v : {&s.angle,
+                    &s.pfMomentTotal,
+                    &s.dfMomentData,
+                    &s.exoMoment,
+                    &s.pfMomentMtu,
+                    &s.dfMomentMtu,
+                    &s.momentArm,
+                    &s.mtuLength,
+                    &s.tendonLength,
+                    &s.fascicleLength,
+                    &s.mtuVelocity,
+                    &s.tendonVelocity,
+                    &s.fascicleVelocity,
+                    &s.exoEngaged,
+                    &s.exoForce,
+                    &s.mtuForce,
+                    &s.passiveForce,
+                    &s.activeForce,
+                    &s.forceLength,
+                    &s.forceVelocity,
+                    &s.activation,
+                    &s.passiveExcess,
+                    &s.forceDeficit,
+                    &s.mtuPower,
+                    &s.fasciclePower,
+                    &s.tendonPower,
+                    &s.exoPower,
+                    &s.metabolicPower,
+                    &s.pfMomentDemand,
+                    &s.passiveExcessMoment})
         v->assign(n, 0.0);
     s.mtuForce = {100, 300, 200, 0};
     s.exoForce = {0, 50, 10, 0};

@@ -78,8 +78,8 @@ void expectSummariesAgree(const ModelParams& params, const Stride& stride,
         }
     }
     EXPECT_EQ(compared, 11 * strideSummaryFields().size());
-    std::printf("%s, %s: %zu quantities compared, %zu stiffnesses with deviations\n",
-                label.c_str(), toString(policy), compared, flagged);
+    std::printf("%s, %s: %zu quantities compared, %zu stiffnesses with deviations\n", label.c_str(),
+                toString(policy), compared, flagged);
 }
 
 ModelParams calibratedDefaultModel() {
@@ -99,13 +99,15 @@ Stride subject01RightStride() {
 }
 
 TEST(ForwardSummaryRoundTrip, DefaultStrideCalibratedModelBothPolicies) {
-    for (PassiveExcessPolicy policy : {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})
+    for (PassiveExcessPolicy policy :
+         {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})
         expectSummariesAgree(calibratedDefaultModel(), defaultStride(), policy, "default stride");
 }
 
 TEST(ForwardSummaryRoundTrip, Subject01RightStrideBaselineModelBothPolicies) {
     const Stride stride = subject01RightStride();
-    for (PassiveExcessPolicy policy : {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})
+    for (PassiveExcessPolicy policy :
+         {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})
         expectSummariesAgree(test::baselineParams(), stride, policy, "subject01");
 }
 
@@ -127,7 +129,8 @@ TEST(ForwardFreeMode, CalibratedDefaultModelFollowsTheDataAtNoExo) {
 TEST(ForwardFreeMode, PassiveExcessMovesTheFootUnderDeviateOnly) {
     // M_bio on the default stride has passive excess at K_EXO = 0: under deviate nothing cancels
     // it and the foot departs from the data (reported); under compensate the dorsiflexors hold it.
-    const double deviate = maxFreeAngleDeviationDeg(test::baselineParams(), PassiveExcessPolicy::Deviate);
+    const double deviate =
+        maxFreeAngleDeviationDeg(test::baselineParams(), PassiveExcessPolicy::Deviate);
     const double compensate =
         maxFreeAngleDeviationDeg(test::baselineParams(), PassiveExcessPolicy::Compensate);
     std::printf("M_bio free at K = 0: max |dtheta| %.3f deg (deviate), %.3f deg (compensate)\n",

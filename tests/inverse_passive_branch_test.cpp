@@ -102,8 +102,7 @@ TEST(InversePassiveBranch, ActiveForceIsNeverNegativeAndDeficitIsPhysical) {
         if (!(s.forceDeficit[i] > 0)) continue;
         ++infeasible;
         EXPECT_EQ(s.activation[i], 1.0);
-        EXPECT_NEAR(s.forceDeficit[i], s.pfMomentDemand[i] / s.momentArm[i] - s.mtuForce[i],
-                    1e-9);
+        EXPECT_NEAR(s.forceDeficit[i], s.pfMomentDemand[i] / s.momentArm[i] - s.mtuForce[i], 1e-9);
         EXPECT_NEAR(s.mtuForce[i], tendonForce(p, s.tendonLength[i]), 1e-9);
     }
     EXPECT_GT(infeasible, 0u);

@@ -51,10 +51,10 @@ TEST(InverseReplay, PerSampleIdentitiesOnRealData) {
         for (std::size_t i = 0; i < s.size(); ++i) {
             // Net moment conserved up to the reported deviations (§6.4):
             // m_PF_mtu + m_EXO − m_DF_mtu = m_PF_total + r·(passive excess) − r·(force deficit).
-            EXPECT_NEAR(s.pfMomentMtu[i] + s.exoMoment[i] - s.dfMomentMtu[i],
-                        s.pfMomentTotal[i] + s.passiveExcessMoment[i] -
-                            s.momentArm[i] * s.forceDeficit[i],
-                        1e-12 * (1 + s.pfMomentTotal[i]));
+            EXPECT_NEAR(
+                s.pfMomentMtu[i] + s.exoMoment[i] - s.dfMomentMtu[i],
+                s.pfMomentTotal[i] + s.passiveExcessMoment[i] - s.momentArm[i] * s.forceDeficit[i],
+                1e-12 * (1 + s.pfMomentTotal[i]));
             // V_MTU = V_CE + V_SEE to rounding.
             EXPECT_NEAR(s.mtuVelocity[i], s.fascicleVelocity[i] + s.tendonVelocity[i],
                         1e-12 * vScale);

@@ -44,7 +44,9 @@ struct InputOptions {
     /// unless --model).
     std::string modelPath(const Context& context, bool calibrationStart = false) const;
     /// true when no stride input is given (the embedded default stride)
-    bool usesDefaultStride() const { return stride.empty() && kinematics.empty() && moments.empty(); }
+    bool usesDefaultStride() const {
+        return stride.empty() && kinematics.empty() && moments.empty();
+    }
 
     /// What loadStrides() found besides the strides.
     struct Loaded {

@@ -68,8 +68,8 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     inputs.description = loaded.description;
     inputs.files = loaded.files;
     inputs.heelStrikes = loaded.heelStrikes;
-    inputs.modelFile = so.calibrate ? so.out + "/model.json (fitted from " + modelPath + ")"
-                                    : modelPath;
+    inputs.modelFile =
+        so.calibrate ? so.out + "/model.json (fitted from " + modelPath + ")" : modelPath;
     inputs.command = context.command;
     inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;

@@ -104,11 +104,11 @@ double baselinePenaltySum(const MuscleParams& m, const StrideSeries& s, std::siz
     for (std::size_t i = 0; i < s.size(); ++i) {
         const double strain = s.fascicleLength[i] / l0;
         const double s1 = i <= stanceEnd ? std::max(0.0, strain - (1 - margin)) : 0.0;
-        const double s2 =
-            std::max(0.0, strain - 1 -
-                              m.curves.flWidth * std::sqrt(s.mtuForce[i] / m.maxIsometricForce) +
-                              margin);
-        const double capacity = m.maxIsometricForce * s.forceLength[i] * std::max(s.forceVelocity[i], 0.0);
+        const double s2 = std::max(
+            0.0, strain - 1 - m.curves.flWidth * std::sqrt(s.mtuForce[i] / m.maxIsometricForce) +
+                     margin);
+        const double capacity =
+            m.maxIsometricForce * s.forceLength[i] * std::max(s.forceVelocity[i], 0.0);
         const double s3 =
             std::max(0.0, s.mtuForce[i] - s.passiveForce[i] - (1 - margin) * capacity) /
             m.maxIsometricForce;
@@ -360,7 +360,8 @@ class Problem {
             const double d = z[j] - (q.start - q.lower) / (q.upper - q.lower);
             prior += d * d;
         }
-        t.priorPenalty = fittedIndex_.empty() ? 0.0 : prior / static_cast<double>(fittedIndex_.size());
+        t.priorPenalty =
+            fittedIndex_.empty() ? 0.0 : prior / static_cast<double>(fittedIndex_.size());
         const std::vector<double>& a = pattern.values();
         const std::size_t N = a.size();
         double rs = 0;
@@ -373,11 +374,10 @@ class Problem {
         }
         t.smoothness = terms ? rs / static_cast<double>(terms) : 0.0;
         const CalibrationWeights& w = options_.weights;
-        t.objective = t.momentRmsRelative * t.momentRmsRelative +
-                      w.fascicle * t.fascicleRms * t.fascicleRms +
-                      w.ascendingLimb * t.ascendingPenalty + w.isometric * t.isometricPenalty +
-                      w.smoothness * t.smoothness + w.baseline * t.baselinePenalty +
-                      w.prior * t.priorPenalty;
+        t.objective =
+            t.momentRmsRelative * t.momentRmsRelative + w.fascicle * t.fascicleRms * t.fascicleRms +
+            w.ascendingLimb * t.ascendingPenalty + w.isometric * t.isometricPenalty +
+            w.smoothness * t.smoothness + w.baseline * t.baselinePenalty + w.prior * t.priorPenalty;
         if (!std::isfinite(t.objective)) {
             t.failed = true;
             t.objective = kFailedObjective;
@@ -610,8 +610,8 @@ CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>&
     result.parameters = problem.parametersAt(best);
     result.fitted = problem.modelAt(best);
     result.fitted.name = start.name + " calibrated";
-    result.fitted.description = "calibrated by exotendon calibrate from " + start.name +
-                                " (docs/calibration.md)";
+    result.fitted.description =
+        "calibrated by exotendon calibrate from " + start.name + " (docs/calibration.md)";
     result.pattern = problem.patternAt(best);
     result.terms = problem.evaluate(best, &result.fits);
     if (result.terms.failed)

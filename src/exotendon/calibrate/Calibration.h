@@ -75,8 +75,8 @@ inline constexpr double kFailedObjective = 1e3;
 
 /// Literature ranges of the fitted parameters (docs/calibration.md gives the sources).
 struct CalibrationBounds {
-    double unloadedFascicleMin = 0.5;  ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
-    double unloadedFascicleMax = 1.5;  ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
+    double unloadedFascicleMin = 0.5;   ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
+    double unloadedFascicleMax = 1.5;   ///< (L_MTU0 − L_SEE0)/L_CE0 [-] (§2)
     double tendonStiffnessMin = 188e3;  ///< K_SEE [N/m] (188 N/mm)
     double tendonStiffnessMax = 805e3;  ///< K_SEE [N/m] (805 N/mm)
     double fascicleFractionMin = 0.06;  ///< L_CE0/L_MTU0 [-]
@@ -112,7 +112,7 @@ struct CalibrationOptions {
     bool fitRestLength = false;        ///< also fit L_MTU0 (fixed by default)
     bool fitTendonSlackLength = true;  ///< fit L_SEE0 (through u = (L_MTU0 − L_SEE0)/L_CE0)
     double baselineMargin = 0.01;      ///< μ_b of P_b [-]
-    std::size_t nodeCount = 8;   ///< activation nodes
+    std::size_t nodeCount = 8;         ///< activation nodes
     CalibrationBounds bounds;
     CalibrationWeights weights;
     double loadedFraction = 0.05;       ///< "loaded" samples: m_PF ≥ this × peak

@@ -76,7 +76,7 @@ struct ContractionResult {
     double forceLength;       ///< f_L [-]
     double fascicleVelocity;  ///< V_CE = dL_CE/dt [m/s]
     double forceVelocity;     ///< f_V(V_CE) [-]
-    double activeForce;       ///< a·F_max·f_L·max(f_V, 0) [N] (= D in the active branch, D ≥ 0)
+    double activeForce;  ///< a·F_max·f_L·max(f_V, 0) [N] (= D in the active branch, D ≥ 0)
 };
 
 /// Passive equilibrium fascicle length L*(L_MTU) [m] and its derivative dL*/dL_MTU [-].

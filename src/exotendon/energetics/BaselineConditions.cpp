@@ -19,7 +19,8 @@ BaselineConditions calcBaselineConditions(const StrideSeries& s, double optimalF
     c.maxStanceStrainTime = s.time[0];
     for (std::size_t i = 0; i <= stanceEnd; ++i) {
         const double strain = s.fascicleLength[i] / optimalFascicleLength;
-        if (strain > c.maxStanceStrain) c.maxStanceStrain = strain, c.maxStanceStrainTime = s.time[i];
+        if (strain > c.maxStanceStrain)
+            c.maxStanceStrain = strain, c.maxStanceStrainTime = s.time[i];
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (s.passiveExcess[i] > 0) {

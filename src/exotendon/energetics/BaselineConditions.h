@@ -17,13 +17,13 @@
 namespace exotendon {
 
 struct BaselineConditions {
-    double stanceEndTime = 0;        ///< end of stance as defined above [s]
-    double maxStanceStrain = 0;      ///< max L_CE/L_CE0 over stance [-] (condition 1: ≤ 1)
-    double maxStanceStrainTime = 0;  ///< where [s]
-    double passiveExcessSamples = 0;     ///< samples with passive excess (condition 2: 0)
-    double maxPassiveExcessMoment = 0;   ///< its peak [N·m]
-    double forceDeficitSamples = 0;      ///< samples with a force deficit (condition 3: 0)
-    double maxForceDeficit = 0;          ///< its peak [N]
+    double stanceEndTime = 0;           ///< end of stance as defined above [s]
+    double maxStanceStrain = 0;         ///< max L_CE/L_CE0 over stance [-] (condition 1: ≤ 1)
+    double maxStanceStrainTime = 0;     ///< where [s]
+    double passiveExcessSamples = 0;    ///< samples with passive excess (condition 2: 0)
+    double maxPassiveExcessMoment = 0;  ///< its peak [N·m]
+    double forceDeficitSamples = 0;     ///< samples with a force deficit (condition 3: 0)
+    double maxForceDeficit = 0;         ///< its peak [N]
 
     bool ascendingLimbMet() const { return maxStanceStrain <= 1.0; }
     bool noPassiveExcessMet() const { return passiveExcessSamples == 0; }

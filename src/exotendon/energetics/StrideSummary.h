@@ -39,13 +39,13 @@ struct StrideSummary {
     double metPower = 0;         ///< W_total / stride duration [W]
     double metPowerPerKg = 0;    ///< metPower / body mass [W/kg]
     double costOfTransport = 0;  ///< W_total / (mass·speed·duration) [J/(kg·m)], 0 if no speed
-    double infeasibleDuration = 0;     ///< time with a force deficit [s]
-    double passiveExcessDuration = 0;  ///< time with passive excess [s]
-    double maxForceDeficit = 0;        ///< [N]
-    double maxPassiveExcess = 0;       ///< peak passive excess force [N]
-    double maxPassiveExcessMoment = 0; ///< peak passive excess moment r·(F_MTU − demand) [N·m]
-    double intPassiveExcessMoment = 0; ///< ∫ passive excess moment dt [N·m·s]
-    double strideDuration = 0;         ///< [s]
+    double infeasibleDuration = 0;      ///< time with a force deficit [s]
+    double passiveExcessDuration = 0;   ///< time with passive excess [s]
+    double maxForceDeficit = 0;         ///< [N]
+    double maxPassiveExcess = 0;        ///< peak passive excess force [N]
+    double maxPassiveExcessMoment = 0;  ///< peak passive excess moment r·(F_MTU − demand) [N·m]
+    double intPassiveExcessMoment = 0;  ///< ∫ passive excess moment dt [N·m·s]
+    double strideDuration = 0;          ///< [s]
 };
 
 /// Names (with units, as written in summary.csv/strides.csv) and members of StrideSummary, in

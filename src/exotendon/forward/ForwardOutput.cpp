@@ -74,9 +74,9 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
         head.push_back("n_strides");
         for (const std::string& k : keyFields()) head.push_back(k + "_sd");
         for (const std::string& k : keyFields()) head.push_back(k + "_rel");
-        for (const char* h : {"max_angle_deviation_deg", "max_angle_deviation_time_s", "steps",
-                              "rhs_evaluations",
-                              "jacobian_evaluations", "error_test_failures", "events"})
+        for (const char* h :
+             {"max_angle_deviation_deg", "max_angle_deviation_time_s", "steps", "rhs_evaluations",
+              "jacobian_evaluations", "error_test_failures", "events"})
             head.push_back(h);
         std::string text = csvLine(head);
         for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
@@ -188,13 +188,13 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                 ev.push_back({{"time_s", e.time}, {"event", e.what}});
             nlohmann::json dev = nlohmann::json::array();
             for (double d : c.run.maxAngleDeviation) dev.push_back(d / kDeg);
-            runs.push_back({{"k_frac", c.kFraction},
-                            {"integrator", statsJson(c.run.stats)},
-                            {"events", ev},
-                            {"max_angle_deviation_deg", free ? dev : nlohmann::json(nullptr)},
-                            {"max_angle_deviation_time_s",
-                             free ? nlohmann::json(c.run.maxAngleDeviationTime)
-                                  : nlohmann::json(nullptr)}});
+            runs.push_back(
+                {{"k_frac", c.kFraction},
+                 {"integrator", statsJson(c.run.stats)},
+                 {"events", ev},
+                 {"max_angle_deviation_deg", free ? dev : nlohmann::json(nullptr)},
+                 {"max_angle_deviation_time_s",
+                  free ? nlohmann::json(c.run.maxAngleDeviationTime) : nlohmann::json(nullptr)}});
         }
         const Stride& st = fs.stride;
         auto sample = [&](std::size_t i) {

@@ -34,9 +34,9 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
         s.exoMoment.push_back(x.exoMoment);
         s.pfMomentDemand.push_back(demand);
         s.pfMomentMtu.push_back(x.momentArm * x.tendonForce);
-        s.dfMomentMtu.push_back(std::max(0.0, x.exoMoment - x.pfDemand) +
-                                (policy == PassiveExcessPolicy::Compensate ? x.momentArm * excess
-                                                                           : 0.0));
+        s.dfMomentMtu.push_back(
+            std::max(0.0, x.exoMoment - x.pfDemand) +
+            (policy == PassiveExcessPolicy::Compensate ? x.momentArm * excess : 0.0));
         s.momentArm.push_back(x.momentArm);
         s.mtuLength.push_back(x.mtuLength);
         s.tendonLength.push_back(x.mtuLength - x.fascicleLength);
@@ -107,9 +107,8 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
             if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
             sumSq += dev * dev;
         }
-        run.strides.push_back(
-            makeStrideSeries(samples, muscle, stride.periodic, stride.period, exoStiffness,
-                             options.passiveExcess));
+        run.strides.push_back(makeStrideSeries(samples, muscle, stride.periodic, stride.period,
+                                               exoStiffness, options.passiveExcess));
         run.maxAngleDeviation.push_back(maxDev);
         run.maxAngleDeviationTime.push_back(maxDevTime);
         run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(stride.size())));
@@ -181,8 +180,8 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                                     kExo, inverse.fascicleLength.front(), a0, options);
             for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
                 const auto summarize = [&](double cost) {
-                    return summarizeStride(c.run.strides[s], params.muscle, kFrac,
-                                           fs.meanMomentArm, cost, params.body.mass, speed);
+                    return summarizeStride(c.run.strides[s], params.muscle, kFrac, fs.meanMomentArm,
+                                           cost, params.body.mass, speed);
                 };
                 if (j == 0) fs.compensationCost.push_back(compensationCostOf(summarize(0.0)));
                 c.summaries.push_back(summarize(fs.compensationCost[s]));

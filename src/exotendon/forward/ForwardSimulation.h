@@ -60,7 +60,7 @@ struct ForwardRun {
     std::vector<IntegratorEvent> events;    ///< every event acted on
     std::vector<double> maxAngleDeviation;  ///< per simulated stride: max |θ − θ_data| [rad]
     std::vector<double> maxAngleDeviationTime;  ///< per simulated stride: where it is [s]
-    std::vector<double> rmsAngleDeviation;  ///< per simulated stride [rad]
+    std::vector<double> rmsAngleDeviation;      ///< per simulated stride [rad]
 };
 
 /// Simulates `options.strideCount` strides of `stride` at K_EXO = `exoStiffness` [N/m] with the

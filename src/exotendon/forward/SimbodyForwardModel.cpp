@@ -45,9 +45,9 @@ class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
         const double r = model_.calcPathGeometry(state).momentArm;
         const double passive = muscle_.calcContraction(state).passiveForce;
-        const AnkleMoments m = calcAnkleMoments(*signals_, inertia_, state.getTime(),
-                                                spring_.calcSpringForce(state) * r, r * passive,
-                                                policy_);
+        const AnkleMoments m =
+            calcAnkleMoments(*signals_, inertia_, state.getTime(),
+                             spring_.calcSpringForce(state) * r, r * passive, policy_);
         model_.getFoot().applyOneMobilityForce(
             state, 0, m.dfBaseline + m.dfCompensation + m.external, mobilityForces);
     }
@@ -92,9 +92,9 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
         SimTK::MobilizedBody& foot = sb.updMatter().updMobilizedBody(sb.getFootIndex());
         SimTK::Motion::Custom(foot, new AngleMotion(signals_));
     } else {
-        SimTK::Force::Custom(sb.updForces(), new AnkleMomentForce(sb, signals_, spring_, muscle_,
-                                                                  config_.footInertia,
-                                                                  config_.passiveExcess));
+        SimTK::Force::Custom(sb.updForces(),
+                             new AnkleMomentForce(sb, signals_, spring_, muscle_,
+                                                  config_.footInertia, config_.passiveExcess));
     }
     sb.realizeTopology();
 }

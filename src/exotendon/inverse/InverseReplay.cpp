@@ -69,12 +69,14 @@ void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s
     s.momentArm = momentArm_;
     s.mtuLength = mtuLength_;
     s.mtuVelocity = mtuVelocity_;
-    for (auto* v : {&s.pfMomentTotal,  &s.dfMomentData,   &s.exoMoment,     &s.pfMomentDemand,
-                    &s.pfMomentMtu,    &s.dfMomentMtu,    &s.tendonLength,  &s.fascicleLength,
-                    &s.exoEngaged,     &s.exoForce,       &s.mtuForce,      &s.passiveForce,
-                    &s.activeForce,    &s.forceLength,    &s.forceVelocity, &s.activation,
-                    &s.passiveExcess,  &s.passiveExcessMoment, &s.forceDeficit, &s.mtuPower,
-                    &s.fasciclePower,  &s.tendonPower,    &s.exoPower,      &s.metabolicPower})
+    for (auto* v : {&s.pfMomentTotal,  &s.dfMomentData,   &s.exoMoment,
+                    &s.pfMomentDemand, &s.pfMomentMtu,    &s.dfMomentMtu,
+                    &s.tendonLength,   &s.fascicleLength, &s.exoEngaged,
+                    &s.exoForce,       &s.mtuForce,       &s.passiveForce,
+                    &s.activeForce,    &s.forceLength,    &s.forceVelocity,
+                    &s.activation,     &s.passiveExcess,  &s.passiveExcessMoment,
+                    &s.forceDeficit,   &s.mtuPower,       &s.fasciclePower,
+                    &s.tendonPower,    &s.exoPower,       &s.metabolicPower})
         v->resize(n);
 
     std::vector<char> passive(n);
@@ -105,18 +107,31 @@ void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s
         s.fascicleLength[i] = unit.fascicleLength;
     }
     std::vector<char> fullyActive(n, 0);
-    solveActivations(s, passive, fullyActive);
+    difference_.apply(s.tendonLength, s.tendonVelocity);
+    difference_.apply(s.fascicleLength, s.fascicleVelocity);
+    std::vector<char> all(n, 1);
+    solveActivations(s, passive, fullyActive, all);
     if (!replaceInfeasible(s, passive, fullyActive)) return;
-    solveActivations(s, passive, fullyActive);
+    // The three-point differences change only on a replaced sample and its two neighbours.
+    difference_.apply(s.tendonLength, s.tendonVelocity);
+    difference_.apply(s.fascicleLength, s.fascicleVelocity);
+    std::vector<char> touched(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!fullyActive[i]) continue;
+        touched[i] = 1;
+        if (i > 0 || s.periodic) touched[(i + n - 1) % n] = 1;
+        if (i + 1 < n || s.periodic) touched[(i + 1) % n] = 1;
+    }
+    solveActivations(s, passive, fullyActive, touched);
 }
 
 void InverseReplay::solveActivations(StrideSeries& s, const std::vector<char>& passive,
-                                     const std::vector<char>& fullyActive) const {
+                                     const std::vector<char>& fullyActive,
+                                     const std::vector<char>& which) const {
     const MuscleParams& p = muscle_;
     const std::size_t n = stride_.size();
-    difference_.apply(s.tendonLength, s.tendonVelocity);
-    difference_.apply(s.fascicleLength, s.fascicleVelocity);
     for (std::size_t i = 0; i < n; ++i) {
+        if (!which[i]) continue;
         const double length = s.fascicleLength[i], velocity = s.fascicleVelocity[i];
         const double fl = activeForceLength(p, length);
         const double fv = forceVelocity(p, velocity);

@@ -73,9 +73,10 @@ class InverseReplay {
     const Stride& stride() const { return stride_; }
 
   private:
-    // Velocities by differences, then activation, forces and powers of every sample.
+    // Activation, forces and powers of the samples marked in `which` (velocities differenced).
     void solveActivations(StrideSeries& s, const std::vector<char>& passive,
-                          const std::vector<char>& fullyActive) const;
+                          const std::vector<char>& fullyActive,
+                          const std::vector<char>& which) const;
     // Replaces each stretch of samples with a force deficit by the fully active state (see the
     // file comment); returns false if there was none.
     bool replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,

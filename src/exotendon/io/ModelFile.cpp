@@ -1,7 +1,5 @@
 #include "exotendon/io/ModelFile.h"
 
-#include "exotendon/core/Format.h"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -223,8 +222,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
             "muscle.tendon_slack_length_m",
             "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
-                detail::formatNumber(unloaded) + " m = " +
-                formatValue("%.3g", unloaded / lce0) +
+                detail::formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
                 " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
                 detail::formatNumber(mtu - 1.5 * lce0) + ", " +
                 detail::formatNumber(mtu - 0.5 * lce0) + "] m",

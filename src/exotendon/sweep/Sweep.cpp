@@ -75,8 +75,10 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     for (const StrideSweep& ss : result.strides) {
         const std::string broken = describeBrokenConditions(ss.baseline);
         if (broken.empty()) continue;
-        std::string text = "model '" + params.name + "' breaks the baseline conditions of §9 at "
-                           "K_EXO = 0 on stride " + std::to_string(ss.stride.index) + ": ";
+        std::string text = "model '" + params.name +
+                           "' breaks the baseline conditions of §9 at "
+                           "K_EXO = 0 on stride " +
+                           std::to_string(ss.stride.index) + ": ";
         for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
         result.warnings.push_back(text +
                                   "its results at K_EXO > 0 rest on a baseline the paper's model "

@@ -42,7 +42,7 @@ struct StrideSweep {
 struct SweepResult {
     std::vector<double> kFractions;  ///< sorted, unique, starts with 0
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
-    double tendonStiffness = 0;      ///< K_SEE [N/m]
+    double tendonStiffness = 0;  ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
     std::vector<StrideSummary> normalized;      ///< mean values / mean at K_EXO = 0, per stiffness
