@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures and an HTML report of one `exotendon sweep` output folder (SPEC §10).
+"""Figures and an HTML report of one `exotendon sweep` output folder (§10).
 
 Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--] OUTDIR
 

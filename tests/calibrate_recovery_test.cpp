@@ -1,4 +1,4 @@
-// Calibration (SPEC §9, issue 7): recovery of known parameters from data that the forward
+// Calibration (§9, issue 7): recovery of known parameters from data that the forward
 // simulation generated, and the identifiability flag of a set-up that cannot determine K_SEE.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// SPEC §8 consistency: prescribed kinematics driven by the inverse replay's activation reproduces
+// §8 consistency: prescribed kinematics driven by the inverse replay's activation reproduces
 // the inverse replay's forces and fascicle lengths (issue 4, first required test).
 #include <gtest/gtest.h>
 

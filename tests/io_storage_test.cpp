@@ -123,7 +123,7 @@ TEST(IoStorage, Subject01GroundReactionForcesWithTrailingTabsInHeader) {
     EXPECT_EQ(t.name, "subject01_walk1_grf.mot");  // trailing tabs trimmed
     EXPECT_EQ(t.rowCount(), 1501u);
     EXPECT_EQ(t.columnCount(), 19u);
-    EXPECT_EQ(t.inDegrees, true);  // flagged, although it holds forces only (SPEC §1)
+    EXPECT_EQ(t.inDegrees, true);  // flagged, although it holds forces only (§1)
     EXPECT_NEAR((t.time().back() - t.time().front()) / (t.rowCount() - 1), 1.0 / 600.0, 1e-12);
     EXPECT_EQ(t.column("ground_force_vy").front(), 745.4661142);
     EXPECT_EQ(t.column("ground_force_vy").back(), 726.293838);

@@ -1,4 +1,4 @@
-// Tests of the ankle skeleton and MTU path (SPEC §3): model/AnkleModel.h, model/Geometry.h.
+// Tests of the ankle skeleton and MTU path (§3): model/AnkleModel.h, model/Geometry.h.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Tests of the sweep figures and report (SPEC §10): report/Plot.h and scripts/plot_sweep.py,
+// Tests of the sweep figures and report (§10): report/Plot.h and scripts/plot_sweep.py,
 // run on real outputs of `exotendon sweep`.
 //
 // plot_sweep.py gives every plotted artist an SVG id: line_* (data lines), fill_* (shaded

@@ -1,5 +1,5 @@
 // exotendon calibrate: fit the morphological parameters and an activation pattern to walking data
-// (SPEC 9; docs/calibration.md).
+// (docs/model.md §9; docs/calibration.md).
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -126,7 +126,7 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     CLI::App* cli = app.add_subcommand(
         "calibrate",
         "fit K_SEE, L_CE0/L_MTU0 (and L_MTU0) and an activation pattern to a trial's "
-        "plantarflexion moment (SPEC 9)");
+        "plantarflexion moment (docs/model.md §9)");
     co->in.addTo(*cli);
     cli->add_option("--fascicle", co->fascicle,
                     "measured fascicle lengths (CSV/.sto/.mot, time in the first column, on the "

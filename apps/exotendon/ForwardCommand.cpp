@@ -126,7 +126,7 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     CLI::App* cli = app.add_subcommand(
         "forward",
         "forward simulation (Simbody force elements, SUNDIALS CVODE) with per-stride energetics "
-        "(SPEC 8)");
+        "(docs/model.md §8)");
     fo->in.addTo(*cli);
     cli->add_option("--mode", fo->mode, "prescribed (theta from the data) or free (foot rotates)")
         ->capture_default_str()

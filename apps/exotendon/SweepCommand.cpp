@@ -66,7 +66,8 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
 Command addSweepCommand(CLI::App& app, const Context& context) {
     auto so = std::make_shared<SweepCliOptions>();
     CLI::App* cli = app.add_subcommand(
-        "sweep", "inverse replay over a stiffness sweep with per-stride energetics (SPEC 5-7)");
+        "sweep",
+        "inverse replay over a stiffness sweep with per-stride energetics (docs/model.md §5-§7)");
     so->in.addTo(*cli);
     cli->add_option("--stiffness", so->stiffness,
                     "K_EXO as fractions of K_SEE: start:step:stop or a comma list")

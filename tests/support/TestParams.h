@@ -1,5 +1,5 @@
 #pragma once
-// M_bio parameters (SPEC §2) built by hand for tests that must not depend on the model-file
+// M_bio parameters (§2) built by hand for tests that must not depend on the model-file
 // loader; tests of the loader check that models/baseline.json gives the same values.
 #include "exotendon/core/ModelParams.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A low-dimensional activation pattern over one stride for the calibration (SPEC §9).
+/// A low-dimensional activation pattern over one stride for the calibration (§9).
 ///
 /// Theory. The pattern is N node values a_k ∈ [0, 1] at equally spaced stride phases
 /// φ_k (fractions of the stride, 0 = heel strike):
@@ -12,7 +12,7 @@
 /// the calibration produces is a feasible activation. Node phases are stride fractions, so one
 /// pattern applies to strides of different durations (node k of a stride of duration T at
 /// t_0 + φ_k·T). The pattern is an *activation* input of the forward simulation (no
-/// activation dynamics, SPEC §8).
+/// activation dynamics, §8).
 
 #include <cstddef>
 #include <vector>

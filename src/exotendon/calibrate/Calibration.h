@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Baseline calibration (SPEC §9): the morphological parameters of the plantarflexor MTU and a
+/// Baseline calibration (§9): the morphological parameters of the plantarflexor MTU and a
 /// low-dimensional activation pattern such that the forward simulation in prescribed-kinematics
-/// mode (SPEC §8) reproduces a trial's plantarflexion moment (and, when given, measured fascicle
+/// mode (§8) reproduces a trial's plantarflexion moment (and, when given, measured fascicle
 /// lengths). docs/calibration.md describes the choices; in short:
 ///
 /// Parameters (scaled to z ∈ [0, 1] between their bounds for the optimiser):
@@ -11,7 +11,7 @@
 ///   L_MTU0 [m] (only if fitRestLength; fixed by default) bounds 0.30 m to the largest rest
 ///                                  length whose origin lies on the shank, sqrt(L_SHANK² + d²);
 ///   N activation nodes a_k ∈ [0, 1] (calibrate/ActivationPattern.h), hard bounds.
-/// Tied: L_CE0 = ρ·L_MTU0, L_SEE0 = L_MTU0 − L_CE0 (SPEC §2), V_max = (V_max/L_CE0)_start·L_CE0
+/// Tied: L_CE0 = ρ·L_MTU0, L_SEE0 = L_MTU0 − L_CE0 (§2), V_max = (V_max/L_CE0)_start·L_CE0
 /// (the ratio of the start model is kept). Everything else comes from the start model. When
 /// L_MTU0 changes, the skeleton (origin height) and its PathTable are rebuilt (cached per value).
 ///

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// How well each fitted parameter is determined, from the curvature of the objective at the
-/// optimum (SPEC §9, issue 7).
+/// optimum (§9, issue 7).
 ///
 /// Theory. The optimiser works in scaled coordinates z ∈ [0, 1]^n (x = lo + z·(hi − lo)). At the
 /// optimum z* the Hessian H of the objective J is estimated by central differences with step h

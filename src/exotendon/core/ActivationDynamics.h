@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// First-order activation dynamics and prescribed neural signals (SPEC §8).
+/// First-order activation dynamics and prescribed neural signals (§8).
 ///
 /// Theory. Excitation u(t) ∈ [0, 1] (the neural drive) is low-pass filtered into activation
 /// a ∈ [0, 1] by a first-order equation with a faster time constant when activation rises than

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Ratchet clutch timing and the exoskeleton spring (SPEC §5).
+/// Ratchet clutch timing and the exoskeleton spring (§5).
 ///
 /// The clutch engages at the first turn of the ankle from plantarflexion to dorsiflexion after
 /// heel strike (a local minimum of θ) and disengages at the next such turn (after push-off);
@@ -32,7 +32,7 @@ std::vector<AngleMinimum> findAngleMinima(const std::vector<double>& angle, bool
 /// How a user may place one clutch event instead of the automatic turning point.
 struct ClutchEventSpec {
     enum class Kind {
-        Automatic,  ///< turning point of θ (SPEC §5)
+        Automatic,  ///< turning point of θ (§5)
         Percent,    ///< at a stride percentage: the first sample at or after `value` % of stride
         Angle       ///< at an ankle angle `value` [rad]: engage where θ first rises through it,
                     ///< disengage where θ first falls through it after engagement

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The ratchet clutch of SPEC §5 as events in continuous time (SPEC §8): what the clutch's
+/// The ratchet clutch of §5 as events in continuous time (§8): what the clutch's
 /// discrete state is, and how heel strikes and turning points of the ankle change it. Pure
 /// functions; the Simbody clutch-spring element (model/ClutchSpringForce.h) and the fast forward
 /// model (forward/ForwardModel.h) both call them, so the rule exists once.
@@ -8,14 +8,14 @@
 /// Discrete state: the phase (armed / engaged / released) and the spring's slack length L_EXO0.
 /// Events:
 ///   - **heel strike** (a scheduled time, t_HS = t_0 + k·T): the clutch re-arms. A clutch still
-///     engaged (no disengaging turn in the stride, SPEC §5) releases first. If the data's stride
+///     engaged (no disengaging turn in the stride, §5) releases first. If the data's stride
 ///     has no engaging turn in its first 30 % (ClutchTiming::engagedAtHeelStrike), it engages at
 ///     once with L_EXO0 = L_MTU(t_HS).
 ///   - **turning point of the ankle**: a zero of the witness θ̇ [rad/s]. Rising through zero
 ///     (θ̈ > 0) is a plantar→dorsiflexion turn, a local minimum of θ; falling is a maximum.
 ///     An armed clutch engages at a *counted* minimum in the first 30 % of the stride
 ///     (L_EXO0 = L_MTU there); an engaged one releases at the next counted minimum.
-/// Which minima count (the prominence rule of SPEC §5 needs the whole signal, which only a
+/// Which minima count (the prominence rule of §5 needs the whole signal, which only a
 /// prescribed angle has):
 ///   - ClutchGuard::DataTurningPoints (prescribed kinematics): the minima that calcClutchTiming()
 ///     accepts on the data's samples; a root of θ̇ counts if it lies within `timeTolerance`

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Contraction dynamics of the Hill-type MTU (SPEC §4, §8): the fascicle velocity that keeps
+/// Contraction dynamics of the Hill-type MTU (§4, §8): the fascicle velocity that keeps
 /// the contractile element (CE) and the tendon (SEE) in force equilibrium, with a documented
 /// passive rule where that equilibrium has no usable solution, and the witness functions that
 /// locate the switches between the two. Pure functions; the Simbody muscle element
@@ -21,7 +21,7 @@
 ///   - D ≤ fvHigh·C, fvHigh = f_V(2·V_max) ≈ 1.5065, just under the eccentric plateau ≈ 1.513 where
 ///     f_V⁻¹ → ∞ (lengthening faster than twice V_max is not a usable solution).
 ///
-/// **Passive branch** (the documented rule, SPEC §8). The tendon relaxes to the state the inverse
+/// **Passive branch** (the documented rule, §8). The tendon relaxes to the state the inverse
 /// replay assumes when the muscle is inactive: F_SEE = F_PE, i.e. the fascicle length L*(L_MTU)
 /// that solves L_MTU − L* = L_SEE0 + F_PE(L*)/K_SEE (closed form below), approached with a fast
 /// first-order time constant τ_p while following the MTU:
@@ -29,7 +29,7 @@
 /// So the error e = L_CE − L* obeys ė = −e/τ_p exactly. L*: if L_MTU − L_SEE0 ≤ L_CE0 the PE is
 /// slack and L* = L_MTU − L_SEE0; else with y = L* − L_CE0, s = w·L_CE0, c = F_max/(K_SEE·s²)
 /// and Δ = L_MTU − L_SEE0 − L_CE0 > 0:  c·y² + y − Δ = 0,  y = 2Δ/(1 + √(1 + 4cΔ)),
-/// dL*/dL_MTU = 1/√(1 + 4cΔ). An activation floor is *not* used (SPEC §8: it leaves a residual
+/// dL*/dL_MTU = 1/√(1 + 4cΔ). An activation floor is *not* used (§8: it leaves a residual
 /// force ≈ 1.35·a_min·F_max and makes the system stiff enough for stale-Jacobian Newton steps to
 /// be accepted wrongly).
 ///

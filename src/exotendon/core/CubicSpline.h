@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Cubic spline interpolation for resampling strides and putting signals sampled at different
-/// rates onto one time base (SPEC §6.3: "resample … by cubic interpolation").
+/// rates onto one time base (§6.3: "resample … by cubic interpolation").
 
 #include <vector>
 

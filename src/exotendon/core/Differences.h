@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The one difference operator of SPEC §6.3 and the trapezoid integral of §7.
+/// The one difference operator of §6.3 and the trapezoid integral of §7.
 
 #include <cstddef>
 #include <vector>

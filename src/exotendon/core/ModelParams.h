@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Typed parameter structs: everything a model file (models/*.json) holds (SPEC §2, §3, §4).
+/// Typed parameter structs: everything a model file (models/*.json) holds (§2, §3, §4).
 /// All values SI. Defaults are deliberately absent: a model comes from a file (or is filled in by
 /// code that says where each number came from); see models/baseline.json for M_bio.
 
@@ -9,7 +9,7 @@
 
 namespace exotendon {
 
-/// Hill-type curve constants of the `geyer2010` set (Geyer & Herr 2010), SPEC §4.
+/// Hill-type curve constants of the `geyer2010` set (Geyer & Herr 2010), §4.
 struct CurveParams {
     std::string curveSet;     ///< name of the curve set; only "geyer2010" so far
     double flWidth;           ///< w: width of the active force-length curve [1/L_CE0]
@@ -19,7 +19,7 @@ struct CurveParams {
     double fvEccentricSlope;  ///< 7.56: eccentric slope factor [-]
 };
 
-/// The lumped plantarflexor muscle-tendon unit (SPEC §2). Pennation: none.
+/// The lumped plantarflexor muscle-tendon unit (§2). Pennation: none.
 struct MuscleParams {
     double maxIsometricForce;      ///< F_max [N]
     double maxShorteningVelocity;  ///< V_max > 0 [m/s]
@@ -29,7 +29,7 @@ struct MuscleParams {
     CurveParams curves;
 };
 
-/// Skeleton and MTU path (SPEC §3). The origin height follows from the rest length:
+/// Skeleton and MTU path (§3). The origin height follows from the rest length:
 /// h = sqrt(L_MTU0² − d²), so that L_MTU(θ = 0) = L_MTU0.
 struct GeometryParams {
     double mtuRestLength;       ///< L_MTU0 = path length at θ = 0 [m]
@@ -41,7 +41,7 @@ struct GeometryParams {
     }
 };
 
-/// Body size and the anthropometric table used for segment inertias (SPEC §3). Segment mass is a
+/// Body size and the anthropometric table used for segment inertias (§3). Segment mass is a
 /// fraction of body mass; length a fraction of height (or given); the centre of mass and the
 /// radius of gyration about it are fractions of segment length (Winter 2009, Table 4.1).
 struct BodyParams {

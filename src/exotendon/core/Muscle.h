@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Hill-type muscle-tendon curves, curve set `geyer2010` (Geyer & Herr 2010), SPEC §4. Pure
+/// Hill-type muscle-tendon curves, curve set `geyer2010` (Geyer & Herr 2010), §4. Pure
 /// functions on MuscleParams; every division is guarded. Signs: fascicle velocity V_CE is
 /// lengthening-positive, V_max > 0.
 
@@ -43,7 +43,7 @@ double tendonLengthAtForce(const MuscleParams& p, double force);
 double contractileForce(const MuscleParams& p, double activation, double fascicleLength,
                         double fascicleVelocity);
 
-/// Outcome of inverting F_MTU = a·F_max·f_L·f_V + F_PE for the activation (SPEC §6.4).
+/// Outcome of inverting F_MTU = a·F_max·f_L·f_V + F_PE for the activation (§6.4).
 struct ActivationSolution {
     double activation;  ///< a ∈ [0, 1] [-]
     double

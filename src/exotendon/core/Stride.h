@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// One stride of walking data, the input of the inverse replay (SPEC §1, §6).
+/// One stride of walking data, the input of the inverse replay (§1, §6).
 
 #include <cstddef>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Every time series of one stride at one exoskeleton stiffness (SPEC §6, §7): what the inverse
+/// Every time series of one stride at one exoskeleton stiffness (§6, §7): what the inverse
 /// replay (and later the forward simulation) produces and the energetics consume. Plain vectors,
 /// one value per sample. Lengths [m], velocities [m/s] lengthening-positive, forces [N],
 /// moments [N·m], powers [W] positive when the element delivers energy (force × shortening
@@ -30,7 +30,7 @@ struct StrideSeries {
     std::vector<double> mtuLength;       ///< L_MTU = L_EXO [m]
     std::vector<double> tendonLength;    ///< L_SEE [m]
     std::vector<double> fascicleLength;  ///< L_CE [m]
-    // --- velocities (one difference operator, SPEC §6.3)
+    // --- velocities (one difference operator, §6.3)
     std::vector<double> mtuVelocity;       ///< V_MTU = V_EXO [m/s]
     std::vector<double> tendonVelocity;    ///< V_SEE [m/s]
     std::vector<double> fascicleVelocity;  ///< V_CE [m/s]
@@ -45,7 +45,7 @@ struct StrideSeries {
     std::vector<double> activation;     ///< a ∈ [0, 1] [-]
     std::vector<double> passiveExcess;  ///< F_PE − F_MTU where over-stretched, else 0 [N]
     std::vector<double> forceDeficit;   ///< unmet force where a = 1 is not enough, else 0 [N]
-    // --- powers (SPEC §7)
+    // --- powers (§7)
     std::vector<double> mtuPower;        ///< F_MTU·(−V_MTU) [W]
     std::vector<double> fasciclePower;   ///< CE: F_MTU·(−V_CE) [W]
     std::vector<double> tendonPower;     ///< SEE: F_MTU·(−V_SEE) [W]

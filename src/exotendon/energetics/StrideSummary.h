@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Per-stride energetics and summary values (SPEC §7) of one StrideSeries.
+/// Per-stride energetics and summary values (§7) of one StrideSeries.
 ///
 /// Work: W⁺ = ∫max(P, 0) dt and W⁻ = ∫min(P, 0) dt by the trapezoid rule (closed around the
 /// cycle when periodic), for P = force × shortening velocity of the MTU, CE, SEE and EXO.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Summaries over strides and the "sweet spot" of a stiffness sweep (SPEC §7).
+/// Summaries over strides and the "sweet spot" of a stiffness sweep (§7).
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A small wrapper of SUNDIALS CVODE 6.4 (SPEC §8): variable-order BDF with a Newton iteration
+/// A small wrapper of SUNDIALS CVODE 6.4 (§8): variable-order BDF with a Newton iteration
 /// and a dense direct linear solver (difference-quotient Jacobian), scalar relative and absolute
 /// tolerances, CVODE's root finding on the OdeSystem's witness functions, stop times at its
 /// scheduled events. At every located root or scheduled time it calls the system's handler and,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The fast forward model (SPEC §8): the plantarflexor MTU, the clutched exo spring and, in free
+/// The fast forward model (§8): the plantarflexor MTU, the clutched exo spring and, in free
 /// mode, the foot, as an OdeSystem for CvodeIntegrator. Its right-hand side calls the same core
 /// functions as the Simbody force elements (core/ContractionDynamics.h,
 /// core/ActivationDynamics.h, core/ClutchEvents.h, forward/StrideSignals.h) and takes the path

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Writes a ForwardResult to an output folder (SPEC §10), like the sweep's:
+/// Writes a ForwardResult to an output folder (§10), like the sweep's:
 ///   summary.csv   one row per stiffness: mean over all simulated strides of every StrideSummary
 ///                 field, n_strides, `<field>_sd` and `<field>_rel` of the main quantities, then
 ///                 the angle deviation from the data (free mode) and the integrator statistics

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Forward simulation of strides (SPEC §8) and their energetics (§7).
+/// Forward simulation of strides (§8) and their energetics (§7).
 ///
 /// simulateStrides() integrates the fast ForwardModel with CvodeIntegrator over N strides in a
 /// row (a periodic stride repeats; the clutch re-arms at every heel strike; each simulated stride
@@ -44,7 +44,7 @@ struct ForwardOptions {
     CvodeOptions integrator;
     ContractionOptions contraction;
     ActivationTimeConstants activationTimeConstants;
-    ClutchOptions clutch{1.0 * M_PI / 180, 0.3, {}, {}};  ///< SPEC §5 (prominence 1°, 30 %)
+    ClutchOptions clutch{1.0 * M_PI / 180, 0.3, {}, {}};  ///< §5 (prominence 1°, 30 %)
     int strideCount = 1;  ///< strides in a row (> 1 needs a periodic stride)
 };
 

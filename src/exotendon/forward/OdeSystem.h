@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// What an integrator needs from a hybrid dynamical system (SPEC §8): a continuous state y with
+/// What an integrator needs from a hybrid dynamical system (§8): a continuous state y with
 /// dy/dt = f(t, y; discrete state), witness functions g(t, y) whose located zeros are events,
 /// scheduled event times, and handlers that may change the discrete state (and y) at an event.
 /// CvodeIntegrator integrates any OdeSystem; the fast forward model and the adapter that realizes

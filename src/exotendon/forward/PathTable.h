@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The MTU path tabulated from the Simbody system once, for the fast forward right-hand side
-/// (SPEC §3, §8). Realizing Simbody costs 1–9 µs per call against ~80 ns of muscle arithmetic
+/// (§3, §8). Realizing Simbody costs 1–9 µs per call against ~80 ns of muscle arithmetic
 /// (STACK.md), so the right-hand side does not realize it: L_MTU(θ) and r(θ) are sampled from
 /// the Simbody path (calcGeometry: station locations and station Jacobians) on a uniform angle
 /// grid and interpolated by not-a-knot cubic splines. With the default 0.25° grid the

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The forward model as a Simbody system — the model of record (SPEC §8): the ankle model of
+/// The forward model as a Simbody system — the model of record (§8): the ankle model of
 /// model/AnkleModelSimbody.h plus
 ///   - the muscle element (model/MuscleForce.h) with its branch-switch triggers,
 ///   - the clutch spring element (model/ClutchSpringForce.h) with its θ̇ trigger and heel-strike

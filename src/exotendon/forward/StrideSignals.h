@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The data of one stride as smooth functions of time for the forward simulation (SPEC §8), and
+/// The data of one stride as smooth functions of time for the forward simulation (§8), and
 /// the moments of the free ankle that do not come from modelled elements.
 ///
 /// θ(t) and m_PF(t) are cubic splines through the stride's samples (periodic for a periodic
@@ -17,14 +17,14 @@
 /// so with the inverse's activation at K_EXO = 0 the model's moments equal the data's and θ
 /// follows the data.
 ///
-/// The compensation generalises SPEC §6.2's "when the exo exceeds the demand" (m_EXO = r·F_EXO as
+/// The compensation generalises §6.2's "when the exo exceeds the demand" (m_EXO = r·F_EXO as
 /// simulated) to the muscle's parallel elastic element: where the inverse replay finds the
 /// muscle passively over-stretched (F_PE > F_MTU, "passive excess", 222 samples and up to 79 N
 /// on the default stride even at K_EXO = 0) the forward muscle carries F_PE, and the dorsiflexors
 /// hold what the passive elements add beyond the demand, as they hold the exo's excess. Without
 /// it the free foot deviates ≈ 6° from the data at K_EXO = 0. The active part of the muscle is
 /// never compensated: an activation that gives more than the demand moves the foot. m_PF is
-/// plantarflexion positive (SPEC §1), hence the minus signs of the plantarflexing elements.
+/// plantarflexion positive (§1), hence the minus signs of the plantarflexing elements.
 
 #include <vector>
 

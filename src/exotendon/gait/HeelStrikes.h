@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Heel strikes from a ground reaction force file (SPEC §10): the instants the vertical force
+/// Heel strikes from a ground reaction force file (§10): the instants the vertical force
 /// rises through a threshold, linearly interpolated between samples.
 
 #include <string>

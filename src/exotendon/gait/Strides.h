@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Strides from a trial (SPEC §1, §6.3, §10): cut at heel strikes, the whole trial as one
+/// Strides from a trial (§1, §6.3, §10): cut at heel strikes, the whole trial as one
 /// periodic stride, or read from a stride CSV; optional cubic resampling; averaging.
 
 #include <cstddef>

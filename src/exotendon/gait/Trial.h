@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A walking trial: ankle angle and plantarflexion moment of one leg on one time base, read from
-/// the motion files users have (SPEC §1, §10).
+/// the motion files users have (§1, §10).
 ///
 /// Units and signs are never guessed: an OpenSim file's `inDegrees=yes` converts the *angle*
 /// column from degrees (never a moment, force or translation); a CSV angle column is in radians
@@ -35,7 +35,7 @@ struct TrialColumns {
     std::string momentColumn;  ///< overrides the moment column name
 };
 
-/// Angle column `name` of `table` in radians (SPEC §1: converted only where the file says
+/// Angle column `name` of `table` in radians (§1: converted only where the file says
 /// degrees). Throws InputError naming the file and column when radians are claimed but the
 /// values exceed 90°.
 std::vector<double> angleInRadians(const Table& table, const std::string& name);

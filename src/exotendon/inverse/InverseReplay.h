@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Inverse replay of one stride (SPEC §6): kinematics θ(t) and the unassisted plantarflexion
+/// Inverse replay of one stride (§6): kinematics θ(t) and the unassisted plantarflexion
 /// moment are held invariant; for a given exoskeleton stiffness K_EXO every sample is solved for
 /// the muscle state that supplies what the spring does not.
 ///

@@ -218,7 +218,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
             "muscle.tendon_slack_length_m",
             "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
                 " but optimal_fascicle_length_m + tendon_slack_length_m must equal "
-                "geometry.mtu_rest_length_m within 1e-6 m (SPEC §2): expected " +
+                "geometry.mtu_rest_length_m within 1e-6 m (§2): expected " +
                 detail::formatNumber(expected) + " = " + detail::formatNumber(mtu) + " - " +
                 detail::formatNumber(p.muscle.optimalFascicleLength),
             file);

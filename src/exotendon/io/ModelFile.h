@@ -2,7 +2,7 @@
 /// @file
 /// Model files (models/*.json, format `exotendon-model-1`): every parameter of ModelParams
 /// under a fixed key whose name carries its unit (SI), e.g. `muscle.tendon_stiffness_N_per_m`.
-/// See models/baseline.json for the layout and SPEC §2 for the baseline values.
+/// See models/baseline.json for the layout and §2 for the baseline values.
 ///
 /// Validation on load (each failure a ModelParameterError naming the dotted key and the file):
 /// missing or unknown keys, keys given twice, wrong JSON types, non-finite numbers; lengths,
@@ -30,7 +30,7 @@ inline constexpr const char* kModelFormat = "exotendon-model-1";
 ///
 /// Example:
 /// @code
-/// ModelParams params = loadModelFile("models/baseline.json");  // M_bio of SPEC §2
+/// ModelParams params = loadModelFile("models/baseline.json");  // M_bio of §2
 /// params.muscle.tendonStiffness *= 1.5;                        // K_SEE [N/m]
 /// saveModelFile("stiff_tendon.json", params);                  // validates, then writes
 /// @endcode

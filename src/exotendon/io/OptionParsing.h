@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Parsers of command-line values that carry meaning (SPEC §5, §7): the stiffness grid, clutch
+/// Parsers of command-line values that carry meaning (§5, §7): the stiffness grid, clutch
 /// event placements and lists of times. Each throws InputError naming the option and saying what
 /// was expected.
 
@@ -12,7 +12,7 @@
 namespace exotendon {
 
 /// The largest stiffness fraction accepted (100 × K_SEE ≈ 31.5 kN/mm: far beyond any
-/// exoskeleton; SPEC §5 sweeps 0 … 1). A bound keeps K_EXO·ΔL finite downstream.
+/// exoskeleton; §5 sweeps 0 … 1). A bound keeps K_EXO·ΔL finite downstream.
 inline constexpr double kMaxStiffnessFraction = 100.0;
 
 /// Stiffness grid as fractions of K_SEE: `start:step:stop` (inclusive of stop within 1e-9·step;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The skeleton and the plantarflexor path (SPEC §3): a Simbody system with a shank fixed to
+/// The skeleton and the plantarflexor path (§3): a Simbody system with a shank fixed to
 /// ground and a foot on a pin joint at the ankle, and the straight MTU path between an origin
 /// station on the shank and an insertion station on the calcaneus.
 ///
@@ -18,7 +18,7 @@
 /// about +z as seen from +z (toes up, heel down), which lengthens the MTU path. The generalized
 /// speed u = dθ/dt [rad/s] (a pin has q̇ = u).
 ///
-/// Path (SPEC §3): origin O on the shank axis at height h = sqrt(L_MTU0² − d²) above the ankle
+/// Path (§3): origin O on the shank axis at height h = sqrt(L_MTU0² − d²) above the ankle
 /// centre, O = (0, h, 0) in the shank frame; insertion I at d = 0.041 m posterior of the ankle
 /// centre at the joint's height, I = (−d, 0, 0) in the foot frame. L_MTU = |I − O| in Ground;
 /// the plantarflexion moment arm is r = dL_MTU/dθ (> 0: the MTU's tension plantarflexes), and the
@@ -34,7 +34,7 @@
 /// role. Foot length = footLengthFraction × body height.
 ///
 /// Gravity: none. The system has no gravity force: the foot's weight and the ground reaction enter
-/// the free-ankle simulation lumped in M_ext = I_foot·θ̈_data − M_net,data (SPEC §8), so gravity in
+/// the free-ankle simulation lumped in M_ext = I_foot·θ̈_data − M_net,data (§8), so gravity in
 /// Simbody would count the foot's weight twice.
 
 #include <memory>
@@ -52,7 +52,7 @@ struct PathKinematics {
     double lengtheningVelocity;  ///< dL_MTU/dt [m/s]; lengthening positive
 };
 
-/// The ankle skeleton and MTU path as a Simbody system (SPEC §3). Movable, not copyable; a
+/// The ankle skeleton and MTU path as a Simbody system (§3). Movable, not copyable; a
 /// moved-from AnkleModel may only be destroyed or assigned to.
 ///
 /// Example:

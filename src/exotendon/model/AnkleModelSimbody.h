@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The Simbody side of AnkleModel (its private implementation, published for the layers that
-/// add Simbody force elements or integrate the system, SPEC §8). Includes Simbody.h: include it
+/// add Simbody force elements or integrate the system, §8). Includes Simbody.h: include it
 /// only from sources that need Simbody. Frames, signs, stations and segment properties are
 /// documented in model/AnkleModel.h.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The exoskeleton spring behind its ratchet clutch as a Simbody force element (SPEC §5, §8): a
+/// The exoskeleton spring behind its ratchet clutch as a Simbody force element (§5, §8): a
 /// SimTK::Force::Custom along the MTU's line of action (L_EXO = L_MTU, same moment arm r).
 ///
 /// Discrete state (Simbody discrete variables it allocates in realizeTopology, invalidating

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// MTU path length and moment arm over a series of ankle angles (SPEC §3, §6.1), computed from
+/// MTU path length and moment arm over a series of ankle angles (§3, §6.1), computed from
 /// the Simbody system of an AnkleModel, plus the closed form of the same geometry.
 ///
 /// Closed form (law of cosines). With the origin O = (0, h, 0) and the insertion at rest

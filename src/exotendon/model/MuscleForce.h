@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The lumped plantarflexor MTU as a Simbody force element (SPEC §4, §8): a
+/// The lumped plantarflexor MTU as a Simbody force element (§4, §8): a
 /// SimTK::Force::Custom on the straight path of model/AnkleModel.h.
 ///
 /// State it allocates (realizeTopology):

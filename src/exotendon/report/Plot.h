@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Figures and report of a sweep output folder (SPEC §10): runs scripts/plot_sweep.py with a
+/// Figures and report of a sweep output folder (§10): runs scripts/plot_sweep.py with a
 /// Python interpreter that has matplotlib. The script writes `<outDir>/figures/*.svg|png` (all
 /// or none) and `<outDir>/report.html`; the numerical outputs are never touched, so a missing
 /// interpreter or matplotlib is reported (ok = false) and is not an error of the sweep.

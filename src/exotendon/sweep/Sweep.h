@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A stiffness sweep (SPEC §5-§7): every stride replayed on its own at every K_EXO of a grid,
+/// A stiffness sweep (§5-§7): every stride replayed on its own at every K_EXO of a grid,
 /// K_EXO = 0 always included (it gives the compensation cost C and the normalisation), summaries
 /// per stride and their mean ± SD over strides, and the sweet spot.
 
@@ -19,7 +19,7 @@ class AnkleModel;
 
 struct SweepOptions {
     std::vector<double> stiffnessFractions;  ///< K_EXO / K_SEE grid [-], each ≥ 0
-    ClutchOptions clutch;                    ///< clutch rule (SPEC §5)
+    ClutchOptions clutch;                    ///< clutch rule (§5)
     double speed = 0;                        ///< walking speed [m/s]; ≤ 0 = unknown
     bool keepSeries = true;                  ///< keep every time series (for output files)
 };

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Writes a SweepResult to an output folder (SPEC §10):
+/// Writes a SweepResult to an output folder (§10):
 ///   summary.csv   one row per stiffness: mean over strides of every StrideSummary field (the
 ///                 required columns first), then n_strides, then `<field>_sd` and `<field>_rel`
 ///                 (mean normalised to K_EXO = 0) for the main quantities;
