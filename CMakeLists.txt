@@ -38,7 +38,7 @@ add_library(exotendon_warnings INTERFACE)
 target_compile_options(exotendon_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${EXOTENDON_WERROR}>:-Werror>)
 
-# The library: one folder per layer under src/exotendon (see docs/ARCHITECTURE.md).
+# The library: one folder per layer under src/exotendon (see docs/architecture.md).
 file(GLOB_RECURSE EXOTENDON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/exotendon/*.cpp)
 add_library(exotendon ${EXOTENDON_SOURCES})
 target_include_directories(exotendon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
@@ -77,9 +77,14 @@ if(EXOTENDON_BUILD_TESTS)
     add_executable(exotendon_tests ${EXOTENDON_TESTS})
     target_link_libraries(exotendon_tests PRIVATE exotendon GTest::gtest_main
                           nlohmann_json::nlohmann_json exotendon_warnings)
+    # Data from sources without a licence is not in the repository: tests read it from this
+    # folder ($EXOTENDON_SHARED_DATA at run time overrides it) and skip where it is absent
+    # (tests/data/README.md, tests/unlicensed_tests.txt).
+    set(EXOTENDON_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data/raw" CACHE PATH
+        "Folder of the unlicensed raw data the tests read if present (default ../shared/data/raw)")
     target_compile_definitions(exotendon_tests PRIVATE
         EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        EXOTENDON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        EXOTENDON_SHARED_DATA_DEFAULT="${EXOTENDON_SHARED_DATA}"
         EXOTENDON_APP="$<TARGET_FILE:exotendon_app>")
     add_dependencies(exotendon_tests exotendon_app)
     gtest_discover_tests(exotendon_tests DISCOVERY_TIMEOUT 60
@@ -104,3 +109,5 @@ include(cmake/Install.cmake OPTIONAL)
 # Public headers: each compiles alone, the umbrella header lists them all; the Doxygen `doc` target.
 include(cmake/PublicHeaders.cmake OPTIONAL)
 include(cmake/Docs.cmake OPTIONAL)
+# The documents resolve inside the repository; the unlicensed-data tests skip as listed.
+include(cmake/RepoChecks.cmake)

@@ -144,8 +144,7 @@ def wrapped_minima(y, prominence):
 def main(argv=None):
     repo_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--raw", default=os.path.join("..", "shared", "data", "raw",
-                                                 "osim-core-example3DWalking"),
+    p.add_argument("--raw", default=os.path.join("tests", "data", "rajagopal2016"),
                    help="source folder (relative paths are relative to the repository root)")
     p.add_argument("--out", default=os.path.join("data", "default_stride.csv"),
                    help="output CSV (relative paths are relative to the repository root)")

@@ -119,6 +119,9 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 TEST_P(BadInput, ClearErrorNonZeroExitNoOutput) {
     const Case& c = GetParam();
     ASSERT_GE(c.exitCode, 0) << "cases.txt:" << c.line << ": expected 'code | fragment | args'";
+    if (c.args.find("{s01}") != std::string::npos)
+        EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                     test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     const std::vector<std::string> before = listing(kDir);
     const std::string casesText = test::readText(kDir + "/cases.txt");
     TempDir tmp("exotendon-bad-input");

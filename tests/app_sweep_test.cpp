@@ -109,6 +109,8 @@ TEST(AppSweep, DefaultStride) {
 TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {
     TempDir tmp("exotendon-sweep");
     const std::string d = sharedRaw(test::kSubject01);
+    EXOTENDON_REQUIRE_UNLICENSED(d + "subject01_walk_IK.mot", d + "subject01_walk_ID.sto",
+                                 d + "subject01_walk_grf.mot");
     const AppRun run = runApp("sweep --kinematics " + quote(d + "subject01_walk_IK.mot") +
                               " --moments " + quote(d + "subject01_walk_ID.sto") + " --grf " +
                               quote(d + "subject01_walk_grf.mot") +
@@ -150,17 +152,17 @@ TEST(AppSweep, BadInputsGiveClearErrorsAndNoOutput) {
         std::string args, fragment;
         int code;
     };
-    const std::string d = sharedRaw(test::kSubject01);
+    // Errors of the options, whatever the trial: the Apache-2.0 one in the repository.
+    const std::string ik = test::rajagopal("coordinates.sto"), id = test::rajagopal("id_walk.sto");
     const std::vector<Case> cases = {
         {"sweep --stiffness 0:-1:1", "step must be > 0", 2},
         {"sweep --stiffness 0,abc", "'abc' is not a finite number", 2},
         {"sweep --stride /nonexistent/stride.csv", "/nonexistent/stride.csv", 2},
         {"sweep --engage 120", "outside [0, 100)", 2},
-        {"sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
-             quote(d + "subject01_walk_ID.sto"),
+        {"sweep --kinematics " + quote(ik) + " --moments " + quote(id),
          "exactly one of --grf, --heel-strikes or --periodic", 2},
-        {"sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
-             quote(d + "subject01_walk_ID.sto") + " --heel-strikes 0.7 --angle-column nope",
+        {"sweep --kinematics " + quote(ik) + " --moments " + quote(id) +
+             " --heel-strikes 0.7 --angle-column nope",
          "ankle_angle_r", 2},
     };
     for (const Case& c : cases) {

@@ -57,6 +57,7 @@ TEST(CalibrateApp, DefaultCycle) {
 TEST(CalibrateApp, Subject01Stride) {
     const test::TempDir dir("exotendon-calibrate-s01");
     const std::string s = test::sharedRaw(test::kSubject01);
+    EXOTENDON_REQUIRE_UNLICENSED(s + "subject01_walk_IK.mot", s + "subject01_walk_ID.sto");
     checkOutput(dir, "--kinematics " + test::quote(s + "subject01_walk_IK.mot") + " --moments " +
                          test::quote(s + "subject01_walk_ID.sto") +
                          " --heel-strikes 0.6182,1.8522 --resample 1000");
@@ -73,6 +74,7 @@ TEST(CalibrateApp, FasciclesNeedTheirColumnAndUnits) {
 TEST(CalibrateFascicleFile, NormalisedUltrasoundFile) {
     const std::string f =
         test::sharedRaw("luis-exo-calibration/DataDigitalized/ultrasoundFiles.mot");
+    EXOTENDON_REQUIRE_UNLICENSED(f);
     const FascicleSeries s = loadFascicleSeries(f, "soleus", true);
     EXPECT_EQ(s.time.size(), s.value.size());
     EXPECT_GT(s.time.size(), 100u);

@@ -93,6 +93,8 @@ TEST(Determinism, Subject01FromGrfTwiceIsBitwiseIdentical) {
     // optional stage of the pipeline.
     TempDir tmp("exotendon-determinism");
     const std::string d = test::sharedRaw(test::kSubject01);
+    EXOTENDON_REQUIRE_UNLICENSED(d + "subject01_walk_IK.mot", d + "subject01_walk_ID.sto",
+                                 d + "subject01_walk_grf.mot");
     runTwice(
         "sweep --kinematics " + quote(d + "subject01_walk_IK.mot") + " --moments " +
             quote(d + "subject01_walk_ID.sto") + " --grf " + quote(d + "subject01_walk_grf.mot") +

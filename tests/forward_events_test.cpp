@@ -136,6 +136,8 @@ TEST(ForwardEvents, SeveralStridesRearmTheClutchAndGiveEnergetics) {
 }
 
 TEST(ForwardEvents, FreeAnkleFollowsTheDataAtZeroStiffness) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     const ModelParams params = test::baselineParams();
     const AnkleModel model(params);
     ForwardOptions options;

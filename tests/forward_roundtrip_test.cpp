@@ -128,9 +128,15 @@ TEST(ForwardRoundTrip, DefaultStrideWithClutch) {
     expectClutchRoundTrip(defaultStride(), {0.1, 0.2});
 }
 
-TEST(ForwardRoundTrip, Subject01ResampledNoExo) { expectNoExoRoundTrip(subject01Resampled()); }
+TEST(ForwardRoundTrip, Subject01ResampledNoExo) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
+    expectNoExoRoundTrip(subject01Resampled());
+}
 
 TEST(ForwardRoundTrip, Subject01ResampledWithClutch) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     expectClutchRoundTrip(subject01Resampled(), {0.3, 0.8});
 }
 

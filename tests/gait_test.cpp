@@ -11,13 +11,13 @@
 namespace exotendon {
 namespace {
 
-using test::kRajagopal;
+using test::rajagopal;
 using test::kSubject01;
 using test::sharedRaw;
 constexpr double kDeg = M_PI / 180;
 
 TEST(GaitHeelStrikes, RajagopalGrfGivesTheSourcesTimes) {
-    const Table grf = readTable(sharedRaw(kRajagopal + "grf_walk.mot"));
+    const Table grf = readTable(rajagopal("grf_walk.mot"));
     const std::string right = defaultGrfColumn(grf, 'r');
     EXPECT_EQ(right, "ground_force_r_vy");
     const auto r = detectHeelStrikes(grf.time(), grf.column(right));
@@ -30,6 +30,7 @@ TEST(GaitHeelStrikes, RajagopalGrfGivesTheSourcesTimes) {
 }
 
 TEST(GaitHeelStrikes, Subject01GrfFlaggedInDegreesKeepsForcesUnconverted) {
+    EXOTENDON_REQUIRE_UNLICENSED(sharedRaw(kSubject01 + "subject01_walk_grf.mot"));
     const Table grf = readTable(sharedRaw(kSubject01 + "subject01_walk_grf.mot"));
     ASSERT_TRUE(grf.inDegrees.has_value());
     EXPECT_TRUE(*grf.inDegrees);
@@ -64,8 +65,8 @@ TEST(GaitHeelStrikes, NoiseAroundTheThresholdMakesNoFalseStrikes) {
 }
 
 TEST(GaitTrial, RajagopalLoadsInRadiansWithPlantarflexionPositiveMoment) {
-    const Trial trial = loadTrial(sharedRaw(kRajagopal + "coordinates.sto"),
-                                  sharedRaw(kRajagopal + "id_walk.sto"), {});
+    const Trial trial = loadTrial(rajagopal("coordinates.sto"),
+                                  rajagopal("id_walk.sto"), {});
     EXPECT_EQ(trial.time.size(), 1350u);
     const auto peak = std::max_element(trial.pfMoment.begin(), trial.pfMoment.end());
     EXPECT_NEAR(*peak, 144.5, 1.0);  // SOURCES.md: −144.5 N·m in OpenSim's sign
@@ -74,6 +75,8 @@ TEST(GaitTrial, RajagopalLoadsInRadiansWithPlantarflexionPositiveMoment) {
 }
 
 TEST(GaitTrial, Subject01ConvertsDegreesForTheAngleOnly) {
+    EXOTENDON_REQUIRE_UNLICENSED(sharedRaw(kSubject01 + "subject01_walk_IK.mot"),
+                                 sharedRaw(kSubject01 + "subject01_walk_ID.sto"));
     const Trial trial = loadTrial(sharedRaw(kSubject01 + "subject01_walk_IK.mot"),
                                   sharedRaw(kSubject01 + "subject01_walk_ID.sto"), {});
     EXPECT_EQ(trial.time.size(), 151u);
@@ -91,19 +94,21 @@ TEST(GaitTrial, Subject01ConvertsDegreesForTheAngleOnly) {
 TEST(GaitTrial, FullPathColumnNamesAndLeftSide) {
     TrialColumns c;
     c.side = 'l';
-    const Trial left = loadTrial(sharedRaw(kRajagopal + "coordinates.sto"),
-                                 sharedRaw(kRajagopal + "id_walk.sto"), c);
+    const Trial left = loadTrial(rajagopal("coordinates.sto"),
+                                 rajagopal("id_walk.sto"), c);
     c.angleColumn = "/jointset/ankle_l/ankle_angle_l/value";
-    const Trial byPath = loadTrial(sharedRaw(kRajagopal + "coordinates.sto"),
-                                   sharedRaw(kRajagopal + "id_walk.sto"), c);
+    const Trial byPath = loadTrial(rajagopal("coordinates.sto"),
+                                   rajagopal("id_walk.sto"), c);
     EXPECT_EQ(left.angle, byPath.angle);
     c.side = 'x';
-    EXPECT_THROW(loadTrial(sharedRaw(kRajagopal + "coordinates.sto"),
-                           sharedRaw(kRajagopal + "id_walk.sto"), c),
+    EXPECT_THROW(loadTrial(rajagopal("coordinates.sto"),
+                           rajagopal("id_walk.sto"), c),
                  InputError);
 }
 
 TEST(GaitStrides, Subject01CutsOneResampledStride) {
+    EXOTENDON_REQUIRE_UNLICENSED(sharedRaw(kSubject01 + "subject01_walk_IK.mot"),
+                                 sharedRaw(kSubject01 + "subject01_walk_ID.sto"));
     const Trial trial = loadTrial(sharedRaw(kSubject01 + "subject01_walk_IK.mot"),
                                   sharedRaw(kSubject01 + "subject01_walk_ID.sto"), {});
     Warnings w;

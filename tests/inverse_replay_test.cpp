@@ -149,6 +149,8 @@ TEST(InverseReplay, ExoAboveDemandIsCompensatedByDorsiflexors) {
 }
 
 TEST(InverseReplay, Subject01ClutchTimesMatchTheData) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
                                   test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});
     const double sample = 1.0 / 60;

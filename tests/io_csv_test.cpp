@@ -8,6 +8,7 @@
 #include <string>
 
 #include "exotendon/io/CsvFile.h"
+#include "support/Paths.h"
 #include "support/ReaderChecks.h"
 
 namespace exotendon {
@@ -43,8 +44,8 @@ TEST(IoCsv, CommentsQuotedLabelsAndValues) {
 }
 
 TEST(IoCsv, RealGaitCycleFile) {
-    const Table t =
-        readCsv(std::string(EXOTENDON_SHARED_DIR) + "/data/raw/moore-anklegaitmodel/T016_S08.csv");
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw("moore-anklegaitmodel/T016_S08.csv"));
+    const Table t = readCsv(test::sharedRaw("moore-anklegaitmodel/T016_S08.csv"));
     EXPECT_EQ(t.comments.size(), 1u);
     EXPECT_EQ(t.labels.front(), "percent_gait_cycle");
     EXPECT_EQ(t.columnCount(), 9u);

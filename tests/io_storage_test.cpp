@@ -11,6 +11,7 @@
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
+#include "support/Paths.h"
 #include "support/ReaderChecks.h"
 
 namespace exotendon {
@@ -21,9 +22,8 @@ using test::sameBits;
 
 namespace fs = std::filesystem;
 
-std::string shared(const std::string& relative) {
-    return std::string(EXOTENDON_SHARED_DIR) + "/data/raw/" + relative;
-}
+/// unlicensed data, not in the repository (guard with EXOTENDON_REQUIRE_UNLICENSED)
+std::string shared(const std::string& relative) { return test::sharedRaw(relative); }
 std::string data(const std::string& name) {
     return std::string(EXOTENDON_SOURCE_DIR) + "/tests/data/io/" + name;
 }
@@ -42,7 +42,7 @@ InputError storageError(const std::string& path) {
 }
 
 TEST(IoStorage, RajagopalCoordinates) {
-    const std::string path = shared("osim-core-example3DWalking/coordinates.sto");
+    const std::string path = test::rajagopal("coordinates.sto");
     const Table t = readStorage(path);
     EXPECT_EQ(t.source, path);
     EXPECT_EQ(t.name, "Coordinates");
@@ -67,7 +67,7 @@ TEST(IoStorage, RajagopalCoordinates) {
 }
 
 TEST(IoStorage, RajagopalInverseDynamics) {
-    const Table t = readStorage(shared("osim-core-example3DWalking/id_walk.sto"));
+    const Table t = readStorage(test::rajagopal("id_walk.sto"));
     EXPECT_EQ(t.name, "Inverse Dynamics Generalized Forces");
     EXPECT_EQ(t.rowCount(), 1350u);
     EXPECT_EQ(t.columnCount(), 32u);
@@ -80,7 +80,7 @@ TEST(IoStorage, RajagopalInverseDynamics) {
 }
 
 TEST(IoStorage, RajagopalGroundReactionForces) {
-    const Table t = readStorage(shared("osim-core-example3DWalking/grf_walk.mot"));
+    const Table t = readStorage(test::rajagopal("grf_walk.mot"));
     EXPECT_EQ(t.name, "grf_walk");
     EXPECT_EQ(t.rowCount(), 4778u);
     EXPECT_EQ(t.columnCount(), 19u);
@@ -94,6 +94,7 @@ TEST(IoStorage, RajagopalGroundReactionForces) {
 }
 
 TEST(IoStorage, Subject01InverseKinematicsInDegrees) {
+    EXOTENDON_REQUIRE_UNLICENSED(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     const Table t = readStorage(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     EXPECT_EQ(t.name, "Coordinates");
     EXPECT_EQ(t.rowCount(), 151u);
@@ -109,6 +110,7 @@ TEST(IoStorage, Subject01InverseKinematicsInDegrees) {
 }
 
 TEST(IoStorage, Subject01InverseDynamics) {
+    EXOTENDON_REQUIRE_UNLICENSED(shared("osim-models-gait10dof18musc/subject01_walk_ID.sto"));
     const Table t = readStorage(shared("osim-models-gait10dof18musc/subject01_walk_ID.sto"));
     EXPECT_EQ(t.rowCount(), 151u);
     EXPECT_EQ(t.columnCount(), 11u);
@@ -119,6 +121,7 @@ TEST(IoStorage, Subject01InverseDynamics) {
 }
 
 TEST(IoStorage, Subject01GroundReactionForcesWithTrailingTabsInHeader) {
+    EXOTENDON_REQUIRE_UNLICENSED(shared("osim-models-gait10dof18musc/subject01_walk_grf.mot"));
     const Table t = readStorage(shared("osim-models-gait10dof18musc/subject01_walk_grf.mot"));
     EXPECT_EQ(t.name, "subject01_walk1_grf.mot");  // trailing tabs trimmed
     EXPECT_EQ(t.rowCount(), 1501u);
@@ -181,6 +184,7 @@ TEST(IoStorage, ColumnLookupByShortAndFullNames) {
         EXPECT_TRUE(contains(e.what(), "/jointset/hip_r/hip_flexion_r/speed"));
         EXPECT_TRUE(contains(e.what(), "/jointset/hip_r/hip_flexion_r/accel"));
     }
+    EXOTENDON_REQUIRE_UNLICENSED(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     const Table ik = readStorage(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     EXPECT_EQ(ik.columnIndex("ankle_angle_r"), 6u);
 }

@@ -288,6 +288,8 @@ TEST(ReportPlot, RerunGivesIdenticalFiles) {
 }
 
 TEST(ReportPlot, SeveralStridesShowErrorBars) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     TempDir tmp("exotendon_report_plot_multi");
     const fs::path out = tmp.path() / "multi";
     runSweep(multiStrideArguments(), out);

@@ -1,0 +1,14 @@
+# Checks of the repository itself (issue 12), run by ctest with the rest of the suite:
+#   Data.UnlicensedTestsSkipWithoutTheData — every test of tests/unlicensed_tests.txt exists and,
+#     without the unlicensed data, skips naming the missing file (scripts/check_unlicensed_skips.py).
+# The other direction (no test outside the list skips without the data) needs a whole run from a
+# bare copy of the repository: .ci/run does it.
+if(NOT EXOTENDON_BUILD_TESTS)
+    return()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Data.UnlicensedTestsSkipWithoutTheData
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_unlicensed_skips.py"
+                 listed --gtest "$<TARGET_FILE:exotendon_tests>"
+                 --list "${PROJECT_SOURCE_DIR}/tests/unlicensed_tests.txt")
+set_tests_properties(Data.UnlicensedTestsSkipWithoutTheData PROPERTIES LABELS "data" TIMEOUT 300)
