@@ -1,4 +1,6 @@
 # Checks of the repository itself (issue 12), run by ctest with the rest of the suite:
+#   Docs.LinksAndSections — every link of the documents resolves inside the repository and every
+#     "§N"/"§N.M" cited exists in docs/model.md (scripts/check_docs.py);
 #   Data.UnlicensedTestsSkipWithoutTheData — every test of tests/unlicensed_tests.txt exists and,
 #     without the unlicensed data, skips naming the missing file (scripts/check_unlicensed_skips.py).
 # The other direction (no test outside the list skips without the data) needs a whole run from a
@@ -7,6 +9,10 @@ if(NOT EXOTENDON_BUILD_TESTS)
     return()
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Docs.LinksAndSections
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_docs.py"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Docs.LinksAndSections PROPERTIES LABELS "docs" TIMEOUT 60)
 add_test(NAME Data.UnlicensedTestsSkipWithoutTheData
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_unlicensed_skips.py"
                  listed --gtest "$<TARGET_FILE:exotendon_tests>"
