@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set-up in one step on Debian 12: install what is missing (apt), build in Release, then
 #   ./scripts/quickstart.sh         run the main job (a stiffness sweep on the default stride)
-#   ./scripts/quickstart.sh test    run the whole test suite
+#   ./scripts/quickstart.sh test    run the whole test suite (ctest report: build/ctest-results.xml)
 set -euo pipefail
 mode=${1:-main}
 case "$mode" in main|test) ;; *) echo "usage: $0 [main|test]" >&2; exit 2 ;; esac
@@ -29,4 +29,4 @@ echo "built: build/exotendon"
 if [ "$mode" = main ]; then
     exec build/exotendon sweep --out results/default
 fi
-ctest --test-dir build --output-on-failure -j "$jobs"
+ctest --test-dir build --output-on-failure -j "$jobs" --output-junit ctest-results.xml
