@@ -11,13 +11,16 @@ the tests that read such data skip where it is absent. tests/unlicensed_tests.tx
         reads unlicensed data, and says which file it misses). ctest runs this as
         Data.UnlicensedTestsSkipWithoutTheData.
 
-    check_unlicensed_skips.py report --junit CTEST.xml (--bare | --no-skips) [--list FILE]
+    check_unlicensed_skips.py report --junit CTEST.xml (--bare | --no-skips | --explain)
+                              [--list FILE]
         Reads the JUnit report of a whole ctest run (ctest --output-junit CTEST.xml). Fails if a
         test failed or did not run. --no-skips (the set-up with the shared data beside the
         checkout): no test may be skipped. --bare (a copy of the repository alone): the skipped
         tests must be exactly the listed ones — a skip not on the list is a test that skips
         although it reads only project files; a listed test that ran reads no unlicensed data
-        (the list is out of date) — and each must say why ("unlicensed data").
+        (the list is out of date) — and each must say why ("unlicensed data"). --explain (any
+        set-up; scripts/quickstart.sh test): prints why each skipped test skipped; only listed
+        tests may skip.
 
 Exit status 0 when the check passes, 1 when it fails (one line per problem), 2 on bad usage.
 """
@@ -109,7 +112,9 @@ def check_report(args, listed, problems):
     root = ET.parse(args.junit).getroot()
     skipped, ran = {}, 0
     for case in root.iter("testcase"):
-        name, status = case.get("name"), case.get("status")
+        # gtest_discover_tests names a parametrised test "<gtest name>  # GetParam() = <value>"
+        name = case.get("name").split("  # GetParam() = ")[0]
+        status = case.get("status")
         out = case.findtext("system-out") or ""
         skip = case.find("skipped")
         if status == "run":
@@ -125,6 +130,14 @@ def check_report(args, listed, problems):
     if args.no_skips:
         for name in sorted(skipped):
             problems.append(f"{name}: skipped, although the shared data should be present")
+    elif args.explain:
+        for name, out in sorted(skipped.items()):
+            reason = next((line.strip() for line in out.splitlines() if MESSAGE in line),
+                          "no reason given")
+            print(f"skipped {name}: {reason}")
+            if name not in listed:
+                problems.append(f"{name}: skipped, but not on the list of unlicensed-data tests "
+                                "(it must run from the repository alone)")
     else:
         for name in sorted(set(skipped) - set(listed)):
             problems.append(f"{name}: skipped, but not on the list of unlicensed-data tests "
@@ -137,7 +150,9 @@ def check_report(args, listed, problems):
             if name in listed and MESSAGE not in out:
                 problems.append(f"{name}: skipped without saying which unlicensed file it misses")
     print(f"check_unlicensed_skips: {ran} test(s) ran, {len(skipped)} skipped"
-          + ("" if args.no_skips else f", {len(listed)} allowed to skip"))
+          + ("" if args.no_skips else f", {len(listed)} allowed to skip"
+             + ("" if not skipped or not args.explain else
+                " (unlicensed data the project does not distribute: tests/data/README.md)")))
 
 
 def main(argv):
@@ -150,6 +165,8 @@ def main(argv):
     which = r.add_mutually_exclusive_group(required=True)
     which.add_argument("--bare", action="store_true", help="run without the shared data")
     which.add_argument("--no-skips", action="store_true", help="run with the shared data")
+    which.add_argument("--explain", action="store_true",
+                       help="any set-up: say why each test skipped; only listed ones may")
     for q in (a, r):
         q.add_argument("--list", default=DEFAULT_LIST, help="tests/unlicensed_tests.txt")
     args = p.parse_args(argv[1:])

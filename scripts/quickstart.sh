@@ -30,3 +30,6 @@ if [ "$mode" = main ]; then
     exec build/exotendon sweep --out results/default
 fi
 ctest --test-dir build --output-on-failure -j "$jobs" --output-junit ctest-results.xml
+# Tests on unlicensed data, which the project does not distribute, skip where it is absent: say
+# why, and fail if any other test skipped (tests/data/README.md).
+python3 scripts/check_unlicensed_skips.py report --explain --junit build/ctest-results.xml

@@ -55,10 +55,9 @@ inline std::string unlicensedSkipMessage(const std::string& missing) {
 
 /// Skips the current test (GTEST_SKIP) unless every path, a file of the unlicensed raw data
 /// (test::sharedRaw), exists; the message names the first missing one.
-#define EXOTENDON_REQUIRE_UNLICENSED(...)                                                 \
-    do {                                                                                  \
-        const std::string exotendon_missing_ =                                            \
-            ::exotendon::test::firstMissing({__VA_ARGS__});                               \
-        if (!exotendon_missing_.empty())                                                  \
-            GTEST_SKIP() << ::exotendon::test::unlicensedSkipMessage(exotendon_missing_); \
+#define EXOTENDON_REQUIRE_UNLICENSED(...)                                                      \
+    do {                                                                                       \
+        const std::string exotendon_missing_ = ::exotendon::test::firstMissing({__VA_ARGS__}); \
+        if (!exotendon_missing_.empty())                                                       \
+            GTEST_SKIP() << ::exotendon::test::unlicensedSkipMessage(exotendon_missing_);      \
     } while (0)
