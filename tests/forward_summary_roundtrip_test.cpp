@@ -105,6 +105,8 @@ TEST(ForwardSummaryRoundTrip, DefaultStrideCalibratedModelBothPolicies) {
 }
 
 TEST(ForwardSummaryRoundTrip, Subject01RightStrideBaselineModelBothPolicies) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     const Stride stride = subject01RightStride();
     for (PassiveExcessPolicy policy :
          {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})

@@ -1,4 +1,4 @@
-// Tests of the sweep figures and report (SPEC §10): report/Plot.h and scripts/plot_sweep.py,
+// Tests of the sweep figures and report (§10): report/Plot.h and scripts/plot_sweep.py,
 // run on real outputs of `exotendon sweep`.
 //
 // plot_sweep.py gives every plotted artist an SVG id: line_* (data lines), fill_* (shaded
@@ -288,6 +288,8 @@ TEST(ReportPlot, RerunGivesIdenticalFiles) {
 }
 
 TEST(ReportPlot, SeveralStridesShowErrorBars) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
+                                 test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     TempDir tmp("exotendon_report_plot_multi");
     const fs::path out = tmp.path() / "multi";
     runSweep(multiStrideArguments(), out);

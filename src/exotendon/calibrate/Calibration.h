@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Baseline calibration (SPEC §9): the morphological parameters of the plantarflexor MTU and a
+/// Baseline calibration (§9): the morphological parameters of the plantarflexor MTU and a
 /// low-dimensional activation pattern such that the forward simulation in prescribed-kinematics
-/// mode (SPEC §8) reproduces a trial's plantarflexion moment (and, when given, measured fascicle
+/// mode (§8) reproduces a trial's plantarflexion moment (and, when given, measured fascicle
 /// lengths). docs/calibration.md describes the choices; in short:
 ///
 /// Parameters (scaled to z ∈ [0, 1] between their bounds for the optimiser):

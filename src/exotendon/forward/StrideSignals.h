@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The data of one stride as smooth functions of time for the forward simulation (SPEC §8), and
+/// The data of one stride as smooth functions of time for the forward simulation (§8), and
 /// the moments of the free ankle that do not come from modelled elements.
 ///
 /// θ(t) and m_PF(t) are cubic splines through the stride's samples (periodic for a periodic
