@@ -1,5 +1,5 @@
 // exotendon calibrate: fit the morphological parameters and an activation pattern to walking data
-// (SPEC 9; docs/calibration.md).
+// (§9; docs/calibration.md).
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -134,7 +134,7 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     CLI::App* cli = app.add_subcommand(
         "calibrate",
         "fit K_SEE, L_CE0/L_MTU0, L_SEE0 (and L_MTU0) and an activation pattern to a trial's "
-        "plantarflexion moment under the baseline conditions (section 9)");
+        "plantarflexion moment under the baseline conditions (docs/model.md §9)");
     co->in.addTo(*cli);
     cli->add_option("--fascicle", co->fascicle,
                     "measured fascicle lengths (CSV/.sto/.mot, time in the first column, on the "
@@ -161,9 +161,9 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     cli->add_flag("--fit-rest-length", co->fitRestLength,
                   "also fit L_MTU0 (the origin height); held at the model's value by default");
     cli->add_flag("--hold-tendon-slack-length", co->holdTendonSlackLength,
-                  "hold L_SEE0 at the model's value (fitted by default, section 9)");
+                  "hold L_SEE0 at the model's value (fitted by default, docs/model.md §9)");
     cli->add_option("--baseline-weight", co->baselineWeight,
-                    "w_b of the baseline-condition penalty (section 9; 0 = off)")
+                    "w_b of the baseline-condition penalty (docs/model.md §9; 0 = off)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     cli->add_option("--prior-weight", co->priorWeight,

@@ -35,7 +35,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     SweepInputs inputs;
     if (so.calibrate) {
         std::cout << "calibrating " << params.name << " on " << loaded.strides.size()
-                  << " stride(s) first (section 9; exotendon calibrate --help for the options)\n"
+                  << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
                   << std::flush;
         const CalibrationOptions co;
         const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
@@ -111,7 +111,7 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         ->capture_default_str();
     addPassiveExcessOption(*cli, so->passiveExcess);
     cli->add_flag("--calibrate", so->calibrate,
-                  "fit the model to the input strides first (section 9), write it as model.json "
+                  "fit the model to the input strides first (docs/model.md §9), write it as model.json "
                   "beside the results and sweep with it");
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
