@@ -21,3 +21,9 @@ target_compile_definitions(sweep_default_stride PRIVATE
 add_executable(custom_force custom_force.cpp)
 target_link_libraries(custom_force PRIVATE exotendon::exotendon)
 target_compile_definitions(custom_force PRIVATE EXOTENDON_DATA_DIR="${exotendon_DATA_DIR}")
+
+# The exotendon force elements (muscle, clutched exo spring) beside an element of your own in the
+# Simbody model, integrated by Simbody's own integrator.
+add_executable(embed_elements embed_elements.cpp)
+target_link_libraries(embed_elements PRIVATE exotendon::exotendon)
+target_compile_definitions(embed_elements PRIVATE EXOTENDON_DATA_DIR="${exotendon_DATA_DIR}")

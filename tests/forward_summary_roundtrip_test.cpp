@@ -141,5 +141,41 @@ TEST(ForwardFreeMode, PassiveExcessMovesTheFootUnderDeviateOnly) {
     EXPECT_LE(compensate, 0.5);
 }
 
+// The two engines of `exotendon forward` integrate the same equations: the fast model (core
+// functions on the tabulated path) and the Simbody system with its MuscleForce and
+// ClutchSpringForce elements, realized in every right-hand side. At rtol 1e-7 their summaries
+// agree to 1e-4 of each quantity's scale (tests/forward_equivalence_test.cpp puts the pointwise
+// difference of L_CE at ≈ 3e-6 relative at that tolerance; summaries integrate it), in both modes,
+// with the clutch engaged.
+TEST(ForwardEngines, FastAndSimbodyAgree) {
+    const ModelParams params = calibratedDefaultModel();
+    const AnkleModel model(params);
+    for (ForwardMode mode : {ForwardMode::Prescribed, ForwardMode::Free}) {
+        ForwardOptions fo;
+        fo.mode = mode;
+        fo.integrator.relativeTolerance = 1e-7;
+        fo.integrator.absoluteTolerance = 1e-9;
+        ActivationSource source;
+        source.kind = ActivationSource::Kind::InverseSameK;
+        const ForwardResult fast = runForward(model, params, {defaultStride()}, {0.5}, source, fo, 0);
+        fo.engine = ForwardEngine::Simbody;
+        const ForwardResult sb = runForward(model, params, {defaultStride()}, {0.5}, source, fo, 0);
+        for (std::size_t j = 0; j < 2; ++j) {
+            const StrideSummary& a = fast.strides[0].conditions[j].summaries.at(0);
+            const StrideSummary& b = sb.strides[0].conditions[j].summaries.at(0);
+            const StrideSummary& zero = fast.strides[0].conditions[0].summaries.at(0);
+            for (const auto& [name, member] : strideSummaryFields()) {
+                const double scale =
+                    std::max({std::abs(a.*member), std::abs(zero.*member), 1e-9});
+                EXPECT_LE(std::abs(a.*member - b.*member), 1e-4 * scale)
+                    << (mode == ForwardMode::Free ? "free" : "prescribed") << ", k "
+                    << fast.kFractions[j] << ": " << name << " fast " << a.*member << " simbody "
+                    << b.*member;
+            }
+        }
+        EXPECT_GT(sb.strides[0].conditions[1].run.events.size(), 1u);  // the clutch acted
+    }
+}
+
 }  // namespace
 }  // namespace exotendon

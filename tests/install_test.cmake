@@ -131,6 +131,9 @@ expect_match("sweep_default_stride" "${example_out}" "(^|\n)(sweet spot: k = [^\
 message(STATUS "example: ${example_sweet_spot}")
 run("custom_force" out "${example_build}/custom_force")
 expect_match("custom_force" "${out}" "custom force: ok")
+run("embed_elements" out "${example_build}/embed_elements")
+expect_match("embed_elements" "${out}" "embedded elements: ok")
+message(STATUS "embed_elements: ${out}")
 
 # 5. the installed program, from elsewhere, without EXOTENDON_HOME
 run("exotendon info" out "${prefix}/bin/exotendon" info)

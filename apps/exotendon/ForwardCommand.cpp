@@ -32,6 +32,7 @@ struct ForwardCliOptions {
     double speed = 0;
     std::string out = "results-forward";
     std::string passiveExcess = "deviate";
+    std::string engine = "fast";
 };
 
 // A neural signal from a file with `time` and an `activation` or `excitation` column.
@@ -66,6 +67,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.clutch.prominenceThreshold = fo.prominenceDeg * M_PI / 180;
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
+    options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;
     const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
     ActivationSource source;
     std::string activationText;
@@ -87,7 +89,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
             "inverse replay at k = " + formatValue("%g", source.inverseKFraction) + " K_SEE";
     }
     const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
-    std::cout << "forward (" << fo.mode << "): " << loaded.strides.size() << " stride(s) x "
+    std::cout << "forward (" << fo.mode << ", engine " << fo.engine << "): " << loaded.strides.size() << " stride(s) x "
               << fo.strides << " in a row, " << grid.size()
               << " stiffnesses, activation: " << activationText << "\n";
     const auto start = std::chrono::steady_clock::now();
@@ -127,9 +129,16 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     auto fo = std::make_shared<ForwardCliOptions>();
     CLI::App* cli = app.add_subcommand(
         "forward",
-        "forward simulation (Simbody force elements, SUNDIALS CVODE) with per-stride energetics "
-        "(docs/model.md §8)");
+        "forward simulation (SUNDIALS CVODE; the fast tabulated model or, with --engine simbody, "
+        "the Simbody force elements) with per-stride energetics (docs/model.md §8)");
     fo->in.addTo(*cli);
+    cli->add_option("--engine", fo->engine,
+                    "fast: the core muscle and clutch functions on the MTU path tabulated from "
+                    "the Simbody model, integrated by CVODE; simbody: the Simbody system with its "
+                    "MuscleForce and ClutchSpringForce elements, realized in every CVODE "
+                    "right-hand side (same equations, ~10x slower)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"fast", "simbody"}));
     cli->add_option("--mode", fo->mode, "prescribed (theta from the data) or free (foot rotates)")
         ->capture_default_str()
         ->check(CLI::IsMember({"prescribed", "free"}));

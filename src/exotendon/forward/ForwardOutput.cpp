@@ -166,6 +166,9 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                    {"resample", in.resample},          {"activation", inputs.activation}};
     j["model"] = nlohmann::json::parse(modelToJson(params));
     j["options"] = {{"mode", free ? "free" : "prescribed"},
+                    {"engine", o.engine == ForwardEngine::Simbody ? "simbody" : "fast"},
+                    {"passive_excess_policy", toString(o.passiveExcess)},
+                    {"model_name", params.name},
                     {"strides_in_a_row", o.strideCount},
                     {"rtol", o.integrator.relativeTolerance},
                     {"atol", o.integrator.absoluteTolerance},

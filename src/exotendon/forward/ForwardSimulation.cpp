@@ -1,5 +1,7 @@
 #include "exotendon/forward/ForwardSimulation.h"
 
+#include "exotendon/forward/SimbodyForwardModel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,17 +66,22 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
     return s;
 }
 
-ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
-                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
-                           const NeuralSignal& neural, double exoStiffness,
-                           double initialFascicleLength, double initialActivation,
-                           const ForwardOptions& options) {
-    if (options.strideCount < 1) throw InputError("--strides must be at least 1");
+namespace {
+
+void checkStrideCount(const Stride& stride, const ForwardOptions& options) {
+    if (options.strideCount < 1)
+        throw InputError("the number of strides in a row must be at least 1 (got " +
+                         std::to_string(options.strideCount) + ")");
     if (options.strideCount > 1 && !stride.periodic)
         throw InputError(stride.source, 0, "",
                          "several strides in a row need a periodic stride (--periodic or the "
                          "default stride); this one was cut from a trial");
-    auto signals = std::make_shared<const StrideSignals>(stride);
+}
+
+ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,
+                              const ClutchTiming& clutch, double footInertia,
+                              const NeuralSignal& neural, double exoStiffness,
+                              const ForwardOptions& options) {
     ForwardModelConfig config;
     config.mode = options.mode;
     config.muscle = muscle;
@@ -88,12 +95,16 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                                                               : ClutchGuard::DataTurningPoints);
     config.footInertia = footInertia;
     config.passiveExcess = options.passiveExcess;
-    ForwardModel model(config, path, signals);
-    CvodeIntegrator integrator(model, options.integrator);
-    const double t0 = stride.time.front();
-    std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
-    integrator.initialize(t0, y);
+    return config;
+}
 
+// The strides of one run: `integrator` advanced over the stride's samples (shifted by k·T for
+// the k-th stride in a row), `sampleAt(t, y)` giving every quantity at a sample.
+template <typename SampleAt>
+ForwardRun collectStrides(CvodeIntegrator& integrator, std::vector<double>& y,
+                          const SampleAt& sampleAt, const MuscleParams& muscle,
+                          const Stride& stride, double exoStiffness,
+                          const ForwardOptions& options) {
     ForwardRun run;
     std::vector<ForwardSample> samples(stride.size());
     for (int k = 0; k < options.strideCount; ++k) {
@@ -102,7 +113,7 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
         for (std::size_t i = 0; i < stride.size(); ++i) {
             const double t = stride.time[i] + shift;
             if (t > integrator.getTime()) integrator.advanceTo(t, y);
-            samples[i] = model.calcSample(t, y.data());
+            samples[i] = sampleAt(t, y);
             const double dev = samples[i].angle - stride.angle[i];
             if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
             sumSq += dev * dev;
@@ -114,10 +125,57 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
         run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(stride.size())));
     }
     // A periodic run ends at the next heel strike (the first sample of the stride after).
-    if (stride.periodic) integrator.advanceTo(t0 + options.strideCount * stride.period, y);
+    if (stride.periodic)
+        integrator.advanceTo(stride.time.front() + options.strideCount * stride.period, y);
     run.stats = integrator.getStats();
     run.events = integrator.getEvents();
     return run;
+}
+
+}  // namespace
+
+ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
+                           const NeuralSignal& neural, double exoStiffness,
+                           double initialFascicleLength, double initialActivation,
+                           const ForwardOptions& options) {
+    checkStrideCount(stride, options);
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModel model(
+        makeConfig(muscle, stride, clutch, footInertia, neural, exoStiffness, options), path,
+        signals);
+    CvodeIntegrator integrator(model, options.integrator);
+    const double t0 = stride.time.front();
+    std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
+    integrator.initialize(t0, y);
+    return collectStrides(
+        integrator, y, [&](double t, const std::vector<double>& v) {
+            return model.calcSample(t, v.data());
+        },
+        muscle, stride, exoStiffness, options);
+}
+
+ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,
+                                  const ClutchTiming& clutch, const NeuralSignal& neural,
+                                  double exoStiffness, double initialFascicleLength,
+                                  double initialActivation, const ForwardOptions& options) {
+    checkStrideCount(stride, options);
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    const SimbodyForwardModel model(
+        params, makeConfig(params.muscle, stride, clutch, 0.0, neural, exoStiffness, options),
+        signals);
+    const double t0 = stride.time.front();
+    const SimTK::State initial =
+        model.makeInitialState(t0, initialFascicleLength, initialActivation);
+    SimbodyOdeSystem system(model, initial);
+    CvodeIntegrator integrator(system, options.integrator);
+    std::vector<double> y = system.getY(initial);
+    integrator.initialize(t0, y);
+    return collectStrides(
+        integrator, y, [&](double t, const std::vector<double>& v) {
+            return model.calcSample(system.updState(t, v.data()));
+        },
+        params.muscle, stride, exoStiffness, options);
 }
 
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
@@ -176,8 +234,12 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             const double a0 = neural.getValue(stride.time.front());
             ForwardCondition c;
             c.kFraction = kFrac;
-            c.run = simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
-                                    kExo, inverse.fascicleLength.front(), a0, options);
+            c.run = options.engine == ForwardEngine::Simbody
+                        ? simulateStridesSimbody(params, stride, fs.clutch, neural, kExo,
+                                                 inverse.fascicleLength.front(), a0, options)
+                        : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia,
+                                          neural, kExo, inverse.fascicleLength.front(), a0,
+                                          options);
             for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
                 const auto summarize = [&](double cost) {
                     return summarizeStride(c.run.strides[s], params.muscle, kFrac, fs.meanMomentArm,

@@ -43,8 +43,16 @@ namespace exotendon {
 
 class AnkleModel;
 
+/// What integrates the forward model.
+enum class ForwardEngine {
+    Fast,    ///< ForwardModel: the core functions on the path tabulated from Simbody (default)
+    Simbody  ///< SimbodyForwardModel: the Simbody system with MuscleForce and ClutchSpringForce,
+             ///< realized in every right-hand side (slower; the same equations)
+};
+
 struct ForwardOptions {
     ForwardMode mode = ForwardMode::Prescribed;
+    ForwardEngine engine = ForwardEngine::Fast;
     CvodeOptions integrator;
     ContractionOptions contraction;
     ActivationTimeConstants activationTimeConstants;
@@ -72,6 +80,13 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                            const NeuralSignal& neural, double exoStiffness,
                            double initialFascicleLength, double initialActivation,
                            const ForwardOptions& options);
+
+/// The same with the Simbody system of record (ForwardEngine::Simbody): its own AnkleModel from
+/// `params`, the foot inertia of its body, CVODE realizing Simbody in every right-hand side.
+ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,
+                                  const ClutchTiming& clutch, const NeuralSignal& neural,
+                                  double exoStiffness, double initialFascicleLength,
+                                  double initialActivation, const ForwardOptions& options);
 
 /// The StrideSeries of a list of samples (one simulated stride).
 StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const MuscleParams& muscle,
