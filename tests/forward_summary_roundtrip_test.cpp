@@ -157,7 +157,8 @@ TEST(ForwardEngines, FastAndSimbodyAgree) {
         fo.integrator.absoluteTolerance = 1e-9;
         ActivationSource source;
         source.kind = ActivationSource::Kind::InverseSameK;
-        const ForwardResult fast = runForward(model, params, {defaultStride()}, {0.5}, source, fo, 0);
+        const ForwardResult fast =
+            runForward(model, params, {defaultStride()}, {0.5}, source, fo, 0);
         fo.engine = ForwardEngine::Simbody;
         const ForwardResult sb = runForward(model, params, {defaultStride()}, {0.5}, source, fo, 0);
         for (std::size_t j = 0; j < 2; ++j) {
@@ -165,8 +166,7 @@ TEST(ForwardEngines, FastAndSimbodyAgree) {
             const StrideSummary& b = sb.strides[0].conditions[j].summaries.at(0);
             const StrideSummary& zero = fast.strides[0].conditions[0].summaries.at(0);
             for (const auto& [name, member] : strideSummaryFields()) {
-                const double scale =
-                    std::max({std::abs(a.*member), std::abs(zero.*member), 1e-9});
+                const double scale = std::max({std::abs(a.*member), std::abs(zero.*member), 1e-9});
                 EXPECT_LE(std::abs(a.*member - b.*member), 1e-4 * scale)
                     << (mode == ForwardMode::Free ? "free" : "prescribed") << ", k "
                     << fast.kFractions[j] << ": " << name << " fast " << a.*member << " simbody "

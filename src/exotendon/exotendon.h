@@ -77,6 +77,7 @@
 
 // inverse/: the inverse replay of one stride
 #include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/inverse/StridePreparation.h"
 
 // forward/: the CVODE integrator and the forward simulation of a stride
 #include "exotendon/forward/CvodeIntegrator.h"

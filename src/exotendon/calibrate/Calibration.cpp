@@ -11,6 +11,7 @@
 
 #include "exotendon/core/Clutch.h"
 #include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/io/Table.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -292,11 +293,11 @@ class Problem {
         const ModelParams p = modelAt(
             scaledStart(ActivationPattern(std::vector<double>(nodeCount_, 0.0), periodic())));
         const AnkleModel model(p);
-        const Stride& s = data_[0].stride;
-        Geometry g = calcGeometry(model, s.angle);
-        const InverseReplay replay(p.muscle, s, std::move(g.length), std::move(g.momentArm),
-                                   data_[0].clutch);
-        return ActivationPattern::fromSamples(s, replay.run(0.0).activation, nodeCount_);
+        Warnings ignored;  // the clutch plays no part at K_EXO = 0
+        const PreparedStride prepared =
+            prepareStride(model, p.muscle, data_[0].stride, forward_.clutch, ignored);
+        return ActivationPattern::fromSamples(prepared.stride(),
+                                              prepared.replay.run(0.0).activation, nodeCount_);
     }
 
     CalibrationTerms evaluate(const std::vector<double>& z,
@@ -567,12 +568,11 @@ std::vector<BaselineConditions> checkBaselineConditions(const ModelParams& param
     const AnkleModel model(params);
     std::vector<BaselineConditions> out;
     for (const Stride& stride : strides) {
-        Geometry g = calcGeometry(model, stride.angle);
-        const ClutchTiming neverEngaged{};  // K_EXO = 0: the clutch plays no part
-        const InverseReplay replay(params.muscle, stride, std::move(g.length),
-                                   std::move(g.momentArm), neverEngaged);
-        out.push_back(calcBaselineConditions(replay.run(0.0), params.muscle.optimalFascicleLength,
-                                             loadedFraction));
+        Warnings ignored;  // the clutch plays no part at K_EXO = 0
+        const PreparedStride prepared =
+            prepareStride(model, params.muscle, stride, ClutchOptions{}, ignored);
+        out.push_back(calcBaselineConditions(prepared.replay.run(0.0),
+                                             params.muscle.optimalFascicleLength, loadedFraction));
     }
     return out;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
+
 namespace exotendon {
 
 SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride) {
@@ -75,6 +77,18 @@ SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>&
     s.refinedCost = value;
     s.refinedCostRelative = costNoExo != 0 ? value / costNoExo : 0.0;
     return s;
+}
+
+std::vector<double> normalizeStiffnessGrid(std::vector<double> k) {
+    if (k.empty()) throw InputError("the stiffness grid is empty");
+    for (double v : k)
+        if (!std::isfinite(v) || v < 0)
+            throw InputError("stiffness fractions must be finite and >= 0 (got " +
+                             std::to_string(v) + ")");
+    k.push_back(0.0);
+    std::sort(k.begin(), k.end());
+    k.erase(std::unique(k.begin(), k.end()), k.end());
+    return k;
 }
 
 StiffnessSummary summarizeStiffnessGrid(

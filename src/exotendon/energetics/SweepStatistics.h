@@ -46,6 +46,11 @@ struct SweetSpot {
 SweetSpot findSweetSpot(const std::vector<double>& kFraction, const std::vector<double>& cost,
                         double costNoExo);
 
+/// The stiffness grid as every pipeline uses it: sorted, duplicates removed, 0 added if absent
+/// (K_EXO = 0 gives the compensation cost C and the normalisation, §7). Throws InputError for an
+/// empty grid or a negative or non-finite value.
+std::vector<double> normalizeStiffnessGrid(std::vector<double> fractions);
+
 /// Everything a stiffness grid yields over strides: per stiffness the statistics over strides and
 /// the means normalised to K_EXO = 0 (the first grid point), and the sweet spot of the mean total
 /// cost.

@@ -70,6 +70,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.externalMoment = m.external;
     s.branch = branch_;
     return s;
 }
@@ -77,10 +78,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
 void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
     const ForwardSample s = calcSample(t, y);
     if (config_.mode == ForwardMode::Free) {
-        const AnkleMoments m{s.dfBaseline, s.dfCompensation,
-                             config_.footInertia * signals_->getAngularAcceleration(t) +
-                                 signals_->getPlantarflexionMoment(t),
-                             s.pfDemand};
+        const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfDemand};
         ydot[0] = s.angularVelocity;
         ydot[1] =
             calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce, s.exoForce, m);

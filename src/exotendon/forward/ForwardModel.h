@@ -56,6 +56,7 @@ struct ForwardSample {
     double exoForce, exoMoment;
     bool exoEngaged;
     double pfDemand, dfBaseline, dfCompensation;
+    double externalMoment;  ///< M_ext of the free ankle (StrideSignals.h) [N·m]
     ContractionBranch branch;
 };
 

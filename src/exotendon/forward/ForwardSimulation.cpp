@@ -1,7 +1,5 @@
 #include "exotendon/forward/ForwardSimulation.h"
 
-#include "exotendon/forward/SimbodyForwardModel.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,10 +7,9 @@
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Muscle.h"
-#include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/forward/SimbodyForwardModel.h"
+#include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/model/AnkleModel.h"
-#include "exotendon/model/Geometry.h"
-#include "exotendon/sweep/Sweep.h"
 
 namespace exotendon {
 
@@ -149,9 +146,8 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
     std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
     integrator.initialize(t0, y);
     return collectStrides(
-        integrator, y, [&](double t, const std::vector<double>& v) {
-            return model.calcSample(t, v.data());
-        },
+        integrator, y,
+        [&](double t, const std::vector<double>& v) { return model.calcSample(t, v.data()); },
         muscle, stride, exoStiffness, options);
 }
 
@@ -172,7 +168,8 @@ ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& strid
     std::vector<double> y = system.getY(initial);
     integrator.initialize(t0, y);
     return collectStrides(
-        integrator, y, [&](double t, const std::vector<double>& v) {
+        integrator, y,
+        [&](double t, const std::vector<double>& v) {
             return model.calcSample(system.updState(t, v.data()));
         },
         params.muscle, stride, exoStiffness, options);
@@ -195,27 +192,13 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     std::size_t done = 0;
 
     for (const Stride& stride : strides) {
+        const PreparedStride prepared =
+            prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
+        const InverseReplay& replay = prepared.replay;
+        const std::string& label = prepared.label;
         ForwardStrideResult fs;
         fs.stride = stride;
-        const std::string label = "stride " + std::to_string(stride.index);
-        if (stride.size() < 4)
-            throw InputError(stride.source, 0, "",
-                             label + " has " + std::to_string(stride.size()) +
-                                 " samples; the forward simulation needs at least 4");
-        for (std::size_t i = 1; i < stride.size(); ++i)
-            if (!(stride.time[i] > stride.time[i - 1]))
-                throw InputError(stride.source, 0, "",
-                                 label + ": sample times must increase strictly (sample " +
-                                     std::to_string(i) + ")");
-        if (!(stride.period > 0) ||
-            (stride.periodic && !(stride.period > stride.time.back() - stride.time.front())))
-            throw InputError(stride.source, 0, "", label + " has zero duration");
-        fs.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
-                                     options.clutch, label);
-        for (const std::string& w : fs.clutch.warnings) result.warnings.push_back(w);
-        Geometry g = calcGeometry(model, stride.angle);
-        const InverseReplay replay(params.muscle, stride, std::move(g.length),
-                                   std::move(g.momentArm), fs.clutch);
+        fs.clutch = prepared.clutch();
         fs.meanMomentArm = replay.meanMomentArm();
         for (std::size_t j = 0; j < nk; ++j) {
             const double kFrac = result.kFractions[j];
@@ -234,12 +217,12 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             const double a0 = neural.getValue(stride.time.front());
             ForwardCondition c;
             c.kFraction = kFrac;
-            c.run = options.engine == ForwardEngine::Simbody
-                        ? simulateStridesSimbody(params, stride, fs.clutch, neural, kExo,
-                                                 inverse.fascicleLength.front(), a0, options)
-                        : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia,
-                                          neural, kExo, inverse.fascicleLength.front(), a0,
-                                          options);
+            c.run =
+                options.engine == ForwardEngine::Simbody
+                    ? simulateStridesSimbody(params, stride, fs.clutch, neural, kExo,
+                                             inverse.fascicleLength.front(), a0, options)
+                    : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
+                                      kExo, inverse.fascicleLength.front(), a0, options);
             for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
                 const auto summarize = [&](double cost) {
                     return summarizeStride(c.run.strides[s], params.muscle, kFrac, fs.meanMomentArm,

@@ -147,6 +147,7 @@ ForwardSample SimbodyForwardModel::calcSample(const SimTK::State& state) const {
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, s.time, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.externalMoment = m.external;
     s.branch = muscle_.getBranch(state);
     return s;
 }

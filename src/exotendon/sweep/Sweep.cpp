@@ -4,22 +4,9 @@
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
-#include "exotendon/inverse/InverseReplay.h"
-#include "exotendon/model/Geometry.h"
+#include "exotendon/inverse/StridePreparation.h"
 
 namespace exotendon {
-
-std::vector<double> normalizeStiffnessGrid(std::vector<double> k) {
-    if (k.empty()) throw InputError("the stiffness grid is empty");
-    for (double v : k)
-        if (!std::isfinite(v) || v < 0)
-            throw InputError("stiffness fractions must be finite and >= 0 (got " +
-                             std::to_string(v) + ")");
-    k.push_back(0.0);
-    std::sort(k.begin(), k.end());
-    k.erase(std::unique(k.begin(), k.end()), k.end());
-    return k;
-}
 
 SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options) {
@@ -31,15 +18,12 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     const std::size_t nk = result.kFractions.size();
 
     for (const Stride& stride : strides) {
+        const PreparedStride prepared =
+            prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
+        const InverseReplay& replay = prepared.replay;
         StrideSweep ss;
         ss.stride = stride;
-        const std::string label = "stride " + std::to_string(stride.index);
-        ss.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
-                                     options.clutch, label);
-        for (const std::string& w : ss.clutch.warnings) result.warnings.push_back(w);
-        Geometry g = calcGeometry(model, stride.angle);
-        const InverseReplay replay(params.muscle, stride, std::move(g.length),
-                                   std::move(g.momentArm), ss.clutch);
+        ss.clutch = prepared.clutch();
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept

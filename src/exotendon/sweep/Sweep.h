@@ -51,10 +51,6 @@ struct SweepResult {
     Warnings warnings;
 };
 
-/// The stiffness grid as the sweep uses it: sorted, duplicates removed, 0 added if absent.
-/// Throws InputError for an empty grid or a negative or non-finite value.
-std::vector<double> normalizeStiffnessGrid(std::vector<double> fractions);
-
 /// Runs the sweep on `strides` with the skeleton of `model`.
 ///
 /// Example:
