@@ -53,6 +53,7 @@
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/core/Units.h"
 
 // io/: Storage and CSV files, model files, options, output folders, installed resources
 #include "exotendon/io/AtomicDirectory.h"

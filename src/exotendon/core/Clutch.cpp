@@ -5,11 +5,12 @@
 #include <cstdio>
 
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 
 namespace exotendon {
 
 namespace {
-constexpr double kDegree = M_PI / 180.0;
+constexpr double kDegree = units::kRadiansPerDegree;
 
 std::string formatDegrees(double rad) { return formatValue("%.2f deg", rad / kDegree); }
 

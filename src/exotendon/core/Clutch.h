@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Units.h"
 
 namespace exotendon {
 
@@ -44,7 +45,7 @@ struct ClutchEventSpec {
 /// Options of the clutch rule.
 struct ClutchOptions {
     /// minimum prominence of a turning point [rad]; default 1° (the program's --prominence 1)
-    double prominenceThreshold = 0.017453292519943295;
+    double prominenceThreshold = units::kDefaultProminence;
     double engageWindowFraction = 0.3;  ///< engaging minimum must lie in this first fraction [-]
     ClutchEventSpec engage;             ///< automatic unless the user places it
     ClutchEventSpec disengage;          ///< automatic unless the user places it

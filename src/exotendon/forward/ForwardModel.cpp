@@ -5,6 +5,7 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 
 namespace exotendon {
 
@@ -109,11 +110,13 @@ std::vector<std::string> ForwardModel::handleWitnessEvents(double t, double* y,
         const ClutchTransition tr =
             applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
         if (tr == ClutchTransition::Engaged)
-            log.push_back("clutch engaged (theta " + formatValue("%.2f", s.angle * 180 / M_PI) +
-                          " deg, L_EXO0 " + formatValue("%.5f", clutch_.slackLength) + " m)");
+            log.push_back("clutch engaged (theta " +
+                          formatValue("%.2f", units::toDegrees(s.angle)) + " deg, L_EXO0 " +
+                          formatValue("%.5f", clutch_.slackLength) + " m)");
         else if (tr == ClutchTransition::Released)
-            log.push_back("clutch released (theta " + formatValue("%.2f", s.angle * 180 / M_PI) +
-                          " deg, F_EXO before " + formatValue("%.1f", s.exoForce) + " N)");
+            log.push_back("clutch released (theta " +
+                          formatValue("%.2f", units::toDegrees(s.angle)) + " deg, F_EXO before " +
+                          formatValue("%.1f", s.exoForce) + " N)");
     }
     const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
     if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -17,7 +18,7 @@
 namespace exotendon {
 
 namespace {
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = units::kRadiansPerDegree;
 
 const std::vector<std::string>& keyFields() {
     static const std::vector<std::string> names = {

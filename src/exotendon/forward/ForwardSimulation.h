@@ -33,6 +33,7 @@
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/forward/CvodeIntegrator.h"
@@ -56,8 +57,8 @@ struct ForwardOptions {
     CvodeOptions integrator;
     ContractionOptions contraction;
     ActivationTimeConstants activationTimeConstants;
-    ClutchOptions clutch{1.0 * M_PI / 180, 0.3, {}, {}};  ///< §5 (prominence 1°, 30 %)
-    int strideCount = 1;  ///< strides in a row (> 1 needs a periodic stride)
+    ClutchOptions clutch;  ///< §5 (prominence 1°, 30 %: ClutchOptions' defaults)
+    int strideCount = 1;   ///< strides in a row (> 1 needs a periodic stride)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
 
@@ -37,14 +38,14 @@ PathTable::PathTable(double minAngle, double maxAngle, const std::vector<double>
       momentArm_(grid, std::move(geometry.momentArm)) {}
 
 PathTable::PathTable(const AnkleModel& model)
-    : PathTable(model, -85 * M_PI / 180, 85 * M_PI / 180, 0.25 * M_PI / 180) {}
+    : PathTable(model, units::fromDegrees(-85), units::fromDegrees(85), units::fromDegrees(0.25)) {}
 
 PathTable::Value PathTable::calcPath(double angle) const {
     if (!(angle >= minAngle_ && angle <= maxAngle_))
-        throw NumericalError("ankle angle " + std::to_string(angle * 180 / M_PI) +
+        throw NumericalError("ankle angle " + std::to_string(units::toDegrees(angle)) +
                              " deg left the tabulated range of the MTU path [" +
-                             std::to_string(minAngle_ * 180 / M_PI) + ", " +
-                             std::to_string(maxAngle_ * 180 / M_PI) + "] deg");
+                             std::to_string(units::toDegrees(minAngle_)) + ", " +
+                             std::to_string(units::toDegrees(maxAngle_)) + "] deg");
     return {length_(angle), momentArm_(angle)};
 }
 
