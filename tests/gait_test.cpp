@@ -11,8 +11,8 @@
 namespace exotendon {
 namespace {
 
-using test::rajagopal;
 using test::kSubject01;
+using test::rajagopal;
 using test::sharedRaw;
 constexpr double kDeg = M_PI / 180;
 
