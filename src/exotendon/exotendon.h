@@ -103,6 +103,7 @@
 #include "exotendon/calibrate/ActivationPattern.h"
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/calibrate/CalibrationProblem.h"
 #include "exotendon/calibrate/Identifiability.h"
 
 // report/: figures from written outputs
