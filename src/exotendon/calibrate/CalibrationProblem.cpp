@@ -28,14 +28,6 @@ static StrideSeries replayNoExo(const MuscleParams& muscle, const PathEntry& pat
     return InverseReplay(muscle, stride, std::move(length), std::move(arm), clutch).run(0.0);
 }
 
-// Index of the last sample of stance (BaselineConditions.h).
-static std::size_t stanceEndIndex(const std::vector<double>& demand, double loadedFraction) {
-    const double peak = *std::max_element(demand.begin(), demand.end());
-    std::size_t end = 0;
-    for (std::size_t i = 0; i < demand.size(); ++i)
-        if (demand[i] >= loadedFraction * peak) end = i;
-    return end;
-}
 
 // Σ_i (s₁ᵢ² + s₂ᵢ² + s₃ᵢ²) of P_b (Calibration.h) over one stride's K_EXO = 0 replay.
 double baselinePenaltySum(const MuscleParams& m, const StrideSeries& s, std::size_t stanceEnd,
@@ -157,7 +149,7 @@ Problem::Problem(const ModelParams& start, const std::vector<Stride>& strides,
     if (!(peak_ > 0)) throw InputError("the strides have no plantarflexion moment to fit");
     for (StrideData& d : data_) {
         for (double m : d.demand) d.loaded.push_back(m >= options.loadedFraction * peak_);
-        d.stanceEnd = stanceEndIndex(d.demand, options.loadedFraction);
+        d.stanceEnd = calcStanceEnd(d.demand, options.loadedFraction);
     }
     if (fascicle && withFascicle < 4)
         throw InputError(fascicle->source, 0, fascicle->column,

@@ -6,15 +6,21 @@
 
 namespace exotendon {
 
+std::size_t calcStanceEnd(const std::vector<double>& demand, double loadedFraction) {
+    if (demand.empty()) return 0;
+    const double peak = *std::max_element(demand.begin(), demand.end());
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < demand.size(); ++i)
+        if (peak > 0 && demand[i] >= loadedFraction * peak) end = i;
+    return end;
+}
+
 BaselineConditions calcBaselineConditions(const StrideSeries& s, double optimalFascicleLength,
                                           double loadedFraction) {
     BaselineConditions c;
     const std::size_t n = s.size();
     if (n == 0) return c;
-    const double peak = *std::max_element(s.pfMomentTotal.begin(), s.pfMomentTotal.end());
-    std::size_t stanceEnd = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (peak > 0 && s.pfMomentTotal[i] >= loadedFraction * peak) stanceEnd = i;
+    const std::size_t stanceEnd = calcStanceEnd(s.pfMomentTotal, loadedFraction);
     c.stanceEndTime = s.time[stanceEnd];
     c.maxStanceStrainTime = s.time[0];
     for (std::size_t i = 0; i <= stanceEnd; ++i) {

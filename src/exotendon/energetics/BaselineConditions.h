@@ -10,7 +10,9 @@
 /// demand m_PF_total is at least `loadedFraction` of its peak (the end of push-off, just before
 /// toe-off); the data carry no toe-off event.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "exotendon/core/StrideSeries.h"
 
@@ -30,6 +32,10 @@ struct BaselineConditions {
     bool feasibleMet() const { return forceDeficitSamples == 0; }
     bool met() const { return ascendingLimbMet() && noPassiveExcessMet() && feasibleMet(); }
 };
+
+/// The index of the last sample of stance (see above) in the demand series `pfMomentTotal`
+/// [N·m] (0 if the demand is zero throughout).
+std::size_t calcStanceEnd(const std::vector<double>& pfMomentTotal, double loadedFraction);
 
 /// The conditions of the K_EXO = 0 series `noExo` of one stride; `optimalFascicleLength` L_CE0
 /// [m]; `loadedFraction` [-] defines the end of stance (above).
