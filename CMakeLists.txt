@@ -61,7 +61,7 @@ target_link_options(exotendon INTERFACE "LINKER:--exclude-libs,libsundials_cvode
 # The source tree is the last place io/Resources.cpp looks for models/ and data/; tests and
 # benchmarks get the same definition below. PRIVATE: it must not reach installed consumers.
 target_compile_definitions(exotendon PRIVATE
-    EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EXOTENDON_VERSION="${PROJECT_VERSION}")
 
 file(GLOB EXOTENDON_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/exotendon/*.cpp)
 add_executable(exotendon_app ${EXOTENDON_APP_SOURCES})

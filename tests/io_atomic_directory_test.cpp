@@ -56,7 +56,7 @@ TEST(IoAtomicDirectory, CommitCreatesTheTargetAndItsParents) {
         EXPECT_FALSE(fs::exists(target));  // nothing visible before commit
         out.commit();
         EXPECT_TRUE(out.committed());
-        EXPECT_TRUE(out.warnings().empty());
+        EXPECT_TRUE(out.warnings().empty()) << out.warnings().front();
         EXPECT_THROW(out.commit(), std::logic_error);
     }
     EXPECT_EQ(readText(target / "summary.csv"), "new");
@@ -64,22 +64,45 @@ TEST(IoAtomicDirectory, CommitCreatesTheTargetAndItsParents) {
     fs::remove_all(base);
 }
 
-TEST(IoAtomicDirectory, CommitReplacesAnOldFolderWhole) {
+/// a result folder as a previous run leaves it: files and a manifest listing them
+void makeResult(const fs::path& target, const std::vector<std::string>& files,
+                AtomicDirectory::Spec spec = {}) {
+    AtomicDirectory out(target, std::move(spec));
+    for (const std::string& f : files) {
+        fs::create_directories((out.path() / f).parent_path());
+        writeText(out.file(f), "old " + f);
+    }
+    out.commit();
+}
+
+TEST(IoAtomicDirectory, CommitReplacesAnOldResultWhole) {
     const fs::path base = freshDir();
     const fs::path target = base / "out";
-    fs::create_directories(target / "old_sub");
-    writeText(target / "summary.csv", "old");
-    writeText(target / "old_only.csv", "old");
-    writeText(target / "old_sub" / "x.sto", "old");
+    makeResult(target, {"summary.csv", "old_only.csv", "old_sub/x.sto"});
+    EXPECT_EQ(entries(target), (std::vector<std::string>{AtomicDirectory::kManifest,
+                                                         "old_only.csv", "old_sub", "summary.csv"}));
     {
         AtomicDirectory out(target.string() + "/");  // a trailing slash names the same folder
         EXPECT_EQ(out.target(), target);
         writeText(out.file("summary.csv"), "new");
         out.commit();
     }
-    EXPECT_EQ(entries(target), std::vector<std::string>{"summary.csv"});
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
     EXPECT_EQ(readText(target / "summary.csv"), "new");
     EXPECT_EQ(entries(base), std::vector<std::string>{"out"});  // no .tmp- or .old- left
+    fs::remove_all(base);
+}
+
+TEST(IoAtomicDirectory, ManifestNamesProgramCommandAndFiles) {
+    const fs::path base = freshDir();
+    makeResult(base / "out", {"b.csv", "series/a.sto"},
+               {"sweep", "exotendon sweep --out out", {}, {"figures"}, false});
+    const std::string m = readText(base / "out" / AtomicDirectory::kManifest);
+    for (const char* s : {"\"program\": \"exotendon\"", "\"kind\": \"sweep\"",
+                          "\"command\": \"exotendon sweep --out out\"", "\"b.csv\"",
+                          "\"series/a.sto\"", "\"added_later\"", "\"version\""})
+        EXPECT_NE(m.find(s), std::string::npos) << s << " not in\n" << m;
     fs::remove_all(base);
 }
 
@@ -94,14 +117,185 @@ TEST(IoAtomicDirectory, NoCommitLeavesNeitherTempNorTarget) {
     EXPECT_TRUE(entries(base).empty());
 
     // an existing result survives a failed run untouched
-    fs::create_directories(base / "kept");
-    writeText(base / "kept" / "summary.csv", "old");
+    makeResult(base / "kept", {"summary.csv"});
     {
         AtomicDirectory out(base / "kept");
         writeText(out.file("summary.csv"), "new");
     }
     EXPECT_EQ(entries(base), std::vector<std::string>{"kept"});
-    EXPECT_EQ(readText(base / "kept" / "summary.csv"), "old");
+    EXPECT_EQ(readText(base / "kept" / "summary.csv"), "old summary.csv");
+    fs::remove_all(base);
+}
+
+// Why (issue 18): `--out .` in a folder of the user's deleted the folder's files.
+TEST(IoAtomicDirectory, RefusesAFolderItDidNotWriteAndChangesNothing) {
+    const fs::path base = freshDir();
+    const fs::path thesis = base / "thesis";
+    fs::create_directories(thesis / "chapters");
+    writeText(thesis / "thesis.tex", "my thesis");
+    writeText(thesis / "chapters" / "one.tex", "chapter");
+    try {
+        AtomicDirectory out(thesis);
+        FAIL() << "a folder of the user's was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), thesis.string());
+        const std::string what = e.what();
+        EXPECT_NE(what.find("refusing to replace"), std::string::npos) << what;
+        EXPECT_NE(what.find("'chapters'"), std::string::npos) << what;  // the first, sorted
+    }
+    EXPECT_THROW(AtomicDirectory::check(thesis, {}), InputError);
+    EXPECT_EQ(readText(thesis / "thesis.tex"), "my thesis");
+    EXPECT_EQ(readText(thesis / "chapters" / "one.tex"), "chapter");
+    EXPECT_EQ(entries(base), std::vector<std::string>{"thesis"});
+
+    // An empty folder is fine.
+    fs::create_directories(base / "empty");
+    EXPECT_NO_THROW(AtomicDirectory::check(base / "empty", {}));
+    fs::remove_all(base);
+}
+
+TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
+    const fs::path base = freshDir();
+    const fs::path target = base / "out";
+    makeResult(target, {"summary.csv", "series/a.csv"}, {"sweep", "", {}, {"figures"}, false});
+    // what a later step adds is owned: figures/ and the plot script's temporary names
+    fs::create_directories(target / "figures");
+    writeText(target / "figures" / "a.png", "png");
+    fs::create_directories(target / ".figures.tmp-12");
+    EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
+    writeText(target / "series" / "notes.txt", "mine");
+    try {
+        AtomicDirectory out(target);
+        FAIL() << "a result with a file of the user's was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'series/notes.txt'"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(readText(target / "series" / "notes.txt"), "mine");
+    EXPECT_EQ(entries(base), std::vector<std::string>{"out"});
+    fs::remove_all(base);
+}
+
+// Why (issue 18): with --out set to an input's folder the input itself was gone.
+TEST(IoAtomicDirectory, RefusesAFolderThatContainsAnInput) {
+    const fs::path base = freshDir();
+    fs::create_directories(base / "data" / "deep");
+    writeText(base / "data" / "deep" / "trial.sto", "input");
+    for (const fs::path& out : {base / "data", base / "data" / "deep", base}) {
+        AtomicDirectory::Spec spec;
+        spec.inputs = {(base / "data" / "deep" / "trial.sto").string()};
+        try {
+            AtomicDirectory dir(out, spec);
+            FAIL() << out << " holds the input and was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("contains the input file"), std::string::npos)
+                << e.what();
+        }
+    }
+    // a sibling folder is fine, and so is a folder whose name merely starts like the input's
+    AtomicDirectory::Spec spec;
+    spec.inputs = {(base / "data" / "deep" / "trial.sto").string()};
+    EXPECT_NO_THROW(AtomicDirectory::check(base / "dat", spec));
+    EXPECT_NO_THROW(AtomicDirectory::check(base / "data" / "dee", spec));
+    EXPECT_EQ(readText(base / "data" / "deep" / "trial.sto"), "input");
+    fs::remove_all(base);
+}
+
+// Why (issue 18): a symlinked --out was replaced by a real folder.
+TEST(IoAtomicDirectory, ASymlinkWritesIntoItsTarget) {
+    const fs::path base = freshDir();
+    fs::create_directories(base / "real");
+    fs::create_directory_symlink(base / "real", base / "link");
+    {
+        AtomicDirectory out(base / "link");
+        EXPECT_EQ(out.target(), fs::canonical(base / "real"));
+        writeText(out.file("summary.csv"), "new");
+        out.commit();
+    }
+    EXPECT_TRUE(fs::is_symlink(base / "link"));
+    EXPECT_EQ(readText(base / "real" / "summary.csv"), "new");
+    EXPECT_EQ(entries(base), (std::vector<std::string>{"link", "real"}));
+    // a link to nothing is refused
+    fs::create_directory_symlink(base / "missing", base / "dangling");
+    EXPECT_THROW(AtomicDirectory out(base / "dangling"), InputError);
+    EXPECT_TRUE(fs::is_symlink(base / "dangling"));
+    fs::remove_all(base);
+}
+
+// Why (issue 18): a mount point as --out always failed ("busy"). In place, file by file.
+TEST(IoAtomicDirectory, InPlaceWritesFileByFileIntoTheTarget) {
+    const fs::path base = freshDir();
+    const fs::path target = base / "mnt";
+    makeResult(target, {"summary.csv", "old_only.csv", "series/old.sto"});
+    AtomicDirectory::Spec spec;
+    spec.inPlace = true;
+    {
+        AtomicDirectory out(target, spec);
+        EXPECT_TRUE(out.inPlace());
+        EXPECT_EQ(out.path().parent_path(), target);  // staging inside the target
+        fs::create_directories(out.path() / "series");
+        writeText(out.file("summary.csv"), "new");
+        writeText(out.file("series/new.sto"), "new");
+        EXPECT_EQ(readText(target / "summary.csv"), "old summary.csv");  // not yet
+        out.commit();
+    }
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "series", "summary.csv"}));
+    EXPECT_EQ(entries(target / "series"), std::vector<std::string>{"new.sto"});
+    EXPECT_EQ(readText(target / "summary.csv"), "new");
+    EXPECT_EQ(entries(base), std::vector<std::string>{"mnt"});
+    // an unfinished in-place run leaves the old result
+    {
+        AtomicDirectory out(target, spec);
+        writeText(out.file("summary.csv"), "unfinished");
+    }
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "series", "summary.csv"}));
+    EXPECT_EQ(readText(target / "summary.csv"), "new");
+    fs::remove_all(base);
+}
+
+// Why (issue 18): of two runs on one --out the loser exited 2 or left an .old- folder.
+TEST(IoAtomicDirectory, AConcurrentReplacementIsReportedAndLeavesNothing) {
+    const fs::path base = freshDir();
+    for (const bool existing : {false, true}) {
+        const fs::path target = base / (existing ? "existing" : "absent");
+        if (existing) makeResult(target, {"summary.csv"});
+        {
+            AtomicDirectory a(target), b(target);
+            writeText(a.file("summary.csv"), "a");
+            writeText(b.file("summary.csv"), "b");
+            a.commit();
+            EXPECT_THROW(b.commit(), ConcurrentWriteError);
+        }
+        EXPECT_EQ(readText(target / "summary.csv"), "a");
+    }
+    EXPECT_EQ(entries(base), (std::vector<std::string>{"absent", "existing"}));
+    // in place too
+    AtomicDirectory::Spec spec;
+    spec.inPlace = true;
+    {
+        AtomicDirectory a(base / "existing", spec), b(base / "existing", spec);
+        writeText(a.file("summary.csv"), "a2");
+        writeText(b.file("summary.csv"), "b2");
+        a.commit();
+        EXPECT_THROW(b.commit(), ConcurrentWriteError);
+    }
+    EXPECT_EQ(readText(base / "existing" / "summary.csv"), "a2");
+    EXPECT_EQ(entries(base / "existing"),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+    fs::remove_all(base);
+}
+
+// Why (issue 18): a write-protected old result was replaced with a warning and left an .old-.
+TEST(IoAtomicDirectory, AWriteProtectedOldResultIsRefused) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root ignores write protection";
+    const fs::path base = freshDir();
+    makeResult(base / "out", {"series/a.csv"});
+    fs::permissions(base / "out" / "series", fs::perms::owner_write, fs::perm_options::remove);
+    EXPECT_THROW(AtomicDirectory out(base / "out"), InputError);
+    fs::permissions(base / "out" / "series", fs::perms::owner_write, fs::perm_options::add);
+    EXPECT_EQ(entries(base), std::vector<std::string>{"out"});
     fs::remove_all(base);
 }
 

@@ -50,6 +50,9 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     const ModelParams start = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = co.in.loadStrides(start, context);
     printWarnings(loaded.warnings);
+    std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
+    inputFiles.push_back(co.fascicle);
+    const std::string out = checkOutputFolder(co.out, "calibrate", inputFiles);
     if (co.fascicleColumn.empty() != co.fascicle.empty())
         throw InputError("--fascicle and --fascicle-column go together");
     FascicleSeries fascicle;
@@ -103,7 +106,8 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     inputs.fascicleColumn = co.fascicleColumn;
     inputs.fascicleNormalized = co.fascicleNormalized;
     inputs.resample = co.in.resample;
-    const Warnings writeWarnings = writeCalibration(co.out, result, o, inputs);
+    setStage("writing " + out);
+    const Warnings writeWarnings = writeCalibration(out, result, o, inputs);
     printWarnings(writeWarnings);
     std::cout << describeCalibration(result) << "results: " << co.out
               << "/ (model.json, calibration.json, activation_pattern.csv, fit.csv)\n";
@@ -111,7 +115,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
         std::cout << "making figures (matplotlib) ...\n" << std::flush;
         PlotOutcome outcome;
         try {
-            outcome = makePlots(co.out, findResource("scripts/plot_calibration.py", context.argv0));
+            outcome = makePlots(out, findResource("scripts/plot_calibration.py", context.argv0));
         } catch (const InputError& e) {  // the plot script is not installed
             outcome.message = e.what();
         }

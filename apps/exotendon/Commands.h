@@ -47,10 +47,27 @@ struct InputOptions {
         std::string description;          ///< what the input was
         std::vector<std::string> files;   ///< input files read
         Warnings warnings;
+        /// files plus `modelPath`: what an output folder may not contain
+        std::vector<std::string> inputFiles(const std::string& modelPath) const {
+            std::vector<std::string> all = files;
+            all.push_back(modelPath);
+            return all;
+        }
     };
     /// The strides to analyse, resampled and scaled as the options say.
     Loaded loadStrides(const ModelParams& params, const Context& context) const;
 };
+
+/// Names what the program is doing, for the out-of-memory message (exit 4).
+void setStage(const std::string& stage);
+/// the stage last set ("starting" before any)
+const std::string& stage();
+
+/// Before computing: checks that `out` may be written (io/AtomicDirectory.h: new, empty or a
+/// result of exotendon, and holding none of `inputs`); returns it resolved (absolute, a symlink
+/// replaced by its target), the path to write to. Throws InputError.
+std::string checkOutputFolder(const std::string& out, const std::string& kind,
+                              const std::vector<std::string>& inputs);
 
 /// "warning: …" lines on stderr.
 void printWarnings(const Warnings& warnings);

@@ -65,6 +65,9 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.clutch.prominenceThreshold = fo.prominenceDeg * M_PI / 180;
     options.strideCount = fo.strides;
     const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
+    std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
+    inputFiles.push_back(fo.activationFile);
+    const std::string out = checkOutputFolder(fo.out, "forward", inputFiles);
     ActivationSource source;
     std::string activationText;
     if (!fo.activationFile.empty()) {
@@ -112,7 +115,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     inputs.common.resample = fo.in.resample;
     inputs.activation = activationText;
     inputs.options = options;
-    const Warnings writeWarnings = writeForward(fo.out, result, params, inputs);
+    setStage("writing " + out);
+    const Warnings writeWarnings = writeForward(out, result, params, inputs);
     printWarnings(result.warnings);
     printWarnings(writeWarnings);
     std::cout << describeForward(result, params) << "results: " << fo.out

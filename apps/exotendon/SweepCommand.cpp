@@ -35,6 +35,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
     options.speed = so.speed;
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
     std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
               << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
@@ -53,12 +54,13 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     inputs.resample = so.in.resample;
     std::cout << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3
               << " files\n";
-    const Warnings writeWarnings = writeSweep(so.out, result, params, inputs);
+    setStage("writing " + out);
+    const Warnings writeWarnings = writeSweep(out, result, params, inputs);
     printWarnings(result.warnings);
     printWarnings(writeWarnings);
     std::cout << describeSweep(result, params) << "results: " << so.out
               << "/ (summary.csv, strides.csv, summary.json, series/)\n";
-    if (!so.noPlots) reportPlots(so.out, context);
+    if (!so.noPlots) reportPlots(out, context);
     return 0;
 }
 }  // namespace

@@ -4,9 +4,12 @@
 #include <iostream>
 
 #include "Commands.h"
+#include "exotendon/io/SignalCleanup.h"
 
 int main(int argc, char** argv) {
     using namespace exotendon;
+    // SIGINT, SIGTERM, SIGHUP: remove the unfinished output folder, exit 128 + the signal.
+    SignalCleanup::install();
     CLI::App app{
         "exotendon: ankle plantarflexors with an elastic ankle exoskeleton (Sawicki & Khan 2016 "
         "model)"};
@@ -37,6 +40,16 @@ int main(int argc, char** argv) {
         return 3;
     } catch (const NumericalError& e) {
         std::cerr << "error: numerical failure: " << e.what() << "\n";
+        return 4;
+    } catch (const ConcurrentWriteError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::length_error&) {  // a vector asked for more than it can hold
+        std::cerr << "error: out of memory while " << app::stage() << " (a size beyond any limit)\n";
+        return 4;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "error: out of memory while " << app::stage()
+                  << " (see --max-memory and the README's memory budget)\n";
         return 4;
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -49,7 +49,9 @@ nlohmann::json patternJson(const ActivationPattern& p) {
 
 Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                           const CalibrationOptions& o, const CalibrationInputs& in) {
-    AtomicDirectory dir(outDir);
+    std::vector<std::string> files = in.files;
+    files.push_back(in.modelFile);
+    AtomicDirectory dir(outDir, {"calibrate", in.command, files, {"figures"}});
     saveModelFile(dir.file("model.json"), r.fitted);
 
     // activation_pattern.csv: first stride

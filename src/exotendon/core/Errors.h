@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The project's exception types. Every layer throws one of these; the app catches them once and
-/// turns them into a message and an exit code (input 2, model parameter 3, numerical 4).
+/// turns them into a message and an exit code (input 2, model parameter 3, numerical 4, another run
+/// replaced the output folder 1; a signal exits 128 + its number).
 
 #include <stdexcept>
 #include <string>
@@ -62,6 +63,13 @@ class ModelParameterError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
   public:
     explicit NumericalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// Another run replaced the output folder while this one was computing: this run's result was
+/// discarded and the other run's kept (exit 1, not bad input). what() names the folder.
+class ConcurrentWriteError : public std::runtime_error {
+  public:
+    explicit ConcurrentWriteError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace exotendon

@@ -58,7 +58,9 @@ nlohmann::json statsJson(const IntegratorStats& s) {
 
 Warnings writeForward(const std::string& outDir, const ForwardResult& r, const ModelParams& params,
                       const ForwardInputs& inputs) {
-    AtomicDirectory dir(outDir);
+    std::vector<std::string> files = inputs.common.files;
+    files.push_back(inputs.common.modelFile);
+    AtomicDirectory dir(outDir, {"forward", inputs.common.command, files, {}});
     const auto& fields = strideSummaryFields();
     auto member = [&](const std::string& name) {
         for (const auto& f : fields)

@@ -1,10 +1,27 @@
 #include "exotendon/io/AtomicDirectory.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <system_error>
+
+#include "exotendon/io/SignalCleanup.h"
+
+#ifndef EXOTENDON_VERSION
+#define EXOTENDON_VERSION "unknown"
+#endif
 
 namespace exotendon {
 
@@ -12,79 +29,479 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// `<target><tag><pid>-<n>` that does not exist yet, for n = 0, 1, ...
+std::atomic<unsigned>& counter() {
+    static std::atomic<unsigned> n{0};
+    return n;
+}
+
+std::string uniqueTag() {
+    return std::to_string(::getpid()) + "-" + std::to_string(counter()++);
+}
+
+/// `<target><tag><pid>-<n>` that does not exist yet
 fs::path freshSibling(const fs::path& target, const std::string& tag) {
-    static std::atomic<unsigned> counter{0};
     while (true) {
         fs::path candidate = target;
-        candidate += tag + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+        candidate += tag + uniqueTag();
         std::error_code ec;
-        if (!fs::exists(candidate, ec) && !ec) return candidate;
+        if (!fs::exists(fs::symlink_status(candidate, ec))) return candidate;
     }
+}
+
+constexpr const char* kInsidePrefix = ".exotendon-tmp-";
+
+std::string readFileOrEmpty(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) return "";
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// What an old result's manifest says it owns.
+struct Owned {
+    bool manifest = false;           ///< a manifest file is there
+    std::set<std::string> files;     ///< relative paths of the files written
+    std::set<std::string> folders;   ///< their ancestor folders
+    std::vector<std::string> later;  ///< top-level names added by a later step
+};
+
+Owned parseManifest(const std::string& text, bool present) {
+    Owned o;
+    o.manifest = present;
+    if (!present) return o;
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (!j.is_object()) return o;  // unreadable: only the manifest itself is owned
+    if (j.contains("files") && j["files"].is_array())
+        for (const auto& f : j["files"])
+            if (f.is_string()) o.files.insert(f.get<std::string>());
+    if (j.contains("added_later") && j["added_later"].is_array())
+        for (const auto& f : j["added_later"])
+            if (f.is_string() && !f.get<std::string>().empty())
+                o.later.push_back(f.get<std::string>());
+    for (const std::string& f : o.files)
+        for (fs::path p = fs::path(f).parent_path(); !p.empty(); p = p.parent_path())
+            o.folders.insert(p.generic_string());
+    return o;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+    return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// A top-level name a later step owns: `figures`, `figures/...`, and its temporary names
+/// (`.figures.tmp-1`, `figures.tmp-1`, `.report.html.tmp-1`).
+bool isLaterEntry(std::string top, const std::vector<std::string>& later) {
+    if (!top.empty() && top.front() == '.') top.erase(0, 1);
+    for (const std::string& l : later)
+        if (top == l || startsWith(top, l + ".")) return true;
+    return false;
+}
+
+/// The first entry below `dir` (sorted, relative) that `owned` does not cover, or "".
+std::string firstForeign(const fs::path& dir, const Owned& owned) {
+    std::vector<std::string> entries;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec))
+        entries.push_back(fs::relative(it->path(), dir).generic_string());
+    if (ec) throw InputError(dir.string(), 0, "", "cannot list the folder: " + ec.message());
+    std::sort(entries.begin(), entries.end());
+    for (const std::string& rel : entries) {
+        const std::string top = rel.substr(0, rel.find('/'));
+        if (owned.manifest && rel == AtomicDirectory::kManifest) continue;
+        if (owned.manifest && startsWith(top, kInsidePrefix)) continue;
+        if (isLaterEntry(top, owned.later)) continue;
+        if (owned.files.count(rel) || owned.folders.count(rel)) continue;
+        return rel;
+    }
+    return "";
+}
+
+/// A folder at or below `dir` whose entries cannot be removed, or "".
+std::string firstUnwritable(const fs::path& dir) {
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) return dir.string();
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
+        std::error_code e2;
+        if (it->is_directory(e2) && !it->is_symlink(e2) &&
+            ::access(it->path().c_str(), W_OK | X_OK) != 0)
+            return it->path().string();
+    }
+    return "";
+}
+
+bool contains(const fs::path& folder, const fs::path& file) {
+    auto f = file.begin();
+    for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+        if (d->empty()) continue;  // a trailing separator
+        if (f == file.end() || *d != *f) return false;
+    }
+    return true;
+}
+
+fs::path resolveTarget(const fs::path& raw) {
+    std::error_code ec;
+    fs::path target = fs::absolute(raw, ec).lexically_normal();
+    if (ec) throw InputError(raw.string(), 0, "", "cannot resolve the folder: " + ec.message());
+    if (!target.has_filename()) target = target.parent_path();  // "out/" -> "out"
+    if (fs::is_symlink(fs::symlink_status(target, ec))) {
+        const fs::path link = fs::read_symlink(target, ec);
+        const fs::path resolved = fs::canonical(target, ec);
+        if (ec)
+            throw InputError(target.string(), 0, "",
+                             "is a symbolic link to " + link.string() +
+                                 ", which does not exist; create that folder or give another "
+                                 "output folder");
+        target = resolved;
+    }
+    if (target == target.root_path())
+        throw InputError(target.string(), 0, "", "cannot use the root folder as an output folder");
+    return target;
+}
+
+/// The checks of AtomicDirectory; fills what the commit needs to know.
+struct Inspection {
+    bool exists = false;
+    bool mountPoint = false;
+    dev_t device = 0;
+    ino_t inode = 0;
+    std::string manifestText;
+    std::string manifestId;  ///< inode and change time of the manifest ("" if none)
+};
+
+/// Identity of a file: a manifest replaced by another run differs even with the same text.
+std::string fileId(const fs::path& p) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) return "";
+    return std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + ":" +
+           std::to_string(st.st_ctim.tv_sec) + "." + std::to_string(st.st_ctim.tv_nsec);
+}
+
+Inspection inspect(const fs::path& target, const AtomicDirectory::Spec& spec) {
+    Inspection in;
+    std::error_code ec;
+    const fs::file_status st = fs::status(target, ec);
+    in.exists = fs::exists(st);
+    if (in.exists && !fs::is_directory(st))
+        throw InputError(target.string(), 0, "",
+                         "exists and is not a folder; refusing to replace it");
+    const fs::path canonicalTarget = fs::weakly_canonical(target, ec);
+    for (const std::string& input : spec.inputs) {
+        if (input.empty()) continue;
+        const fs::path file = fs::weakly_canonical(fs::absolute(input, ec), ec);
+        if (!ec && contains(canonicalTarget, file))
+            throw InputError(target.string(), 0, "",
+                             "the output folder contains the input file " + input +
+                                 "; writing the result there could replace it. Give an output "
+                                 "folder outside the inputs' folders");
+    }
+    if (!in.exists) return in;
+
+    const fs::path manifest = target / AtomicDirectory::kManifest;
+    const bool present = fs::is_regular_file(manifest, ec);
+    in.manifestText = present ? readFileOrEmpty(manifest) : "";
+    in.manifestId = fileId(manifest);
+    const std::string foreign = firstForeign(target, parseManifest(in.manifestText, present));
+    if (!foreign.empty()) {
+        const std::string why =
+            present ? "'" + foreign + "' is not one of the files exotendon wrote there (" +
+                          AtomicDirectory::kManifest + " does not list it)"
+                    : "it is not an exotendon result (no " + std::string(AtomicDirectory::kManifest) +
+                          ") and holds '" + foreign + "'";
+        throw InputError(target.string(), 0, "",
+                         "refusing to replace this folder: " + why +
+                             ". Nothing was changed; give a new or empty output folder, or move "
+                             "the file away");
+    }
+    const std::string locked = firstUnwritable(target);
+    if (!locked.empty())
+        throw InputError(target.string(), 0, "",
+                         "cannot replace the old result: " + locked +
+                             " is write-protected, so its files could not be removed. Make it "
+                             "writable or give another output folder");
+    struct stat self {};
+    struct stat parent {};
+    if (::lstat(target.c_str(), &self) == 0) {
+        in.device = self.st_dev;
+        in.inode = self.st_ino;
+        if (::stat(target.parent_path().c_str(), &parent) == 0)
+            in.mountPoint = parent.st_dev != self.st_dev || parent.st_ino == self.st_ino;
+    }
+    return in;
+}
+
+[[noreturn]] void concurrent(const fs::path& target) {
+    throw ConcurrentWriteError("another run replaced " + target.string() +
+                               " while this one was running; its result is kept and this run's "
+                               "was discarded");
+}
+
+int renameat2Compat(const fs::path& from, const fs::path& to, unsigned flags) {
+#ifdef RENAME_EXCHANGE
+    return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags);
+#else
+    (void)from, (void)to, (void)flags;
+    errno = ENOSYS;
+    return -1;
+#endif
+}
+
+#ifdef RENAME_EXCHANGE
+constexpr unsigned kExchange = RENAME_EXCHANGE, kNoReplace = RENAME_NOREPLACE;
+#else
+constexpr unsigned kExchange = 2, kNoReplace = 1;
+#endif
+
+/// rename(from, to), copying where they are on different file systems.
+void moveFile(const fs::path& from, const fs::path& to) {
+    if (::rename(from.c_str(), to.c_str()) == 0) return;
+    const int err = errno;
+    if (err != EXDEV)
+        throw InputError(to.string(), 0, "",
+                         "cannot move the new file into place: " + std::string(std::strerror(err)));
+    fs::path temp = to.parent_path() / ("." + to.filename().string() + ".tmp-" + uniqueTag());
+    std::error_code ec;
+    fs::copy_file(from, temp, fs::copy_options::overwrite_existing, ec);
+    if (!ec) fs::rename(temp, to, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw InputError(to.string(), 0, "", "cannot write the new file: " + ec.message());
+    }
+    fs::remove(from, ec);
+}
+
+/// Regular files below `dir`, relative, sorted.
+std::vector<std::string> filesBelow(const fs::path& dir) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) files.push_back(fs::relative(e.path(), dir).generic_string());
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 }  // namespace
 
-AtomicDirectory::AtomicDirectory(const fs::path& target) {
+fs::path AtomicDirectory::check(const fs::path& target, const Spec& spec) {
+    const fs::path resolved = resolveTarget(target);
+    inspect(resolved, spec);
+    return resolved;
+}
+
+AtomicDirectory::AtomicDirectory(const fs::path& target, Spec spec) : spec_(std::move(spec)) {
+    target_ = resolveTarget(target);
+    const Inspection in = inspect(target_, spec_);
+    existed_ = in.exists;
+    device_ = in.device;
+    inode_ = in.inode;
+    oldManifest_ = in.manifestText;
+    oldManifestId_ = in.manifestId;
     std::error_code ec;
-    target_ = fs::absolute(target, ec).lexically_normal();
-    if (ec) throw InputError(target.string(), 0, "", "cannot resolve the folder: " + ec.message());
-    if (!target_.has_filename()) target_ = target_.parent_path();  // "out/" -> "out"
-    if (target_ == target_.root_path())
-        throw InputError(target_.string(), 0, "", "cannot use the root folder as an output folder");
-    if (fs::exists(target_, ec) && !fs::is_directory(target_, ec)) {
-        throw InputError(target_.string(), 0, "",
-                         "exists and is not a folder; refusing to replace it");
-    }
     fs::create_directories(target_.parent_path(), ec);
     if (ec) {
         throw InputError(target_.parent_path().string(), 0, "",
                          "cannot create the folder: " + ec.message());
     }
-    while (true) {
+    auto hold = SignalCleanup::hold();  // the temporary folder is registered as it is made
+    inPlace_ = spec_.inPlace || in.mountPoint;
+    while (!inPlace_) {
         temp_ = freshSibling(target_, ".tmp-");
-        if (fs::create_directory(temp_, ec)) break;
-        if (ec)
-            throw InputError(temp_.string(), 0, "", "cannot create the folder: " + ec.message());
+        if (::mkdir(temp_.c_str(), 0777) == 0) break;
+        const int err = errno;
+        if (err == EEXIST) continue;
+        if (existed_ && (err == EACCES || err == EPERM || err == EROFS)) {
+            inPlace_ = true;  // the parent cannot take a sibling: write into the target
+            break;
+        }
+        throw InputError(temp_.string(), 0, "",
+                         "cannot create the folder: " + std::string(std::strerror(err)));
     }
+    if (inPlace_) {
+        if (!existed_) {
+            if (::mkdir(target_.c_str(), 0777) != 0)
+                throw InputError(target_.string(), 0, "",
+                                 "cannot create the folder: " + std::string(std::strerror(errno)));
+            createdTarget_ = true;
+        }
+        while (true) {
+            temp_ = target_ / (kInsidePrefix + uniqueTag());
+            if (::mkdir(temp_.c_str(), 0777) == 0) break;
+            if (errno == EEXIST) continue;
+            const int err = errno;
+            if (createdTarget_) fs::remove(target_, ec);
+            throw InputError(temp_.string(), 0, "",
+                             "cannot create the folder: " + std::string(std::strerror(err)));
+        }
+    }
+    SignalCleanup::add(temp_);
 }
+
+AtomicDirectory::AtomicDirectory(const fs::path& target) : AtomicDirectory(target, Spec{}) {}
 
 AtomicDirectory::~AtomicDirectory() {
     if (committed_) return;
     std::error_code ec;
     fs::remove_all(temp_, ec);
+    SignalCleanup::remove(temp_);
+    if (createdTarget_) fs::remove(target_, ec);  // only if still empty
+}
+
+void AtomicDirectory::writeManifest(const fs::path& file) const {
+    nlohmann::ordered_json j;
+    j["format"] = "exotendon-manifest-1";
+    j["program"] = "exotendon";
+    j["version"] = EXOTENDON_VERSION;
+    j["kind"] = spec_.kind;
+    j["command"] = spec_.command;
+    j["note"] =
+        "exotendon owns this folder: a new run may replace it whole. Files not listed here make "
+        "exotendon refuse to replace it.";
+    std::vector<std::string> files = filesBelow(temp_);
+    files.erase(std::remove(files.begin(), files.end(), std::string(kManifest)), files.end());
+    j["files"] = files;
+    j["added_later"] = spec_.addedLater;
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << j.dump(2) << '\n';
+    out.close();
+    if (!out) throw InputError(file.string(), 0, "", "write failed (disk full?)");
 }
 
 void AtomicDirectory::commit() {
     if (committed_) throw std::logic_error("AtomicDirectory::commit() called twice");
-    std::error_code ec;
-    fs::path old;
-    if (fs::exists(target_, ec)) {
-        old = freshSibling(target_, ".old-");
-        fs::rename(target_, old, ec);
-        if (ec) {
-            throw InputError(
-                target_.string(), 0, "",
-                "cannot move the old folder aside to " + old.string() + ": " + ec.message());
+    writeManifest(temp_ / kManifest);
+    fs::path leftover;
+    {
+        auto hold = SignalCleanup::hold();  // a signal now waits until the result is in place
+        if (inPlace_) {
+            commitInPlace();
+        } else {
+            commitSwap();
         }
+        leftover = temp_;  // the old content (swap) or the emptied staging folder (in place)
     }
-    fs::rename(temp_, target_, ec);
-    if (ec) {
-        const std::string why = ec.message();
-        std::error_code restore;
-        if (!old.empty()) fs::rename(old, target_, restore);
-        throw InputError(
-            target_.string(), 0, "",
-            "cannot move the new result " + temp_.string() + " into place: " + why +
-                (old.empty() || !restore ? "" : "; the old folder is at " + old.string()));
+    // The old content is removed after the swap; a signal meanwhile removes it too.
+    std::error_code ec;
+    const bool there = fs::exists(fs::symlink_status(leftover, ec));
+    ec.clear();
+    if (there) fs::remove_all(leftover, ec);
+    if (ec)
+        warnings_.push_back("could not remove the old result " + leftover.string() + ": " +
+                            ec.message());
+    SignalCleanup::remove(leftover);
+}
+
+void AtomicDirectory::commitSwap() {
+    struct stat now {};
+    const bool existsNow = ::lstat(target_.c_str(), &now) == 0;
+    if (!existed_) {
+        if (existsNow) concurrent(target_);
+        int err = 0;
+        if (renameat2Compat(temp_, target_, kNoReplace) == 0) {
+            committed_ = true;
+            return;
+        }
+        err = errno;
+        if (err == EINVAL || err == ENOSYS) {  // no renameat2 here: plain rename
+            if (::rename(temp_.c_str(), target_.c_str()) == 0) {
+                committed_ = true;
+                return;
+            }
+            err = errno;
+        }
+        if (err == EEXIST || err == ENOTEMPTY) concurrent(target_);
+        throw InputError(target_.string(), 0, "",
+                         "cannot move the new result " + temp_.string() +
+                             " into place: " + std::strerror(err));
+    }
+    if (!existsNow || now.st_dev != device_ || now.st_ino != inode_) concurrent(target_);
+    if (renameat2Compat(temp_, target_, kExchange) == 0) {
+        struct stat back {};
+        if (::lstat(temp_.c_str(), &back) != 0 || back.st_dev != device_ ||
+            back.st_ino != inode_) {
+            // Another run swapped its result in between the check and the swap: give it back.
+            if (renameat2Compat(temp_, target_, kExchange) == 0) concurrent(target_);
+        }
+        committed_ = true;  // temp_ now holds the old result, removed by commit()
+        return;
+    }
+    int err = errno;
+    if (err == ENOENT) concurrent(target_);
+    if (err == EXDEV || err == EBUSY) {  // a mount point after all: move the files in
+        inPlace_ = true;
+        commitInPlace();
+        return;
+    }
+    if (err != EINVAL && err != ENOSYS)
+        throw InputError(target_.string(), 0, "",
+                         "cannot move the new result " + temp_.string() +
+                             " into place: " + std::strerror(err));
+    // No RENAME_EXCHANGE on this file system: move the old folder aside first.
+    const fs::path old = freshSibling(target_, ".old-");
+    SignalCleanup::add(old);
+    if (::rename(target_.c_str(), old.c_str()) != 0) {
+        err = errno;
+        SignalCleanup::remove(old);
+        if (err == ENOENT) concurrent(target_);
+        throw InputError(target_.string(), 0, "",
+                         "cannot move the old folder aside to " + old.string() + ": " +
+                             std::strerror(err));
+    }
+    if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+        err = errno;
+        std::error_code ec;
+        if (err == EEXIST || err == ENOTEMPTY) {  // another run's result arrived meanwhile
+            fs::remove_all(old, ec);
+            SignalCleanup::remove(old);
+            concurrent(target_);
+        }
+        const bool restored = ::rename(old.c_str(), target_.c_str()) == 0;
+        SignalCleanup::remove(old);
+        throw InputError(target_.string(), 0, "",
+                         "cannot move the new result " + temp_.string() + " into place: " +
+                             std::strerror(err) +
+                             (restored ? "" : "; the old folder is at " + old.string()));
     }
     committed_ = true;
-    if (!old.empty()) {
-        fs::remove_all(old, ec);
-        if (ec)
-            warnings_.push_back("could not remove the old folder " + old.string() + ": " +
-                                ec.message());
+    // commit() removes temp_: make it the old folder
+    SignalCleanup::remove(temp_);
+    temp_ = old;
+}
+
+void AtomicDirectory::commitInPlace() {
+    // One in-place commit at a time per folder.
+    const int fd = ::open(target_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) concurrent(target_);
+    struct Unlock {
+        int fd;
+        ~Unlock() { ::close(fd); }
+    } unlock{fd};
+    ::flock(fd, LOCK_EX);
+    const fs::path manifest = target_ / kManifest;
+    std::error_code ec;
+    const bool present = fs::is_regular_file(manifest, ec);
+    const std::string nowText = present ? readFileOrEmpty(manifest) : "";
+    if (nowText != oldManifest_ || fileId(manifest) != oldManifestId_) concurrent(target_);
+    if (existed_ && !present && !fs::is_empty(target_, ec)) {
+        // files appeared meanwhile (only our staging folder may be there)
+        for (const auto& e : fs::directory_iterator(target_, ec))
+            if (e.path() != temp_) concurrent(target_);
     }
+    // 1. the old result's files
+    const Owned old = parseManifest(oldManifest_, present);
+    for (const std::string& f : old.files) fs::remove(target_ / f, ec);
+    for (const std::string& l : old.later) fs::remove_all(target_ / l, ec);
+    std::vector<std::string> folders(old.folders.begin(), old.folders.end());
+    std::sort(folders.begin(), folders.end(),
+              [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+    for (const std::string& d : folders) fs::remove(target_ / d, ec);  // if empty
+    // 2. the new manifest, then the files it lists, each renamed into place
+    moveFile(temp_ / kManifest, manifest);
+    for (const std::string& rel : filesBelow(temp_)) {
+        const fs::path to = target_ / rel;
+        fs::create_directories(to.parent_path(), ec);
+        moveFile(temp_ / rel, to);
+    }
+    committed_ = true;
 }
 
 }  // namespace exotendon

@@ -257,7 +257,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
 
 Warnings writeSweep(const std::string& outDir, const SweepResult& r, const ModelParams& params,
                     const SweepInputs& inputs) {
-    AtomicDirectory dir(outDir);
+    std::vector<std::string> files = inputs.files;
+    files.push_back(inputs.modelFile);
+    AtomicDirectory dir(outDir, {"sweep", inputs.command, files, {"figures", "report.html"}});
     // A failure while writing names the temporary folder, which is removed on the way out: say
     // so, and that the target was not touched.
     const std::string untouched = "; nothing was written to " + dir.target().string() +
