@@ -1,0 +1,246 @@
+// Issue 18, "nothing lost": the real program never deletes what it did not write, names that
+// cannot collide keep every series, an interrupted run leaves the previous result and no
+// temporary folder, and concurrent runs on one --out never exit 2 nor leave a stray folder.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/Paths.h"
+#include "support/RunApp.h"
+
+extern char** environ;
+
+namespace exotendon {
+namespace {
+
+namespace fs = std::filesystem;
+using test::AppRun;
+using test::quote;
+using test::runApp;
+using test::TempDir;
+
+const std::string kManifest = ".exotendon-manifest.json";
+
+/// relative path -> bytes of every file below `dir`
+std::map<std::string, std::string> contents(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file())
+            files[fs::relative(e.path(), dir).string()] = test::readText(e.path().string());
+    return files;
+}
+
+/// names of the entries of `dir`, sorted
+std::vector<std::string> entries(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+}
+
+/// a folder of the user's: a thesis with a chapter folder
+void makeUserFolder(const fs::path& dir) {
+    fs::create_directories(dir / "chapters");
+    writeText(dir / "thesis.tex", "\\documentclass{book}");
+    writeText(dir / "chapters" / "one.tex", "chapter one");
+}
+
+// Why: `cd thesis/ && exotendon sweep --out .` deleted the folder's files; the same in
+// calibrate and forward. Every refused --out leaves every file where it was.
+TEST(AppOutputSafety, OutDotInAFolderOfTheUsersIsRefusedAndNothingIsLost) {
+    TempDir tmp("exotendon-safety-dot");
+    const fs::path thesis = tmp.path() / "thesis";
+    makeUserFolder(thesis);
+    const auto before = contents(thesis);
+    for (const char* command :
+         {"sweep --no-plots --stiffness 0,0.5", "forward --stiffness 0", "calibrate --no-plots"}) {
+        const std::string shell = "cd " + quote(thesis.string()) + " && " + quote(EXOTENDON_APP) +
+                                  " " + command + " --out . 2>&1";
+        FILE* pipe = popen(shell.c_str(), "r");
+        ASSERT_NE(pipe, nullptr);
+        std::string output;
+        char buffer[4096];
+        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+            output.append(buffer, n);
+        const int status = pclose(pipe);
+        SCOPED_TRACE(std::string(command) + ":\n" + output);
+        EXPECT_EQ(WEXITSTATUS(status), 2);
+        EXPECT_NE(output.find(thesis.string() + ": refusing to replace this folder"),
+                  std::string::npos);
+        EXPECT_NE(output.find("'chapters'"), std::string::npos);  // the first foreign entry
+        EXPECT_EQ(contents(thesis), before);
+        EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"thesis"});
+    }
+}
+
+// Why: with --out set to an input's folder the input itself was gone.
+TEST(AppOutputSafety, OutHoldingAnInputIsRefused) {
+    TempDir tmp("exotendon-safety-input");
+    const fs::path data = tmp.path() / "data";
+    fs::create_directories(data);
+    fs::copy_file(test::sourceFile("data/default_stride.csv"), data / "stride.csv");
+    fs::copy_file(test::sourceFile("models/baseline.json"), data / "model.json");
+    const auto before = contents(data);
+    for (const std::string& args :
+         {"sweep --no-plots --stride " + quote((data / "stride.csv").string()) + " --out " +
+              quote(data.string()),
+          "sweep --no-plots --model " + quote((data / "model.json").string()) + " --out " +
+              quote(tmp.path().string()),
+          "calibrate --no-plots --stride " + quote((data / "stride.csv").string()) + " --out " +
+              quote(data.string())}) {
+        const AppRun run = runApp(args);
+        SCOPED_TRACE(args + "\n" + run.output);
+        EXPECT_EQ(run.exitCode, 2);
+        EXPECT_NE(run.output.find("the output folder contains the input file"),
+                  std::string::npos);
+        EXPECT_EQ(contents(data), before);
+        EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"data"});
+    }
+}
+
+// An own result is replaced; with a file of the user's added to it, it is refused; a symlinked
+// --out writes into the folder it points to.
+TEST(AppOutputSafety, OwnResultReplacedAddedFileKeptSymlinkFollowed) {
+    TempDir tmp("exotendon-safety-own");
+    const std::string out = tmp / "out";
+    const std::string sweep = "sweep --no-plots --stiffness 0,0.5 --out ";
+    ASSERT_EQ(runApp(sweep + quote(out)).exitCode, 0);
+    ASSERT_TRUE(fs::is_regular_file(fs::path(out) / kManifest));
+    const AppRun again = runApp(sweep + quote(out));
+    EXPECT_EQ(again.exitCode, 0) << again.output;
+    writeText(fs::path(out) / "series" / "my_notes.txt", "mine");
+    const AppRun refused = runApp(sweep + quote(out));
+    EXPECT_EQ(refused.exitCode, 2) << refused.output;
+    EXPECT_NE(refused.output.find("'series/my_notes.txt'"), std::string::npos) << refused.output;
+    EXPECT_EQ(test::readText(out + "/series/my_notes.txt"), "mine");
+
+    fs::create_directories(tmp.path() / "real");
+    fs::create_directory_symlink(tmp.path() / "real", tmp.path() / "link");
+    const AppRun linked = runApp(sweep + quote(tmp / "link"));
+    EXPECT_EQ(linked.exitCode, 0) << linked.output;
+    EXPECT_TRUE(fs::is_symlink(tmp.path() / "link"));
+    EXPECT_TRUE(fs::is_regular_file(tmp.path() / "real" / "summary.csv"));
+    EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"link", "out", "real"}));
+}
+
+/// Starts the program with `args` (stdout and stderr to `log`); returns its pid.
+pid_t spawnApp(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<std::string> all = {EXOTENDON_APP};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = -1;
+    if (posix_spawn(&pid, EXOTENDON_APP, &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    return pid;
+}
+
+/// entries of `dir` beside `name` that start with `name` + "." (temporary and old folders)
+std::vector<std::string> strays(const fs::path& dir, const std::string& name) {
+    std::vector<std::string> found;
+    for (const std::string& e : entries(dir))
+        if (e != name && e.rfind(name + ".", 0) == 0) found.push_back(e);
+    return found;
+}
+
+// Why: Ctrl-C, SIGTERM or SIGHUP during a large write left a 450-640 MB <out>.tmp-PID-0 folder.
+TEST(AppOutputSafety, SignalDuringALargeWriteLeavesThePreviousResultAndNoTemporaryFolder) {
+    TempDir tmp("exotendon-safety-signal");
+    const fs::path out = tmp.path() / "out";
+    ASSERT_EQ(runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(out.string())).exitCode,
+              0);
+    const auto previous = contents(out);
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        SCOPED_TRACE("signal " + std::to_string(sig));
+        const std::string log = tmp / "log.txt";
+        const pid_t pid = spawnApp(
+            {"sweep", "--no-plots", "--stiffness", "0:0.002:1", "--out", out.string()}, log);
+        ASSERT_GT(pid, 0);
+        // wait until the temporary folder holds some series files: the write is under way
+        bool writing = false;
+        const auto start = std::chrono::steady_clock::now();
+        while (!writing && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+            for (const std::string& s : strays(tmp.path(), "out")) {
+                std::error_code ec;
+                std::size_t n = 0;
+                for (auto it = fs::directory_iterator(tmp.path() / s / "series", ec);
+                     !ec && it != fs::end(it); it.increment(ec))
+                    ++n;
+                writing = writing || n >= 40;
+            }
+            if (!writing) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        ASSERT_TRUE(writing) << test::readText(log);
+        ASSERT_EQ(::kill(pid, sig), 0);
+        int status = 0;
+        ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+        const std::string output = test::readText(log);
+        ASSERT_TRUE(WIFEXITED(status)) << output;
+        EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << output;
+        EXPECT_NE(output.find("interrupted by"), std::string::npos) << output;
+        EXPECT_TRUE(strays(tmp.path(), "out").empty()) << output;
+        EXPECT_TRUE(contents(out) == previous) << "the previous result changed";
+    }
+}
+
+// Why: two runs on one --out made the loser exit 2 ("bad input") in ~2 % of races and rarely
+// left an .old-PID folder. Now: each exits 0 or 1 ("another run replaced ..."), one result is
+// there whole, nothing beside it.
+TEST(AppOutputSafety, ConcurrentWritersNeverExitTwoNorLeaveAStrayFolder) {
+    TempDir tmp("exotendon-safety-race");
+    const fs::path out = tmp.path() / "out";
+    int replaced = 0;
+    for (int race = 0; race < 20; ++race) {
+        SCOPED_TRACE("race " + std::to_string(race));
+        const std::vector<std::string> args = {"sweep",       "--no-plots", "--stiffness",
+                                               "0:0.05:0.5", "--out",      out.string()};
+        const pid_t a = spawnApp(args, tmp / "a.txt");
+        const pid_t b = spawnApp(args, tmp / "b.txt");
+        ASSERT_GT(a, 0);
+        ASSERT_GT(b, 0);
+        int sa = 0, sb = 0;
+        ASSERT_EQ(::waitpid(a, &sa, 0), a);
+        ASSERT_EQ(::waitpid(b, &sb, 0), b);
+        const std::string logs = test::readText(tmp / "a.txt") + test::readText(tmp / "b.txt");
+        ASSERT_TRUE(WIFEXITED(sa) && WIFEXITED(sb)) << logs;
+        for (const int code : {WEXITSTATUS(sa), WEXITSTATUS(sb)}) {
+            EXPECT_TRUE(code == 0 || code == 1) << logs;
+            if (code == 1) {
+                ++replaced;
+                EXPECT_NE(logs.find("another run replaced"), std::string::npos) << logs;
+            }
+        }
+        EXPECT_TRUE(WEXITSTATUS(sa) == 0 || WEXITSTATUS(sb) == 0) << logs;
+        EXPECT_TRUE(strays(tmp.path(), "out").empty()) << logs;
+        EXPECT_TRUE(fs::is_regular_file(out / kManifest));
+        EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
+    }
+    std::cout << replaced << " of 40 runs found the folder replaced by the other\n";
+}
+
+}  // namespace
+}  // namespace exotendon
