@@ -3,7 +3,7 @@
 
 Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--] OUTDIR
 
-Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<K>.csv and writes
+Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<I>_<K>.csv and writes
   OUTDIR/figures/<stem>.svg and <stem>.png for the stems
       moments, peak_forces, fascicle_strain, powers, positive_work, activation_cost
   OUTDIR/report.html  (one offline page: inputs, model, clutch times, sweet spot, warnings,
@@ -85,7 +85,8 @@ def need_columns(table, names, where):
         raise NotASweep(f"{where} lacks the column(s) {', '.join(missing)}")
 
 
-SERIES_NAME = re.compile(r"^stride(\d+)_k(-?[0-9.]+)\.csv$")
+# series/stride<S>_k<I>_<K>.csv: stride number, grid index (the row of summary.csv), value
+SERIES_NAME = re.compile(r"^stride(\d+)_k(\d+)_(-?[0-9.]+)\.csv$")
 
 SERIES_COLUMNS = ("time", "pf_moment_total_Nm", "exo_moment_Nm", "pf_moment_mtu_Nm",
                   "df_moment_mtu_Nm", "moment_arm_m", "fascicle_length_m", "mtu_force_N",
@@ -154,13 +155,18 @@ class Sweep:
         for name in sorted(os.listdir(series_dir)):
             m = SERIES_NAME.match(name)
             if m and int(m.group(1)) == self.stride_no:
-                found[float(m.group(2))] = os.path.join(series_dir, name)
+                found[int(m.group(2))] = (m.group(3), os.path.join(series_dir, name))
         self.series_files = []
-        for k in self.k:
-            best = min(found, key=lambda kk: abs(kk - k), default=None)
-            if best is None or abs(best - k) > 5e-4:
-                raise NotASweep(f"series/ lacks stride{self.stride_no}_k{k:.3f}.csv")
-            self.series_files.append(found[best])
+        for i, k in enumerate(self.k):
+            if i not in found:
+                raise NotASweep(f"series/ lacks the series of stride {self.stride_no} at grid "
+                                f"point {i} (k = {k:g}): stride{self.stride_no}_k{i:02d}_*.csv")
+            text, path = found[i]
+            decimals = len(text.split(".")[1]) if "." in text else 0
+            if abs(float(text) - k) > 0.51 * 10.0 ** -decimals:
+                raise NotASweep(f"{path} is named for k = {text}, but row {i} of summary.csv "
+                                f"has k = {k:g}")
+            self.series_files.append(path)
         self._series = {}
 
     def series(self, i):

@@ -72,8 +72,9 @@ nlohmann::json checkSweepFolder(const std::string& dir, std::size_t strides,
     const auto ks = summary.column("k_frac");
     for (const auto& s : j["strides"]) {
         const int index = s["stride"].get<int>();
-        for (double k : ks) {
-            const std::string stem = dir + "/series/" + seriesStem(index, k);
+        const std::vector<std::string> labels = stiffnessLabels(ks);
+        for (const std::string& label : labels) {
+            const std::string stem = dir + "/series/" + seriesStem(index, label);
             const Table sto = readStorage(stem + ".sto");
             const Table csv = readCsv(stem + ".csv");
             EXPECT_EQ(sto.inDegrees, std::optional<bool>(false));
@@ -103,7 +104,7 @@ TEST(AppSweep, DefaultStride) {
     const AppRun again = runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     checkSweepFolder(tmp / "out", 1, 2);
-    EXPECT_FALSE(std::filesystem::exists(tmp / "out/series/stride1_k0.100.csv"));
+    EXPECT_FALSE(std::filesystem::exists(tmp / "out/series/stride1_k01_0.100.csv"));
 }
 
 TEST(AppSweep, Subject01WithHeelStrikesFromGrf) {

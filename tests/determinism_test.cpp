@@ -67,7 +67,7 @@ TEST(Determinism, ReadmeMainCommandTwiceIsBitwiseIdentical) {
     TempDir tmp("exotendon-determinism");
     // README / scripts/quickstart.sh: exotendon sweep --out results/default
     const auto a = runTwice("sweep", tmp / "default");
-    EXPECT_EQ(a.count("series/stride1_k1.000.sto"), 1u);
+    EXPECT_EQ(a.count("series/stride1_k10_1.000.sto"), 1u);
 
     // Into another folder: the same bytes once the --out path recorded with the command line
     // (summary.json, report.html) is swapped for the other.

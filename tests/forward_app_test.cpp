@@ -23,7 +23,7 @@ TEST(ForwardApp, PrescribedAndFreeRunsWriteTheirOutputs) {
             EXPECT_NE(r.output.find("max angle deviation"), std::string::npos);
         }
         for (const char* f : {"summary.csv", "strides.csv", "events.csv", "summary.json",
-                              "series/stride1_k0.200_n2.sto", "series/stride1_k0.000_n1.csv"})
+                              "series/stride1_k01_0.200_n2.sto", "series/stride1_k00_0.000_n1.csv"})
             EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
         const auto j = nlohmann::json::parse(test::readText(out + "/summary.json"));
         EXPECT_EQ(j["program"], "exotendon forward");

@@ -400,7 +400,7 @@ TEST(ReportPlot, FailedRunKeepsThePreviousFigures) {
     ASSERT_EQ(before.size(), 2 * kStems.size());
 
     // a series file goes missing: the script fails before anything is replaced
-    ASSERT_TRUE(fs::remove(out / "series" / "stride1_k0.500.csv"));
+    ASSERT_TRUE(fs::remove(out / "series" / "stride1_k05_0.500.csv"));
     const PlotOutcome outcome = makePlots(out.string(), plotScript());
     EXPECT_FALSE(outcome.ok);
     EXPECT_EQ(outcome.exitCode, 2);

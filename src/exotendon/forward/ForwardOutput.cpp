@@ -132,16 +132,18 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
     }
     // series/
     std::filesystem::create_directories(dir.path() / "series");
+    const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
     for (const ForwardStrideResult& fs : r.strides)
-        for (const ForwardCondition& c : fs.conditions)
-            for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
+        for (std::size_t j = 0; j < fs.conditions.size(); ++j)
+            for (std::size_t s = 0; s < fs.conditions[j].run.strides.size(); ++s) {
+                const ForwardCondition& c = fs.conditions[j];
                 const StrideSeries& series = c.run.strides[s];
                 std::vector<std::string> cl;
                 std::vector<const std::vector<double>*> cv;
                 for (const SeriesColumn& col : seriesColumns(series))
                     cl.push_back(col.label), cv.push_back(col.values);
                 const std::string stem =
-                    seriesStem(fs.stride.index, c.kFraction) + "_n" + std::to_string(s + 1);
+                    seriesStem(fs.stride.index, kLabels.at(j)) + "_n" + std::to_string(s + 1);
                 writeStorage(dir.file("series/" + stem + ".sto"), "exotendon_forward_" + stem, cl,
                              cv, false,
                              {{"k_frac", num(c.kFraction)},

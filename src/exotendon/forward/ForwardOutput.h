@@ -10,7 +10,8 @@
 ///   summary.json  inputs, model, options (mode, tolerances, time constants, contraction
 ///                 thresholds), clutch timing of the data, integrator statistics and event log
 ///                 per run, the sweet spot, warnings;
-///   series/stride<S>_k<K>_n<R>.sto|.csv  every time series of simulated stride R.
+///   series/stride<S>_k<I>_<K>_n<R>.sto|.csv  every time series of simulated stride R (I, K:
+///                 stiffnessLabels of SweepOutput.h).
 /// Written through an AtomicDirectory: complete, or not at all.
 
 #include <string>

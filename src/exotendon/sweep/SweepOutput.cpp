@@ -1,10 +1,12 @@
 #include "exotendon/sweep/SweepOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "exotendon/core/Format.h"
@@ -117,8 +119,33 @@ void checkFinite(const nlohmann::json& j, const std::string& where, const std::s
 }
 }  // namespace
 
-std::string seriesStem(int strideIndex, double kFraction) {
-    return "stride" + std::to_string(strideIndex) + "_k" + formatValue("%.3f", kFraction);
+std::vector<std::string> stiffnessLabels(const std::vector<double>& k) {
+    const std::size_t width =
+        std::max<std::size_t>(2, std::to_string(k.empty() ? 0 : k.size() - 1).size());
+    // the fewest decimals (3 ... 17) with which no two values read alike
+    std::vector<std::string> values(k.size());
+    for (int decimals = 3; decimals <= 17; ++decimals) {
+        std::set<std::string> seen;
+        for (std::size_t j = 0; j < k.size(); ++j) {
+            values[j] = formatValue(("%." + std::to_string(decimals) + "f").c_str(), k[j]);
+            seen.insert(values[j]);
+        }
+        if (seen.size() == k.size()) break;
+    }
+    std::vector<std::string> labels;
+    std::set<std::string> unique;
+    for (std::size_t j = 0; j < k.size(); ++j) {
+        std::string index = std::to_string(j);
+        index.insert(0, width > index.size() ? width - index.size() : 0, '0');
+        labels.push_back("k" + index + "_" + values[j]);
+        if (!unique.insert(labels.back()).second)
+            throw std::logic_error("two stiffnesses named " + labels.back());
+    }
+    return labels;
+}
+
+std::string seriesStem(int strideIndex, const std::string& stiffnessLabel) {
+    return "stride" + std::to_string(strideIndex) + "_" + stiffnessLabel;
 }
 
 namespace {
@@ -164,6 +191,11 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
 
     // series/
     std::filesystem::create_directories(dir.path() / "series");
+    const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
+    std::set<int> strideIndices;
+    for (const StrideSweep& s : r.strides)
+        if (!strideIndices.insert(s.stride.index).second)
+            throw std::logic_error("two strides numbered " + std::to_string(s.stride.index));
     for (const StrideSweep& s : r.strides)
         for (std::size_t j = 0; j < s.series.size(); ++j) {
             const StrideSeries& series = s.series[j];
@@ -171,9 +203,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
             std::vector<const std::vector<double>*> cv;
             for (const SeriesColumn& c : seriesColumns(series))
                 cl.push_back(c.label), cv.push_back(c.values);
-            const std::string stem = "series/" + seriesStem(s.stride.index, r.kFractions[j]);
+            const std::string stem = "series/" + seriesStem(s.stride.index, kLabels.at(j));
             writeStorage(dir.file(stem + ".sto"),
-                         "exotendon_" + seriesStem(s.stride.index, r.kFractions[j]), cl, cv, false,
+                         "exotendon_" + seriesStem(s.stride.index, kLabels.at(j)), cl, cv, false,
                          {{"k_frac", detail::formatNumber(r.kFractions[j])},
                           {"k_exo_N_per_m", detail::formatNumber(series.exoStiffness)},
                           {"stride", std::to_string(s.stride.index)},

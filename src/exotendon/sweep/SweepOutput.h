@@ -7,8 +7,8 @@
 ///   strides.csv   the same fields per stride (column `stride` first);
 ///   summary.json  inputs, model parameters, clutch times per stride, C, warnings, infeasible
 ///                 and passive-excess flags, the sweet spot;
-///   `series/stride<S>_k<K>.sto|.csv`   every time series of StrideSeries per stride and
-///                 stiffness.
+///   `series/stride<S>_k<I>_<K>.sto|.csv`   every time series of StrideSeries per stride and
+///                 stiffness (I the grid index, K the value: stiffnessLabels).
 /// The folder is written through an AtomicDirectory: complete, or not at all.
 
 #include <string>
@@ -47,9 +47,15 @@ struct SweepInputs {
 Warnings writeSweep(const std::string& outDir, const SweepResult& result, const ModelParams& params,
                     const SweepInputs& inputs);
 
-/// File name stem of the series of stride `strideIndex` at stiffness fraction `kFraction`,
-/// e.g. "stride1_k0.100".
-std::string seriesStem(int strideIndex, double kFraction);
+/// The stiffness part of the series file names of a grid, one per grid point: `k<I>_<value>`,
+/// I the grid index zero-padded to the grid's width (at least 2 digits), the value with as many
+/// decimals (at least 3) as the grid needs for no two to read alike, e.g. "k03_0.5004". The index
+/// alone makes them unique; throws std::logic_error if two coincide anyway.
+std::vector<std::string> stiffnessLabels(const std::vector<double>& kFractions);
+
+/// File name stem of the series of stride `strideIndex` at the grid point labelled
+/// `stiffnessLabel` (stiffnessLabels), e.g. "stride1_k03_0.5004".
+std::string seriesStem(int strideIndex, const std::string& stiffnessLabel);
 
 /// The human summary printed on stdout: clutch times, sweet spot, infeasible or passive-excess
 /// conditions.

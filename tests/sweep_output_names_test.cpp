@@ -1,0 +1,64 @@
+// Issue 18, names that cannot collide: series file names carry the grid index and as many
+// decimals of the stiffness as the grid needs, so no series replaces another.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/sweep/Sweep.h"
+#include "exotendon/sweep/SweepOutput.h"
+#include "support/RunApp.h"
+
+namespace exotendon {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SweepOutputNames, LabelsCarryIndexAndEnoughDecimals) {
+    EXPECT_EQ(stiffnessLabels({0, 0.1, 1}),
+              (std::vector<std::string>{"k00_0.000", "k01_0.100", "k02_1.000"}));
+    EXPECT_EQ(stiffnessLabels({0, 0.5, 0.5004}),
+              (std::vector<std::string>{"k00_0.0000", "k01_0.5000", "k02_0.5004"}));
+    EXPECT_EQ(seriesStem(3, "k02_0.5004"), "stride3_k02_0.5004");
+    // Why: with 0:0.0001:1 only 2002 of 20002 series survived, stride1_k0.000 holding k = 4e-4.
+    const std::vector<double> fine = normalizeStiffnessGrid(parseStiffnessGrid("0:0.0001:1"));
+    ASSERT_EQ(fine.size(), 10001u);
+    const std::vector<std::string> labels = stiffnessLabels(fine);
+    EXPECT_EQ(std::set<std::string>(labels.begin(), labels.end()).size(), fine.size());
+    EXPECT_EQ(labels[4], "k00004_0.0004");
+    EXPECT_EQ(labels.back(), "k10000_1.0000");
+    // values apart by less than 1e-12 still read apart
+    const std::vector<std::string> close = stiffnessLabels({0, 0.3, 0.3 + 1e-12});
+    EXPECT_NE(close[1].substr(4), close[2].substr(4));
+}
+
+// Why: with --stiffness 0.5,0.5004 the K = 0.5 series was silently replaced by 0.5004's.
+TEST(SweepOutputNames, CloseStiffnessesKeepEverySeries) {
+    test::TempDir tmp("exotendon-names");
+    const test::AppRun run =
+        test::runApp("sweep --no-plots --stiffness 0.5,0.5004 --out " + test::quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::set<std::string> kFracs;
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(tmp.path() / "out" / "series")) {
+        ++files;
+        if (e.path().extension() != ".sto") continue;
+        const Table t = readStorage(e.path().string());
+        kFracs.insert(*t.headerValue("k_frac"));
+        // the name's value is the header's to its decimals
+        const std::string name = e.path().stem().string();
+        EXPECT_NEAR(std::stod(name.substr(name.rfind('_') + 1)), std::stod(*t.headerValue("k_frac")),
+                    1e-4)
+            << name;
+    }
+    EXPECT_EQ(files, 6u);  // 0 (always added), 0.5, 0.5004; .sto and .csv
+    EXPECT_EQ(kFracs, (std::set<std::string>{"0", "0.5", "0.5004"}));
+}
+
+}  // namespace
+}  // namespace exotendon
