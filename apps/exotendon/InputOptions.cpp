@@ -71,7 +71,8 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
         out.description = trial.source;
         if (periodic) {
             out.strides.push_back(periodicStride(trial.time, trial.angle, trial.pfMoment,
-                                                 trial.source, out.warnings));
+                                                 trial.source, out.warnings, trial.lines,
+                                                 trial.timeFile));
         } else {
             if (!grf.empty()) {
                 const Table g = readTable(grf);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
@@ -23,15 +24,30 @@ void warnIfSparse(const Stride& s, Warnings& warnings) {
 }  // namespace
 
 void checkStrideSize(const std::string& source, const std::string& what, double duration,
-                     std::size_t samples) {
+                     std::size_t samples, std::size_t line) {
     if (!(duration >= kMinStrideDuration))
-        throw InputError(source, 0, "",
+        throw InputError(source, line, "",
                          what + " lasts " + formatValue("%.4f", duration) +
                              " s; a stride must last at least " +
                              formatValue("%.1f", kMinStrideDuration) +
                              " s (check the heel strikes and the time unit, seconds)");
+    if (duration > kMaxStrideDuration) {
+        const double scaled = duration * 1e-3;
+        const bool milliseconds = scaled >= kMinStrideDuration && scaled <= kMaxStrideDuration;
+        throw InputError(source, line, "",
+                         what + " lasts " + formatValue("%.4g", duration) +
+                             " s; a stride lasts at most " +
+                             formatValue("%.1f", kMaxStrideDuration) +
+                             " s (human strides 0.8-1.6 s). " +
+                             (milliseconds ? "Scaled by 1e-3 it would last " +
+                                                 formatValue("%.3f", scaled) +
+                                                 " s: the time looks like milliseconds; give "
+                                                 "it in seconds"
+                                           : std::string("Check the heel strikes and the time "
+                                                         "unit (seconds)")));
+    }
     if (samples < kMinStrideSamples)
-        throw InputError(source, 0, "",
+        throw InputError(source, line, "",
                          what + " has " + std::to_string(samples) +
                              " samples; a stride needs at least " +
                              std::to_string(kMinStrideSamples));
@@ -68,6 +84,10 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
         momentSpline.emplace(trial.time, trial.pfMoment);
     }
     std::vector<Stride> strides;
+    const std::string& file = trial.timeFile.empty() ? trial.source : trial.timeFile;
+    const std::vector<double>& time = trial.time;
+    // One pass: the first sample of stride k+1 is found from where stride k began.
+    std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < hs.size(); ++k) {
         Stride s;
         s.index = static_cast<int>(k) + 1;
@@ -75,10 +95,15 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
         const std::string what = "stride " + std::to_string(s.index) + " (heel strikes " +
                                  formatValue("%.4f", hs[k]) + "-" + formatValue("%.4f", hs[k + 1]) +
                                  " s)";
-        std::size_t own = 0;  // the trial's samples inside the stride
-        for (double t : trial.time) own += t >= hs[k] - 1e-12 && t <= hs[k + 1] + 1e-12;
-        checkStrideSize(trial.source, what, hs[k + 1] - hs[k], own);
+        while (first < time.size() && time[first] < hs[k] - 1e-12) ++first;
+        std::size_t end = first;  // one past the stride's last own sample
+        while (end < time.size() && time[end] <= hs[k + 1] + 1e-12) ++end;
+        const std::size_t own = end - first;  // the trial's samples inside the stride
+        const std::size_t lastIndex = end > 0 ? end - 1 : 0;
+        const std::size_t line = lastIndex < trial.lines.size() ? trial.lines[lastIndex] : 0;
+        checkStrideSize(file, what, hs[k + 1] - hs[k], own, line);
         if (resample > 0) {
+            s.time.reserve(resample), s.angle.reserve(resample), s.pfMoment.reserve(resample);
             for (std::size_t j = 0; j < resample; ++j) {
                 const double t = j + 1 == resample
                                      ? hs[k + 1]
@@ -89,12 +114,9 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
                 s.pfMoment.push_back((*momentSpline)(t));
             }
         } else {
-            for (std::size_t i = 0; i < trial.time.size(); ++i) {
-                if (trial.time[i] < hs[k] - 1e-12 || trial.time[i] > hs[k + 1] + 1e-12) continue;
-                s.time.push_back(trial.time[i]);
-                s.angle.push_back(trial.angle[i]);
-                s.pfMoment.push_back(trial.pfMoment[i]);
-            }
+            s.time.assign(time.begin() + first, time.begin() + end);
+            s.angle.assign(trial.angle.begin() + first, trial.angle.begin() + end);
+            s.pfMoment.assign(trial.pfMoment.begin() + first, trial.pfMoment.begin() + end);
         }
         s.period = s.time.back() - s.time.front();
         s.source = trial.source + ", heel strikes " + formatValue("%.4f", hs[k]) + "-" +
@@ -106,13 +128,17 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
 }
 
 Stride periodicStride(std::vector<double> time, std::vector<double> angle,
-                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings) {
+                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings,
+                      const std::vector<std::size_t>& lines, const std::string& fileName) {
+    const std::string& file = fileName.empty() ? source : fileName;
+    auto lineOf = [&](std::size_t i) { return i < lines.size() ? lines[i] : std::size_t(0); };
+    const std::size_t lastLine = lineOf(time.empty() ? 0 : time.size() - 1);
     Stride s;
     s.periodic = true;
     s.source = source;
     const std::size_t n = time.size();
     if (n < kMinStrideSamples)
-        throw InputError(source, 0, "",
+        throw InputError(file, 0, "",
                          "the periodic stride has " + std::to_string(n) +
                              " samples; a stride needs at least " +
                              std::to_string(kMinStrideSamples));
@@ -128,23 +154,33 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
     } else {
         period = (time.back() - time.front()) * static_cast<double>(n) / static_cast<double>(n - 1);
     }
+    // A grid too long for one stride is refused before its steps are examined.
+    checkStrideSize(file, "the periodic stride", period, time.size(), lastLine);
     const double dt = period / static_cast<double>(time.size());
-    for (std::size_t i = 1; i < time.size(); ++i)
-        if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt + 1e-9)
-            throw InputError(source, 0, "time",
-                             "a periodic stride needs a uniform time grid (step at sample " +
-                                 std::to_string(i + 1) + " is " +
-                                 formatValue("%.6f", time[i] - time[i - 1]) + " s, expected " +
-                                 formatValue("%.6f", dt) + " s); resample it first");
+    // Relative check: 1e-6 of the step, plus the rounding of the time values themselves (a time
+    // base offset by 1e9 s holds steps only to ~1e-7 s).
+    const double magnitude = std::max(std::abs(time.front()), std::abs(time.back()));
+    const double tolerance = 1e-6 * dt + 8 * std::numeric_limits<double>::epsilon() * magnitude;
+    for (std::size_t i = 1; i < time.size(); ++i) {
+        const double step = time[i] - time[i - 1];
+        if (std::abs(step - dt) > tolerance)
+            throw InputError(file, lineOf(i), "time",
+                             "a periodic stride needs a uniform time grid: the step to sample " +
+                                 std::to_string(i + 1) + " is " + formatValue("%.9g", step) +
+                                 " s, " + formatValue("%.3g", 100 * std::abs(step - dt) / dt) +
+                                 " % off the mean step " + formatValue("%.9g", dt) +
+                                 " s; resample it first");
+    }
     s.time = std::move(time), s.angle = std::move(angle), s.pfMoment = std::move(pfMoment);
     s.period = period;
-    checkStrideSize(source, "the periodic stride", s.period, s.size());
+    checkStrideSize(file, "the periodic stride", s.period, s.size(), lastLine);
     warnIfSparse(s, warnings);
     return s;
 }
 
 Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings) {
     const Table t = readTable(path);
+    checkTimeSteps(t);
     warnings.insert(warnings.end(), t.warnings.begin(), t.warnings.end());
     const bool hasRad = t.hasColumn("ankle_angle"), hasDeg = t.hasColumn("ankle_angle_deg");
     if (hasRad && hasDeg)
@@ -156,7 +192,7 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
                          "the first column of a stride CSV must be 'time' [s]");
     const std::vector<double>& moment = t.column("pf_moment");
     if (periodic) {
-        Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings);
+        Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings, t.rowLines);
         return s;
     }
     Stride s;
@@ -164,7 +200,8 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
     s.periodic = false;
     s.period = s.time.back() - s.time.front();
     s.source = path;
-    checkStrideSize(path, "the stride", s.period, s.size());
+    checkStrideSize(path, "the stride", s.period, s.size(),
+                    t.rowLines.empty() ? 0 : t.rowLines.back());
     warnIfSparse(s, warnings);
     return s;
 }

@@ -22,14 +22,21 @@ inline constexpr double kMinStrideDuration = 0.2;
 /// turning points and the difference operator mean nothing on a handful of points.
 inline constexpr std::size_t kMinStrideSamples = 10;
 
-/// Throws InputError (naming `source` and what was expected) unless the stride lasts at least
-/// kMinStrideDuration and has at least kMinStrideSamples samples.
+/// The longest stride accepted [s]. Human strides last 0.8-1.6 s, the slowest walking about 2 s;
+/// a longer "stride" is a wrong time unit (milliseconds: said so when the stride scaled by 1e-3
+/// would be plausible) or heel strikes missed. Longer strides are refused.
+inline constexpr double kMaxStrideDuration = 3.0;
+
+/// Throws InputError (naming `source`, `line` when not 0, and what was expected) unless the
+/// stride lasts kMinStrideDuration to kMaxStrideDuration and has at least kMinStrideSamples
+/// samples.
 void checkStrideSize(const std::string& source, const std::string& what, double duration,
-                     std::size_t samples);
+                     std::size_t samples, std::size_t line = 0);
 
 /// Strides between consecutive heel strikes `heelStrikes` [s] (at least two, inside the trial).
 /// resample = 0: each stride keeps the trial's own samples from the first at or after its heel
-/// strike to the last at or before the next (non-periodic). resample = N: N points spanning
+/// strike to the last at or before the next (non-periodic), found in one pass over the trial
+/// (linear in its length). resample = N: N points spanning
 /// exactly [HS_k, HS_{k+1}], both ends included, by cubic spline through the trial. Heel strikes
 /// outside the trial's time range are skipped with a warning. Warns when a stride has fewer than
 /// 1000 samples (the stiff tendon amplifies difference errors on sparse data). Refuses a stride
@@ -38,15 +45,19 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
                                std::size_t resample, Warnings& warnings);
 
 /// The whole trial as one periodic stride, period N·Δt (the grid must be uniform to 1e-6
-/// relative). A last sample that repeats the first (same angle and moment) is dropped with a
-/// warning, and then the period is t_{N−1} − t_0 of the original samples. At least
-/// kMinStrideSamples samples and kMinStrideDuration.
+/// relative, beyond the rounding of the time values themselves). A last sample that repeats the
+/// first (same angle and moment) is dropped with a warning, and then the period is t_{N−1} − t_0
+/// of the original samples. At least kMinStrideSamples samples, kMinStrideDuration to
+/// kMaxStrideDuration. `lines` and `file` (optional): the file line of each sample and the file
+/// named in messages (default `source`).
 Stride periodicStride(std::vector<double> time, std::vector<double> angle,
-                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings);
+                      std::vector<double> pfMoment, const std::string& source, Warnings& warnings,
+                      const std::vector<std::size_t>& lines = {}, const std::string& file = "");
 
 /// A stride CSV with columns `time` [s], `ankle_angle` [rad] or `ankle_angle_deg` [deg] and
 /// `pf_moment` [N·m, plantarflexion positive]; periodic or not, used sample for sample. At least
-/// kMinStrideSamples samples and kMinStrideDuration.
+/// kMinStrideSamples samples, kMinStrideDuration to kMaxStrideDuration, no duplicated or jittered
+/// frame (checkTimeSteps).
 Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings);
 
 /// `stride` resampled to n points by cubic spline: periodic strides to n points of a uniform

@@ -54,6 +54,8 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
 
     const Table kin = readTable(kinematicsPath);
     const Table id = readTable(momentsPath);
+    checkTimeSteps(kin);
+    checkTimeSteps(id);
     Trial trial;
     for (const Table* t : {&kin, &id})
         trial.warnings.insert(trial.warnings.end(), t->warnings.begin(), t->warnings.end());
@@ -86,12 +88,14 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
     for (std::size_t i = 0; i < tk.size(); ++i) {
         if (tk[i] < start || tk[i] > end) continue;
         trial.time.push_back(tk[i]);
+        if (i < kin.rowLines.size()) trial.lines.push_back(kin.rowLines[i]);
         trial.angle.push_back(angle[i]);
         trial.pfMoment.push_back(-(sameBase ? moment[i] : (*momentSpline)(tk[i])));
     }
     if (trial.time.size() < 4)
         throw InputError(kinematicsPath, 0, "time",
                          "fewer than 4 samples where kinematics and moments overlap");
+    trial.timeFile = kinematicsPath;
     trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
                    momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";
     return trial;

@@ -23,6 +23,8 @@ struct Trial {
     std::vector<double> angle;     ///< θ [rad], dorsiflexion positive
     std::vector<double> pfMoment;  ///< m_PF [N·m], plantarflexion positive
     std::string source;            ///< file names and columns used
+    std::string timeFile;          ///< the file whose time base the trial has (kinematics)
+    std::vector<std::size_t> lines;  ///< line of each sample in timeFile (1-based; may be empty)
     Warnings warnings;
 };
 
@@ -42,7 +44,8 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name);
 
 /// Reads kinematics (IK .mot/.sto or CSV) and moments (ID .sto, OpenSim sign) and puts them on the
 /// kinematics time base over the window both cover (cubic interpolation of the moment when the
-/// time bases differ, with a note in `warnings`).
+/// time bases differ, with a note in `warnings`). Both files' time steps are checked
+/// (checkTimeSteps: no duplicated or jittered frame).
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
                 const TrialColumns& columns);
 

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "exotendon/core/Format.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/StorageFile.h"
 
@@ -113,6 +114,29 @@ std::optional<std::string> Table::headerValue(const std::string& key) const {
     for (const auto& [k, v] : header)
         if (k == key) value = v;
     return value;
+}
+
+void checkTimeSteps(const Table& t) {
+    const std::vector<double>& time = t.time();
+    if (time.size() < 3) return;
+    std::vector<double> steps(time.size() - 1);
+    for (std::size_t i = 1; i < time.size(); ++i) steps[i - 1] = time[i] - time[i - 1];
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    auto line = [&](std::size_t i) { return i < t.rowLines.size() ? t.rowLines[i] : i + 1; };
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (steps[i] >= kMinStepFraction * median) continue;
+        throw InputError(t.source, line(i + 1), t.labels.front(),
+                         "time " + detail::formatNumber(time[i + 1]) + " is only " +
+                             formatValue("%.3g", steps[i]) + " s after " +
+                             detail::formatNumber(time[i]) + " on line " +
+                             std::to_string(line(i)) + ", less than " +
+                             detail::formatNumber(kMinStepFraction) + " of the median step (" +
+                             formatValue("%.6g", median) +
+                             " s): a duplicated or jittered frame? Remove the row (or resample "
+                             "output of a variable-step integrator to a uniform grid)");
+    }
 }
 
 Table readTable(const std::string& path) { return parseTableText(detail::readText(path), path); }
@@ -229,6 +253,7 @@ void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t firs
             t.columns[j].push_back(parseNumber(cells[j], t.source, lineNo, t.labels[j]));
         rowLines.push_back(lineNo);
     }
+    t.rowLines = rowLines;
     if (blankInside) {
         t.warnings.push_back(t.source + ":" + std::to_string(blankInside) +
                              ": blank line between data rows (skipped)");

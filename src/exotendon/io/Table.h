@@ -28,6 +28,7 @@ struct Table {
     /// that are neither the name nor `key=value` (free text).
     std::vector<std::string> comments;
     Warnings warnings;  ///< non-fatal problems found while reading
+    std::vector<std::size_t> rowLines;  ///< 1-based file line of each data row
 
     /// number of data rows
     std::size_t rowCount() const { return columns.empty() ? 0 : columns.front().size(); }
@@ -49,6 +50,14 @@ struct Table {
     /// value of the header key `key` (last occurrence), nullopt if absent
     std::optional<std::string> headerValue(const std::string& key) const;
 };
+
+/// The smallest time step accepted, as a fraction of the table's median step: a smaller one is a
+/// duplicated or jittered frame (or output of a variable-step integrator, to be resampled first).
+inline constexpr double kMinStepFraction = 0.1;
+
+/// Throws InputError naming the file and line of the first time step smaller than
+/// kMinStepFraction × the median step.
+void checkTimeSteps(const Table& table);
 
 /// Reads a table, choosing the format by extension (case-insensitive): .sto/.mot Storage
 /// (readStorage), .csv/.txt CSV (readCsv); any other extension: Storage if the file has an
