@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -240,6 +241,57 @@ TEST(AppOutputSafety, ConcurrentWritersNeverExitTwoNorLeaveAStrayFolder) {
         EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
     }
     std::cout << replaced << " of 40 runs found the folder replaced by the other\n";
+}
+
+// Why: /dev/zero, /dev/urandom or a FIFO as an input (or as --model) read forever or hung.
+TEST(AppInputFiles, DevicesAndFifosAreRefusedAtOnce) {
+    TempDir tmp("exotendon-safety-fifo");
+    const std::string fifo = tmp / "trial.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& args :
+         std::vector<std::string>{"sweep --stride /dev/zero", "sweep --model /dev/urandom",
+                                  "sweep --stride " + quote(fifo),
+          "forward --model " + quote(fifo), "calibrate --stride /dev/zero"}) {
+        const auto start = std::chrono::steady_clock::now();
+        // `timeout` turns a hang into exit 124 instead of a stuck test
+        const std::string shell = "timeout 20 " + quote(EXOTENDON_APP) + " " + args + " --out " +
+                                  quote(tmp / "out") + " 2>&1";
+        FILE* pipe = popen(shell.c_str(), "r");
+        ASSERT_NE(pipe, nullptr);
+        std::string output;
+        char buffer[4096];
+        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+            output.append(buffer, n);
+        const int status = pclose(pipe);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        SCOPED_TRACE(args + "\n" + output);
+        EXPECT_EQ(WEXITSTATUS(status), 2);
+        EXPECT_NE(output.find("not a regular file"), std::string::npos);
+        EXPECT_LT(seconds, 5.0);
+        EXPECT_FALSE(fs::exists(tmp / "out"));
+    }
+}
+
+// Why: --stiffness 0:0.00001:1 (inside the documented limit) reached 19.5 GB of a 23 GB machine.
+TEST(AppMemoryBudget, TheFineGridIsRefusedQuicklyWithTheEstimate) {
+    TempDir tmp("exotendon-safety-memory");
+    const auto start = std::chrono::steady_clock::now();
+    const AppRun run = runApp("sweep --no-plots --stiffness 0:0.00001:1 --max-memory 8G --out " +
+                              quote(tmp / "out"));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_NE(run.output.find("would need about 28.9 GB of memory"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("above the budget of 8.6 GB (--max-memory 8G)"), std::string::npos)
+        << run.output;
+    EXPECT_LT(seconds, 5.0);
+    EXPECT_FALSE(fs::exists(tmp / "out"));
+    // the same grid with a budget it fits is not refused by the estimate (a coarse one here)
+    const AppRun small = runApp("sweep --no-plots --stiffness 0:0.25:1 --max-memory 200M --out " +
+                                quote(tmp / "out"));
+    EXPECT_EQ(small.exitCode, 0) << small.output;
 }
 
 }  // namespace

@@ -140,46 +140,47 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
                   "the fascicle values are L_CE/L_CE0 (default: metres)");
     cli->add_option("--nodes", co->nodes, "activation pattern nodes over the stride")
         ->capture_default_str()
-        ->check(CLI::Range(static_cast<std::size_t>(ActivationPattern::kMinNodes),
-                           static_cast<std::size_t>(ActivationPattern::kMaxNodes)));
+        ->check(wholeNumber(ActivationPattern::kMinNodes, ActivationPattern::kMaxNodes));
     cli->add_option("--max-evaluations", co->maxEvaluations,
                     "forward simulations the optimiser may spend")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(wholeNumber(1, 1000000000));
     cli->add_option("--time-budget", co->timeBudget,
                     "wall-clock limit of the optimisation [s] (makes the result timing-dependent)")
-        ->check(CLI::PositiveNumber);
-    cli->add_option("--seed", co->seed, "seed of the random restarts")->capture_default_str();
+        ->check(positiveNumber());
+    cli->add_option("--seed", co->seed, "seed of the random restarts")
+        ->capture_default_str()
+        ->check(wholeNumber(0, 4294967295ULL));
     cli->add_option("--restarts", co->restarts,
                     "extra starts with K_SEE and L_CE0/L_MTU0 drawn within their bounds")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(wholeNumber(0, 10000));
     cli->add_flag("--fit-rest-length", co->fitRestLength,
                   "also fit L_MTU0 (the origin height); held at the model's value by default");
     cli->add_option("--fascicle-weight", co->fascicleWeight, "w_L of the fascicle term")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--ascending-weight", co->ascendingWeight,
                     "w_asc of the ascending-limb penalty")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--isometric-weight", co->isometricWeight,
                     "w_iso of the near-isometric stance penalty")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--smoothness-weight", co->smoothnessWeight,
                     "w_s of the activation-node smoothness term")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--rtol", co->rtol, "CVODE relative tolerance")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--atol", co->atol, "CVODE absolute tolerance (normalised states)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--prominence", co->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--out", co->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", co->noPlots, "do not make the figures");

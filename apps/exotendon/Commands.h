@@ -24,6 +24,9 @@ struct Context {
     std::string command;  ///< the whole command line, for reports
 };
 
+/// The subject masses --scale-to-mass accepts [kg].
+inline constexpr double kMinBodyMass = 1, kMaxBodyMass = 1000;
+
 /// Options that choose the model and the strides, shared by the subcommands.
 struct InputOptions {
     std::string model;
@@ -34,6 +37,7 @@ struct InputOptions {
     double grfThreshold = 20.0;
     std::size_t resample = 0;
     double scaleToMass = 0;
+    std::string maxMemory;  ///< --max-memory; empty = half the physical memory
 
     /// Adds the options to a subcommand.
     void addTo(CLI::App& app);
@@ -68,6 +72,24 @@ const std::string& stage();
 /// replaced by its target), the path to write to. Throws InputError.
 std::string checkOutputFolder(const std::string& out, const std::string& kind,
                               const std::vector<std::string>& inputs);
+
+/// Checks of numeric options on the raw text, before CLI11 converts it (which lets `nan` through
+/// CLI::PositiveNumber and wraps `-1` into a huge unsigned count): each refuses NaN, infinities,
+/// overflow and text that is not a number, naming the option (exit 2).
+/// a finite number > 0
+CLI::Validator positiveNumber();
+/// a finite number >= 0
+CLI::Validator nonNegativeNumber();
+/// a whole number in [min, max], digits only (no sign)
+CLI::Validator wholeNumber(unsigned long long min, unsigned long long max);
+
+/// The largest --resample accepted (points per stride).
+inline constexpr unsigned long long kMaxResample = 1000000;
+
+/// Refuses a run whose time series would not fit the memory budget (--max-memory or half the
+/// physical memory): `samples` summed over the strides, at `conditions` stiffnesses × repeats.
+void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
+                       std::size_t conditions, const std::string& what);
 
 /// "warning: …" lines on stderr.
 void printWarnings(const Warnings& warnings);

@@ -88,6 +88,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
             "inverse replay at k = " + formatValue("%g", source.inverseKFraction) + " K_SEE";
     }
     const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
+    checkSeriesMemory(fo.in, loaded.strides, grid.size() * static_cast<std::size_t>(fo.strides),
+                      "the forward simulation");
     std::cout << "forward (" << fo.mode << "): " << loaded.strides.size() << " stride(s) x "
               << fo.strides << " in a row, " << grid.size()
               << " stiffnesses, activation: " << activationText << "\n";
@@ -148,24 +150,24 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
         ->excludes(fromK);
     cli->add_option("--strides", fo->strides, "strides in a row (periodic input)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(wholeNumber(1, 1000000));
     cli->add_option("--rtol", fo->rtol, "CVODE relative tolerance")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--atol", fo->atol, "CVODE absolute tolerance (normalised states)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--tau-act", fo->tauAct, "activation time constant [s]")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--tau-deact", fo->tauDeact, "deactivation time constant [s]")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--prominence", fo->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     return {cli, [fo, &context] { return runForwardCommand(*fo, context); }};

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -6,6 +7,7 @@
 #include "exotendon/gait/HeelStrikes.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/gait/Trial.h"
+#include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/io/Table.h"
@@ -32,13 +34,27 @@ void InputOptions::addTo(CLI::App& app) {
                    "ground reaction force file: heel strikes from its vertical force");
     app.add_option("--grf-column", grfColumn, "vertical force column of the GRF file");
     app.add_option("--grf-threshold", grfThreshold, "heel-strike force threshold [N]")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     app.add_option("--heel-strikes", heelStrikes, "heel-strike times [s], comma-separated");
     app.add_flag("--periodic", periodic, "the whole input is one periodic stride");
-    app.add_option("--resample", resample, "points per stride (cubic); 0 = use the samples");
+    app.add_option("--resample", resample, "points per stride (cubic); 0 = use the samples")
+        ->check(wholeNumber(0, kMaxResample));
     app.add_option("--scale-to-mass", scaleToMass,
                    "subject mass [kg]: moments are scaled by model mass / this")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
+    app.add_option("--max-memory", maxMemory,
+                   "memory budget, e.g. 8G (default: half the physical memory); a run whose "
+                   "estimate exceeds it is refused before it starts")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                try {
+                    MemoryBudget::parse(text, "value");
+                } catch (const InputError& e) {
+                    return std::string(e.what()).substr(7);  // without "value: "
+                }
+                return std::string();
+            },
+            "SIZE"));
 }
 
 std::string InputOptions::modelPath(const Context& context) const {
@@ -47,6 +63,7 @@ std::string InputOptions::modelPath(const Context& context) const {
 
 InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                                                const Context& context) const {
+    setStage("reading the inputs");
     Loaded out;
     const bool trialInput = !kinematics.empty() || !moments.empty();
     if (trialInput && !stride.empty())
@@ -108,9 +125,23 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
     }
     if (resample > 0 && (!trialInput || periodic))
         for (Stride& s : out.strides) s = resampleStride(s, resample);
-    if (scaleToMass > 0)
+    if (scaleToMass > 0) {
+        if (scaleToMass < kMinBodyMass || scaleToMass > kMaxBodyMass)
+            throw InputError("--scale-to-mass " + formatValue("%g", scaleToMass) +
+                             ": a subject mass of " + formatValue("%g", scaleToMass) +
+                             " kg is not plausible; expected " + formatValue("%g", kMinBodyMass) +
+                             " to " + formatValue("%g", kMaxBodyMass) + " kg");
+        const double factor = params.body.mass / scaleToMass;
         for (Stride& s : out.strides)
-            for (double& m : s.pfMoment) m *= params.body.mass / scaleToMass;
+            for (std::size_t i = 0; i < s.pfMoment.size(); ++i) {
+                s.pfMoment[i] *= factor;
+                if (!std::isfinite(s.pfMoment[i]))
+                    throw InputError("--scale-to-mass " + formatValue("%g", scaleToMass) +
+                                     ": scaling the moments by " + formatValue("%g", factor) +
+                                     " overflows at sample " + std::to_string(i + 1) + " of " +
+                                     s.source);
+            }
+    }
     return out;
 }
 

@@ -1,7 +1,14 @@
 // Checks the program makes before it computes: the output folder, the stage named when memory
 // runs out.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
 #include "Commands.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/MemoryBudget.h"
+#include "exotendon/io/Table.h"
 
 namespace exotendon::app {
 
@@ -22,8 +29,76 @@ std::string checkOutputFolder(const std::string& out, const std::string& kind,
     spec.kind = kind;
     spec.inputs = inputs;
     const std::string resolved = AtomicDirectory::check(out, spec).string();
-    setStage("computing (" + kind + ")");
+    std::string from;
+    for (const std::string& f : inputs)
+        if (!f.empty()) from += (from.empty() ? " from " : ", ") + f;
+    setStage("computing (" + kind + ")" + from);
     return resolved;
+}
+
+namespace {
+/// "" if `text` is a finite number (stored in `value`), else why not
+std::string finiteNumber(const std::string& raw, double& value) {
+    const std::string text = detail::trim(raw);
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size())
+        return "'" + raw + "' is not a number";
+    if (std::isnan(value)) return "'" + raw + "' is not a number (NaN is refused)";
+    if (errno == ERANGE && std::abs(value) > 1) return "'" + raw + "' is too large (overflow)";
+    if (!std::isfinite(value)) return "'" + raw + "' is infinite; a finite number is needed";
+    return "";
+}
+}  // namespace
+
+CLI::Validator positiveNumber() {
+    return CLI::Validator(
+        [](std::string& text) {
+            double v = 0;
+            const std::string why = finiteNumber(text, v);
+            if (!why.empty()) return why;
+            return v > 0 ? std::string() : "'" + text + "' must be > 0";
+        },
+        "> 0", "POSITIVE");
+}
+
+CLI::Validator nonNegativeNumber() {
+    return CLI::Validator(
+        [](std::string& text) {
+            double v = 0;
+            const std::string why = finiteNumber(text, v);
+            if (!why.empty()) return why;
+            return v >= 0 ? std::string() : "'" + text + "' must be >= 0";
+        },
+        ">= 0", "NONNEGATIVE");
+}
+
+CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {
+    const std::string range = std::to_string(min) + " to " + std::to_string(max);
+    return CLI::Validator(
+        [min, max, range](std::string& raw) {
+            const std::string text = detail::trim(raw);
+            if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+                return "'" + raw + "' is not a whole number (" + range + ")";
+            errno = 0;
+            const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+            if (errno == ERANGE || v < min || v > max)
+                return "'" + raw + "' is outside " + range;
+            return std::string();
+        },
+        range, "WHOLE");
+}
+
+void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
+                       std::size_t conditions, const std::string& what) {
+    const MemoryBudget budget = in.maxMemory.empty() ? MemoryBudget() : MemoryBudget::parse(in.maxMemory);
+    std::uint64_t samples = 0;
+    for (const Stride& s : strides) samples += s.size();
+    budget.check(MemoryBudget::seriesBytes(samples, conditions),
+                 what + " (" + std::to_string(strides.size()) + " stride(s), " +
+                     std::to_string(samples) + " samples, " + std::to_string(conditions) +
+                     " conditions)");
 }
 
 }  // namespace exotendon::app

@@ -36,8 +36,10 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     options.speed = so.speed;
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
-    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
-              << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
+    const std::size_t stiffnesses = normalizeStiffnessGrid(options.stiffnessFractions).size();
+    checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep");
+    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
+              << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     SweepInputs inputs;
@@ -75,13 +77,13 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         ->capture_default_str();
     cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--engage", so->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
         ->capture_default_str();
     cli->add_option("--disengage", so->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
         ->capture_default_str();
     cli->add_option("--speed", so->speed, "walking speed [m/s], for cost per distance")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
         // --help and --version exit 0; every command-line error is bad input (2), as documented.
         return app.exit(e) == 0 ? 0 : 2;
     }
+    app::setStage("reading the model and inputs");
     try {
         for (const app::Command& c : commands)
             if (c.cli->parsed()) return c.run();
@@ -39,7 +40,9 @@ int main(int argc, char** argv) {
         std::cerr << "error: " << e.what() << "\n";
         return 3;
     } catch (const NumericalError& e) {
-        std::cerr << "error: numerical failure: " << e.what() << "\n";
+        // what failed and where (time, state) come from the thrower; from which input, here
+        std::cerr << "error: numerical failure: " << e.what() << " (while " << app::stage()
+                  << ")\n";
         return 4;
     } catch (const ConcurrentWriteError& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -1,6 +1,9 @@
 #include "exotendon/io/Table.h"
 
+#include <fcntl.h>
 #include <locale.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -9,6 +12,7 @@
 #include <charconv>
 #include <clocale>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -161,16 +165,55 @@ std::string trim(const std::string& s) {
 }
 
 std::string readText(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, 0, "", "is a folder, expected a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // stat before open: a FIFO would block the open, a device would be read forever.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
         throw InputError(path, 0, "",
                          std::string("cannot open file for reading: ") + std::strerror(errno));
+    auto checkKind = [&](const struct stat& s) {
+        if (S_ISDIR(s.st_mode)) throw InputError(path, 0, "", "is a folder, expected a file");
+        if (!S_ISREG(s.st_mode)) {
+            const char* kind = S_ISCHR(s.st_mode)    ? "a character device"
+                               : S_ISBLK(s.st_mode)  ? "a block device"
+                               : S_ISFIFO(s.st_mode) ? "a FIFO (named pipe)"
+                               : S_ISSOCK(s.st_mode) ? "a socket"
+                                                     : "not a file";
+            throw InputError(path, 0, "",
+                             std::string("is ") + kind +
+                                 ", not a regular file; inputs are read from regular files only");
+        }
+        if (static_cast<std::uint64_t>(s.st_size) > kMaxInputBytes)
+            throw InputError(path, 0, "",
+                             "is " + formatValue("%.1f", static_cast<double>(s.st_size) / 1e9) +
+                                 " GB; input files above " +
+                                 formatValue("%.1f", static_cast<double>(kMaxInputBytes) / 1e9) +
+                                 " GB are refused (split or downsample the trial)");
+    };
+    checkKind(st);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        throw InputError(path, 0, "",
+                         std::string("cannot open file for reading: ") + std::strerror(errno));
+    struct Close {
+        int fd;
+        ~Close() { ::close(fd); }
+    } close{fd};
+    if (::fstat(fd, &st) != 0) throw InputError(path, 0, "", "cannot examine the file");
+    checkKind(st);  // the file might have been swapped between stat and open
+    std::string text;
+    text.reserve(static_cast<std::size_t>(st.st_size));
+    char buffer[65536];
+    while (true) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw InputError(path, 0, "", std::string("read error: ") + std::strerror(errno));
+        }
+        text.append(buffer, static_cast<std::size_t>(n));
+        if (text.size() > kMaxInputBytes)
+            throw InputError(path, 0, "", "grew beyond the input size limit while being read");
     }
-    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) throw InputError(path, 0, "", "read error");
     return text;
 }
 

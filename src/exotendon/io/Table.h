@@ -5,6 +5,7 @@
 /// file (no unit conversion here): `inDegrees` tells the caller what the file claims.
 
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -51,6 +52,10 @@ struct Table {
     std::optional<std::string> headerValue(const std::string& key) const;
 };
 
+/// The largest input file read [bytes] (2 GB: a trial of hours at 1 kHz); larger files are refused
+/// before reading.
+inline constexpr std::uint64_t kMaxInputBytes = 2'000'000'000ULL;
+
 /// The smallest time step accepted, as a fraction of the table's median step: a smaller one is a
 /// duplicated or jittered frame (or output of a variable-step integrator, to be resampled first).
 inline constexpr double kMinStepFraction = 0.1;
@@ -80,7 +85,8 @@ namespace detail {
 std::string trim(const std::string& s);
 
 /// The whole content of a file, bytes as they are. Throws InputError if the file is missing, a
-/// folder or unreadable.
+/// folder, not a regular file (a device, FIFO or socket: checked before it is opened, so none is
+/// read forever or blocks), larger than kMaxInputBytes or unreadable.
 std::string readText(const std::string& path);
 
 /// The lines of `text` (split at LF; a last line without LF counts, an empty text has none), CR
