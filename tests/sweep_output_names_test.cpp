@@ -2,7 +2,9 @@
 // decimals of the stiffness as the grid needs, so no series replaces another.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +60,25 @@ TEST(SweepOutputNames, CloseStiffnessesKeepEverySeries) {
     }
     EXPECT_EQ(files, 6u);  // 0 (always added), 0.5, 0.5004; .sto and .csv
     EXPECT_EQ(kFracs, (std::set<std::string>{"0", "0.5", "0.5004"}));
+}
+
+// Why (issue 18, messages): an all-zero stride printed "0.0 % of no exo" while summary.csv said 1.
+TEST(SweepMessages, AStrideWithoutPlantarflexionMomentSaysSoAndAgreesWithSummary) {
+    test::TempDir tmp("exotendon-zero");
+    {
+        std::ofstream f(tmp / "zero.csv");
+        f << "time,ankle_angle,pf_moment\n";
+        for (int i = 0; i < 100; ++i)
+            f << 0.0114 * i << "," << 0.2 * std::sin(2 * M_PI * i / 100) << ",0\n";
+    }
+    const test::AppRun run = test::runApp("sweep --no-plots --periodic --stride " +
+                                          test::quote(tmp / "zero.csv") + " --out " +
+                                          test::quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("has no plantarflexion moment"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("% of no exo"), std::string::npos) << run.output;
+    const Table summary = readTable(tmp / "out/summary.csv");
+    for (double rel : summary.column("w_total_J_rel")) EXPECT_EQ(rel, 1.0);
 }
 
 }  // namespace

@@ -26,8 +26,11 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // --help and --version exit 0; every command-line error is bad input (2), as documented.
-        return app.exit(e) == 0 ? 0 : 2;
+        // --help and --version exit 0; every command-line error is bad input (2), as documented,
+        // on one "error:" line like every other error.
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::cerr << "error: " << e.what() << " (run with --help for the options)\n";
+        return 2;
     }
     app::setStage("reading the model and inputs");
     try {

@@ -1,7 +1,9 @@
 #include "exotendon/gait/Trial.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
@@ -28,11 +30,17 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
     const auto extreme = std::max_element(
         angle.begin(), angle.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
     if (std::abs(*extreme) > M_PI / 2) {
-        const std::string claim = table.inDegrees.has_value()
-                                      ? "the header says inDegrees=no"
-                                      : "a CSV angle column without the _deg suffix is in radians";
-        throw InputError(table.source, 0, label,
-                         "data row " + std::to_string(extreme - angle.begin() + 1) +
+        std::string ext = std::filesystem::path(table.source).extension().string();
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const bool storage = ext == ".sto" || ext == ".mot" || !table.header.empty();
+        const std::string claim =
+            table.inDegrees.has_value() ? "the header says inDegrees=no"
+            : storage ? "the Storage header has no inDegrees line, so the angle column (without a "
+                        "_deg suffix) is taken as radians"
+                      : "a CSV angle column without the _deg suffix is in radians";
+        const std::size_t row = static_cast<std::size_t>(extreme - angle.begin());
+        throw InputError(table.source, row < table.rowLines.size() ? table.rowLines[row] : 0, label,
+                         "data row " + std::to_string(row + 1) +
                              ": ankle angle of " + std::to_string(*extreme) + " rad (" +
                              std::to_string(*extreme * 180 / M_PI) + " deg) is not anatomical; " +
                              claim +

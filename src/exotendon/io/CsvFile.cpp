@@ -50,9 +50,38 @@ Table parseCsvText(const std::string& text, const std::string& path) {
                              ? "file is empty; expected a CSV label line (time first)"
                              : "no label line after the comment lines");
     }
+    // Excel's first line `sep=,` names the separator: accepted for commas, else named.
+    std::string first = unquote(detail::trim(lines[k]));
+    if (first.rfind("sep=", 0) == 0) {
+        const std::string sep = first.substr(4);
+        if (sep != ",")
+            throw InputError(path, k + 1, "",
+                             "Excel's '" + first + "' line says the values are separated by " +
+                                 (sep == ";" ? std::string("semicolons") :
+                                  sep == "\t" || sep.empty() ? std::string("tabs")
+                                                             : "'" + sep + "'") +
+                                 "; this reader needs commas (save as comma-separated CSV)");
+        for (++k; k < lines.size() && detail::trim(lines[k]).empty();) ++k;
+        if (k == lines.size())
+            throw InputError(path, 0, "", "no label line after the 'sep=,' line");
+    }
     const std::size_t labelLine = k + 1;
-    for (const std::string& label : splitCsvRow(detail::trim(lines[k])))
-        t.labels.push_back(unquote(label));
+    const std::string labelText = detail::trim(lines[k]);
+    for (const std::string& label : splitCsvRow(labelText)) t.labels.push_back(unquote(label));
+    if (t.labels.size() == 1) {
+        // one label: perhaps another separator
+        const char* found = labelText.find('\t') != std::string::npos  ? "tabs"
+                            : labelText.find(';') != std::string::npos ? "semicolons"
+                                                                       : nullptr;
+        if (found)
+            throw InputError(path, labelLine, "",
+                             std::string("the label line is separated by ") + found +
+                                 ", not commas; a .csv needs commas" +
+                                 (std::string(found) == "tabs"
+                                      ? " (save it as comma-separated, or as an OpenSim .sto)"
+                                      : " and decimal points (save it as comma-separated with "
+                                        "'.' as the decimal mark)"));
+    }
     detail::checkLabels(t, labelLine);
     detail::parseRows(t, lines, k + 1, labelLine, &splitCsvRow);
     return t;

@@ -329,7 +329,9 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
 }
 
 ModelParams loadModelFile(const std::string& path) {
-    const std::vector<std::string> lines = detail::readLines(path);
+    const std::string bytes = detail::readText(path);
+    detail::checkTextEncoding(bytes, path);
+    const std::vector<std::string> lines = detail::splitLines(bytes);
     std::string text;
     for (const std::string& line : lines) text += line + "\n";
     return parseModelJson(text, path);

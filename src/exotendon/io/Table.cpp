@@ -143,9 +143,32 @@ void checkTimeSteps(const Table& t) {
     }
 }
 
+namespace {
+Table parseTableByExtension(const std::string& text, const std::string& source);
+}  // namespace
+
 Table readTable(const std::string& path) { return parseTableText(detail::readText(path), path); }
 
-Table parseTableText(const std::string& text, const std::string& source) {
+Table parseTableText(const std::string& raw, const std::string& source) {
+    detail::checkTextEncoding(raw, source);
+    // CR-only line endings (old Mac): without one LF the whole file would be one line.
+    const bool crOnly = raw.find('\n') == std::string::npos && raw.find('\r') != std::string::npos;
+    std::string converted;
+    if (crOnly) {
+        converted = raw;
+        std::replace(converted.begin(), converted.end(), '\r', '\n');
+    }
+    const std::string& text = crOnly ? converted : raw;
+    Table t = parseTableByExtension(text, source);
+    if (crOnly)
+        t.warnings.push_back(source +
+                             ": the lines end in CR only (old Mac line endings); read as line "
+                             "breaks. Convert the file to LF or CRLF endings");
+    return t;
+}
+
+namespace {
+Table parseTableByExtension(const std::string& text, const std::string& source) {
     std::string ext = std::filesystem::path(source).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".sto" || ext == ".mot") return parseStorageText(text, source);
@@ -154,6 +177,7 @@ Table parseTableText(const std::string& text, const std::string& source) {
         if (detail::trim(line) == "endheader") return parseStorageText(text, source);
     return parseCsvText(text, source);
 }
+}  // namespace
 
 namespace detail {
 
@@ -215,6 +239,44 @@ std::string readText(const std::string& path) {
             throw InputError(path, 0, "", "grew beyond the input size limit while being read");
     }
     return text;
+}
+
+void checkTextEncoding(const std::string& text, const std::string& path) {
+    auto startsWith = [&](const char* bom, std::size_t n) {
+        return text.size() >= n && text.compare(0, n, bom, n) == 0;
+    };
+    const char* encoding = startsWith("\xFF\xFE\x00\x00", 4)   ? "UTF-32 LE"
+                           : startsWith("\x00\x00\xFE\xFF", 4) ? "UTF-32 BE"
+                           : startsWith("\xFF\xFE", 2)         ? "UTF-16 LE"
+                           : startsWith("\xFE\xFF", 2)         ? "UTF-16 BE"
+                                                               : nullptr;
+    if (encoding)
+        throw InputError(path, 0, "",
+                         std::string("the file is ") + encoding +
+                             " text (its byte-order mark says so); save it as UTF-8 or ASCII");
+    const std::size_t first = text.find('\0');
+    if (first == std::string::npos) return;
+    // Without a byte-order mark: where the NUL bytes sit tells UTF-16/32 from binary data.
+    const std::size_t n = std::min<std::size_t>(text.size(), 4096) & ~std::size_t(3);
+    std::size_t nul[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) nul[i % 4] += text[i] == '\0';
+    const std::size_t quarter = n / 4;
+    std::string what = "binary data, not text";
+    if (quarter > 0) {
+        const auto mostly = [&](std::size_t k) { return nul[k] * 10 >= quarter * 9; };
+        const auto rarely = [&](std::size_t k) { return nul[k] * 10 <= quarter; };
+        if (mostly(1) && mostly(2) && mostly(3) && rarely(0))
+            what = "UTF-32 LE text without a byte-order mark";
+        else if (mostly(0) && mostly(1) && mostly(2) && rarely(3))
+            what = "UTF-32 BE text without a byte-order mark";
+        else if (mostly(1) && mostly(3) && rarely(0) && rarely(2))
+            what = "UTF-16 LE text without a byte-order mark";
+        else if (mostly(0) && mostly(2) && rarely(1) && rarely(3))
+            what = "UTF-16 BE text without a byte-order mark";
+    }
+    throw InputError(path, 0, "",
+                     "holds NUL bytes (the first at byte " + std::to_string(first + 1) +
+                         "): it looks like " + what + "; save it as UTF-8 or ASCII text");
 }
 
 std::vector<std::string> splitLines(const std::string& text) {

@@ -75,7 +75,9 @@ void checkTimeSteps(const Table& table);
 /// @endcode
 Table readTable(const std::string& path);
 
-/// Parses `text` as readTable would parse a file named `source` (same choice of format).
+/// Parses `text` as readTable would parse a file named `source` (same choice of format). Refuses
+/// UTF-16/32 and binary text (detail::checkTextEncoding); CR-only line endings are read as line
+/// breaks, with a warning.
 Table parseTableText(const std::string& text, const std::string& source);
 
 /// Helpers shared by the readers and writers in io/ (not meant for other layers).
@@ -88,6 +90,10 @@ std::string trim(const std::string& s);
 /// folder, not a regular file (a device, FIFO or socket: checked before it is opened, so none is
 /// read forever or blocks), larger than kMaxInputBytes or unreadable.
 std::string readText(const std::string& path);
+
+/// Throws InputError if `text` is not 8-bit text: a UTF-16/UTF-32 byte-order mark (the encoding
+/// named), or NUL bytes (UTF-16/32 without a mark, or binary data, told apart by where they sit).
+void checkTextEncoding(const std::string& text, const std::string& path);
 
 /// The lines of `text` (split at LF; a last line without LF counts, an empty text has none), CR
 /// of CRLF endings and a leading UTF-8 byte-order mark removed.

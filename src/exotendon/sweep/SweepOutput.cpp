@@ -327,15 +327,25 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     }
     const SweetSpot& ss = r.sweetSpot;
     const double kSee = params.muscle.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
-    o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
-      << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
-      << formatValue("%.0f", ss.refinedKFraction * kSee * rr) << " N m/rad), total metabolic cost "
-      << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
-      << (ss.refined
-              ? " (parabolic refinement; grid minimum " + formatValue("%.3f", ss.kFraction) + ")"
-          : ss.atGridEdge ? " (at the grid edge)"
-                          : "")
-      << "\n";
+    // No cost without exo: nothing to reduce, and summary.csv's *_rel columns read 1 (0/0).
+    const auto noExo = std::find(r.kFractions.begin(), r.kFractions.end(), 0.0);
+    if (noExo != r.kFractions.end() &&
+        r.statistics[static_cast<std::size_t>(noExo - r.kFractions.begin())].mean.wTotal == 0) {
+        o << "sweet spot: none: the stride" << (r.strides.size() > 1 ? "s have" : " has")
+          << " no plantarflexion moment, so the total metabolic cost without exo is 0 J and "
+             "there is nothing to reduce (summary.csv gives 1 relative to no exo)\n";
+    } else {
+        o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
+          << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
+          << formatValue("%.0f", ss.refinedKFraction * kSee * rr)
+          << " N m/rad), total metabolic cost "
+          << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
+          << (ss.refined
+                  ? " (parabolic refinement; grid minimum " + formatValue("%.3f", ss.kFraction) + ")"
+              : ss.atGridEdge ? " (at the grid edge)"
+                              : "")
+          << "\n";
+    }
     bool any = false;
     for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
         const StrideSummary& m = r.statistics[j].mean;
