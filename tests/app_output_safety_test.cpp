@@ -1,12 +1,12 @@
 // Issue 18, "nothing lost": the real program never deletes what it did not write, names that
 // cannot collide keep every series, an interrupted run leaves the previous result and no
 // temporary folder, and concurrent runs on one --out never exit 2 nor leave a stray folder.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -111,8 +111,7 @@ TEST(AppOutputSafety, OutHoldingAnInputIsRefused) {
         const AppRun run = runApp(args);
         SCOPED_TRACE(args + "\n" + run.output);
         EXPECT_EQ(run.exitCode, 2);
-        EXPECT_NE(run.output.find("the output folder contains the input file"),
-                  std::string::npos);
+        EXPECT_NE(run.output.find("the output folder contains the input file"), std::string::npos);
         EXPECT_EQ(contents(data), before);
         EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"data"});
     }
@@ -217,7 +216,7 @@ TEST(AppOutputSafety, ConcurrentWritersNeverExitTwoNorLeaveAStrayFolder) {
     int replaced = 0;
     for (int race = 0; race < 20; ++race) {
         SCOPED_TRACE("race " + std::to_string(race));
-        const std::vector<std::string> args = {"sweep",       "--no-plots", "--stiffness",
+        const std::vector<std::string> args = {"sweep",      "--no-plots", "--stiffness",
                                                "0:0.05:0.5", "--out",      out.string()};
         const pid_t a = spawnApp(args, tmp / "a.txt");
         const pid_t b = spawnApp(args, tmp / "b.txt");
@@ -250,8 +249,8 @@ TEST(AppInputFiles, DevicesAndFifosAreRefusedAtOnce) {
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     for (const std::string& args :
          std::vector<std::string>{"sweep --stride /dev/zero", "sweep --model /dev/urandom",
-                                  "sweep --stride " + quote(fifo),
-          "forward --model " + quote(fifo), "calibrate --stride /dev/zero"}) {
+                                  "sweep --stride " + quote(fifo), "forward --model " + quote(fifo),
+                                  "calibrate --stride /dev/zero"}) {
         const auto start = std::chrono::steady_clock::now();
         // `timeout` turns a hang into exit 124 instead of a stuck test
         const std::string shell = "timeout 20 " + quote(EXOTENDON_APP) + " " + args + " --out " +

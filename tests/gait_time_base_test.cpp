@@ -75,7 +75,8 @@ TEST(GaitTimeBase, AJitteredFrameIsRefusedNamingTheLine) {
               std::string::npos)
         << m;
     // a uniform file, and one with a single longer gap, pass
-    EXPECT_NO_THROW(checkTimeSteps(parseTableText("time,a\n0,1\n0.01,1\n0.02,1\n0.5,1\n", "x.csv")));
+    EXPECT_NO_THROW(
+        checkTimeSteps(parseTableText("time,a\n0,1\n0.01,1\n0.02,1\n0.5,1\n", "x.csv")));
 }
 
 // Why: a 1e9-s time offset said "step is 0.001144 s, expected 0.001144 s".

@@ -79,8 +79,8 @@ TEST(IoAtomicDirectory, CommitReplacesAnOldResultWhole) {
     const fs::path base = freshDir();
     const fs::path target = base / "out";
     makeResult(target, {"summary.csv", "old_only.csv", "old_sub/x.sto"});
-    EXPECT_EQ(entries(target), (std::vector<std::string>{AtomicDirectory::kManifest,
-                                                         "old_only.csv", "old_sub", "summary.csv"}));
+    EXPECT_EQ(entries(target), (std::vector<std::string>{AtomicDirectory::kManifest, "old_only.csv",
+                                                         "old_sub", "summary.csv"}));
     {
         AtomicDirectory out(target.string() + "/");  // a trailing slash names the same folder
         EXPECT_EQ(out.target(), target);
@@ -168,8 +168,7 @@ TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
         AtomicDirectory out(target);
         FAIL() << "a result with a file of the user's was accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("'series/notes.txt'"), std::string::npos)
-            << e.what();
+        EXPECT_NE(std::string(e.what()).find("'series/notes.txt'"), std::string::npos) << e.what();
     }
     EXPECT_EQ(readText(target / "series" / "notes.txt"), "mine");
     EXPECT_EQ(entries(base), std::vector<std::string>{"out"});

@@ -40,9 +40,10 @@ TEST(IoTextMessages, Utf16And32AreNamed) {
     std::string utf32;
     for (char c : kCsv) utf32 += c, utf32 += std::string(3, '\0');
     EXPECT_NE(messageOf(utf32, "a.csv").find("UTF-32 LE text without"), std::string::npos);
-    EXPECT_NE(messageOf(std::string("time,a\n0,1\n\0\0\x01\x02", 15) + std::string(50, 'x'), "a.csv")
-                  .find("binary data"),
-              std::string::npos);
+    EXPECT_NE(
+        messageOf(std::string("time,a\n0,1\n\0\0\x01\x02", 15) + std::string(50, 'x'), "a.csv")
+            .find("binary data"),
+        std::string::npos);
 }
 
 // Why: CR-only line endings said "0 data rows".
@@ -85,8 +86,7 @@ TEST(IoTextMessages, AMotAngleColumnIsNotCalledCsv) {
     } catch (const InputError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("walk.mot:7, column ankle_angle_r"), std::string::npos) << what;
-        EXPECT_NE(what.find("the Storage header has no inDegrees line"), std::string::npos)
-            << what;
+        EXPECT_NE(what.find("the Storage header has no inDegrees line"), std::string::npos) << what;
         EXPECT_EQ(what.find("CSV"), std::string::npos) << what;
     }
 }

@@ -241,8 +241,12 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 
 /// Names in `dir` that are neither the sweep outputs nor figures/ and report.html.
 std::vector<std::string> leftovers(const fs::path& dir) {
-    const std::set<std::string> known = {"summary.csv", "strides.csv", "summary.json",
-                                         "series",      "figures",     "report.html",
+    const std::set<std::string> known = {"summary.csv",
+                                         "strides.csv",
+                                         "summary.json",
+                                         "series",
+                                         "figures",
+                                         "report.html",
                                          ".exotendon-manifest.json"};
     std::vector<std::string> extra;
     for (const auto& entry : fs::directory_iterator(dir))

@@ -54,8 +54,8 @@ TEST(SweepOutputNames, CloseStiffnessesKeepEverySeries) {
         kFracs.insert(*t.headerValue("k_frac"));
         // the name's value is the header's to its decimals
         const std::string name = e.path().stem().string();
-        EXPECT_NEAR(std::stod(name.substr(name.rfind('_') + 1)), std::stod(*t.headerValue("k_frac")),
-                    1e-4)
+        EXPECT_NEAR(std::stod(name.substr(name.rfind('_') + 1)),
+                    std::stod(*t.headerValue("k_frac")), 1e-4)
             << name;
     }
     EXPECT_EQ(files, 6u);  // 0 (always added), 0.5, 0.5004; .sto and .csv
@@ -71,9 +71,9 @@ TEST(SweepMessages, AStrideWithoutPlantarflexionMomentSaysSoAndAgreesWithSummary
         for (int i = 0; i < 100; ++i)
             f << 0.0114 * i << "," << 0.2 * std::sin(2 * M_PI * i / 100) << ",0\n";
     }
-    const test::AppRun run = test::runApp("sweep --no-plots --periodic --stride " +
-                                          test::quote(tmp / "zero.csv") + " --out " +
-                                          test::quote(tmp / "out"));
+    const test::AppRun run =
+        test::runApp("sweep --no-plots --periodic --stride " + test::quote(tmp / "zero.csv") +
+                     " --out " + test::quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("has no plantarflexion moment"), std::string::npos) << run.output;
     EXPECT_EQ(run.output.find("% of no exo"), std::string::npos) << run.output;

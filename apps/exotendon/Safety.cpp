@@ -43,8 +43,7 @@ std::string finiteNumber(const std::string& raw, double& value) {
     char* end = nullptr;
     errno = 0;
     value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size())
-        return "'" + raw + "' is not a number";
+    if (text.empty() || end != text.c_str() + text.size()) return "'" + raw + "' is not a number";
     if (std::isnan(value)) return "'" + raw + "' is not a number (NaN is refused)";
     if (errno == ERANGE && std::abs(value) > 1) return "'" + raw + "' is too large (overflow)";
     if (!std::isfinite(value)) return "'" + raw + "' is infinite; a finite number is needed";
@@ -83,8 +82,7 @@ CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {
                 return "'" + raw + "' is not a whole number (" + range + ")";
             errno = 0;
             const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-            if (errno == ERANGE || v < min || v > max)
-                return "'" + raw + "' is outside " + range;
+            if (errno == ERANGE || v < min || v > max) return "'" + raw + "' is outside " + range;
             return std::string();
         },
         range, "WHOLE");
@@ -92,7 +90,8 @@ CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {
 
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what) {
-    const MemoryBudget budget = in.maxMemory.empty() ? MemoryBudget() : MemoryBudget::parse(in.maxMemory);
+    const MemoryBudget budget =
+        in.maxMemory.empty() ? MemoryBudget() : MemoryBudget::parse(in.maxMemory);
     std::uint64_t samples = 0;
     for (const Stride& s : strides) samples += s.size();
     budget.check(MemoryBudget::seriesBytes(samples, conditions),

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
         std::cerr << "error: " << e.what() << "\n";
         return 1;
     } catch (const std::length_error&) {  // a vector asked for more than it can hold
-        std::cerr << "error: out of memory while " << app::stage() << " (a size beyond any limit)\n";
+        std::cerr << "error: out of memory while " << app::stage()
+                  << " (a size beyond any limit)\n";
         return 4;
     } catch (const std::bad_alloc&) {
         std::cerr << "error: out of memory while " << app::stage()

@@ -34,17 +34,15 @@ void checkStrideSize(const std::string& source, const std::string& what, double 
     if (duration > kMaxStrideDuration) {
         const double scaled = duration * 1e-3;
         const bool milliseconds = scaled >= kMinStrideDuration && scaled <= kMaxStrideDuration;
-        throw InputError(source, line, "",
-                         what + " lasts " + formatValue("%.4g", duration) +
-                             " s; a stride lasts at most " +
-                             formatValue("%.1f", kMaxStrideDuration) +
-                             " s (human strides 0.8-1.6 s). " +
-                             (milliseconds ? "Scaled by 1e-3 it would last " +
-                                                 formatValue("%.3f", scaled) +
-                                                 " s: the time looks like milliseconds; give "
-                                                 "it in seconds"
-                                           : std::string("Check the heel strikes and the time "
-                                                         "unit (seconds)")));
+        throw InputError(
+            source, line, "",
+            what + " lasts " + formatValue("%.4g", duration) + " s; a stride lasts at most " +
+                formatValue("%.1f", kMaxStrideDuration) + " s (human strides 0.8-1.6 s). " +
+                (milliseconds ? "Scaled by 1e-3 it would last " + formatValue("%.3f", scaled) +
+                                    " s: the time looks like milliseconds; give "
+                                    "it in seconds"
+                              : std::string("Check the heel strikes and the time "
+                                            "unit (seconds)")));
     }
     if (samples < kMinStrideSamples)
         throw InputError(source, line, "",

@@ -40,8 +40,8 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
                       : "a CSV angle column without the _deg suffix is in radians";
         const std::size_t row = static_cast<std::size_t>(extreme - angle.begin());
         throw InputError(table.source, row < table.rowLines.size() ? table.rowLines[row] : 0, label,
-                         "data row " + std::to_string(row + 1) +
-                             ": ankle angle of " + std::to_string(*extreme) + " rad (" +
+                         "data row " + std::to_string(row + 1) + ": ankle angle of " +
+                             std::to_string(*extreme) + " rad (" +
                              std::to_string(*extreme * 180 / M_PI) + " deg) is not anatomical; " +
                              claim +
                              ", but the values look like degrees. Fix the header "

@@ -19,11 +19,11 @@ namespace exotendon {
 struct Table;
 
 struct Trial {
-    std::vector<double> time;      ///< [s], strictly increasing
-    std::vector<double> angle;     ///< θ [rad], dorsiflexion positive
-    std::vector<double> pfMoment;  ///< m_PF [N·m], plantarflexion positive
-    std::string source;            ///< file names and columns used
-    std::string timeFile;          ///< the file whose time base the trial has (kinematics)
+    std::vector<double> time;        ///< [s], strictly increasing
+    std::vector<double> angle;       ///< θ [rad], dorsiflexion positive
+    std::vector<double> pfMoment;    ///< m_PF [N·m], plantarflexion positive
+    std::string source;              ///< file names and columns used
+    std::string timeFile;            ///< the file whose time base the trial has (kinematics)
     std::vector<std::size_t> lines;  ///< line of each sample in timeFile (1-based; may be empty)
     Warnings warnings;
 };

@@ -34,9 +34,7 @@ std::atomic<unsigned>& counter() {
     return n;
 }
 
-std::string uniqueTag() {
-    return std::to_string(::getpid()) + "-" + std::to_string(counter()++);
-}
+std::string uniqueTag() { return std::to_string(::getpid()) + "-" + std::to_string(counter()++); }
 
 /// `<target><tag><pid>-<n>` that does not exist yet
 fs::path freshSibling(const fs::path& target, const std::string& tag) {
@@ -206,8 +204,8 @@ Inspection inspect(const fs::path& target, const AtomicDirectory::Spec& spec) {
         const std::string why =
             present ? "'" + foreign + "' is not one of the files exotendon wrote there (" +
                           AtomicDirectory::kManifest + " does not list it)"
-                    : "it is not an exotendon result (no " + std::string(AtomicDirectory::kManifest) +
-                          ") and holds '" + foreign + "'";
+                    : "it is not an exotendon result (no " +
+                          std::string(AtomicDirectory::kManifest) + ") and holds '" + foreign + "'";
         throw InputError(target.string(), 0, "",
                          "refusing to replace this folder: " + why +
                              ". Nothing was changed; give a new or empty output folder, or move "
@@ -409,15 +407,14 @@ void AtomicDirectory::commitSwap() {
             err = errno;
         }
         if (err == EEXIST || err == ENOTEMPTY) concurrent(target_);
-        throw InputError(target_.string(), 0, "",
-                         "cannot move the new result " + temp_.string() +
-                             " into place: " + std::strerror(err));
+        throw InputError(
+            target_.string(), 0, "",
+            "cannot move the new result " + temp_.string() + " into place: " + std::strerror(err));
     }
     if (!existsNow || now.st_dev != device_ || now.st_ino != inode_) concurrent(target_);
     if (renameat2Compat(temp_, target_, kExchange) == 0) {
         struct stat back {};
-        if (::lstat(temp_.c_str(), &back) != 0 || back.st_dev != device_ ||
-            back.st_ino != inode_) {
+        if (::lstat(temp_.c_str(), &back) != 0 || back.st_dev != device_ || back.st_ino != inode_) {
             // Another run swapped its result in between the check and the swap: give it back.
             if (renameat2Compat(temp_, target_, kExchange) == 0) concurrent(target_);
         }
@@ -432,9 +429,9 @@ void AtomicDirectory::commitSwap() {
         return;
     }
     if (err != EINVAL && err != ENOSYS)
-        throw InputError(target_.string(), 0, "",
-                         "cannot move the new result " + temp_.string() +
-                             " into place: " + std::strerror(err));
+        throw InputError(
+            target_.string(), 0, "",
+            "cannot move the new result " + temp_.string() + " into place: " + std::strerror(err));
     // No RENAME_EXCHANGE on this file system: move the old folder aside first.
     const fs::path old = freshSibling(target_, ".old-");
     SignalCleanup::add(old);
@@ -442,9 +439,9 @@ void AtomicDirectory::commitSwap() {
         err = errno;
         SignalCleanup::remove(old);
         if (err == ENOENT) concurrent(target_);
-        throw InputError(target_.string(), 0, "",
-                         "cannot move the old folder aside to " + old.string() + ": " +
-                             std::strerror(err));
+        throw InputError(
+            target_.string(), 0, "",
+            "cannot move the old folder aside to " + old.string() + ": " + std::strerror(err));
     }
     if (::rename(temp_.c_str(), target_.c_str()) != 0) {
         err = errno;
@@ -457,8 +454,8 @@ void AtomicDirectory::commitSwap() {
         const bool restored = ::rename(old.c_str(), target_.c_str()) == 0;
         SignalCleanup::remove(old);
         throw InputError(target_.string(), 0, "",
-                         "cannot move the new result " + temp_.string() + " into place: " +
-                             std::strerror(err) +
+                         "cannot move the new result " + temp_.string() +
+                             " into place: " + std::strerror(err) +
                              (restored ? "" : "; the old folder is at " + old.string()));
     }
     committed_ = true;

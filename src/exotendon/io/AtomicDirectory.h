@@ -85,8 +85,8 @@ class AtomicDirectory {
     std::filesystem::path target_;
     std::filesystem::path temp_;
     Spec spec_;
-    bool existed_ = false;       ///< the target existed when checked
-    dev_t device_ = 0;           ///< its identity then
+    bool existed_ = false;  ///< the target existed when checked
+    dev_t device_ = 0;      ///< its identity then
     ino_t inode_ = 0;
     std::string oldManifest_;    ///< its manifest's text then (in-place mode)
     std::string oldManifestId_;  ///< and the manifest file's identity

@@ -57,9 +57,9 @@ Table parseCsvText(const std::string& text, const std::string& path) {
         if (sep != ",")
             throw InputError(path, k + 1, "",
                              "Excel's '" + first + "' line says the values are separated by " +
-                                 (sep == ";" ? std::string("semicolons") :
-                                  sep == "\t" || sep.empty() ? std::string("tabs")
-                                                             : "'" + sep + "'") +
+                                 (sep == ";"                   ? std::string("semicolons")
+                                  : sep == "\t" || sep.empty() ? std::string("tabs")
+                                                               : "'" + sep + "'") +
                                  "; this reader needs commas (save as comma-separated CSV)");
         for (++k; k < lines.size() && detail::trim(lines[k]).empty();) ++k;
         if (k == lines.size())

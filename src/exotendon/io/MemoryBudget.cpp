@@ -63,12 +63,16 @@ MemoryBudget MemoryBudget::parse(const std::string& raw, const std::string& opti
         throw InputError(option + ": '" + text + "' is not a size; expected " + expected);
     if (unit == "B" || unit == "IB") unit.clear();
     if (unit.size() >= 2 && unit.back() == 'B') unit.pop_back();  // GB, GIB
-    if (unit.size() == 2 && unit.back() == 'I') unit.pop_back();   // GI
+    if (unit.size() == 2 && unit.back() == 'I') unit.pop_back();  // GI
     double factor = 1;
-    if (unit == "K") factor = 1024.0;
-    else if (unit == "M") factor = 1024.0 * 1024;
-    else if (unit == "G") factor = 1024.0 * 1024 * 1024;
-    else if (unit == "T") factor = 1024.0 * 1024 * 1024 * 1024;
+    if (unit == "K")
+        factor = 1024.0;
+    else if (unit == "M")
+        factor = 1024.0 * 1024;
+    else if (unit == "G")
+        factor = 1024.0 * 1024 * 1024;
+    else if (unit == "T")
+        factor = 1024.0 * 1024 * 1024 * 1024;
     else if (!unit.empty())
         throw InputError(option + ": unknown unit '" + std::string(end) + "' in '" + text +
                          "'; expected " + expected);

@@ -127,13 +127,14 @@ Table parseStorageText(const std::string& text, const std::string& path) {
     }
     const std::size_t labelLine = k + 1;
     t.labels = splitStorageRow(detail::trim(lines[k]));
-    if (t.labels.size() == 1 && (t.labels[0].find(',') != std::string::npos ||
-                                 t.labels[0].find(';') != std::string::npos))
-        throw InputError(path, labelLine, "",
-                         std::string("the label line is separated by ") +
-                             (t.labels[0].find(',') != std::string::npos ? "commas" : "semicolons") +
-                             "; an OpenSim Storage file (.sto/.mot) separates columns by tabs "
-                             "(or spaces). Save it with tabs, or name it .csv");
+    if (t.labels.size() == 1 &&
+        (t.labels[0].find(',') != std::string::npos || t.labels[0].find(';') != std::string::npos))
+        throw InputError(
+            path, labelLine, "",
+            std::string("the label line is separated by ") +
+                (t.labels[0].find(',') != std::string::npos ? "commas" : "semicolons") +
+                "; an OpenSim Storage file (.sto/.mot) separates columns by tabs "
+                "(or spaces). Save it with tabs, or name it .csv");
     detail::checkLabels(t, labelLine);
     detail::parseRows(t, lines, k + 1, labelLine, &splitStorageRow);
     checkHint(t, "nRows", nRows, t.rowCount(), "data rows");

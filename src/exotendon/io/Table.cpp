@@ -134,10 +134,9 @@ void checkTimeSteps(const Table& t) {
         throw InputError(t.source, line(i + 1), t.labels.front(),
                          "time " + detail::formatNumber(time[i + 1]) + " is only " +
                              formatValue("%.3g", steps[i]) + " s after " +
-                             detail::formatNumber(time[i]) + " on line " +
-                             std::to_string(line(i)) + ", less than " +
-                             detail::formatNumber(kMinStepFraction) + " of the median step (" +
-                             formatValue("%.6g", median) +
+                             detail::formatNumber(time[i]) + " on line " + std::to_string(line(i)) +
+                             ", less than " + detail::formatNumber(kMinStepFraction) +
+                             " of the median step (" + formatValue("%.6g", median) +
                              " s): a duplicated or jittered frame? Remove the row (or resample "
                              "output of a variable-step integrator to a uniform grid)");
     }

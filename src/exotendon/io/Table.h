@@ -28,7 +28,7 @@ struct Table {
     /// CSV: `#` lines before the label line (text after `#`, trimmed). Storage: header lines
     /// that are neither the name nor `key=value` (free text).
     std::vector<std::string> comments;
-    Warnings warnings;  ///< non-fatal problems found while reading
+    Warnings warnings;                  ///< non-fatal problems found while reading
     std::vector<std::size_t> rowLines;  ///< 1-based file line of each data row
 
     /// number of data rows

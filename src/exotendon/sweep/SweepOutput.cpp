@@ -338,10 +338,10 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
         o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
           << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
           << formatValue("%.0f", ss.refinedKFraction * kSee * rr)
-          << " N m/rad), total metabolic cost "
-          << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
-          << (ss.refined
-                  ? " (parabolic refinement; grid minimum " + formatValue("%.3f", ss.kFraction) + ")"
+          << " N m/rad), total metabolic cost " << formatValue("%.1f", 100 * ss.refinedCostRelative)
+          << " % of no exo"
+          << (ss.refined ? " (parabolic refinement; grid minimum " +
+                               formatValue("%.3f", ss.kFraction) + ")"
               : ss.atGridEdge ? " (at the grid edge)"
                               : "")
           << "\n";
