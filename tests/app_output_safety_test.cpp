@@ -293,5 +293,32 @@ TEST(AppMemoryBudget, TheFineGridIsRefusedQuicklyWithTheEstimate) {
     EXPECT_EQ(small.exitCode, 0) << small.output;
 }
 
+// Why: std::bad_alloc surfaced as exit 1 with no file named. Now exit 4 naming the stage.
+TEST(AppMemoryBudget, RunningOutOfMemoryExitsFourNamingTheStage) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit allows";
+#endif
+    TempDir tmp("exotendon-safety-oom");
+    // 400 MB of address space: the program starts, the 2001-stiffness sweep does not fit
+    const std::string shell = "sh -c " +
+                              quote("ulimit -v 400000; exec " + quote(EXOTENDON_APP) +
+                                    " sweep --no-plots --stiffness 0:0.0005:1 --max-memory 100G "
+                                    "--out " +
+                                    quote(tmp / "out")) +
+                              " 2>&1";
+    FILE* pipe = popen(shell.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+        output.append(buffer, n);
+    const int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 4) << output;
+    EXPECT_NE(output.find("error: out of memory while computing (sweep) from"), std::string::npos)
+        << output;
+    EXPECT_NE(output.find("default_stride.csv"), std::string::npos) << output;
+    EXPECT_TRUE(entries(tmp.path()).empty()) << output;
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -53,12 +53,15 @@
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
 
-// io/: Storage and CSV files, model files, options, output folders, installed resources
+// io/: Storage and CSV files, model files, options, output folders, memory budget, signal
+// cleanup, installed resources
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
+#include "exotendon/io/SignalCleanup.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
 

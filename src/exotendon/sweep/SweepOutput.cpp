@@ -347,12 +347,15 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
           << "\n";
     }
     bool any = false;
+    const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
     for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
         const StrideSummary& m = r.statistics[j].mean;
         if (m.nInfeasible > 0 || m.nPassiveExcess > 0) {
             if (!any) o << "deviations from moment invariance:\n";
             any = true;
-            o << "  k = " << formatValue("%.3f", r.kFractions[j]) << ": ";
+            // as many decimals as the grid needs (the series names' value)
+            const std::string& label = kLabels.at(j);
+            o << "  k = " << label.substr(label.find('_') + 1) << ": ";
             if (m.nInfeasible > 0)
                 o << "infeasible " << formatValue("%.0f", m.nInfeasible) << " samples ("
                   << formatValue("%.3f", m.infeasibleDuration) << " s, max deficit "
