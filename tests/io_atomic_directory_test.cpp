@@ -175,6 +175,38 @@ TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
     fs::remove_all(base);
 }
 
+// A result written before manifests existed (results/default of an earlier version) is still
+// replaced, as long as it holds only the names exotendon writes.
+TEST(IoAtomicDirectory, ALegacyResultWithoutManifestIsReplaced) {
+    const fs::path base = freshDir();
+    const fs::path target = base / "default";
+    fs::create_directories(target / "series");
+    fs::create_directories(target / "figures");
+    writeText(target / "summary.json", "{\"program\": \"exotendon sweep\"}");
+    writeText(target / "summary.csv", "old");
+    writeText(target / "series" / "stride1_k0.000.csv", "old");
+    writeText(target / "figures" / "a.png", "old");
+    EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
+    writeText(target / "notes.txt", "mine");
+    EXPECT_THROW(AtomicDirectory::check(target, {}), InputError);
+    fs::remove(target / "notes.txt");
+    // in place too (the known names removed, nothing else)
+    AtomicDirectory::Spec spec;
+    spec.inPlace = true;
+    {
+        AtomicDirectory out(target, spec);
+        writeText(out.file("summary.csv"), "new");
+        out.commit();
+    }
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+    // another program's summary.json is not ours
+    fs::create_directories(base / "other");
+    writeText(base / "other" / "summary.json", "{\"program\": \"somebody else\"}");
+    EXPECT_THROW(AtomicDirectory::check(base / "other", {}), InputError);
+    fs::remove_all(base);
+}
+
 // Why (issue 18): with --out set to an input's folder the input itself was gone.
 TEST(IoAtomicDirectory, RefusesAFolderThatContainsAnInput) {
     const fs::path base = freshDir();

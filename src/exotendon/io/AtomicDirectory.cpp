@@ -81,6 +81,35 @@ Owned parseManifest(const std::string& text, bool present) {
     return o;
 }
 
+/// A result written before manifests existed: summary.json or calibration.json says exotendon
+/// wrote it; then its known output names are owned (and nothing else).
+Owned legacyResult(const fs::path& dir) {
+    Owned o;
+    bool ours = false;
+    for (const char* name : {"summary.json", "calibration.json"}) {
+        const nlohmann::json j = nlohmann::json::parse(readFileOrEmpty(dir / name), nullptr, false);
+        ours = ours || (j.is_object() && j.contains("program") && j["program"].is_string() &&
+                        j["program"].get<std::string>().rfind("exotendon ", 0) == 0);
+    }
+    if (!ours) return o;
+    o.manifest = false;
+    for (const char* name : {"summary.csv", "strides.csv", "summary.json", "events.csv",
+                             "model.json", "calibration.json", "activation_pattern.csv", "fit.csv"})
+        o.files.insert(name);
+    o.later = {"figures", "report.html"};
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(dir / "series", ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const std::string ext = it->path().extension().string();
+        if (name.rfind("stride", 0) == 0 && (ext == ".sto" || ext == ".csv") &&
+            it->is_regular_file())
+            o.files.insert("series/" + name);
+    }
+    if (fs::is_directory(dir / "series", ec)) o.folders.insert("series");
+    return o;
+}
+
 bool startsWith(const std::string& s, const std::string& prefix) {
     return s.compare(0, prefix.size(), prefix) == 0;
 }
@@ -199,7 +228,8 @@ Inspection inspect(const fs::path& target, const AtomicDirectory::Spec& spec) {
     const bool present = fs::is_regular_file(manifest, ec);
     in.manifestText = present ? readFileOrEmpty(manifest) : "";
     in.manifestId = fileId(manifest);
-    const std::string foreign = firstForeign(target, parseManifest(in.manifestText, present));
+    const std::string foreign =
+        firstForeign(target, present ? parseManifest(in.manifestText, true) : legacyResult(target));
     if (!foreign.empty()) {
         const std::string why =
             present ? "'" + foreign + "' is not one of the files exotendon wrote there (" +
@@ -478,13 +508,8 @@ void AtomicDirectory::commitInPlace() {
     const bool present = fs::is_regular_file(manifest, ec);
     const std::string nowText = present ? readFileOrEmpty(manifest) : "";
     if (nowText != oldManifest_ || fileId(manifest) != oldManifestId_) concurrent(target_);
-    if (existed_ && !present && !fs::is_empty(target_, ec)) {
-        // files appeared meanwhile (only our staging folder may be there)
-        for (const auto& e : fs::directory_iterator(target_, ec))
-            if (e.path() != temp_) concurrent(target_);
-    }
-    // 1. the old result's files
-    const Owned old = parseManifest(oldManifest_, present);
+    // 1. the old result's files (a result from before manifests: its known names)
+    const Owned old = present ? parseManifest(oldManifest_, true) : legacyResult(target_);
     for (const std::string& f : old.files) fs::remove(target_ / f, ec);
     for (const std::string& l : old.later) fs::remove_all(target_ / l, ec);
     std::vector<std::string> folders(old.folders.begin(), old.folders.end());
