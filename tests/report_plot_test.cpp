@@ -241,8 +241,13 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 
 /// Names in `dir` that are neither the sweep outputs nor figures/ and report.html.
 std::vector<std::string> leftovers(const fs::path& dir) {
-    const std::set<std::string> known = {"summary.csv", "strides.csv", "summary.json",
-                                         "series",      "figures",     "report.html"};
+    const std::set<std::string> known = {"summary.csv",
+                                         "strides.csv",
+                                         "summary.json",
+                                         "series",
+                                         "figures",
+                                         "report.html",
+                                         ".exotendon-manifest.json"};
     std::vector<std::string> extra;
     for (const auto& entry : fs::directory_iterator(dir))
         if (!known.count(entry.path().filename().string()))
@@ -401,7 +406,7 @@ TEST(ReportPlot, FailedRunKeepsThePreviousFigures) {
     ASSERT_EQ(before.size(), 2 * kStems.size());
 
     // a series file goes missing: the script fails before anything is replaced
-    ASSERT_TRUE(fs::remove(out / "series" / "stride1_k0.500.csv"));
+    ASSERT_TRUE(fs::remove(out / "series" / "stride1_k05_0.500.csv"));
     const PlotOutcome outcome = makePlots(out.string(), plotScript());
     EXPECT_FALSE(outcome.ok);
     EXPECT_EQ(outcome.exitCode, 2);

@@ -69,6 +69,9 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;
     const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
+    std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
+    inputFiles.push_back(fo.activationFile);
+    const std::string out = checkOutputFolder(fo.out, "forward", inputFiles);
     ActivationSource source;
     std::string activationText;
     if (!fo.activationFile.empty()) {
@@ -89,9 +92,11 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
             "inverse replay at k = " + formatValue("%g", source.inverseKFraction) + " K_SEE";
     }
     const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
-    std::cout << "forward (" << fo.mode << ", engine " << fo.engine << "): " << loaded.strides.size() << " stride(s) x "
-              << fo.strides << " in a row, " << grid.size()
-              << " stiffnesses, activation: " << activationText << "\n";
+    checkSeriesMemory(fo.in, loaded.strides, grid.size() * static_cast<std::size_t>(fo.strides),
+                      "the forward simulation");
+    std::cout << "forward (" << fo.mode << ", engine " << fo.engine
+              << "): " << loaded.strides.size() << " stride(s) x " << fo.strides << " in a row, "
+              << grid.size() << " stiffnesses, activation: " << activationText << "\n";
     const auto start = std::chrono::steady_clock::now();
     auto progress = [&](std::size_t done, std::size_t total, const std::string& line) {
         const double elapsed =
@@ -116,7 +121,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     inputs.common.resample = fo.in.resample;
     inputs.activation = activationText;
     inputs.options = options;
-    const Warnings writeWarnings = writeForward(fo.out, result, params, inputs);
+    setStage("writing " + out);
+    const Warnings writeWarnings = writeForward(out, result, params, inputs);
     printWarnings(result.warnings);
     printWarnings(writeWarnings);
     std::cout << describeForward(result, params) << "results: " << fo.out
@@ -155,24 +161,24 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
         ->excludes(fromK);
     cli->add_option("--strides", fo->strides, "strides in a row (periodic input)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(wholeNumber(1, 1000000));
     cli->add_option("--rtol", fo->rtol, "CVODE relative tolerance")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--atol", fo->atol, "CVODE absolute tolerance (normalised states)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--tau-act", fo->tauAct, "activation time constant [s]")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--tau-deact", fo->tauDeact, "deactivation time constant [s]")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--prominence", fo->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     addPassiveExcessOption(*cli, fo->passiveExcess);
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();

@@ -6,6 +6,7 @@
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/model/AnkleModel.h"
@@ -32,11 +33,14 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const std::string modelPath = so.in.modelPath(context, so.calibrate);
     ModelParams params = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    // Before any work (a calibration takes seconds): may `--out` be written?
+    const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
     SweepInputs inputs;
     if (so.calibrate) {
-        std::cout << "calibrating " << params.name << " on " << loaded.strides.size()
-                  << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
-                  << std::flush;
+        std::cout
+            << "calibrating " << params.name << " on " << loaded.strides.size()
+            << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
+            << std::flush;
         const CalibrationOptions co;
         const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
         printWarnings(fit.warnings);
@@ -56,20 +60,21 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const AnkleModel model(params);
     SweepOptions options;
     options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
-    options.clutch.prominenceThreshold = so.prominenceDeg * M_PI / 180;
+    options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     options.clutch.engage = parseClutchEvent(so.engage, "--engage");
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
     options.speed = so.speed;
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
-    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over "
-              << normalizeStiffnessGrid(options.stiffnessFractions).size() << " stiffnesses\n";
+    const std::size_t stiffnesses = normalizeStiffnessGrid(options.stiffnessFractions).size();
+    checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep");
+    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
+              << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     inputs.description = loaded.description;
     inputs.files = loaded.files;
     inputs.heelStrikes = loaded.heelStrikes;
-    inputs.modelFile =
-        so.calibrate ? so.out + "/model.json (fitted from " + modelPath + ")" : modelPath;
+    inputs.modelFile = modelPath;  // with --calibrate: the start; the fitted one is model.json
     inputs.command = context.command;
     inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;
@@ -79,12 +84,13 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     inputs.resample = so.in.resample;
     std::cout << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3
               << " files\n";
-    const Warnings writeWarnings = writeSweep(so.out, result, params, inputs);
+    setStage("writing " + out);
+    const Warnings writeWarnings = writeSweep(out, result, params, inputs);
     printWarnings(result.warnings);
     printWarnings(writeWarnings);
     std::cout << describeSweep(result, params) << "results: " << so.out
               << "/ (summary.csv, strides.csv, summary.json, series/)\n";
-    if (!so.noPlots) reportPlots(so.out, context);
+    if (!so.noPlots) reportPlots(out, context);
     return 0;
 }
 }  // namespace
@@ -100,19 +106,20 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         ->capture_default_str();
     cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
     cli->add_option("--engage", so->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
         ->capture_default_str();
     cli->add_option("--disengage", so->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
         ->capture_default_str();
     cli->add_option("--speed", so->speed, "walking speed [m/s], for cost per distance")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, so->passiveExcess);
-    cli->add_flag("--calibrate", so->calibrate,
-                  "fit the model to the input strides first (docs/model.md §9), write it as model.json "
-                  "beside the results and sweep with it");
+    cli->add_flag(
+        "--calibrate", so->calibrate,
+        "fit the model to the input strides first (docs/model.md §9), write it as model.json "
+        "beside the results and sweep with it");
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
 }

@@ -4,9 +4,12 @@
 #include <iostream>
 
 #include "Commands.h"
+#include "exotendon/io/SignalCleanup.h"
 
 int main(int argc, char** argv) {
     using namespace exotendon;
+    // SIGINT, SIGTERM, SIGHUP: remove the unfinished output folder, exit 128 + the signal.
+    SignalCleanup::install();
     CLI::App app{
         "exotendon: ankle plantarflexors with an elastic ankle exoskeleton (Sawicki & Khan 2016 "
         "model)"};
@@ -23,9 +26,13 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // --help and --version exit 0; every command-line error is bad input (2), as documented.
-        return app.exit(e) == 0 ? 0 : 2;
+        // --help and --version exit 0; every command-line error is bad input (2), as documented,
+        // on one "error:" line like every other error.
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::cerr << "error: " << e.what() << " (run with --help for the options)\n";
+        return 2;
     }
+    app::setStage("reading the model and inputs");
     try {
         for (const app::Command& c : commands)
             if (c.cli->parsed()) return c.run();
@@ -36,7 +43,20 @@ int main(int argc, char** argv) {
         std::cerr << "error: " << e.what() << "\n";
         return 3;
     } catch (const NumericalError& e) {
-        std::cerr << "error: numerical failure: " << e.what() << "\n";
+        // what failed and where (time, state) come from the thrower; from which input, here
+        std::cerr << "error: numerical failure: " << e.what() << " (while " << app::stage()
+                  << ")\n";
+        return 4;
+    } catch (const ConcurrentWriteError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::length_error&) {  // a vector asked for more than it can hold
+        std::cerr << "error: out of memory while " << app::stage()
+                  << " (a size beyond any limit)\n";
+        return 4;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "error: out of memory while " << app::stage()
+                  << " (see --max-memory and the README's memory budget)\n";
         return 4;
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -179,7 +179,9 @@ std::string calibrationJson(const CalibrationResult& r, const CalibrationOptions
 
 Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                           const CalibrationOptions& o, const CalibrationInputs& in) {
-    AtomicDirectory dir(outDir);
+    std::vector<std::string> files = in.files;
+    files.push_back(in.modelFile);
+    AtomicDirectory dir(outDir, {"calibrate", in.command, files, {"figures"}});
     saveModelFile(dir.file("model.json"), r.fitted);
 
     // activation_pattern.csv: first stride

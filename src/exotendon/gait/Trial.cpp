@@ -1,7 +1,9 @@
 #include "exotendon/gait/Trial.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
@@ -28,12 +30,18 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
     const auto extreme = std::max_element(
         angle.begin(), angle.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
     if (std::abs(*extreme) > M_PI / 2) {
-        const std::string claim = table.inDegrees.has_value()
-                                      ? "the header says inDegrees=no"
-                                      : "a CSV angle column without the _deg suffix is in radians";
-        throw InputError(table.source, 0, label,
-                         "data row " + std::to_string(extreme - angle.begin() + 1) +
-                             ": ankle angle of " + std::to_string(*extreme) + " rad (" +
+        std::string ext = std::filesystem::path(table.source).extension().string();
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const bool storage = ext == ".sto" || ext == ".mot" || !table.header.empty();
+        const std::string claim =
+            table.inDegrees.has_value() ? "the header says inDegrees=no"
+            : storage ? "the Storage header has no inDegrees line, so the angle column (without a "
+                        "_deg suffix) is taken as radians"
+                      : "a CSV angle column without the _deg suffix is in radians";
+        const std::size_t row = static_cast<std::size_t>(extreme - angle.begin());
+        throw InputError(table.source, row < table.rowLines.size() ? table.rowLines[row] : 0, label,
+                         "data row " + std::to_string(row + 1) + ": ankle angle of " +
+                             std::to_string(*extreme) + " rad (" +
                              std::to_string(*extreme * 180 / M_PI) + " deg) is not anatomical; " +
                              claim +
                              ", but the values look like degrees. Fix the header "
@@ -54,6 +62,8 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
 
     const Table kin = readTable(kinematicsPath);
     const Table id = readTable(momentsPath);
+    checkTimeSteps(kin);
+    checkTimeSteps(id);
     Trial trial;
     for (const Table* t : {&kin, &id})
         trial.warnings.insert(trial.warnings.end(), t->warnings.begin(), t->warnings.end());
@@ -86,12 +96,14 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
     for (std::size_t i = 0; i < tk.size(); ++i) {
         if (tk[i] < start || tk[i] > end) continue;
         trial.time.push_back(tk[i]);
+        if (i < kin.rowLines.size()) trial.lines.push_back(kin.rowLines[i]);
         trial.angle.push_back(angle[i]);
         trial.pfMoment.push_back(-(sameBase ? moment[i] : (*momentSpline)(tk[i])));
     }
     if (trial.time.size() < 4)
         throw InputError(kinematicsPath, 0, "time",
                          "fewer than 4 samples where kinematics and moments overlap");
+    trial.timeFile = kinematicsPath;
     trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
                    momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";
     return trial;

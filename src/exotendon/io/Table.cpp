@@ -1,6 +1,9 @@
 #include "exotendon/io/Table.h"
 
+#include <fcntl.h>
 #include <locale.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -9,6 +12,7 @@
 #include <charconv>
 #include <clocale>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +21,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "exotendon/core/Format.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/StorageFile.h"
 
@@ -115,9 +120,54 @@ std::optional<std::string> Table::headerValue(const std::string& key) const {
     return value;
 }
 
+void checkTimeSteps(const Table& t) {
+    const std::vector<double>& time = t.time();
+    if (time.size() < 3) return;
+    std::vector<double> steps(time.size() - 1);
+    for (std::size_t i = 1; i < time.size(); ++i) steps[i - 1] = time[i] - time[i - 1];
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    auto line = [&](std::size_t i) { return i < t.rowLines.size() ? t.rowLines[i] : i + 1; };
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (steps[i] >= kMinStepFraction * median) continue;
+        throw InputError(t.source, line(i + 1), t.labels.front(),
+                         "time " + detail::formatNumber(time[i + 1]) + " is only " +
+                             formatValue("%.3g", steps[i]) + " s after " +
+                             detail::formatNumber(time[i]) + " on line " + std::to_string(line(i)) +
+                             ", less than " + detail::formatNumber(kMinStepFraction) +
+                             " of the median step (" + formatValue("%.6g", median) +
+                             " s): a duplicated or jittered frame? Remove the row (or resample "
+                             "output of a variable-step integrator to a uniform grid)");
+    }
+}
+
+namespace {
+Table parseTableByExtension(const std::string& text, const std::string& source);
+}  // namespace
+
 Table readTable(const std::string& path) { return parseTableText(detail::readText(path), path); }
 
-Table parseTableText(const std::string& text, const std::string& source) {
+Table parseTableText(const std::string& raw, const std::string& source) {
+    detail::checkTextEncoding(raw, source);
+    // CR-only line endings (old Mac): without one LF the whole file would be one line.
+    const bool crOnly = raw.find('\n') == std::string::npos && raw.find('\r') != std::string::npos;
+    std::string converted;
+    if (crOnly) {
+        converted = raw;
+        std::replace(converted.begin(), converted.end(), '\r', '\n');
+    }
+    const std::string& text = crOnly ? converted : raw;
+    Table t = parseTableByExtension(text, source);
+    if (crOnly)
+        t.warnings.push_back(source +
+                             ": the lines end in CR only (old Mac line endings); read as line "
+                             "breaks. Convert the file to LF or CRLF endings");
+    return t;
+}
+
+namespace {
+Table parseTableByExtension(const std::string& text, const std::string& source) {
     std::string ext = std::filesystem::path(source).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".sto" || ext == ".mot") return parseStorageText(text, source);
@@ -126,6 +176,7 @@ Table parseTableText(const std::string& text, const std::string& source) {
         if (detail::trim(line) == "endheader") return parseStorageText(text, source);
     return parseCsvText(text, source);
 }
+}  // namespace
 
 namespace detail {
 
@@ -137,17 +188,94 @@ std::string trim(const std::string& s) {
 }
 
 std::string readText(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, 0, "", "is a folder, expected a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // stat before open: a FIFO would block the open, a device would be read forever.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
         throw InputError(path, 0, "",
                          std::string("cannot open file for reading: ") + std::strerror(errno));
+    auto checkKind = [&](const struct stat& s) {
+        if (S_ISDIR(s.st_mode)) throw InputError(path, 0, "", "is a folder, expected a file");
+        if (!S_ISREG(s.st_mode)) {
+            const char* kind = S_ISCHR(s.st_mode)    ? "a character device"
+                               : S_ISBLK(s.st_mode)  ? "a block device"
+                               : S_ISFIFO(s.st_mode) ? "a FIFO (named pipe)"
+                               : S_ISSOCK(s.st_mode) ? "a socket"
+                                                     : "not a file";
+            throw InputError(path, 0, "",
+                             std::string("is ") + kind +
+                                 ", not a regular file; inputs are read from regular files only");
+        }
+        if (static_cast<std::uint64_t>(s.st_size) > kMaxInputBytes)
+            throw InputError(path, 0, "",
+                             "is " + formatValue("%.1f", static_cast<double>(s.st_size) / 1e9) +
+                                 " GB; input files above " +
+                                 formatValue("%.1f", static_cast<double>(kMaxInputBytes) / 1e9) +
+                                 " GB are refused (split or downsample the trial)");
+    };
+    checkKind(st);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        throw InputError(path, 0, "",
+                         std::string("cannot open file for reading: ") + std::strerror(errno));
+    struct Close {
+        int fd;
+        ~Close() { ::close(fd); }
+    } close{fd};
+    if (::fstat(fd, &st) != 0) throw InputError(path, 0, "", "cannot examine the file");
+    checkKind(st);  // the file might have been swapped between stat and open
+    std::string text;
+    text.reserve(static_cast<std::size_t>(st.st_size));
+    char buffer[65536];
+    while (true) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw InputError(path, 0, "", std::string("read error: ") + std::strerror(errno));
+        }
+        text.append(buffer, static_cast<std::size_t>(n));
+        if (text.size() > kMaxInputBytes)
+            throw InputError(path, 0, "", "grew beyond the input size limit while being read");
     }
-    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) throw InputError(path, 0, "", "read error");
     return text;
+}
+
+void checkTextEncoding(const std::string& text, const std::string& path) {
+    auto startsWith = [&](const char* bom, std::size_t n) {
+        return text.size() >= n && text.compare(0, n, bom, n) == 0;
+    };
+    const char* encoding = startsWith("\xFF\xFE\x00\x00", 4)   ? "UTF-32 LE"
+                           : startsWith("\x00\x00\xFE\xFF", 4) ? "UTF-32 BE"
+                           : startsWith("\xFF\xFE", 2)         ? "UTF-16 LE"
+                           : startsWith("\xFE\xFF", 2)         ? "UTF-16 BE"
+                                                               : nullptr;
+    if (encoding)
+        throw InputError(path, 0, "",
+                         std::string("the file is ") + encoding +
+                             " text (its byte-order mark says so); save it as UTF-8 or ASCII");
+    const std::size_t first = text.find('\0');
+    if (first == std::string::npos) return;
+    // Without a byte-order mark: where the NUL bytes sit tells UTF-16/32 from binary data.
+    const std::size_t n = std::min<std::size_t>(text.size(), 4096) & ~std::size_t(3);
+    std::size_t nul[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) nul[i % 4] += text[i] == '\0';
+    const std::size_t quarter = n / 4;
+    std::string what = "binary data, not text";
+    if (quarter > 0) {
+        const auto mostly = [&](std::size_t k) { return nul[k] * 10 >= quarter * 9; };
+        const auto rarely = [&](std::size_t k) { return nul[k] * 10 <= quarter; };
+        if (mostly(1) && mostly(2) && mostly(3) && rarely(0))
+            what = "UTF-32 LE text without a byte-order mark";
+        else if (mostly(0) && mostly(1) && mostly(2) && rarely(3))
+            what = "UTF-32 BE text without a byte-order mark";
+        else if (mostly(1) && mostly(3) && rarely(0) && rarely(2))
+            what = "UTF-16 LE text without a byte-order mark";
+        else if (mostly(0) && mostly(2) && rarely(1) && rarely(3))
+            what = "UTF-16 BE text without a byte-order mark";
+    }
+    throw InputError(path, 0, "",
+                     "holds NUL bytes (the first at byte " + std::to_string(first + 1) +
+                         "): it looks like " + what + "; save it as UTF-8 or ASCII text");
 }
 
 std::vector<std::string> splitLines(const std::string& text) {
@@ -229,6 +357,7 @@ void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t firs
             t.columns[j].push_back(parseNumber(cells[j], t.source, lineNo, t.labels[j]));
         rowLines.push_back(lineNo);
     }
+    t.rowLines = rowLines;
     if (blankInside) {
         t.warnings.push_back(t.source + ":" + std::to_string(blankInside) +
                              ": blank line between data rows (skipped)");

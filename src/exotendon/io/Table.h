@@ -5,6 +5,7 @@
 /// file (no unit conversion here): `inDegrees` tells the caller what the file claims.
 
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -27,7 +28,8 @@ struct Table {
     /// CSV: `#` lines before the label line (text after `#`, trimmed). Storage: header lines
     /// that are neither the name nor `key=value` (free text).
     std::vector<std::string> comments;
-    Warnings warnings;  ///< non-fatal problems found while reading
+    Warnings warnings;                  ///< non-fatal problems found while reading
+    std::vector<std::size_t> rowLines;  ///< 1-based file line of each data row
 
     /// number of data rows
     std::size_t rowCount() const { return columns.empty() ? 0 : columns.front().size(); }
@@ -50,6 +52,18 @@ struct Table {
     std::optional<std::string> headerValue(const std::string& key) const;
 };
 
+/// The largest input file read [bytes] (2 GB: a trial of hours at 1 kHz); larger files are refused
+/// before reading.
+inline constexpr std::uint64_t kMaxInputBytes = 2'000'000'000ULL;
+
+/// The smallest time step accepted, as a fraction of the table's median step: a smaller one is a
+/// duplicated or jittered frame (or output of a variable-step integrator, to be resampled first).
+inline constexpr double kMinStepFraction = 0.1;
+
+/// Throws InputError naming the file and line of the first time step smaller than
+/// kMinStepFraction × the median step.
+void checkTimeSteps(const Table& table);
+
 /// Reads a table, choosing the format by extension (case-insensitive): .sto/.mot Storage
 /// (readStorage), .csv/.txt CSV (readCsv); any other extension: Storage if the file has an
 /// `endheader` line, else CSV.
@@ -61,7 +75,9 @@ struct Table {
 /// @endcode
 Table readTable(const std::string& path);
 
-/// Parses `text` as readTable would parse a file named `source` (same choice of format).
+/// Parses `text` as readTable would parse a file named `source` (same choice of format). Refuses
+/// UTF-16/32 and binary text (detail::checkTextEncoding); CR-only line endings are read as line
+/// breaks, with a warning.
 Table parseTableText(const std::string& text, const std::string& source);
 
 /// Helpers shared by the readers and writers in io/ (not meant for other layers).
@@ -71,8 +87,13 @@ namespace detail {
 std::string trim(const std::string& s);
 
 /// The whole content of a file, bytes as they are. Throws InputError if the file is missing, a
-/// folder or unreadable.
+/// folder, not a regular file (a device, FIFO or socket: checked before it is opened, so none is
+/// read forever or blocks), larger than kMaxInputBytes or unreadable.
 std::string readText(const std::string& path);
+
+/// Throws InputError if `text` is not 8-bit text: a UTF-16/UTF-32 byte-order mark (the encoding
+/// named), or NUL bytes (UTF-16/32 without a mark, or binary data, told apart by where they sit).
+void checkTextEncoding(const std::string& text, const std::string& path);
 
 /// The lines of `text` (split at LF; a last line without LF counts, an empty text has none), CR
 /// of CRLF endings and a leading UTF-8 byte-order mark removed.

@@ -1,10 +1,12 @@
 #include "exotendon/sweep/SweepOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "exotendon/core/Format.h"
@@ -118,8 +120,33 @@ void checkFinite(const nlohmann::json& j, const std::string& where, const std::s
 }
 }  // namespace
 
-std::string seriesStem(int strideIndex, double kFraction) {
-    return "stride" + std::to_string(strideIndex) + "_k" + formatValue("%.3f", kFraction);
+std::vector<std::string> stiffnessLabels(const std::vector<double>& k) {
+    const std::size_t width =
+        std::max<std::size_t>(2, std::to_string(k.empty() ? 0 : k.size() - 1).size());
+    // the fewest decimals (3 ... 17) with which no two values read alike
+    std::vector<std::string> values(k.size());
+    for (int decimals = 3; decimals <= 17; ++decimals) {
+        std::set<std::string> seen;
+        for (std::size_t j = 0; j < k.size(); ++j) {
+            values[j] = formatValue(("%." + std::to_string(decimals) + "f").c_str(), k[j]);
+            seen.insert(values[j]);
+        }
+        if (seen.size() == k.size()) break;
+    }
+    std::vector<std::string> labels;
+    std::set<std::string> unique;
+    for (std::size_t j = 0; j < k.size(); ++j) {
+        std::string index = std::to_string(j);
+        index.insert(0, width > index.size() ? width - index.size() : 0, '0');
+        labels.push_back("k" + index + "_" + values[j]);
+        if (!unique.insert(labels.back()).second)
+            throw std::logic_error("two stiffnesses named " + labels.back());
+    }
+    return labels;
+}
+
+std::string seriesStem(int strideIndex, const std::string& stiffnessLabel) {
+    return "stride" + std::to_string(strideIndex) + "_" + stiffnessLabel;
 }
 
 namespace {
@@ -165,6 +192,11 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
 
     // series/
     std::filesystem::create_directories(dir.path() / "series");
+    const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
+    std::set<int> strideIndices;
+    for (const StrideSweep& s : r.strides)
+        if (!strideIndices.insert(s.stride.index).second)
+            throw std::logic_error("two strides numbered " + std::to_string(s.stride.index));
     for (const StrideSweep& s : r.strides)
         for (std::size_t j = 0; j < s.series.size(); ++j) {
             const StrideSeries& series = s.series[j];
@@ -172,9 +204,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
             std::vector<const std::vector<double>*> cv;
             for (const SeriesColumn& c : seriesColumns(series))
                 cl.push_back(c.label), cv.push_back(c.values);
-            const std::string stem = "series/" + seriesStem(s.stride.index, r.kFractions[j]);
+            const std::string stem = "series/" + seriesStem(s.stride.index, kLabels.at(j));
             writeStorage(dir.file(stem + ".sto"),
-                         "exotendon_" + seriesStem(s.stride.index, r.kFractions[j]), cl, cv, false,
+                         "exotendon_" + seriesStem(s.stride.index, kLabels.at(j)), cl, cv, false,
                          {{"k_frac", detail::formatNumber(r.kFractions[j])},
                           {"k_exo_N_per_m", detail::formatNumber(series.exoStiffness)},
                           {"stride", std::to_string(s.stride.index)},
@@ -277,7 +309,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
 
 Warnings writeSweep(const std::string& outDir, const SweepResult& r, const ModelParams& params,
                     const SweepInputs& inputs) {
-    AtomicDirectory dir(outDir);
+    std::vector<std::string> files = inputs.files;
+    files.push_back(inputs.modelFile);
+    AtomicDirectory dir(outDir, {"sweep", inputs.command, files, {"figures", "report.html"}});
     // A failure while writing names the temporary folder, which is removed on the way out: say
     // so, and that the target was not touched.
     const std::string untouched = "; nothing was written to " + dir.target().string() +
@@ -314,22 +348,35 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     }
     const SweetSpot& ss = r.sweetSpot;
     const double kSee = params.muscle.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
-    o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
-      << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
-      << formatValue("%.0f", ss.refinedKFraction * kSee * rr) << " N m/rad), total metabolic cost "
-      << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo"
-      << (ss.refined
-              ? " (parabolic refinement; grid minimum " + formatValue("%.3f", ss.kFraction) + ")"
-          : ss.atGridEdge ? " (at the grid edge)"
-                          : "")
-      << "\n";
+    // No cost without exo: nothing to reduce, and summary.csv's *_rel columns read 1 (0/0).
+    const auto noExo = std::find(r.kFractions.begin(), r.kFractions.end(), 0.0);
+    if (noExo != r.kFractions.end() &&
+        r.statistics[static_cast<std::size_t>(noExo - r.kFractions.begin())].mean.wTotal == 0) {
+        o << "sweet spot: none: the stride" << (r.strides.size() > 1 ? "s have" : " has")
+          << " no plantarflexion moment, so the total metabolic cost without exo is 0 J and "
+             "there is nothing to reduce (summary.csv gives 1 relative to no exo)\n";
+    } else {
+        o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
+          << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
+          << formatValue("%.0f", ss.refinedKFraction * kSee * rr)
+          << " N m/rad), total metabolic cost " << formatValue("%.1f", 100 * ss.refinedCostRelative)
+          << " % of no exo"
+          << (ss.refined ? " (parabolic refinement; grid minimum " +
+                               formatValue("%.3f", ss.kFraction) + ")"
+              : ss.atGridEdge ? " (at the grid edge)"
+                              : "")
+          << "\n";
+    }
     bool any = false;
+    const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
     for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
         const StrideSummary& m = r.statistics[j].mean;
         if (m.nInfeasible > 0 || m.nPassiveExcess > 0) {
             if (!any) o << "deviations from moment invariance:\n";
             any = true;
-            o << "  k = " << formatValue("%.3f", r.kFractions[j]) << ": ";
+            // as many decimals as the grid needs (the series names' value)
+            const std::string& label = kLabels.at(j);
+            o << "  k = " << label.substr(label.find('_') + 1) << ": ";
             if (m.nInfeasible > 0)
                 o << "infeasible " << formatValue("%.0f", m.nInfeasible) << " samples ("
                   << formatValue("%.3f", m.infeasibleDuration) << " s, max deficit "
