@@ -57,6 +57,27 @@ bool logged(const ForwardRun& r, const std::string& text) {
     return false;
 }
 
+// Issue 18: a numerical failure names what failed, when and in what state.
+TEST(ForwardEdgeCases, AnAngleOutsideThePathTableNamesTheTimeAndState) {
+    Sim sim;
+    // The ankle turns from 80° to 88°, past the tabulated ±85° from t = 0.125 s on.
+    const Stride s = syntheticStride(101, 0.2, [](double t) { return (80 + 40 * t) * kDeg; });
+    try {
+        sim.run(s, 0.1, sim.params.muscle.optimalFascicleLength);
+        FAIL() << "an angle outside the tabulated path was accepted";
+    } catch (const NumericalError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("left the tabulated range"), std::string::npos) << what;
+        const std::size_t at = what.find(" at t = ");
+        ASSERT_NE(at, std::string::npos) << what;
+        const double t = std::stod(what.substr(at + 8));
+        EXPECT_GE(t, 0.125) << what;  // where the prescribed angle leaves the table …
+        EXPECT_LE(t, 0.2) << what;    // … or within the integrator's step after it
+        EXPECT_NE(what.find("L_CE/L_CE0"), std::string::npos) << what;
+        EXPECT_NE(what.find("prescribed mode"), std::string::npos) << what;
+    }
+}
+
 TEST(ForwardEdgeCases, ZeroActivationRelaxesTheTendonToThePassiveForce) {
     Sim sim;
     const MuscleParams& p = sim.params.muscle;

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -319,13 +320,46 @@ TEST(IoAtomicDirectory, AConcurrentReplacementIsReportedAndLeavesNothing) {
 }
 
 // Why (issue 18): a write-protected old result was replaced with a warning and left an .old-.
+// Whether replacing `dir` is refused with an InputError; as root (which ignores write
+// protection: CI runs as root) the check runs in a child process that has dropped to the
+// unprivileged user `nobody`, owner of the folder.
+bool refusesAsUser(const fs::path& base, const fs::path& dir) {
+    if (::geteuid() != 0) {
+        try {
+            AtomicDirectory out(dir);
+        } catch (const InputError&) {
+            return true;
+        }
+        return false;
+    }
+    const uid_t nobody = 65534;
+    for (const auto& e : fs::recursive_directory_iterator(base))
+        if (::lchown(e.path().c_str(), nobody, nobody) != 0) return false;
+    if (::lchown(base.c_str(), nobody, nobody) != 0) return false;
+    const pid_t child = ::fork();
+    if (child == 0) {
+        if (::setgid(nobody) != 0 || ::setuid(nobody) != 0) ::_exit(3);
+        try {
+            AtomicDirectory out(dir);
+        } catch (const InputError&) {
+            ::_exit(0);
+        } catch (...) {
+            ::_exit(2);
+        }
+        ::_exit(1);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 TEST(IoAtomicDirectory, AWriteProtectedOldResultIsRefused) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root ignores write protection";
     const fs::path base = freshDir();
     makeResult(base / "out", {"series/a.csv"});
     fs::permissions(base / "out" / "series", fs::perms::owner_write, fs::perm_options::remove);
-    EXPECT_THROW(AtomicDirectory out(base / "out"), InputError);
+    EXPECT_TRUE(refusesAsUser(base, base / "out"));
     fs::permissions(base / "out" / "series", fs::perms::owner_write, fs::perm_options::add);
+    EXPECT_FALSE(refusesAsUser(base, base / "out"));  // writable again: accepted
     EXPECT_EQ(entries(base), std::vector<std::string>{"out"});
     fs::remove_all(base);
 }

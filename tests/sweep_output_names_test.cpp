@@ -79,6 +79,10 @@ TEST(SweepMessages, AStrideWithoutPlantarflexionMomentSaysSoAndAgreesWithSummary
     EXPECT_EQ(run.output.find("% of no exo"), std::string::npos) << run.output;
     const Table summary = readTable(tmp / "out/summary.csv");
     for (double rel : summary.column("w_total_J_rel")) EXPECT_EQ(rel, 1.0);
+    // summary.json's sweet spot says the same: nothing to save, 100 % of no exo.
+    const std::string json = test::readText(tmp / "out/summary.json");
+    EXPECT_NE(json.find("\"cost_relative_to_no_exo\": 1.0"), std::string::npos);
+    EXPECT_EQ(json.find("\"cost_relative_to_no_exo\": 0.0"), std::string::npos);
 }
 
 }  // namespace

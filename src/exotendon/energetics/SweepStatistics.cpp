@@ -48,6 +48,15 @@ StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo
     return out;
 }
 
+namespace {
+// cost / cost at K_EXO = 0, with normalizeTo's rule where that is 0 (0/0 → 1, x/0 → 0): a stride
+// without plantarflexion moment costs nothing at any stiffness, 100 % of no exo.
+double relativeCost(double cost, double costNoExo) {
+    if (costNoExo != 0) return cost / costNoExo;
+    return cost == 0 ? 1.0 : 0.0;
+}
+}  // namespace
+
 SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>& c,
                         double costNoExo) {
     if (k.empty() || k.size() != c.size()) throw std::invalid_argument("findSweetSpot: bad grid");
@@ -56,7 +65,7 @@ SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>&
     const std::size_t i = s.gridIndex;
     s.kFraction = k[i];
     s.cost = c[i];
-    s.costRelative = costNoExo != 0 ? c[i] / costNoExo : 0.0;
+    s.costRelative = relativeCost(c[i], costNoExo);
     s.atGridEdge = i == 0 || i + 1 == k.size();
     s.refinedKFraction = s.kFraction;
     s.refinedCost = s.cost;
@@ -75,7 +84,7 @@ SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>&
     s.refined = true;
     s.refinedKFraction = vertex;
     s.refinedCost = value;
-    s.refinedCostRelative = costNoExo != 0 ? value / costNoExo : 0.0;
+    s.refinedCostRelative = relativeCost(value, costNoExo);
     return s;
 }
 

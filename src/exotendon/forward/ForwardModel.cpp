@@ -52,7 +52,16 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     } else {
         s.angle = signals_->getAngle(t), s.angularVelocity = signals_->getAngularVelocity(t);
     }
-    const PathTable::Value path = path_->calcPath(s.angle);
+    PathTable::Value path{};
+    try {
+        path = path_->calcPath(s.angle);
+    } catch (const NumericalError& e) {  // say when, and in what state
+        throw NumericalError(std::string(e.what()) + " at t = " + formatValue("%.6f", t) +
+                             " s (ankle velocity " + formatValue("%.4g", s.angularVelocity) +
+                             " rad/s, L_CE/L_CE0 " + formatValue("%.4g", y[fascicleIndex_]) + ", " +
+                             (config_.mode == ForwardMode::Free ? "free" : "prescribed") +
+                             " mode)");
+    }
     s.mtuLength = path.length, s.momentArm = path.momentArm;
     s.mtuVelocity = path.momentArm * s.angularVelocity;
     s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
