@@ -76,15 +76,10 @@ TEST(AppOutputSafety, OutDotInAFolderOfTheUsersIsRefusedAndNothingIsLost) {
          {"sweep --no-plots --stiffness 0,0.5", "forward --stiffness 0", "calibrate --no-plots"}) {
         const std::string shell = "cd " + quote(thesis.string()) + " && " + quote(EXOTENDON_APP) +
                                   " " + command + " --out . 2>&1";
-        FILE* pipe = popen(shell.c_str(), "r");
-        ASSERT_NE(pipe, nullptr);
-        std::string output;
-        char buffer[4096];
-        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-            output.append(buffer, n);
-        const int status = pclose(pipe);
+        const AppRun run = test::runShell(shell);
+        const std::string& output = run.output;
         SCOPED_TRACE(std::string(command) + ":\n" + output);
-        EXPECT_EQ(WEXITSTATUS(status), 2);
+        EXPECT_EQ(run.exitCode, 2);
         EXPECT_NE(output.find(thesis.string() + ": refusing to replace this folder"),
                   std::string::npos);
         EXPECT_NE(output.find("'chapters'"), std::string::npos);  // the first foreign entry
@@ -255,17 +250,12 @@ TEST(AppInputFiles, DevicesAndFifosAreRefusedAtOnce) {
         // `timeout` turns a hang into exit 124 instead of a stuck test
         const std::string shell = "timeout 20 " + quote(EXOTENDON_APP) + " " + args + " --out " +
                                   quote(tmp / "out") + " 2>&1";
-        FILE* pipe = popen(shell.c_str(), "r");
-        ASSERT_NE(pipe, nullptr);
-        std::string output;
-        char buffer[4096];
-        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-            output.append(buffer, n);
-        const int status = pclose(pipe);
+        const AppRun run = test::runShell(shell);
+        const std::string& output = run.output;
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         SCOPED_TRACE(args + "\n" + output);
-        EXPECT_EQ(WEXITSTATUS(status), 2);
+        EXPECT_EQ(run.exitCode, 2);
         EXPECT_NE(output.find("not a regular file"), std::string::npos);
         EXPECT_LT(seconds, 5.0);
         EXPECT_FALSE(fs::exists(tmp / "out"));

@@ -10,14 +10,12 @@
 #include "exotendon/gait/Strides.h"
 #include "exotendon/io/ModelFile.h"
 #include "support/Paths.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
 
-Stride defaultStride() {
-    Warnings w;
-    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
-}
+using test::defaultStride;
 
 const CalibrationResult& defaultCalibration() {
     static const CalibrationResult r =

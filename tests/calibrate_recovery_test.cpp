@@ -9,14 +9,12 @@
 #include "exotendon/gait/Strides.h"
 #include "support/Paths.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
 
-Stride defaultStride() {
-    Warnings w;
-    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
-}
+using test::defaultStride;
 
 // The truth: M_bio and the inverse replay's activation at 8 nodes; data = its forward simulation.
 struct Synthetic {

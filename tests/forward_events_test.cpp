@@ -14,16 +14,14 @@
 #include "exotendon/model/Geometry.h"
 #include "support/Paths.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-Stride defaultStride() {
-    Warnings w;
-    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
-}
+using test::defaultStride;
 
 // The zero of θ̇ of the stride's spline between samples i − 2 and i + 2 (bisection).
 double turningPoint(const StrideSignals& s, const Stride& stride, std::size_t i) {
@@ -150,10 +148,7 @@ TEST(ForwardEvents, FreeAnkleFollowsTheDataAtZeroStiffness) {
     // excess: ForwardFreeMode tests in forward_summary_roundtrip_test.cpp).
     options.passiveExcess = PassiveExcessPolicy::Compensate;
     ActivationSource source;  // baseline activation (inverse at K = 0)
-    const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
-                                  test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});
-    Warnings w;
-    const Stride subject01 = cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
+    const Stride subject01 = test::subject01RightStride();
     for (const Stride& stride : {defaultStride(), subject01}) {
         const ForwardResult r = runForward(model, params, {stride}, {0.0}, source, options, 0.0);
         const ForwardRun& run = r.strides[0].conditions[0].run;

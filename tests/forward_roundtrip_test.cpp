@@ -14,6 +14,7 @@
 #include "exotendon/model/Geometry.h"
 #include "support/Paths.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
@@ -81,17 +82,9 @@ RoundTrip roundTrip(const Stride& stride, double kFrac) {
     return rt;
 }
 
-Stride defaultStride() {
-    Warnings w;
-    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
-}
+using test::defaultStride;
 
-Stride subject01Resampled() {
-    const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
-                                  test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});
-    Warnings w;
-    return cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
-}
+Stride subject01Resampled() { return test::subject01RightStride(); }
 
 // K_EXO = 0: force and fascicle length within 1e-3 (of peak force, of L_CE0) everywhere.
 void expectNoExoRoundTrip(const Stride& stride) {

@@ -26,6 +26,7 @@
 #include "exotendon/sweep/Sweep.h"
 #include "support/Paths.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
@@ -86,17 +87,9 @@ ModelParams calibratedDefaultModel() {
     return loadModelFile(test::sourceFile("models/default_stride_calibrated.json"));
 }
 
-Stride defaultStride() {
-    Warnings w;
-    return loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
-}
+using test::defaultStride;
 
-Stride subject01RightStride() {
-    const Trial trial = loadTrial(test::sharedRaw(test::kSubject01 + "subject01_walk_IK.mot"),
-                                  test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"), {});
-    Warnings w;
-    return cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
-}
+using test::subject01RightStride;
 
 TEST(ForwardSummaryRoundTrip, DefaultStrideCalibratedModelBothPolicies) {
     for (PassiveExcessPolicy policy :

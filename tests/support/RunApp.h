@@ -24,8 +24,8 @@ inline std::string quote(const std::string& s) {
     return q + "'";
 }
 
-inline AppRun runApp(const std::string& arguments) {
-    const std::string command = quote(EXOTENDON_APP) + " " + arguments + " 2>&1";
+// Runs a shell command line (its stderr is not captured unless it says 2>&1).
+inline AppRun runShell(const std::string& command) {
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return {-1, "popen failed"};
     std::string output;
@@ -35,6 +35,10 @@ inline AppRun runApp(const std::string& arguments) {
         output.append(buffer.data(), n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+inline AppRun runApp(const std::string& arguments) {
+    return runShell(quote(EXOTENDON_APP) + " " + arguments + " 2>&1");
 }
 
 // A fresh, empty folder under the system temp directory, removed on destruction.

@@ -1,0 +1,26 @@
+#pragma once
+// The strides many tests run on: the embedded default stride (periodic, project data) and
+// subject01's right stride 0.6182–1.8522 s resampled to 1000 points (unlicensed data: guard with
+// EXOTENDON_REQUIRE_UNLICENSED, tests/support/Paths.h).
+#include "exotendon/core/Stride.h"
+#include "exotendon/gait/Strides.h"
+#include "exotendon/gait/Trial.h"
+#include "Paths.h"
+
+namespace exotendon::test {
+
+inline Stride defaultStride() {
+    Warnings w;
+    return loadStrideCsv(sourceFile("data/default_stride.csv"), true, w);
+}
+
+inline std::string subject01File(const std::string& name) { return sharedRaw(kSubject01 + name); }
+
+inline Stride subject01RightStride() {
+    const Trial trial = loadTrial(subject01File("subject01_walk_IK.mot"),
+                                  subject01File("subject01_walk_ID.sto"), {});
+    Warnings w;
+    return cutStrides(trial, {0.6182, 1.8522}, 1000, w).at(0);
+}
+
+}  // namespace exotendon::test
