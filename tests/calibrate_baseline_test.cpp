@@ -63,10 +63,12 @@ TEST(CalibrateBaseline, CalibrationOnTheDefaultStrideMeetsTheConditions) {
 // The committed models/default_stride_calibrated.json was made by `exotendon calibrate` with its
 // defaults on the default stride from models/baseline.json (models/README.md). The calibration is
 // deterministic (fixed start, no random restarts, finite-difference gradients, a fixed budget),
-// so the same build reproduces it bit for bit; across compilers or optimisation levels rounding
-// differs at 1e-16 and the optimiser's path can carry that to its convergence tolerance, so the
-// parameters are compared to 1e-6 relative, far below anything that changes a result (the
-// identifiability report gives uncertainties of 15–30 %).
+// so a build reproduces it bit for bit (x86-64 SSE arithmetic without fast-math gives the same
+// results at every optimisation level, the sanitizer build's included). The optimum is flat (the
+// identifiability report gives uncertainties of 15–30 %), and the optimiser's path amplifies any
+// change: a change of 1e-8 in the replay's fully active stretches moved it by 0.09 %. So the
+// parameters are compared to 1e-6 relative: any change to the replay or the calibration that
+// moves the committed model fails here, and the model is re-made (models/README.md).
 TEST(CalibrateBaseline, CommittedCalibratedModelMatchesAFreshCalibration) {
     const ModelParams committed =
         loadModelFile(test::sourceFile("models/default_stride_calibrated.json"));
