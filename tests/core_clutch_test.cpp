@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "exotendon/core/Clutch.h"
@@ -123,6 +124,88 @@ TEST(CoreClutch, SpringIsSlackBelowSlackLengthAndOffWhenDisengaged) {
     EXPECT_EQ(exoSpringForce(1000, 0.30, 0.31, true), 0.0);
     EXPECT_NEAR(exoSpringForce(1000, 0.32, 0.31, true), 10.0, 1e-12);
     EXPECT_EQ(exoSpringForce(1000, 0.32, 0.31, false), 0.0);
+}
+
+// Mutation check survivors (issue 19): the two boundaries of the clutch rule (§5).
+
+// A periodic stride of 1000 samples over 1 s, piecewise linear through (percent, degrees) knots;
+// each knot is a sample, so an interior knot lower than its neighbours is a minimum there.
+std::vector<double> piecewiseAngle(const std::vector<std::pair<double, double>>& knots) {
+    std::vector<double> a;
+    for (int i = 0; i < 1000; ++i) {
+        const double p = i / 10.0;
+        std::size_t k = 1;
+        while (knots[k].first < p) ++k;
+        const auto [p0, a0] = knots[k - 1];
+        const auto [p1, a1] = knots[k];
+        a.push_back(kDeg * (a0 + (a1 - a0) * (p - p0) / (p1 - p0)));
+    }
+    return a;
+}
+
+std::vector<double> millisecondGrid() {
+    std::vector<double> t(1000);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = 0.001 * static_cast<double>(i);
+    return t;
+}
+
+TEST(CoreClutch, EngageGuardSitsAtThirtyPercentOfTheStride) {
+    // §5: the engaging minimum has to lie within the first 30 % of the stride. An early-stance
+    // minimum at 28 % engages the clutch there; one at 32 % is too late: the clutch engages at
+    // heel strike, with a warning naming the stride and the 30 %.
+    const std::vector<double> time = millisecondGrid();
+    for (const double at : {28.0, 32.0}) {
+        const std::vector<double> angle =
+            piecewiseAngle({{0, 2}, {at, -3}, {50, 12}, {65, -15}, {100, 2}});
+        const ClutchTiming t =
+            calcClutchTiming(time, angle, true, 1.0, ClutchOptions{}, "stride 7");
+        ASSERT_GE(t.accepted.size(), 2u) << at;
+        EXPECT_EQ(t.accepted[0].index, static_cast<std::size_t>(10 * at)) << at;
+        if (at < 30) {
+            EXPECT_FALSE(t.engagedAtHeelStrike);
+            EXPECT_EQ(t.engageIndex, 280u);
+            EXPECT_EQ(t.disengageIndex, 650u);
+            EXPECT_TRUE(t.warnings.empty());
+        } else {
+            EXPECT_TRUE(t.engagedAtHeelStrike);
+            EXPECT_EQ(t.engageIndex, 0u);
+            ASSERT_EQ(t.warnings.size(), 1u);
+            EXPECT_NE(t.warnings[0].find("stride 7"), std::string::npos);
+            EXPECT_NE(t.warnings[0].find("30 %"), std::string::npos) << t.warnings[0];
+        }
+    }
+}
+
+TEST(CoreClutch, ProminenceEqualToTheThresholdIsAccepted) {
+    // §5: a minimum counts if its prominence *reaches* the threshold (>=). The early minimum is
+    // θ = −threshold between samples at θ = 0, so its prominence is the threshold exactly (the
+    // bases are 0 on both sides); one a hair shallower is rejected.
+    const double threshold = ClutchOptions{}.prominenceThreshold;  // the default 1°
+    EXPECT_DOUBLE_EQ(threshold, 1 * kDeg);
+    const std::vector<double> time = millisecondGrid();
+    for (const double depth : {threshold, std::nextafter(threshold, 0.0)}) {
+        std::vector<double> angle(1000, 0.0);
+        angle[99] = angle[101] = -0.5 * depth;
+        angle[100] = -depth;
+        for (int i = 550; i <= 750; ++i) angle[i] = -10 * kDeg * (1 - std::abs(i - 650) / 100.0);
+        const ClutchTiming t = calcClutchTiming(time, angle, false, 0.999, {}, "stride 1");
+        const auto minima = findAngleMinima(angle, false);
+        ASSERT_EQ(minima.size(), 2u);
+        EXPECT_EQ(minima[0].index, 100u);
+        EXPECT_EQ(minima[0].prominence, depth);  // exactly: −(−depth) − max(0, 0)
+        if (depth == threshold) {
+            ASSERT_EQ(t.accepted.size(), 2u);
+            EXPECT_TRUE(t.rejected.empty());
+            EXPECT_FALSE(t.engagedAtHeelStrike);
+            EXPECT_EQ(t.engageIndex, 100u);
+            EXPECT_EQ(t.disengageIndex, 650u);
+        } else {
+            ASSERT_EQ(t.accepted.size(), 1u);
+            ASSERT_EQ(t.rejected.size(), 1u);
+            EXPECT_EQ(t.rejected[0].index, 100u);
+            EXPECT_TRUE(t.engagedAtHeelStrike);
+        }
+    }
 }
 
 }  // namespace

@@ -67,6 +67,28 @@ TEST(CoreDifferences, TrapezoidClosesPeriodicCycle) {
     EXPECT_DOUBLE_EQ(integrateNegativePart(t, p, true, 1.0), -0.5);
 }
 
+TEST(CoreDifferences, PeriodicWrapUsesTheSeamGapNotTheStep) {
+    // §6.3: on one periodic stride the samples before t_0 and after t_{N−1} are t_{N−1} − period
+    // and t_0 + period. Here the seam gap t_0 + period − t_{N−1} = 0.3 s is three steps; the
+    // three-point formula is exact for a parabola through the three samples it uses, so the
+    // derivative at each seam sample is known exactly.
+    const std::vector<double> t = {0.0, 0.1, 0.2, 0.3, 0.4};
+    const double period = 0.7;
+    const DifferenceOperator d(t, true, period);
+    const auto q = [](double x) { return 3 * x * x - 2 * x + 1; };  // q' = 6x − 2
+    // Sample 0: neighbours at −0.3 (sample 4, wrapped) and 0.1.
+    std::vector<double> y = {q(0.0), q(0.1), 7.0, -5.0, q(-0.3)};
+    EXPECT_NEAR(d.apply(y)[0], -2.0, 1e-12);
+    // Sample 4: neighbours at 0.3 and 0.7 (sample 0, wrapped).
+    y = {q(0.7), 11.0, -3.0, q(0.3), q(0.4)};
+    EXPECT_NEAR(d.apply(y)[4], 6 * 0.4 - 2, 1e-12);
+    // Interior samples are not touched by the wrap: sample 1 uses samples 0 and 2 only.
+    y = {q(0.0), q(0.1), q(0.2), 100.0, -100.0};
+    EXPECT_NEAR(d.apply(y)[1], 6 * 0.1 - 2, 1e-12);
+    // A constant has no derivative anywhere, the seam included.
+    for (double v : d.apply(std::vector<double>(5, 4.2))) EXPECT_NEAR(v, 0.0, 1e-12);
+}
+
 TEST(CoreSpline, ReproducesCubicWithNotAKnotEnds) {
     std::vector<double> x = {0.0, 0.3, 0.35, 0.9, 1.4, 2.0};
     std::vector<double> y;

@@ -102,6 +102,39 @@ TEST(Energetics, SummaryByHand) {
     EXPECT_DOUBLE_EQ(compensationCostOf(r), 30 / 6.0);
 }
 
+TEST(Energetics, NonUniformOpenSeriesIntegratesByTrapezoid) {
+    // §7: W_met = ∫P_met dt by the trapezoid rule; a stride that is not periodic is not closed.
+    // On a non-uniform grid with non-zero ends the trapezoid differs from left and right
+    // rectangles and from a closed sum: intervals 0.1, 0.2, 0.3 s,
+    //   W_met = 0.1·(20+60)/2 + 0.2·(60+40)/2 + 0.3·(40+10)/2 = 4 + 10 + 7.5 = 21.5 J
+    //   (left rectangles 26 J, right 17 J).
+    const MuscleParams p = test::baselineParams().muscle;
+    StrideSeries s = tinySeries();
+    s.time = {0, 0.1, 0.3, 0.6};
+    s.periodic = false;
+    s.period = 0.6;
+    s.metabolicPower = {20, 60, 40, 10};
+    s.activation = {0.2, 0.6, 0.4, 0.1};  // ∫a = 0.04 + 0.1 + 0.075
+    s.mtuPower = {10, -20, 30, 5};  // W⁺ = 0.1·5 + 0.2·15 + 0.3·17.5; W⁻ = −0.1·10 − 0.2·10
+    s.pfMomentMtu = {4, 12, 8, 2};
+    s.dfMomentMtu = {1, 0, 2, 3};
+    const StrideSummary r = summarizeStride(s, p, 0.5, 0.04, 2.0, 70.0, 1.25);
+    EXPECT_NEAR(r.wMet, 21.5, 1e-12);
+    EXPECT_NEAR(r.intActivation, 0.215, 1e-12);
+    EXPECT_NEAR(r.wPosMtu, 0.5 + 3 + 5.25, 1e-12);
+    EXPECT_NEAR(r.wNegMtu, -3.0, 1e-12);
+    EXPECT_NEAR(r.intPfMomentMtu, 0.8 + 2 + 1.5, 1e-12);
+    EXPECT_NEAR(r.intDfMomentMtu, 0.05 + 0.2 + 0.75, 1e-12);
+    EXPECT_NEAR(r.wComp, 2.0 * 1.0, 1e-12);
+    EXPECT_NEAR(r.wTotal, 23.5, 1e-12);
+    EXPECT_NEAR(r.metPower, 23.5 / 0.6, 1e-12);
+    EXPECT_NEAR(compensationCostOf(r), 21.5 / 4.3, 1e-12);
+    // Each flagged sample owns half of each neighbouring interval, none beyond an open end:
+    // the deficit at sample 1 lasts (0.1 + 0.2)/2, the passive excess at the last (0.3 + 0)/2.
+    EXPECT_NEAR(r.infeasibleDuration, 0.15, 1e-12);
+    EXPECT_NEAR(r.passiveExcessDuration, 0.15, 1e-12);
+}
+
 TEST(Energetics, StatisticsAndNormalisation) {
     StrideSummary a, b;
     a.wTotal = 10, b.wTotal = 14;

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "exotendon/gait/HeelStrikes.h"
 #include "exotendon/gait/Strides.h"
@@ -15,6 +19,26 @@ using test::rajagopal;
 using test::kSubject01;
 using test::sharedRaw;
 constexpr double kDeg = M_PI / 180;
+namespace fs = std::filesystem;
+
+fs::path freshDir() {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir =
+        fs::temp_directory_path() / ("exotendon_gait_" + test + "_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// An OpenSim Storage file with one data column besides time.
+void writeStorage(const fs::path& path, const std::string& inDegrees, const std::string& label,
+                  const std::vector<double>& time, const std::vector<double>& values) {
+    std::ofstream out(path);
+    out << path.stem().string() << "\nversion=1\nnRows=" << time.size()
+        << "\nnColumns=2\ninDegrees=" << inDegrees << "\nendheader\ntime\t" << label << '\n';
+    out.precision(17);
+    for (std::size_t i = 0; i < time.size(); ++i) out << time[i] << '\t' << values[i] << '\n';
+}
 
 TEST(GaitHeelStrikes, RajagopalGrfGivesTheSourcesTimes) {
     const Table grf = readTable(rajagopal("grf_walk.mot"));
@@ -168,6 +192,66 @@ TEST(GaitStrides, AverageOfIdenticalStridesHasZeroSpread) {
     EXPECT_EQ(avg.percent.size(), 101u);
     EXPECT_NEAR(avg.angleMean[0], s.angle[0], 1e-12);
     for (double sd : avg.momentSd) EXPECT_NEAR(sd, 0.0, 1e-12);
+}
+
+// Mutation check survivors (issue 19): the tests below pin choices no other test sat on.
+
+TEST(GaitTrial, InDegreesOnAMomentFileConvertsNothingAndWarns) {
+    // §1: inDegrees=yes concerns rotational coordinates only, never a moment, even when an
+    // inverse-dynamics file carries the flag. The moments must come through loadTrial as written
+    // (m_PF = −file value), and the user is told the flag was not applied to them.
+    const fs::path dir = freshDir();
+    std::vector<double> time, angleDeg, moment;
+    for (int i = 0; i < 12; ++i) {
+        time.push_back(0.01 * i);
+        angleDeg.push_back(-5.0 + 1.5 * i);  // −5° … 11.5°, degrees as the flag says
+        moment.push_back(-10.0 * i + 3.25);  // dorsiflexion-positive, N·m
+    }
+    writeStorage(dir / "ik.mot", "yes", "ankle_angle_r", time, angleDeg);
+    writeStorage(dir / "id.sto", "yes", "ankle_angle_r_moment", time, moment);
+    const Trial trial = loadTrial((dir / "ik.mot").string(), (dir / "id.sto").string(), {});
+    ASSERT_EQ(trial.time.size(), time.size());
+    for (std::size_t i = 0; i < time.size(); ++i) {
+        EXPECT_EQ(trial.pfMoment[i], -moment[i]) << i;  // unconverted, exactly
+        EXPECT_DOUBLE_EQ(trial.angle[i], angleDeg[i] * kDeg) << i;
+    }
+    std::size_t flagWarnings = 0;
+    for (const std::string& w : trial.warnings) {
+        if (w.find("inDegrees") == std::string::npos) continue;
+        ++flagWarnings;
+        EXPECT_NE(w.find("id.sto"), std::string::npos) << w;
+        EXPECT_NE(w.find("coordinates"), std::string::npos) << w;
+    }
+    EXPECT_EQ(flagWarnings, 1u);  // the moment file only: on the kinematics the flag is right
+    // A moment file flagged inDegrees=no gives no such warning.
+    const Trial plain = loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), {});
+    for (const std::string& w : plain.warnings) EXPECT_EQ(w.find("inDegrees"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(GaitHeelStrikes, LinearRampGivesTheExactCrossingTime) {
+    // §10: heel strikes are the threshold crossings linearly interpolated between samples. On a
+    // force that is linear between samples the interpolation is exact: 2000 N/s ramps starting
+    // at 0.3037 s and 1.4113 s cross 20 N at 0.3137 s and 1.4213 s, between the 100 Hz samples.
+    std::vector<double> t, f;
+    for (int i = 0; i <= 200; ++i) {
+        const double x = 0.01 * i;
+        t.push_back(x);
+        const auto stance = [&](double on, double off) {
+            return std::clamp(std::min(2000 * (x - on), 2000 * (off - x)), 0.0, 800.0);
+        };
+        f.push_back(std::max(stance(0.3037, 0.95), stance(1.4113, 2.05)));
+    }
+    const auto r = detectHeelStrikes(t, f);
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_NEAR(r[0], 0.3137, 1e-9);
+    EXPECT_NEAR(r[1], 1.4213, 1e-9);
+    // With another threshold the crossing moves along the ramp: 0.3037 + 300/2000.
+    HeelStrikeOptions o;
+    o.threshold = 300;
+    const auto high = detectHeelStrikes(t, f, o);
+    ASSERT_EQ(high.size(), 2u);
+    EXPECT_NEAR(high[0], 0.4537, 1e-9);
 }
 
 }  // namespace

@@ -173,6 +173,30 @@ TEST(InverseReplay, Subject01ClutchTimesMatchTheData) {
     }
 }
 
+TEST(InverseReplay, MeanMomentArmOfAPeriodicStrideClosesTheCycle) {
+    // §5: K_EXO·r̄², r̄ the moment arm averaged over the stride's time; §7: integrals by the
+    // trapezoid, closed around the cycle when periodic. Samples at 0, 0.1, 0.3, 0.6 s of a
+    // 1 s cycle, r = 40, 50, 30, 60 mm:
+    //   ∫r dt = 0.1·0.045 + 0.2·0.040 + 0.3·0.045 + 0.4·(0.060 + 0.040)/2 = 0.046 m·s
+    //   r̄ = 0.046 m (open trapezoid: 0.026 m·s, over the sampled 0.6 s 0.04333 m).
+    const MuscleParams p = test::baselineParams().muscle;
+    Stride stride;
+    stride.time = {0.0, 0.1, 0.3, 0.6};
+    stride.angle = {0, 0, 0, 0};
+    stride.pfMoment = {10, 20, 30, 5};
+    stride.periodic = true;
+    stride.period = 1.0;
+    const InverseReplay replay(p, stride, {0.366, 0.367, 0.368, 0.367},
+                               {0.040, 0.050, 0.030, 0.060}, ClutchTiming{});
+    EXPECT_NEAR(replay.meanMomentArm(), 0.046, 1e-15);
+    // The same samples as an open stride are averaged over their own span.
+    stride.periodic = false;
+    stride.period = 0.6;
+    const InverseReplay open(p, stride, {0.366, 0.367, 0.368, 0.367}, {0.040, 0.050, 0.030, 0.060},
+                             ClutchTiming{});
+    EXPECT_NEAR(open.meanMomentArm(), 0.026 / 0.6, 1e-15);
+}
+
 TEST(InverseReplay, RejectsNonPositiveMomentArm) {
     const MuscleParams p = test::baselineParams().muscle;
     Stride stride;

@@ -59,6 +59,10 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
         trial.warnings.insert(trial.warnings.end(), t->warnings.begin(), t->warnings.end());
     const std::vector<double> angle = angleInRadians(kin, angleName);
     const std::vector<double>& moment = id.column(momentName);  // inDegrees never applies
+    if (id.inDegrees.value_or(false))
+        trial.warnings.push_back(momentsPath +
+                                 ": the header says inDegrees=yes, which concerns coordinates "
+                                 "(angles) only; the moments are used as written, in N·m (§1)");
     const std::vector<double>& tk = kin.time();
     const std::vector<double>& tm = id.time();
 

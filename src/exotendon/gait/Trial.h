@@ -4,9 +4,10 @@
 /// the motion files users have (§1, §10).
 ///
 /// Units and signs are never guessed: an OpenSim file's `inDegrees=yes` converts the *angle*
-/// column from degrees (never a moment, force or translation); a CSV angle column is in radians
-/// unless its name ends in `_deg`. An angle column whose magnitude exceeds 90° when read as
-/// radians is refused (it is almost surely in degrees). Moments from OpenSim inverse dynamics are
+/// column from degrees (never a moment, force or translation: a moment file that carries the flag
+/// is read as written, with a warning); a CSV angle column is in radians unless its name ends in
+/// `_deg`. An angle column whose magnitude exceeds 90° when read as radians is refused (it is
+/// almost surely in degrees). Moments from OpenSim inverse dynamics are
 /// dorsiflexion-positive; m_PF = −(file value).
 
 #include <string>
