@@ -161,5 +161,18 @@ TEST(CalibrateActivationPattern, NodesAndBounds) {
     EXPECT_DOUBLE_EQ(q.phase(3), 1.0);
 }
 
+TEST(CalibrateMorphology, TiedParametersFollowTheFittedOnes) {
+    // §2 and §9: L_CE0 = ρ·L_MTU0, L_SEE0 = L_MTU0 − u·L_CE0, and V_max changes with L_CE0 so
+    // that V_max/L_CE0 stays that of the start model (8.25 L_CE0/s for M_bio).
+    const ModelParams start = test::baselineParams();
+    const ModelParams m = applyMorphology(start, 250000.0, 0.15, 0.40, 1.1);
+    EXPECT_EQ(m.muscle.tendonStiffness, 250000.0);
+    EXPECT_EQ(m.geometry.mtuRestLength, 0.40);
+    EXPECT_NEAR(m.muscle.optimalFascicleLength, 0.06, 1e-15);
+    EXPECT_NEAR(m.muscle.tendonSlackLength, 0.40 - 1.1 * 0.06, 1e-15);
+    EXPECT_NEAR(m.muscle.maxShorteningVelocity, 0.326 / 0.039528 * 0.06, 1e-12);
+    EXPECT_EQ(m.muscle.maxIsometricForce, start.muscle.maxIsometricForce);
+}
+
 }  // namespace
 }  // namespace exotendon

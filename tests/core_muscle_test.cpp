@@ -55,6 +55,24 @@ TEST_F(CoreMuscle, ParallelElasticIsZeroBelowOptimum) {
                 p.maxIsometricForce, 1e-9);
 }
 
+TEST_F(CoreMuscle, ParallelElasticStartsExactlyAtTheOptimum) {
+    // §4: F_PE = 0 for every L_CE ≤ L_CE0 (not only well below it), and it grows from there.
+    const double l0 = p.optimalFascicleLength;
+    for (double f : {0.5, 0.95, 0.999}) EXPECT_EQ(parallelElasticForce(p, f * l0), 0.0) << f;
+    EXPECT_EQ(parallelElasticForce(p, std::nextafter(l0, 0.0)), 0.0);
+    const double x = 0.001 / p.curves.flWidth;  // L_CE = 1.001·L_CE0
+    EXPECT_NEAR(parallelElasticForce(p, 1.001 * l0), p.maxIsometricForce * x * x,
+                1e-9 * p.maxIsometricForce * x * x);
+}
+
+TEST_F(CoreMuscle, ActiveFiberForceIsNeverNegative) {
+    // §6.4: the CE's active force a·F_max·f_L·max(f_V, 0): shortening faster than V_max
+    // (f_V < 0) produces nothing, not a push.
+    EXPECT_EQ(activeFiberForce(p, 1.0, 0.9, -0.2), 0.0);
+    EXPECT_EQ(activeFiberForce(p, 0.4, 1.0, forceVelocity(p, -1.5 * p.maxShorteningVelocity)), 0.0);
+    EXPECT_DOUBLE_EQ(activeFiberForce(p, 0.5, 0.9, 1.2), 0.5 * 6000 * 0.9 * 1.2);
+}
+
 TEST_F(CoreMuscle, TendonIsLinearAndSlack) {
     EXPECT_EQ(tendonForce(p, p.tendonSlackLength - 1e-3), 0.0);
     EXPECT_NEAR(tendonForce(p, p.tendonSlackLength + 1e-3), 315.4, 1e-9);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "support/TestParams.h"
@@ -174,6 +175,51 @@ TEST(Energetics, SweetSpotParabolaFindsTheVertex) {
     EXPECT_TRUE(edge.atGridEdge);
     EXPECT_FALSE(edge.refined);
     EXPECT_DOUBLE_EQ(edge.kFraction, 1.0);
+}
+
+TEST(EnergeticsBaseline, ConditionsByHand) {
+    // §9 on six samples: the demand peaks at 100 N·m; stance ends at the last sample with at
+    // least 5 % of it (sample 3, 4 N·m is below). The fascicle is at L_CE0 at most in stance and
+    // beyond it only in swing (samples 4 and 5), which condition 1 does not judge.
+    const double l0 = 0.04;
+    StrideSeries s;
+    s.time = {0, 0.1, 0.2, 0.3, 0.4, 0.5};
+    s.pfMomentTotal = {10, 50, 100, 40, 4, 0};
+    s.fascicleLength = {0.95 * l0, 0.98 * l0, 1.0 * l0, 0.99 * l0, 1.2 * l0, 1.1 * l0};
+    s.passiveExcess = {0, 0, 3, 0, 0, 0};
+    s.passiveExcessMoment = {0, 0, 0.12, 0, 0, 0};
+    s.forceDeficit = {0, 5, 0, 0, 0, 0};
+    BaselineConditions c = calcBaselineConditions(s, l0);
+    EXPECT_DOUBLE_EQ(c.stanceEndTime, 0.3);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrain, 1.0);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrainTime, 0.2);
+    EXPECT_TRUE(c.ascendingLimbMet());
+    EXPECT_EQ(c.passiveExcessSamples, 1);
+    EXPECT_DOUBLE_EQ(c.maxPassiveExcessMoment, 0.12);
+    EXPECT_FALSE(c.noPassiveExcessMet());
+    EXPECT_EQ(c.forceDeficitSamples, 1);
+    EXPECT_DOUBLE_EQ(c.maxForceDeficit, 5);
+    EXPECT_FALSE(c.feasibleMet());
+    EXPECT_FALSE(c.met());
+    const std::string broken = describeBrokenConditions(c);
+    EXPECT_EQ(broken.find("fascicles reach"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("passive excess on 1 samples"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("force deficit on 1 samples"), std::string::npos) << broken;
+    // Beyond L_CE0 in stance (sample 1) breaks condition 1; nothing else broken: met() is the
+    // conjunction.
+    s.fascicleLength[1] = 1.02 * l0;
+    s.passiveExcess.assign(6, 0.0);
+    s.forceDeficit.assign(6, 0.0);
+    c = calcBaselineConditions(s, l0);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrain, 1.02);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrainTime, 0.1);
+    EXPECT_FALSE(c.ascendingLimbMet());
+    EXPECT_TRUE(c.noPassiveExcessMet() && c.feasibleMet());
+    EXPECT_FALSE(c.met());
+    EXPECT_NE(describeBrokenConditions(c).find("fascicles reach 1.020 L_CE0"), std::string::npos);
+    s.fascicleLength[1] = 0.98 * l0;
+    EXPECT_TRUE(calcBaselineConditions(s, l0).met());
+    EXPECT_EQ(describeBrokenConditions(calcBaselineConditions(s, l0)), "");
 }
 
 }  // namespace

@@ -254,5 +254,23 @@ TEST(GaitHeelStrikes, LinearRampGivesTheExactCrossingTime) {
     EXPECT_NEAR(high[0], 0.4537, 1e-9);
 }
 
+TEST(GaitHeelStrikes, ShortContactsAndDipsDoNotMakeStrides) {
+    // §10: a contact shorter than the minimum stance (0.2 s: a 30 ms tap in swing) is no heel
+    // strike, and a dip below the threshold shorter than the minimum swing (0.05 s: 20 ms in
+    // mid-stance) does not end the stance. Two strides' heel strikes, nothing else.
+    std::vector<double> t, f;
+    for (int i = 0; i <= 2500; ++i) {
+        const double x = 0.001 * i;
+        t.push_back(x);
+        const bool stance = (x > 0.3 && x < 0.95) || (x > 1.5 && x < 2.1 && !(x > 1.7 && x < 1.72));
+        const bool tap = x > 1.2 && x < 1.23;
+        f.push_back(stance ? 700.0 : tap ? 100.0 : 0.0);
+    }
+    const auto r = detectHeelStrikes(t, f);
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_NEAR(r[0], 0.3, 0.001);
+    EXPECT_NEAR(r[1], 1.5, 0.001);
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -55,6 +55,34 @@ TEST(InversePassiveBranch, HandComputedSample) {
     EXPECT_NEAR(active.tendonLength, 0.326472 + 2 * expectedForce / 315400.0, 1e-15);
 }
 
+TEST(InversePassiveBranch, DemandJustBelowTheEquilibriumForceIsPassive) {
+    // §6.4: the branch is taken wherever F_PE(L_CE) of the demand state exceeds the demand, by
+    // however little. At L_MTU 4 mm above L_SEE0 + L_CE0 the passive equilibrium carries
+    // F* ≈ 151.65 N; a demand of 0.9·F* leaves a demand state with F_PE ≈ 155.8 N > 0.9·F*
+    // (only 1.14 times the demand): the unit sits at the equilibrium, F* with an excess 0.1·F*.
+    const MuscleParams p = test::baselineParams().muscle;
+    const double mtu = p.tendonSlackLength + p.optimalFascicleLength + 0.004;
+    const UnitState unloaded = calcUnitState(p, mtu, 0.0);
+    ASSERT_TRUE(unloaded.passive);
+    const double equilibrium = unloaded.force;
+    EXPECT_NEAR(equilibrium, 151.652, 1e-3);
+    const double demand = 0.9 * equilibrium;
+    const double demandFascicle = mtu - tendonLengthAtForce(p, demand);
+    EXPECT_GT(parallelElasticForce(p, demandFascicle), demand);
+    EXPECT_LT(parallelElasticForce(p, demandFascicle), 1.2 * demand);
+    const UnitState s = calcUnitState(p, mtu, demand);
+    EXPECT_TRUE(s.passive);
+    EXPECT_NEAR(s.force, equilibrium, 1e-9 * equilibrium);
+    EXPECT_NEAR(s.fascicleLength, unloaded.fascicleLength, 1e-15);
+    EXPECT_NEAR(passiveExcessForce(s.force, parallelElasticForce(p, s.fascicleLength), demand),
+                0.1 * equilibrium, 1e-9 * equilibrium);
+    // At the equilibrium force itself the demand state is the equilibrium: either branch gives
+    // the same state.
+    const UnitState at = calcUnitState(p, mtu, equilibrium);
+    EXPECT_NEAR(at.fascicleLength, unloaded.fascicleLength, 1e-12);
+    EXPECT_NEAR(at.force, equilibrium, 1e-9 * equilibrium);
+}
+
 TEST(InversePassiveBranch, EquilibriumZeroActivationAndTheMomentIdentity) {
     const MuscleParams p = test::baselineParams().muscle;
     for (double kFrac : {0.0, 0.5}) {
