@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "support/TestParams.h"
@@ -102,6 +103,39 @@ TEST(Energetics, SummaryByHand) {
     EXPECT_DOUBLE_EQ(compensationCostOf(r), 30 / 6.0);
 }
 
+TEST(Energetics, NonUniformOpenSeriesIntegratesByTrapezoid) {
+    // §7: W_met = ∫P_met dt by the trapezoid rule; a stride that is not periodic is not closed.
+    // On a non-uniform grid with non-zero ends the trapezoid differs from left and right
+    // rectangles and from a closed sum: intervals 0.1, 0.2, 0.3 s,
+    //   W_met = 0.1·(20+60)/2 + 0.2·(60+40)/2 + 0.3·(40+10)/2 = 4 + 10 + 7.5 = 21.5 J
+    //   (left rectangles 26 J, right 17 J).
+    const MuscleParams p = test::baselineParams().muscle;
+    StrideSeries s = tinySeries();
+    s.time = {0, 0.1, 0.3, 0.6};
+    s.periodic = false;
+    s.period = 0.6;
+    s.metabolicPower = {20, 60, 40, 10};
+    s.activation = {0.2, 0.6, 0.4, 0.1};  // ∫a = 0.04 + 0.1 + 0.075
+    s.mtuPower = {10, -20, 30, 5};  // W⁺ = 0.1·5 + 0.2·15 + 0.3·17.5; W⁻ = −0.1·10 − 0.2·10
+    s.pfMomentMtu = {4, 12, 8, 2};
+    s.dfMomentMtu = {1, 0, 2, 3};
+    const StrideSummary r = summarizeStride(s, p, 0.5, 0.04, 2.0, 70.0, 1.25);
+    EXPECT_NEAR(r.wMet, 21.5, 1e-12);
+    EXPECT_NEAR(r.intActivation, 0.215, 1e-12);
+    EXPECT_NEAR(r.wPosMtu, 0.5 + 3 + 5.25, 1e-12);
+    EXPECT_NEAR(r.wNegMtu, -3.0, 1e-12);
+    EXPECT_NEAR(r.intPfMomentMtu, 0.8 + 2 + 1.5, 1e-12);
+    EXPECT_NEAR(r.intDfMomentMtu, 0.05 + 0.2 + 0.75, 1e-12);
+    EXPECT_NEAR(r.wComp, 2.0 * 1.0, 1e-12);
+    EXPECT_NEAR(r.wTotal, 23.5, 1e-12);
+    EXPECT_NEAR(r.metPower, 23.5 / 0.6, 1e-12);
+    EXPECT_NEAR(compensationCostOf(r), 21.5 / 4.3, 1e-12);
+    // Each flagged sample owns half of each neighbouring interval, none beyond an open end:
+    // the deficit at sample 1 lasts (0.1 + 0.2)/2, the passive excess at the last (0.3 + 0)/2.
+    EXPECT_NEAR(r.infeasibleDuration, 0.15, 1e-12);
+    EXPECT_NEAR(r.passiveExcessDuration, 0.15, 1e-12);
+}
+
 TEST(Energetics, StatisticsAndNormalisation) {
     StrideSummary a, b;
     a.wTotal = 10, b.wTotal = 14;
@@ -141,6 +175,51 @@ TEST(Energetics, SweetSpotParabolaFindsTheVertex) {
     EXPECT_TRUE(edge.atGridEdge);
     EXPECT_FALSE(edge.refined);
     EXPECT_DOUBLE_EQ(edge.kFraction, 1.0);
+}
+
+TEST(EnergeticsBaseline, ConditionsByHand) {
+    // §9 on six samples: the demand peaks at 100 N·m; stance ends at the last sample with at
+    // least 5 % of it (sample 3, 4 N·m is below). The fascicle is at L_CE0 at most in stance and
+    // beyond it only in swing (samples 4 and 5), which condition 1 does not judge.
+    const double l0 = 0.04;
+    StrideSeries s;
+    s.time = {0, 0.1, 0.2, 0.3, 0.4, 0.5};
+    s.pfMomentTotal = {10, 50, 100, 40, 4, 0};
+    s.fascicleLength = {0.95 * l0, 0.98 * l0, 1.0 * l0, 0.99 * l0, 1.2 * l0, 1.1 * l0};
+    s.passiveExcess = {0, 0, 3, 0, 0, 0};
+    s.passiveExcessMoment = {0, 0, 0.12, 0, 0, 0};
+    s.forceDeficit = {0, 5, 0, 0, 0, 0};
+    BaselineConditions c = calcBaselineConditions(s, l0);
+    EXPECT_DOUBLE_EQ(c.stanceEndTime, 0.3);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrain, 1.0);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrainTime, 0.2);
+    EXPECT_TRUE(c.ascendingLimbMet());
+    EXPECT_EQ(c.passiveExcessSamples, 1);
+    EXPECT_DOUBLE_EQ(c.maxPassiveExcessMoment, 0.12);
+    EXPECT_FALSE(c.noPassiveExcessMet());
+    EXPECT_EQ(c.forceDeficitSamples, 1);
+    EXPECT_DOUBLE_EQ(c.maxForceDeficit, 5);
+    EXPECT_FALSE(c.feasibleMet());
+    EXPECT_FALSE(c.met());
+    const std::string broken = describeBrokenConditions(c);
+    EXPECT_EQ(broken.find("fascicles reach"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("passive excess on 1 samples"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("force deficit on 1 samples"), std::string::npos) << broken;
+    // Beyond L_CE0 in stance (sample 1) breaks condition 1; nothing else broken: met() is the
+    // conjunction.
+    s.fascicleLength[1] = 1.02 * l0;
+    s.passiveExcess.assign(6, 0.0);
+    s.forceDeficit.assign(6, 0.0);
+    c = calcBaselineConditions(s, l0);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrain, 1.02);
+    EXPECT_DOUBLE_EQ(c.maxStanceStrainTime, 0.1);
+    EXPECT_FALSE(c.ascendingLimbMet());
+    EXPECT_TRUE(c.noPassiveExcessMet() && c.feasibleMet());
+    EXPECT_FALSE(c.met());
+    EXPECT_NE(describeBrokenConditions(c).find("fascicles reach 1.020 L_CE0"), std::string::npos);
+    s.fascicleLength[1] = 0.98 * l0;
+    EXPECT_TRUE(calcBaselineConditions(s, l0).met());
+    EXPECT_EQ(describeBrokenConditions(calcBaselineConditions(s, l0)), "");
 }
 
 }  // namespace
