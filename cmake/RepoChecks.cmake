@@ -3,6 +3,9 @@
 #     "§N"/"§N.M" cited exists in docs/model.md (scripts/check_docs.py);
 #   Data.UnlicensedTestsSkipWithoutTheData — every test of tests/unlicensed_tests.txt exists and,
 #     without the unlicensed data, skips naming the missing file (scripts/check_unlicensed_skips.py).
+#   Mutants.ListIsCurrent — every mutant of scripts/mutants.txt is well formed and its original
+#     text still occurs exactly once in its file (scripts/mutants.sh --check; the mutation check
+#     itself, which builds each mutant, is run by .ci/run).
 # The other direction (no test outside the list skips without the data) needs a whole run from a
 # bare copy of the repository: .ci/run does it.
 if(NOT EXOTENDON_BUILD_TESTS)
@@ -18,3 +21,7 @@ add_test(NAME Data.UnlicensedTestsSkipWithoutTheData
                  listed --gtest "$<TARGET_FILE:exotendon_tests>"
                  --list "${PROJECT_SOURCE_DIR}/tests/unlicensed_tests.txt")
 set_tests_properties(Data.UnlicensedTestsSkipWithoutTheData PROPERTIES LABELS "data" TIMEOUT 300)
+add_test(NAME Mutants.ListIsCurrent
+         COMMAND "${CMAKE_COMMAND}" -E env "EXOTENDON_PYTHON=${Python3_EXECUTABLE}"
+                 bash "${PROJECT_SOURCE_DIR}/scripts/mutants.sh" --check)
+set_tests_properties(Mutants.ListIsCurrent PROPERTIES LABELS "mutants" TIMEOUT 60)
