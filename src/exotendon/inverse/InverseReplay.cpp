@@ -20,8 +20,13 @@ constexpr int kFullyActiveSubsteps = 4;
 // dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
 // `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active branch).
 double fullyActiveVelocity(const MuscleParams& p, double lce, double mtu) {
-    return calcContraction(p, ContractionOptions{}, ContractionBranch::Active, 1.0, lce, mtu, 0.0)
-        .fascicleVelocity;
+    static const ContractionOptions options{};
+    const double capacity = p.maxIsometricForce * activeForceLength(p, lce);
+    const double demand = tendonForce(p, mtu - lce) - parallelElasticForce(p, lce);
+    // The active branch of calcContraction at a = 1 (the clamp as there).
+    const double fv =
+        std::clamp(demand / capacity, options.fvLow, calcForceVelocityHigh(p, options));
+    return inverseForceVelocity(p, fv);
 }
 }  // namespace
 
