@@ -89,8 +89,7 @@ TEST(GaitHeelStrikes, NoiseAroundTheThresholdMakesNoFalseStrikes) {
 }
 
 TEST(GaitTrial, RajagopalLoadsInRadiansWithPlantarflexionPositiveMoment) {
-    const Trial trial = loadTrial(rajagopal("coordinates.sto"),
-                                  rajagopal("id_walk.sto"), {});
+    const Trial trial = loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), {});
     EXPECT_EQ(trial.time.size(), 1350u);
     const auto peak = std::max_element(trial.pfMoment.begin(), trial.pfMoment.end());
     EXPECT_NEAR(*peak, 144.5, 1.0);  // SOURCES.md: −144.5 N·m in OpenSim's sign
@@ -118,16 +117,12 @@ TEST(GaitTrial, Subject01ConvertsDegreesForTheAngleOnly) {
 TEST(GaitTrial, FullPathColumnNamesAndLeftSide) {
     TrialColumns c;
     c.side = 'l';
-    const Trial left = loadTrial(rajagopal("coordinates.sto"),
-                                 rajagopal("id_walk.sto"), c);
+    const Trial left = loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), c);
     c.angleColumn = "/jointset/ankle_l/ankle_angle_l/value";
-    const Trial byPath = loadTrial(rajagopal("coordinates.sto"),
-                                   rajagopal("id_walk.sto"), c);
+    const Trial byPath = loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), c);
     EXPECT_EQ(left.angle, byPath.angle);
     c.side = 'x';
-    EXPECT_THROW(loadTrial(rajagopal("coordinates.sto"),
-                           rajagopal("id_walk.sto"), c),
-                 InputError);
+    EXPECT_THROW(loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), c), InputError);
 }
 
 TEST(GaitStrides, Subject01CutsOneResampledStride) {

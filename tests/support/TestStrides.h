@@ -2,10 +2,10 @@
 // The strides many tests run on: the embedded default stride (periodic, project data) and
 // subject01's right stride 0.6182–1.8522 s resampled to 1000 points (unlicensed data: guard with
 // EXOTENDON_REQUIRE_UNLICENSED, tests/support/Paths.h).
+#include "Paths.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/gait/Trial.h"
-#include "Paths.h"
 
 namespace exotendon::test {
 

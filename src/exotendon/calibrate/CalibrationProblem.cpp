@@ -28,7 +28,6 @@ static StrideSeries replayNoExo(const MuscleParams& muscle, const PathEntry& pat
     return InverseReplay(muscle, stride, std::move(length), std::move(arm), clutch).run(0.0);
 }
 
-
 // Σ_i (s₁ᵢ² + s₂ᵢ² + s₃ᵢ²) of P_b (Calibration.h) over one stride's K_EXO = 0 replay.
 double baselinePenaltySum(const MuscleParams& m, const StrideSeries& s, std::size_t stanceEnd,
                           double margin) {
