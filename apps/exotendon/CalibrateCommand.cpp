@@ -9,6 +9,7 @@
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/report/Plot.h"
@@ -75,7 +76,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     o.weights.prior = co.priorWeight;
     o.forward.integrator.relativeTolerance = co.rtol;
     o.forward.integrator.absoluteTolerance = co.atol;
-    o.forward.clutch.prominenceThreshold = co.prominenceDeg * M_PI / 180;
+    o.forward.clutch.prominenceThreshold = units::fromDegrees(co.prominenceDeg);
 
     std::cout << "calibrating on " << loaded.strides.size() << " stride(s), " << co.nodes
               << " activation nodes, K_SEE, L_CE0/L_MTU0"

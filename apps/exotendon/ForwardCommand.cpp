@@ -6,6 +6,7 @@
 
 #include "Commands.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/forward/ForwardOutput.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/io/CsvFile.h"
@@ -64,7 +65,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.integrator.relativeTolerance = fo.rtol;
     options.integrator.absoluteTolerance = fo.atol;
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
-    options.clutch.prominenceThreshold = fo.prominenceDeg * M_PI / 180;
+    options.clutch.prominenceThreshold = units::fromDegrees(fo.prominenceDeg);
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;

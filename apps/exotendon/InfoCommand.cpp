@@ -6,6 +6,7 @@
 
 #include "Commands.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -33,8 +34,8 @@ Command addInfoCommand(CLI::App& app, const Context& context) {
                     std::cout << "stride " << s.index << ": " << formatValue("%.4f", s.duration())
                               << " s, " << s.size() << " samples"
                               << (s.periodic ? " (periodic)" : "") << "\n"
-                              << "  ankle angle      " << range(s.angle, 180 / M_PI, "%.2f")
-                              << " deg\n"
+                              << "  ankle angle      "
+                              << range(s.angle, units::toDegrees(1.0), "%.2f") << " deg\n"
                               << "  PF moment        " << range(s.pfMoment, 1, "%.1f") << " N m\n"
                               << "  MTU length       " << range(g.length, 1000, "%.2f") << " mm\n"
                               << "  moment arm       " << range(g.momentArm, 1000, "%.2f")

@@ -31,6 +31,7 @@ ModelParams applyMorphology(const ModelParams& start, double tendonStiffness,
     p.muscle.tendonSlackLength =
         restLength - unloadedFascicleFraction * p.muscle.optimalFascicleLength;
     p.muscle.maxShorteningVelocity = vmaxRatio * p.muscle.optimalFascicleLength;
+    validate(p.muscle);  // what a calibration makes is checked like a model file
     return p;
 }
 

@@ -29,6 +29,13 @@ struct MuscleParams {
     CurveParams curves;
 };
 
+/// Checks the muscle parameters (§2, §4) wherever they come from — a model file, a calibration,
+/// code: every value finite; F_max, V_max, L_CE0, L_SEE0, K_SEE, w, K and the eccentric slope
+/// > 0; the f_L residual in (0, 1); N > 1; the curve set one the project has ("geyer2010").
+/// Throws ModelParameterError naming the model-file key of the first fault (e.g.
+/// "muscle.tendon_stiffness_N_per_m"). Called by every constructor that takes them.
+void validate(const MuscleParams& muscle);
+
 /// Skeleton and MTU path (§3). The origin height follows from the rest length:
 /// h = sqrt(L_MTU0² − d²), so that L_MTU(θ = 0) = L_MTU0.
 struct GeometryParams {

@@ -25,6 +25,7 @@ std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>&
 ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
                            std::shared_ptr<const StrideSignals> signals)
     : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
+    validate(config_.muscle);
     if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
         throw std::invalid_argument("ForwardModel: free mode needs the foot inertia");

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -24,7 +25,7 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
     const std::string& label = table.labels[j];
     const bool degrees = table.inDegrees.has_value() ? *table.inDegrees : endsWith(label, "_deg");
     if (degrees) {
-        for (double& a : angle) a *= M_PI / 180.0;
+        for (double& a : angle) a = units::fromDegrees(a);
         return angle;
     }
     const auto extreme = std::max_element(
@@ -42,8 +43,8 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
         throw InputError(table.source, row < table.rowLines.size() ? table.rowLines[row] : 0, label,
                          "data row " + std::to_string(row + 1) + ": ankle angle of " +
                              std::to_string(*extreme) + " rad (" +
-                             std::to_string(*extreme * 180 / M_PI) + " deg) is not anatomical; " +
-                             claim +
+                             std::to_string(units::toDegrees(*extreme)) +
+                             " deg) is not anatomical; " + claim +
                              ", but the values look like degrees. Fix the header "
                              "(inDegrees=yes) or name the column with a _deg suffix");
     }

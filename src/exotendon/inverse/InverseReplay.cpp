@@ -39,6 +39,7 @@ InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
       momentArm_(std::move(momentArm)),
       clutch_(clutch),
       difference_(stride.time, stride.periodic, stride.period) {
+    validate(muscle_);
     const std::size_t n = stride_.size();
     if (mtuLength_.size() != n || momentArm_.size() != n || stride_.angle.size() != n ||
         stride_.pfMoment.size() != n)

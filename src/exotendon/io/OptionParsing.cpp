@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -84,7 +85,7 @@ ClutchEventSpec parseClutchEvent(const std::string& raw, const std::string& opti
     if (endsWith("deg")) {
         const double deg = number(s.substr(0, s.size() - 3), option, expected);
         if (std::abs(deg) > 90) throw InputError(option + ": angle " + s + " is outside +-90 deg");
-        return {ClutchEventSpec::Kind::Angle, deg * M_PI / 180};
+        return {ClutchEventSpec::Kind::Angle, units::fromDegrees(deg)};
     }
     if (endsWith("%")) s.pop_back();
     const double pct = number(s, option, expected);

@@ -104,9 +104,16 @@ class BranchTrigger : public SimTK::TriggeredEventHandler {
 };
 }  // namespace
 
+namespace {
+const MuscleForce::Config& checked(const MuscleForce::Config& config) {
+    validate(config.muscle);
+    return config;
+}
+}  // namespace
+
 MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
                          const Config& config)
-    : SimTK::Force::Custom(forces, new Impl(forces, model, config)) {}
+    : SimTK::Force::Custom(forces, new Impl(forces, model, checked(config))) {}
 
 const MuscleForce::Impl& MuscleForce::getImpl() const {
     return static_cast<const Impl&>(getImplementation());
