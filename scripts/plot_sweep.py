@@ -6,6 +6,9 @@ Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--] OUTDI
 Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<I>_<K>.csv and writes
   OUTDIR/figures/<stem>.svg and <stem>.png for the stems
       moments, peak_forces, fascicle_strain, powers, positive_work, activation_cost
+  and, when the sweep priced the compensation by the modelled dorsiflexor
+  (--compensation muscle, §12), also
+      dorsiflexor
   OUTDIR/report.html  (one offline page: inputs, model, clutch times, sweet spot, warnings,
                        flags, every figure, links to the numerical outputs)
 The figures are drawn into a temporary folder beside figures/ and swapped in only when all of
@@ -532,6 +535,57 @@ def fig_positive_work(sweep):
     return fig, caption
 
 
+def fig_dorsiflexor(sweep):
+    """The modelled dorsiflexor (§12) versus stiffness: its activation and its cost."""
+    fig = plt.figure(figsize=(9.2, 4.0), layout="constrained")
+    grid = fig.add_gridspec(2, 2, height_ratios=[1, 0.2])
+    ax_a = fig.add_subplot(grid[0, 0])
+    ax_c = fig.add_subplot(grid[0, 1])
+    x = sweep.pct()
+    series_a = (("df_int_activation", "df_int_activation", "∫$a_\\mathrm{DF}$ dt [s]",
+                 "#7b5ea7", "D", "-"),
+                ("df_peak_activation", "df_peak_activation", "peak $a_\\mathrm{DF}$",
+                 "#2e86c1", "s", "--"))
+    for (name, column, label, colour, marker, ls), dx in zip(series_a, dodges(sweep, 2)):
+        versus_k(ax_a, sweep, x, sweep.column(column), sweep.sd(column), name, dodge=dx,
+                 color=colour, marker=marker, linestyle=ls, label=label)
+    ax_a.set_xlabel(K_LABEL)
+    ax_a.set_ylabel("dorsiflexor activation")
+    ax_a.set_xlim(*k_limits(x))
+    ax_a.set_ylim(bottom=0)
+    ax_a.legend(loc="upper left", fontsize=7.5)
+    model = sweep.info.get("inputs", {}).get("metabolics", "minetti-alexander")
+    series_c = (("df_w_met", "df_w_met_J", f"dorsiflexor cost $W_\\mathrm{{met,DF}}$ ({model})",
+                 "#1e8449", "^", "-"),
+                ("w_comp_muscle", "w_comp_muscle_J",
+                 "$W_\\mathrm{comp}$ = $W_\\mathrm{met,DF}(K) - W_\\mathrm{met,DF}(0)$",
+                 "#c0392b", "v", "-"),
+                ("w_comp_constant", "w_comp_constant_J", "$W_\\mathrm{comp}$ by the constant C",
+                 "#999999", "o", ":"))
+    for (name, column, label, colour, marker, ls), dx in zip(series_c, dodges(sweep, 3)):
+        versus_k(ax_c, sweep, x, sweep.column(column), sweep.sd(column), name, dodge=dx,
+                 color=colour, marker=marker, linestyle=ls, label=label)
+    ax_c.set_xlabel(K_LABEL)
+    ax_c.set_ylabel("energy per stride [J]")
+    ax_c.set_xlim(*k_limits(x))
+    legend_ax = fig.add_subplot(grid[1, :])
+    legend_ax.axis("off")
+    handles, labels = ax_c.get_legend_handles_labels()
+    legend_ax.legend(handles, labels, loc="center", ncol=3, handlelength=2.4, fontsize=7.5)
+    secondary_k_axis(ax_a, sweep)
+    secondary_k_axis(ax_c, sweep)
+    panel_letters(fig, ((ax_a, "A  dorsiflexor activation versus stiffness"),
+                        (ax_c, "B  dorsiflexor cost and the compensation's price")))
+    w_df0 = sweep.column("df_w_met_J")[sweep.i0]
+    caption = ("The modelled dorsiflexor (tibialis anterior with the toe extensors, lumped) "
+               "replayed on its demand, the data's own dorsiflexing moment plus the "
+               "compensation. A: its integrated and peak activation. B: its metabolic cost "
+               f"({model}; {w_df0:.2f} J per stride without exoskeleton), the compensation "
+               "priced as its extra cost (which drives the total here) and, for comparison, "
+               "priced by the constant C of the paper. " + sd_caption(sweep))
+    return fig, caption
+
+
 def fig_activation_cost(sweep):
     cmap, norm = stiffness_colours(sweep)
     fig = plt.figure(figsize=(9.2, 4.6), layout="constrained")
@@ -618,7 +672,14 @@ FIGURES = {
     "powers": ("Mechanical powers over the stride", fig_powers),
     "positive_work": ("Positive work versus stiffness", fig_positive_work),
     "activation_cost": ("Activation and metabolic cost", fig_activation_cost),
+    "dorsiflexor": ("The modelled dorsiflexor versus stiffness", fig_dorsiflexor),
 }
+
+
+def figure_stems(sweep):
+    """The figures of this folder: the dorsiflexor's too when it priced the compensation."""
+    muscle = sweep.info.get("inputs", {}).get("compensation") == "muscle"
+    return FIGURE_STEMS + (("dorsiflexor",) if muscle else ())
 
 
 def save(fig, folder, stem):
@@ -819,7 +880,7 @@ def report_html(sweep, captions):
         out.append(f"<p>Mean ± SD over {sweep.n_strides} strides.</p>")
 
     out.append("<h2>Figures</h2>")
-    for number, stem in enumerate(FIGURE_STEMS, start=1):
+    for number, stem in enumerate(figure_stems(sweep), start=1):
         title = FIGURES[stem][0]
         out.append(f'<figure id="{esc(stem)}"><a href="figures/{esc(stem)}.svg">'
                    f'<img src="figures/{esc(stem)}.png" alt="{esc(title)}"></a>'
@@ -843,7 +904,7 @@ def make_all(outdir):
     os.makedirs(tmp)
     try:
         captions = {}
-        for stem in FIGURE_STEMS:
+        for stem in figure_stems(sweep):
             fig, captions[stem] = FIGURES[stem][1](sweep)
             save(fig, tmp, stem)
         with open(report_tmp, "w", encoding="utf-8") as f:

@@ -200,6 +200,48 @@ TEST(AppSweep, StrideCsvInDegrees) {
     EXPECT_NEAR(j["strides"][0]["clutch"]["engage"]["angle_deg"].get<double>(), -3.0, 0.1);
 }
 
+TEST(AppSweep, DorsiflexorMetabolicModelsAndDeviceUnitsOnAnOpenSimTrial) {
+    // the Apache-2.0 Rajagopal trial (OpenSim files) over the gait cycle of OpenSim's Moco
+    // examples, 0.48-1.61 s (the files hold no complete right stride), with M_bio
+    TempDir tmp("exotendon-sweep");
+    const std::string ik = test::rajagopal("coordinates.sto"), id = test::rajagopal("id_walk.sto");
+    const AppRun run = runApp("sweep --kinematics " + quote(ik) + " --moments " + quote(id) +
+                              " --heel-strikes 0.48,1.61" +
+                              " --stiffness-rot 0,50,100,180,250 --compensation muscle "
+                              "--metabolics umberger2010 --pf-share 0.3 --no-plots --out " +
+                              quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("metabolics: umberger2010; compensation: muscle"), std::string::npos)
+        << run.output;
+    const nlohmann::json j = checkSweepFolder(tmp / "out", 1, 5);
+    EXPECT_EQ(j["inputs"]["metabolics"], "umberger2010");
+    EXPECT_EQ(j["inputs"]["compensation"], "muscle");
+    EXPECT_TRUE(j["dorsiflexor_modelled"].get<bool>());
+    const Table t = readCsv(tmp / "out/summary.csv");
+    const std::vector<double> rot = {0, 50, 100, 180, 250};
+    for (std::size_t i = 0; i < rot.size(); ++i) {
+        // one stride: its k_rot is the grid's, and the grid in summary.json too
+        EXPECT_NEAR(t.column("k_rot_Nm_per_rad")[i], rot[i], 1e-6);
+        EXPECT_NEAR(j["stiffness_rot_Nm_per_rad"][i].get<double>(), rot[i], 1e-6);
+        EXPECT_EQ(t.column("w_met_J")[i], t.column("w_met_umberger2010_J")[i]);
+        EXPECT_EQ(t.column("w_comp_J")[i], t.column("w_comp_muscle_J")[i]);
+        EXPECT_GT(t.column("w_met_minetti_alexander_J")[i], 0.0);
+        EXPECT_GT(t.column("w_met_bhargava2004_J")[i], 0.0);
+        EXPECT_GT(t.column("df_w_met_J")[i], 0.0);
+        EXPECT_NEAR(t.column("whole_body_change")[i],
+                    0.3 * (t.column("w_total_J")[i] / t.column("w_total_J")[0] - 1), 1e-9);
+    }
+    EXPECT_EQ(t.column("w_comp_muscle_J")[0], 0.0);
+    EXPECT_EQ(t.column("df_w_met_no_exo_J")[4], t.column("df_w_met_J")[0]);
+    // the options are checked
+    for (const std::string bad : {"--metabolics umberger2003", "--compensation free",
+                                  "--pf-share 2", "--stiffness 0,0.5 --stiffness-rot 0,100"}) {
+        const AppRun r = runApp("sweep " + bad + " --no-plots --out " + quote(tmp / "bad"));
+        EXPECT_NE(r.exitCode, 0) << bad;
+        EXPECT_FALSE(std::filesystem::exists(tmp / "bad")) << bad;
+    }
+}
+
 TEST(AppSweep, BadInputsGiveClearErrorsAndNoOutput) {
     TempDir tmp("exotendon-sweep");
     struct Case {

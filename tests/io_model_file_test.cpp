@@ -83,6 +83,22 @@ void expectSame(const ModelParams& a, const ModelParams& b) {
     EXPECT_EQ(a.muscle.curves.fvEccentricSlope, b.muscle.curves.fvEccentricSlope);
     EXPECT_EQ(a.geometry.mtuRestLength, b.geometry.mtuRestLength);
     EXPECT_EQ(a.geometry.insertionPosterior, b.geometry.insertionPosterior);
+    EXPECT_EQ(a.muscle.metabolics.specificTension, b.muscle.metabolics.specificTension);
+    EXPECT_EQ(a.muscle.metabolics.density, b.muscle.metabolics.density);
+    EXPECT_EQ(a.muscle.metabolics.slowTwitchFraction, b.muscle.metabolics.slowTwitchFraction);
+    ASSERT_EQ(a.hasDorsiflexor, b.hasDorsiflexor);
+    if (!a.hasDorsiflexor) return;
+    const DorsiflexorParams &x = a.dorsiflexor, &y = b.dorsiflexor;
+    EXPECT_EQ(x.muscle.maxIsometricForce, y.muscle.maxIsometricForce);
+    EXPECT_EQ(x.muscle.maxShorteningVelocity, y.muscle.maxShorteningVelocity);
+    EXPECT_EQ(x.muscle.optimalFascicleLength, y.muscle.optimalFascicleLength);
+    EXPECT_EQ(x.muscle.tendonSlackLength, y.muscle.tendonSlackLength);
+    EXPECT_EQ(x.muscle.tendonStiffness, y.muscle.tendonStiffness);
+    EXPECT_EQ(x.muscle.metabolics.specificTension, y.muscle.metabolics.specificTension);
+    EXPECT_EQ(x.muscle.metabolics.density, y.muscle.metabolics.density);
+    EXPECT_EQ(x.muscle.metabolics.slowTwitchFraction, y.muscle.metabolics.slowTwitchFraction);
+    EXPECT_EQ(x.mtuRestLength, y.mtuRestLength);
+    EXPECT_EQ(x.insertionAnterior, y.insertionAnterior);
 }
 
 TEST(IoModelFile, BaselineHasTheValuesOfSpecSection2) {
@@ -183,7 +199,7 @@ TEST(IoModelFile, EveryNumericKeyRejectsInvalidValuesByName) {
         j[json::json_pointer(item.key())] = "abc";
         EXPECT_TRUE(contains(parameterError(j).what(), "expected a number, got string"));
     }
-    EXPECT_EQ(numeric, 22u);
+    EXPECT_EQ(numeric, 35u);  // 22 of §2-§4, 3 metabolic of the PF, 10 of the dorsiflexor
 }
 
 TEST(IoModelFile, MissingKeysAreNamed) {
@@ -194,7 +210,8 @@ TEST(IoModelFile, MissingKeysAreNamed) {
         json j = base;
         const std::size_t slash = item.key().rfind('/');
         j[json::json_pointer(item.key().substr(0, slash))].erase(item.key().substr(slash + 1));
-        if (key == "description" || key == "body.anthropometry_source") {
+        if (key == "description" || key == "body.anthropometry_source" ||
+            key == "dorsiflexor.source") {
             EXPECT_NO_THROW(parseModelJson(j.dump(), "test.json")) << key;
             continue;
         }
@@ -321,6 +338,88 @@ TEST(IoModelFile, FileErrors) {
     EXPECT_FALSE(fs::exists(dir / "nan.json"));
     EXPECT_FALSE(fs::exists(dir / "neg.json"));
     fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace exotendon
+
+namespace exotendon {
+namespace {
+
+TEST(IoModelFile, MetabolicsAndDorsiflexorBlocksAreOptional) {
+    json j = baselineJson();
+    j["muscle"].erase("metabolics");
+    j.erase("dorsiflexor");
+    const ModelParams p = parseModelJson(j.dump(), "old.json");
+    EXPECT_FALSE(p.hasDorsiflexor);
+    // OpenSim 4.6's probe defaults (docs/model.md §12)
+    EXPECT_EQ(p.muscle.metabolics.specificTension, 0.25e6);
+    EXPECT_EQ(p.muscle.metabolics.density, 1059.7);
+    EXPECT_EQ(p.muscle.metabolics.slowTwitchFraction, 0.5);
+    const json written = json::parse(modelToJson(p));
+    EXPECT_FALSE(written.contains("dorsiflexor"));
+    EXPECT_EQ(written["muscle"]["metabolics"]["slow_twitch_fraction"].get<double>(), 0.5);
+    // the baseline file's own blocks, and the dorsiflexor's curves are the plantarflexors'
+    const ModelParams b = loadModelFile(kBaseline);
+    ASSERT_TRUE(b.hasDorsiflexor);
+    EXPECT_EQ(b.muscle.metabolics.slowTwitchFraction, 0.67);
+    EXPECT_EQ(b.dorsiflexor.muscle.metabolics.slowTwitchFraction, 0.7);
+    EXPECT_EQ(b.dorsiflexor.muscle.maxIsometricForce, 2116.8);
+    EXPECT_EQ(b.dorsiflexor.muscle.curves.flWidth, b.muscle.curves.flWidth);
+    EXPECT_EQ(b.dorsiflexor.muscle.curves.curveSet, "geyer2010");
+    EXPECT_TRUE(contains(b.dorsiflexor.source, "Rajagopal")) << b.dorsiflexor.source;
+    // round trip of dorsiflexor values with long binary expansions; its curves follow the PF's
+    ModelParams q = b;
+    q.muscle.curves.flWidth = 0.56 + 1.0 / 3e3;
+    q.dorsiflexor.muscle.maxIsometricForce = 2000 + 1.0 / 3.0;
+    q.dorsiflexor.muscle.tendonStiffness = 1.5e5 + 1.0 / 7.0;
+    q.dorsiflexor.muscle.metabolics.slowTwitchFraction = 0.7 + 1.0 / 3e4;
+    q.dorsiflexor.insertionAnterior = 0.04 + 1e-15;
+    q.dorsiflexor.source = "made up";
+    const ModelParams back = parseModelJson(modelToJson(q), "q.json");
+    EXPECT_EQ(back.dorsiflexor.muscle.maxIsometricForce, q.dorsiflexor.muscle.maxIsometricForce);
+    EXPECT_EQ(back.dorsiflexor.muscle.tendonStiffness, q.dorsiflexor.muscle.tendonStiffness);
+    EXPECT_EQ(back.dorsiflexor.muscle.metabolics.slowTwitchFraction,
+              q.dorsiflexor.muscle.metabolics.slowTwitchFraction);
+    EXPECT_EQ(back.dorsiflexor.insertionAnterior, q.dorsiflexor.insertionAnterior);
+    EXPECT_EQ(back.dorsiflexor.source, "made up");
+    EXPECT_EQ(back.dorsiflexor.muscle.curves.flWidth, q.muscle.curves.flWidth);
+    // K_SEE,DF = F_max/(ε0·L_SEE0), ε0 = 0.049 (the source model's tendon strain at F_max)
+    EXPECT_NEAR(b.dorsiflexor.muscle.tendonStiffness, 2116.8 / (0.049 * 0.28424), 1.0);
+    // its unit is unloaded at L_CE0 at θ = 0: L_DF0 = L_CE0 + L_SEE0
+    EXPECT_NEAR(b.dorsiflexor.mtuRestLength,
+                b.dorsiflexor.muscle.optimalFascicleLength + b.dorsiflexor.muscle.tendonSlackLength,
+                1e-12);
+}
+
+TEST(IoModelFile, DorsiflexorAndMetabolicKeysAreCheckedByName) {
+    json j = baselineJson();
+    j["dorsiflexor"]["metabolics"]["slow_twitch_fraction"] = 1.5;
+    EXPECT_EQ(parameterError(j).key(), "dorsiflexor.metabolics.slow_twitch_fraction");
+    j = baselineJson();
+    j["muscle"]["metabolics"]["density_kg_per_m3"] = -1;
+    EXPECT_EQ(parameterError(j).key(), "muscle.metabolics.density_kg_per_m3");
+    j = baselineJson();
+    j["muscle"]["metabolics"].erase("specific_tension_Pa");  // a block given is given whole
+    EXPECT_EQ(parameterError(j).key(), "muscle.metabolics.specific_tension_Pa");
+    j = baselineJson();
+    j["dorsiflexor"]["moment_arm_m"] = 0.04;
+    EXPECT_EQ(parameterError(j).key(), "dorsiflexor.moment_arm_m");
+    j = baselineJson();
+    j["dorsiflexor"].erase("insertion_anterior_m");
+    EXPECT_EQ(parameterError(j).key(), "dorsiflexor.insertion_anterior_m");
+    j = baselineJson();
+    j["dorsiflexor"]["tendon_slack_length_m"] = 0.2;  // unloaded fascicle 0.166 m > 1.5 L_CE0
+    const ModelParameterError e = parameterError(j);
+    EXPECT_EQ(e.key(), "dorsiflexor.tendon_slack_length_m");
+    EXPECT_TRUE(contains(e.what(), "L_CE0")) << e.what();
+    j = baselineJson();
+    j["dorsiflexor"]["mtu_rest_length_m"] = 0.45;  // its origin would lie above the knee
+    j["dorsiflexor"]["tendon_slack_length_m"] = 0.37;
+    EXPECT_EQ(parameterError(j).key(), "dorsiflexor.mtu_rest_length_m");
+    j = baselineJson();
+    j["dorsiflexor"]["insertion_anterior_m"] = 0.5;
+    EXPECT_EQ(parameterError(j).key(), "dorsiflexor.insertion_anterior_m");
 }
 
 }  // namespace

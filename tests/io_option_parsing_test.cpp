@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/sweep/Sweep.h"
 
@@ -14,6 +15,22 @@ TEST(IoOptionParsing, StiffnessRangeIsInclusiveAndListsParse) {
     EXPECT_NEAR(g.back(), 1.0, 1e-12);
     EXPECT_EQ(parseStiffnessGrid("0.5, 0.2,0.9"), (std::vector<double>{0.5, 0.2, 0.9}));
     EXPECT_EQ(parseStiffnessGrid("0:0.01:1").size(), 101u);
+}
+
+TEST(IoOptionParsing, RotationalStiffnessGrid) {
+    EXPECT_EQ(parseRotationalStiffnessGrid("0,50,100,180,250"),
+              (std::vector<double>{0, 50, 100, 180, 250}));
+    const auto g = parseRotationalStiffnessGrid("0:25:250");
+    ASSERT_EQ(g.size(), 11u);
+    EXPECT_EQ(g[4], 100.0);
+    for (const std::string bad : {"-50", "abc", "0:0:100", "2e5", "100:10:0"}) {
+        try {
+            parseRotationalStiffnessGrid(bad);
+            ADD_FAILURE() << bad << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("--stiffness-rot"), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(IoOptionParsing, BadGridsAreRefusedWithReason) {

@@ -6,6 +6,7 @@
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
@@ -20,6 +21,10 @@ namespace {
 struct SweepCliOptions {
     InputOptions in;
     std::string stiffness = "0:0.1:1";
+    std::string stiffnessRot;  // N·m/rad grid, replaces --stiffness when given
+    std::string metabolics = "minetti-alexander";
+    std::string compensation = "constant";
+    double pfShare = 0.27;
     double prominenceDeg = 1.0;
     std::string engage = "auto", disengage = "auto";
     double speed = 0;
@@ -59,13 +64,22 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     }
     const AnkleModel model(params);
     SweepOptions options;
-    options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+    if (so.stiffnessRot.empty())
+        options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+    else
+        options.stiffnessRotational = parseRotationalStiffnessGrid(so.stiffnessRot);
+    options.metabolics = parseMetabolicModel(so.metabolics);
+    options.compensation = parseCompensation(so.compensation);
+    options.pfShare = so.pfShare;
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     options.clutch.engage = parseClutchEvent(so.engage, "--engage");
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
     options.speed = so.speed;
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
-    const std::size_t stiffnesses = normalizeStiffnessGrid(options.stiffnessFractions).size();
+    const std::size_t stiffnesses =
+        normalizeStiffnessGrid(so.stiffnessRot.empty() ? options.stiffnessFractions
+                                                       : options.stiffnessRotational)
+            .size();
     checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep");
     std::cout << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
               << " stiffnesses\n";
@@ -104,6 +118,25 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
     cli->add_option("--stiffness", so->stiffness,
                     "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
         ->capture_default_str();
+    cli->add_option("--stiffness-rot", so->stiffnessRot,
+                    "K_EXO in device units, K_EXO r^2 [N m/rad] (r the mean moment arm over the "
+                    "strides): start:step:stop or a comma list; replaces --stiffness")
+        ->excludes("--stiffness");
+    cli->add_option("--metabolics", so->metabolics,
+                    "metabolic model that drives W_total and the sweet spot: minetti-alexander, "
+                    "umberger2010 or bhargava2004 (all three are reported; docs/model.md §12)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"minetti-alexander", "umberger2010", "bhargava2004"}));
+    cli->add_option("--compensation", so->compensation,
+                    "price of the compensatory dorsiflexor moment: constant (C of §7) or muscle "
+                    "(the modelled dorsiflexor's extra metabolic cost, §12)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"constant", "muscle"}));
+    cli->add_option("--pf-share", so->pfShare,
+                    "plantarflexors' share of whole-body metabolic cost, for the whole-body "
+                    "estimate (§12)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
     cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
         ->check(nonNegativeNumber());

@@ -30,7 +30,19 @@ inline ModelParams baselineParams() {
     p.muscle.curves.fvEccentricN = 1.5;
     p.muscle.curves.fvEccentricSlope = 7.56;
     p.geometry.mtuRestLength = 0.366;
+    p.muscle.metabolics = {250000.0, 1059.7, 0.67};
     p.geometry.insertionPosterior = 0.041;
+    // the dorsiflexor of models/baseline.json (docs/model.md §12)
+    p.hasDorsiflexor = true;
+    p.dorsiflexor.muscle = p.muscle;  // the curves are the plantarflexors'
+    p.dorsiflexor.muscle.maxIsometricForce = 2116.8;
+    p.dorsiflexor.muscle.maxShorteningVelocity = 0.8184;
+    p.dorsiflexor.muscle.optimalFascicleLength = 0.08184;
+    p.dorsiflexor.muscle.tendonSlackLength = 0.28424;
+    p.dorsiflexor.muscle.tendonStiffness = 151984.0;
+    p.dorsiflexor.muscle.metabolics = {250000.0, 1059.7, 0.7};
+    p.dorsiflexor.mtuRestLength = 0.36608;
+    p.dorsiflexor.insertionAnterior = 0.04;
     return p;
 }
 

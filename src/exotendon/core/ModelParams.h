@@ -19,7 +19,17 @@ struct CurveParams {
     double fvEccentricSlope;  ///< 7.56: eccentric slope factor [-]
 };
 
-/// The lumped plantarflexor muscle-tendon unit (§2). Pennation: none.
+/// Muscle properties the metabolic models of §12 need (muscle mass m = F_max/σ·ρ·L_CE0 and the
+/// fibre-type mix). A model file may omit its `metabolics` block: then the values below apply,
+/// OpenSim 4.6's probe defaults (σ = 0.25 MPa, ρ = 1059.7 kg/m³, slow-twitch fraction 0.5).
+struct MetabolicParams {
+    double specificTension = 0.25e6;  ///< σ [Pa]
+    double density = 1059.7;          ///< ρ [kg/m³]
+    double slowTwitchFraction = 0.5;  ///< fraction of slow-twitch fibres f_ST ∈ [0, 1] [-]
+};
+
+/// A lumped muscle-tendon unit: the plantarflexors (§2) or the dorsiflexors (§12). Pennation:
+/// none.
 struct MuscleParams {
     double maxIsometricForce;      ///< F_max [N]
     double maxShorteningVelocity;  ///< V_max > 0 [m/s]
@@ -27,6 +37,7 @@ struct MuscleParams {
     double tendonSlackLength;      ///< L_SEE0 [m]
     double tendonStiffness;        ///< K_SEE, linear [N/m]
     CurveParams curves;
+    MetabolicParams metabolics;  ///< for the metabolic models of §12
 };
 
 /// Checks the muscle parameters (§2, §4) wherever they come from — a model file, a calibration,
@@ -65,13 +76,32 @@ struct BodyParams {
     std::string anthropometrySource;  ///< where the fractions come from (free text; may be empty)
 };
 
+/// The lumped dorsiflexor unit of §12 (tibialis anterior with the toe extensors): its muscle
+/// (same curve set as the plantarflexors) and a straight path from the shank axis to a station
+/// d_DF anterior of the ankle centre at the joint's height on the foot. Dorsiflexion shortens it:
+///   L_DF(θ)² = h² + d² − 2·h·d·sin θ,  r_DF = −dL_DF/dθ = h·d·cos θ/L_DF > 0,
+/// h = sqrt(L_DF0² − d²).
+struct DorsiflexorParams {
+    MuscleParams muscle;       ///< F_max, V_max, L_CE0, L_SEE0, K_SEE; curves = the PF's
+    double mtuRestLength;      ///< L_DF0 = path length at θ = 0 [m]
+    double insertionAnterior;  ///< d_DF: insertion anterior of the ankle centre, foot frame [m]
+    std::string source;        ///< where the values come from (free text; may be empty)
+
+    /// origin height h above the ankle centre on the shank axis [m]
+    double originHeight() const {
+        return std::sqrt(mtuRestLength * mtuRestLength - insertionAnterior * insertionAnterior);
+    }
+};
+
 /// Everything a model file holds.
 struct ModelParams {
     std::string name;  ///< e.g. "M_bio"
     BodyParams body;
     MuscleParams muscle;
     GeometryParams geometry;
-    std::string description;  ///< free text (may be empty)
+    bool hasDorsiflexor = false;    ///< the file has a `dorsiflexor` block
+    DorsiflexorParams dorsiflexor;  ///< valid only if hasDorsiflexor
+    std::string description;        ///< free text (may be empty)
 };
 
 }  // namespace exotendon

@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "exotendon/core/Differences.h"
+#include "exotendon/core/Errors.h"
 
 namespace exotendon {
 
@@ -44,6 +45,22 @@ const std::vector<std::pair<const char*, double StrideSummary::*>>& strideSummar
         {"max_passive_excess_moment_Nm", &S::maxPassiveExcessMoment},
         {"int_passive_excess_moment_Nms", &S::intPassiveExcessMoment},
         {"stride_duration_s", &S::strideDuration},
+        {"w_met_minetti_alexander_J", &S::wMetMinettiAlexander},
+        {"w_met_umberger2010_J", &S::wMetUmberger2010},
+        {"w_met_bhargava2004_J", &S::wMetBhargava2004},
+        {"w_comp_constant_J", &S::wCompConstant},
+        {"w_comp_muscle_J", &S::wCompMuscle},
+        {"df_w_met_J", &S::dfWMet},
+        {"df_w_met_no_exo_J", &S::dfWMetNoExo},
+        {"df_w_met_minetti_alexander_J", &S::dfWMetMinettiAlexander},
+        {"df_w_met_umberger2010_J", &S::dfWMetUmberger2010},
+        {"df_w_met_bhargava2004_J", &S::dfWMetBhargava2004},
+        {"df_int_activation", &S::dfIntActivation},
+        {"df_peak_activation", &S::dfPeakActivation},
+        {"df_int_moment_Nms", &S::dfIntMoment},
+        {"df_n_infeasible", &S::dfNInfeasible},
+        {"df_max_force_deficit_N", &S::dfMaxForceDeficit},
+        {"whole_body_change", &S::wholeBodyChange},
     };
     return fields;
 }
@@ -71,9 +88,78 @@ std::pair<double, double> countAndDuration(const StrideSeries& s, const std::vec
 }
 }  // namespace
 
+const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscle" : "constant"; }
+
+Compensation parseCompensation(const std::string& name) {
+    if (name == "constant") return Compensation::Constant;
+    if (name == "muscle") return Compensation::Muscle;
+    throw InputError("compensation: unknown choice '" + name + "'; known: constant, muscle");
+}
+
+double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {
+    if (model == MetabolicModel::MinettiAlexander)
+        return integrateTrapezoid(s.time, s.metabolicPower, s.periodic, s.period);
+    std::vector<double> power(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const MetabolicSample x{s.activation[i],       s.activation[i],  s.fascicleLength[i],
+                                s.fascicleVelocity[i], s.activeForce[i], s.passiveForce[i],
+                                s.forceLength[i]};
+        power[i] = metabolicPowerOf(model, muscle, x);
+    }
+    return integrateTrapezoid(s.time, power, s.periodic, s.period);
+}
+
+namespace {
+double& modelField(StrideSummary& r, MetabolicModel m, bool dorsiflexor) {
+    switch (m) {
+        case MetabolicModel::Umberger2010:
+            return dorsiflexor ? r.dfWMetUmberger2010 : r.wMetUmberger2010;
+        case MetabolicModel::Bhargava2004:
+            return dorsiflexor ? r.dfWMetBhargava2004 : r.wMetBhargava2004;
+        case MetabolicModel::MinettiAlexander:
+            break;
+    }
+    return dorsiflexor ? r.dfWMetMinettiAlexander : r.wMetMinettiAlexander;
+}
+
+// W_total from W_met and W_comp, and the mean powers and cost per distance of it.
+void setTotals(StrideSummary& r, double bodyMass, double speed) {
+    r.wTotal = r.wMet + r.wComp;
+    r.metPower = r.strideDuration > 0 ? r.wTotal / r.strideDuration : 0.0;
+    r.metPowerPerKg = bodyMass > 0 ? r.metPower / bodyMass : 0.0;
+    r.costOfTransport = speed > 0 && bodyMass > 0 && r.strideDuration > 0
+                            ? r.wTotal / (bodyMass * speed * r.strideDuration)
+                            : 0.0;
+}
+}  // namespace
+
+void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
+                    MetabolicModel metabolics) {
+    for (MetabolicModel m : kMetabolicModels)
+        modelField(r, m, true) = metabolicWork(df, dfMuscle, m);
+    r.dfWMet = modelField(r, metabolics, true);
+    r.dfIntActivation = integrateTrapezoid(df.time, df.activation, df.periodic, df.period);
+    r.dfPeakActivation = maxOf(df.activation);
+    r.dfIntMoment = integrateTrapezoid(df.time, df.pfMomentTotal, df.periodic, df.period);
+    r.dfNInfeasible = countAndDuration(df, df.forceDeficit).first;
+    r.dfMaxForceDeficit = maxOf(df.forceDeficit);
+}
+
+void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
+                       double bodyMass, double speed) {
+    r.dfWMetNoExo = dfWMetNoExo;
+    r.wCompMuscle = r.dfWMet - dfWMetNoExo;
+    r.wComp = compensation == Compensation::Muscle ? r.wCompMuscle : r.wCompConstant;
+    setTotals(r, bodyMass, speed);
+}
+
+void setWholeBodyChange(StrideSummary& r, double wTotalNoExo, double pfShare) {
+    r.wholeBodyChange = wTotalNoExo != 0 ? pfShare * (r.wTotal / wTotalNoExo - 1) : 0.0;
+}
+
 StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle, double kFraction,
                               double meanMomentArm, double compensationCost, double bodyMass,
-                              double speed) {
+                              double speed, MetabolicModel metabolics) {
     const auto integrate = [&](const std::vector<double>& y) {
         return integrateTrapezoid(s.time, y, s.periodic, s.period);
     };
@@ -100,10 +186,12 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
     r.wPosCe = positive(s.fasciclePower), r.wNegCe = negative(s.fasciclePower);
     r.wPosSee = positive(s.tendonPower), r.wNegSee = negative(s.tendonPower);
     r.wPosExo = positive(s.exoPower), r.wNegExo = negative(s.exoPower);
-    r.wMet = integrate(s.metabolicPower);
+    for (MetabolicModel m : kMetabolicModels) modelField(r, m, false) = metabolicWork(s, muscle, m);
+    r.wMet = modelField(r, metabolics, false);
     r.intPfMomentMtu = integrate(s.pfMomentMtu);
     r.intDfMomentMtu = integrate(s.dfMomentMtu);
-    r.wComp = compensationCost * r.intDfMomentMtu;
+    r.wCompConstant = compensationCost * r.intDfMomentMtu;
+    r.wComp = r.wCompConstant;
     r.wTotal = r.wMet + r.wComp;
     std::tie(r.nInfeasible, r.infeasibleDuration) = countAndDuration(s, s.forceDeficit);
     std::tie(r.nPassiveExcess, r.passiveExcessDuration) = countAndDuration(s, s.passiveExcess);

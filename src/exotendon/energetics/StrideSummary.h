@@ -7,10 +7,17 @@
 /// Metabolic: W_met = ∫P_met dt. Compensation: W_comp = C·∫m_DF_mtu dt, with the cost
 /// coefficient C = W_met(K_EXO = 0) / ∫m_PF_mtu(K_EXO = 0) dt [J/(N·m·s)] of the same stride;
 /// total W_total = W_met + W_comp.
+///
+/// §12: W_met of every metabolic model (core/Metabolics.h) is reported; one of them (W_met, the
+/// `metabolics` argument) drives C, W_total and the sweet spot. With a modelled dorsiflexor
+/// (addDorsiflexor) its own W_met,DF is reported, and applyCompensation prices the compensation
+/// either by C (`constant`, §7) or as W_comp = W_met,DF(K_EXO) − W_met,DF(0) (`muscle`).
 
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/StrideSeries.h"
 
@@ -46,7 +53,35 @@ struct StrideSummary {
     double maxPassiveExcessMoment = 0;  ///< peak passive excess moment r·(F_MTU − demand) [N·m]
     double intPassiveExcessMoment = 0;  ///< ∫ passive excess moment dt [N·m·s]
     double strideDuration = 0;          ///< [s]
+    // --- §12: every metabolic model, the dorsiflexor, the compensation choices
+    double wMetMinettiAlexander = 0;    ///< W_met by minetti-alexander [J]
+    double wMetUmberger2010 = 0;        ///< W_met by umberger2010 [J]
+    double wMetBhargava2004 = 0;        ///< W_met by bhargava2004 [J]
+    double wCompConstant = 0;           ///< C·∫m_DF_mtu dt [J]
+    double wCompMuscle = 0;             ///< W_met,DF(K_EXO) − W_met,DF(0) [J] (0 without a DF)
+    double dfWMet = 0;                  ///< dorsiflexor W_met,DF, the chosen model [J]
+    double dfWMetNoExo = 0;             ///< W_met,DF(0): the dorsiflexors' own cost [J]
+    double dfWMetMinettiAlexander = 0;  ///< W_met,DF by minetti-alexander [J]
+    double dfWMetUmberger2010 = 0;      ///< W_met,DF by umberger2010 [J]
+    double dfWMetBhargava2004 = 0;      ///< W_met,DF by bhargava2004 [J]
+    double dfIntActivation = 0;         ///< ∫a_DF dt [s]
+    double dfPeakActivation = 0;        ///< max a_DF [-]
+    double dfIntMoment = 0;             ///< ∫m_DF_total dt, the dorsiflexors' demand [N·m·s]
+    double dfNInfeasible = 0;           ///< DF samples with a force deficit [samples]
+    double dfMaxForceDeficit = 0;       ///< [N]
+    double wholeBodyChange = 0;  ///< PF share × (W_total/W_total(0) − 1), whole-body estimate [-]
 };
+
+/// How the compensatory dorsiflexor moment is priced (§12).
+enum class Compensation { Constant, Muscle };
+/// "constant", "muscle"
+const char* toString(Compensation c);
+/// "constant" or "muscle"; InputError naming the parameter "compensation" otherwise.
+Compensation parseCompensation(const std::string& name);
+
+/// W_met [J] of `model` over the stride: ∫P_met dt with the excitation equal to the activation
+/// (the inverse replay, §12); minetti-alexander takes s.metabolicPower as it is.
+double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model);
 
 /// Names (with units, as written in summary.csv/strides.csv) and members of StrideSummary, in
 /// output order: the columns the issue requires first, then the others.
@@ -56,9 +91,27 @@ const std::vector<std::pair<const char*, double StrideSummary::*>>& strideSummar
 /// (compensationCostOf its K_EXO = 0 summary; the W_met and ∫m_PF_mtu that C needs do not depend
 /// on C, so the K_EXO = 0 condition is summarised once with any C, then again with its own).
 /// `speed` [m/s] ≤ 0 means unknown.
+/// `metabolics` picks the model that gives W_met (and so C and W_total).
 StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle, double kFraction,
                               double meanMomentArm, double compensationCost, double bodyMass,
-                              double speed);
+                              double speed,
+                              MetabolicModel metabolics = MetabolicModel::MinettiAlexander);
+
+/// Fills the dorsiflexor's columns of `r` from its replay `df` (the demand m_DF_total =
+/// df.pfMomentTotal): W_met,DF of every model (`metabolics` the chosen one), ∫a, peak a,
+/// ∫m_DF_total, force deficits.
+void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
+                    MetabolicModel metabolics);
+
+/// Sets W_met,DF(0) = `dfWMetNoExo`, W_comp by the muscle = r.dfWMet − dfWMetNoExo, W_comp by
+/// `compensation`, and W_total with the mean powers and cost per distance that follow from it.
+/// `speed` [m/s] ≤ 0 means unknown.
+void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
+                       double bodyMass, double speed);
+
+/// The whole-body estimate (§12): r.wholeBodyChange = pfShare·(W_total/W_total(0) − 1), 0 when
+/// W_total(0) = 0.
+void setWholeBodyChange(StrideSummary& r, double wTotalNoExo, double pfShare);
 
 /// C = W_met / ∫m_PF_mtu dt of the K_EXO = 0 summary [J/(N·m·s)] (0 if the integral is 0).
 double compensationCostOf(const StrideSummary& noExo);

@@ -34,11 +34,15 @@ StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo
         {&S::wPosExo, &S::wPosMtu},
         {&S::wNegExo, &S::wNegMtu},
         {&S::wComp, &S::wTotal},
+        {&S::wCompConstant, &S::wTotal},
+        {&S::wCompMuscle, &S::wTotal},
         {&S::intDfMomentMtu, &S::intPfMomentMtu}};
     StrideSummary out = value;
     for (const auto& [name, member] : strideSummaryFields()) {
         (void)name;
-        if (member == &S::kFraction || member == &S::kExo || member == &S::kRotational) continue;
+        if (member == &S::kFraction || member == &S::kExo || member == &S::kRotational ||
+            member == &S::wholeBodyChange)
+            continue;
         double S::*denominator = member;
         for (const auto& [m, d] : counterpart)
             if (m == member) denominator = d;

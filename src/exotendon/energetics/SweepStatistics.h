@@ -22,7 +22,8 @@ SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride);
 /// Every StrideSummary field divided by its value at K_EXO = 0 (0/0 → 1, x/0 → 0); the stiffness
 /// columns are kept as they are. Quantities that vanish without an exo are divided by their
 /// total counterpart at K_EXO = 0 instead: peak exo force by the peak total force, exo work by
-/// the MTU's, W_comp by W_total, ∫m_DF_mtu by ∫m_PF_mtu.
+/// the MTU's, W_comp (all three: chosen, constant, muscle) by W_total, ∫m_DF_mtu by ∫m_PF_mtu.
+/// The whole-body estimate, already relative, is kept as it is.
 StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo);
 
 /// The stiffness of minimum mean total metabolic cost.

@@ -84,15 +84,52 @@ const std::vector<Leaf>& leaves() {
             [](P& p) -> double& { return p.muscle.curves.fvEccentricN; }),
         num("muscle.curves.force_velocity_eccentric_slope", Rule::Positive,
             [](P& p) -> double& { return p.muscle.curves.fvEccentricSlope; }),
+        num("muscle.metabolics.specific_tension_Pa", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.metabolics.specificTension; }),
+        num("muscle.metabolics.density_kg_per_m3", Rule::Positive,
+            [](P& p) -> double& { return p.muscle.metabolics.density; }),
+        num("muscle.metabolics.slow_twitch_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.muscle.metabolics.slowTwitchFraction; }),
         num("geometry.mtu_rest_length_m", Rule::Positive,
             [](P& p) -> double& { return p.geometry.mtuRestLength; }),
         num("geometry.insertion_posterior_m", Rule::Positive,
             [](P& p) -> double& { return p.geometry.insertionPosterior; }),
+        str("dorsiflexor.source", Rule::OptionalText,
+            [](P& p) -> std::string& { return p.dorsiflexor.source; }),
+        num("dorsiflexor.max_isometric_force_N", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.maxIsometricForce; }),
+        num("dorsiflexor.max_shortening_velocity_m_per_s", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.maxShorteningVelocity; }),
+        num("dorsiflexor.optimal_fascicle_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.optimalFascicleLength; }),
+        num("dorsiflexor.tendon_slack_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.tendonSlackLength; }),
+        num("dorsiflexor.tendon_stiffness_N_per_m", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.tendonStiffness; }),
+        num("dorsiflexor.metabolics.specific_tension_Pa", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.metabolics.specificTension; }),
+        num("dorsiflexor.metabolics.density_kg_per_m3", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.metabolics.density; }),
+        num("dorsiflexor.metabolics.slow_twitch_fraction", Rule::Fraction,
+            [](P& p) -> double& { return p.dorsiflexor.muscle.metabolics.slowTwitchFraction; }),
+        num("dorsiflexor.mtu_rest_length_m", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.mtuRestLength; }),
+        num("dorsiflexor.insertion_anterior_m", Rule::Positive,
+            [](P& p) -> double& { return p.dorsiflexor.insertionAnterior; }),
     };
     return all;
 }
 
 const std::vector<std::string> kCurveSets = {"geyer2010"};
+
+/// Blocks a file may omit as a whole (all their keys then absent): `muscle.metabolics` (the
+/// defaults of MetabolicParams apply), `dorsiflexor` (no dorsiflexor; its `metabolics` block
+/// may be omitted on its own too).
+const std::vector<std::string> kOptionalBlocks = {"muscle.metabolics", "dorsiflexor",
+                                                  "dorsiflexor.metabolics"};
+
+/// true if `key` lies in an optional block that `root` does not have
+bool inAbsentBlock(const Json& root, const std::string& key, const std::string& file);
 
 std::string join(const std::vector<std::string>& items) {
     std::string out;
@@ -180,8 +217,50 @@ std::string describe(const Json& value) {
     return std::string(value.type_name()) + " " + text;
 }
 
+bool inAbsentBlock(const Json& root, const std::string& key, const std::string& file) {
+    for (const std::string& block : kOptionalBlocks)
+        if (key.rfind(block + ".", 0) == 0 && !lookup(root, block, file)) return true;
+    return false;
+}
+
+/// The dorsiflexor's relations (§12): its path fits on the shank and holds its unit.
+void checkDorsiflexor(const ModelParams& p, const std::string& file) {
+    const DorsiflexorParams& df = p.dorsiflexor;
+    const double rest = df.mtuRestLength;
+    const std::string vsRest =
+        " must be < dorsiflexor.mtu_rest_length_m = " + detail::formatNumber(rest);
+    if (!(df.insertionAnterior < rest))
+        throw ModelParameterError("dorsiflexor.insertion_anterior_m",
+                                  detail::formatNumber(df.insertionAnterior) + vsRest, file);
+    if (!(df.muscle.optimalFascicleLength < rest))
+        throw ModelParameterError("dorsiflexor.optimal_fascicle_length_m",
+                                  detail::formatNumber(df.muscle.optimalFascicleLength) + vsRest,
+                                  file);
+    if (!(df.muscle.tendonSlackLength < rest))
+        throw ModelParameterError("dorsiflexor.tendon_slack_length_m",
+                                  detail::formatNumber(df.muscle.tendonSlackLength) + vsRest, file);
+    if (!(df.originHeight() <= p.body.shankLength))
+        throw ModelParameterError(
+            "dorsiflexor.mtu_rest_length_m",
+            "puts the dorsiflexor's origin at h = sqrt(L_DF0^2 - d_DF^2) = " +
+                detail::formatNumber(df.originHeight()) +
+                " m above the ankle, beyond the knee (body.shank_length_m = " +
+                detail::formatNumber(p.body.shankLength) + ")",
+            file);
+    const double unloaded = rest - df.muscle.tendonSlackLength;
+    const double lce0 = df.muscle.optimalFascicleLength;
+    if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0))
+        throw ModelParameterError(
+            "dorsiflexor.tendon_slack_length_m",
+            "leaves an unloaded fascicle length at theta = 0 of L_DF0 - L_SEE0 = " +
+                detail::formatNumber(unloaded) + " m, outside [0.5, 1.5] L_CE0 = [" +
+                detail::formatNumber(0.5 * lce0) + ", " + detail::formatNumber(1.5 * lce0) + "] m",
+            file);
+}
+
 /// Relations between parameters (the key named is the one to fix).
 void checkRelations(const ModelParams& p, const std::string& file) {
+    if (p.hasDorsiflexor) checkDorsiflexor(p, file);
     const double mtu = p.geometry.mtuRestLength;
     const std::string vsMtu =
         " must be < geometry.mtu_rest_length_m = " + detail::formatNumber(mtu);
@@ -306,6 +385,7 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
     ModelParams p{};
     for (const Leaf& leaf : leaves()) {
         if (leaf.rule == Rule::Format) continue;
+        if (inAbsentBlock(root, leaf.key, sourceName)) continue;
         const Json* value = lookup(root, leaf.key, sourceName);
         if (!value) {
             if (leaf.rule == Rule::OptionalText) continue;
@@ -329,6 +409,8 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
                 throw ModelParameterError(leaf.key, "must not be empty", sourceName);
         }
     }
+    p.hasDorsiflexor = lookup(root, "dorsiflexor", sourceName) != nullptr;
+    if (p.hasDorsiflexor) p.dorsiflexor.muscle.curves = p.muscle.curves;  // §12: the PF's curves
     checkRelations(p, sourceName);
     return p;
 }
@@ -346,6 +428,7 @@ std::string modelToJson(const ModelParams& params) {
     ModelParams p = params;  // the accessors take a non-const reference
     Json root = Json::object();
     for (const Leaf& leaf : leaves()) {
+        if (!p.hasDorsiflexor && std::string(leaf.key).rfind("dorsiflexor.", 0) == 0) continue;
         if (leaf.rule == Rule::Format) {
             root[pointer(leaf.key)] = kModelFormat;
         } else if (leaf.number) {
@@ -360,6 +443,7 @@ std::string modelToJson(const ModelParams& params) {
 void saveModelFile(const std::string& path, const ModelParams& params) {
     ModelParams p = params;
     for (const Leaf& leaf : leaves()) {
+        if (!p.hasDorsiflexor && std::string(leaf.key).rfind("dorsiflexor.", 0) == 0) continue;
         if (leaf.number && !std::isfinite(leaf.number(p))) {
             throw ModelParameterError(
                 leaf.key, "is " + detail::formatNumber(leaf.number(p)) + "; refusing to save",

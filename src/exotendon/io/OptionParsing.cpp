@@ -34,9 +34,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 }  // namespace
 
-std::vector<double> parseStiffnessGrid(const std::string& text) {
-    const std::string option = "--stiffness";
-    const std::string expected = "start:step:stop or a comma list of fractions of K_SEE >= 0";
+namespace {
+// A grid `start:step:stop` or a comma list. `what` names one value in messages ("stiffness
+// fraction"), `unit` follows a bound (" x K_SEE"), `expected` says what was expected.
+std::vector<double> parseGrid(const std::string& text, const std::string& option,
+                              const std::string& what, const std::string& unit,
+                              const std::string& expected, double maxValue) {
     std::vector<double> grid;
     if (text.find(':') != std::string::npos) {
         const std::vector<std::string> p = split(text, ':');
@@ -45,10 +48,10 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
                      stop = number(p[2], option, expected);
         if (!(step > 0)) throw InputError(option + ": the step must be > 0 (got " + p[1] + ")");
         for (double v : {start, stop})  // before the rounding below, which overflows near 1e296
-            if (std::abs(v) > kMaxStiffnessFraction)
+            if (std::abs(v) > maxValue)
                 throw InputError(option + ": " + detail::trim(v == start ? p[0] : p[2]) +
-                                 " is above the largest stiffness fraction, " +
-                                 detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
+                                 " is above the largest " + what + ", " +
+                                 detail::formatNumber(maxValue) + unit);
         if (stop < start)
             throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
         const double count = std::floor((stop - start) / step + 1e-9) + 1;
@@ -62,15 +65,27 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
     }
     for (double& v : grid) {
         if (v < 0)
-            throw InputError(option + ": stiffness fractions must be >= 0 (got " +
+            throw InputError(option + ": " + what + "s must be >= 0 (got " +
                              detail::formatNumber(v) + ")");
-        if (v > kMaxStiffnessFraction)
-            throw InputError(option + ": stiffness fraction " + detail::formatNumber(v) +
-                             " is above the largest, " +
-                             detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
+        if (v > maxValue)
+            throw InputError(option + ": " + what + " " + detail::formatNumber(v) +
+                             " is above the largest, " + detail::formatNumber(maxValue) + unit);
         v += 0.0;  // -0 -> +0
     }
     return grid;
+}
+}  // namespace
+
+std::vector<double> parseStiffnessGrid(const std::string& text) {
+    return parseGrid(text, "--stiffness", "stiffness fraction", " x K_SEE",
+                     "start:step:stop or a comma list of fractions of K_SEE >= 0",
+                     kMaxStiffnessFraction);
+}
+
+std::vector<double> parseRotationalStiffnessGrid(const std::string& text) {
+    return parseGrid(text, "--stiffness-rot", "rotational stiffness", " N m/rad",
+                     "start:step:stop or a comma list of rotational stiffnesses >= 0 [N m/rad]",
+                     kMaxRotationalStiffness);
 }
 
 ClutchEventSpec parseClutchEvent(const std::string& raw, const std::string& option) {

@@ -20,6 +20,13 @@ inline constexpr double kMaxStiffnessFraction = 100.0;
 /// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start.
 std::vector<double> parseStiffnessGrid(const std::string& text);
 
+/// The largest rotational stiffness accepted [N·m/rad] (≈ 190 × K_SEE·r̄² of M_bio).
+inline constexpr double kMaxRotationalStiffness = 1e5;
+
+/// Stiffness grid in device units, K_EXO·r̄² [N·m/rad] (`--stiffness-rot`), in the same forms as
+/// parseStiffnessGrid; values finite, ≥ 0 and ≤ kMaxRotationalStiffness.
+std::vector<double> parseRotationalStiffnessGrid(const std::string& text);
+
 /// A clutch event: `PCT` or `PCT%` (stride percentage, 0 ≤ PCT < 100) or `ANGLEdeg` (ankle angle
 /// in degrees, dorsiflexion positive, e.g. `-2deg`), or `auto`. `option` names the option in
 /// errors (e.g. "--engage").

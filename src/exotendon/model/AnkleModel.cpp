@@ -110,6 +110,10 @@ AnkleModelSimbody::AnkleModelSimbody(const ModelParams& params)
         shank, SimTK::Transform(),
         makeBody(s.footMass, SimTK::Vec3(s.footComAnterior, 0, 0), s.footInertiaAboutCom),
         SimTK::Transform());
+    if (params_.hasDorsiflexor) {
+        dfOriginInShank_ = SimTK::Vec3(0, params_.dorsiflexor.originHeight(), 0);
+        dfInsertionInFoot_ = SimTK::Vec3(params_.dorsiflexor.insertionAnterior, 0, 0);
+    }
     shankIndex_ = shank.getMobilizedBodyIndex();
     footIndex_ = foot.getMobilizedBodyIndex();
     realizeTopology();
@@ -145,7 +149,22 @@ SimTK::Vec3 AnkleModelSimbody::calcPathVector(const SimTK::State& state) const {
 }
 
 PathGeometry AnkleModelSimbody::calcPathGeometry(const SimTK::State& state) const {
-    const SimTK::Vec3 path = calcPathVector(state);
+    return calcStraightPath(state, originInShank_, insertionInFoot_);
+}
+
+PathGeometry AnkleModelSimbody::calcDorsiflexorPathGeometry(const SimTK::State& state) const {
+    if (!params_.hasDorsiflexor)
+        throw ModelParameterError("dorsiflexor",
+                                  "the model has no dorsiflexor block (docs/model.md §12)");
+    const PathGeometry g = calcStraightPath(state, dfOriginInShank_, dfInsertionInFoot_);
+    return {g.length, -g.momentArm};  // dorsiflexion shortens it: r_DF = −dL_DF/dθ
+}
+
+PathGeometry AnkleModelSimbody::calcStraightPath(const SimTK::State& state,
+                                                 const SimTK::Vec3& origin,
+                                                 const SimTK::Vec3& insertion) const {
+    const SimTK::Vec3 path = getFoot().findStationLocationInGround(state, insertion) -
+                             getShank().findStationLocationInGround(state, origin);
     const double length = path.norm();
     if (!(length > 0.0) || !std::isfinite(length))
         throw NumericalError("MTU path length is " + str(length) +
@@ -154,7 +173,7 @@ PathGeometry AnkleModelSimbody::calcPathGeometry(const SimTK::State& state) cons
     // Station Jacobian times the unit speed of the foot's pin (Position stage): the stations'
     // velocities per unit θ̇, so ê·(J_I − J_O)·e_u = dL_MTU/dθ. (Cheaper than forming J.)
     const SimTK::MobilizedBodyIndex bodies[2] = {footIndex_, shankIndex_};
-    const SimTK::Vec3 stations[2] = {insertionInFoot_, originInShank_};
+    const SimTK::Vec3 stations[2] = {insertion, origin};
     SimTK::Vector unitSpeed(state.getNU(), 0.0);
     unitSpeed[getFoot().getFirstUIndex(state)] = 1.0;
     SimTK::Vector_<SimTK::Vec3> stationVelocity;

@@ -75,6 +75,14 @@ class AnkleModelSimbody {
     /// Simbody's station Jacobians times the unit speed e_u of the foot's pin: the lengthening
     /// velocity at θ̇ = 1 (the State's own u is not used).
     PathGeometry calcPathGeometry(const SimTK::State& state) const;
+    /// The dorsiflexor's path (§12), as calcPathGeometry() for its stations: L_DF and
+    /// r_DF = −dL_DF/dθ (> 0: its tension dorsiflexes). Throws ModelParameterError
+    /// ("dorsiflexor") if the model has none.
+    PathGeometry calcDorsiflexorPathGeometry(const SimTK::State& state) const;
+    /// dorsiflexor origin on the shank axis, (0, h_DF, 0) [m] (zero without a dorsiflexor)
+    const SimTK::Vec3& getDorsiflexorOriginInShank() const { return dfOriginInShank_; }
+    /// dorsiflexor insertion, (d_DF, 0, 0) in the foot frame [m] (zero without a dorsiflexor)
+    const SimTK::Vec3& getDorsiflexorInsertionInFoot() const { return dfInsertionInFoot_; }
     /// As calcPathGeometry(), plus dL_MTU/dt = ê·(v_I − v_O) from Simbody's station velocities;
     /// the State must be realized to at least Stage::Velocity.
     PathKinematics calcPathKinematics(const SimTK::State& state) const;
@@ -85,6 +93,9 @@ class AnkleModelSimbody {
   private:
     void refreshIfStale() const;
     SimTK::Vec3 calcPathVector(const SimTK::State& state) const;  ///< p_I − p_O in Ground [m]
+    // L and dL/dθ of the straight path between `origin` (shank) and `insertion` (foot)
+    PathGeometry calcStraightPath(const SimTK::State& state, const SimTK::Vec3& origin,
+                                  const SimTK::Vec3& insertion) const;
 
     ModelParams params_;
     SegmentProperties segments_;
@@ -95,6 +106,8 @@ class AnkleModelSimbody {
     SimTK::MobilizedBodyIndex footIndex_;
     SimTK::Vec3 originInShank_;
     SimTK::Vec3 insertionInFoot_;
+    SimTK::Vec3 dfOriginInShank_{0, 0, 0};
+    SimTK::Vec3 dfInsertionInFoot_{0, 0, 0};
     mutable SimTK::State defaultState_;
     mutable SimTK::State scratchState_;
 };

@@ -9,7 +9,9 @@
 
 namespace exotendon {
 
-Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle) {
+namespace {
+template <class PathOf>
+Geometry sampleGeometry(const AnkleModel& model, const std::vector<double>& angle, PathOf pathOf) {
     const AnkleModelSimbody& simbody = model.getSimbody();
     const SimTK::MobilizedBody::Pin& foot = simbody.getFoot();
     SimTK::State state = simbody.getDefaultState();
@@ -22,11 +24,34 @@ Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle)
             throw InputError("ankle angle at sample " + std::to_string(i) + " is not finite");
         foot.setOneQ(state, 0, angle[i]);
         simbody.getSystem().realize(state, SimTK::Stage::Position);
-        const PathGeometry path = simbody.calcPathGeometry(state);
+        const PathGeometry path = pathOf(simbody, state);
         geometry.length.push_back(path.length);
         geometry.momentArm.push_back(path.momentArm);
     }
     return geometry;
+}
+}  // namespace
+
+Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle) {
+    return sampleGeometry(model, angle, [](const AnkleModelSimbody& s, const SimTK::State& st) {
+        return s.calcPathGeometry(st);
+    });
+}
+
+Geometry calcDorsiflexorGeometry(const AnkleModel& model, const std::vector<double>& angle) {
+    return sampleGeometry(model, angle, [](const AnkleModelSimbody& s, const SimTK::State& st) {
+        return s.calcDorsiflexorPathGeometry(st);
+    });
+}
+
+double closedFormDorsiflexorLength(const DorsiflexorParams& df, double angle) {
+    const double h = df.originHeight(), d = df.insertionAnterior;
+    return std::sqrt(h * h + d * d - 2.0 * h * d * std::sin(angle));
+}
+
+double closedFormDorsiflexorMomentArm(const DorsiflexorParams& df, double angle) {
+    return df.originHeight() * df.insertionAnterior * std::cos(angle) /
+           closedFormDorsiflexorLength(df, angle);
 }
 
 double closedFormLength(const GeometryParams& geometry, double angle) {

@@ -32,6 +32,18 @@ struct Geometry {
 /// model's scratch State. Throws InputError for a non-finite angle (naming the 0-based sample).
 Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle);
 
+/// The dorsiflexor's path (§12) at every angle θ [rad], as calcGeometry(): `length` L_DF [m],
+/// `momentArm` r_DF = −dL_DF/dθ [m] (> 0: its tension dorsiflexes). Throws ModelParameterError
+/// if the model has no dorsiflexor.
+Geometry calcDorsiflexorGeometry(const AnkleModel& model, const std::vector<double>& angle);
+
+/// Closed form of the dorsiflexor's path (for tests and documentation only): the insertion
+/// (d, 0, 0) turned by θ is (d·cos θ, d·sin θ, 0), so L_DF(θ)² = h² + d² − 2·h·d·sin θ [m] and
+/// r_DF(θ) = −dL_DF/dθ = h·d·cos θ/L_DF(θ) [m], h = sqrt(L_DF0² − d²); r_DF(0) = h·d/L_DF0.
+double closedFormDorsiflexorLength(const DorsiflexorParams& df, double angle);
+/// r_DF(θ) = h·d·cos θ / L_DF(θ) [m]. For tests and documentation only.
+double closedFormDorsiflexorMomentArm(const DorsiflexorParams& df, double angle);
+
 /// L_MTU(θ) = sqrt(h² + d² + 2·h·d·sin θ) [m]. For tests and documentation only (see above).
 double closedFormLength(const GeometryParams& geometry, double angle);
 

@@ -4,26 +4,69 @@
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/model/Geometry.h"
 
 namespace exotendon {
+
+namespace {
+std::vector<double> fractionsOf(const std::vector<double>& rotational, double meanMomentArm,
+                                double tendonStiffness) {
+    if (rotational.empty()) throw InputError("the rotational stiffness grid is empty");
+    const double perFraction = tendonStiffness * meanMomentArm * meanMomentArm;  // N·m/rad
+    if (!(perFraction > 0)) throw InputError("the mean moment arm is 0: no rotational stiffness");
+    std::vector<double> k;
+    for (double v : rotational) {
+        if (!std::isfinite(v) || v < 0)
+            throw InputError("rotational stiffnesses must be finite and >= 0 N m/rad (got " +
+                             std::to_string(v) + ")");
+        k.push_back(v / perFraction);
+    }
+    return k;
+}
+}  // namespace
 
 SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options) {
     if (strides.empty()) throw InputError("no stride to sweep");
+    if (options.compensation == Compensation::Muscle && !params.hasDorsiflexor)
+        throw InputError("compensation 'muscle' needs a dorsiflexor, and model '" + params.name +
+                         "' has no dorsiflexor block (docs/model.md §12)");
+    if (!(options.pfShare >= 0 && options.pfShare <= 1))
+        throw InputError("the plantarflexors' share of whole-body cost must lie in [0, 1] (got " +
+                         std::to_string(options.pfShare) + ")");
     SweepResult result;
-    result.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
     result.tendonStiffness = params.muscle.tendonStiffness;
     result.passiveExcess = options.passiveExcess;
+    result.metabolics = options.metabolics;
+    result.compensation = options.compensation;
+    result.hasDorsiflexor = params.hasDorsiflexor;
+    result.pfShare = options.pfShare;
+
+    std::vector<PreparedStride> prepared;
+    std::vector<Geometry> dfGeometry;
+    for (const Stride& stride : strides) {
+        prepared.push_back(
+            prepareStride(model, params.muscle, stride, options.clutch, result.warnings));
+        if (params.hasDorsiflexor)
+            dfGeometry.push_back(calcDorsiflexorGeometry(model, stride.angle));
+    }
+    double rSum = 0;
+    for (const PreparedStride& p : prepared) rSum += p.replay.meanMomentArm();
+    result.meanMomentArm = rSum / static_cast<double>(prepared.size());
+    result.kFractions =
+        normalizeStiffnessGrid(options.stiffnessRotational.empty()
+                                   ? options.stiffnessFractions
+                                   : fractionsOf(options.stiffnessRotational, result.meanMomentArm,
+                                                 params.muscle.tendonStiffness));
     const std::size_t nk = result.kFractions.size();
 
-    for (const Stride& stride : strides) {
-        const PreparedStride prepared =
-            prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
-        const InverseReplay& replay = prepared.replay;
+    for (std::size_t si = 0; si < prepared.size(); ++si) {
+        const InverseReplay& replay = prepared[si].replay;
         StrideSweep ss;
-        ss.stride = stride;
-        ss.clutch = prepared.clutch();
+        ss.stride = strides[si];
+        ss.clutch = prepared[si].clutch();
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept
@@ -35,20 +78,29 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
             const auto summarize = [&] {
                 return summarizeStride(series, params.muscle, result.kFractions[j],
                                        ss.meanMomentArm, ss.compensationCost, params.body.mass,
-                                       options.speed);
+                                       options.speed, options.metabolics);
             };
             if (j == 0) {
                 ss.compensationCost = compensationCostOf(summarize());
                 ss.baseline = calcBaselineConditions(series, params.muscle.optimalFascicleLength);
             }
-            ss.summaries.push_back(summarize());
+            StrideSummary summary = summarize();
+            if (params.hasDorsiflexor) {
+                const InverseReplay df(params.dorsiflexor.muscle,
+                                       dorsiflexorStride(ss.stride, series), dfGeometry[si].length,
+                                       dfGeometry[si].momentArm, ss.clutch);
+                addDorsiflexor(summary, df.run(0.0), params.dorsiflexor.muscle, options.metabolics);
+                if (j == 0) ss.dfWMetNoExo = summary.dfWMet;
+            }
+            applyCompensation(summary, ss.dfWMetNoExo, options.compensation, params.body.mass,
+                              options.speed);
+            setWholeBodyChange(summary, j == 0 ? summary.wTotal : ss.summaries.front().wTotal,
+                               options.pfShare);
+            ss.summaries.push_back(summary);
         }
         result.strides.push_back(std::move(ss));
     }
 
-    double rSum = 0;
-    for (const StrideSweep& ss : result.strides) rSum += ss.meanMomentArm;
-    result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
     std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
         for (const StrideSweep& ss : result.strides) perStiffness[j].push_back(ss.summaries[j]);

@@ -21,9 +21,16 @@ class AnkleModel;
 
 struct SweepOptions {
     std::vector<double> stiffnessFractions;  ///< K_EXO / K_SEE grid [-], each ≥ 0
-    ClutchOptions clutch;                    ///< clutch rule (§5)
-    double speed = 0;                        ///< walking speed [m/s]; ≤ 0 = unknown
-    bool keepSeries = true;                  ///< keep every time series (for output files)
+    /// Alternative grid in device units, K_EXO·r̄² [N·m/rad], each ≥ 0; when not empty it replaces
+    /// stiffnessFractions: K_EXO = k_rot/r̄², r̄ the mean over strides of each stride's time-mean
+    /// moment arm (the r̄ of SweepResult::meanMomentArm and of the sweet spot's N·m/rad).
+    std::vector<double> stiffnessRotational;
+    MetabolicModel metabolics = MetabolicModel::MinettiAlexander;  ///< drives W_total (§12)
+    Compensation compensation = Compensation::Constant;            ///< prices W_comp (§12)
+    double pfShare = 0.27;   ///< plantarflexors' share of whole-body cost, for the estimate [-]
+    ClutchOptions clutch;    ///< clutch rule (§5)
+    double speed = 0;        ///< walking speed [m/s]; ≤ 0 = unknown
+    bool keepSeries = true;  ///< keep every time series (for output files)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4
 };
 
@@ -34,6 +41,7 @@ struct StrideSweep {
     double exoSlackLength = 0;             ///< L_EXO0 [m]
     double meanMomentArm = 0;              ///< r̄ [m]
     double compensationCost = 0;           ///< C [J/(N·m·s)]
+    double dfWMetNoExo = 0;                ///< W_met,DF(0) [J] (0 without a dorsiflexor)
     std::vector<StrideSeries> series;      ///< per stiffness (empty if !keepSeries)
     std::vector<StrideSummary> summaries;  ///< per stiffness
     BaselineConditions baseline;           ///< §9's conditions at K_EXO = 0 on this stride
@@ -42,7 +50,11 @@ struct StrideSweep {
 struct SweepResult {
     std::vector<double> kFractions;  ///< sorted, unique, starts with 0
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
-    double tendonStiffness = 0;  ///< K_SEE [N/m]
+    MetabolicModel metabolics = MetabolicModel::MinettiAlexander;
+    Compensation compensation = Compensation::Constant;
+    bool hasDorsiflexor = false;  ///< the dorsiflexor was replayed (the model has one)
+    double pfShare = 0.27;        ///< [-]
+    double tendonStiffness = 0;   ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
     std::vector<StrideSummary> normalized;      ///< mean values / mean at K_EXO = 0, per stiffness
@@ -51,7 +63,11 @@ struct SweepResult {
     Warnings warnings;
 };
 
-/// Runs the sweep on `strides` with the skeleton of `model`.
+/// Runs the sweep on `strides` with the skeleton of `model`. With a dorsiflexor in the model
+/// (§12), at every stiffness each stride's dorsiflexor demand m_DF_total = max(0, −m_PF) +
+/// m_DF_mtu is replayed too (an InverseReplay of the dorsiflexor unit on its own path, at
+/// K_EXO = 0), giving its activation and W_met,DF. Throws InputError for `compensation = muscle`
+/// without a dorsiflexor.
 ///
 /// Example:
 /// @code

@@ -223,6 +223,9 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
                    {"model_name", params.name},
                    {"model_calibrated_here", !inputs.fittedModelJson.empty()},
                    {"passive_excess_policy", toString(r.passiveExcess)},
+                   {"metabolics", metabolicModelName(r.metabolics)},
+                   {"compensation", toString(r.compensation)},
+                   {"pf_share", r.pfShare},
                    {"command", inputs.command},
                    {"heel_strikes_s", inputs.heelStrikes},
                    {"moment_scale", inputs.momentScale},
@@ -236,6 +239,13 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
     j["stiffness_fractions"] = r.kFractions;
     j["tendon_stiffness_N_per_m"] = r.tendonStiffness;
     j["mean_moment_arm_m"] = r.meanMomentArm;
+    {
+        std::vector<double> rot;  // the grid in device units, K_EXO·r̄² (§5)
+        for (double k : r.kFractions)
+            rot.push_back(k * r.tendonStiffness * r.meanMomentArm * r.meanMomentArm);
+        j["stiffness_rot_Nm_per_rad"] = rot;
+    }
+    j["dorsiflexor_modelled"] = r.hasDorsiflexor;
     nlohmann::json strides = nlohmann::json::array();
     nlohmann::json flags = nlohmann::json::array();
     for (const StrideSweep& s : r.strides) {
@@ -247,6 +257,7 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
                            {"samples", s.stride.size()},
                            {"mean_moment_arm_m", s.meanMomentArm},
                            {"compensation_cost_J_per_Nms", s.compensationCost},
+                           {"df_w_met_no_exo_J", s.dfWMetNoExo},
                            {"baseline_conditions",
                             {{"met", s.baseline.met()},
                              {"max_stance_strain", s.baseline.maxStanceStrain},
@@ -329,7 +340,9 @@ Warnings writeSweep(const std::string& outDir, const SweepResult& r, const Model
 
 std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     std::ostringstream o;
-    o << "model: " << params.name << "; passive excess: " << toString(r.passiveExcess) << "\n";
+    o << "model: " << params.name << "; passive excess: " << toString(r.passiveExcess)
+      << "; metabolics: " << metabolicModelName(r.metabolics)
+      << "; compensation: " << toString(r.compensation) << "\n";
     for (const StrideSweep& s : r.strides) {
         const Stride& st = s.stride;
         o << "stride " << st.index << " (" << formatValue("%.3f", st.duration()) << " s, "
