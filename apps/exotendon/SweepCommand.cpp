@@ -24,7 +24,7 @@ struct SweepCliOptions {
     std::string stiffnessRot;  // N·m/rad grid, replaces --stiffness when given
     std::string metabolics = "minetti-alexander";
     std::string compensation = "constant";
-    double pfShare = 0.27;
+    double pfShare = kDefaultPfShare;
     double prominenceDeg = 1.0;
     std::string engage = "auto", disengage = "auto";
     double speed = 0;

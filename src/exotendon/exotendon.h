@@ -48,6 +48,7 @@
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
 #include "exotendon/core/PassiveExcess.h"
@@ -80,6 +81,7 @@
 #include "exotendon/model/MuscleForce.h"
 
 // inverse/: the inverse replay of one stride
+#include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/inverse/StridePreparation.h"
 

@@ -145,6 +145,18 @@ void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams
     r.dfMaxForceDeficit = maxOf(df.forceDeficit);
 }
 
+void copyDorsiflexor(StrideSummary& r, const StrideSummary& from) {
+    r.dfWMetMinettiAlexander = from.dfWMetMinettiAlexander;
+    r.dfWMetUmberger2010 = from.dfWMetUmberger2010;
+    r.dfWMetBhargava2004 = from.dfWMetBhargava2004;
+    r.dfWMet = from.dfWMet;
+    r.dfIntActivation = from.dfIntActivation;
+    r.dfPeakActivation = from.dfPeakActivation;
+    r.dfIntMoment = from.dfIntMoment;
+    r.dfNInfeasible = from.dfNInfeasible;
+    r.dfMaxForceDeficit = from.dfMaxForceDeficit;
+}
+
 void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
                        double bodyMass, double speed) {
     r.dfWMetNoExo = dfWMetNoExo;

@@ -103,11 +103,18 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
 void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
                     MetabolicModel metabolics);
 
+/// Copies the dorsiflexor's columns (those addDorsiflexor fills) from `from` to `r`.
+void copyDorsiflexor(StrideSummary& r, const StrideSummary& from);
+
 /// Sets W_met,DF(0) = `dfWMetNoExo`, W_comp by the muscle = r.dfWMet − dfWMetNoExo, W_comp by
 /// `compensation`, and W_total with the mean powers and cost per distance that follow from it.
 /// `speed` [m/s] ≤ 0 means unknown.
 void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
                        double bodyMass, double speed);
+
+/// The plantarflexors' share of whole-body metabolic cost the paper uses (Umberger's estimate,
+/// §12), the default of the whole-body estimate [-].
+inline constexpr double kDefaultPfShare = 0.27;
 
 /// The whole-body estimate (§12): r.wholeBodyChange = pfShare·(W_total/W_total(0) − 1), 0 when
 /// W_total(0) = 0.

@@ -8,8 +8,10 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Muscle.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
+#include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
 
 namespace exotendon {
 
@@ -229,7 +231,28 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                                            cost, params.body.mass, speed);
                 };
                 if (j == 0) fs.compensationCost.push_back(compensationCostOf(summarize(0.0)));
-                c.summaries.push_back(summarize(fs.compensationCost[s]));
+                StrideSummary summary = summarize(fs.compensationCost[s]);
+                if (params.hasDorsiflexor) {
+                    // §12: the dorsiflexor's replay on the simulated stride's angles and demand
+                    const StrideSeries& sim = c.run.strides[s];
+                    Stride simStride = stride;
+                    simStride.time = sim.time;
+                    simStride.angle = sim.angle;
+                    simStride.pfMoment.assign(sim.size(), 0.0);
+                    const Geometry g = calcDorsiflexorGeometry(model, sim.angle);
+                    addDorsiflexor(summary,
+                                   replayDorsiflexor(params.dorsiflexor, simStride, sim, g.length,
+                                                     g.momentArm, fs.clutch),
+                                   params.dorsiflexor.muscle, MetabolicModel::MinettiAlexander);
+                    const double noExo =
+                        j == 0 ? summary.dfWMet : fs.conditions.front().summaries[s].dfWMetNoExo;
+                    applyCompensation(summary, noExo, Compensation::Constant, params.body.mass,
+                                      speed);
+                }
+                const double totalNoExo =
+                    j == 0 ? summary.wTotal : fs.conditions.front().summaries[s].wTotal;
+                setWholeBodyChange(summary, totalNoExo, kDefaultPfShare);
+                c.summaries.push_back(summary);
             }
             ++done;
             if (progress)

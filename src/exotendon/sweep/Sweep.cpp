@@ -86,10 +86,20 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
             }
             StrideSummary summary = summarize();
             if (params.hasDorsiflexor) {
-                const InverseReplay df(params.dorsiflexor.muscle,
-                                       dorsiflexorStride(ss.stride, series), dfGeometry[si].length,
-                                       dfGeometry[si].momentArm, ss.clutch);
-                addDorsiflexor(summary, df.run(0.0), params.dorsiflexor.muscle, options.metabolics);
+                // Without compensation the demand is the data's own, as at K_EXO = 0: the same
+                // replay, so its results are copied rather than recomputed.
+                const bool noCompensation =
+                    j > 0 && std::all_of(series.dfMomentMtu.begin(), series.dfMomentMtu.end(),
+                                         [](double m) { return m == 0; });
+                if (noCompensation) {
+                    copyDorsiflexor(summary, ss.summaries.front());
+                } else {
+                    addDorsiflexor(summary,
+                                   replayDorsiflexor(params.dorsiflexor, ss.stride, series,
+                                                     dfGeometry[si].length,
+                                                     dfGeometry[si].momentArm, ss.clutch),
+                                   params.dorsiflexor.muscle, options.metabolics);
+                }
                 if (j == 0) ss.dfWMetNoExo = summary.dfWMet;
             }
             applyCompensation(summary, ss.dfWMetNoExo, options.compensation, params.body.mass,

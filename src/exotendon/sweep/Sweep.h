@@ -27,7 +27,8 @@ struct SweepOptions {
     std::vector<double> stiffnessRotational;
     MetabolicModel metabolics = MetabolicModel::MinettiAlexander;  ///< drives W_total (§12)
     Compensation compensation = Compensation::Constant;            ///< prices W_comp (§12)
-    double pfShare = 0.27;   ///< plantarflexors' share of whole-body cost, for the estimate [-]
+    double pfShare =
+        kDefaultPfShare;     ///< plantarflexors' share of whole-body cost, for the estimate [-]
     ClutchOptions clutch;    ///< clutch rule (§5)
     double speed = 0;        ///< walking speed [m/s]; ≤ 0 = unknown
     bool keepSeries = true;  ///< keep every time series (for output files)
@@ -52,9 +53,9 @@ struct SweepResult {
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
     MetabolicModel metabolics = MetabolicModel::MinettiAlexander;
     Compensation compensation = Compensation::Constant;
-    bool hasDorsiflexor = false;  ///< the dorsiflexor was replayed (the model has one)
-    double pfShare = 0.27;        ///< [-]
-    double tendonStiffness = 0;   ///< K_SEE [N/m]
+    bool hasDorsiflexor = false;       ///< the dorsiflexor was replayed (the model has one)
+    double pfShare = kDefaultPfShare;  ///< [-]
+    double tendonStiffness = 0;        ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
     std::vector<StrideSummary> normalized;      ///< mean values / mean at K_EXO = 0, per stiffness

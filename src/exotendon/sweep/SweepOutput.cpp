@@ -384,7 +384,7 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
     const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
     for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
         const StrideSummary& m = r.statistics[j].mean;
-        if (m.nInfeasible > 0 || m.nPassiveExcess > 0) {
+        if (m.nInfeasible > 0 || m.nPassiveExcess > 0 || m.dfNInfeasible > 0) {
             if (!any) o << "deviations from moment invariance:\n";
             any = true;
             // as many decimals as the grid needs (the series names' value)
@@ -400,6 +400,10 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
                   << formatValue("%.0f", m.maxPassiveExcess) << " N, "
                   << formatValue("%.1f", m.maxPassiveExcessMoment) << " N m, "
                   << formatValue("%.3f", m.intPassiveExcessMoment) << " N m s)";
+            if (m.dfNInfeasible > 0)
+                o << (m.nInfeasible > 0 || m.nPassiveExcess > 0 ? "; " : "")
+                  << "dorsiflexor infeasible " << formatValue("%.0f", m.dfNInfeasible)
+                  << " samples (max deficit " << formatValue("%.0f", m.dfMaxForceDeficit) << " N)";
             o << "\n";
         }
     }
