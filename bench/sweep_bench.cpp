@@ -28,8 +28,16 @@ const Fixture& fixture() {
     return f;
 }
 
-void runSweepBench(benchmark::State& state, bool keepSeries) {
-    const Fixture& f = fixture();
+// M_bio as in models/baseline.json, without its dorsiflexor unless `dorsiflexor` (§12: a second
+// replay per stiffness where the exo exceeds the demand)
+void runSweepBench(benchmark::State& state, bool keepSeries, bool dorsiflexor = false) {
+    const Fixture& f0 = fixture();
+    struct View {
+        ModelParams params;
+        const AnkleModel& model;
+        const Stride& stride;
+    } f{f0.params, f0.model, f0.stride};
+    f.params.hasDorsiflexor = dorsiflexor;
     SweepOptions options;
     for (int i = 0; i <= 100; ++i) options.stiffnessFractions.push_back(0.01 * i);
     options.clutch.prominenceThreshold = M_PI / 180;
@@ -45,6 +53,7 @@ void runSweepBench(benchmark::State& state, bool keepSeries) {
 
 void BM_Sweep(benchmark::State& state) { runSweepBench(state, false); }
 void BM_Sweep_KeepSeries(benchmark::State& state) { runSweepBench(state, true); }
+void BM_Sweep_Dorsiflexor(benchmark::State& state) { runSweepBench(state, false, true); }
 
 void BM_Geometry(benchmark::State& state) {
     const Fixture& f = fixture();
@@ -58,5 +67,6 @@ void BM_Geometry(benchmark::State& state) {
 
 BENCHMARK(BM_Sweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sweep_KeepSeries)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sweep_Dorsiflexor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Geometry)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -218,3 +218,22 @@ TEST(Metabolics, BhargavaForbidsNegativePowerThenFloorsTheHeat) {
     noFloor.minimumHeatRate = false;
     EXPECT_NEAR(bhargava2004Power(p, sample(0, 0, 0.1, 0, 0, 0, 1), noFloor), 0.0, 1e-12);
 }
+
+TEST(Metabolics, VelocityZeroIsOnTheShorteningBranchAndBothSidesMeetThere) {
+    // V = 0 counts as shortening (OpenSim: "concentric" for V <= 0); at V = 0 both branches give
+    // no shortening heat and no work, so each model is continuous there.
+    const MuscleParams p = testMuscle();
+    for (MetabolicModel m : kMetabolicModels) {
+        const double at0 = metabolicPowerOf(m, p, sample(0.5, 0.5, 0.1, 0.0, 300, 20, 1));
+        const double below = metabolicPowerOf(m, p, sample(0.5, 0.5, 0.1, -1e-9, 300, 20, 1));
+        const double above = metabolicPowerOf(m, p, sample(0.5, 0.5, 0.1, 1e-9, 300, 20, 1));
+        EXPECT_NEAR(below, at0, 1e-6) << metabolicModelName(m);
+        EXPECT_NEAR(above, at0, 1e-6) << metabolicModelName(m);
+    }
+    // isometric values by hand: Umberger's AM alone; Bhargava's A + M
+    const double f = uSlow / (uSlow + uFast);
+    EXPECT_NEAR(umberger2010Power(p, sample(0.5, 0.5, 0.1, 0.0, 300, 20, 1)),
+                0.4 * 1.5 * std::pow(0.5, 0.6) * (128 * (1 - f) + 25), 1e-10);
+    EXPECT_NEAR(bhargava2004Power(p, sample(0.5, 0.5, 0.1, 0.0, 300, 20, 1)),
+                0.4 * (40 * uSlow + 133 * uFast) + 0.4 * (74 * uSlow + 111 * uFast), 1e-10);
+}

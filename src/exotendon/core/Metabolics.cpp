@@ -48,16 +48,23 @@ double muscleMass(const MuscleParams& p) {
                : 0.0;
 }
 
-double umberger2010Power(const MuscleParams& p, const MetabolicSample& x,
-                         const UmbergerOptions& o) {
+namespace {
+// sin(πu/2) and cos(πu/2), shared by both models' recruitment
+struct Recruitment {
+    double sine, cosine;
+};
+Recruitment recruitment(double u) { return {std::sin(0.5 * kPi * u), std::cos(0.5 * kPi * u)}; }
+
+double umberger(const MuscleParams& p, const MetabolicSample& x, const UmbergerOptions& o,
+                const Recruitment& r) {
     const double mass = muscleMass(p);
     if (!(mass > 0) || !(p.optimalFascicleLength > 0)) return 0.0;
     const double u = x.excitation, a = x.activation;
     const double A = u > a ? u : 0.5 * (u + a);
     double f = p.metabolics.slowTwitchFraction;
     if (o.recruitmentModel) {
-        const double uSlow = f * std::sin(0.5 * kPi * u);
-        const double uFast = (1 - f) * (1 - std::cos(0.5 * kPi * u));
+        const double uSlow = f * r.sine;
+        const double uFast = (1 - f) * (1 - r.cosine);
         f = uSlow + uFast > 0 ? uSlow / (uSlow + uFast) : 1.0;  // u = 0: f = 1
     }
     const double lengthRatio = x.fascicleLength / p.optimalFascicleLength;
@@ -86,6 +93,12 @@ double umberger2010Power(const MuscleParams& p, const MetabolicSample& x,
     const double heat = o.minimumHeatRate ? std::max(am + sh, kMinimumHeatRate) : am + sh;
     return mass * (heat + work);
 }
+}  // namespace
+
+double umberger2010Power(const MuscleParams& p, const MetabolicSample& x,
+                         const UmbergerOptions& o) {
+    return umberger(p, x, o, recruitment(x.excitation));
+}
 
 double bhargavaLengthDependence(double l) {
     if (l <= 0.5) return 0.5;
@@ -94,13 +107,14 @@ double bhargavaLengthDependence(double l) {
     return 0.0;
 }
 
-double bhargava2004Power(const MuscleParams& p, const MetabolicSample& x,
-                         const BhargavaOptions& o) {
+namespace {
+double bhargava(const MuscleParams& p, const MetabolicSample& x, const BhargavaOptions& o,
+                const Recruitment& r) {
     const double mass = muscleMass(p);
     if (!(mass > 0) || !(p.optimalFascicleLength > 0)) return 0.0;
     const double f = p.metabolics.slowTwitchFraction;
-    const double uSlow = f * std::sin(0.5 * kPi * x.excitation);
-    const double uFast = (1 - f) * (1 - std::cos(0.5 * kPi * x.excitation));
+    const double uSlow = f * r.sine;
+    const double uFast = (1 - f) * (1 - r.cosine);
     const double activationHeat = mass * (o.activationSlow * uSlow + o.activationFast * uFast);
     const double maintenanceHeat =
         mass * bhargavaLengthDependence(x.fascicleLength / p.optimalFascicleLength) *
@@ -113,6 +127,18 @@ double bhargava2004Power(const MuscleParams& p, const MetabolicSample& x,
     if (o.forbidNegativeTotalPower && total < 0) sh -= total;
     const double heat = activationHeat + maintenanceHeat + sh;
     return (o.minimumHeatRate ? std::max(heat, kMinimumHeatRate * mass) : heat) + work;
+}
+}  // namespace
+
+double bhargava2004Power(const MuscleParams& p, const MetabolicSample& x,
+                         const BhargavaOptions& o) {
+    return bhargava(p, x, o, recruitment(x.excitation));
+}
+
+MetabolicPowers metabolicPowers(const MuscleParams& muscle, const MetabolicSample& x) {
+    const Recruitment r = recruitment(x.excitation);
+    return {metabolicPower(muscle, x.activation, x.fascicleVelocity),
+            umberger(muscle, x, UmbergerOptions{}, r), bhargava(muscle, x, BhargavaOptions{}, r)};
 }
 
 double metabolicPowerOf(MetabolicModel model, const MuscleParams& muscle,

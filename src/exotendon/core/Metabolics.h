@@ -101,6 +101,14 @@ double bhargavaLengthDependence(double normalizedLength);
 double bhargava2004Power(const MuscleParams& muscle, const MetabolicSample& x,
                          const BhargavaOptions& options = {});
 
+/// The power [W] of every model at one sample, in the order of kMetabolicModels.
+struct MetabolicPowers {
+    double minettiAlexander, umberger2010, bhargava2004;
+};
+/// All three at once (the recruitment's sine and cosine computed once), each with its default
+/// options; equal to metabolicPowerOf for each model.
+MetabolicPowers metabolicPowers(const MuscleParams& muscle, const MetabolicSample& x);
+
 /// Metabolic power [W] of `model` at sample `x` (minetti-alexander uses a and V_CE only).
 double metabolicPowerOf(MetabolicModel model, const MuscleParams& muscle, const MetabolicSample& x);
 

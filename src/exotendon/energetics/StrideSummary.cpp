@@ -1,6 +1,7 @@
 #include "exotendon/energetics/StrideSummary.h"
 
 #include <algorithm>
+#include <array>
 #include <tuple>
 
 #include "exotendon/core/Differences.h"
@@ -97,16 +98,25 @@ Compensation parseCompensation(const std::string& name) {
 }
 
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {
-    if (model == MetabolicModel::MinettiAlexander)
-        return integrateTrapezoid(s.time, s.metabolicPower, s.periodic, s.period);
-    std::vector<double> power(s.size());
+    const std::array<double, 3> w = metabolicWorks(s, muscle);
+    return model == MetabolicModel::Umberger2010   ? w[1]
+           : model == MetabolicModel::Bhargava2004 ? w[2]
+                                                   : w[0];
+}
+
+std::array<double, 3> metabolicWorks(const StrideSeries& s, const MuscleParams& muscle) {
+    std::vector<double> umberger(s.size()), bhargava(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
         const MetabolicSample x{s.activation[i],       s.activation[i],  s.fascicleLength[i],
                                 s.fascicleVelocity[i], s.activeForce[i], s.passiveForce[i],
                                 s.forceLength[i]};
-        power[i] = metabolicPowerOf(model, muscle, x);
+        const MetabolicPowers p = metabolicPowers(muscle, x);
+        umberger[i] = p.umberger2010;
+        bhargava[i] = p.bhargava2004;
     }
-    return integrateTrapezoid(s.time, power, s.periodic, s.period);
+    return {integrateTrapezoid(s.time, s.metabolicPower, s.periodic, s.period),
+            integrateTrapezoid(s.time, umberger, s.periodic, s.period),
+            integrateTrapezoid(s.time, bhargava, s.periodic, s.period)};
 }
 
 namespace {
@@ -135,8 +145,8 @@ void setTotals(StrideSummary& r, double bodyMass, double speed) {
 
 void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
                     MetabolicModel metabolics) {
-    for (MetabolicModel m : kMetabolicModels)
-        modelField(r, m, true) = metabolicWork(df, dfMuscle, m);
+    const std::array<double, 3> w = metabolicWorks(df, dfMuscle);
+    r.dfWMetMinettiAlexander = w[0], r.dfWMetUmberger2010 = w[1], r.dfWMetBhargava2004 = w[2];
     r.dfWMet = modelField(r, metabolics, true);
     r.dfIntActivation = integrateTrapezoid(df.time, df.activation, df.periodic, df.period);
     r.dfPeakActivation = maxOf(df.activation);
@@ -198,7 +208,8 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
     r.wPosCe = positive(s.fasciclePower), r.wNegCe = negative(s.fasciclePower);
     r.wPosSee = positive(s.tendonPower), r.wNegSee = negative(s.tendonPower);
     r.wPosExo = positive(s.exoPower), r.wNegExo = negative(s.exoPower);
-    for (MetabolicModel m : kMetabolicModels) modelField(r, m, false) = metabolicWork(s, muscle, m);
+    const std::array<double, 3> w = metabolicWorks(s, muscle);
+    r.wMetMinettiAlexander = w[0], r.wMetUmberger2010 = w[1], r.wMetBhargava2004 = w[2];
     r.wMet = modelField(r, metabolics, false);
     r.intPfMomentMtu = integrate(s.pfMomentMtu);
     r.intDfMomentMtu = integrate(s.dfMomentMtu);

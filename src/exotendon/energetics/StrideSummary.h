@@ -13,6 +13,7 @@
 /// (addDorsiflexor) its own W_met,DF is reported, and applyCompensation prices the compensation
 /// either by C (`constant`, §7) or as W_comp = W_met,DF(K_EXO) − W_met,DF(0) (`muscle`).
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,6 +83,8 @@ Compensation parseCompensation(const std::string& name);
 /// W_met [J] of `model` over the stride: ∫P_met dt with the excitation equal to the activation
 /// (the inverse replay, §12); minetti-alexander takes s.metabolicPower as it is.
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model);
+/// W_met [J] of every model at once, in the order of kMetabolicModels (one pass over the samples).
+std::array<double, 3> metabolicWorks(const StrideSeries& s, const MuscleParams& muscle);
 
 /// Names (with units, as written in summary.csv/strides.csv) and members of StrideSummary, in
 /// output order: the columns the issue requires first, then the others.

@@ -17,9 +17,18 @@ Stride dorsiflexorStride(const Stride& stride, const StrideSeries& pf) {
 StrideSeries replayDorsiflexor(const DorsiflexorParams& dorsiflexor, const Stride& stride,
                                const StrideSeries& pf, const std::vector<double>& length,
                                const std::vector<double>& momentArm, const ClutchTiming& clutch) {
+    StrideSeries out;
+    replayDorsiflexor(dorsiflexor, stride, pf, length, momentArm, clutch, out);
+    return out;
+}
+
+void replayDorsiflexor(const DorsiflexorParams& dorsiflexor, const Stride& stride,
+                       const StrideSeries& pf, const std::vector<double>& length,
+                       const std::vector<double>& momentArm, const ClutchTiming& clutch,
+                       StrideSeries& out) {
     const InverseReplay replay(dorsiflexor.muscle, dorsiflexorStride(stride, pf), length, momentArm,
                                clutch);
-    return replay.run(0.0);
+    replay.run(0.0, PassiveExcessPolicy::Deviate, out);
 }
 
 }  // namespace exotendon

@@ -28,5 +28,10 @@ Stride dorsiflexorStride(const Stride& stride, const StrideSeries& pf);
 StrideSeries replayDorsiflexor(const DorsiflexorParams& dorsiflexor, const Stride& stride,
                                const StrideSeries& pf, const std::vector<double>& length,
                                const std::vector<double>& momentArm, const ClutchTiming& clutch);
+/// Same, writing into `out` (its buffers reused).
+void replayDorsiflexor(const DorsiflexorParams& dorsiflexor, const Stride& stride,
+                       const StrideSeries& pf, const std::vector<double>& length,
+                       const std::vector<double>& momentArm, const ClutchTiming& clutch,
+                       StrideSeries& out);
 
 }  // namespace exotendon

@@ -69,7 +69,8 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         ss.clutch = prepared[si].clutch();
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
-        StrideSeries scratch;  // reused when the series are not kept
+        StrideSeries scratch;    // reused when the series are not kept
+        StrideSeries dfScratch;  // the dorsiflexor's replay, reused
         if (options.keepSeries) ss.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
@@ -94,11 +95,10 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                 if (noCompensation) {
                     copyDorsiflexor(summary, ss.summaries.front());
                 } else {
-                    addDorsiflexor(summary,
-                                   replayDorsiflexor(params.dorsiflexor, ss.stride, series,
-                                                     dfGeometry[si].length,
-                                                     dfGeometry[si].momentArm, ss.clutch),
-                                   params.dorsiflexor.muscle, options.metabolics);
+                    replayDorsiflexor(params.dorsiflexor, ss.stride, series, dfGeometry[si].length,
+                                      dfGeometry[si].momentArm, ss.clutch, dfScratch);
+                    addDorsiflexor(summary, dfScratch, params.dorsiflexor.muscle,
+                                   options.metabolics);
                 }
                 if (j == 0) ss.dfWMetNoExo = summary.dfWMet;
             }

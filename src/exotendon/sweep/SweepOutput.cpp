@@ -401,9 +401,9 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
                   << formatValue("%.1f", m.maxPassiveExcessMoment) << " N m, "
                   << formatValue("%.3f", m.intPassiveExcessMoment) << " N m s)";
             if (m.dfNInfeasible > 0)
-                o << (m.nInfeasible > 0 || m.nPassiveExcess > 0 ? "; " : "")
-                  << "dorsiflexor infeasible " << formatValue("%.0f", m.dfNInfeasible)
-                  << " samples (max deficit " << formatValue("%.0f", m.dfMaxForceDeficit) << " N)";
+                o << (m.nPassiveExcess > 0 ? " " : "") << "dorsiflexor infeasible "
+                  << formatValue("%.0f", m.dfNInfeasible) << " samples (max deficit "
+                  << formatValue("%.0f", m.dfMaxForceDeficit) << " N)";
             o << "\n";
         }
     }
