@@ -47,6 +47,7 @@
 #include "exotendon/core/CubicSpline.h"
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/ExoAssistance.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"

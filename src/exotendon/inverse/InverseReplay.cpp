@@ -65,14 +65,39 @@ StrideSeries InverseReplay::run(double exoStiffness, PassiveExcessPolicy policy)
     return out;
 }
 
+ExoAssistance InverseReplay::linearSpringAssistance(double exoStiffness) const {
+    const std::size_t n = stride_.size();
+    ExoAssistance exo;
+    exo.stiffness = exoStiffness;
+    for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool engaged = clutch_.engaged(i);
+        const double force = exoSpringForce(exoStiffness, mtuLength_[i], exoSlackLength_, engaged);
+        exo.engaged[i] = engaged ? 1.0 : 0.0;
+        exo.force[i] = force;
+        exo.moment[i] = force * momentArm_[i];
+        exo.power[i] = -force * mtuVelocity_[i];
+    }
+    return exo;
+}
+
 void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s) const {
+    run(linearSpringAssistance(kExo), policy, s);
+}
+
+void InverseReplay::run(const ExoAssistance& exo, PassiveExcessPolicy policy,
+                        StrideSeries& s) const {
     const MuscleParams& p = muscle_;
     const std::size_t n = stride_.size();
+    if (exo.moment.size() != n || exo.force.size() != n || exo.power.size() != n ||
+        exo.engaged.size() != n)
+        throw InputError(stride_.source, 0, "",
+                         "exoskeleton assistance has another sample count than the stride");
     s.time = stride_.time;
     s.angle = stride_.angle;
     s.periodic = stride_.periodic;
     s.period = stride_.period;
-    s.exoStiffness = kExo;
+    s.exoStiffness = exo.stiffness;
     s.momentArm = momentArm_;
     s.mtuLength = mtuLength_;
     s.mtuVelocity = mtuVelocity_;
@@ -88,18 +113,17 @@ void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s
 
     std::vector<char> passive(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const bool engaged = clutch_.engaged(i);
         const double r = momentArm_[i];
-        const double exoForce = exoSpringForce(kExo, mtuLength_[i], exoSlackLength_, engaged);
-        const double exoMoment = exoForce * r;
+        const double exoMoment = exo.moment[i];
         const double total = std::max(0.0, stride_.pfMoment[i]);
         const double demand = exoMoment < total ? total - exoMoment : 0.0;
         const double demandForce = demand / r;  // r > 0 checked at construction
         const UnitState unit = calcUnitState(p, mtuLength_[i], demandForce);
         const double excess = unit.passive ? unit.force - demandForce : 0.0;
         passive[i] = unit.passive;
-        s.exoEngaged[i] = engaged ? 1.0 : 0.0;
-        s.exoForce[i] = exoForce;
+        s.exoEngaged[i] = exo.engaged[i];
+        s.exoForce[i] = exo.force[i];
+        s.exoPower[i] = exo.power[i];
         s.exoMoment[i] = exoMoment;
         s.pfMomentTotal[i] = total;
         s.dfMomentData[i] = std::max(0.0, -stride_.pfMoment[i]);
@@ -164,7 +188,6 @@ void InverseReplay::solveActivations(StrideSeries& s, const std::vector<char>& p
         s.mtuPower[i] = -s.mtuForce[i] * s.mtuVelocity[i];
         s.fasciclePower[i] = -s.mtuForce[i] * velocity;
         s.tendonPower[i] = -s.mtuForce[i] * s.tendonVelocity[i];
-        s.exoPower[i] = -s.exoForce[i] * s.mtuVelocity[i];
         s.metabolicPower[i] = metabolicPower(p, a.activation, velocity);
     }
 }

@@ -27,6 +27,7 @@
 
 #include "exotendon/core/Clutch.h"
 #include "exotendon/core/Differences.h"
+#include "exotendon/core/ExoAssistance.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
@@ -64,6 +65,24 @@ class InverseReplay {
                      PassiveExcessPolicy policy = PassiveExcessPolicy::Deviate) const;
     /// Same, reusing the buffers of `out`.
     void run(double exoStiffness, PassiveExcessPolicy policy, StrideSeries& out) const;
+    /// Every §6/§7 time series with any device's assistance `exo` (one value per sample; its
+    /// moment replaces the linear spring's m_EXO, its force and power are reported as F_EXO and
+    /// P_EXO). run(K_EXO, …) is run(linearSpringAssistance(K_EXO), …), bit for bit. Throws
+    /// InputError if a series of `exo` has another size than the stride.
+    void run(const ExoAssistance& exo, PassiveExcessPolicy policy, StrideSeries& out) const;
+
+    /// The linear ratchet-clutched spring of §5 at `exoStiffness` [N/m]:
+    ///   F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ while engaged, m_EXO = F_EXO·r, P_EXO = −F_EXO·V_MTU.
+    ExoAssistance linearSpringAssistance(double exoStiffness) const;
+
+    /// L_MTU per sample [m] (from the skeleton)
+    const std::vector<double>& mtuLength() const { return mtuLength_; }
+    /// r per sample [m]
+    const std::vector<double>& momentArm() const { return momentArm_; }
+    /// V_MTU = D·L_MTU per sample [m/s], the stride's difference operator
+    const std::vector<double>& mtuVelocity() const { return mtuVelocity_; }
+    /// the stride's difference operator (§6.3)
+    const DifferenceOperator& difference() const { return difference_; }
 
     /// time-mean moment arm r̄ over the stride [m] (for the rotational stiffness K_EXO·r̄²)
     double meanMomentArm() const { return meanMomentArm_; }
