@@ -1,6 +1,8 @@
 # Checks of the repository itself (issue 12), run by ctest with the rest of the suite:
 #   Docs.LinksAndSections — every link of the documents resolves inside the repository and every
 #     "§N"/"§N.M" cited exists in docs/model.md (scripts/check_docs.py);
+#   Docs.LayersIncludeWhatTheArchitectureAllows — every #include "exotendon/<layer>/..." of a
+#     layer is one the table of docs/architecture.md allows (scripts/check_layers.py);
 #   Data.UnlicensedTestsSkipWithoutTheData — every test of tests/unlicensed_tests.txt exists and,
 #     without the unlicensed data, skips naming the missing file (scripts/check_unlicensed_skips.py).
 #   Mutants.ListIsCurrent — every mutant of scripts/mutants.txt is well formed and its original
@@ -16,6 +18,10 @@ add_test(NAME Docs.LinksAndSections
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_docs.py"
                  "${PROJECT_SOURCE_DIR}")
 set_tests_properties(Docs.LinksAndSections PROPERTIES LABELS "docs" TIMEOUT 60)
+add_test(NAME Docs.LayersIncludeWhatTheArchitectureAllows
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_layers.py"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Docs.LayersIncludeWhatTheArchitectureAllows PROPERTIES LABELS "docs" TIMEOUT 60)
 add_test(NAME Data.UnlicensedTestsSkipWithoutTheData
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_unlicensed_skips.py"
                  listed --gtest "$<TARGET_FILE:exotendon_tests>"

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
@@ -39,7 +40,7 @@ void checkTable(const Table& t, const std::string& source) {
         for (double v : t.columns[j]) {
             require(std::isfinite(v), "non-finite value accepted");
             const double back =
-                detail::parseNumber(detail::formatNumber(v), "formatNumber", 1, t.labels[j]);
+                detail::parseNumber(formatNumber(v), "formatNumber", 1, t.labels[j]);
             require(sameBits(back, v), "formatNumber does not read back bitwise");
         }
     }
@@ -111,7 +112,7 @@ void fuzzOptions(const std::uint8_t* data, std::size_t size) {
         require(!grid.empty() && grid.size() <= 100001, "grid size out of range");
         for (double v : grid)
             require(std::isfinite(v) && v >= 0 && !std::signbit(v) && v <= kMaxStiffnessFraction,
-                    "grid value out of range: " + detail::formatNumber(v));
+                    "grid value out of range: " + formatNumber(v));
     } catch (const InputError&) {
     }
     try {

@@ -9,7 +9,7 @@
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
-#include "exotendon/sweep/SweepOutput.h"
+#include "exotendon/output/SweepOutput.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 

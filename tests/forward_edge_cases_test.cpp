@@ -11,6 +11,7 @@
 #include "exotendon/forward/CvodeIntegrator.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/ForwardOutput.h"
 #include "support/TestParams.h"
 
 namespace exotendon {
@@ -53,7 +54,7 @@ struct Sim {
 
 bool logged(const ForwardRun& r, const std::string& text) {
     for (const IntegratorEvent& e : r.events)
-        if (e.what.find(text) != std::string::npos) return true;
+        if (describeEvent(e.event).find(text) != std::string::npos) return true;
     return false;
 }
 
@@ -135,7 +136,8 @@ TEST(ForwardEdgeCases, DemandBeyondTheEccentricPlateau) {
     const double l0 = sim.path->calcPath(-20 * kDeg).length - p.tendonSlackLength;  // taut
     const ForwardRun r = sim.run(s, 1.0, l0);
     std::string log;
-    for (const IntegratorEvent& e : r.events) log += std::to_string(e.time) + " " + e.what + "\n";
+    for (const IntegratorEvent& e : r.events)
+        log += std::to_string(e.time) + " " + describeEvent(e.event) + "\n";
     EXPECT_TRUE(logged(r, "passive branch [demand below the eccentric plateau (no)]")) << log;
     const StrideSeries& x = r.strides.at(0);
     const double fvHigh = calcForceVelocityHigh(p, ContractionOptions{});
@@ -172,9 +174,11 @@ class BlowUp : public OdeSystem {
         ydot[0] = y[0] * y[0];
     }
     void calcWitnesses(double, const double* y, double* g) override { g[0] = y[0] - 2; }
-    std::vector<std::string> handleWitnessEvents(double, double*,
+    std::vector<SystemEvent> handleWitnessEvents(double, double*,
                                                  const std::vector<int>& c) override {
-        return {c[0] > 0 ? "rising" : "falling"};
+        SystemEvent e;  // SystemEventKind::Other
+        e.crossing[0] = c[0];
+        return {e};
     }
     bool throwInside = false;
 };
@@ -190,7 +194,8 @@ TEST(ForwardCvode, EventsStatisticsAndErrors) {
     EXPECT_NEAR(y[0], 10.0, 1e-4);  // 1/(1 − t), an unstable problem (global error grows)
     ASSERT_EQ(integrator.getEvents().size(), 1u);
     EXPECT_NEAR(integrator.getEvents()[0].time, 0.5, 1e-7);
-    EXPECT_EQ(integrator.getEvents()[0].what, "rising");
+    EXPECT_EQ(integrator.getEvents()[0].event.kind, SystemEventKind::Other);
+    EXPECT_EQ(integrator.getEvents()[0].event.crossing[0], 1);  // rising
     const IntegratorStats st = integrator.getStats();
     EXPECT_GT(st.steps, 10);
     EXPECT_GT(st.rhsEvaluations, st.steps);

@@ -18,6 +18,11 @@
 namespace exotendon {
 namespace {
 
+bool isClutchEvent(const IntegratorEvent& e) {
+    return e.event.kind == SystemEventKind::ClutchEngaged ||
+           e.event.kind == SystemEventKind::ClutchReleased;
+}
+
 struct Setup {
     ModelParams params = test::baselineParams();
     AnkleModel model{params};
@@ -158,9 +163,9 @@ void compare(ForwardMode mode, double kFrac, double duration) {
     // The clutch events (Simbody triggers vs the fast model's roots) happen at the same times.
     std::vector<double> fastClutch, cvClutch;
     for (const IntegratorEvent& e : fast.events)
-        if (e.what.rfind("clutch", 0) == 0) fastClutch.push_back(e.time);
+        if (isClutchEvent(e)) fastClutch.push_back(e.time);
     for (const IntegratorEvent& e : cv.events)
-        if (e.what.rfind("clutch", 0) == 0) cvClutch.push_back(e.time);
+        if (isClutchEvent(e)) cvClutch.push_back(e.time);
     ASSERT_EQ(fastClutch.size(), cvClutch.size());
     for (std::size_t i = 0; i < fastClutch.size(); ++i)
         EXPECT_NEAR(fastClutch[i], cvClutch[i], 1e-6);

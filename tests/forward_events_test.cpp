@@ -64,8 +64,8 @@ TEST(ForwardEvents, ClutchAtTurningPointsOfTheInterpolatedAngle) {
                             neural, kExo, inv.fascicleLength[0], 0, options);
         std::vector<IntegratorEvent> engaged, released;
         for (const IntegratorEvent& e : run.events) {
-            if (e.what.rfind("clutch engaged", 0) == 0) engaged.push_back(e);
-            if (e.what.rfind("clutch released", 0) == 0) released.push_back(e);
+            if (e.event.kind == SystemEventKind::ClutchEngaged) engaged.push_back(e);
+            if (e.event.kind == SystemEventKind::ClutchReleased) released.push_back(e);
         }
         ASSERT_EQ(engaged.size(), 1u);
         ASSERT_EQ(released.size(), 1u);
@@ -119,8 +119,8 @@ TEST(ForwardEvents, SeveralStridesRearmTheClutchAndGiveEnergetics) {
     ASSERT_EQ(c.summaries.size(), 3u);
     int engagements = 0, heelStrikes = 0;
     for (const IntegratorEvent& e : c.run.events) {
-        engagements += e.what.rfind("clutch engaged", 0) == 0;
-        heelStrikes += e.what.rfind("heel strike", 0) == 0;
+        engagements += e.event.kind == SystemEventKind::ClutchEngaged;
+        heelStrikes += e.event.kind == SystemEventKind::HeelStrike;
     }
     EXPECT_EQ(engagements, 3);
     EXPECT_EQ(heelStrikes, 3);  // after strides 1, 2 and 3

@@ -145,7 +145,7 @@ TEST(GaitStrides, Subject01CutsOneResampledStride) {
     const auto raw = cutStrides(trial, {0.6182, 1.8522}, 0, sparse);
     EXPECT_EQ(raw[0].size(), 74u);
     ASSERT_FALSE(sparse.empty());
-    EXPECT_NE(sparse.back().find("--resample"), std::string::npos);
+    EXPECT_NE(sparse.back().find("resampling ({resample} 1000)"), std::string::npos);
     EXPECT_THROW(cutStrides(trial, {0.6182}, 0, sparse), InputError);
 }
 

@@ -20,7 +20,7 @@ TEST(IoOptionParsing, BadGridsAreRefusedWithReason) {
     for (const std::string bad :
          {"", "1:0:2", "1:0.1:0", "0:0.1", "-0.1", "nan", "inf", "0,,1", "0:1e-9:1", "x:0.1:1"}) {
         try {
-            parseStiffnessGrid(bad);
+            parseStiffnessGrid(bad, "--stiffness");
             ADD_FAILURE() << "accepted '" << bad << "'";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("--stiffness"), std::string::npos) << e.what();

@@ -13,7 +13,7 @@
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
 #include "exotendon/sweep/Sweep.h"
-#include "exotendon/sweep/SweepOutput.h"
+#include "exotendon/output/SweepOutput.h"
 #include "support/RunApp.h"
 
 namespace exotendon {

@@ -7,11 +7,11 @@
 
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
-#include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
+#include "exotendon/output/CalibrationOutput.h"
 #include "exotendon/report/Plot.h"
 
 namespace exotendon::app {

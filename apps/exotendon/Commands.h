@@ -103,7 +103,11 @@ inline constexpr unsigned long long kMaxResample = 1000000;
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what);
 
-/// "warning: …" lines on stderr.
+/// This program's option for a library parameter named in a ParameterError or a warning
+/// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.
+std::string optionName(const std::string& parameter);
+
+/// "warning: …" lines on stderr, parameters named by their options.
 void printWarnings(const Warnings& warnings);
 
 /// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency

@@ -7,7 +7,6 @@
 #include "Commands.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
-#include "exotendon/forward/ForwardOutput.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -15,6 +14,7 @@
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/ForwardOutput.h"
 #include "exotendon/sweep/Sweep.h"
 
 namespace exotendon::app {
@@ -92,7 +92,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
         activationText =
             "inverse replay at k = " + formatValue("%g", source.inverseKFraction) + " K_SEE";
     }
-    const std::vector<double> grid = normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness));
+    const std::vector<double> grid =
+        normalizeStiffnessGrid(parseStiffnessGrid(fo.stiffness, "--stiffness"));
     checkSeriesMemory(fo.in, loaded.strides, grid.size() * static_cast<std::size_t>(fo.strides),
                       "the forward simulation");
     std::cout << "forward (" << fo.mode << ", engine " << fo.engine

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "Commands.h"
 #include "exotendon/core/Format.h"
@@ -14,8 +15,27 @@
 
 namespace exotendon::app {
 
+std::string optionName(const std::string& parameter) {
+    // the library's parameter names (core/Errors.h ParameterError) and this program's options
+    static const std::map<std::string, std::string> options = {
+        {"resample", "--resample"},
+        {"heelStrikes", "--heel-strikes"},
+        {"periodic", "--periodic"},
+        {"engage", "--engage"},
+        {"disengage", "--disengage"},
+        {"maxEvaluations", "--max-evaluations"},
+        {"fascicleNormalized", "--fascicle-normalized"},
+        {"strideCount", "--strides"},
+        {"stiffnessGrid", "--stiffness"},
+        {"memoryBudget", "--max-memory"},
+        {"calibrate", "--calibrate (or exotendon calibrate, then --model)"}};
+    const auto it = options.find(parameter);
+    return it == options.end() ? parameter : it->second;
+}
+
 void printWarnings(const Warnings& warnings) {
-    for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+    for (const std::string& w : warnings)
+        std::cerr << "warning: " << renderParameterNames(w, optionName) << "\n";
 }
 
 void addPassiveExcessOption(CLI::App& app, std::string& policy) {

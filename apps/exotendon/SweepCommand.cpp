@@ -5,14 +5,14 @@
 
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
-#include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/CalibrationOutput.h"
+#include "exotendon/output/SweepOutput.h"
 #include "exotendon/report/Plot.h"
 #include "exotendon/sweep/Sweep.h"
-#include "exotendon/sweep/SweepOutput.h"
 
 namespace exotendon::app {
 
@@ -59,7 +59,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     }
     const AnkleModel model(params);
     SweepOptions options;
-    options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+    options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     options.clutch.engage = parseClutchEvent(so.engage, "--engage");
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");

@@ -5,12 +5,12 @@
 /// Data flows one way, one folder (layer) per step, each depending only on the ones above it:
 /// files (io/) → stride (gait/, core/Stride.h) → model (model/) → inverse replay over a
 /// stiffness sweep (inverse/, sweep/) or forward simulation (forward/) → per-stride energetics
-/// (energetics/) → output folder (sweep/SweepOutput.h) and figures (report/). The overview page
+/// (energetics/) → output folder (output/SweepOutput.h) and figures (report/). The overview page
 /// of the API reference (docs/overview.md) describes the layers.
 ///
 /// Everything is in namespace exotendon; SI units throughout (angles in rad, moments in N·m,
 /// plantarflexion moment positive, dorsiflexion angle positive). Bad input throws the types of
-/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key),
+/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key), ParameterError (a library parameter, named as in the code),
 /// NumericalError. There is no global state.
 ///
 /// This header includes model/AnkleModelSimbody.h (and others) and therefore Simbody.h (about
@@ -87,7 +87,6 @@
 // forward/: the CVODE integrator and the forward simulation of a stride
 #include "exotendon/forward/CvodeIntegrator.h"
 #include "exotendon/forward/ForwardModel.h"
-#include "exotendon/forward/ForwardOutput.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/forward/OdeSystem.h"
 #include "exotendon/forward/PathTable.h"
@@ -99,16 +98,21 @@
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 
-// sweep/: the stiffness sweep over strides and its output folder
+// sweep/: the stiffness sweep over strides
 #include "exotendon/sweep/Sweep.h"
-#include "exotendon/sweep/SweepOutput.h"
 
 // calibrate/: fitting the morphological parameters and an activation pattern to walking data
 #include "exotendon/calibrate/ActivationPattern.h"
 #include "exotendon/calibrate/Calibration.h"
-#include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/calibrate/CalibrationProblem.h"
 #include "exotendon/calibrate/Identifiability.h"
+
+// output/: the output folders of sweep, forward and calibrate, and the writers they share
+#include "exotendon/output/CalibrationOutput.h"
+#include "exotendon/output/ForwardOutput.h"
+#include "exotendon/output/OutputFiles.h"
+#include "exotendon/output/SummaryTables.h"
+#include "exotendon/output/SweepOutput.h"
 
 // report/: figures from written outputs
 #include "exotendon/report/Plot.h"

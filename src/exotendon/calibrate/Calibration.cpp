@@ -52,15 +52,17 @@ FascicleSeries loadFascicleSeries(const std::string& path, const std::string& co
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double median = sorted[sorted.size() / 2];
     if (!normalized && median > 0.3)
-        throw InputError(path, 0, column,
-                         "median " + std::to_string(median) +
-                             " is not a fascicle length in metres (2-10 cm); if the values are "
-                             "L_CE/L_CE0 give --fascicle-normalized");
+        throw ParameterError("", "",
+                             "column " + column + ": median " + std::to_string(median) +
+                                 " is not a fascicle length in metres (2-10 cm); if the values "
+                                 "are L_CE/L_CE0 give {fascicleNormalized}",
+                             path);
     if (normalized && median < 0.3)
-        throw InputError(path, 0, column,
-                         "median " + std::to_string(median) +
-                             " is not a normalised fascicle length L_CE/L_CE0 (about 1); if the "
-                             "values are metres leave out --fascicle-normalized");
+        throw ParameterError("", "",
+                             "column " + column + ": median " + std::to_string(median) +
+                                 " is not a normalised fascicle length L_CE/L_CE0 (about 1); if "
+                                 "the values are metres leave out {fascicleNormalized}",
+                             path);
     return f;
 }
 
@@ -240,7 +242,9 @@ std::vector<BaselineConditions> checkBaselineConditions(const ModelParams& param
 CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>& strides,
                             const FascicleSeries* fascicle, const CalibrationOptions& options,
                             const CalibrationProgressFn& progress) {
-    if (options.maxEvaluations < 1) throw InputError("--max-evaluations must be at least 1");
+    if (options.maxEvaluations < 1)
+        throw ParameterError("maxEvaluations", std::to_string(options.maxEvaluations),
+                             "must be at least 1");
     CalibrationResult result;
     result.start = start;
     Problem problem(start, strides, fascicle, options, result.warnings);

@@ -11,9 +11,9 @@ ClutchEventRule makeClutchEventRule(const ClutchTiming& timing, const std::vecto
                                     ClutchGuard guard) {
     if (options.engage.kind != ClutchEventSpec::Kind::Automatic ||
         options.disengage.kind != ClutchEventSpec::Kind::Automatic)
-        throw InputError(
-            "the forward simulation places clutch events at the ankle's turning points only "
-            "(--engage/--disengage auto)");
+        throw ParameterError("", "",
+                             "the forward simulation places clutch events at the ankle's turning "
+                             "points only ({engage} and {disengage} automatic)");
     ClutchEventRule rule;
     rule.guard = guard;
     rule.strideDuration = period;

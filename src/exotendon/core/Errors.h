@@ -4,6 +4,7 @@
 /// turns them into a message and an exit code (input 2, model parameter 3, numerical 4, another run
 /// replaced the output folder 1; a signal exits 128 + its number).
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,75 @@ class InputError : public std::runtime_error {
     std::string file_;
     std::size_t line_;
     std::string column_;
+};
+
+/// `text` with every `{name}` placeholder of a library parameter written as nameOf(name): library
+/// messages and warnings name parameters this way (ParameterError), the program renders them as
+/// its options, files and reports as the plain names.
+inline std::string renderParameterNames(
+    const std::string& text, const std::function<std::string(const std::string&)>& nameOf) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const std::size_t close = text[i] == '{' ? text.find('}', i) : std::string::npos;
+        if (close == std::string::npos) {
+            out += text[i];
+            continue;
+        }
+        out += nameOf(text.substr(i + 1, close - i - 1));
+        i = close;
+    }
+    return out;
+}
+
+/// renderParameterNames with the plain names.
+inline std::string plainParameterNames(const std::string& text) {
+    return renderParameterNames(text, [](const std::string& name) { return name; });
+}
+
+/// Bad value of a parameter of the library (a field of an options struct or a function argument,
+/// named as in the code: `resample`, `maxEvaluations`, `engage`, …). The library does not know the
+/// program's option names: its message names parameters as `{name}` placeholders, what() writes
+/// them as the names (e.g. "resample = 2: needs at least 4 points per stride"), and a program
+/// writes them as its own options with render() (e.g. "--resample 2: …").
+class ParameterError : public InputError {
+  public:
+    /// `parameter` at fault (may be empty: a message that only names others), its `value` as
+    /// text, and `message` with `{name}` placeholders for any parameter it names; `file` when the
+    /// error is about one.
+    ParameterError(std::string parameter, std::string value, std::string message,
+                   const std::string& file = "")
+        : InputError(file, 0, "", renderText(parameter, value, message, plainName)),
+          parameter_(std::move(parameter)),
+          value_(std::move(value)),
+          message_(std::move(message)),
+          file_(file) {}
+
+    const std::string& parameter() const { return parameter_; }
+    const std::string& value() const { return value_; }
+
+    /// The message with every parameter written as nameOf(name) (the parameter at fault first,
+    /// followed by its value), prefixed by the file when there is one.
+    std::string render(const std::function<std::string(const std::string&)>& nameOf) const {
+        const std::string text = renderText(parameter_, value_, message_, nameOf);
+        return file_.empty() ? text : file_ + ": " + text;
+    }
+
+  private:
+    static std::string plainName(const std::string& name) { return name; }
+    static std::string renderText(const std::string& parameter, const std::string& value,
+                                  const std::string& message,
+                                  const std::function<std::string(const std::string&)>& nameOf) {
+        const std::string text = renderParameterNames(message, nameOf);
+        if (parameter.empty()) return text;
+        const std::string name = nameOf(parameter);
+        // a flag reads "--resample 2"; a parameter name "resample = 2"
+        const std::string head = value.empty()              ? name
+                                 : name.rfind("--", 0) == 0 ? name + " " + value
+                                                            : name + " = " + value;
+        return head + ": " + text;
+    }
+
+    std::string parameter_, value_, message_, file_;
 };
 
 /// A model parameter that is missing, of the wrong type or non-physical. what() names the key

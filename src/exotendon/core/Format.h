@@ -1,8 +1,12 @@
 #pragma once
 /// @file
-/// printf-style formatting of one number for messages and reports, e.g.
-/// `formatValue("%.3f", 0.1234)` → "0.123". The format must consume exactly one double.
+/// The two ways numbers become text. Every file the program writes uses formatNumber (the
+/// shortest text that reads back as exactly the value, so outputs round-trip bit for bit);
+/// messages and human summaries use printf-style formatValue, e.g.
+/// `formatValue("%.3f", 0.1234)` → "0.123" (the format must consume exactly one double).
 
+#include <array>
+#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -13,6 +17,14 @@ inline std::string formatValue(const char* format, double value) {
     char buf[64];
     std::snprintf(buf, sizeof buf, format, value);
     return buf;
+}
+
+/// Shortest text that reads back as exactly `value` (std::to_chars; "nan", "inf" for those —
+/// the writers refuse non-finite values before they get here).
+inline std::string formatNumber(double value) {
+    std::array<char, 64> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    return std::string(buffer.data(), result.ptr);
 }
 
 }  // namespace exotendon

@@ -205,7 +205,7 @@ void CvodeIntegrator::advanceTo(double tout, std::vector<double>& y) {
         if (flag < 0) fail(flag, "CVode");
         time_ = tret;
         double* yp = N_VGetArrayPointer(m.y);
-        std::vector<std::string> acted;
+        std::vector<SystemEvent> acted;
         if (flag == CV_ROOT_RETURN) {
             if ((flag = CVodeGetRootInfo(m.cvode, m.rootsFound.data())) < 0)
                 fail(flag, "CVodeGetRootInfo");
@@ -219,11 +219,11 @@ void CvodeIntegrator::advanceTo(double tout, std::vector<double>& y) {
             time_ = next;
             acted = system_.handleScheduledEvent(time_, yp);
             // Always restart at a scheduled time: the stop time is consumed.
-            for (const std::string& a : acted) events_.push_back({time_, a});
+            for (const SystemEvent& a : acted) events_.push_back({time_, a});
             reinitialize(time_, yp);
             continue;
         }
-        for (const std::string& a : acted) events_.push_back({time_, a});
+        for (const SystemEvent& a : acted) events_.push_back({time_, a});
         if (!acted.empty()) reinitialize(time_, yp);
     }
     std::copy(N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.y) + m.n, y.begin());

@@ -48,8 +48,8 @@ struct IntegratorStats {
 
 /// One event the system acted on.
 struct IntegratorEvent {
-    double time;       ///< [s]
-    std::string what;  ///< e.g. "clutch engaged (L_EXO0 = 0.3612 m)"
+    double time;        ///< [s]
+    SystemEvent event;  ///< what the system did
 };
 
 class CvodeIntegrator {

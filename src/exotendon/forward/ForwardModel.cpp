@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
@@ -9,17 +10,12 @@
 
 namespace exotendon {
 
-std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>& crossing) {
-    static const char* names[3] = {"activation capacity a*f_L", "demand above f_V lower range",
-                                   "demand below the eccentric plateau"};
-    std::string why;
-    for (int k = 0; k < 3; ++k)
-        if (crossing[k] != 0)
-            why += std::string(why.empty() ? "" : ", ") + names[k] +
-                   (crossing[k] > 0 ? " (yes)" : " (no)");
-    return std::string("muscle: ") +
-           (to == ContractionBranch::Active ? "active branch" : "passive branch") + " [" + why +
-           "]";
+SystemEvent branchSwitchEvent(ContractionBranch to, const std::array<int, 3>& crossing) {
+    SystemEvent e;
+    e.kind = to == ContractionBranch::Active ? SystemEventKind::ActiveBranch
+                                             : SystemEventKind::PassiveBranch;
+    e.crossing = crossing;
+    return e;
 }
 
 ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
@@ -112,21 +108,24 @@ void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
     for (int k = 0; k < kContractionWitnessCount; ++k) g[1 + k] = w[k];
 }
 
-std::vector<std::string> ForwardModel::handleWitnessEvents(double t, double* y,
+std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
                                                            const std::vector<int>& crossing) {
-    std::vector<std::string> log;
+    std::vector<SystemEvent> acted;
     const ForwardSample s = calcSample(t, y);
     if (crossing[0] != 0) {
         const ClutchTransition tr =
             applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
-        if (tr == ClutchTransition::Engaged)
-            log.push_back("clutch engaged (theta " +
-                          formatValue("%.2f", units::toDegrees(s.angle)) + " deg, L_EXO0 " +
-                          formatValue("%.5f", clutch_.slackLength) + " m)");
-        else if (tr == ClutchTransition::Released)
-            log.push_back("clutch released (theta " +
-                          formatValue("%.2f", units::toDegrees(s.angle)) + " deg, F_EXO before " +
-                          formatValue("%.1f", s.exoForce) + " N)");
+        SystemEvent e;
+        e.angle = s.angle;
+        if (tr == ClutchTransition::Engaged) {
+            e.kind = SystemEventKind::ClutchEngaged;
+            e.exoSlackLength = clutch_.slackLength;
+            acted.push_back(e);
+        } else if (tr == ClutchTransition::Released) {
+            e.kind = SystemEventKind::ClutchReleased;
+            e.exoForce = s.exoForce;
+            acted.push_back(e);
+        }
     }
     const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
     if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {
@@ -135,10 +134,10 @@ std::vector<std::string> ForwardModel::handleWitnessEvents(double t, double* y,
                                     s.fascicleLength, s.mtuLength, muscleCrossing);
         if (next != branch_) {
             branch_ = next;
-            log.push_back(describeBranchSwitch(next, muscleCrossing));
+            acted.push_back(branchSwitchEvent(next, muscleCrossing));
         }
     }
-    return log;
+    return acted;
 }
 
 double ForwardModel::getNextScheduledTime(double t) const {
@@ -146,14 +145,14 @@ double ForwardModel::getNextScheduledTime(double t) const {
     return calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t, false);
 }
 
-std::vector<std::string> ForwardModel::handleScheduledEvent(double t, double* y) {
+std::vector<SystemEvent> ForwardModel::handleScheduledEvent(double t, double* y) {
     const ForwardSample s = calcSample(t, y);
-    const ClutchTransition tr = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
-    std::string text = "heel strike: clutch armed";
-    if (tr == ClutchTransition::Released) text = "heel strike: clutch released and re-armed";
-    if (tr == ClutchTransition::Engaged)
-        text = "heel strike: clutch engaged (no early-stance turn)";
-    return {text};
+    SystemEvent e;
+    e.kind = SystemEventKind::HeelStrike;
+    e.angle = s.angle;
+    e.clutch = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
+    if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = clutch_.slackLength;
+    return {e};
 }
 
 std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, double activation) {

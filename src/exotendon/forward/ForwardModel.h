@@ -70,10 +70,10 @@ class ForwardModel : public OdeSystem {
     std::string getStateName(std::size_t i) const override;
     void calcDerivative(double t, const double* y, double* ydot) override;
     void calcWitnesses(double t, const double* y, double* g) override;
-    std::vector<std::string> handleWitnessEvents(double t, double* y,
+    std::vector<SystemEvent> handleWitnessEvents(double t, double* y,
                                                  const std::vector<int>& crossing) override;
     double getNextScheduledTime(double t) const override;
-    std::vector<std::string> handleScheduledEvent(double t, double* y) override;
+    std::vector<SystemEvent> handleScheduledEvent(double t, double* y) override;
 
     /// Initial continuous state at t0 [s]: θ, θ̇ from the data (free mode), fascicle length
     /// [m], activation [-] (used with an excitation input). Also sets the discrete state: the
@@ -103,7 +103,7 @@ class ForwardModel : public OdeSystem {
     ClutchEventState clutch_;
 };
 
-/// A short text for the event log of a contraction-branch switch.
-std::string describeBranchSwitch(ContractionBranch to, const std::array<int, 3>& crossing);
+/// The event of a switch to contraction branch `to`, the witnesses that crossed `crossing`.
+SystemEvent branchSwitchEvent(ContractionBranch to, const std::array<int, 3>& crossing);
 
 }  // namespace exotendon

@@ -67,12 +67,13 @@ namespace {
 
 void checkStrideCount(const Stride& stride, const ForwardOptions& options) {
     if (options.strideCount < 1)
-        throw InputError("the number of strides in a row must be at least 1 (got " +
-                         std::to_string(options.strideCount) + ")");
+        throw ParameterError("strideCount", std::to_string(options.strideCount),
+                             "the number of strides in a row must be at least 1");
     if (options.strideCount > 1 && !stride.periodic)
-        throw InputError(stride.source, 0, "",
-                         "several strides in a row need a periodic stride (--periodic or the "
-                         "default stride); this one was cut from a trial");
+        throw ParameterError("strideCount", std::to_string(options.strideCount),
+                             "several strides in a row need a periodic stride ({periodic} or the "
+                             "default stride); this one was cut from a trial",
+                             stride.source);
 }
 
 ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,

@@ -62,12 +62,6 @@ class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
     PassiveExcessPolicy policy_;
 };
 
-std::string describe(ClutchTransition tr) {
-    return tr == ClutchTransition::Engaged    ? "clutch engaged"
-           : tr == ClutchTransition::Released ? "clutch released"
-                                              : "";
-}
-
 }  // namespace
 
 SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
@@ -216,18 +210,28 @@ void SimbodyOdeSystem::calcWitnesses(double t, const double* y, double* g) {
     for (std::size_t k = 0; k < triggers.size(); ++k) g[k] = triggers[k]->getValue(state_);
 }
 
-std::vector<std::string> SimbodyOdeSystem::handleWitnessEvents(double t, double* y,
+std::vector<SystemEvent> SimbodyOdeSystem::handleWitnessEvents(double t, double* y,
                                                                const std::vector<int>& crossing) {
     load(t, y);
-    std::vector<std::string> log;
+    std::vector<SystemEvent> acted;
     if (crossing[0] != 0) {
-        const std::string text = describe(model_.getSpring().applyAngleTurn(state_, crossing[0]));
-        if (!text.empty()) log.push_back(text);
+        const ForwardSample before = model_.calcSample(state_);
+        SystemEvent e;
+        e.angle = before.angle;
+        e.exoForce = before.exoForce;
+        const ClutchTransition tr = model_.getSpring().applyAngleTurn(state_, crossing[0]);
+        e.kind = tr == ClutchTransition::Engaged ? SystemEventKind::ClutchEngaged
+                                                 : SystemEventKind::ClutchReleased;
+        if (tr == ClutchTransition::Engaged) {
+            e.exoForce = std::numeric_limits<double>::quiet_NaN();
+            e.exoSlackLength = model_.getSpring().getClutchState(state_).slackLength;
+        }
+        if (tr != ClutchTransition::None) acted.push_back(e);
     }
     const std::array<int, 3> mc = {crossing[1], crossing[2], crossing[3]};
     if (mc != std::array<int, 3>{0, 0, 0} && model_.getMuscle().applyWitnessCrossings(state_, mc))
-        log.push_back(describeBranchSwitch(model_.getMuscle().getBranch(state_), mc));
-    return log;
+        acted.push_back(branchSwitchEvent(model_.getMuscle().getBranch(state_), mc));
+    return acted;
 }
 
 double SimbodyOdeSystem::getNextScheduledTime(double t) const {
@@ -236,10 +240,15 @@ double SimbodyOdeSystem::getNextScheduledTime(double t) const {
     return calcNextHeelStrike(s.getStartTime(), s.getPeriod(), t, false);
 }
 
-std::vector<std::string> SimbodyOdeSystem::handleScheduledEvent(double t, double* y) {
+std::vector<SystemEvent> SimbodyOdeSystem::handleScheduledEvent(double t, double* y) {
     load(t, y);
-    model_.getSpring().applyHeelStrike(state_);
-    return {"heel strike"};
+    SystemEvent e;
+    e.kind = SystemEventKind::HeelStrike;
+    e.angle = model_.calcSample(state_).angle;
+    e.clutch = model_.getSpring().applyHeelStrike(state_);
+    if (e.clutch == ClutchTransition::Engaged)
+        e.exoSlackLength = model_.getSpring().getClutchState(state_).slackLength;
+    return {e};
 }
 
 }  // namespace exotendon

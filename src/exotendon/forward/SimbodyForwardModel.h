@@ -79,10 +79,10 @@ class SimbodyOdeSystem : public OdeSystem {
     std::size_t getWitnessCount() const override { return 4; }
     void calcDerivative(double t, const double* y, double* ydot) override;
     void calcWitnesses(double t, const double* y, double* g) override;
-    std::vector<std::string> handleWitnessEvents(double t, double* y,
+    std::vector<SystemEvent> handleWitnessEvents(double t, double* y,
                                                  const std::vector<int>& crossing) override;
     double getNextScheduledTime(double t) const override;
-    std::vector<std::string> handleScheduledEvent(double t, double* y) override;
+    std::vector<SystemEvent> handleScheduledEvent(double t, double* y) override;
 
     /// the continuous state of `state` in this system's layout
     std::vector<double> getY(const SimTK::State& state) const;

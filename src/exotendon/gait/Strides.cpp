@@ -19,7 +19,7 @@ void warnIfSparse(const Stride& s, Warnings& warnings) {
         warnings.push_back("stride " + std::to_string(s.index) + " has " +
                            std::to_string(s.size()) +
                            " samples; the stiff tendon amplifies difference errors on sparse "
-                           "data: consider --resample 1000");
+                           "data: consider resampling ({resample} 1000)");
 }
 }  // namespace
 
@@ -53,8 +53,9 @@ void checkStrideSize(const std::string& source, const std::string& what, double 
 
 static void checkResample(std::size_t n) {
     if (n < kMinStrideSamples)
-        throw InputError("--resample " + std::to_string(n) + ": needs at least " +
-                         std::to_string(kMinStrideSamples) + " points per stride");
+        throw ParameterError(
+            "resample", std::to_string(n),
+            "needs at least " + std::to_string(kMinStrideSamples) + " points per stride");
 }
 
 std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& heelStrikes,
@@ -71,10 +72,12 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
     }
     std::sort(hs.begin(), hs.end());
     if (hs.size() < 2)
-        throw InputError(trial.source, 0, "",
-                         "need at least two heel strikes inside the trial to cut a stride (found " +
-                             std::to_string(hs.size()) +
-                             "); give --heel-strikes, a GRF file with two or more, or --periodic");
+        throw ParameterError(
+            "", "",
+            "need at least two heel strikes inside the trial to cut a stride (found " +
+                std::to_string(hs.size()) +
+                "); give {heelStrikes}, a GRF file with two or more, or {periodic}",
+            trial.source);
     if (resample > 0) checkResample(resample);
     std::optional<CubicSpline> angleSpline, momentSpline;
     if (resample > 0) {

@@ -85,12 +85,13 @@ MemoryBudget MemoryBudget::parse(const std::string& raw, const std::string& opti
 
 void MemoryBudget::check(std::uint64_t estimate, const std::string& what) const {
     if (estimate <= bytes_) return;
-    throw InputError(what + " would need about " + format(estimate) +
-                     " of memory (estimated before starting: every time series is held until "
-                     "written), above the budget of " +
-                     format(bytes_) + " (" + origin_ +
-                     "). Use a coarser stiffness grid, fewer strides or samples (--resample), or "
-                     "set --max-memory");
+    throw ParameterError("", "",
+                         what + " would need about " + format(estimate) +
+                             " of memory (estimated before starting: every time series is held "
+                             "until written), above the budget of " +
+                             format(bytes_) + " (" + origin_ +
+                             "). Use a coarser stiffness grid, fewer strides or samples "
+                             "({resample}), or set {memoryBudget}");
 }
 
 }  // namespace exotendon

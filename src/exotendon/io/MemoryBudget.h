@@ -22,12 +22,12 @@ class MemoryBudget {
     /// The default budget: half the physical memory (or 4 GiB when it cannot be read).
     MemoryBudget();
     /// A budget of `bytes`.
-    explicit MemoryBudget(std::uint64_t bytes, std::string origin = "--max-memory");
+    explicit MemoryBudget(std::uint64_t bytes, std::string origin = "memoryBudget");
 
     /// Parses a size such as `8G`, `512M`, `1.5GB`, `2GiB`, `100000` (bytes); K, M, G, T are
     /// powers of 1024. Throws InputError naming `option` for anything else (negative, NaN, zero,
     /// overflow).
-    static MemoryBudget parse(const std::string& text, const std::string& option = "--max-memory");
+    static MemoryBudget parse(const std::string& text, const std::string& option = "memoryBudget");
 
     /// physical memory of this machine [bytes], 0 if unknown
     static std::uint64_t physicalMemory();

@@ -164,7 +164,7 @@ const Json* lookup(const Json& root, const std::string& dotted, const std::strin
 }
 
 void checkNumber(const std::string& key, Rule rule, double v, const std::string& file) {
-    const std::string got = ", got " + detail::formatNumber(v);
+    const std::string got = ", got " + formatNumber(v);
     if (!std::isfinite(v)) throw ModelParameterError(key, "must be finite" + got, file);
     if (rule == Rule::Positive && !(v > 0.0))
         throw ModelParameterError(key, "must be > 0" + got, file);
@@ -184,7 +184,7 @@ std::string describe(const Json& value) {
 void checkRelations(const ModelParams& p, const std::string& file) {
     const double mtu = p.geometry.mtuRestLength;
     const std::string vsMtu =
-        " must be < geometry.mtu_rest_length_m = " + detail::formatNumber(mtu);
+        " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
     if (std::find(kCurveSets.begin(), kCurveSets.end(), p.muscle.curves.curveSet) ==
         kCurveSets.end()) {
         throw ModelParameterError(
@@ -195,23 +195,23 @@ void checkRelations(const ModelParams& p, const std::string& file) {
     if (!(p.body.shankLength < p.body.height)) {
         throw ModelParameterError(
             "body.shank_length_m",
-            detail::formatNumber(p.body.shankLength) +
-                " must be < body.height_m = " + detail::formatNumber(p.body.height),
+            formatNumber(p.body.shankLength) +
+                " must be < body.height_m = " + formatNumber(p.body.height),
             file);
     }
     if (!(p.geometry.insertionPosterior < mtu)) {
         throw ModelParameterError("geometry.insertion_posterior_m",
-                                  detail::formatNumber(p.geometry.insertionPosterior) + vsMtu,
+                                  formatNumber(p.geometry.insertionPosterior) + vsMtu,
                                   file);
     }
     if (!(p.muscle.optimalFascicleLength < mtu)) {
         throw ModelParameterError("muscle.optimal_fascicle_length_m",
-                                  detail::formatNumber(p.muscle.optimalFascicleLength) + vsMtu,
+                                  formatNumber(p.muscle.optimalFascicleLength) + vsMtu,
                                   file);
     }
     if (!(p.muscle.tendonSlackLength < mtu)) {
         throw ModelParameterError("muscle.tendon_slack_length_m",
-                                  detail::formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
+                                  formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
     }
     // §2: L_SEE0 is a parameter of its own, but the unloaded fascicle length at θ = 0 it
     // implies, L_MTU0 − L_SEE0, must lie within [0.5, 1.5]·L_CE0.
@@ -220,12 +220,12 @@ void checkRelations(const ModelParams& p, const std::string& file) {
     if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0)) {
         throw ModelParameterError(
             "muscle.tendon_slack_length_m",
-            "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
+            "L_SEE0 = " + formatNumber(p.muscle.tendonSlackLength) +
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
-                detail::formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
+                formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
                 " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
-                detail::formatNumber(mtu - 1.5 * lce0) + ", " +
-                detail::formatNumber(mtu - 0.5 * lce0) + "] m",
+                formatNumber(mtu - 1.5 * lce0) + ", " +
+                formatNumber(mtu - 0.5 * lce0) + "] m",
             file);
     }
 }
@@ -362,7 +362,7 @@ void saveModelFile(const std::string& path, const ModelParams& params) {
     for (const Leaf& leaf : leaves()) {
         if (leaf.number && !std::isfinite(leaf.number(p))) {
             throw ModelParameterError(
-                leaf.key, "is " + detail::formatNumber(leaf.number(p)) + "; refusing to save",
+                leaf.key, "is " + formatNumber(leaf.number(p)) + "; refusing to save",
                 path);
         }
     }

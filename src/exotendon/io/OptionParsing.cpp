@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
@@ -34,8 +35,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 }  // namespace
 
-std::vector<double> parseStiffnessGrid(const std::string& text) {
-    const std::string option = "--stiffness";
+std::vector<double> parseStiffnessGrid(const std::string& text, const std::string& option) {
     const std::string expected = "start:step:stop or a comma list of fractions of K_SEE >= 0";
     std::vector<double> grid;
     if (text.find(':') != std::string::npos) {
@@ -48,7 +48,7 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
             if (std::abs(v) > kMaxStiffnessFraction)
                 throw InputError(option + ": " + detail::trim(v == start ? p[0] : p[2]) +
                                  " is above the largest stiffness fraction, " +
-                                 detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
+                                 formatNumber(kMaxStiffnessFraction) + " x K_SEE");
         if (stop < start)
             throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
         const double count = std::floor((stop - start) / step + 1e-9) + 1;
@@ -62,12 +62,12 @@ std::vector<double> parseStiffnessGrid(const std::string& text) {
     }
     for (double& v : grid) {
         if (v < 0)
-            throw InputError(option + ": stiffness fractions must be >= 0 (got " +
-                             detail::formatNumber(v) + ")");
+            throw InputError(option + ": stiffness fractions must be >= 0 (got " + formatNumber(v) +
+                             ")");
         if (v > kMaxStiffnessFraction)
-            throw InputError(option + ": stiffness fraction " + detail::formatNumber(v) +
-                             " is above the largest, " +
-                             detail::formatNumber(kMaxStiffnessFraction) + " x K_SEE");
+            throw InputError(option + ": stiffness fraction " + formatNumber(v) +
+                             " is above the largest, " + formatNumber(kMaxStiffnessFraction) +
+                             " x K_SEE");
         v += 0.0;  // -0 -> +0
     }
     return grid;

@@ -17,8 +17,10 @@ inline constexpr double kMaxStiffnessFraction = 100.0;
 
 /// Stiffness grid as fractions of K_SEE: `start:step:stop` (inclusive of stop within 1e-9·step;
 /// at most 100 001 points) or a comma-separated list (`0,0.2,0.5`). Values must be finite,
-/// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start.
-std::vector<double> parseStiffnessGrid(const std::string& text);
+/// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start. `option` names the
+/// value in errors (a program passes its option, e.g. "--stiffness").
+std::vector<double> parseStiffnessGrid(const std::string& text,
+                                       const std::string& option = "stiffnessGrid");
 
 /// A clutch event: `PCT` or `PCT%` (stride percentage, 0 ≤ PCT < 100) or `ANGLEdeg` (ankle angle
 /// in degrees, dorsiflexion positive, e.g. `-2deg`), or `auto`. `option` names the option in

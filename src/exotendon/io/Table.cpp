@@ -132,10 +132,10 @@ void checkTimeSteps(const Table& t) {
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (steps[i] >= kMinStepFraction * median) continue;
         throw InputError(t.source, line(i + 1), t.labels.front(),
-                         "time " + detail::formatNumber(time[i + 1]) + " is only " +
+                         "time " + formatNumber(time[i + 1]) + " is only " +
                              formatValue("%.3g", steps[i]) + " s after " +
-                             detail::formatNumber(time[i]) + " on line " + std::to_string(line(i)) +
-                             ", less than " + detail::formatNumber(kMinStepFraction) +
+                             formatNumber(time[i]) + " on line " + std::to_string(line(i)) +
+                             ", less than " + formatNumber(kMinStepFraction) +
                              " of the median step (" + formatValue("%.6g", median) +
                              " s): a duplicated or jittered frame? Remove the row (or resample "
                              "output of a variable-step integrator to a uniform grid)");
@@ -435,12 +435,6 @@ void writeDelimitedAndClose(std::ofstream& out, const std::string& path,
     }
     out.close();
     if (!out) throw InputError(path, 0, "", "write failed (disk full?)");
-}
-
-std::string formatNumber(double value) {
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
 }
 
 }  // namespace detail

@@ -134,9 +134,6 @@ void writeDelimitedAndClose(std::ofstream& out, const std::string& path,
                             const std::vector<const std::vector<double>*>& columns,
                             std::size_t rows, char separator);
 
-/// Shortest text that reads back as exactly `value` (std::to_chars)
-std::string formatNumber(double value);
-
 }  // namespace detail
 
 }  // namespace exotendon

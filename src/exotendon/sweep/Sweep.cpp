@@ -67,7 +67,7 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         result.warnings.push_back(text +
                                   "its results at K_EXO > 0 rest on a baseline the paper's model "
                                   "does not have; fit the model to this walking first with "
-                                  "--calibrate (or exotendon calibrate, then --model)");
+                                  "{calibrate}");
     }
     if (result.sweetSpot.atGridEdge && nk > 1)
         result.warnings.push_back(

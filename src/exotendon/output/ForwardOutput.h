@@ -6,7 +6,13 @@
 ///                 the angle deviation from the data (free mode) and the integrator statistics
 ///                 summed over the stiffness's runs;
 ///   strides.csv   per simulated stride (`stride`, `repeat` columns first), with its deviation;
-///   events.csv    every event the integrator acted on: stride, k_frac, time, what;
+///   events.csv    every event the integrator acted on, one typed record per line: stride,
+///                 k_frac, time_s, event (clutch_engaged, clutch_released, heel_strike,
+///                 heel_strike_released, heel_strike_engaged, muscle_active_branch,
+///                 muscle_passive_branch), angle_deg, exo_slack_length_m (engagements),
+///                 exo_force_N (F_EXO before a release), witnesses (branch switches: which
+///                 contraction witnesses crossed, e.g. "capacity:yes"); empty cells where a value
+///                 does not apply;
 ///   summary.json  inputs, model, options (mode, tolerances, time constants, contraction
 ///                 thresholds), clutch timing of the data, integrator statistics and event log
 ///                 per run, the sweet spot, warnings;
@@ -17,7 +23,7 @@
 #include <string>
 
 #include "exotendon/forward/ForwardSimulation.h"
-#include "exotendon/sweep/SweepOutput.h"
+#include "exotendon/output/SweepOutput.h"
 
 namespace exotendon {
 
@@ -27,6 +33,10 @@ struct ForwardInputs {
     std::string activation;  ///< where the neural input came from
     ForwardOptions options;
 };
+
+/// One line for the terminal and summary.json's "description", e.g.
+/// "clutch engaged (theta -3.01 deg, L_EXO0 0.36386 m)".
+std::string describeEvent(const SystemEvent& event);
 
 /// Writes `result` to `outDir` (replacing an existing folder whole); returns the write's warnings.
 Warnings writeForward(const std::string& outDir, const ForwardResult& result,

@@ -1,10 +1,8 @@
-#include "exotendon/sweep/SweepOutput.h"
+#include "exotendon/output/SweepOutput.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -12,45 +10,14 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/AtomicDirectory.h"
-#include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
-#include "exotendon/io/StorageFile.h"
-#include "exotendon/io/Table.h"
+#include "exotendon/output/OutputFiles.h"
+#include "exotendon/output/SummaryTables.h"
 
 namespace exotendon {
 
 namespace {
 constexpr double kDeg = units::kRadiansPerDegree;
-
-// Fields that also get _sd and _rel columns in summary.csv.
-const std::vector<std::string>& keyFields() {
-    static const std::vector<std::string> names = {"peak_total_force_N",
-                                                   "peak_exo_force_N",
-                                                   "peak_ce_active_force_N",
-                                                   "peak_ce_passive_force_N",
-                                                   "max_ce_strain",
-                                                   "int_activation",
-                                                   "w_pos_mtu_J",
-                                                   "w_pos_ce_J",
-                                                   "w_pos_see_J",
-                                                   "w_pos_exo_J",
-                                                   "w_met_J",
-                                                   "w_comp_J",
-                                                   "w_total_J",
-                                                   "met_power_W"};
-    return names;
-}
-
-// A table of rows (k_frac or stride first, not time) written as CSV.
-void writeTable(const std::string& path, const std::vector<std::string>& labels,
-                const std::vector<std::vector<double>>& rows) {
-    std::vector<std::vector<double>> columns(labels.size(), std::vector<double>(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        for (std::size_t j = 0; j < labels.size(); ++j) columns[j][i] = rows[i][j];
-    std::vector<const std::vector<double>*> pointers;
-    for (const auto& c : columns) pointers.push_back(&c);
-    writeCsv(path, labels, pointers);
-}
 
 nlohmann::json clutchJson(const StrideSweep& s) {
     const Stride& st = s.stride;
@@ -104,20 +71,6 @@ nlohmann::json flagJson(const StrideSeries& s, const std::vector<double>& v, con
     }
     return j;
 }
-// nlohmann::json writes NaN and infinity as null: refuse them instead (a deliberate null is a
-// null value, not a float). `where` is the JSON path so far.
-void checkFinite(const nlohmann::json& j, const std::string& where, const std::string& file) {
-    if (j.is_number_float() && !std::isfinite(j.get<double>()))
-        throw NumericalError("refusing to write " + file + ": " + where + " is " +
-                             detail::formatNumber(j.get<double>()) +
-                             " (non-finite values are never written)");
-    if (j.is_object())
-        for (const auto& item : j.items())
-            checkFinite(item.value(), where + "/" + item.key(), file);
-    if (j.is_array())
-        for (std::size_t i = 0; i < j.size(); ++i)
-            checkFinite(j[i], where + "/" + std::to_string(i), file);
-}
 }  // namespace
 
 std::vector<std::string> stiffnessLabels(const std::vector<double>& k) {
@@ -152,45 +105,22 @@ std::string seriesStem(int strideIndex, const std::string& stiffnessLabel) {
 namespace {
 void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& params,
                 const SweepInputs& inputs) {
-    const auto& fields = strideSummaryFields();
-    std::vector<std::string> labels;
-    for (const auto& f : fields) labels.push_back(f.first);
-
-    // summary.csv
-    std::vector<std::string> summaryLabels = labels;
-    summaryLabels.push_back("n_strides");
-    for (const std::string& k : keyFields()) summaryLabels.push_back(k + "_sd");
-    for (const std::string& k : keyFields()) summaryLabels.push_back(k + "_rel");
-    auto member = [&](const std::string& name) {
-        for (const auto& f : fields)
-            if (name == f.first) return f.second;
-        throw std::logic_error("unknown summary field " + name);
-    };
     std::vector<std::vector<double>> rows;
-    for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
-        const SummaryStatistics& st = r.statistics[j];
-        std::vector<double> row;
-        for (const auto& f : fields) row.push_back(st.mean.*(f.second));
-        row.push_back(st.strideCount);
-        for (const std::string& k : keyFields()) row.push_back(st.sd.*member(k));
-        for (const std::string& k : keyFields()) row.push_back(r.normalized[j].*member(k));
-        rows.push_back(std::move(row));
-    }
-    writeTable(dir.file("summary.csv"), summaryLabels, rows);
+    for (std::size_t j = 0; j < r.kFractions.size(); ++j)
+        rows.push_back(summaryTableRow(r.statistics[j], r.normalized[j]));
+    writeNumberTable(dir.file("summary.csv"), summaryTableLabels(), rows);
 
-    // strides.csv
     std::vector<std::string> strideLabels = {"stride"};
-    strideLabels.insert(strideLabels.end(), labels.begin(), labels.end());
+    for (const std::string& label : strideSummaryLabels()) strideLabels.push_back(label);
     rows.clear();
     for (const StrideSweep& s : r.strides)
         for (const StrideSummary& sum : s.summaries) {
             std::vector<double> row = {static_cast<double>(s.stride.index)};
-            for (const auto& f : fields) row.push_back(sum.*(f.second));
+            for (double v : strideSummaryValues(sum)) row.push_back(v);
             rows.push_back(std::move(row));
         }
-    writeTable(dir.file("strides.csv"), strideLabels, rows);
+    writeNumberTable(dir.file("strides.csv"), strideLabels, rows);
 
-    // series/
     std::filesystem::create_directories(dir.path() / "series");
     const std::vector<std::string> kLabels = stiffnessLabels(r.kFractions);
     std::set<int> strideIndices;
@@ -199,19 +129,12 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
             throw std::logic_error("two strides numbered " + std::to_string(s.stride.index));
     for (const StrideSweep& s : r.strides)
         for (std::size_t j = 0; j < s.series.size(); ++j) {
-            const StrideSeries& series = s.series[j];
-            std::vector<std::string> cl;
-            std::vector<const std::vector<double>*> cv;
-            for (const SeriesColumn& c : seriesColumns(series))
-                cl.push_back(c.label), cv.push_back(c.values);
-            const std::string stem = "series/" + seriesStem(s.stride.index, kLabels.at(j));
-            writeStorage(dir.file(stem + ".sto"),
-                         "exotendon_" + seriesStem(s.stride.index, kLabels.at(j)), cl, cv, false,
-                         {{"k_frac", detail::formatNumber(r.kFractions[j])},
-                          {"k_exo_N_per_m", detail::formatNumber(series.exoStiffness)},
-                          {"stride", std::to_string(s.stride.index)},
-                          {"periodic", s.stride.periodic ? "yes" : "no"}});
-            writeCsv(dir.file(stem + ".csv"), cl, cv);
+            const std::string stem = seriesStem(s.stride.index, kLabels.at(j));
+            writeSeriesFiles(dir, "series/" + stem, "exotendon_" + stem, s.series[j],
+                             {{"k_frac", formatNumber(r.kFractions[j])},
+                              {"k_exo_N_per_m", formatNumber(s.series[j].exoStiffness)},
+                              {"stride", std::to_string(s.stride.index)},
+                              {"periodic", s.stride.periodic ? "yes" : "no"}});
         }
 
     // summary.json
@@ -269,41 +192,15 @@ void writeFiles(AtomicDirectory& dir, const SweepResult& r, const ModelParams& p
     }
     j["strides"] = strides;
     j["flags"] = flags;
-    const SweetSpot& ss = r.sweetSpot;
-    const double kSee = r.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
-    j["sweet_spot"] = {{"grid",
-                        {{"k_frac", ss.kFraction},
-                         {"percent_k_see", 100 * ss.kFraction},
-                         {"k_exo_N_per_mm", ss.kFraction * kSee / 1000},
-                         {"k_rot_Nm_per_rad", ss.kFraction * kSee * rr},
-                         {"w_total_J", ss.cost},
-                         {"cost_relative_to_no_exo", ss.costRelative}}},
-                       {"refined",
-                        {{"k_frac", ss.refinedKFraction},
-                         {"percent_k_see", 100 * ss.refinedKFraction},
-                         {"k_exo_N_per_mm", ss.refinedKFraction * kSee / 1000},
-                         {"k_rot_Nm_per_rad", ss.refinedKFraction * kSee * rr},
-                         {"w_total_J", ss.refinedCost},
-                         {"cost_relative_to_no_exo", ss.refinedCostRelative}}},
-                       {"parabolic_refinement", ss.refined},
-                       {"at_grid_edge", ss.atGridEdge}};
+    j["sweet_spot"] = sweetSpotJson(r.sweetSpot, r.tendonStiffness, r.meanMomentArm);
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
-    j["warnings"] = warnings;
-    checkFinite(j, "", dir.file("summary.json"));
+    j["warnings"] = warningsJson(warnings);
     if (!inputs.fittedModelJson.empty()) {
-        std::ofstream model(dir.file("model.json"));
-        model << inputs.fittedModelJson;
-        if (!model.flush()) throw InputError(dir.file("model.json"), 0, "", "write failed");
-        std::ofstream cal(dir.file("calibration.json"));
-        cal << inputs.calibrationJson;
-        if (!cal.flush()) throw InputError(dir.file("calibration.json"), 0, "", "write failed");
+        writeTextFile(dir.file("model.json"), inputs.fittedModelJson);
+        writeTextFile(dir.file("calibration.json"), inputs.calibrationJson);
     }
-    {
-        std::ofstream out(dir.file("summary.json"));
-        out << j.dump(2) << '\n';
-        if (!out.flush()) throw InputError(dir.file("summary.json"), 0, "", "write failed");
-    }
+    writeJsonFile(dir.file("summary.json"), j);
 }
 }  // namespace
 

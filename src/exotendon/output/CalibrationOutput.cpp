@@ -1,8 +1,7 @@
-#include "exotendon/calibrate/CalibrationOutput.h"
+#include "exotendon/output/CalibrationOutput.h"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -10,20 +9,13 @@
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
-#include "exotendon/io/Table.h"
+#include "exotendon/output/OutputFiles.h"
 
 namespace exotendon {
 
 namespace {
 
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out = detail::openForWriting(path);
-    out << text;
-    out.close();
-    if (!out) throw InputError(path, 0, "", "could not be written");
-}
-
-std::string cell(double v) { return std::isfinite(v) ? detail::formatNumber(v) : std::string(); }
+std::string cell(double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); }
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
@@ -173,7 +165,7 @@ std::string calibrationJson(const CalibrationResult& r, const CalibrationOptions
     j["budget_exhausted"] = r.budgetExhausted;
     j["status"] = r.status;
     Warnings warnings = r.warnings;
-    j["warnings"] = warnings;
+    j["warnings"] = warningsJson(warnings);
     return j.dump(2) + "\n";
 }
 
@@ -193,8 +185,8 @@ Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                 (r.pattern.periodic() ? "periodic" : "not periodic") + "):"};
         for (std::size_t k = 0; k < r.pattern.size(); ++k)
             comments.push_back("node " + std::to_string(k) + ": " +
-                               detail::formatNumber(r.pattern.phase(k)) + " " +
-                               detail::formatNumber(r.pattern.values()[k]));
+                               formatNumber(r.pattern.phase(k)) + " " +
+                               formatNumber(r.pattern.values()[k]));
         writeCsv(dir.file("activation_pattern.csv"), {"time", "activation"},
                  {&f.stride.time, &f.activation}, comments);
     }
@@ -225,10 +217,10 @@ Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                 csv << "\n";
             }
         }
-        writeText(dir.file("fit.csv"), csv.str());
+        writeTextFile(dir.file("fit.csv"), csv.str());
     }
 
-    writeText(dir.file("calibration.json"), calibrationJson(r, o, in));
+    writeTextFile(dir.file("calibration.json"), calibrationJson(r, o, in));
     dir.commit();
     return dir.warnings();
 }

@@ -1,49 +1,125 @@
-#include "exotendon/forward/ForwardOutput.h"
+#include "exotendon/output/ForwardOutput.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/AtomicDirectory.h"
-#include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
-#include "exotendon/io/StorageFile.h"
-#include "exotendon/io/Table.h"
+#include "exotendon/output/OutputFiles.h"
+#include "exotendon/output/SummaryTables.h"
 
 namespace exotendon {
 
 namespace {
+// the contraction witnesses of §8, in their order
+const char* const kWitnessNames[3] = {"activation capacity a*f_L", "demand above f_V lower range",
+                                      "demand below the eccentric plateau"};
+}  // namespace
+
+std::string describeEvent(const SystemEvent& e) {
+    switch (e.kind) {
+        case SystemEventKind::ClutchEngaged:
+            return "clutch engaged (theta " + formatValue("%.2f", units::toDegrees(e.angle)) +
+                   " deg, L_EXO0 " + formatValue("%.5f", e.exoSlackLength) + " m)";
+        case SystemEventKind::ClutchReleased:
+            return "clutch released (theta " + formatValue("%.2f", units::toDegrees(e.angle)) +
+                   " deg, F_EXO before " + formatValue("%.1f", e.exoForce) + " N)";
+        case SystemEventKind::HeelStrike:
+            return e.clutch == ClutchTransition::Released
+                       ? "heel strike: clutch released and re-armed"
+                   : e.clutch == ClutchTransition::Engaged
+                       ? "heel strike: clutch engaged (no early-stance turn)"
+                       : "heel strike: clutch armed";
+        case SystemEventKind::ActiveBranch:
+        case SystemEventKind::PassiveBranch: {
+            std::string why;
+            for (int k = 0; k < 3; ++k)
+                if (e.crossing[k] != 0)
+                    why += std::string(why.empty() ? "" : ", ") + kWitnessNames[k] +
+                           (e.crossing[k] > 0 ? " (yes)" : " (no)");
+            return std::string("muscle: ") +
+                   (e.kind == SystemEventKind::ActiveBranch ? "active branch" : "passive branch") +
+                   " [" + why + "]";
+        }
+        case SystemEventKind::Other:
+            break;
+    }
+    return "event";
+}
+
+namespace {
 constexpr double kDeg = units::kRadiansPerDegree;
+const char* const kWitnessKeys[3] = {"capacity", "fv_lower_range", "eccentric_plateau"};
 
-const std::vector<std::string>& keyFields() {
-    static const std::vector<std::string> names = {
-        "peak_total_force_N", "peak_exo_force_N", "peak_ce_active_force_N",
-        "max_ce_strain",      "int_activation",   "w_pos_ce_J",
-        "w_pos_see_J",        "w_pos_exo_J",      "w_met_J",
-        "w_comp_J",           "w_total_J",        "met_power_W"};
-    return names;
+const char* eventKindName(const SystemEvent& e) {
+    switch (e.kind) {
+        case SystemEventKind::ClutchEngaged:
+            return "clutch_engaged";
+        case SystemEventKind::ClutchReleased:
+            return "clutch_released";
+        case SystemEventKind::HeelStrike:
+            return e.clutch == ClutchTransition::Released  ? "heel_strike_released"
+                   : e.clutch == ClutchTransition::Engaged ? "heel_strike_engaged"
+                                                           : "heel_strike";
+        case SystemEventKind::ActiveBranch:
+            return "muscle_active_branch";
+        case SystemEventKind::PassiveBranch:
+            return "muscle_passive_branch";
+        case SystemEventKind::Other:
+            break;
+    }
+    return "other";
 }
 
-std::string csvLine(const std::vector<std::string>& cells) {
-    std::string line;
-    for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
-    return line + "\n";
+// "capacity:yes;fv_lower_range:no" for a branch switch, else empty
+std::string witnessText(const SystemEvent& e) {
+    std::string text;
+    for (int k = 0; k < 3; ++k)
+        if (e.crossing[k] != 0)
+            text += std::string(text.empty() ? "" : ";") + kWitnessKeys[k] +
+                    (e.crossing[k] > 0 ? ":yes" : ":no");
+    return text;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    out << text;
-    if (!out.flush()) throw InputError(path, 0, "", "write failed");
+std::string optionalCell(double v, const std::string& path, const std::string& column) {
+    return std::isnan(v) ? std::string() : numberCell(v, path, column);
 }
 
-std::string num(double v) {
-    if (!std::isfinite(v)) throw NumericalError("non-finite value in a forward summary");
-    return detail::formatNumber(v);
+const std::vector<std::string>& eventLabels() {
+    static const std::vector<std::string> labels = {
+        "stride",      "k_frac",   "time_s", "event", "angle_deg", "exo_slack_length_m",
+        "exo_force_N", "witnesses"};
+    return labels;
+}
+
+std::vector<std::string> eventCells(int stride, double kFraction, const IntegratorEvent& e,
+                                    const std::string& path) {
+    return {std::to_string(stride),
+            numberCell(kFraction, path, "k_frac"),
+            numberCell(e.time, path, "time_s"),
+            eventKindName(e.event),
+            optionalCell(units::toDegrees(e.event.angle), path, "angle_deg"),
+            optionalCell(e.event.exoSlackLength, path, "exo_slack_length_m"),
+            optionalCell(e.event.exoForce, path, "exo_force_N"),
+            witnessText(e.event)};
+}
+
+nlohmann::json optionalJson(double v) {
+    return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
+
+nlohmann::json eventJson(const IntegratorEvent& e) {
+    return {{"time_s", e.time},
+            {"event", eventKindName(e.event)},
+            {"description", describeEvent(e.event)},
+            {"angle_deg", optionalJson(units::toDegrees(e.event.angle))},
+            {"exo_slack_length_m", optionalJson(e.event.exoSlackLength)},
+            {"exo_force_N", optionalJson(e.event.exoForce)},
+            {"witnesses", witnessText(e.event)}};
 }
 
 nlohmann::json statsJson(const IntegratorStats& s) {
@@ -62,33 +138,23 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
     std::vector<std::string> files = inputs.common.files;
     files.push_back(inputs.common.modelFile);
     AtomicDirectory dir(outDir, {"forward", inputs.common.command, files, {}});
-    const auto& fields = strideSummaryFields();
-    auto member = [&](const std::string& name) {
-        for (const auto& f : fields)
-            if (name == f.first) return f.second;
-        throw std::logic_error("unknown summary field " + name);
-    };
     const bool free = r.mode == ForwardMode::Free;
+    const std::string summaryPath = dir.file("summary.csv"), stridesPath = dir.file("strides.csv"),
+                      eventsPath = dir.file("events.csv");
 
-    // summary.csv
+    // summary.csv: the sweep's columns, then the angle deviation and the integrator's work
     {
-        std::vector<std::string> head;
-        for (const auto& f : fields) head.push_back(f.first);
-        head.push_back("n_strides");
-        for (const std::string& k : keyFields()) head.push_back(k + "_sd");
-        for (const std::string& k : keyFields()) head.push_back(k + "_rel");
+        std::vector<std::string> head = summaryTableLabels();
         for (const char* h :
              {"max_angle_deviation_deg", "max_angle_deviation_time_s", "steps", "rhs_evaluations",
               "jacobian_evaluations", "error_test_failures", "events"})
             head.push_back(h);
-        std::string text = csvLine(head);
+        std::vector<std::vector<std::string>> rows;
         for (std::size_t j = 0; j < r.kFractions.size(); ++j) {
-            const SummaryStatistics& st = r.statistics[j];
+            const std::vector<double> values = summaryTableRow(r.statistics[j], r.normalized[j]);
             std::vector<std::string> row;
-            for (const auto& f : fields) row.push_back(num(st.mean.*(f.second)));
-            row.push_back(std::to_string(st.strideCount));
-            for (const std::string& k : keyFields()) row.push_back(num(st.sd.*member(k)));
-            for (const std::string& k : keyFields()) row.push_back(num(r.normalized[j].*member(k)));
+            for (std::size_t c = 0; c < values.size(); ++c)
+                row.push_back(numberCell(values[c], summaryPath, head[c]));
             double dev = 0, where = 0;
             IntegratorStats sum;
             std::size_t events = 0;
@@ -100,42 +166,48 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                 sum += run.stats;
                 events += run.events.size();
             }
-            row.push_back(num(free ? dev / kDeg : 0.0));
-            row.push_back(num(free ? where : 0.0));
+            row.push_back(
+                numberCell(free ? dev / kDeg : 0.0, summaryPath, "max_angle_deviation_deg"));
+            row.push_back(
+                numberCell(free ? where : 0.0, summaryPath, "max_angle_deviation_time_s"));
             for (long v :
                  {sum.steps, sum.rhsEvaluations, sum.jacobianEvaluations, sum.errorTestFailures})
                 row.push_back(std::to_string(v));
             row.push_back(std::to_string(events));
-            text += csvLine(row);
+            rows.push_back(std::move(row));
         }
-        writeText(dir.file("summary.csv"), text);
+        writeCellTable(summaryPath, head, rows);
     }
     // strides.csv and events.csv
     {
         std::vector<std::string> head = {"stride", "repeat"};
-        for (const auto& f : fields) head.push_back(f.first);
+        for (const std::string& label : strideSummaryLabels()) head.push_back(label);
         head.push_back("max_angle_deviation_deg");
         head.push_back("rms_angle_deviation_deg");
         head.push_back("max_angle_deviation_time_s");
-        std::string text = csvLine(head);
-        std::string events = csvLine({"stride", "k_frac", "time_s", "event"});
+        std::vector<std::vector<std::string>> rows, events;
         for (const ForwardStrideResult& fs : r.strides)
             for (const ForwardCondition& c : fs.conditions) {
                 for (std::size_t s = 0; s < c.summaries.size(); ++s) {
                     std::vector<std::string> row = {std::to_string(fs.stride.index),
                                                     std::to_string(s + 1)};
-                    for (const auto& f : fields) row.push_back(num(c.summaries[s].*(f.second)));
-                    row.push_back(num(free ? c.run.maxAngleDeviation[s] / kDeg : 0.0));
-                    row.push_back(num(free ? c.run.rmsAngleDeviation[s] / kDeg : 0.0));
-                    row.push_back(num(free ? c.run.maxAngleDeviationTime[s] : 0.0));
-                    text += csvLine(row);
+                    const std::vector<double> values = strideSummaryValues(c.summaries[s]);
+                    for (std::size_t v = 0; v < values.size(); ++v)
+                        row.push_back(numberCell(values[v], stridesPath, head[v + 2]));
+                    const double values3[3] = {free ? c.run.maxAngleDeviation[s] / kDeg : 0.0,
+                                               free ? c.run.rmsAngleDeviation[s] / kDeg : 0.0,
+                                               free ? c.run.maxAngleDeviationTime[s] : 0.0};
+                    for (int v = 0; v < 3; ++v)
+                        row.push_back(
+                            numberCell(values3[v], stridesPath,
+                                       head[head.size() - 3 + static_cast<std::size_t>(v)]));
+                    rows.push_back(std::move(row));
                 }
                 for (const IntegratorEvent& e : c.run.events)
-                    events += csvLine({std::to_string(fs.stride.index), num(c.kFraction),
-                                       num(e.time), "\"" + e.what + "\""});
+                    events.push_back(eventCells(fs.stride.index, c.kFraction, e, eventsPath));
             }
-        writeText(dir.file("strides.csv"), text);
-        writeText(dir.file("events.csv"), events);
+        writeCellTable(stridesPath, head, rows);
+        writeCellTable(eventsPath, eventLabels(), events);
     }
     // series/
     std::filesystem::create_directories(dir.path() / "series");
@@ -145,20 +217,14 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
             for (std::size_t s = 0; s < fs.conditions[j].run.strides.size(); ++s) {
                 const ForwardCondition& c = fs.conditions[j];
                 const StrideSeries& series = c.run.strides[s];
-                std::vector<std::string> cl;
-                std::vector<const std::vector<double>*> cv;
-                for (const SeriesColumn& col : seriesColumns(series))
-                    cl.push_back(col.label), cv.push_back(col.values);
                 const std::string stem =
                     seriesStem(fs.stride.index, kLabels.at(j)) + "_n" + std::to_string(s + 1);
-                writeStorage(dir.file("series/" + stem + ".sto"), "exotendon_forward_" + stem, cl,
-                             cv, false,
-                             {{"k_frac", num(c.kFraction)},
-                              {"k_exo_N_per_m", num(series.exoStiffness)},
-                              {"stride", std::to_string(fs.stride.index)},
-                              {"repeat", std::to_string(s + 1)},
-                              {"mode", free ? "free" : "prescribed"}});
-                writeCsv(dir.file("series/" + stem + ".csv"), cl, cv);
+                writeSeriesFiles(dir, "series/" + stem, "exotendon_forward_" + stem, series,
+                                 {{"k_frac", formatNumber(c.kFraction)},
+                                  {"k_exo_N_per_m", formatNumber(series.exoStiffness)},
+                                  {"stride", std::to_string(fs.stride.index)},
+                                  {"repeat", std::to_string(s + 1)},
+                                  {"mode", free ? "free" : "prescribed"}});
             }
     // summary.json
     nlohmann::json j;
@@ -192,8 +258,7 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
         nlohmann::json runs = nlohmann::json::array();
         for (const ForwardCondition& c : fs.conditions) {
             nlohmann::json ev = nlohmann::json::array();
-            for (const IntegratorEvent& e : c.run.events)
-                ev.push_back({{"time_s", e.time}, {"event", e.what}});
+            for (const IntegratorEvent& e : c.run.events) ev.push_back(eventJson(e));
             nlohmann::json dev = nlohmann::json::array();
             for (double d : c.run.maxAngleDeviation) dev.push_back(d / kDeg);
             runs.push_back(
@@ -225,16 +290,11 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                            {"runs", runs}});
     }
     j["strides"] = strides;
-    const SweetSpot& ss = r.sweetSpot;
-    j["sweet_spot"] = {{"k_frac", ss.kFraction},
-                       {"refined_k_frac", ss.refinedKFraction},
-                       {"cost_relative_to_no_exo", ss.refinedCostRelative},
-                       {"parabolic_refinement", ss.refined},
-                       {"at_grid_edge", ss.atGridEdge}};
+    j["sweet_spot"] = sweetSpotJson(r.sweetSpot, r.tendonStiffness, r.meanMomentArm);
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
-    j["warnings"] = warnings;
-    writeText(dir.file("summary.json"), j.dump(2) + "\n");
+    j["warnings"] = warningsJson(warnings);
+    writeJsonFile(dir.file("summary.json"), j);
     dir.commit();
     return dir.warnings();
 }
@@ -260,7 +320,8 @@ std::string describeForward(const ForwardResult& r, const ModelParams& params) {
             }
             o << "\n";
             for (const IntegratorEvent& e : c.run.events)
-                o << "    " << formatValue("%9.5f", e.time) << " s  " << e.what << "\n";
+                o << "    " << formatValue("%9.5f", e.time) << " s  " << describeEvent(e.event)
+                  << "\n";
         }
     const SweetSpot& ss = r.sweetSpot;
     o << "lowest total metabolic cost at k = " << formatValue("%.3f", ss.refinedKFraction)

@@ -1,0 +1,105 @@
+#include "exotendon/output/OutputFiles.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
+#include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/StorageFile.h"
+
+namespace exotendon {
+
+namespace {
+void checkFinite(const nlohmann::json& j, const std::string& where, const std::string& file) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>()))
+        throw NumericalError("refusing to write " + file + ": " + where + " is " +
+                             formatNumber(j.get<double>()) +
+                             " (non-finite values are never written)");
+    if (j.is_object())
+        for (const auto& item : j.items())
+            checkFinite(item.value(), where + "/" + item.key(), file);
+    if (j.is_array())
+        for (std::size_t i = 0; i < j.size(); ++i)
+            checkFinite(j[i], where + "/" + std::to_string(i), file);
+}
+
+std::string csvLine(const std::vector<std::string>& cells, const std::string& path) {
+    std::string line;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].find_first_of(",\"\n\r") != std::string::npos)
+            throw std::invalid_argument("writing " + path + ": cell '" + cells[i] +
+                                        "' holds a comma, quote or line break");
+        line += (i ? "," : "") + cells[i];
+    }
+    return line + "\n";
+}
+}  // namespace
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path, 0, "", "could not be written");
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& json) {
+    checkFinite(json, "", path);
+    writeTextFile(path, json.dump(2) + "\n");
+}
+
+nlohmann::json warningsJson(const std::vector<std::string>& warnings) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const std::string& w : warnings) j.push_back(plainParameterNames(w));
+    return j;
+}
+
+std::string numberCell(double value, const std::string& path, const std::string& column) {
+    if (!std::isfinite(value))
+        throw NumericalError("refusing to write " + path + ": column '" + column + "' is " +
+                             formatNumber(value) + " (non-finite values are never written)");
+    return formatNumber(value);
+}
+
+void writeCellTable(const std::string& path, const std::vector<std::string>& labels,
+                    const std::vector<std::vector<std::string>>& rows) {
+    std::string text = csvLine(labels, path);
+    for (const auto& row : rows) {
+        if (row.size() != labels.size())
+            throw std::invalid_argument("writing " + path + ": a row of " +
+                                        std::to_string(row.size()) + " cells for " +
+                                        std::to_string(labels.size()) + " labels");
+        text += csvLine(row, path);
+    }
+    writeTextFile(path, text);
+}
+
+void writeNumberTable(const std::string& path, const std::vector<std::string>& labels,
+                      const std::vector<std::vector<double>>& rows) {
+    std::vector<std::vector<double>> columns(labels.size(), std::vector<double>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (rows[i].size() != labels.size())
+            throw std::invalid_argument("writing " + path + ": row " + std::to_string(i + 1) +
+                                        " has " + std::to_string(rows[i].size()) + " values for " +
+                                        std::to_string(labels.size()) + " labels");
+        for (std::size_t j = 0; j < labels.size(); ++j) columns[j][i] = rows[i][j];
+    }
+    std::vector<const std::vector<double>*> pointers;
+    for (const auto& c : columns) pointers.push_back(&c);
+    writeCsv(path, labels, pointers);
+}
+
+void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
+                      const StrideSeries& series,
+                      const std::vector<std::pair<std::string, std::string>>& header) {
+    std::vector<std::string> labels;
+    std::vector<const std::vector<double>*> values;
+    for (const SeriesColumn& c : seriesColumns(series))
+        labels.push_back(c.label), values.push_back(c.values);
+    writeStorage(dir.file(stem + ".sto"), storageName, labels, values, false, header);
+    writeCsv(dir.file(stem + ".csv"), labels, values);
+}
+
+}  // namespace exotendon

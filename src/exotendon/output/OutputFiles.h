@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// The small writers every output folder is composed of (§10): text, JSON, numeric tables and
+/// the per-condition series files. One rule for every file: numbers are written by formatNumber
+/// (core/Format.h; shortest text that reads back exactly) and a non-finite number is never
+/// written — the writers throw NumericalError naming the file and the place instead.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exotendon/core/StrideSeries.h"
+
+namespace exotendon {
+
+class AtomicDirectory;
+
+/// Writes `text` to `path`; throws InputError naming it if that fails.
+void writeTextFile(const std::string& path, const std::string& text);
+
+/// Writes `json` (indented by 2, a final newline) to `path`. Throws NumericalError naming the
+/// JSON path (e.g. "/strides/0/mean_moment_arm_m") of a non-finite number (nlohmann::json would
+/// write it as null; a deliberate null is a null value, not a float).
+void writeJsonFile(const std::string& path, const nlohmann::json& json);
+
+/// The warnings as a JSON array, parameters by their plain names (core/Errors.h
+/// plainParameterNames).
+nlohmann::json warningsJson(const std::vector<std::string>& warnings);
+
+/// A cell of a written table: `value` by formatNumber; throws NumericalError naming `column` of
+/// `path` for a non-finite value.
+std::string numberCell(double value, const std::string& path, const std::string& column);
+
+/// One row of cells per line, cells and labels separated by commas (no quoting: the caller's
+/// text cells hold no comma, quote or newline — checked, std::invalid_argument).
+void writeCellTable(const std::string& path, const std::vector<std::string>& labels,
+                    const std::vector<std::vector<std::string>>& rows);
+
+/// A table of numbers, one row per condition (not a time series), as CSV with formatNumber
+/// cells; throws NumericalError naming column and row for a non-finite value.
+void writeNumberTable(const std::string& path, const std::vector<std::string>& labels,
+                      const std::vector<std::vector<double>>& rows);
+
+/// Writes every time series of `series` (seriesColumns) as `<stem>.sto` (OpenSim Storage named
+/// `storageName`, with the `header` key=value lines) and `<stem>.csv` in `dir`, stem relative to
+/// the folder (e.g. "series/stride1_k03_0.500").
+void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
+                      const StrideSeries& series,
+                      const std::vector<std::pair<std::string, std::string>>& header);
+
+}  // namespace exotendon

@@ -1,0 +1,78 @@
+#include "exotendon/output/SummaryTables.h"
+
+#include <stdexcept>
+
+#include "exotendon/core/Units.h"
+
+namespace exotendon {
+
+const std::vector<std::string>& summaryKeyFields() {
+    static const std::vector<std::string> labels = {"peak_total_force_N",
+                                                    "peak_exo_force_N",
+                                                    "peak_ce_active_force_N",
+                                                    "peak_ce_passive_force_N",
+                                                    "max_ce_strain",
+                                                    "int_activation",
+                                                    "w_pos_mtu_J",
+                                                    "w_pos_ce_J",
+                                                    "w_pos_see_J",
+                                                    "w_pos_exo_J",
+                                                    "w_met_J",
+                                                    "w_comp_J",
+                                                    "w_total_J",
+                                                    "met_power_W"};
+    return labels;
+}
+
+double StrideSummary::*summaryField(const std::string& label) {
+    for (const auto& f : strideSummaryFields())
+        if (label == f.first) return f.second;
+    throw std::logic_error("unknown summary field " + label);
+}
+
+std::vector<std::string> strideSummaryLabels() {
+    std::vector<std::string> labels;
+    for (const auto& f : strideSummaryFields()) labels.push_back(f.first);
+    return labels;
+}
+
+std::vector<double> strideSummaryValues(const StrideSummary& summary) {
+    std::vector<double> values;
+    for (const auto& f : strideSummaryFields()) values.push_back(summary.*(f.second));
+    return values;
+}
+
+std::vector<std::string> summaryTableLabels() {
+    std::vector<std::string> labels = strideSummaryLabels();
+    labels.push_back("n_strides");
+    for (const std::string& k : summaryKeyFields()) labels.push_back(k + "_sd");
+    for (const std::string& k : summaryKeyFields()) labels.push_back(k + "_rel");
+    return labels;
+}
+
+std::vector<double> summaryTableRow(const SummaryStatistics& statistics,
+                                    const StrideSummary& normalized) {
+    std::vector<double> row = strideSummaryValues(statistics.mean);
+    row.push_back(statistics.strideCount);
+    for (const std::string& k : summaryKeyFields()) row.push_back(statistics.sd.*summaryField(k));
+    for (const std::string& k : summaryKeyFields()) row.push_back(normalized.*summaryField(k));
+    return row;
+}
+
+nlohmann::json sweetSpotJson(const SweetSpot& ss, double kSee, double meanMomentArm) {
+    const double rr = meanMomentArm * meanMomentArm;
+    auto point = [&](double kFraction, double cost, double relative) {
+        return nlohmann::json{{"k_frac", kFraction},
+                              {"percent_k_see", 100 * kFraction},
+                              {"k_exo_N_per_mm", units::toNewtonsPerMillimetre(kFraction * kSee)},
+                              {"k_rot_Nm_per_rad", kFraction * kSee * rr},
+                              {"w_total_J", cost},
+                              {"cost_relative_to_no_exo", relative}};
+    };
+    return {{"grid", point(ss.kFraction, ss.cost, ss.costRelative)},
+            {"refined", point(ss.refinedKFraction, ss.refinedCost, ss.refinedCostRelative)},
+            {"parabolic_refinement", ss.refined},
+            {"at_grid_edge", ss.atGridEdge}};
+}
+
+}  // namespace exotendon
