@@ -21,11 +21,20 @@ TEST(IoOptionParsing, RotationalStiffnessGrid) {
     EXPECT_EQ(parseRotationalStiffnessGrid("0,50,100,180,250"),
               (std::vector<double>{0, 50, 100, 180, 250}));
     const auto g = parseRotationalStiffnessGrid("0:25:250");
+    try {  // the library names its parameter; the program passes its option
+        parseRotationalStiffnessGrid("-1");
+        ADD_FAILURE() << "-1 accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("rotationalStiffnessGrid: rotational stiffnesses must "
+                                             "be >= 0"),
+                  std::string::npos)
+            << e.what();
+    }
     ASSERT_EQ(g.size(), 11u);
     EXPECT_EQ(g[4], 100.0);
     for (const std::string bad : {"-50", "abc", "0:0:100", "2e5", "100:10:0"}) {
         try {
-            parseRotationalStiffnessGrid(bad);
+            parseRotationalStiffnessGrid(bad, "--stiffness-rot");
             ADD_FAILURE() << bad << " accepted";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("--stiffness-rot"), std::string::npos) << e.what();
@@ -37,7 +46,7 @@ TEST(IoOptionParsing, BadGridsAreRefusedWithReason) {
     for (const std::string bad :
          {"", "1:0:2", "1:0.1:0", "0:0.1", "-0.1", "nan", "inf", "0,,1", "0:1e-9:1", "x:0.1:1"}) {
         try {
-            parseStiffnessGrid(bad);
+            parseStiffnessGrid(bad, "--stiffness");
             ADD_FAILURE() << "accepted '" << bad << "'";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("--stiffness"), std::string::npos) << e.what();

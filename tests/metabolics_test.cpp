@@ -51,7 +51,8 @@ TEST(Metabolics, NamesParseAndRefuseUnknown) {
         parseMetabolicModel("umberger2003");
         FAIL() << "unknown model accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("metabolic model"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("metabolics = umberger2003"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("bhargava2004"), std::string::npos) << e.what();
     }
 }

@@ -5,15 +5,15 @@
 
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
-#include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/core/Metabolics.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/CalibrationOutput.h"
+#include "exotendon/output/SweepOutput.h"
 #include "exotendon/report/Plot.h"
 #include "exotendon/sweep/Sweep.h"
-#include "exotendon/sweep/SweepOutput.h"
 
 namespace exotendon::app {
 
@@ -65,9 +65,10 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const AnkleModel model(params);
     SweepOptions options;
     if (so.stiffnessRot.empty())
-        options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+        options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     else
-        options.stiffnessRotational = parseRotationalStiffnessGrid(so.stiffnessRot);
+        options.stiffnessRotational =
+            parseRotationalStiffnessGrid(so.stiffnessRot, "--stiffness-rot");
     options.metabolics = parseMetabolicModel(so.metabolics);
     options.compensation = parseCompensation(so.compensation);
     options.pfShare = so.pfShare;

@@ -38,7 +38,7 @@ MetabolicModel parseMetabolicModel(const std::string& name) {
         if (name == metabolicModelName(m)) return m;
         known += std::string(known.empty() ? "" : ", ") + metabolicModelName(m);
     }
-    throw InputError("metabolic model: unknown model '" + name + "'; known: " + known);
+    throw ParameterError("metabolics", name, "unknown metabolic model; known: " + known);
 }
 
 double muscleMass(const MuscleParams& p) {

@@ -32,8 +32,8 @@ inline constexpr std::array<MetabolicModel, 3> kMetabolicModels = {
 const char* metabolicModelName(MetabolicModel model);
 /// The name as it appears in column names: "minetti_alexander", "umberger2010", "bhargava2004".
 std::string metabolicModelColumn(MetabolicModel model);
-/// The model called `name` (as metabolicModelName gives it); InputError naming the parameter
-/// "metabolic model" and the names known otherwise.
+/// The model called `name` (as metabolicModelName gives it); otherwise a ParameterError of the
+/// parameter `metabolics` listing the names known.
 MetabolicModel parseMetabolicModel(const std::string& name);
 
 /// Muscle mass [kg]: m = F_max/σ·ρ·L_CE0 (0 if σ ≤ 0).

@@ -94,7 +94,7 @@ const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscl
 Compensation parseCompensation(const std::string& name) {
     if (name == "constant") return Compensation::Constant;
     if (name == "muscle") return Compensation::Muscle;
-    throw InputError("compensation: unknown choice '" + name + "'; known: constant, muscle");
+    throw ParameterError("compensation", name, "unknown choice; known: constant, muscle");
 }
 
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {

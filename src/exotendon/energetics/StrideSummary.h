@@ -77,7 +77,7 @@ struct StrideSummary {
 enum class Compensation { Constant, Muscle };
 /// "constant", "muscle"
 const char* toString(Compensation c);
-/// "constant" or "muscle"; InputError naming the parameter "compensation" otherwise.
+/// "constant" or "muscle"; otherwise a ParameterError of the parameter `compensation`.
 Compensation parseCompensation(const std::string& name);
 
 /// W_met [J] of `model` over the stride: ∫P_met dt with the excitation equal to the activation

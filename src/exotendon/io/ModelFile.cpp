@@ -201,7 +201,7 @@ const Json* lookup(const Json& root, const std::string& dotted, const std::strin
 }
 
 void checkNumber(const std::string& key, Rule rule, double v, const std::string& file) {
-    const std::string got = ", got " + detail::formatNumber(v);
+    const std::string got = ", got " + formatNumber(v);
     if (!std::isfinite(v)) throw ModelParameterError(key, "must be finite" + got, file);
     if (rule == Rule::Positive && !(v > 0.0))
         throw ModelParameterError(key, "must be > 0" + got, file);
@@ -227,25 +227,23 @@ bool inAbsentBlock(const Json& root, const std::string& key, const std::string& 
 void checkDorsiflexor(const ModelParams& p, const std::string& file) {
     const DorsiflexorParams& df = p.dorsiflexor;
     const double rest = df.mtuRestLength;
-    const std::string vsRest =
-        " must be < dorsiflexor.mtu_rest_length_m = " + detail::formatNumber(rest);
+    const std::string vsRest = " must be < dorsiflexor.mtu_rest_length_m = " + formatNumber(rest);
     if (!(df.insertionAnterior < rest))
         throw ModelParameterError("dorsiflexor.insertion_anterior_m",
-                                  detail::formatNumber(df.insertionAnterior) + vsRest, file);
+                                  formatNumber(df.insertionAnterior) + vsRest, file);
     if (!(df.muscle.optimalFascicleLength < rest))
         throw ModelParameterError("dorsiflexor.optimal_fascicle_length_m",
-                                  detail::formatNumber(df.muscle.optimalFascicleLength) + vsRest,
-                                  file);
+                                  formatNumber(df.muscle.optimalFascicleLength) + vsRest, file);
     if (!(df.muscle.tendonSlackLength < rest))
         throw ModelParameterError("dorsiflexor.tendon_slack_length_m",
-                                  detail::formatNumber(df.muscle.tendonSlackLength) + vsRest, file);
+                                  formatNumber(df.muscle.tendonSlackLength) + vsRest, file);
     if (!(df.originHeight() <= p.body.shankLength))
         throw ModelParameterError(
             "dorsiflexor.mtu_rest_length_m",
             "puts the dorsiflexor's origin at h = sqrt(L_DF0^2 - d_DF^2) = " +
-                detail::formatNumber(df.originHeight()) +
+                formatNumber(df.originHeight()) +
                 " m above the ankle, beyond the knee (body.shank_length_m = " +
-                detail::formatNumber(p.body.shankLength) + ")",
+                formatNumber(p.body.shankLength) + ")",
             file);
     const double unloaded = rest - df.muscle.tendonSlackLength;
     const double lce0 = df.muscle.optimalFascicleLength;
@@ -253,8 +251,8 @@ void checkDorsiflexor(const ModelParams& p, const std::string& file) {
         throw ModelParameterError(
             "dorsiflexor.tendon_slack_length_m",
             "leaves an unloaded fascicle length at theta = 0 of L_DF0 - L_SEE0 = " +
-                detail::formatNumber(unloaded) + " m, outside [0.5, 1.5] L_CE0 = [" +
-                detail::formatNumber(0.5 * lce0) + ", " + detail::formatNumber(1.5 * lce0) + "] m",
+                formatNumber(unloaded) + " m, outside [0.5, 1.5] L_CE0 = [" +
+                formatNumber(0.5 * lce0) + ", " + formatNumber(1.5 * lce0) + "] m",
             file);
 }
 
@@ -262,8 +260,7 @@ void checkDorsiflexor(const ModelParams& p, const std::string& file) {
 void checkRelations(const ModelParams& p, const std::string& file) {
     if (p.hasDorsiflexor) checkDorsiflexor(p, file);
     const double mtu = p.geometry.mtuRestLength;
-    const std::string vsMtu =
-        " must be < geometry.mtu_rest_length_m = " + detail::formatNumber(mtu);
+    const std::string vsMtu = " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
     if (std::find(kCurveSets.begin(), kCurveSets.end(), p.muscle.curves.curveSet) ==
         kCurveSets.end()) {
         throw ModelParameterError(
@@ -272,25 +269,22 @@ void checkRelations(const ModelParams& p, const std::string& file) {
             file);
     }
     if (!(p.body.shankLength < p.body.height)) {
-        throw ModelParameterError(
-            "body.shank_length_m",
-            detail::formatNumber(p.body.shankLength) +
-                " must be < body.height_m = " + detail::formatNumber(p.body.height),
-            file);
+        throw ModelParameterError("body.shank_length_m",
+                                  formatNumber(p.body.shankLength) +
+                                      " must be < body.height_m = " + formatNumber(p.body.height),
+                                  file);
     }
     if (!(p.geometry.insertionPosterior < mtu)) {
         throw ModelParameterError("geometry.insertion_posterior_m",
-                                  detail::formatNumber(p.geometry.insertionPosterior) + vsMtu,
-                                  file);
+                                  formatNumber(p.geometry.insertionPosterior) + vsMtu, file);
     }
     if (!(p.muscle.optimalFascicleLength < mtu)) {
         throw ModelParameterError("muscle.optimal_fascicle_length_m",
-                                  detail::formatNumber(p.muscle.optimalFascicleLength) + vsMtu,
-                                  file);
+                                  formatNumber(p.muscle.optimalFascicleLength) + vsMtu, file);
     }
     if (!(p.muscle.tendonSlackLength < mtu)) {
         throw ModelParameterError("muscle.tendon_slack_length_m",
-                                  detail::formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
+                                  formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
     }
     // §2: L_SEE0 is a parameter of its own, but the unloaded fascicle length at θ = 0 it
     // implies, L_MTU0 − L_SEE0, must lie within [0.5, 1.5]·L_CE0.
@@ -299,12 +293,11 @@ void checkRelations(const ModelParams& p, const std::string& file) {
     if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0)) {
         throw ModelParameterError(
             "muscle.tendon_slack_length_m",
-            "L_SEE0 = " + detail::formatNumber(p.muscle.tendonSlackLength) +
+            "L_SEE0 = " + formatNumber(p.muscle.tendonSlackLength) +
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
-                detail::formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
+                formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
                 " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
-                detail::formatNumber(mtu - 1.5 * lce0) + ", " +
-                detail::formatNumber(mtu - 0.5 * lce0) + "] m",
+                formatNumber(mtu - 1.5 * lce0) + ", " + formatNumber(mtu - 0.5 * lce0) + "] m",
             file);
     }
 }
@@ -446,8 +439,7 @@ void saveModelFile(const std::string& path, const ModelParams& params) {
         if (!p.hasDorsiflexor && std::string(leaf.key).rfind("dorsiflexor.", 0) == 0) continue;
         if (leaf.number && !std::isfinite(leaf.number(p))) {
             throw ModelParameterError(
-                leaf.key, "is " + detail::formatNumber(leaf.number(p)) + "; refusing to save",
-                path);
+                leaf.key, "is " + formatNumber(leaf.number(p)) + "; refusing to save", path);
         }
     }
     const std::string text = modelToJson(params);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
@@ -50,8 +51,8 @@ std::vector<double> parseGrid(const std::string& text, const std::string& option
         for (double v : {start, stop})  // before the rounding below, which overflows near 1e296
             if (std::abs(v) > maxValue)
                 throw InputError(option + ": " + detail::trim(v == start ? p[0] : p[2]) +
-                                 " is above the largest " + what + ", " +
-                                 detail::formatNumber(maxValue) + unit);
+                                 " is above the largest " + what + ", " + formatNumber(maxValue) +
+                                 unit);
         if (stop < start)
             throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
         const double count = std::floor((stop - start) / step + 1e-9) + 1;
@@ -65,25 +66,26 @@ std::vector<double> parseGrid(const std::string& text, const std::string& option
     }
     for (double& v : grid) {
         if (v < 0)
-            throw InputError(option + ": " + what + "s must be >= 0 (got " +
-                             detail::formatNumber(v) + ")");
+            throw InputError(option + ": " + what + (what.back() == 's' ? "es" : "s") +
+                             " must be >= 0 (got " + formatNumber(v) + ")");
         if (v > maxValue)
-            throw InputError(option + ": " + what + " " + detail::formatNumber(v) +
-                             " is above the largest, " + detail::formatNumber(maxValue) + unit);
+            throw InputError(option + ": " + what + " " + formatNumber(v) +
+                             " is above the largest, " + formatNumber(maxValue) + unit);
         v += 0.0;  // -0 -> +0
     }
     return grid;
 }
 }  // namespace
 
-std::vector<double> parseStiffnessGrid(const std::string& text) {
-    return parseGrid(text, "--stiffness", "stiffness fraction", " x K_SEE",
+std::vector<double> parseStiffnessGrid(const std::string& text, const std::string& option) {
+    return parseGrid(text, option, "stiffness fraction", " x K_SEE",
                      "start:step:stop or a comma list of fractions of K_SEE >= 0",
                      kMaxStiffnessFraction);
 }
 
-std::vector<double> parseRotationalStiffnessGrid(const std::string& text) {
-    return parseGrid(text, "--stiffness-rot", "rotational stiffness", " N m/rad",
+std::vector<double> parseRotationalStiffnessGrid(const std::string& text,
+                                                 const std::string& option) {
+    return parseGrid(text, option, "rotational stiffness", " N m/rad",
                      "start:step:stop or a comma list of rotational stiffnesses >= 0 [N m/rad]",
                      kMaxRotationalStiffness);
 }

@@ -17,15 +17,19 @@ inline constexpr double kMaxStiffnessFraction = 100.0;
 
 /// Stiffness grid as fractions of K_SEE: `start:step:stop` (inclusive of stop within 1e-9·step;
 /// at most 100 001 points) or a comma-separated list (`0,0.2,0.5`). Values must be finite,
-/// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start.
-std::vector<double> parseStiffnessGrid(const std::string& text);
+/// ≥ 0 and ≤ kMaxStiffnessFraction; a range needs step > 0 and stop ≥ start. `option` names the
+/// value in errors (a program passes its option, e.g. "--stiffness").
+std::vector<double> parseStiffnessGrid(const std::string& text,
+                                       const std::string& option = "stiffnessGrid");
 
 /// The largest rotational stiffness accepted [N·m/rad] (≈ 190 × K_SEE·r̄² of M_bio).
 inline constexpr double kMaxRotationalStiffness = 1e5;
 
-/// Stiffness grid in device units, K_EXO·r̄² [N·m/rad] (`--stiffness-rot`), in the same forms as
-/// parseStiffnessGrid; values finite, ≥ 0 and ≤ kMaxRotationalStiffness.
-std::vector<double> parseRotationalStiffnessGrid(const std::string& text);
+/// Stiffness grid in device units, K_EXO·r̄² [N·m/rad], in the same forms as parseStiffnessGrid;
+/// values finite, ≥ 0 and ≤ kMaxRotationalStiffness. `option` names the value in errors (the
+/// program passes "--stiffness-rot").
+std::vector<double> parseRotationalStiffnessGrid(
+    const std::string& text, const std::string& option = "rotationalStiffnessGrid");
 
 /// A clutch event: `PCT` or `PCT%` (stride percentage, 0 ≤ PCT < 100) or `ANGLEdeg` (ankle angle
 /// in degrees, dorsiflexion positive, e.g. `-2deg`), or `auto`. `option` names the option in

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/model/Geometry.h"
@@ -13,14 +14,15 @@ namespace exotendon {
 namespace {
 std::vector<double> fractionsOf(const std::vector<double>& rotational, double meanMomentArm,
                                 double tendonStiffness) {
-    if (rotational.empty()) throw InputError("the rotational stiffness grid is empty");
+    if (rotational.empty())
+        throw ParameterError("stiffnessRotational", "", "the rotational stiffness grid is empty");
     const double perFraction = tendonStiffness * meanMomentArm * meanMomentArm;  // N·m/rad
     if (!(perFraction > 0)) throw InputError("the mean moment arm is 0: no rotational stiffness");
     std::vector<double> k;
     for (double v : rotational) {
         if (!std::isfinite(v) || v < 0)
-            throw InputError("rotational stiffnesses must be finite and >= 0 N m/rad (got " +
-                             std::to_string(v) + ")");
+            throw ParameterError("stiffnessRotational", formatNumber(v),
+                                 "rotational stiffnesses must be finite and >= 0 N m/rad");
         k.push_back(v / perFraction);
     }
     return k;
@@ -31,11 +33,12 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options) {
     if (strides.empty()) throw InputError("no stride to sweep");
     if (options.compensation == Compensation::Muscle && !params.hasDorsiflexor)
-        throw InputError("compensation 'muscle' needs a dorsiflexor, and model '" + params.name +
-                         "' has no dorsiflexor block (docs/model.md §12)");
+        throw ParameterError("compensation", "muscle",
+                             "needs a dorsiflexor, and model '" + params.name +
+                                 "' has no dorsiflexor block (docs/model.md §12)");
     if (!(options.pfShare >= 0 && options.pfShare <= 1))
-        throw InputError("the plantarflexors' share of whole-body cost must lie in [0, 1] (got " +
-                         std::to_string(options.pfShare) + ")");
+        throw ParameterError("pfShare", formatNumber(options.pfShare),
+                             "the plantarflexors' share of whole-body cost must lie in [0, 1]");
     SweepResult result;
     result.tendonStiffness = params.muscle.tendonStiffness;
     result.passiveExcess = options.passiveExcess;
@@ -129,7 +132,7 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         result.warnings.push_back(text +
                                   "its results at K_EXO > 0 rest on a baseline the paper's model "
                                   "does not have; fit the model to this walking first with "
-                                  "--calibrate (or exotendon calibrate, then --model)");
+                                  "{calibrate}");
     }
     if (result.sweetSpot.atGridEdge && nk > 1)
         result.warnings.push_back(
