@@ -21,16 +21,23 @@ struct CalibrateCliOptions {
     InputOptions in;
     std::string fascicle, fascicleColumn;
     bool fascicleNormalized = false;
-    std::size_t nodes = 8;
-    std::size_t maxEvaluations = 3000;
-    double timeBudget = 0;
-    unsigned seed = 1;
-    int restarts = 0;
-    bool fitRestLength = false, holdTendonSlackLength = false;
-    double fascicleWeight = 1.0, ascendingWeight = 1.0, isometricWeight = 0.0,
-           smoothnessWeight = 1e-4, baselineWeight = 1e3, priorWeight = 1e-3;
-    double rtol = 1e-7, atol = 1e-9;
-    double prominenceDeg = 1.0;
+    // the library's defaults (CalibrationOptions), defined there once
+    inline static const CalibrationOptions kDefaults{};
+    std::size_t nodes = kDefaults.nodeCount;
+    std::size_t maxEvaluations = kDefaults.maxEvaluations;
+    double timeBudget = kDefaults.timeBudget;
+    unsigned seed = kDefaults.seed;
+    int restarts = kDefaults.restarts;
+    bool fitRestLength = kDefaults.fitRestLength;
+    bool holdTendonSlackLength = !kDefaults.fitTendonSlackLength;
+    double fascicleWeight = kDefaults.weights.fascicle,
+           ascendingWeight = kDefaults.weights.ascendingLimb,
+           isometricWeight = kDefaults.weights.isometric,
+           smoothnessWeight = kDefaults.weights.smoothness,
+           baselineWeight = kDefaults.weights.baseline, priorWeight = kDefaults.weights.prior;
+    double rtol = kDefaults.forward.integrator.relativeTolerance,
+           atol = kDefaults.forward.integrator.absoluteTolerance;
+    double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     bool noPlots = false;
     std::string out = "results-calibration";
 };

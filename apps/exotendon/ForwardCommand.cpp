@@ -29,7 +29,7 @@ struct ForwardCliOptions {
     int strides = 1;
     double rtol = 1e-6, atol = 1e-8;
     double tauAct = 0.010, tauDeact = 0.040;
-    double prominenceDeg = 1.0;
+    double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     double speed = 0;
     std::string out = "results-forward";
     std::string passiveExcess = "deviate";

@@ -20,7 +20,7 @@ namespace {
 struct SweepCliOptions {
     InputOptions in;
     std::string stiffness = "0:0.1:1";
-    double prominenceDeg = 1.0;
+    double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     std::string engage = "auto", disengage = "auto";
     double speed = 0;
     std::string out = "results";

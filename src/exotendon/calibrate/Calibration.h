@@ -160,7 +160,7 @@ struct CalibrationTerms {
 /// The simulated stride at the fitted parameters, on the stride's samples.
 struct StrideFit {
     Stride stride;
-    std::vector<double> measuredMoment;    ///< max(0, m_PF) [N·m]
+    std::vector<double> pfMomentTotal;     ///< max(0, m_PF) [N·m]
     std::vector<double> modelMoment;       ///< r·F_SEE [N·m]
     std::vector<double> activation;        ///< [-]
     std::vector<double> fascicleLength;    ///< L_CE [m]

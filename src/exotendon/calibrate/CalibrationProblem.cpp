@@ -80,7 +80,7 @@ StrideFit makeFit(const Stride& stride, const StrideSeries& s, const MuscleParam
     StrideFit fit;
     fit.stride = stride;
     for (std::size_t i = 0; i < stride.size(); ++i) {
-        fit.measuredMoment.push_back(std::max(0.0, stride.pfMoment[i]));
+        fit.pfMomentTotal.push_back(std::max(0.0, stride.pfMoment[i]));
         fit.modelMoment.push_back(s.pfMomentMtu[i]);
         fit.activation.push_back(s.activation[i]);
         fit.fascicleLength.push_back(s.fascicleLength[i]);

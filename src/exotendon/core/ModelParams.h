@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace exotendon {
 
@@ -35,6 +36,24 @@ struct MuscleParams {
 /// Throws ModelParameterError naming the model-file key of the first fault (e.g.
 /// "muscle.tendon_stiffness_N_per_m"). Called by every constructor that takes them.
 void validate(const MuscleParams& muscle);
+
+/// The rule a numeric parameter obeys (besides being finite).
+enum class ParameterRule {
+    Positive,  ///< > 0
+    Fraction,  ///< in (0, 1)
+    AboveOne   ///< > 1
+};
+
+/// Throws ModelParameterError naming `key` (and `file` when given) if `value` is not finite or
+/// breaks `rule`; the one numeric check of validate() and of the model-file reader.
+void checkParameter(const std::string& key, double value, ParameterRule rule,
+                    const std::string& file = "");
+
+/// The Hill curve sets the project has (§4): {"geyer2010"}.
+const std::vector<std::string>& supportedCurveSets();
+
+/// Throws ModelParameterError for "muscle.curves.set" if `curveSet` is not supported.
+void checkCurveSet(const std::string& curveSet, const std::string& file = "");
 
 /// Skeleton and MTU path (§3). The origin height follows from the rest length:
 /// h = sqrt(L_MTU0² − d²), so that L_MTU(θ = 0) = L_MTU0.

@@ -100,9 +100,9 @@ std::vector<double> normalizeStiffnessGrid(std::vector<double> k) {
     return k;
 }
 
-StiffnessSummary summarizeStiffnessGrid(
-    const std::vector<double>& kFractions,
-    const std::vector<std::vector<StrideSummary>>& perStiffness) {
+StiffnessSummary summarizeStiffnessGrid(const std::vector<double>& kFractions,
+                                        const std::vector<std::vector<StrideSummary>>& perStiffness,
+                                        const std::vector<double>& meanMomentArms) {
     if (kFractions.empty() || perStiffness.size() != kFractions.size())
         throw std::invalid_argument("summarizeStiffnessGrid: grid and summaries differ");
     StiffnessSummary out;
@@ -114,6 +114,10 @@ StiffnessSummary summarizeStiffnessGrid(
     for (const SummaryStatistics& st : out.statistics)
         out.normalized.push_back(normalizeTo(st.mean, out.statistics.front().mean));
     out.sweetSpot = findSweetSpot(kFractions, meanCost, meanCost.front());
+    double sum = 0;
+    for (double r : meanMomentArms) sum += r;
+    out.meanMomentArm =
+        meanMomentArms.empty() ? 0.0 : sum / static_cast<double>(meanMomentArms.size());
     return out;
 }
 

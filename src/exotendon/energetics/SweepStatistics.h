@@ -58,12 +58,14 @@ struct StiffnessSummary {
     std::vector<SummaryStatistics> statistics;  ///< per stiffness
     std::vector<StrideSummary> normalized;      ///< per stiffness, mean / mean at K_EXO = 0
     SweetSpot sweetSpot;
+    double meanMomentArm = 0;  ///< mean over strides of r̄ [m] (for the N·m/rad stiffness)
 };
 
 /// Summary of `perStiffness[j]` (every stride's summary at stiffness `kFractions[j]`; the grid
-/// increasing and starting at 0).
-StiffnessSummary summarizeStiffnessGrid(
-    const std::vector<double>& kFractions,
-    const std::vector<std::vector<StrideSummary>>& perStiffness);
+/// increasing and starting at 0); `meanMomentArms` [m] holds r̄ of each stride (their mean is the
+/// summary's meanMomentArm).
+StiffnessSummary summarizeStiffnessGrid(const std::vector<double>& kFractions,
+                                        const std::vector<std::vector<StrideSummary>>& perStiffness,
+                                        const std::vector<double>& meanMomentArms);
 
 }  // namespace exotendon

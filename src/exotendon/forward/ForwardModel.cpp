@@ -76,7 +76,8 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.exoMoment = s.exoForce * s.momentArm;
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
-    s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.pfMomentTotal = m.pfMomentTotal, s.dfBaseline = m.dfBaseline,
+    s.dfCompensation = m.dfCompensation;
     s.externalMoment = m.external;
     s.branch = branch_;
     return s;
@@ -85,7 +86,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
 void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
     const ForwardSample s = calcSample(t, y);
     if (config_.mode == ForwardMode::Free) {
-        const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfDemand};
+        const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfMomentTotal};
         ydot[0] = s.angularVelocity;
         ydot[1] =
             calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce, s.exoForce, m);

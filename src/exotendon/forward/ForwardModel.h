@@ -55,7 +55,7 @@ struct ForwardSample {
     double tendonForce, passiveForce, activeForce, forceLength, forceVelocity;
     double exoForce, exoMoment;
     bool exoEngaged;
-    double pfDemand, dfBaseline, dfCompensation;
+    double pfMomentTotal, dfBaseline, dfCompensation;
     double externalMoment;  ///< M_ext of the free ankle (StrideSignals.h) [N·m]
     ContractionBranch branch;
 };

@@ -21,20 +21,20 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
     s.period = period;
     s.exoStiffness = exoStiffness;
     for (const ForwardSample& x : samples) {
-        const double demand = std::max(0.0, x.pfDemand - x.exoMoment);
+        const double demand = std::max(0.0, x.pfMomentTotal - x.exoMoment);
         const double demandForce = demand / x.momentArm;
         const double excess = passiveExcessForce(x.tendonForce, x.passiveForce, demandForce);
         const double deficit =
             x.activation >= 1.0 ? std::max(0.0, demandForce - x.tendonForce) : 0.0;
         s.time.push_back(x.time);
         s.angle.push_back(x.angle);
-        s.pfMomentTotal.push_back(x.pfDemand);
+        s.pfMomentTotal.push_back(x.pfMomentTotal);
         s.dfMomentData.push_back(x.dfBaseline);
         s.exoMoment.push_back(x.exoMoment);
         s.pfMomentDemand.push_back(demand);
         s.pfMomentMtu.push_back(x.momentArm * x.tendonForce);
         s.dfMomentMtu.push_back(
-            std::max(0.0, x.exoMoment - x.pfDemand) +
+            std::max(0.0, x.exoMoment - x.pfMomentTotal) +
             (policy == PassiveExcessPolicy::Compensate ? x.momentArm * excess : 0.0));
         s.momentArm.push_back(x.momentArm);
         s.mtuLength.push_back(x.mtuLength);
@@ -243,15 +243,15 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
         result.strides.push_back(std::move(fs));
     }
 
-    double rSum = 0;
-    for (const ForwardStrideResult& fs : result.strides) rSum += fs.meanMomentArm;
-    result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
+    std::vector<double> momentArms;
+    for (const ForwardStrideResult& fs : result.strides) momentArms.push_back(fs.meanMomentArm);
     std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
         for (const ForwardStrideResult& fs : result.strides)
             perStiffness[j].insert(perStiffness[j].end(), fs.conditions[j].summaries.begin(),
                                    fs.conditions[j].summaries.end());
-    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness);
+    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness, momentArms);
+    result.meanMomentArm = summary.meanMomentArm;
     result.statistics = std::move(summary.statistics);
     result.normalized = std::move(summary.normalized);
     result.sweetSpot = summary.sweetSpot;

@@ -140,7 +140,8 @@ ForwardSample SimbodyForwardModel::calcSample(const SimTK::State& state) const {
     s.exoMoment = s.exoForce * s.momentArm;
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, s.time, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
-    s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.pfMomentTotal = m.pfMomentTotal, s.dfBaseline = m.dfBaseline,
+    s.dfCompensation = m.dfCompensation;
     s.externalMoment = m.external;
     s.branch = muscle_.getBranch(state);
     return s;

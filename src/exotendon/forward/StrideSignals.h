@@ -59,7 +59,7 @@ struct AnkleMoments {
     double dfBaseline;      ///< max(0, −m_PF(t))
     double dfCompensation;  ///< max(0, m_EXO + c·r·F_PE − max(0, m_PF(t)))
     double external;        ///< M_ext = I_foot·θ̈_data + m_PF(t)
-    double pfDemand;        ///< m_PF_total = max(0, m_PF(t))
+    double pfMomentTotal;   ///< m_PF_total = max(0, m_PF(t))
 };
 
 /// The moments at time t [s] given the simulated exo moment m_EXO = r·F_EXO [N·m], the passive

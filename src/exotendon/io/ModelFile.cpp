@@ -92,8 +92,6 @@ const std::vector<Leaf>& leaves() {
     return all;
 }
 
-const std::vector<std::string> kCurveSets = {"geyer2010"};
-
 std::string join(const std::vector<std::string>& items) {
     std::string out;
     for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
@@ -163,15 +161,13 @@ const Json* lookup(const Json& root, const std::string& dotted, const std::strin
     }
 }
 
+// the numeric rules are core's (checkParameter), the others this reader's
 void checkNumber(const std::string& key, Rule rule, double v, const std::string& file) {
-    const std::string got = ", got " + formatNumber(v);
-    if (!std::isfinite(v)) throw ModelParameterError(key, "must be finite" + got, file);
-    if (rule == Rule::Positive && !(v > 0.0))
-        throw ModelParameterError(key, "must be > 0" + got, file);
-    if (rule == Rule::Fraction && !(v > 0.0 && v < 1.0))
-        throw ModelParameterError(key, "must be a fraction in (0, 1)" + got, file);
-    if (rule == Rule::AboveOne && !(v > 1.0))
-        throw ModelParameterError(key, "must be > 1" + got, file);
+    checkParameter(key, v,
+                   rule == Rule::Fraction   ? ParameterRule::Fraction
+                   : rule == Rule::AboveOne ? ParameterRule::AboveOne
+                                            : ParameterRule::Positive,
+                   file);
 }
 
 std::string describe(const Json& value) {
@@ -183,31 +179,21 @@ std::string describe(const Json& value) {
 /// Relations between parameters (the key named is the one to fix).
 void checkRelations(const ModelParams& p, const std::string& file) {
     const double mtu = p.geometry.mtuRestLength;
-    const std::string vsMtu =
-        " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
-    if (std::find(kCurveSets.begin(), kCurveSets.end(), p.muscle.curves.curveSet) ==
-        kCurveSets.end()) {
-        throw ModelParameterError(
-            "muscle.curves.set",
-            "unknown curve set '" + p.muscle.curves.curveSet + "'; supported: " + join(kCurveSets),
-            file);
-    }
+    const std::string vsMtu = " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
+    checkCurveSet(p.muscle.curves.curveSet, file);
     if (!(p.body.shankLength < p.body.height)) {
-        throw ModelParameterError(
-            "body.shank_length_m",
-            formatNumber(p.body.shankLength) +
-                " must be < body.height_m = " + formatNumber(p.body.height),
-            file);
+        throw ModelParameterError("body.shank_length_m",
+                                  formatNumber(p.body.shankLength) +
+                                      " must be < body.height_m = " + formatNumber(p.body.height),
+                                  file);
     }
     if (!(p.geometry.insertionPosterior < mtu)) {
         throw ModelParameterError("geometry.insertion_posterior_m",
-                                  formatNumber(p.geometry.insertionPosterior) + vsMtu,
-                                  file);
+                                  formatNumber(p.geometry.insertionPosterior) + vsMtu, file);
     }
     if (!(p.muscle.optimalFascicleLength < mtu)) {
         throw ModelParameterError("muscle.optimal_fascicle_length_m",
-                                  formatNumber(p.muscle.optimalFascicleLength) + vsMtu,
-                                  file);
+                                  formatNumber(p.muscle.optimalFascicleLength) + vsMtu, file);
     }
     if (!(p.muscle.tendonSlackLength < mtu)) {
         throw ModelParameterError("muscle.tendon_slack_length_m",
@@ -224,8 +210,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
                 formatNumber(unloaded) + " m = " + formatValue("%.3g", unloaded / lce0) +
                 " L_CE0, outside [0.5, 1.5] L_CE0 (§2): L_SEE0 must lie within [" +
-                formatNumber(mtu - 1.5 * lce0) + ", " +
-                formatNumber(mtu - 0.5 * lce0) + "] m",
+                formatNumber(mtu - 1.5 * lce0) + ", " + formatNumber(mtu - 0.5 * lce0) + "] m",
             file);
     }
 }
@@ -362,8 +347,7 @@ void saveModelFile(const std::string& path, const ModelParams& params) {
     for (const Leaf& leaf : leaves()) {
         if (leaf.number && !std::isfinite(leaf.number(p))) {
             throw ModelParameterError(
-                leaf.key, "is " + formatNumber(leaf.number(p)) + "; refusing to save",
-                path);
+                leaf.key, "is " + formatNumber(leaf.number(p)) + "; refusing to save", path);
         }
     }
     const std::string text = modelToJson(params);

@@ -206,7 +206,7 @@ Warnings writeCalibration(const std::string& outDir, const CalibrationResult& r,
                 if (!(f.stride.time[i] > last)) continue;
                 last = f.stride.time[i];
                 csv << cell(f.stride.time[i]) << "," << f.stride.index << ","
-                    << cell(f.stride.percent(i)) << "," << cell(f.measuredMoment[i]) << ","
+                    << cell(f.stride.percent(i)) << "," << cell(f.pfMomentTotal[i]) << ","
                     << cell(f.modelMoment[i]) << "," << cell(f.activation[i]) << ","
                     << cell(f.fascicleLength[i]) << "," << cell(f.fascicleStrain[i]) << ","
                     << cell(f.fascicleVelocity[i]);

@@ -323,11 +323,11 @@ std::string describeForward(const ForwardResult& r, const ModelParams& params) {
                 o << "    " << formatValue("%9.5f", e.time) << " s  " << describeEvent(e.event)
                   << "\n";
         }
-    const SweetSpot& ss = r.sweetSpot;
-    o << "lowest total metabolic cost at k = " << formatValue("%.3f", ss.refinedKFraction)
+    const SweetSpot& sweetSpot = r.sweetSpot;
+    o << "lowest total metabolic cost at k = " << formatValue("%.3f", sweetSpot.refinedKFraction)
       << " K_SEE ("
-      << formatValue("%.1f", ss.refinedKFraction * params.muscle.tendonStiffness / 1000)
-      << " N/mm), " << formatValue("%.1f", 100 * ss.refinedCostRelative) << " % of no exo\n";
+      << formatValue("%.1f", sweetSpot.refinedKFraction * params.muscle.tendonStiffness / 1000)
+      << " N/mm), " << formatValue("%.1f", 100 * sweetSpot.refinedCostRelative) << " % of no exo\n";
     return o.str();
 }
 

@@ -59,7 +59,7 @@ std::vector<double> summaryTableRow(const SummaryStatistics& statistics,
     return row;
 }
 
-nlohmann::json sweetSpotJson(const SweetSpot& ss, double kSee, double meanMomentArm) {
+nlohmann::json sweetSpotJson(const SweetSpot& sweetSpot, double kSee, double meanMomentArm) {
     const double rr = meanMomentArm * meanMomentArm;
     auto point = [&](double kFraction, double cost, double relative) {
         return nlohmann::json{{"k_frac", kFraction},
@@ -69,10 +69,11 @@ nlohmann::json sweetSpotJson(const SweetSpot& ss, double kSee, double meanMoment
                               {"w_total_J", cost},
                               {"cost_relative_to_no_exo", relative}};
     };
-    return {{"grid", point(ss.kFraction, ss.cost, ss.costRelative)},
-            {"refined", point(ss.refinedKFraction, ss.refinedCost, ss.refinedCostRelative)},
-            {"parabolic_refinement", ss.refined},
-            {"at_grid_edge", ss.atGridEdge}};
+    return {{"grid", point(sweetSpot.kFraction, sweetSpot.cost, sweetSpot.costRelative)},
+            {"refined", point(sweetSpot.refinedKFraction, sweetSpot.refinedCost,
+                              sweetSpot.refinedCostRelative)},
+            {"parabolic_refinement", sweetSpot.refined},
+            {"at_grid_edge", sweetSpot.atGridEdge}};
 }
 
 }  // namespace exotendon

@@ -243,7 +243,7 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
               << formatValue("%.1f", st.angle[s.clutch.disengageIndex] / kDeg) << " deg)";
         o << "; " << s.clutch.rejected.size() << " minima below the prominence threshold ignored\n";
     }
-    const SweetSpot& ss = r.sweetSpot;
+    const SweetSpot& sweetSpot = r.sweetSpot;
     const double kSee = params.muscle.tendonStiffness, rr = r.meanMomentArm * r.meanMomentArm;
     // No cost without exo: nothing to reduce, and summary.csv's *_rel columns read 1 (0/0).
     const auto noExo = std::find(r.kFractions.begin(), r.kFractions.end(), 0.0);
@@ -253,15 +253,15 @@ std::string describeSweep(const SweepResult& r, const ModelParams& params) {
           << " no plantarflexion moment, so the total metabolic cost without exo is 0 J and "
              "there is nothing to reduce (summary.csv gives 1 relative to no exo)\n";
     } else {
-        o << "sweet spot: k = " << formatValue("%.3f", ss.refinedKFraction) << " K_SEE ("
-          << formatValue("%.1f", ss.refinedKFraction * kSee / 1000) << " N/mm, "
-          << formatValue("%.0f", ss.refinedKFraction * kSee * rr)
-          << " N m/rad), total metabolic cost " << formatValue("%.1f", 100 * ss.refinedCostRelative)
-          << " % of no exo"
-          << (ss.refined ? " (parabolic refinement; grid minimum " +
-                               formatValue("%.3f", ss.kFraction) + ")"
-              : ss.atGridEdge ? " (at the grid edge)"
-                              : "")
+        o << "sweet spot: k = " << formatValue("%.3f", sweetSpot.refinedKFraction) << " K_SEE ("
+          << formatValue("%.1f", sweetSpot.refinedKFraction * kSee / 1000) << " N/mm, "
+          << formatValue("%.0f", sweetSpot.refinedKFraction * kSee * rr)
+          << " N m/rad), total metabolic cost "
+          << formatValue("%.1f", 100 * sweetSpot.refinedCostRelative) << " % of no exo"
+          << (sweetSpot.refined ? " (parabolic refinement; grid minimum " +
+                                      formatValue("%.3f", sweetSpot.kFraction) + ")"
+              : sweetSpot.atGridEdge ? " (at the grid edge)"
+                                     : "")
           << "\n";
     }
     bool any = false;

@@ -21,48 +21,51 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         const PreparedStride prepared =
             prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
         const InverseReplay& replay = prepared.replay;
-        StrideSweep ss;
-        ss.stride = stride;
-        ss.clutch = prepared.clutch();
-        ss.exoSlackLength = replay.exoSlackLength();
-        ss.meanMomentArm = replay.meanMomentArm();
+        StrideSweep strideSweep;
+        strideSweep.stride = stride;
+        strideSweep.clutch = prepared.clutch();
+        strideSweep.exoSlackLength = replay.exoSlackLength();
+        strideSweep.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept
-        if (options.keepSeries) ss.series.resize(nk);
+        if (options.keepSeries) strideSweep.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
-            StrideSeries& series = options.keepSeries ? ss.series[j] : scratch;
+            StrideSeries& series = options.keepSeries ? strideSweep.series[j] : scratch;
             replay.run(kExo, options.passiveExcess, series);
             const auto summarize = [&] {
                 return summarizeStride(series, params.muscle, result.kFractions[j],
-                                       ss.meanMomentArm, ss.compensationCost, params.body.mass,
-                                       options.speed);
+                                       strideSweep.meanMomentArm, strideSweep.compensationCost,
+                                       params.body.mass, options.speed);
             };
             if (j == 0) {
-                ss.compensationCost = compensationCostOf(summarize());
-                ss.baseline = calcBaselineConditions(series, params.muscle.optimalFascicleLength);
+                strideSweep.compensationCost = compensationCostOf(summarize());
+                strideSweep.baseline =
+                    calcBaselineConditions(series, params.muscle.optimalFascicleLength);
             }
-            ss.summaries.push_back(summarize());
+            strideSweep.summaries.push_back(summarize());
         }
-        result.strides.push_back(std::move(ss));
+        result.strides.push_back(std::move(strideSweep));
     }
 
-    double rSum = 0;
-    for (const StrideSweep& ss : result.strides) rSum += ss.meanMomentArm;
-    result.meanMomentArm = rSum / static_cast<double>(result.strides.size());
+    std::vector<double> momentArms;
+    for (const StrideSweep& strideSweep : result.strides)
+        momentArms.push_back(strideSweep.meanMomentArm);
     std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
-        for (const StrideSweep& ss : result.strides) perStiffness[j].push_back(ss.summaries[j]);
-    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness);
+        for (const StrideSweep& strideSweep : result.strides)
+            perStiffness[j].push_back(strideSweep.summaries[j]);
+    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness, momentArms);
+    result.meanMomentArm = summary.meanMomentArm;
     result.statistics = std::move(summary.statistics);
     result.normalized = std::move(summary.normalized);
     result.sweetSpot = summary.sweetSpot;
-    for (const StrideSweep& ss : result.strides) {
-        const std::string broken = describeBrokenConditions(ss.baseline);
+    for (const StrideSweep& strideSweep : result.strides) {
+        const std::string broken = describeBrokenConditions(strideSweep.baseline);
         if (broken.empty()) continue;
         std::string text = "model '" + params.name +
                            "' breaks the baseline conditions of §9 at "
                            "K_EXO = 0 on stride " +
-                           std::to_string(ss.stride.index) + ": ";
+                           std::to_string(strideSweep.stride.index) + ": ";
         for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
         result.warnings.push_back(text +
                                   "its results at K_EXO > 0 rest on a baseline the paper's model "
