@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exotendon/calibrate/Calibration.h"
+#include "exotendon/io/FascicleFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Table.h"
 #include "support/Paths.h"

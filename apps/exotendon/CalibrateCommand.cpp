@@ -9,6 +9,7 @@
 #include "exotendon/calibrate/Calibration.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
+#include "exotendon/io/FascicleFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/output/CalibrationOutput.h"

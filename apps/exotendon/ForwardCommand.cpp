@@ -10,6 +10,7 @@
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
+#include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
@@ -27,32 +28,18 @@ struct ForwardCliOptions {
     std::string activationFromK = "0";
     std::string activationFile;
     int strides = 1;
-    double rtol = 1e-6, atol = 1e-8;
-    double tauAct = 0.010, tauDeact = 0.040;
+    // the library's defaults (ForwardOptions), defined there once
+    inline static const ForwardOptions kDefaults{};
+    double rtol = kDefaults.integrator.relativeTolerance,
+           atol = kDefaults.integrator.absoluteTolerance;
+    double tauAct = kDefaults.activationTimeConstants.activation,
+           tauDeact = kDefaults.activationTimeConstants.deactivation;
     double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     double speed = 0;
     std::string out = "results-forward";
     std::string passiveExcess = "deviate";
     std::string engine = "fast";
 };
-
-// A neural signal from a file with `time` and an `activation` or `excitation` column.
-NeuralSignal loadNeuralSignal(const std::string& path, const Stride& stride) {
-    const Table t = readTable(path);
-    const bool hasA = t.hasColumn("activation"), hasU = t.hasColumn("excitation");
-    if (hasA == hasU)
-        throw InputError(path, 0, "",
-                         "needs exactly one of the columns 'activation' or 'excitation'");
-    const std::vector<double>& v = t.column(hasA ? "activation" : "excitation");
-    for (std::size_t i = 0; i < v.size(); ++i)
-        if (v[i] < 0 || v[i] > 1)
-            throw InputError(path, i + 1, hasA ? "activation" : "excitation",
-                             "values must lie in [0, 1]");
-    if (t.time().size() < 4) throw InputError(path, 0, "", "needs at least 4 rows");
-    const bool periodic = stride.periodic && t.time().back() - t.time().front() < stride.period;
-    return NeuralSignal(hasA ? NeuralSignalKind::Activation : NeuralSignalKind::Excitation,
-                        t.time(), v, periodic, stride.period);
-}
 
 int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     const std::string modelPath = fo.in.modelPath(context);

@@ -131,13 +131,13 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                                                  trial.timeFile));
         } else {
             if (!grf.empty()) {
-                const Table g = readTable(grf);
-                out.warnings.insert(out.warnings.end(), g.warnings.begin(), g.warnings.end());
-                const std::string column =
-                    grfColumn.empty() ? defaultGrfColumn(g, side[0]) : grfColumn;
                 HeelStrikeOptions hs;
                 hs.threshold = grfThreshold;
-                out.heelStrikes = detectHeelStrikes(g.time(), g.column(column), hs);
+                GrfHeelStrikes found = detectHeelStrikesInFile(grf, grfColumn, side[0], hs);
+                out.warnings.insert(out.warnings.end(), found.warnings.begin(),
+                                    found.warnings.end());
+                const std::string column = found.column;
+                out.heelStrikes = std::move(found.times);
                 out.files.push_back(grf);
                 out.description += ", heel strikes from " + grf + " [" + column + "]";
                 if (out.heelStrikes.size() < 2)

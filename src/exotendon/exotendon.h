@@ -48,6 +48,7 @@
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ExoAssistance.h"
+#include "exotendon/core/FascicleSeries.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
@@ -60,6 +61,8 @@
 // cleanup, installed resources
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/FascicleFile.h"
+#include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"

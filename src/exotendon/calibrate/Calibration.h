@@ -63,6 +63,7 @@
 #include "exotendon/calibrate/ActivationPattern.h"
 #include "exotendon/calibrate/Identifiability.h"
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/FascicleSeries.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/energetics/BaselineConditions.h"
@@ -94,19 +95,6 @@ struct CalibrationWeights {
     double baseline = 1e3;       ///< w_b (the baseline conditions of §9)
     double prior = 1e-3;         ///< w_p (towards the start model)
 };
-
-/// Measured fascicle lengths: L_CE [m] or L_CE/L_CE0 [-], on the trial's time base [s].
-struct FascicleSeries {
-    std::vector<double> time, value;
-    bool normalized = false;
-    std::string source, column;
-};
-
-/// Reads `column` of a CSV/.sto/.mot file (time in the first column). Throws InputError for a
-/// missing column, values ≤ 0, or values that contradict `normalized` (a median above 0.3
-/// read as metres, or below 0.3 read as L_CE/L_CE0: fascicles are 2–10 cm, normalised ones ≈ 1).
-FascicleSeries loadFascicleSeries(const std::string& path, const std::string& column,
-                                  bool normalized);
 
 struct CalibrationOptions {
     bool fitRestLength = false;        ///< also fit L_MTU0 (fixed by default)

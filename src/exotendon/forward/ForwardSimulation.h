@@ -21,7 +21,6 @@
 /// prescribed kinematics driven by the inverse replay's activation books the same quantities as
 /// the replay (§8, consistency).
 
-#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>

@@ -60,4 +60,14 @@ std::string defaultGrfColumn(const Table& grf, char side) {
     throw InputError(grf.source, 0, "", "no vertical ground force column");  // not reached
 }
 
+GrfHeelStrikes detectHeelStrikesInFile(const std::string& path, const std::string& column,
+                                       char side, const HeelStrikeOptions& options) {
+    const Table grf = readTable(path);
+    GrfHeelStrikes out;
+    out.warnings = grf.warnings;
+    out.column = column.empty() ? defaultGrfColumn(grf, side) : column;
+    out.times = detectHeelStrikes(grf.time(), grf.column(out.column), options);
+    return out;
+}
+
 }  // namespace exotendon

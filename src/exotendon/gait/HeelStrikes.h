@@ -31,4 +31,16 @@ std::vector<double> detectHeelStrikes(const std::vector<double>& time,
 /// exists; an explicit column name (--grf-column) bypasses this.
 std::string defaultGrfColumn(const Table& grf, char side);
 
+/// Heel strikes read from a GRF file.
+struct GrfHeelStrikes {
+    std::vector<double> times;  ///< [s]
+    std::string column;         ///< the vertical-force column used
+    std::vector<std::string> warnings;
+};
+
+/// Reads the GRF file `path` (readTable) and detects the heel strikes of `side` in `column`
+/// (empty: defaultGrfColumn).
+GrfHeelStrikes detectHeelStrikesInFile(const std::string& path, const std::string& column,
+                                       char side, const HeelStrikeOptions& options = {});
+
 }  // namespace exotendon
