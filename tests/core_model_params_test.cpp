@@ -9,6 +9,7 @@
 #include "exotendon/core/Errors.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
@@ -48,11 +49,7 @@ TEST(CoreModelParams, ValidateNamesTheKeyOfTheFirstFault) {
 TEST(CoreModelParams, ConstructorsAndCalibrationCheckTheParameters) {
     MuscleParams bad = test::baselineParams().muscle;
     bad.maxShorteningVelocity = 0;
-    Stride stride;
-    stride.time = {0, 0.01, 0.02, 0.03};
-    stride.angle = {0, 0, 0, 0};
-    stride.pfMoment = {1, 1, 1, 1};
-    stride.period = 0.03;
+    const Stride stride = test::flatFourSampleStride();
     EXPECT_THROW(InverseReplay(bad, stride, {0.366, 0.366, 0.366, 0.366}, {0.04, 0.04, 0.04, 0.04},
                                ClutchTiming{}),
                  ModelParameterError);

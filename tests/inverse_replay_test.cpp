@@ -10,6 +10,7 @@
 #include "exotendon/model/Geometry.h"
 #include "support/Paths.h"
 #include "support/TestParams.h"
+#include "support/TestStrides.h"
 
 namespace exotendon {
 namespace {
@@ -199,11 +200,7 @@ TEST(InverseReplay, MeanMomentArmOfAPeriodicStrideClosesTheCycle) {
 
 TEST(InverseReplay, RejectsNonPositiveMomentArm) {
     const MuscleParams p = test::baselineParams().muscle;
-    Stride stride;
-    stride.time = {0.0, 0.01, 0.02, 0.03};
-    stride.angle = {0, 0, 0, 0};
-    stride.pfMoment = {1, 1, 1, 1};
-    stride.period = 0.03;
+    const Stride stride = test::flatFourSampleStride();
     EXPECT_THROW(InverseReplay(p, stride, {0.366, 0.366, 0.366, 0.366}, {0.04, 0.0, 0.04, 0.04},
                                ClutchTiming{}),
                  InputError);

@@ -14,6 +14,17 @@ inline Stride defaultStride() {
     return loadStrideCsv(sourceFile("data/default_stride.csv"), true, w);
 }
 
+/// Four samples 10 ms apart, θ = 0, m_PF = 1 N·m, non-periodic (period 0.03 s): the smallest
+/// stride the replay accepts, for tests of its checks.
+inline Stride flatFourSampleStride() {
+    Stride stride;
+    stride.time = {0.0, 0.01, 0.02, 0.03};
+    stride.angle = {0, 0, 0, 0};
+    stride.pfMoment = {1, 1, 1, 1};
+    stride.period = 0.03;
+    return stride;
+}
+
 inline std::string subject01File(const std::string& name) { return sharedRaw(kSubject01 + name); }
 
 inline Stride subject01RightStride() {
