@@ -10,6 +10,7 @@
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
+#include "exotendon/output/SweepOutput.h"
 
 namespace exotendon::app {
 
@@ -68,6 +69,11 @@ struct InputOptions {
     };
     /// The strides to analyse, resampled and scaled as the options say.
     Loaded loadStrides(const ModelParams& params, const Context& context) const;
+    /// What a run on `loaded` with the model `params` read from `modelPath` was given, for its
+    /// summary.json: description, files, heel strikes, model file, command line, moment scale,
+    /// resampling (the command adds its own: speed, clutch options, …).
+    SweepInputs describeInputs(const Loaded& loaded, const std::string& modelPath,
+                               const ModelParams& params, const Context& context) const;
 };
 
 /// Registers `--passive-excess deviate|compensate` (§6.4) on a subcommand, stored in `policy`.

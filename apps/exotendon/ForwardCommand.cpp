@@ -98,16 +98,10 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
         runForward(model, params, loaded.strides, grid, source, options, fo.speed, progress);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     ForwardInputs inputs;
-    inputs.common.description = loaded.description;
-    inputs.common.files = loaded.files;
+    inputs.common = fo.in.describeInputs(loaded, modelPath, params, context);
     if (!fo.activationFile.empty()) inputs.common.files.push_back(fo.activationFile);
-    inputs.common.heelStrikes = loaded.heelStrikes;
-    inputs.common.modelFile = modelPath;
-    inputs.common.command = context.command;
-    inputs.common.momentScale = fo.in.scaleToMass > 0 ? params.body.mass / fo.in.scaleToMass : 1.0;
     inputs.common.speed = fo.speed;
     inputs.common.prominenceThreshold = options.clutch.prominenceThreshold;
-    inputs.common.resample = fo.in.resample;
     inputs.activation = activationText;
     inputs.options = options;
     setStage("writing " + out);

@@ -100,6 +100,19 @@ std::string InputOptions::modelPath(const Context& context, bool calibrationStar
     return findResource("models/baseline.json", context.argv0);
 }
 
+SweepInputs InputOptions::describeInputs(const Loaded& loaded, const std::string& modelPath,
+                                         const ModelParams& params, const Context& context) const {
+    SweepInputs inputs;
+    inputs.description = loaded.description;
+    inputs.files = loaded.files;
+    inputs.heelStrikes = loaded.heelStrikes;
+    inputs.modelFile = modelPath;
+    inputs.command = context.command;
+    inputs.momentScale = scaleToMass > 0 ? params.body.mass / scaleToMass : 1.0;
+    inputs.resample = resample;
+    return inputs;
+}
+
 InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                                                const Context& context) const {
     setStage("reading the inputs");

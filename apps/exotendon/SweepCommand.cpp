@@ -35,7 +35,8 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     // Before any work (a calibration takes seconds): may `--out` be written?
     const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
-    SweepInputs inputs;
+    // the model file: with --calibrate the start; the fitted one is written as model.json
+    SweepInputs inputs = so.in.describeInputs(loaded, modelPath, params, context);
     if (so.calibrate) {
         std::cout
             << "calibrating " << params.name << " on " << loaded.strides.size()
@@ -71,17 +72,10 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
               << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
-    inputs.description = loaded.description;
-    inputs.files = loaded.files;
-    inputs.heelStrikes = loaded.heelStrikes;
-    inputs.modelFile = modelPath;  // with --calibrate: the start; the fitted one is model.json
-    inputs.command = context.command;
-    inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;
     inputs.prominenceThreshold = options.clutch.prominenceThreshold;
     inputs.engage = so.engage;
     inputs.disengage = so.disengage;
-    inputs.resample = so.in.resample;
     std::cout << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3
               << " files\n";
     setStage("writing " + out);
