@@ -105,6 +105,19 @@ std::string InputOptions::modelPath(const Context& context, bool calibrationStar
     return findResource("models/baseline.json", context.argv0);
 }
 
+SweepInputs InputOptions::describeInputs(const Loaded& loaded, const std::string& modelPath,
+                                         const ModelParams& params, const Context& context) const {
+    SweepInputs inputs;
+    inputs.description = loaded.description;
+    inputs.files = loaded.files;
+    inputs.heelStrikes = loaded.heelStrikes;
+    inputs.modelFile = modelPath;
+    inputs.command = context.command;
+    inputs.momentScale = scaleToMass > 0 ? params.body.mass / scaleToMass : 1.0;
+    inputs.resample = resample;
+    return inputs;
+}
+
 InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                                                const Context& context) const {
     setStage("reading the inputs");
@@ -136,13 +149,13 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
                                                  trial.timeFile));
         } else {
             if (!grf.empty()) {
-                const Table g = readTable(grf);
-                out.warnings.insert(out.warnings.end(), g.warnings.begin(), g.warnings.end());
-                const std::string column =
-                    grfColumn.empty() ? defaultGrfColumn(g, side[0]) : grfColumn;
                 HeelStrikeOptions hs;
                 hs.threshold = grfThreshold;
-                out.heelStrikes = detectHeelStrikes(g.time(), g.column(column), hs);
+                GrfHeelStrikes found = detectHeelStrikesInFile(grf, grfColumn, side[0], hs);
+                out.warnings.insert(out.warnings.end(), found.warnings.begin(),
+                                    found.warnings.end());
+                const std::string column = found.column;
+                out.heelStrikes = std::move(found.times);
                 out.files.push_back(grf);
                 out.description += ", heel strikes from " + grf + " [" + column + "]";
                 if (out.heelStrikes.size() < 2)

@@ -120,8 +120,6 @@ const std::vector<Leaf>& leaves() {
     return all;
 }
 
-const std::vector<std::string> kCurveSets = {"geyer2010"};
-
 /// Blocks a file may omit as a whole (all their keys then absent): `muscle.metabolics` (the
 /// defaults of MetabolicParams apply), `dorsiflexor` (no dorsiflexor; its `metabolics` block
 /// may be omitted on its own too).
@@ -200,15 +198,13 @@ const Json* lookup(const Json& root, const std::string& dotted, const std::strin
     }
 }
 
+// the numeric rules are core's (checkParameter), the others this reader's
 void checkNumber(const std::string& key, Rule rule, double v, const std::string& file) {
-    const std::string got = ", got " + formatNumber(v);
-    if (!std::isfinite(v)) throw ModelParameterError(key, "must be finite" + got, file);
-    if (rule == Rule::Positive && !(v > 0.0))
-        throw ModelParameterError(key, "must be > 0" + got, file);
-    if (rule == Rule::Fraction && !(v > 0.0 && v < 1.0))
-        throw ModelParameterError(key, "must be a fraction in (0, 1)" + got, file);
-    if (rule == Rule::AboveOne && !(v > 1.0))
-        throw ModelParameterError(key, "must be > 1" + got, file);
+    checkParameter(key, v,
+                   rule == Rule::Fraction   ? ParameterRule::Fraction
+                   : rule == Rule::AboveOne ? ParameterRule::AboveOne
+                                            : ParameterRule::Positive,
+                   file);
 }
 
 std::string describe(const Json& value) {
@@ -261,13 +257,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
     if (p.hasDorsiflexor) checkDorsiflexor(p, file);
     const double mtu = p.geometry.mtuRestLength;
     const std::string vsMtu = " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
-    if (std::find(kCurveSets.begin(), kCurveSets.end(), p.muscle.curves.curveSet) ==
-        kCurveSets.end()) {
-        throw ModelParameterError(
-            "muscle.curves.set",
-            "unknown curve set '" + p.muscle.curves.curveSet + "'; supported: " + join(kCurveSets),
-            file);
-    }
+    checkCurveSet(p.muscle.curves.curveSet, file);
     if (!(p.body.shankLength < p.body.height)) {
         throw ModelParameterError("body.shank_length_m",
                                   formatNumber(p.body.shankLength) +

@@ -12,6 +12,7 @@
 namespace exotendon {
 
 namespace {
+// The grid in N·m/rad as fractions of K_SEE: k_frac = k_rot/(K_SEE·r̄²).
 std::vector<double> fractionsOf(const std::vector<double>& rotational, double meanMomentArm,
                                 double tendonStiffness) {
     if (rotational.empty())
@@ -47,6 +48,7 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     result.hasDorsiflexor = params.hasDorsiflexor;
     result.pfShare = options.pfShare;
 
+    // Every stride prepared first: a grid in N·m/rad needs the mean moment arm over strides.
     std::vector<PreparedStride> prepared;
     std::vector<Geometry> dfGeometry;
     for (const Stride& stride : strides) {
@@ -55,38 +57,41 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         if (params.hasDorsiflexor)
             dfGeometry.push_back(calcDorsiflexorGeometry(model, stride.angle));
     }
-    double rSum = 0;
-    for (const PreparedStride& p : prepared) rSum += p.replay.meanMomentArm();
-    result.meanMomentArm = rSum / static_cast<double>(prepared.size());
+    std::vector<double> momentArms;
+    for (const PreparedStride& p : prepared) momentArms.push_back(p.replay.meanMomentArm());
+    double rSum = 0;  // as summarizeStiffnessGrid averages them
+    for (double r : momentArms) rSum += r;
+    const double meanMomentArm = rSum / static_cast<double>(momentArms.size());
     result.kFractions =
         normalizeStiffnessGrid(options.stiffnessRotational.empty()
                                    ? options.stiffnessFractions
-                                   : fractionsOf(options.stiffnessRotational, result.meanMomentArm,
+                                   : fractionsOf(options.stiffnessRotational, meanMomentArm,
                                                  params.muscle.tendonStiffness));
     const std::size_t nk = result.kFractions.size();
 
     for (std::size_t si = 0; si < prepared.size(); ++si) {
         const InverseReplay& replay = prepared[si].replay;
-        StrideSweep ss;
-        ss.stride = strides[si];
-        ss.clutch = prepared[si].clutch();
-        ss.exoSlackLength = replay.exoSlackLength();
-        ss.meanMomentArm = replay.meanMomentArm();
+        StrideSweep strideSweep;
+        strideSweep.stride = strides[si];
+        strideSweep.clutch = prepared[si].clutch();
+        strideSweep.exoSlackLength = replay.exoSlackLength();
+        strideSweep.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;    // reused when the series are not kept
         StrideSeries dfScratch;  // the dorsiflexor's replay, reused
-        if (options.keepSeries) ss.series.resize(nk);
+        if (options.keepSeries) strideSweep.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
-            StrideSeries& series = options.keepSeries ? ss.series[j] : scratch;
+            StrideSeries& series = options.keepSeries ? strideSweep.series[j] : scratch;
             replay.run(kExo, options.passiveExcess, series);
             const auto summarize = [&] {
                 return summarizeStride(series, params.muscle, result.kFractions[j],
-                                       ss.meanMomentArm, ss.compensationCost, params.body.mass,
-                                       options.speed, options.metabolics);
+                                       strideSweep.meanMomentArm, strideSweep.compensationCost,
+                                       params.body.mass, options.speed, options.metabolics);
             };
             if (j == 0) {
-                ss.compensationCost = compensationCostOf(summarize());
-                ss.baseline = calcBaselineConditions(series, params.muscle.optimalFascicleLength);
+                strideSweep.compensationCost = compensationCostOf(summarize());
+                strideSweep.baseline =
+                    calcBaselineConditions(series, params.muscle.optimalFascicleLength);
             }
             StrideSummary summary = summarize();
             if (params.hasDorsiflexor) {
@@ -96,38 +101,42 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                     j > 0 && std::all_of(series.dfMomentMtu.begin(), series.dfMomentMtu.end(),
                                          [](double m) { return m == 0; });
                 if (noCompensation) {
-                    copyDorsiflexor(summary, ss.summaries.front());
+                    copyDorsiflexor(summary, strideSweep.summaries.front());
                 } else {
-                    replayDorsiflexor(params.dorsiflexor, ss.stride, series, dfGeometry[si].length,
-                                      dfGeometry[si].momentArm, ss.clutch, dfScratch);
+                    replayDorsiflexor(params.dorsiflexor, strideSweep.stride, series,
+                                      dfGeometry[si].length, dfGeometry[si].momentArm,
+                                      strideSweep.clutch, dfScratch);
                     addDorsiflexor(summary, dfScratch, params.dorsiflexor.muscle,
                                    options.metabolics);
                 }
-                if (j == 0) ss.dfWMetNoExo = summary.dfWMet;
+                if (j == 0) strideSweep.dfWMetNoExo = summary.dfWMet;
             }
-            applyCompensation(summary, ss.dfWMetNoExo, options.compensation, params.body.mass,
-                              options.speed);
-            setWholeBodyChange(summary, j == 0 ? summary.wTotal : ss.summaries.front().wTotal,
+            applyCompensation(summary, strideSweep.dfWMetNoExo, options.compensation,
+                              params.body.mass, options.speed);
+            setWholeBodyChange(summary,
+                               j == 0 ? summary.wTotal : strideSweep.summaries.front().wTotal,
                                options.pfShare);
-            ss.summaries.push_back(summary);
+            strideSweep.summaries.push_back(summary);
         }
-        result.strides.push_back(std::move(ss));
+        result.strides.push_back(std::move(strideSweep));
     }
 
     std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
-        for (const StrideSweep& ss : result.strides) perStiffness[j].push_back(ss.summaries[j]);
-    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness);
+        for (const StrideSweep& strideSweep : result.strides)
+            perStiffness[j].push_back(strideSweep.summaries[j]);
+    StiffnessSummary summary = summarizeStiffnessGrid(result.kFractions, perStiffness, momentArms);
+    result.meanMomentArm = summary.meanMomentArm;
     result.statistics = std::move(summary.statistics);
     result.normalized = std::move(summary.normalized);
     result.sweetSpot = summary.sweetSpot;
-    for (const StrideSweep& ss : result.strides) {
-        const std::string broken = describeBrokenConditions(ss.baseline);
+    for (const StrideSweep& strideSweep : result.strides) {
+        const std::string broken = describeBrokenConditions(strideSweep.baseline);
         if (broken.empty()) continue;
         std::string text = "model '" + params.name +
                            "' breaks the baseline conditions of §9 at "
                            "K_EXO = 0 on stride " +
-                           std::to_string(ss.stride.index) + ": ";
+                           std::to_string(strideSweep.stride.index) + ": ";
         for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
         result.warnings.push_back(text +
                                   "its results at K_EXO > 0 rest on a baseline the paper's model "
