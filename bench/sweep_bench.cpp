@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "exotendon/gait/Strides.h"
+#include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -46,6 +47,41 @@ void runSweepBench(benchmark::State& state, bool keepSeries) {
 void BM_Sweep(benchmark::State& state) { runSweepBench(state, false); }
 void BM_Sweep_KeepSeries(benchmark::State& state) { runSweepBench(state, true); }
 
+// The summaries-only replay alone (InverseReplay::summarize, the sweep's hot path without the
+// per-stride set-up): 101 stiffnesses on the prepared default stride. With `device`, through
+// the ExoAssistance entry point (the linear spring's series built once per stiffness outside the
+// timed loop, as a design search holds its devices' series).
+void runReplayBench(benchmark::State& state, bool device) {
+    const Fixture& f = fixture();
+    Warnings w;
+    ClutchOptions clutch;
+    clutch.prominenceThreshold = M_PI / 180;
+    const PreparedStride prepared = prepareStride(f.model, f.params.muscle, f.stride, clutch, w);
+    std::vector<ExoAssistance> devices;
+    for (int i = 0; i <= 100; ++i)
+        devices.push_back(
+            prepared.replay.linearSpringAssistance(0.01 * i * f.params.muscle.tendonStiffness));
+    ReplayScratch scratch;
+    for (auto _ : state) {
+        double sum = 0;
+        for (int i = 0; i <= 100; ++i) {
+            const SummaryContext c{0.01 * i, 1.0, f.params.body.mass, 0.0};
+            const StrideSummary s =
+                device ? prepared.replay.summarize(devices[static_cast<std::size_t>(i)],
+                                                   PassiveExcessPolicy::Deviate, c, scratch)
+                       : prepared.replay.summarize(0.01 * i * f.params.muscle.tendonStiffness,
+                                                   PassiveExcessPolicy::Deviate, c, scratch);
+            sum += s.wTotal;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.counters["ns_per_sample"] = benchmark::Counter(
+        static_cast<double>(f.stride.size()) * 101.0 * 1e-9,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_ReplaySummary(benchmark::State& state) { runReplayBench(state, false); }
+void BM_ReplaySummaryDevice(benchmark::State& state) { runReplayBench(state, true); }
+
 void BM_Geometry(benchmark::State& state) {
     const Fixture& f = fixture();
     for (auto _ : state) benchmark::DoNotOptimize(calcGeometry(f.model, f.stride.angle).length[0]);
@@ -58,5 +94,7 @@ void BM_Geometry(benchmark::State& state) {
 
 BENCHMARK(BM_Sweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sweep_KeepSeries)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplaySummary)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplaySummaryDevice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Geometry)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -44,6 +44,17 @@ void DifferenceOperator::apply(const std::vector<double>& y, std::vector<double>
         out[i] = w0_[i] * y[j0_[i]] + w1_[i] * y[j1_[i]] + w2_[i] * y[j2_[i]];
 }
 
+void DifferenceOperator::apply(const double* y, double* out) const {
+    const std::size_t n = w0_.size();
+    // The interior samples (j0 = i − 1, j1 = i, j2 = i + 1) without the index gathers; the same
+    // products in the same order as the indexed form, so the same values bit for bit.
+    out[0] = w0_[0] * y[j0_[0]] + w1_[0] * y[j1_[0]] + w2_[0] * y[j2_[0]];
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        out[i] = w0_[i] * y[i - 1] + w1_[i] * y[i] + w2_[i] * y[i + 1];
+    out[n - 1] =
+        w0_[n - 1] * y[j0_[n - 1]] + w1_[n - 1] * y[j1_[n - 1]] + w2_[n - 1] * y[j2_[n - 1]];
+}
+
 std::vector<double> DifferenceOperator::apply(const std::vector<double>& y) const {
     std::vector<double> out;
     apply(y, out);

@@ -25,6 +25,9 @@ class DifferenceOperator {
     /// Same, into `out` (resized).
     void apply(const std::vector<double>& y, std::vector<double>& out) const;
 
+    /// Same on raw arrays of size() values (`out` must not alias `y`); no allocation.
+    void apply(const double* y, double* out) const;
+
     std::size_t size() const { return w0_.size(); }
 
   private:

@@ -1,5 +1,6 @@
 #include "exotendon/inverse/InverseReplay.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,16 +18,84 @@ namespace {
 // quantity of the default run by more than 1.2e-8 relative).
 constexpr int kFullyActiveSubsteps = 4;
 
-// dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
-// `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active branch).
-double fullyActiveVelocity(const MuscleParams& p, double lce, double mtu) {
-    static const ContractionOptions options{};
-    const double capacity = p.maxIsometricForce * activeForceLength(p, lce);
-    const double demand = tendonForce(p, mtu - lce) - parallelElasticForce(p, lce);
-    // The active branch of calcContraction at a = 1 (the clamp as there).
-    const double fv =
-        std::clamp(demand / capacity, options.fvLow, calcForceVelocityHigh(p, options));
-    return inverseForceVelocity(p, fv);
+// The curves of core/Muscle.h with their per-model constants computed once (ln flResidual,
+// w·L_CE0, fvHigh): the same operations in the same order, so the same values bit for bit.
+struct Curves {
+    explicit Curves(const MuscleParams& muscle)
+        : p(muscle),
+          logResidual(std::log(muscle.curves.flResidual)),
+          width(muscle.curves.flWidth * muscle.optimalFascicleLength),
+          fvLow(ContractionOptions{}.fvLow),
+          fvHigh(calcForceVelocityHigh(muscle, ContractionOptions{})) {}
+    /// activeForceLength: f_L = exp(ln(flResidual)·|x|³), x = (L_CE − L_CE0)/(w·L_CE0)
+    double forceLength(double lce) const {
+        const double ax = std::abs((lce - p.optimalFascicleLength) / width);
+        return std::exp(logResidual * ax * ax * ax);
+    }
+    /// parallelElasticForce: F_PE = F_max·x² for L_CE > L_CE0, else 0
+    double passiveForce(double lce) const {
+        if (lce <= p.optimalFascicleLength) return 0;
+        const double x = (lce - p.optimalFascicleLength) / width;
+        return p.maxIsometricForce * x * x;
+    }
+    // dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
+    // `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active
+    // branch, the clamp as there).
+    double fullyActiveVelocity(double lce, double mtu) const {
+        const double capacity = p.maxIsometricForce * forceLength(lce);
+        const double demand = tendonForce(p, mtu - lce) - passiveForce(lce);
+        return inverseForceVelocity(p, std::clamp(demand / capacity, fvLow, fvHigh));
+    }
+    const MuscleParams& p;
+    double logResidual, width, fvLow, fvHigh;
+};
+
+// L_CE [m] at t1 [s] of the fully active muscle from `lce` [m] at t0 [s], L_MTU interpolated
+// linearly from m0 to m1 [m] (RK4, kFullyActiveSubsteps steps).
+double integrateFullyActive(const Curves& c, double lce, double t0, double t1, double m0,
+                            double m1) {
+    const double h = (t1 - t0) / kFullyActiveSubsteps;
+    const auto mtuAt = [&](double t) { return m0 + (m1 - m0) * (t - t0) / (t1 - t0); };
+    for (int step = 0; step < kFullyActiveSubsteps; ++step) {
+        const double t = t0 + step * h;
+        const double k1 = c.fullyActiveVelocity(lce, mtuAt(t));
+        const double k2 = c.fullyActiveVelocity(lce + 0.5 * h * k1, mtuAt(t + 0.5 * h));
+        const double k3 = c.fullyActiveVelocity(lce + 0.5 * h * k2, mtuAt(t + 0.5 * h));
+        const double k4 = c.fullyActiveVelocity(lce + h * k3, mtuAt(t + h));
+        lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return lce;
+}
+
+// The demand state of every sample, or the passive equilibrium (calcUnitState): the same
+// operations as calcUnitState, branch free so that the compiler vectorises the loop.
+void calcDemandStates(std::size_t n, const MuscleParams& p, const double* __restrict exoMoment,
+                      const double* __restrict total, const double* __restrict arm,
+                      const double* __restrict mtu, const double* __restrict eqFascicle,
+                      const double* __restrict eqTendon, const double* __restrict eqForce,
+                      double* __restrict demandOut, double* __restrict passiveOut,
+                      double* __restrict fascicleOut, double* __restrict tendonOut,
+                      double* __restrict forceOut, double* __restrict excessOut) {
+    const double slack = p.tendonSlackLength, stiffness = p.tendonStiffness;
+    const double maxForce = p.maxIsometricForce, optimal = p.optimalFascicleLength;
+    const double width = p.curves.flWidth * optimal;
+    for (std::size_t i = 0; i < n; ++i) {
+        // max(0, m_PF_total − m_EXO), as `m_EXO < m_PF_total ? m_PF_total − m_EXO : 0`
+        const double demand = std::max(total[i] - exoMoment[i], 0.0);
+        const double demandForce = demand / arm[i];
+        const double tendon = slack + demandForce / stiffness;  // tendonLengthAtForce
+        const double fascicle = mtu[i] - tendon;
+        // F_PE = F_max·x² for L_CE > L_CE0, else 0, as F_max·x⁺·x⁺ (x⁺ = 0 exactly there)
+        const double x = std::max((fascicle - optimal) / width, 0.0);
+        const double passiveForce = maxForce * x * x;
+        const bool passive = passiveForce > demandForce;
+        demandOut[i] = demand;
+        passiveOut[i] = passive ? 1.0 : 0.0;
+        fascicleOut[i] = passive ? eqFascicle[i] : fascicle;
+        tendonOut[i] = passive ? eqTendon[i] : tendon;
+        forceOut[i] = passive ? eqForce[i] : demandForce;
+        excessOut[i] = passive ? eqForce[i] - demandForce : 0.0;
+    }
 }
 }  // namespace
 
@@ -57,6 +126,23 @@ InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
         (stride_.periodic ? stride_.period : stride_.time.back() - stride_.time.front());
     exoSlackLength_ = clutch_.engageIndex < n ? mtuLength_[clutch_.engageIndex]
                                               : std::numeric_limits<double>::quiet_NaN();
+    // What summarize() shares over stiffnesses: the passive equilibrium depends on L_MTU only.
+    pfTotal_.resize(n), equilibriumFascicle_.resize(n), equilibriumTendon_.resize(n);
+    equilibriumForce_.resize(n), halfInterval_.resize(n), ownedTime_.resize(n);
+    const std::vector<double>& t = stride_.time;
+    const double closing = stride_.periodic ? t[0] + stride_.period - t[n - 1] : 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        pfTotal_[i] = std::max(0.0, stride_.pfMoment[i]);
+        const PassiveEquilibrium eq = calcPassiveEquilibrium(muscle_, mtuLength_[i]);
+        equilibriumFascicle_[i] = eq.fascicleLength;
+        equilibriumTendon_[i] = mtuLength_[i] - eq.fascicleLength;
+        equilibriumForce_[i] = tendonForce(muscle_, equilibriumTendon_[i]);
+        // (as integrateTrapezoid and StrideSummary's durations form them)
+        halfInterval_[i] = i > 0 ? 0.5 * (t[i] - t[i - 1]) : 0.5 * closing;
+        const double left = i > 0 ? t[i] - t[i - 1] : closing;
+        const double right = i + 1 < n ? t[i + 1] - t[i] : closing;
+        ownedTime_[i] = 0.5 * (left + right);
+    }
 }
 
 StrideSeries InverseReplay::run(double exoStiffness, PassiveExcessPolicy policy) const {
@@ -195,6 +281,7 @@ void InverseReplay::solveActivations(StrideSeries& s, const std::vector<char>& p
 bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
                                       std::vector<char>& fullyActive) const {
     const MuscleParams& p = muscle_;
+    const Curves curves(p);
     const std::size_t n = stride_.size();
     bool any = false;
     for (std::size_t i0 = 0; i0 < n; ++i0) {
@@ -206,18 +293,8 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
         double lce = s.fascicleLength[from];
         if (i0 == 0) fullyActive[0] = 1;
         for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
-            const double t0 = s.time[k - 1], t1 = s.time[k];
-            const double m0 = s.mtuLength[k - 1], m1 = s.mtuLength[k];
-            const double h = (t1 - t0) / kFullyActiveSubsteps;
-            const auto mtuAt = [&](double t) { return m0 + (m1 - m0) * (t - t0) / (t1 - t0); };
-            for (int step = 0; step < kFullyActiveSubsteps; ++step) {
-                const double t = t0 + step * h;
-                const double k1 = fullyActiveVelocity(p, lce, mtuAt(t));
-                const double k2 = fullyActiveVelocity(p, lce + 0.5 * h * k1, mtuAt(t + 0.5 * h));
-                const double k3 = fullyActiveVelocity(p, lce + 0.5 * h * k2, mtuAt(t + 0.5 * h));
-                const double k4 = fullyActiveVelocity(p, lce + h * k3, mtuAt(t + h));
-                lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-            }
+            lce = integrateFullyActive(curves, lce, s.time[k - 1], s.time[k], s.mtuLength[k - 1],
+                                       s.mtuLength[k]);
             // Caught up: the fascicle is as short as the demand needs (F_SEE ≥ demand), so the
             // demand state resumes here.
             if (lce <= s.fascicleLength[k] || passive[k]) break;
@@ -226,6 +303,214 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
             s.tendonLength[k] = s.mtuLength[k] - lce;
             s.mtuForce[k] = tendonForce(p, s.tendonLength[k]);
             s.pfMomentMtu[k] = s.momentArm[k] * s.mtuForce[k];
+        }
+    }
+    return any;
+}
+
+}  // namespace exotendon
+
+namespace exotendon {
+
+void ReplayScratch::resize(std::size_t n) {
+    for (auto* v : {&exoMoment, &exoForce, &exoPower, &demand, &force, &fascicle, &tendon, &excess,
+                    &fascicleVelocity, &tendonVelocity, &activation, &activeForce, &passiveForce,
+                    &deficit, &metabolic, &passiveMask})
+        v->resize(n);
+    for (auto* v : {&fullyActive, &touched}) v->resize(n);
+}
+
+StrideSummary InverseReplay::summarize(double kExo, PassiveExcessPolicy policy,
+                                       const SummaryContext& context,
+                                       ReplayScratch& scratch) const {
+    const std::size_t n = stride_.size();
+    scratch.resize(n);
+    // linearSpringAssistance's series, written into the scratch
+    for (std::size_t i = 0; i < n; ++i) {
+        const double force =
+            exoSpringForce(kExo, mtuLength_[i], exoSlackLength_, clutch_.engaged(i));
+        scratch.exoForce[i] = force;
+        scratch.exoMoment[i] = force * momentArm_[i];
+        scratch.exoPower[i] = -force * mtuVelocity_[i];
+    }
+    return summarizeSeries(scratch.exoMoment.data(), scratch.exoForce.data(),
+                           scratch.exoPower.data(), kExo, policy, context, scratch);
+}
+
+StrideSummary InverseReplay::summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
+                                       const SummaryContext& context,
+                                       ReplayScratch& scratch) const {
+    const std::size_t n = stride_.size();
+    if (exo.moment.size() != n || exo.force.size() != n || exo.power.size() != n)
+        throw InputError(stride_.source, 0, "",
+                         "exoskeleton assistance has another sample count than the stride");
+    scratch.resize(n);
+    return summarizeSeries(exo.moment.data(), exo.force.data(), exo.power.data(), exo.stiffness,
+                           policy, context, scratch);
+}
+
+StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const double* exoForce,
+                                             const double* exoPower, double stiffness,
+                                             PassiveExcessPolicy policy,
+                                             const SummaryContext& context,
+                                             ReplayScratch& w) const {
+    const MuscleParams& p = muscle_;
+    const std::size_t n = stride_.size();
+    const double optimal = p.optimalFascicleLength;
+    // 1. The demand state of every sample, or the passive equilibrium.
+    calcDemandStates(n, p, exoMoment, pfTotal_.data(), momentArm_.data(), mtuLength_.data(),
+                     equilibriumFascicle_.data(), equilibriumTendon_.data(),
+                     equilibriumForce_.data(), w.demand.data(), w.passiveMask.data(),
+                     w.fascicle.data(), w.tendon.data(), w.force.data(), w.excess.data());
+    std::fill(w.fullyActive.begin(), w.fullyActive.end(), 0);
+    // 2. Velocities by the stride's difference operator, activations, and the fully active
+    // stretches where a = 1 is not enough (as run()).
+    difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
+    difference_.apply(w.tendon.data(), w.tendonVelocity.data());
+    solveScratch(w, false);
+    if (replaceScratch(w)) {
+        difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
+        difference_.apply(w.tendon.data(), w.tendonVelocity.data());
+        std::fill(w.touched.begin(), w.touched.end(), 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!w.fullyActive[i]) continue;
+            w.touched[i] = 1;
+            if (i > 0 || stride_.periodic) w.touched[(i + n - 1) % n] = 1;
+            if (i + 1 < n || stride_.periodic) w.touched[(i + 1) % n] = 1;
+        }
+        solveScratch(w, true);
+    }
+
+    // 3. summarizeStride's integrals, peaks and counts. The trapezoid sum Σ h_i·(y_i + y_{i−1})
+    // (h_i half the interval before sample i, closed around the cycle when periodic) is summed
+    // per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time sample i owns: the same sum
+    // reordered (Eigen vectorises it). Every integrand here is of one sign, so the reordering
+    // changes an integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13 at worst;
+    // tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks, counts and durations are exact.
+    using Array = Eigen::Map<const Eigen::ArrayXd>;
+    const auto ni = static_cast<Eigen::Index>(n);
+    const Array owned(ownedTime_.data(), ni), force(w.force.data(), ni);
+    const Array arm(momentArm_.data(), ni), total(pfTotal_.data(), ni);
+    const Array exoM(exoMoment, ni), exoF(exoForce, ni), exoP(exoPower, ni);
+    const Array excess(w.excess.data(), ni), deficit(w.deficit.data(), ni);
+    const auto integral = [&](const auto& y) { return (y * owned).sum(); };
+    StrideSummary r;
+    r.peakTotalForce = std::max(0.0, (force + exoF).maxCoeff());
+    r.peakExoForce = exoF.maxCoeff();
+    r.peakActiveForce = Array(w.activeForce.data(), ni).maxCoeff();
+    r.peakPassiveForce = Array(w.passiveForce.data(), ni).maxCoeff();
+    // max(L_CE/L_CE0) = max(L_CE)/L_CE0: a correctly rounded division by a positive constant is
+    // monotonic.
+    r.maxFascicleStrain = std::max(0.0, Array(w.fascicle.data(), ni).maxCoeff() / optimal);
+    r.intActivation = integral(Array(w.activation.data(), ni));
+    const auto power = [&](const std::vector<double>& velocity, double& positive,
+                           double& negative) {
+        const Array v(velocity.data(), ni);
+        const auto p = -force * v;
+        positive = integral(p.max(0.0));
+        negative = integral(p.min(0.0));
+    };
+    power(mtuVelocity_, r.wPosMtu, r.wNegMtu);
+    power(w.fascicleVelocity, r.wPosCe, r.wNegCe);
+    power(w.tendonVelocity, r.wPosSee, r.wNegSee);
+    r.wPosExo = integral(exoP.max(0.0)), r.wNegExo = integral(exoP.min(0.0));
+    r.wMet = integral(Array(w.metabolic.data(), ni));
+    r.intPfMomentMtu = integral(arm * force);
+    const auto exoExcess = (exoM < total).select(0.0, exoM - total);
+    r.intDfMomentMtu = policy == PassiveExcessPolicy::Compensate
+                           ? integral(exoExcess + arm * excess)
+                           : integral(exoExcess);
+    r.nInfeasible = static_cast<double>((deficit > 0).count());
+    r.infeasibleDuration = (deficit > 0).select(owned, 0.0).sum();
+    r.nPassiveExcess = static_cast<double>((excess > 0).count());
+    r.passiveExcessDuration = (excess > 0).select(owned, 0.0).sum();
+    r.maxForceDeficit = deficit.maxCoeff();
+    r.maxPassiveExcess = excess.maxCoeff();
+    r.maxPassiveExcessMoment = (arm * excess).maxCoeff();
+    r.intPassiveExcessMoment = integral(arm * excess);
+
+    r.kFraction = context.kFraction;
+    r.kExo = stiffness;
+    r.kRotational = stiffness * meanMomentArm_ * meanMomentArm_;
+    r.wComp = context.compensationCost * r.intDfMomentMtu;
+    r.wTotal = r.wMet + r.wComp;
+    r.strideDuration = stride_.period;
+    r.metPower = r.wTotal / stride_.period;
+    r.metPowerPerKg = r.metPower / context.bodyMass;
+    r.costOfTransport =
+        context.speed > 0 ? r.wTotal / (context.bodyMass * context.speed * stride_.period) : 0.0;
+    return r;
+}
+
+void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
+    const MuscleParams& p = muscle_;
+    const Curves curves(p);
+    const std::size_t n = stride_.size();
+    const double optimal = p.optimalFascicleLength;
+    const double width = p.curves.flWidth * optimal;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (onlyTouched && !w.touched[i]) continue;
+        const double length = w.fascicle[i], velocity = w.fascicleVelocity[i];
+        double passiveForce = 0;  // parallelElasticForce(p, length)
+        if (length > optimal) {
+            const double x = (length - optimal) / width;
+            passiveForce = p.maxIsometricForce * x * x;
+        }
+        w.passiveForce[i] = passiveForce;
+        const double force = w.force[i];
+        if (w.fullyActive[i]) {
+            // the state of the fully active integration (as solveActivations)
+            const double demandForce = w.demand[i] / momentArm_[i];
+            w.activation[i] = 1.0;
+            w.deficit[i] = std::max(0.0, demandForce - force);
+            w.activeForce[i] = std::max(0.0, force - passiveForce);
+            w.metabolic[i] = metabolicPower(p, 1.0, velocity);
+            continue;
+        }
+        // solveActivation: where a = 0 (the passive branch, or no active demand) the active
+        // force a·F_max·f_L·max(f_V, 0) and P_met = a·F_max·V_max·f_met are +0 whatever the
+        // (finite, non-negative) factors, so f_L and f_V are not evaluated there.
+        const double activeDemand = force - passiveForce;
+        if (w.passiveMask[i] != 0 || activeDemand <= 0) {
+            w.activation[i] = 0.0, w.deficit[i] = 0.0, w.activeForce[i] = 0.0;
+            w.metabolic[i] = 0.0;
+            continue;
+        }
+        const double fl = curves.forceLength(length);
+        const double fv = forceVelocity(p, velocity);
+        const double capacity = p.maxIsometricForce * fl * std::max(fv, 0.0);
+        double a = 1.0, deficit = 0.0;
+        if (activeDemand > capacity)
+            deficit = activeDemand - capacity;
+        else
+            a = activeDemand / capacity;
+        w.activation[i] = a;
+        w.deficit[i] = deficit;
+        w.activeForce[i] = activeFiberForce(p, a, fl, fv);
+        w.metabolic[i] = metabolicPower(p, a, velocity);
+    }
+}
+
+bool InverseReplay::replaceScratch(ReplayScratch& w) const {
+    const MuscleParams& p = muscle_;
+    const Curves curves(p);
+    const std::size_t n = stride_.size();
+    const std::vector<double>& time = stride_.time;
+    bool any = false;
+    for (std::size_t i0 = 0; i0 < n; ++i0) {
+        if (!(w.deficit[i0] > 0) || w.fullyActive[i0]) continue;
+        any = true;
+        const std::size_t from = i0 > 0 ? i0 - 1 : 0;
+        double lce = w.fascicle[from];
+        if (i0 == 0) w.fullyActive[0] = 1;
+        for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
+            lce = integrateFullyActive(curves, lce, time[k - 1], time[k], mtuLength_[k - 1],
+                                       mtuLength_[k]);
+            if (lce <= w.fascicle[k] || w.passiveMask[k] != 0) break;
+            w.fullyActive[k] = 1;
+            w.fascicle[k] = lce;
+            w.tendon[k] = mtuLength_[k] - lce;
+            w.force[k] = tendonForce(p, w.tendon[k]);
         }
     }
     return any;

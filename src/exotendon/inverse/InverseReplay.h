@@ -32,8 +32,32 @@
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/energetics/StrideSummary.h"
 
 namespace exotendon {
+
+/// What InverseReplay::summarize() needs besides the replay to fill a StrideSummary (the
+/// arguments of summarizeStride other than the series and r̄).
+struct SummaryContext {
+    double kFraction = 0;         ///< K_EXO / K_SEE, copied to StrideSummary::kFraction [-]
+    double compensationCost = 0;  ///< C of the stride [J/(N·m·s)] (0 for the K_EXO = 0 pass)
+    double bodyMass = 1;          ///< [kg], > 0
+    double speed = 0;             ///< walking speed [m/s]; ≤ 0 = unknown
+};
+
+/// Reusable working arrays of InverseReplay::summarize(): one per thread; after the first call
+/// on a stride of a given size no call allocates. Opaque.
+class ReplayScratch {
+  private:
+    friend class InverseReplay;
+    void resize(std::size_t n);
+    std::vector<double> exoMoment, exoForce, exoPower;  // the linear spring's, per sample
+    std::vector<double> demand, force, fascicle, tendon, excess;
+    std::vector<double> fascicleVelocity, tendonVelocity;
+    std::vector<double> activation, activeForce, passiveForce, deficit, metabolic;
+    std::vector<double> passiveMask;  // 1 on the passive branch, else 0
+    std::vector<char> fullyActive, touched;
+};
 
 /// The replay of one stride, set up once (geometry, clutch timing, difference operator) and run
 /// at any number of stiffnesses.
@@ -71,6 +95,28 @@ class InverseReplay {
     /// InputError if a series of `exo` has another size than the stride.
     void run(const ExoAssistance& exo, PassiveExcessPolicy policy, StrideSeries& out) const;
 
+    /// The summary of §7 (StrideSummary) at exoskeleton stiffness `exoStiffness` [N/m] without the
+    /// time series: the same numbers as summarizeStride(run(exoStiffness, policy), …), bit for bit
+    /// (tests/inverse_fast_summary_test.cpp), at a fraction of the cost. The hot path of the
+    /// sweep; see docs/performance.md.
+    StrideSummary summarize(double exoStiffness, PassiveExcessPolicy policy,
+                            const SummaryContext& context, ReplayScratch& scratch) const;
+    /// The same with any device's assistance `exo` (core/ExoAssistance.h): equal to
+    /// summarizeStride(run(exo, policy, s), …) bit for bit. For design-space searches: one
+    /// ReplayScratch per thread, the replay itself is shared read-only. Throws InputError if a
+    /// series of `exo` has another size than the stride.
+    ///
+    /// Example (issue 14's many devices on one stride, two threads each with its scratch):
+    /// @code
+    /// ReplayScratch scratch;
+    /// SummaryContext c{kFraction, compensationCost, params.body.mass, speed};
+    /// const StrideSummary s = replay.summarize(device.assistance(replay),
+    /// PassiveExcessPolicy::Deviate,
+    ///                                          c, scratch);
+    /// @endcode
+    StrideSummary summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
+                            const SummaryContext& context, ReplayScratch& scratch) const;
+
     /// The linear ratchet-clutched spring of §5 at `exoStiffness` [N/m]:
     ///   F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ while engaged, m_EXO = F_EXO·r, P_EXO = −F_EXO·V_MTU.
     ExoAssistance linearSpringAssistance(double exoStiffness) const;
@@ -101,6 +147,17 @@ class InverseReplay {
     bool replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
                            std::vector<char>& fullyActive) const;
 
+    // The summaries-only replay on the exo series of `scratch` or of a device (pointers to n
+    // values each).
+    StrideSummary summarizeSeries(const double* exoMoment, const double* exoForce,
+                                  const double* exoPower, double stiffness,
+                                  PassiveExcessPolicy policy, const SummaryContext& context,
+                                  ReplayScratch& scratch) const;
+    // solveActivations on the scratch arrays (all samples, or those marked in scratch.touched).
+    void solveScratch(ReplayScratch& w, bool onlyTouched) const;
+    // replaceInfeasible on the scratch arrays.
+    bool replaceScratch(ReplayScratch& w) const;
+
     MuscleParams muscle_;
     Stride stride_;
     std::vector<double> mtuLength_, momentArm_, mtuVelocity_;
@@ -108,6 +165,11 @@ class InverseReplay {
     DifferenceOperator difference_;
     double meanMomentArm_;
     double exoSlackLength_;
+    // Per stride, for summarize(): max(0, m_PF); the passive equilibrium (L_CE, L_SEE, F) at each
+    // L_MTU; half of each sample interval (index i: t_i − t_{i−1}; index 0: the closing interval
+    // when periodic, else 0); the time each sample owns (half of both neighbouring intervals).
+    std::vector<double> pfTotal_, equilibriumFascicle_, equilibriumTendon_, equilibriumForce_;
+    std::vector<double> halfInterval_, ownedTime_;
 };
 
 }  // namespace exotendon

@@ -27,9 +27,18 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept
+        ReplayScratch fast;    // the summaries-only replay's working arrays
         if (options.keepSeries) ss.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
+            if (!options.keepSeries && j > 0) {
+                // K_EXO = 0 (j = 0) is replayed in full: the baseline conditions need its series.
+                const SummaryContext context{result.kFractions[j], ss.compensationCost,
+                                             params.body.mass, options.speed};
+                ss.summaries.push_back(
+                    replay.summarize(kExo, options.passiveExcess, context, fast));
+                continue;
+            }
             StrideSeries& series = options.keepSeries ? ss.series[j] : scratch;
             replay.run(kExo, options.passiveExcess, series);
             const auto summarize = [&] {

@@ -1,0 +1,202 @@
+// The summaries-only replay (InverseReplay::summarize, the sweep's hot path) against the full
+// path it replaces: run() with every time series, then summarizeStride(). Every field of the
+// StrideSummary must agree to 1e-12 relative. The per-sample arithmetic of the two paths is the
+// same operation for operation; only the trapezoid sums are reordered (per sample instead of per
+// interval), which moves an integral of a one-signed integrand by a few units in the last place.
+// Strides: the default cycle (periodic; M_bio has passive excess there and infeasible push-off
+// stretches from k ≈ 0.3 on), hand-made variants that force each branch, a stride cut from a
+// trial (non-periodic ends) and subject01's stride.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/inverse/InverseReplay.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+#include "support/TestParams.h"
+#include "support/TestStrides.h"
+
+namespace exotendon {
+namespace {
+
+struct Case {
+    ModelParams params;
+    Stride stride;
+    InverseReplay replay;
+};
+
+Case makeCase(const ModelParams& params, const Stride& stride) {
+    const AnkleModel model(params);
+    const Geometry g = calcGeometry(model, stride.angle);
+    const ClutchTiming clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic,
+                                                 stride.period, ClutchOptions{}, "stride 1");
+    return {params, stride, InverseReplay(params.muscle, stride, g.length, g.momentArm, clutch)};
+}
+
+// |a − b| ≤ 1e-12·max(|a|, |b|) for every field (exact equality for zeros).
+void expectSameSummary(const StrideSummary& fast, const StrideSummary& full,
+                       const std::string& where) {
+    for (const auto& [name, member] : strideSummaryFields()) {
+        const double a = fast.*member, b = full.*member;
+        EXPECT_LE(std::abs(a - b), 1e-12 * std::max(std::abs(a), std::abs(b)))
+            << name << " at " << where << ": fast " << a << ", full " << b;
+    }
+}
+
+struct Hits {
+    int passive = 0, infeasible = 0, compared = 0;
+};
+
+// Compares the two paths at every stiffness fraction of `fractions` and both policies; returns
+// how many conditions had passive excess and infeasible samples (so a test can require them).
+Hits compareGrid(const Case& c, const std::vector<double>& fractions) {
+    Hits hits;
+    ReplayScratch scratch;
+    const double mass = c.params.body.mass, speed = 1.25;
+    for (PassiveExcessPolicy policy :
+         {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate}) {
+        StrideSeries s;
+        c.replay.run(0.0, policy, s);
+        const double cost = compensationCostOf(
+            summarizeStride(s, c.params.muscle, 0, c.replay.meanMomentArm(), 0, mass, speed));
+        for (double frac : fractions) {
+            const double k = frac * c.params.muscle.tendonStiffness;
+            c.replay.run(k, policy, s);
+            const StrideSummary full = summarizeStride(s, c.params.muscle, frac,
+                                                       c.replay.meanMomentArm(), cost, mass, speed);
+            const StrideSummary fast =
+                c.replay.summarize(k, policy, SummaryContext{frac, cost, mass, speed}, scratch);
+            expectSameSummary(fast, full,
+                              "k = " + std::to_string(frac) + " (" + toString(policy) + ")");
+            hits.passive += full.nPassiveExcess > 0;
+            hits.infeasible += full.nInfeasible > 0;
+            ++hits.compared;
+        }
+    }
+    return hits;
+}
+
+std::vector<double> grid(double to, double step) {
+    std::vector<double> g;
+    for (double k = 0; k <= to + 1e-9; k += step) g.push_back(k);
+    return g;
+}
+
+TEST(InverseFastSummary, DefaultStrideEqualsTheFullPathAtEveryStiffness) {
+    const Case c = makeCase(test::baselineParams(), test::defaultStride());
+    const Hits hits = compareGrid(c, grid(1.5, 0.01));
+    // the grid covers both deviations of §6.4 (else this test would prove less than it says)
+    EXPECT_GT(hits.passive, 10);
+    EXPECT_GT(hits.infeasible, 10);
+    EXPECT_EQ(hits.compared, 2 * 151);
+}
+
+TEST(InverseFastSummary, PassiveBranchEverywhereAndFullyActiveStretches) {
+    // A slack length 6 mm shorter stretches the fascicles: the passive branch wherever the
+    // demand is low; a demand three times the data's cannot be met at push-off (long fully
+    // active stretches, the RK4 integration of §6.4).
+    ModelParams params = test::baselineParams();
+    params.muscle.tendonSlackLength -= 0.006;
+    Stride stride = test::defaultStride();
+    for (double& m : stride.pfMoment) m *= 3;
+    const Case c = makeCase(params, stride);
+    const Hits hits = compareGrid(c, grid(1.0, 0.05));
+    EXPECT_EQ(hits.passive, hits.compared);
+    EXPECT_EQ(hits.infeasible, hits.compared);
+}
+
+TEST(InverseFastSummary, NonPeriodicStrideWithInfeasibleStartAndEnd) {
+    // Not periodic (one-sided differences and open integrals at the ends), and a demand so high
+    // at the first samples that the stride starts infeasible (the fully active stretch from
+    // sample 0).
+    Stride stride = test::defaultStride();
+    stride.periodic = false;
+    stride.period = stride.time.back() - stride.time.front();
+    const std::size_t n = stride.size();
+    for (std::size_t i = 0; i < 40; ++i) stride.pfMoment[i] = 150.0 * (1.0 + 0.02 * i);
+    for (std::size_t i = n - 30; i < n; ++i) stride.pfMoment[i] = 140.0;
+    const Case c = makeCase(test::baselineParams(), stride);
+    const Hits hits = compareGrid(c, grid(1.0, 0.1));
+    EXPECT_EQ(hits.infeasible, hits.compared);
+}
+
+TEST(InverseFastSummary, DeviceAssistanceEqualsTheFullPath) {
+    // A device that is no linear spring: a powered torque profile, zero until 40 % of the stride,
+    // then a half sine peaking at 60 N·m (more than the demand near its ends: compensation by
+    // the dorsiflexors), with its own force and power series.
+    const Case c = makeCase(test::baselineParams(), test::defaultStride());
+    const std::size_t n = c.stride.size();
+    ExoAssistance exo;
+    for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double phase = (c.stride.time[i] - c.stride.time[0]) / c.stride.period;
+        if (phase < 0.4 || phase > 0.65) continue;
+        exo.moment[i] = 60.0 * std::sin(M_PI * (phase - 0.4) / 0.25);
+        exo.force[i] = exo.moment[i] / c.replay.momentArm()[i];
+        exo.power[i] = -exo.force[i] * c.replay.mtuVelocity()[i];
+        exo.engaged[i] = 1;
+    }
+    ReplayScratch scratch;
+    const double mass = c.params.body.mass;
+    for (PassiveExcessPolicy policy :
+         {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate}) {
+        StrideSeries s;
+        c.replay.run(exo, policy, s);
+        const StrideSummary full =
+            summarizeStride(s, c.params.muscle, 0.0, c.replay.meanMomentArm(), 0.9, mass, 0.0);
+        const StrideSummary fast =
+            c.replay.summarize(exo, policy, SummaryContext{0.0, 0.9, mass, 0.0}, scratch);
+        expectSameSummary(fast, full, std::string("device, ") + toString(policy));
+        EXPECT_GT(full.intDfMomentMtu, 0.0);  // the device exceeds the demand somewhere
+        EXPECT_GT(full.wPosExo, 0.0);
+    }
+    // The linear spring through the device entry point is the stiffness entry point.
+    const double k = 0.45 * c.params.muscle.tendonStiffness;
+    const SummaryContext context{0.45, 0.9, mass, 0.0};
+    const StrideSummary a = c.replay.summarize(c.replay.linearSpringAssistance(k),
+                                               PassiveExcessPolicy::Deviate, context, scratch);
+    const StrideSummary b = c.replay.summarize(k, PassiveExcessPolicy::Deviate, context, scratch);
+    for (const auto& [name, member] : strideSummaryFields())
+        EXPECT_EQ(a.*member, b.*member) << name;
+    // series of another length are refused
+    ExoAssistance shorter = exo;
+    shorter.moment.pop_back();
+    EXPECT_THROW(c.replay.summarize(shorter, PassiveExcessPolicy::Deviate, context, scratch),
+                 InputError);
+}
+
+TEST(InverseFastSummary, ScratchIsReusedAcrossStridesOfOtherSizes) {
+    // One scratch for two strides of different sample counts, in turn: each result as with a
+    // fresh scratch.
+    const Case big = makeCase(test::baselineParams(), test::defaultStride());
+    Stride cut = test::defaultStride();
+    cut.time.resize(600), cut.angle.resize(600), cut.pfMoment.resize(600);
+    cut.periodic = false;
+    cut.period = cut.time.back() - cut.time.front();
+    const Case small = makeCase(test::baselineParams(), cut);
+    ReplayScratch shared;
+    const SummaryContext context{0.6, 1.0, 70.0, 0.0};
+    for (int round = 0; round < 2; ++round)
+        for (const Case* c : {&big, &small}) {
+            const double k = 0.6 * c->params.muscle.tendonStiffness;
+            ReplayScratch fresh;
+            const StrideSummary a =
+                c->replay.summarize(k, PassiveExcessPolicy::Deviate, context, shared);
+            const StrideSummary b =
+                c->replay.summarize(k, PassiveExcessPolicy::Deviate, context, fresh);
+            for (const auto& [name, member] : strideSummaryFields())
+                EXPECT_EQ(a.*member, b.*member) << name;
+        }
+}
+
+TEST(InverseFastSummary, Subject01StrideEqualsTheFullPath) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::subject01File("subject01_walk_IK.mot"),
+                                 test::subject01File("subject01_walk_ID.sto"));
+    const Case c = makeCase(test::baselineParams(), test::subject01RightStride());
+    const Hits hits = compareGrid(c, grid(1.0, 0.02));
+    EXPECT_EQ(hits.compared, 2 * 51);
+}
+
+}  // namespace
+}  // namespace exotendon
