@@ -3,11 +3,15 @@
 #include <simmath/Optimizer.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <random>
+#include <thread>
 
 #include "exotendon/calibrate/CalibrationProblem.h"
 #include "exotendon/core/Clutch.h"
@@ -84,6 +88,12 @@ class Tracker {
             throw BudgetStop{};
         }
         const CalibrationTerms t = problem_.evaluate(z);
+        book(z, t);
+        return t.objective;
+    }
+
+    // Counts an evaluation and keeps the best point.
+    void book(const std::vector<double>& z, const CalibrationTerms& t) {
         ++evaluations_;
         if (t.failed) ++failed_;
         if (t.objective < best_.objective || bestZ_.empty()) {
@@ -92,25 +102,40 @@ class Tracker {
         }
         lastZ_ = z;
         lastJ_ = t.objective;
-        return t.objective;
     }
 
     std::vector<double> gradient(const std::vector<double>& z) {
         const double h = options_.gradientStep;
         const double f0 = objective(z);
-        std::vector<double> g(z.size());
+        // The finite-difference points in the order a serial loop evaluates them: per component
+        // z + h e_i then z − h e_i (central), or the one side inside [0, 1].
+        std::vector<std::vector<double>> points;
+        std::vector<int> kind(z.size());  // −1 backward, +1 forward, 0 central
         for (std::size_t i = 0; i < z.size(); ++i) {
             std::vector<double> zp = z, zm = z;
             if (z[i] + h > 1) {
-                zm[i] -= h;
-                g[i] = (f0 - objective(zm)) / h;
+                zm[i] -= h, kind[i] = -1;
+                points.push_back(zm);
             } else if (z[i] - h < 0) {
-                zp[i] += h;
-                g[i] = (objective(zp) - f0) / h;
+                zp[i] += h, kind[i] = 1;
+                points.push_back(zp);
             } else {
-                zp[i] += h;
-                zm[i] -= h;
-                g[i] = (objective(zp) - objective(zm)) / (2 * h);
+                zp[i] += h, zm[i] -= h, kind[i] = 0;
+                points.push_back(zp);
+                points.push_back(zm);
+            }
+        }
+        const std::vector<double> values = objectives(points);
+        std::vector<double> g(z.size());
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < z.size(); ++i) {
+            if (kind[i] < 0) {
+                g[i] = (f0 - values[k++]) / h;
+            } else if (kind[i] > 0) {
+                g[i] = (values[k++] - f0) / h;
+            } else {
+                g[i] = (values[k] - values[k + 1]) / (2 * h);
+                k += 2;
             }
         }
         lastZ_ = z;
@@ -128,6 +153,49 @@ class Tracker {
             progress_(p);
         }
         return g;
+    }
+
+    // objective() at every point, the evaluations running on up to options_.threads threads
+    // (0: one per core), booked afterwards in the order of `points` exactly as serial calls
+    // would be (counts, best point, budget: stops where a serial loop would have stopped).
+    std::vector<double> objectives(const std::vector<std::vector<double>>& points) {
+        const std::size_t n = points.size();
+        std::vector<CalibrationTerms> terms(n);
+        // Evaluate only as many points as the evaluation budget still allows.
+        const std::size_t left =
+            options_.maxEvaluations > evaluations_ ? options_.maxEvaluations - evaluations_ : 0;
+        const std::size_t todo = std::min(n, left);
+        unsigned threads =
+            options_.threads ? options_.threads : std::thread::hardware_concurrency();
+        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(todo)));
+        std::atomic<std::size_t> next{0};
+        std::exception_ptr error;
+        std::mutex errorMutex;
+        const auto work = [&] {
+            for (std::size_t j; (j = next++) < todo;) {
+                try {
+                    terms[j] = problem_.evaluate(points[j]);
+                } catch (...) {
+                    const std::lock_guard<std::mutex> lock(errorMutex);
+                    if (!error) error = std::current_exception();
+                }
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+        work();
+        for (std::thread& t : pool) t.join();
+        if (error) std::rethrow_exception(error);
+        std::vector<double> values(n);
+        for (std::size_t j = 0; j < n; ++j) {
+            if (exhausted()) {
+                stopped_ = true;
+                throw BudgetStop{};
+            }
+            book(points[j], terms[j]);
+            values[j] = terms[j].objective;
+        }
+        return values;
     }
 
     bool exhausted() const {

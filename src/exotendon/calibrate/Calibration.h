@@ -122,6 +122,10 @@ struct CalibrationOptions {
     int restarts = 0;                   ///< extra random starts (morphological parameters)
     unsigned seed = 1;                  ///< seed of the restarts
     double gradientStep = 1e-3;         ///< central-difference step in scaled coordinates
+    /// Threads that evaluate a gradient's finite-difference points concurrently; 0 = one per
+    /// core. The result does not depend on it (the points are independent, and they are booked
+    /// in the serial order).
+    unsigned threads = 0;
     bool analyzeIdentifiability = true;
     IdentifiabilityOptions identifiability;
     ForwardOptions forward;  ///< mode is forced to Prescribed; strideCount to 1

@@ -181,7 +181,7 @@ CalibrationTerms Problem::evaluate(const std::vector<double>& z, std::vector<Str
     const ActivationPattern pattern = patternAt(z);
     ResidualSums sums;
     try {
-        const PathEntry& path = pathFor(params);
+        const PathEntry path = pathFor(params);
         for (const StrideData& d : data_) {
             if (options_.weights.baseline > 0)
                 sums.baseline += baselinePenaltySum(
@@ -279,7 +279,8 @@ CalibrationTerms weighTerms(const ResidualSums& sums, double peak, std::size_t f
     return t;
 }
 
-const PathEntry& Problem::pathFor(const ModelParams& params) {
+PathEntry Problem::pathFor(const ModelParams& params) {
+    const std::lock_guard<std::mutex> lock(pathsMutex_);
     const double key = params.geometry.mtuRestLength;
     auto it = paths_.find(key);
     if (it != paths_.end()) return it->second;

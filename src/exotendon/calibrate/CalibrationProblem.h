@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -99,11 +100,12 @@ class Problem {
 
     /// The start pattern: the inverse replay's activation of the first stride at the start.
     ActivationPattern startPattern() const;
-    /// The terms of J at z (and, with `fits`, the simulated strides).
+    /// The terms of J at z (and, with `fits`, the simulated strides). Safe to call from several
+    /// threads at once (the path cache is locked).
     CalibrationTerms evaluate(const std::vector<double>& z, std::vector<StrideFit>* fits = nullptr);
 
   private:
-    const PathEntry& pathFor(const ModelParams& params);
+    PathEntry pathFor(const ModelParams& params);
     double priorPenalty(const std::vector<double>& z) const;  // P_p
     ModelParams start_;
     CalibrationOptions options_;
@@ -117,6 +119,7 @@ class Problem {
     bool normalized_ = false;
     double lengthRef_ = 0;
     std::map<double, PathEntry> paths_;
+    std::mutex pathsMutex_;
 };
 
 /// Sums of the squared residuals of J over samples (Calibration.h's file comment).

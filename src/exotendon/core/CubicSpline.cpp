@@ -55,6 +55,8 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
         x_.push_back(x_.front() + period_);
         y_.push_back(y_.front());
     }
+    // Mean knot spacing, for locate()'s first guess.
+    inverseStep_ = static_cast<double>(x_.size() - 1) / (x_.back() - x_.front());
     // Unknowns: second derivatives m_i at the knots. Interior equations (i = 1 … n−2)
     //   h_{i−1} m_{i−1} + 2(h_{i−1} + h_i) m_i + h_i m_{i+1} = 6(d_i − d_{i−1}),  d_i = Δy_i / h_i.
     const std::size_t n = x_.size();
@@ -97,9 +99,35 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
 std::size_t CubicSpline::locate(double& x) const {
     if (periodic_)
         x = x_.front() + std::fmod(std::fmod(x - x_.front(), period_) + period_, period_);
-    const auto it = std::upper_bound(x_.begin(), x_.end(), x);
-    const std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
-    return std::min(i, x_.size() - 2);
+    // The last knot ≤ x (0 if none), as upper_bound would find it: guessed from the mean
+    // spacing (exact on the uniform grids of strides and path tables) and corrected by walking a
+    // few knots; binary search where the guess is far off (non-uniform knots) or x is not finite.
+    const std::size_t n = x_.size();
+    const double guess = (x - x_.front()) * inverseStep_;
+    std::size_t i = 0;
+    bool found = false;
+    if (guess >= 0 && guess < static_cast<double>(n)) {
+        i = static_cast<std::size_t>(guess);
+        for (int walk = 0; walk < 4 && !found; ++walk) {
+            if (x_[i] > x) {
+                if (i == 0)
+                    found = true;  // below the first knot
+                else
+                    --i;
+            } else if (i + 1 < n && x_[i + 1] <= x) {
+                ++i;
+            } else {
+                found = true;
+            }
+        }
+    } else if (guess < 0) {
+        found = true;  // i = 0
+    }
+    if (!found) {
+        const auto it = std::upper_bound(x_.begin(), x_.end(), x);
+        i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
+    }
+    return std::min(i, n - 2);
 }
 
 double CubicSpline::operator()(double x) const {

@@ -32,6 +32,7 @@ class CubicSpline {
     std::vector<double> x_, y_, m_;       // knots (periodic: with the closing knot), values, y''
     bool periodic_;
     double period_;
+    double inverseStep_ = 0;  // (number of intervals)/(x_N − x_0) [1/unit of x]
 };
 
 }  // namespace exotendon
