@@ -58,6 +58,10 @@ target_link_libraries(exotendon
     # (a static library's PRIVATE links are otherwise exported as $<LINK_ONLY:...>).
     PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:exotendon_warnings>)
 target_link_options(exotendon INTERFACE "LINKER:--exclude-libs,libsundials_cvode.a")
+# The inverse replay's per-sample loops vectorise only when the compiler may assume that
+# floating-point operations do not trap (no value changes: IEEE results are the same).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/exotendon/inverse/InverseReplay.cpp
+                            PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 # The source tree is the last place io/Resources.cpp looks for models/ and data/; tests and
 # benchmarks get the same definition below. PRIVATE: it must not reach installed consumers.
 target_compile_definitions(exotendon PRIVATE

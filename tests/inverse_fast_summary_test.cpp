@@ -167,11 +167,12 @@ TEST(InverseFastSummary, DeviceAssistanceEqualsTheFullPath) {
 }
 
 TEST(InverseFastSummary, ScratchIsReusedAcrossStridesOfOtherSizes) {
-    // One scratch for two strides of different sample counts, in turn: each result as with a
-    // fresh scratch.
+    // One scratch for two strides of different sample counts (one odd), in turn: each result as
+    // with a fresh scratch.
     const Case big = makeCase(test::baselineParams(), test::defaultStride());
     Stride cut = test::defaultStride();
-    cut.time.resize(600), cut.angle.resize(600), cut.pfMoment.resize(600);
+    cut.time.resize(601), cut.angle.resize(601),
+        cut.pfMoment.resize(601);  // odd: the tail  // odd: the tail
     cut.periodic = false;
     cut.period = cut.time.back() - cut.time.front();
     const Case small = makeCase(test::baselineParams(), cut);
@@ -188,6 +189,8 @@ TEST(InverseFastSummary, ScratchIsReusedAcrossStridesOfOtherSizes) {
             for (const auto& [name, member] : strideSummaryFields())
                 EXPECT_EQ(a.*member, b.*member) << name;
         }
+    // and the odd stride's summary is the full path's
+    EXPECT_GT(compareGrid(small, grid(1.0, 0.25)).compared, 0);
 }
 
 TEST(InverseFastSummary, Subject01StrideEqualsTheFullPath) {

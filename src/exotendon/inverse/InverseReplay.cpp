@@ -88,13 +88,15 @@ void calcDemandStates(std::size_t n, const MuscleParams& p, const double* __rest
         // F_PE = F_max·x² for L_CE > L_CE0, else 0, as F_max·x⁺·x⁺ (x⁺ = 0 exactly there)
         const double x = std::max((fascicle - optimal) / width, 0.0);
         const double passiveForce = maxForce * x * x;
-        const bool passive = passiveForce > demandForce;
+        // The branch as a 0/1 factor: m·u + (1 − m)·v is u or v exactly (finite values), and
+        // the compiler vectorises it (with -fno-trapping-math, CMakeLists.txt).
+        const double m = passiveForce > demandForce ? 1.0 : 0.0;
         demandOut[i] = demand;
-        passiveOut[i] = passive ? 1.0 : 0.0;
-        fascicleOut[i] = passive ? eqFascicle[i] : fascicle;
-        tendonOut[i] = passive ? eqTendon[i] : tendon;
-        forceOut[i] = passive ? eqForce[i] : demandForce;
-        excessOut[i] = passive ? eqForce[i] - demandForce : 0.0;
+        passiveOut[i] = m;
+        fascicleOut[i] = m * eqFascicle[i] + (1.0 - m) * fascicle;
+        tendonOut[i] = m * eqTendon[i] + (1.0 - m) * tendon;
+        forceOut[i] = m * eqForce[i] + (1.0 - m) * demandForce;
+        excessOut[i] = m * (eqForce[i] - demandForce) + 0.0;  // + 0.0: never −0
     }
 }
 }  // namespace
@@ -381,53 +383,103 @@ StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const doub
         solveScratch(w, true);
     }
 
-    // 3. summarizeStride's integrals, peaks and counts. The trapezoid sum Σ h_i·(y_i + y_{i−1})
-    // (h_i half the interval before sample i, closed around the cycle when periodic) is summed
-    // per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time sample i owns: the same sum
-    // reordered (Eigen vectorises it). Every integrand here is of one sign, so the reordering
-    // changes an integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13 at worst;
-    // tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks, counts and durations are exact.
-    using Array = Eigen::Map<const Eigen::ArrayXd>;
-    const auto ni = static_cast<Eigen::Index>(n);
-    const Array owned(ownedTime_.data(), ni), force(w.force.data(), ni);
-    const Array arm(momentArm_.data(), ni), total(pfTotal_.data(), ni);
-    const Array exoM(exoMoment, ni), exoF(exoForce, ni), exoP(exoPower, ni);
-    const Array excess(w.excess.data(), ni), deficit(w.deficit.data(), ni);
-    const auto integral = [&](const auto& y) { return (y * owned).sum(); };
+    // 3. summarizeStride's integrals, peaks and counts in one pass, two samples at a time. The
+    // trapezoid sum Σ h_i·(y_i + y_{i−1}) (h_i half the interval before sample i, closed around
+    // the cycle when periodic) is summed per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time
+    // sample i owns: the same sum reordered. Every integrand here is of one sign, so the
+    // reordering changes an integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13
+    // at worst; tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks and counts are exact.
+    using Pair = Eigen::Array2d;
+    const auto at = [](const double* v, std::size_t i) { return Eigen::Map<const Pair>(v + i); };
+    const double* owned = ownedTime_.data();
+    const double *force = w.force.data(), *arm = momentArm_.data(), *total = pfTotal_.data();
+    const double *mtuV = mtuVelocity_.data(), *ceV = w.fascicleVelocity.data();
+    const double *seeV = w.tendonVelocity.data(), *excess = w.excess.data();
+    const double *deficit = w.deficit.data(), *activation = w.activation.data();
+    const double *metabolic = w.metabolic.data(), *active = w.activeForce.data();
+    const double *passiveF = w.passiveForce.data(), *fascicle = w.fascicle.data();
+    const double compensate = policy == PassiveExcessPolicy::Compensate ? 1.0 : 0.0;
+    const double lowest = -std::numeric_limits<double>::infinity();
+    Pair act = Pair::Zero(), mtuPos = act, mtuNeg = act, cePos = act, ceNeg = act, seePos = act;
+    Pair seeNeg = act, exoPos = act, exoNeg = act, met = act, pf = act, df = act, pem = act;
+    Pair infeasibleTime = act, excessTime = act, infeasibleCount = act, excessCount = act;
+    Pair peakTotal = act, peakExo = Pair::Constant(lowest), peakActive = peakExo;
+    Pair peakPassive = peakExo, maxDeficit = peakExo, maxExcess = peakExo;
+    Pair maxExcessMoment = peakExo, maxFascicle = peakExo;
+    // Three passes of a few accumulators each (more would not fit the registers).
+    const auto works = [&](const auto& get) {
+        const auto T = get(owned), F = get(force);
+        act += get(activation) * T;
+        // (evaluated: an expression would keep a reference to the odd tail's temporaries)
+        const Pair pMtu = -F * get(mtuV), pCe = -F * get(ceV), pSee = -F * get(seeV);
+        const auto exoP = get(exoPower);
+        mtuPos += pMtu.max(0.0) * T, mtuNeg += pMtu.min(0.0) * T;
+        cePos += pCe.max(0.0) * T, ceNeg += pCe.min(0.0) * T;
+        seePos += pSee.max(0.0) * T, seeNeg += pSee.min(0.0) * T;
+        exoPos += exoP.max(0.0) * T, exoNeg += exoP.min(0.0) * T;
+        met += get(metabolic) * T;
+    };
+    const auto moments = [&](const auto& get) {
+        const auto T = get(owned), F = get(force), r = get(arm), e = get(excess);
+        const auto d = get(deficit);
+        pf += (r * F) * T;
+        // m_DF_mtu = (m_EXO − m_PF_total)⁺ + c·r·excess, c = 1 under Compensate (as run())
+        df += ((get(exoMoment) - get(total)).max(0.0) + compensate * (r * e)) * T;
+        pem += (r * e) * T;
+        const Pair isInfeasible = (d > 0.0).template cast<double>();
+        const Pair isExcess = (e > 0.0).template cast<double>();
+        infeasibleCount += isInfeasible, infeasibleTime += isInfeasible * T;
+        excessCount += isExcess, excessTime += isExcess * T;
+    };
+    const auto peaks = [&](const auto& get) {
+        const auto F = get(force), r = get(arm), e = get(excess), exoF = get(exoForce);
+        peakTotal = peakTotal.max(F + exoF);
+        peakExo = peakExo.max(exoF), peakActive = peakActive.max(get(active));
+        peakPassive = peakPassive.max(get(passiveF)), maxDeficit = maxDeficit.max(get(deficit));
+        maxExcess = maxExcess.max(e), maxExcessMoment = maxExcessMoment.max(r * e);
+        maxFascicle = maxFascicle.max(get(fascicle));
+    };
+    const std::size_t even = n - n % 2;
+    const auto pairs = [&](const auto& pass) {
+        for (std::size_t i = 0; i < even; i += 2) pass([&](const double* v) { return at(v, i); });
+    };
+    pairs(works), pairs(moments), pairs(peaks);
+    if (even < n) {
+        // An odd sample count: the last sample in lane 0; lane 1 repeats it owning no time, which
+        // adds nothing to the sums and peaks, and its counts are taken back.
+        const double countedInfeasible = infeasibleCount[1], countedExcess = excessCount[1];
+        const auto last = [&](const double* v) {
+            return Pair(v[even], v == owned ? 0.0 : v[even]);
+        };
+        works(last), moments(last), peaks(last);
+        infeasibleCount[1] = countedInfeasible, excessCount[1] = countedExcess;
+    }
     StrideSummary r;
-    r.peakTotalForce = std::max(0.0, (force + exoF).maxCoeff());
-    r.peakExoForce = exoF.maxCoeff();
-    r.peakActiveForce = Array(w.activeForce.data(), ni).maxCoeff();
-    r.peakPassiveForce = Array(w.passiveForce.data(), ni).maxCoeff();
+    const auto total2 = [](const Pair& v) { return v[0] + v[1]; };
+    const auto max2 = [](const Pair& v) { return std::max(v[0], v[1]) + 0.0; };  // never −0
+    r.peakTotalForce = max2(peakTotal);
+    r.peakExoForce = max2(peakExo);
+    r.peakActiveForce = max2(peakActive);
+    r.peakPassiveForce = max2(peakPassive);
     // max(L_CE/L_CE0) = max(L_CE)/L_CE0: a correctly rounded division by a positive constant is
     // monotonic.
-    r.maxFascicleStrain = std::max(0.0, Array(w.fascicle.data(), ni).maxCoeff() / optimal);
-    r.intActivation = integral(Array(w.activation.data(), ni));
-    const auto power = [&](const std::vector<double>& velocity, double& positive,
-                           double& negative) {
-        const Array v(velocity.data(), ni);
-        const auto p = -force * v;
-        positive = integral(p.max(0.0));
-        negative = integral(p.min(0.0));
-    };
-    power(mtuVelocity_, r.wPosMtu, r.wNegMtu);
-    power(w.fascicleVelocity, r.wPosCe, r.wNegCe);
-    power(w.tendonVelocity, r.wPosSee, r.wNegSee);
-    r.wPosExo = integral(exoP.max(0.0)), r.wNegExo = integral(exoP.min(0.0));
-    r.wMet = integral(Array(w.metabolic.data(), ni));
-    r.intPfMomentMtu = integral(arm * force);
-    const auto exoExcess = (exoM < total).select(0.0, exoM - total);
-    r.intDfMomentMtu = policy == PassiveExcessPolicy::Compensate
-                           ? integral(exoExcess + arm * excess)
-                           : integral(exoExcess);
-    r.nInfeasible = static_cast<double>((deficit > 0).count());
-    r.infeasibleDuration = (deficit > 0).select(owned, 0.0).sum();
-    r.nPassiveExcess = static_cast<double>((excess > 0).count());
-    r.passiveExcessDuration = (excess > 0).select(owned, 0.0).sum();
-    r.maxForceDeficit = deficit.maxCoeff();
-    r.maxPassiveExcess = excess.maxCoeff();
-    r.maxPassiveExcessMoment = (arm * excess).maxCoeff();
-    r.intPassiveExcessMoment = integral(arm * excess);
+    r.maxFascicleStrain = std::max(0.0, max2(maxFascicle) / optimal);
+    r.intActivation = total2(act);
+    r.wPosMtu = total2(mtuPos), r.wNegMtu = total2(mtuNeg);
+    r.wPosCe = total2(cePos), r.wNegCe = total2(ceNeg);
+    r.wPosSee = total2(seePos), r.wNegSee = total2(seeNeg);
+    r.wPosExo = total2(exoPos), r.wNegExo = total2(exoNeg);
+    r.wMet = total2(met);
+    r.intPfMomentMtu = total2(pf);
+    r.intDfMomentMtu = total2(df);
+    r.nInfeasible = total2(infeasibleCount);
+    r.infeasibleDuration = total2(infeasibleTime);
+    r.nPassiveExcess = total2(excessCount);
+    r.passiveExcessDuration = total2(excessTime);
+    r.maxForceDeficit = max2(maxDeficit);
+    r.maxPassiveExcess = max2(maxExcess);
+    r.maxPassiveExcessMoment = max2(maxExcessMoment);
+    r.intPassiveExcessMoment = total2(pem);
 
     r.kFraction = context.kFraction;
     r.kExo = stiffness;
