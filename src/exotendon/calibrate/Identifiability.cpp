@@ -2,9 +2,13 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace exotendon {
 
@@ -45,18 +49,15 @@ IdentifiabilityReport analyzeIdentifiability(const ScaledObjective& objective,
         free.push_back(i);
     }
     const std::size_t m = free.size();
-    auto eval = [&](std::vector<double> x) {
-        ++report.evaluations;
-        return objective(x);
-    };
-    Eigen::MatrixXd H =
-        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    // The points of the central differences below, evaluated first (concurrently), then
+    // combined in the same order and by the same formulas as a serial loop would.
+    std::vector<std::vector<double>> points;
     for (std::size_t a = 0; a < m; ++a) {
         const std::size_t i = free[a];
         std::vector<double> zp = z, zm = z;
         zp[i] += step[i];
         zm[i] -= step[i];
-        H(a, a) = (eval(zp) - 2 * value + eval(zm)) / (step[i] * step[i]);
+        points.push_back(zp), points.push_back(zm);
         for (std::size_t b = 0; b < a; ++b) {
             const std::size_t j = free[b];
             std::vector<double> pp = z, pm = z, mp = z, mm = z;
@@ -64,8 +65,45 @@ IdentifiabilityReport analyzeIdentifiability(const ScaledObjective& objective,
             pm[i] += step[i], pm[j] -= step[j];
             mp[i] -= step[i], mp[j] += step[j];
             mm[i] -= step[i], mm[j] -= step[j];
-            H(a, b) = H(b, a) =
-                (eval(pp) - eval(pm) - eval(mp) + eval(mm)) / (4 * step[i] * step[j]);
+            points.push_back(pp), points.push_back(pm), points.push_back(mp), points.push_back(mm);
+        }
+    }
+    std::vector<double> values(points.size());
+    {
+        unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
+        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(points.size())));
+        std::atomic<std::size_t> next{0};
+        std::exception_ptr error;
+        std::mutex errorMutex;
+        const auto work = [&] {
+            for (std::size_t k; (k = next++) < points.size();) {
+                try {
+                    values[k] = objective(points[k]);
+                } catch (...) {
+                    const std::lock_guard<std::mutex> lock(errorMutex);
+                    if (!error) error = std::current_exception();
+                }
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+        work();
+        for (std::thread& t : pool) t.join();
+        if (error) std::rethrow_exception(error);
+        report.evaluations += points.size();
+    }
+    Eigen::MatrixXd H =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    std::size_t k = 0;
+    for (std::size_t a = 0; a < m; ++a) {
+        const std::size_t i = free[a];
+        H(a, a) = (values[k] - 2 * value + values[k + 1]) / (step[i] * step[i]);
+        k += 2;
+        for (std::size_t b = 0; b < a; ++b) {
+            const std::size_t j = free[b];
+            H(a, b) = H(b, a) = (values[k] - values[k + 1] - values[k + 2] + values[k + 3]) /
+                                (4 * step[i] * step[j]);
+            k += 4;
         }
     }
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(H.rows(), H.cols());

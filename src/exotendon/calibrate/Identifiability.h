@@ -42,6 +42,10 @@ struct IdentifiabilityOptions {
     double absoluteObjectiveTolerance = 1e-6;  ///< ΔJ_min
     double maxRelativeUncertainty = 0.05;      ///< verdict threshold for relative parameters
     double maxAbsoluteUncertainty = 0.1;       ///< verdict threshold for the others
+    /// Threads that evaluate the Hessian's points concurrently (the objective must then be safe
+    /// to call from several threads); 0 = one per core, 1 = serial. The result does not depend
+    /// on it.
+    unsigned threads = 0;
 };
 
 /// One parameter as the analysis sees it.

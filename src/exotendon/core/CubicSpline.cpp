@@ -130,25 +130,38 @@ std::size_t CubicSpline::locate(double& x) const {
     return std::min(i, n - 2);
 }
 
-double CubicSpline::operator()(double x) const {
+CubicSpline::Point CubicSpline::locatePoint(double x) const {
     const std::size_t i = locate(x);
+    return {i, x};
+}
+
+double CubicSpline::valueAt(const Point& p) const {
+    const std::size_t i = p.interval;
+    const double x = p.x;
     const double h = x_[i + 1] - x_[i], s = x - x_[i], r = x_[i + 1] - x;
     return (m_[i] * r * r * r + m_[i + 1] * s * s * s) / (6 * h) + (y_[i] / h - m_[i] * h / 6) * r +
            (y_[i + 1] / h - m_[i + 1] * h / 6) * s;
 }
 
-double CubicSpline::derivative(double x) const {
-    const std::size_t i = locate(x);
+double CubicSpline::derivativeAt(const Point& p) const {
+    const std::size_t i = p.interval;
+    const double x = p.x;
     const double h = x_[i + 1] - x_[i], s = x - x_[i], r = x_[i + 1] - x;
     return (m_[i + 1] * s * s - m_[i] * r * r) / (2 * h) + (y_[i + 1] - y_[i]) / h -
            (m_[i + 1] - m_[i]) * h / 6;
 }
 
-double CubicSpline::secondDerivative(double x) const {
-    const std::size_t i = locate(x);
-    const double h = x_[i + 1] - x_[i], s = x - x_[i];
+double CubicSpline::secondDerivativeAt(const Point& p) const {
+    const std::size_t i = p.interval;
+    const double h = x_[i + 1] - x_[i], s = p.x - x_[i];
     return m_[i] + (m_[i + 1] - m_[i]) * s / h;
 }
+
+double CubicSpline::operator()(double x) const { return valueAt(locatePoint(x)); }
+
+double CubicSpline::derivative(double x) const { return derivativeAt(locatePoint(x)); }
+
+double CubicSpline::secondDerivative(double x) const { return secondDerivativeAt(locatePoint(x)); }
 
 std::vector<double> CubicSpline::operator()(const std::vector<double>& xs) const {
     std::vector<double> out(xs.size());

@@ -27,6 +27,23 @@ class CubicSpline {
     /// values at every point of `xs`
     std::vector<double> operator()(const std::vector<double>& xs) const;
 
+    /// `x` located among the knots: its interval and x itself (wrapped into the cycle when
+    /// periodic). Splines on the same knots (sameKnots) share one located point, so a caller that
+    /// needs several splines or derivatives at one x searches once; the values are those of
+    /// operator(), derivative() and secondDerivative(), bit for bit.
+    struct Point {
+        std::size_t interval;
+        double x;
+    };
+    Point locatePoint(double x) const;
+    double valueAt(const Point& p) const;
+    double derivativeAt(const Point& p) const;
+    double secondDerivativeAt(const Point& p) const;
+    /// the same knots, periodicity and period as `other`
+    bool sameKnots(const CubicSpline& other) const {
+        return periodic_ == other.periodic_ && period_ == other.period_ && x_ == other.x_;
+    }
+
   private:
     std::size_t locate(double& x) const;  // wraps x when periodic; returns the interval index
     std::vector<double> x_, y_, m_;       // knots (periodic: with the closing knot), values, y''

@@ -48,10 +48,11 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     const MuscleParams& p = config_.muscle;
     ForwardSample s{};
     s.time = t;
+    const StrideSignals::Values data = signals_->evaluate(t);
     if (config_.mode == ForwardMode::Free) {
         s.angle = y[0], s.angularVelocity = y[1];
     } else {
-        s.angle = signals_->getAngle(t), s.angularVelocity = signals_->getAngularVelocity(t);
+        s.angle = data.angle, s.angularVelocity = data.angularVelocity;
     }
     PathTable::Value path{};
     try {
@@ -78,7 +79,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.exoForce =
         exoSpringForce(config_.exoStiffness, s.mtuLength, clutch_.slackLength, s.exoEngaged);
     s.exoMoment = s.exoForce * s.momentArm;
-    const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
+    const AnkleMoments m = calcAnkleMoments(data, config_.footInertia, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
     s.externalMoment = m.external;
@@ -101,9 +102,15 @@ void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
 }
 
 void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
-    const double angle = config_.mode == ForwardMode::Free ? y[0] : signals_->getAngle(t);
-    g[0] = calcClutchWitness(config_.mode == ForwardMode::Free ? y[1]
-                                                               : signals_->getAngularVelocity(t));
+    double angle = 0, velocity = 0;
+    if (config_.mode == ForwardMode::Free) {
+        angle = y[0], velocity = y[1];
+    } else {
+        const CubicSpline::Point p = signals_->angleSpline().locatePoint(t);
+        angle = signals_->angleSpline().valueAt(p);
+        velocity = signals_->angleSpline().derivativeAt(p);
+    }
+    g[0] = calcClutchWitness(velocity);
     const double activation =
         activationIndex_ >= 0 ? y[activationIndex_] : config_.neural.getValue(t);
     const auto w = calcContractionWitnesses(

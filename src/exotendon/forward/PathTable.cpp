@@ -46,7 +46,8 @@ PathTable::Value PathTable::calcPath(double angle) const {
                              " deg left the tabulated range of the MTU path [" +
                              std::to_string(units::toDegrees(minAngle_)) + ", " +
                              std::to_string(units::toDegrees(maxAngle_)) + "] deg");
-    return {length_(angle), momentArm_(angle)};
+    const CubicSpline::Point p = length_.locatePoint(angle);  // the splines share their knots
+    return {length_.valueAt(p), momentArm_.valueAt(p)};
 }
 
 }  // namespace exotendon

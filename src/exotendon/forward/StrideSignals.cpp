@@ -1,6 +1,7 @@
 #include "exotendon/forward/StrideSignals.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "exotendon/core/Errors.h"
 
@@ -22,15 +23,23 @@ StrideSignals::StrideSignals(const Stride& stride)
       moment_(stride.time, stride.pfMoment, stride.periodic, stride.period),
       start_(stride.time.front()),
       period_(stride.period),
-      periodic_(stride.periodic) {}
+      periodic_(stride.periodic) {
+    if (!angle_.sameKnots(moment_))  // evaluate() shares one interval search
+        throw std::logic_error("StrideSignals: the splines must share their knots");
+}
 
 AnkleMoments calcAnkleMoments(const StrideSignals& signals, double footInertia, double t,
                               double exoMoment, double passiveMoment, PassiveExcessPolicy policy) {
-    const double mPf = signals.getPlantarflexionMoment(t);
+    return calcAnkleMoments(signals.evaluate(t), footInertia, exoMoment, passiveMoment, policy);
+}
+
+AnkleMoments calcAnkleMoments(const StrideSignals::Values& signals, double footInertia,
+                              double exoMoment, double passiveMoment, PassiveExcessPolicy policy) {
+    const double mPf = signals.moment;
     const double demand = std::max(0.0, mPf);
     const double passive = policy == PassiveExcessPolicy::Compensate ? passiveMoment : 0.0;
     return {std::max(0.0, -mPf), std::max(0.0, exoMoment + passive - demand),
-            footInertia * signals.getAngularAcceleration(t) + mPf, demand};
+            footInertia * signals.angularAcceleration + mPf, demand};
 }
 
 }  // namespace exotendon

@@ -44,6 +44,22 @@ class StrideSignals {
     double getAngularAcceleration(double t) const { return angle_.secondDerivative(t); }
     double getPlantarflexionMoment(double t) const { return moment_(t); }  ///< m_PF [N·m]
 
+    /// All four at time t [s] with one interval search (the splines share their knots): the
+    /// same values as the getters, bit for bit.
+    struct Values {
+        double angle;                ///< θ [rad]
+        double angularVelocity;      ///< θ̇ [rad/s]
+        double angularAcceleration;  ///< θ̈ [rad/s²]
+        double moment;               ///< m_PF [N·m]
+    };
+    Values evaluate(double t) const {
+        const CubicSpline::Point p = angle_.locatePoint(t);
+        return {angle_.valueAt(p), angle_.derivativeAt(p), angle_.secondDerivativeAt(p),
+                moment_.valueAt(p)};
+    }
+
+    const CubicSpline& angleSpline() const { return angle_; }  ///< θ(t)
+
     double getStartTime() const { return start_; }  ///< t_0 [s]
     double getPeriod() const { return period_; }    ///< stride duration T [s]
     bool isPeriodic() const { return periodic_; }
@@ -66,6 +82,9 @@ struct AnkleMoments {
 /// muscle moment r·F_PE [N·m] (compensated only under PassiveExcessPolicy::Compensate) and the
 /// foot's moment of inertia about the ankle [kg·m²].
 AnkleMoments calcAnkleMoments(const StrideSignals& signals, double footInertia, double t,
+                              double exoMoment, double passiveMoment, PassiveExcessPolicy policy);
+/// The same from the signals' values at t (StrideSignals::evaluate).
+AnkleMoments calcAnkleMoments(const StrideSignals::Values& signals, double footInertia,
                               double exoMoment, double passiveMoment, PassiveExcessPolicy policy);
 
 /// θ̈ [rad/s²] of the free ankle: (−r·(F_SEE + F_EXO) + M_DF + M_ext)/I_foot.

@@ -38,13 +38,46 @@ struct Curves {
         const double x = (lce - p.optimalFascicleLength) / width;
         return p.maxIsometricForce * x * x;
     }
+    /// tendonForce: F_SEE = K_SEE·(L_SEE − L_SEE0) for L_SEE > L_SEE0, else 0
+    double tendonForce(double tendonLength) const {
+        const double stretch = tendonLength - p.tendonSlackLength;
+        return stretch > 0 ? p.tendonStiffness * stretch : 0;
+    }
+    /// forceVelocity: (V_max + V)/(V_max − K·V) shortening, N + (N − 1)(V − V_max)/(s·K·V +
+    /// V_max) lengthening
+    double forceVelocity(double v) const {
+        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
+        if (v < 0) return (vmax + v) / (vmax - k * v);  // denominator > vmax > 0
+        const double n = p.curves.fvEccentricN;
+        return n + (n - 1) * (v - vmax) / (p.curves.fvEccentricSlope * k * v + vmax);
+    }
+    /// inverseForceVelocity (±infinity outside the curve's range)
+    double inverseForceVelocity(double fv) const {
+        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
+        const double inf = std::numeric_limits<double>::infinity();
+        if (fv < 1) {
+            const double den = 1 + k * fv;
+            return den > 0 ? vmax * (fv - 1) / den : -inf;
+        }
+        const double n = p.curves.fvEccentricN;
+        const double den = (n - 1) + p.curves.fvEccentricSlope * k * (n - fv);
+        return den > 0 ? vmax * (fv - 1) / den : inf;
+    }
+    /// metabolicPower: a·F_max·V_max·f_met(−V_CE/V_max)
+    double metabolicPower(double a, double v) const {
+        const double vmax = p.maxShorteningVelocity;
+        const double x = -v / vmax;  // metabolicRateFactor
+        const double f =
+            x >= 0 ? 0.23 - 0.16 * std::exp(-8 * x) : 0.01 - 0.11 * x + 0.06 * std::exp(23 * x);
+        return a * p.maxIsometricForce * vmax * f;
+    }
     // dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
     // `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active
     // branch, the clamp as there).
     double fullyActiveVelocity(double lce, double mtu) const {
         const double capacity = p.maxIsometricForce * forceLength(lce);
-        const double demand = tendonForce(p, mtu - lce) - passiveForce(lce);
-        return inverseForceVelocity(p, std::clamp(demand / capacity, fvLow, fvHigh));
+        const double demand = tendonForce(mtu - lce) - passiveForce(lce);
+        return inverseForceVelocity(std::clamp(demand / capacity, fvLow, fvHigh));
     }
     const MuscleParams& p;
     double logResidual, width, fvLow, fvHigh;
@@ -516,7 +549,7 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
             w.activation[i] = 1.0;
             w.deficit[i] = std::max(0.0, demandForce - force);
             w.activeForce[i] = std::max(0.0, force - passiveForce);
-            w.metabolic[i] = metabolicPower(p, 1.0, velocity);
+            w.metabolic[i] = curves.metabolicPower(1.0, velocity);
             continue;
         }
         // solveActivation: where a = 0 (the passive branch, or no active demand) the active
@@ -529,7 +562,7 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
             continue;
         }
         const double fl = curves.forceLength(length);
-        const double fv = forceVelocity(p, velocity);
+        const double fv = curves.forceVelocity(velocity);
         const double capacity = p.maxIsometricForce * fl * std::max(fv, 0.0);
         double a = 1.0, deficit = 0.0;
         if (activeDemand > capacity)
@@ -538,8 +571,8 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
             a = activeDemand / capacity;
         w.activation[i] = a;
         w.deficit[i] = deficit;
-        w.activeForce[i] = activeFiberForce(p, a, fl, fv);
-        w.metabolic[i] = metabolicPower(p, a, velocity);
+        w.activeForce[i] = a * p.maxIsometricForce * fl * std::max(fv, 0.0);  // activeFiberForce
+        w.metabolic[i] = curves.metabolicPower(a, velocity);
     }
 }
 
