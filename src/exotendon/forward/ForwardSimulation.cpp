@@ -20,6 +20,38 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
     s.periodic = periodic;
     s.period = period;
     s.exoStiffness = exoStiffness;
+    for (auto* v : {&s.time,
+                    &s.angle,
+                    &s.pfMomentTotal,
+                    &s.dfMomentData,
+                    &s.exoMoment,
+                    &s.pfMomentDemand,
+                    &s.pfMomentMtu,
+                    &s.dfMomentMtu,
+                    &s.momentArm,
+                    &s.mtuLength,
+                    &s.tendonLength,
+                    &s.fascicleLength,
+                    &s.mtuVelocity,
+                    &s.tendonVelocity,
+                    &s.fascicleVelocity,
+                    &s.exoEngaged,
+                    &s.exoForce,
+                    &s.mtuForce,
+                    &s.passiveForce,
+                    &s.activeForce,
+                    &s.forceLength,
+                    &s.forceVelocity,
+                    &s.activation,
+                    &s.passiveExcess,
+                    &s.passiveExcessMoment,
+                    &s.forceDeficit,
+                    &s.mtuPower,
+                    &s.fasciclePower,
+                    &s.tendonPower,
+                    &s.exoPower,
+                    &s.metabolicPower})
+        v->reserve(samples.size());
     for (const ForwardSample& x : samples) {
         const double demand = std::max(0.0, x.pfDemand - x.exoMoment);
         const double demandForce = demand / x.momentArm;
