@@ -96,5 +96,8 @@ BENCHMARK(BM_Sweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sweep_KeepSeries)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReplaySummary)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReplaySummaryDevice)->Unit(benchmark::kMillisecond);
+// Both cores, each thread with its own replay and scratch (a design search's layout): the
+// counter is then wall time per (design × sample) over the two threads.
+BENCHMARK(BM_ReplaySummaryDevice)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Geometry)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
