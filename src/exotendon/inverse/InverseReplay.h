@@ -96,23 +96,30 @@ class InverseReplay {
     void run(const ExoAssistance& exo, PassiveExcessPolicy policy, StrideSeries& out) const;
 
     /// The summary of §7 (StrideSummary) at exoskeleton stiffness `exoStiffness` [N/m] without the
-    /// time series: the same numbers as summarizeStride(run(exoStiffness, policy), …), bit for bit
-    /// (tests/inverse_fast_summary_test.cpp), at a fraction of the cost. The hot path of the
-    /// sweep; see docs/performance.md.
+    /// time series, at a fraction of the cost: summarizeStride(run(exoStiffness, policy), muscle,
+    /// context.kFraction, meanMomentArm(), context.compensationCost, context.bodyMass,
+    /// context.speed) to 1e-12 relative. The per-sample arithmetic is run()'s operation for
+    /// operation; the trapezoid sums are taken per sample instead of per interval, which moves an
+    /// integral by a few units in the last place (tests/inverse_fast_summary_test.cpp,
+    /// docs/performance.md). C of a stride: compensationCostOf(summarize(0, policy, {0, 0, …})).
+    /// The hot path of the sweep.
     StrideSummary summarize(double exoStiffness, PassiveExcessPolicy policy,
                             const SummaryContext& context, ReplayScratch& scratch) const;
-    /// The same with any device's assistance `exo` (core/ExoAssistance.h): equal to
-    /// summarizeStride(run(exo, policy, s), …) bit for bit. For design-space searches: one
-    /// ReplayScratch per thread, the replay itself is shared read-only. Throws InputError if a
-    /// series of `exo` has another size than the stride.
+    /// The same with any device's assistance `exo` (core/ExoAssistance.h; its moment, force and
+    /// power are used, `engaged` is not): summarizeStride(run(exo, policy, s), …) to 1e-12, with
+    /// StrideSummary::kExo = exo.stiffness. For design-space searches: one ReplayScratch per
+    /// thread, the replay itself shared read-only (const, no mutable state). Throws InputError if
+    /// a series of `exo` has another size than the stride.
     ///
-    /// Example (issue 14's many devices on one stride, two threads each with its scratch):
+    /// Example (many devices on one stride; with threads, one ReplayScratch per thread):
     /// @code
-    /// ReplayScratch scratch;
-    /// SummaryContext c{kFraction, compensationCost, params.body.mass, speed};
-    /// const StrideSummary s = replay.summarize(device.assistance(replay),
-    /// PassiveExcessPolicy::Deviate,
-    ///                                          c, scratch);
+    /// std::vector<ExoAssistance> devices = ...;  // one per design, made once
+    /// ReplayScratch scratch;                     // reused: no allocation after the first call
+    /// const SummaryContext c{0.0, compensationCost, params.body.mass, speed};
+    /// for (const ExoAssistance& d : devices) {
+    ///     const StrideSummary s = replay.summarize(d, PassiveExcessPolicy::Deviate, c, scratch);
+    ///     // s.wTotal, s.nInfeasible, ...
+    /// }
     /// @endcode
     StrideSummary summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
                             const SummaryContext& context, ReplayScratch& scratch) const;
