@@ -89,6 +89,20 @@ std::pair<double, double> countAndDuration(const StrideSeries& s, const std::vec
 }
 }  // namespace
 
+bool isSection12Field(double StrideSummary::*member) {
+    using S = StrideSummary;
+    static const std::vector<double S::*> fields = {
+        &S::wMetMinettiAlexander, &S::wMetUmberger2010,
+        &S::wMetBhargava2004,     &S::wCompConstant,
+        &S::wCompMuscle,          &S::dfWMet,
+        &S::dfWMetNoExo,          &S::dfWMetMinettiAlexander,
+        &S::dfWMetUmberger2010,   &S::dfWMetBhargava2004,
+        &S::dfIntActivation,      &S::dfPeakActivation,
+        &S::dfIntMoment,          &S::dfNInfeasible,
+        &S::dfMaxForceDeficit,    &S::wholeBodyChange};
+    return std::find(fields.begin(), fields.end(), member) != fields.end();
+}
+
 const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscle" : "constant"; }
 
 Compensation parseCompensation(const std::string& name) {

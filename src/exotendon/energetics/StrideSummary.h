@@ -73,6 +73,11 @@ struct StrideSummary {
     double wholeBodyChange = 0;  ///< PF share × (W_total/W_total(0) − 1), whole-body estimate [-]
 };
 
+/// The §12 members (every metabolic model, both compensation prices, the dorsiflexor, the
+/// whole-body estimate): computed from the series and by the sweep, not by the series-free
+/// InverseReplay::summarize, which leaves them 0.
+bool isSection12Field(double StrideSummary::*member);
+
 /// How the compensatory dorsiflexor moment is priced (§12).
 enum class Compensation { Constant, Muscle };
 /// "constant", "muscle"
