@@ -3,6 +3,7 @@
 // function that runs it; main() parses, runs the chosen one and maps exceptions to exit codes.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -70,13 +71,34 @@ struct InputOptions {
     Loaded loadStrides(const ModelParams& params, const Context& context) const;
 };
 
+/// The options of `exotendon sweep` (also what `exotendon batch` runs for each trial).
+struct SweepCliOptions {
+    InputOptions in;
+    std::string stiffness = "0:0.1:1";
+    double prominenceDeg = 1.0;
+    std::string engage = "auto", disengage = "auto";
+    double speed = 0;
+    std::string out = "results";
+    bool noPlots = false;
+    std::string passiveExcess = "deviate";
+    bool calibrate = false;
+};
+
+/// Runs a sweep as `exotendon sweep` does, without the figures: checks `so.out`, (calibrates,)
+/// sweeps and writes the folder; `command` is recorded in it; the text summary goes to `log`,
+/// warnings to `warn`. Returns the folder written (resolved). Throws as the sweep does. Safe to
+/// call from several threads at once (on different output folders).
+std::string runSweepJob(const SweepCliOptions& so, const Context& context,
+                        const std::string& command, std::ostream& log, std::ostream& warn);
+
 /// Registers `--passive-excess deviate|compensate` (§6.4) on a subcommand, stored in `policy`.
 void addPassiveExcessOption(CLI::App& app, std::string& policy);
 /// The policy named by the option's value.
 PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy);
-/// Names what the program is doing, for the out-of-memory message (exit 4).
+/// Names what the program is doing, for the out-of-memory message (exit 4). Per thread: each
+/// worker of a batch names its own stage.
 void setStage(const std::string& stage);
-/// the stage last set ("starting" before any)
+/// the stage this thread last set ("starting" before any)
 const std::string& stage();
 
 /// Before computing: checks that `out` may be written (io/AtomicDirectory.h: new, empty or a
@@ -103,8 +125,9 @@ inline constexpr unsigned long long kMaxResample = 1000000;
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what);
 
-/// "warning: …" lines on stderr.
+/// "warning: …" lines on stderr (or `out`).
 void printWarnings(const Warnings& warnings);
+void printWarnings(const Warnings& warnings, std::ostream& out);
 
 /// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency
 /// is reported on stderr and is not an error (the numerical outputs stand). Returns true if made.
@@ -115,5 +138,7 @@ Command addSweepCommand(CLI::App& app, const Context& context);
 Command addForwardCommand(CLI::App& app, const Context& context);
 Command addPlotCommand(CLI::App& app, const Context& context);
 Command addCalibrateCommand(CLI::App& app, const Context& context);
+Command addBatchCommand(CLI::App& app, const Context& context);
+Command addMergeCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

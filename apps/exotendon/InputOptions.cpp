@@ -14,9 +14,11 @@
 
 namespace exotendon::app {
 
-void printWarnings(const Warnings& warnings) {
-    for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+void printWarnings(const Warnings& warnings, std::ostream& out) {
+    for (const std::string& w : warnings) out << "warning: " << w << "\n";
 }
+
+void printWarnings(const Warnings& warnings) { printWarnings(warnings, std::cerr); }
 
 void addPassiveExcessOption(CLI::App& app, std::string& policy) {
     app.add_option("--passive-excess", policy,

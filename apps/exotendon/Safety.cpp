@@ -14,7 +14,7 @@ namespace exotendon::app {
 
 namespace {
 std::string& currentStage() {
-    static std::string s = "starting";
+    thread_local std::string s = "starting";
     return s;
 }
 }  // namespace

@@ -17,19 +17,8 @@
 namespace exotendon::app {
 
 namespace {
-struct SweepCliOptions {
-    InputOptions in;
-    std::string stiffness = "0:0.1:1";
-    double prominenceDeg = 1.0;
-    std::string engage = "auto", disengage = "auto";
-    double speed = 0;
-    std::string out = "results";
-    bool noPlots = false;
-    std::string passiveExcess = "deviate";
-    bool calibrate = false;
-};
-
-int runSweepCommand(const SweepCliOptions& so, const Context& context) {
+std::string sweepJob(const SweepCliOptions& so, const Context& context, const std::string& command,
+                     std::ostream& log, std::ostream& warn) {
     const std::string modelPath = so.in.modelPath(context, so.calibrate);
     ModelParams params = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
@@ -37,14 +26,13 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
     SweepInputs inputs;
     if (so.calibrate) {
-        std::cout
-            << "calibrating " << params.name << " on " << loaded.strides.size()
+        log << "calibrating " << params.name << " on " << loaded.strides.size()
             << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
             << std::flush;
         const CalibrationOptions co;
         const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
-        printWarnings(fit.warnings);
-        std::cout << describeCalibration(fit);
+        printWarnings(fit.warnings, warn);
+        log << describeCalibration(fit);
         params = fit.fitted;
         params.description += "; fitted to " + loaded.description;
         inputs.fittedModelJson = modelToJson(params);
@@ -53,7 +41,7 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
         ci.files = loaded.files;
         ci.heelStrikes = loaded.heelStrikes;
         ci.modelFile = modelPath;
-        ci.command = context.command;
+        ci.command = command;
         ci.resample = so.in.resample;
         inputs.calibrationJson = calibrationJson(fit, co, ci);
     }
@@ -67,33 +55,42 @@ int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
     const std::size_t stiffnesses = normalizeStiffnessGrid(options.stiffnessFractions).size();
     checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep");
-    std::cout << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
-              << " stiffnesses\n";
+    log << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
+        << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     inputs.description = loaded.description;
     inputs.files = loaded.files;
     inputs.heelStrikes = loaded.heelStrikes;
     inputs.modelFile = modelPath;  // with --calibrate: the start; the fitted one is model.json
-    inputs.command = context.command;
+    inputs.command = command;
     inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;
     inputs.prominenceThreshold = options.clutch.prominenceThreshold;
     inputs.engage = so.engage;
     inputs.disengage = so.disengage;
     inputs.resample = so.in.resample;
-    std::cout << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3
-              << " files\n";
+    log << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3 << " files\n";
     setStage("writing " + out);
     const Warnings writeWarnings = writeSweep(out, result, params, inputs);
-    printWarnings(result.warnings);
-    printWarnings(writeWarnings);
-    std::cout << describeSweep(result, params) << "results: " << so.out
-              << "/ (summary.csv, strides.csv, summary.json, series/)\n";
+    printWarnings(result.warnings, warn);
+    printWarnings(writeWarnings, warn);
+    log << describeSweep(result, params) << "results: " << so.out
+        << "/ (summary.csv, strides.csv, summary.json, series/)\n";
+    return out;
+}
+
+int runSweepCommand(const SweepCliOptions& so, const Context& context) {
+    const std::string out = sweepJob(so, context, context.command, std::cout, std::cerr);
     if (!so.noPlots) reportPlots(out, context);
     return 0;
 }
 }  // namespace
+
+std::string runSweepJob(const SweepCliOptions& so, const Context& context,
+                        const std::string& command, std::ostream& log, std::ostream& warn) {
+    return sweepJob(so, context, command, log, warn);
+}
 
 Command addSweepCommand(CLI::App& app, const Context& context) {
     auto so = std::make_shared<SweepCliOptions>();

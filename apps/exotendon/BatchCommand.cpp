@@ -1,0 +1,393 @@
+// exotendon batch: one sweep per row of a manifest (in parallel, by shards), then the
+// population summary; exotendon merge: shard folders into the folder one unsharded run writes.
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "Commands.h"
+#include "exotendon/batch/BatchFolder.h"
+#include "exotendon/batch/Manifest.h"
+#include "exotendon/core/Format.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/Resources.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/report/Plot.h"
+
+namespace exotendon::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The exit code of a batch or merge in which some trials failed (failures.csv lists them).
+constexpr int kSomeTrialsFailed = 6;
+
+struct BatchCliOptions {
+    std::string manifest;
+    std::string out;
+    std::size_t jobs = 1;
+    std::string kind = "sweep";
+    std::string shard;
+    SweepCliOptions sweep;  ///< the sweep options shared by every trial
+};
+
+std::string absolute(const std::string& path) {
+    return fs::absolute(fs::path(path)).lexically_normal().string();
+}
+
+/// The sweep options every trial gets, as text (part of each trial's command).
+std::string trialOptions(const BatchCliOptions& bo) {
+    const SweepCliOptions& s = bo.sweep;
+    std::string o = "--stiffness " + shellWord(s.stiffness);
+    if (s.prominenceDeg != 1.0) o += " --prominence " + detail::formatNumber(s.prominenceDeg);
+    if (s.engage != "auto") o += " --engage " + shellWord(s.engage);
+    if (s.disengage != "auto") o += " --disengage " + shellWord(s.disengage);
+    if (s.passiveExcess != "deviate") o += " --passive-excess " + s.passiveExcess;
+    return o;
+}
+
+/// The sweep of one trial: its options from the row and the batch.
+SweepCliOptions sweepOptions(const TrialSpec& t, const BatchCliOptions& bo,
+                             const std::string& out) {
+    SweepCliOptions so = bo.sweep;
+    InputOptions& in = so.in;
+    in.model = t.model;
+    in.stride = t.stride;
+    in.kinematics = t.kinematics;
+    in.moments = t.moments;
+    in.grf = t.grf;
+    in.grfColumn = t.grfColumn;
+    for (double h : t.heelStrikes)
+        in.heelStrikes += (in.heelStrikes.empty() ? "" : ",") + detail::formatNumber(h);
+    in.side = t.side;
+    in.angleColumn = t.angleColumn;
+    in.momentColumn = t.momentColumn;
+    in.periodic = t.periodic;
+    in.grfThreshold = t.grfThreshold;
+    in.resample = t.resample;
+    in.scaleToMass = t.mass;
+    so.speed = t.speed;
+    so.calibrate = t.calibrate;
+    so.out = out;
+    so.noPlots = true;
+    return so;
+}
+
+/// "<manifest>:<line> (trial <id>): <what>" for an exception of one trial
+std::string trialError(const ManifestRow& row, const std::string& manifest,
+                       const std::string& what) {
+    return manifest + ":" + std::to_string(row.line) + " (trial " + row.id + "): " + what;
+}
+
+/// Runs `task(i)` for i < n on `jobs` threads (each takes the next index); returns when all are
+/// done. `task` must not throw.
+template <class Task>
+void runPool(std::size_t n, std::size_t jobs, Task task) {
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < n; i = next++) task(i);
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t j = 1; j < std::min(jobs, n); ++j) threads.emplace_back(worker);
+    worker();
+    for (std::thread& t : threads) t.join();
+}
+
+/// Progress on stderr: counts and the estimated time left.
+class Progress {
+  public:
+    Progress(std::size_t total, std::size_t skipped) : total_(total), skipped_(skipped) {}
+    void done(const std::string& id, bool ok) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++done_;
+        failed_ += !ok;
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double left =
+            elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
+        std::cerr << "batch: " << done_ << "/" << total_ << " trials run (" << id
+                  << (ok ? " done" : " FAILED") << "; " << failed_ << " failed"
+                  << (skipped_ > 0 ? ", " + std::to_string(skipped_) + " finished before" : "")
+                  << "), " << formatValue("%.1f", elapsed) << " s"
+                  << (done_ < total_ ? ", about " + formatValue("%.0f", left) + " s left" : "")
+                  << "\n"
+                  << std::flush;
+    }
+
+  private:
+    std::mutex mutex_;
+    std::size_t total_, skipped_, done_ = 0, failed_ = 0;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void populationPlots(const std::string& out, bool noPlots, const Context& context) {
+    if (noPlots) return;
+    std::string script;
+    try {
+        script = findResource("scripts/plot_population.py", context.argv0);
+    } catch (const InputError& e) {
+        std::cerr << "warning: no population figures: " << e.what() << "\n";
+        return;
+    }
+    const PlotOutcome outcome = makePlots(out, script);
+    if (!outcome.message.empty()) std::cerr << outcome.message << "\n";
+}
+
+void report(const std::vector<Failure>& failures, std::size_t finished, const std::string& out) {
+    std::cout << finished << " trial(s) finished, " << failures.size()
+              << " failed; results: " << out
+              << "/ (population.csv, population_curves.csv, failures.csv, trials/)\n";
+    for (const Failure& f : failures) std::cout << "  failed: " << f.message << "\n";
+}
+
+int runBatch(BatchCliOptions bo, const Context& context) {
+    if (bo.kind != "sweep" && bo.kind != "calibrate+sweep")
+        throw InputError("--kind must be sweep or calibrate+sweep (got '" + bo.kind + "')");
+    const std::string manifestPath = absolute(bo.manifest);
+    const Manifest manifest = readManifest(manifestPath);
+    const auto env = [](const char* name) {
+        const char* v = std::getenv(name);
+        return std::string(v ? v : "");
+    };
+    const Shard shard = !bo.shard.empty()
+                            ? parseShard(bo.shard, "--shard")
+                            : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),
+                                         env("SLURM_ARRAY_TASK_MIN"));
+    // options are checked before anything is written
+    parseStiffnessGrid(bo.sweep.stiffness);
+    parseClutchEvent(bo.sweep.engage, "--engage");
+    parseClutchEvent(bo.sweep.disengage, "--disengage");
+    std::vector<std::string> inputs = {manifestPath};
+    for (const ManifestRow& r : manifest.rows)
+        for (const std::string& f : r.spec.files()) inputs.push_back(f);
+
+    BatchInfo info;
+    info.manifest = manifestPath;
+    info.rows = manifest.rows.size();
+    info.kind = bo.kind;
+    info.trialOptions = trialOptions(bo);
+    info.command = "exotendon batch " + shellWord(manifestPath) + " --kind " + bo.kind + " " +
+                   info.trialOptions;
+    info.shard = shard;
+    const BatchFolder folder(bo.out, info, inputs);
+    setStage("running the batch " + manifestPath);
+
+    struct Job {
+        const ManifestRow* row;
+        TrialSpec spec;
+        std::string command;
+    };
+    std::vector<Job> jobs;
+    std::vector<RowOutcome> outcomes;
+    std::vector<std::string> ids;
+    std::size_t skipped = 0;
+    for (const ManifestRow& row : manifest.rows) {
+        if (!shard.owns(row.index)) continue;
+        RowOutcome o;
+        o.line = row.line;
+        o.id = row.id;
+        if (!row.error.empty()) {
+            o.error = row.error;
+        } else {
+            ids.push_back(row.id);
+            TrialSpec spec = row.spec;
+            spec.calibrate = spec.calibrate || bo.kind == "calibrate+sweep";
+            const std::string command = trialCommand(spec, info.trialOptions);
+            if (folder.isFinished(row.id, command)) {
+                o.finished = true;
+                ++skipped;
+            } else {
+                jobs.push_back({&row, spec, command});
+            }
+        }
+        outcomes.push_back(o);
+    }
+    std::cerr << "batch: " << outcomes.size() << " trial(s)"
+              << (shard.whole() ? "" : " in shard " + shard.text()) << ", " << jobs.size()
+              << " to run on " << std::min(bo.jobs, std::max<std::size_t>(jobs.size(), 1))
+              << " thread(s), " << skipped << " finished before (verified)\n";
+    std::vector<std::string> errors(jobs.size());
+    Progress progress(jobs.size(), skipped);
+    runPool(jobs.size(), bo.jobs, [&](std::size_t i) {
+        const Job& job = jobs[i];
+        std::ostringstream log, warn;
+        try {
+            try {
+                runSweepJob(sweepOptions(job.spec, bo, folder.trialDir(job.row->id)), context,
+                            job.command, log, warn);
+                folder.recordFinished(job.row->id, job.command);
+            } catch (const NumericalError& e) {
+                throw std::runtime_error(std::string("numerical failure: ") + e.what() +
+                                         " (while " + stage() + ")");
+            } catch (const std::bad_alloc&) {
+                throw std::runtime_error("out of memory while " + stage());
+            }
+        } catch (const std::exception& e) {
+            errors[i] = trialError(*job.row, manifestPath, e.what());
+            if (errors[i].empty()) errors[i] = "failed";
+        }
+        progress.done(job.row->id, errors[i].empty());
+    });
+    for (std::size_t i = 0, k = 0; i < outcomes.size(); ++i) {
+        if (outcomes[i].finished || !outcomes[i].error.empty()) continue;
+        // the jobs are in the order of the rows they came from
+        outcomes[i].finished = errors[k].empty();
+        outcomes[i].error = errors[k];
+        ++k;
+    }
+    folder.removeOtherTrials(ids);
+    const std::vector<Failure> failures = folder.finish(outcomes);
+    report(failures, outcomes.size() - failures.size(), folder.path().string());
+    populationPlots(folder.path().string(), bo.sweep.noPlots, context);
+    return failures.empty() ? 0 : kSomeTrialsFailed;
+}
+
+struct MergeCliOptions {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool noPlots = false;
+};
+
+int runMerge(const MergeCliOptions& mo, const Context& context) {
+    std::vector<BatchInfo> infos;
+    for (const std::string& d : mo.dirs) infos.push_back(BatchFolder::readInfo(d));
+    const BatchInfo& first = infos.front();
+    std::map<std::size_t, std::size_t> byShard;  // shard index -> position in dirs
+    for (std::size_t i = 0; i < infos.size(); ++i) {
+        const BatchInfo& b = infos[i];
+        if (b.command != first.command || b.rows != first.rows)
+            throw InputError(mo.dirs[i], 0, "",
+                             "is a batch of another manifest or other options than " +
+                                 mo.dirs.front() + " ('" + b.command + "' vs '" + first.command +
+                                 "')");
+        if (b.shard.count != first.shard.count)
+            throw InputError(mo.dirs[i], 0, "",
+                             "is shard " + b.shard.text() + ", " + mo.dirs.front() + " shard " +
+                                 first.shard.text() + ": all must be parts of one split");
+        if (!byShard.emplace(b.shard.index, i).second)
+            throw InputError(mo.dirs[i], 0, "",
+                             "is shard " + b.shard.text() + " again (also " +
+                                 mo.dirs[byShard[b.shard.index]] + ")");
+    }
+    std::string missingShards;
+    for (std::size_t s = 1; s <= first.shard.count; ++s)
+        if (!byShard.count(s))
+            missingShards += (missingShards.empty() ? "" : ", ") + std::to_string(s) + "/" +
+                             std::to_string(first.shard.count);
+    if (!missingShards.empty())
+        throw InputError("merge: shard(s) " + missingShards + " not given; merge needs every part");
+    for (const std::string& d : mo.dirs)
+        if (fs::weakly_canonical(fs::absolute(d)) == fs::weakly_canonical(fs::absolute(mo.out)))
+            throw InputError(mo.out, 0, "", "is one of the folders to merge; give a new --out");
+    const Manifest manifest = readManifest(first.manifest);
+    if (manifest.rows.size() != first.rows)
+        throw InputError(first.manifest, 0, "",
+                         "has " + std::to_string(manifest.rows.size()) + " rows, the batch " +
+                             std::to_string(first.rows) + ": the manifest changed since");
+    std::vector<std::string> inputs = {first.manifest};
+    for (const std::string& d : mo.dirs) inputs.push_back(absolute(d) + "/");
+    BatchInfo info = first;
+    info.shard = Shard{};
+    const BatchFolder folder(mo.out, info, {first.manifest});
+    std::vector<std::vector<Failure>> shardFailures;
+    for (const std::string& d : mo.dirs) shardFailures.push_back(BatchFolder::readFailures(d));
+    std::vector<RowOutcome> outcomes;
+    std::vector<std::string> ids, missing;
+    for (const ManifestRow& row : manifest.rows) {
+        RowOutcome o;
+        o.line = row.line;
+        o.id = row.id;
+        const std::size_t owner = byShard.at(row.index % first.shard.count + 1);
+        if (!row.error.empty()) {
+            o.error = row.error;
+        } else {
+            ids.push_back(row.id);
+            TrialSpec spec = row.spec;
+            spec.calibrate = spec.calibrate || first.kind == "calibrate+sweep";
+            const std::string command = trialCommand(spec, first.trialOptions);
+            if (folder.isFinished(row.id, command)) {
+                o.finished = true;
+            } else if (BatchFolder::isFinishedIn(mo.dirs[owner], row.id, command)) {
+                folder.copyTrial(mo.dirs[owner], row.id);
+                o.finished = true;
+            } else {
+                for (const Failure& f : shardFailures[owner])
+                    if (f.line == row.line && f.id == row.id) o.error = f.message;
+                if (o.error.empty())
+                    missing.push_back(row.id + " (line " + std::to_string(row.line) + ", shard " +
+                                      mo.dirs[owner] + ")");
+            }
+        }
+        outcomes.push_back(o);
+    }
+    if (!missing.empty()) {
+        std::string list;
+        for (const std::string& m : missing) list += (list.empty() ? "" : "; ") + m;
+        throw InputError("merge: no finished result and no recorded failure for " + list +
+                         ": run that shard again (it resumes), then merge");
+    }
+    folder.removeOtherTrials(ids);
+    const std::vector<Failure> failures = folder.finish(outcomes);
+    report(failures, outcomes.size() - failures.size(), folder.path().string());
+    populationPlots(folder.path().string(), mo.noPlots, context);
+    return failures.empty() ? 0 : kSomeTrialsFailed;
+}
+
+}  // namespace
+
+Command addBatchCommand(CLI::App& app, const Context& context) {
+    auto bo = std::make_shared<BatchCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "batch",
+        "one sweep per trial of a CSV manifest, in parallel or as a shard of a job "
+        "array, and the population summary (README: Batch runs)");
+    cli->add_option("manifest", bo->manifest, "the manifest (CSV: id and the inputs per trial)")
+        ->required();
+    cli->add_option("--out", bo->out, "output folder (resumed: finished trials are kept)")
+        ->required();
+    cli->add_option("--jobs", bo->jobs, "trials run at once (threads)")
+        ->capture_default_str()
+        ->check(wholeNumber(1, 1024));
+    cli->add_option("--kind", bo->kind, "the job of every row: sweep or calibrate+sweep")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"sweep", "calibrate+sweep"}));
+    cli->add_option("--shard", bo->shard,
+                    "run part I of N (rows p with p mod N = I-1); default from "
+                    "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
+    SweepCliOptions& s = bo->sweep;
+    cli->add_option("--stiffness", s.stiffness,
+                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
+        ->capture_default_str();
+    cli->add_option("--prominence", s.prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(nonNegativeNumber());
+    cli->add_option("--engage", s.engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
+        ->capture_default_str();
+    cli->add_option("--disengage", s.disengage, "clutch disengage: auto, PCT or ANGLEdeg")
+        ->capture_default_str();
+    addPassiveExcessOption(*cli, s.passiveExcess);
+    cli->add_option("--max-memory", s.in.maxMemory, "memory budget of each trial, e.g. 8G");
+    cli->add_flag("--no-plots", s.noPlots, "do not make the population figures");
+    return {cli, [bo, &context] { return runBatch(*bo, context); }};
+}
+
+Command addMergeCommand(CLI::App& app, const Context& context) {
+    auto mo = std::make_shared<MergeCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "merge", "combine the shard folders of one batch into the folder an unsharded run writes");
+    cli->add_option("dirs", mo->dirs, "the shard folders (exotendon batch --shard I/N)")
+        ->required();
+    cli->add_option("--out", mo->out, "output folder")->required();
+    cli->add_flag("--no-plots", mo->noPlots, "do not make the population figures");
+    return {cli, [mo, &context] { return runMerge(*mo, context); }};
+}
+
+}  // namespace exotendon::app

@@ -1,0 +1,118 @@
+#pragma once
+/// @file
+/// The output folder of a batch run, which outlives one run (a re-run resumes it) and so is not
+/// replaced whole like a sweep's:
+///
+///     OUT/.exotendon-manifest.json   kind "batch": the canonical command (the manifest and the
+///                                    options that change results; not --jobs, --shard, --out),
+///                                    the shard, the files below
+///     OUT/population.csv, population_curves.csv, failures.csv   (written last, each atomically)
+///     OUT/figures/                   plot_population.py (added later)
+///     OUT/trials/<id>/               each trial's sweep folder, written atomically by writeSweep
+///     OUT/trials/<id>.done.json      the trial's record: its command and the size and FNV-1a
+///                                    digest of its folder's manifest and of every file that
+///                                    manifest lists, written after it
+///
+/// A trial counts as finished only when its record matches the trial's command and every file
+/// (isFinished); a re-run skips finished trials and redoes the others (a changed or missing
+/// file; figures added later by `exotendon plot` are not part of the record). OUT may be new,
+/// empty, or a batch folder holding only the names above (and the temporary names of its own
+/// writers); anything else is refused naming the first foreign entry, and nothing the program did
+/// not write is ever removed.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace exotendon {
+
+/// A shard of a run: the rows whose 0-based position p has p mod count = index − 1.
+struct Shard {
+    std::size_t index = 1, count = 1;  ///< 1 ≤ index ≤ count
+    bool whole() const { return count == 1; }
+    bool owns(std::size_t position) const { return position % count == index - 1; }
+    std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+/// Parses "I/N" (1 ≤ I ≤ N ≤ 100000); `what` names the source in the message (an option or an
+/// environment variable). Throws InputError.
+Shard parseShard(const std::string& text, const std::string& what);
+/// The shard of a Slurm array task: SLURM_ARRAY_TASK_ID (0- or 1-based, as
+/// SLURM_ARRAY_TASK_MIN says) of SLURM_ARRAY_TASK_COUNT, from the given values ("" = unset).
+/// Returns the whole run when `count` is empty. Throws InputError naming the variable.
+Shard slurmShard(const std::string& taskId, const std::string& count, const std::string& taskMin);
+
+/// 64-bit FNV-1a of `bytes` (offset basis 14695981039346656037, prime 1099511628211).
+std::uint64_t fnv1a64(const std::string& bytes);
+
+/// What the manifest of a batch folder records.
+struct BatchInfo {
+    std::string command;         ///< canonical command (see the file comment)
+    std::string manifest;        ///< the manifest file, absolute
+    std::size_t rows = 0;        ///< trial rows in it
+    std::string kind = "sweep";  ///< the job of every row: "sweep" or "calibrate+sweep"
+    std::string trialOptions;    ///< the sweep options of every trial (trialCommand)
+    Shard shard;
+};
+
+/// A row's outcome for the summary files.
+struct RowOutcome {
+    std::size_t line = 0;
+    std::string id;
+    bool finished = false;
+    std::string error;  ///< why it failed (when not finished)
+};
+
+/// A failure as failures.csv holds it.
+struct Failure {
+    std::size_t line = 0;
+    std::string id, message;
+};
+
+class BatchFolder {
+  public:
+    /// Checks `out` (see the file comment; `inputs` may not lie inside it) without creating
+    /// anything; returns it resolved (absolute, a symlink replaced by its target). Throws
+    /// InputError naming the folder and the first foreign entry.
+    static std::filesystem::path check(const std::filesystem::path& out,
+                                       const std::vector<std::string>& inputs);
+    /// The info of an existing batch folder's manifest; throws InputError if it is none.
+    static BatchInfo readInfo(const std::filesystem::path& dir);
+    /// failures.csv of a batch folder (empty if it has none).
+    static std::vector<Failure> readFailures(const std::filesystem::path& dir);
+
+    /// Checks `out`, creates it if needed and writes its manifest (keeping the files an earlier
+    /// run listed, until finish() replaces them).
+    BatchFolder(const std::filesystem::path& out, BatchInfo info,
+                const std::vector<std::string>& inputs);
+
+    const std::filesystem::path& path() const { return out_; }
+    /// OUT/trials/<id>
+    std::string trialDir(const std::string& id) const;
+    /// The trial's record matches `command` and every file of its folder.
+    bool isFinished(const std::string& id, const std::string& command) const {
+        return isFinishedIn(out_, id, command);
+    }
+    /// the same in the batch folder `dir`
+    static bool isFinishedIn(const std::filesystem::path& dir, const std::string& id,
+                             const std::string& command);
+    /// Writes the trial's record (after its folder was committed).
+    void recordFinished(const std::string& id, const std::string& command) const;
+    /// Copies a finished trial (folder and record) of another batch folder into this one,
+    /// atomically (a temporary sibling renamed into place).
+    void copyTrial(const std::filesystem::path& fromBatch, const std::string& id) const;
+    /// Removes the trial folders and records of ids not in `keep` (only those the program
+    /// wrote: a folder with an exotendon manifest, a record).
+    void removeOtherTrials(const std::vector<std::string>& keep) const;
+    /// Writes population.csv, population_curves.csv and failures.csv for `rows` (in order; the
+    /// finished ones read from their folders), then the manifest listing them. Returns the
+    /// failures written.
+    std::vector<Failure> finish(const std::vector<RowOutcome>& rows) const;
+
+  private:
+    void writeManifest(const std::vector<std::string>& files) const;
+    std::filesystem::path out_;
+    BatchInfo info_;
+};
+
+}  // namespace exotendon
