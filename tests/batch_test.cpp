@@ -1,0 +1,418 @@
+// Batch runs (issue 16): the manifest parser names the line and column of every fault, the
+// population statistics, shards, the record digest; and the real program: a bad row fails alone
+// (failures.csv), serial = parallel = sharded + merged byte for byte, a re-run skips finished
+// trials and redoes a corrupted one, foreign folders are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "exotendon/batch/BatchFolder.h"
+#include "exotendon/batch/Manifest.h"
+#include "exotendon/batch/Population.h"
+#include "exotendon/core/Errors.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+
+namespace exotendon {
+namespace {
+
+namespace fs = std::filesystem;
+using test::AppRun;
+using test::quote;
+using test::runApp;
+using test::TempDir;
+
+void write(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError)";
+}
+
+// ---- manifest -------------------------------------------------------------------------------
+
+TEST(BatchManifest, WholeFileFaultsNameTheColumn) {
+    EXPECT_NE(errorOf([] {
+                  parseManifestText("stride,mass\n,70\n", "m.csv", "/");
+              }).find("m.csv:1, column id: missing"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] {
+                  parseManifestText("id,mas\na,70\n", "m.csv", "/");
+              }).find("m.csv:1, column mas: unknown column"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] {
+                  parseManifestText("id,mass,MASS\na,1,2\n", "m.csv", "/");
+              }).find("column mass: the column appears twice"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseManifestText("# only a comment\n", "m.csv", "/"); }).find("empty"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseManifestText("id\n", "m.csv", "/"); }).find("no trial rows"),
+              std::string::npos);
+}
+
+TEST(BatchManifest, RowFaultsNameLineAndColumnAndLeaveOtherRows) {
+    TempDir tmp("exotendon-manifest");
+    write(tmp / "s.csv", "x\n");
+    const std::string text =
+        "# comment line\n"
+        "id,stride,mass,speed,resample,periodic,model\n"
+        "good,s.csv,70,1.25,,,\n"
+        "badmass,s.csv,abc,,,,\n"
+        "nofile,missing.csv,,,,,\n"
+        "short,s.csv,70\n"
+        "good,s.csv,,,,,\n"
+        "bad/id,,,,,,\n"
+        "slow,,,0,,,\n"
+        "res,,,,-1,,\n"
+        "per,,,,,maybe,\n"
+        "\n"
+        "cal,,,,,,calibrate\n"
+        "heavy,,2000,,,,\n";
+    const Manifest m = parseManifestText(text, "m.csv", tmp.path().string());
+    ASSERT_EQ(m.rows.size(), 11u);
+    EXPECT_EQ(m.rows[0].error, "");
+    EXPECT_EQ(m.rows[0].line, 3u);
+    EXPECT_EQ(m.rows[0].spec.stride, (tmp.path() / "s.csv").string());
+    EXPECT_DOUBLE_EQ(m.rows[0].spec.mass, 70);
+    EXPECT_DOUBLE_EQ(m.rows[0].spec.speed, 1.25);
+    auto expectError = [&](std::size_t i, const std::string& where, const std::string& what) {
+        EXPECT_NE(m.rows[i].error.find(where), std::string::npos) << m.rows[i].error;
+        EXPECT_NE(m.rows[i].error.find(what), std::string::npos) << m.rows[i].error;
+    };
+    expectError(1, "m.csv:4, column mass", "'abc' is not a number");
+    expectError(2, "m.csv:5, column stride", "no such file");
+    expectError(3, "m.csv:6, column speed", "missing: the row has 3 cells");
+    expectError(4, "m.csv:7, column id", "already the id of line 3");
+    expectError(5, "m.csv:8, column id", "may hold only letters");
+    expectError(6, "m.csv:9, column speed", "must be > 0");
+    expectError(7, "m.csv:10, column resample", "not a whole number");
+    expectError(8, "m.csv:11, column periodic", "not yes or no");
+    EXPECT_EQ(m.rows[9].error, "");
+    EXPECT_EQ(m.rows[9].line, 13u);
+    EXPECT_TRUE(m.rows[9].spec.calibrate);
+    expectError(10, "m.csv:14, column mass", "not plausible");
+}
+
+TEST(BatchManifest, TrialInputCombinationsAreChecked) {
+    TempDir tmp("exotendon-manifest");
+    write(tmp / "k.mot", "x\n");
+    write(tmp / "m.sto", "x\n");
+    const Manifest m = parseManifestText(
+        "id,stride,kinematics,moments,heel_strikes,periodic\n"
+        "a,,k.mot,m.sto,,\n"            // no event source
+        "b,,k.mot,,0.5;1.5,\n"          // no moments
+        "c,,k.mot,m.sto,0.5;1.5,yes\n"  // two event sources
+        "d,,k.mot,m.sto,1.5;0.5,\n"     // decreasing
+        "e,,k.mot,m.sto,0.5;1.6,\n",    // fine
+        "m.csv", tmp.path().string());
+    EXPECT_NE(m.rows[0].error.find("m.csv:2, column grf: with kinematics/moments give exactly one"),
+              std::string::npos)
+        << m.rows[0].error;
+    EXPECT_NE(m.rows[1].error.find("m.csv:3, column moments"), std::string::npos)
+        << m.rows[1].error;
+    EXPECT_NE(m.rows[2].error.find("m.csv:4, column heel_strikes: with kinematics"),
+              std::string::npos)
+        << m.rows[2].error;
+    EXPECT_NE(m.rows[3].error.find("must increase"), std::string::npos) << m.rows[3].error;
+    ASSERT_EQ(m.rows[4].error, "");
+    EXPECT_EQ(m.rows[4].spec.heelStrikes, (std::vector<double>{0.5, 1.6}));
+    EXPECT_EQ(trialCommand(m.rows[4].spec, "--stiffness 0:0.1:1"),
+              "exotendon sweep --kinematics " + (tmp.path() / "k.mot").string() + " --moments " +
+                  (tmp.path() / "m.sto").string() + " --heel-strikes 0.5,1.6 --stiffness 0:0.1:1");
+}
+
+TEST(BatchManifest, QuotedCells) {
+    EXPECT_EQ(splitCsvLine(R"(a,"b,c","d""e", f )", "x", 1),
+              (std::vector<std::string>{"a", "b,c", "d\"e", "f"}));
+    EXPECT_THROW(splitCsvLine(R"(a,"b)", "x", 1), InputError);
+    EXPECT_EQ(csvCell("a,b"), "\"a,b\"");
+    EXPECT_EQ(csvCell("say \"x\""), "\"say \"\"x\"\"\"");
+    EXPECT_EQ(shellWord("/a/b.csv"), "/a/b.csv");
+    EXPECT_EQ(shellWord("it's here"), "'it'\\''s here'");
+}
+
+// ---- statistics, shards, digest ------------------------------------------------------------
+
+TEST(BatchPopulation, StatisticsByHand) {
+    // 1, 2, 3, 4: mean 2.5, SD √(5/3); quartiles at h = 0.75 and 2.25: 1.75 and 3.25
+    const SampleStatistics s = describeSample({4, 1, 3, 2});
+    EXPECT_EQ(s.n, 4u);
+    EXPECT_DOUBLE_EQ(s.mean, 2.5);
+    EXPECT_DOUBLE_EQ(s.sd, std::sqrt(5.0 / 3.0));
+    EXPECT_DOUBLE_EQ(s.median, 2.5);
+    EXPECT_DOUBLE_EQ(s.q1, 1.75);
+    EXPECT_DOUBLE_EQ(s.q3, 3.25);
+    EXPECT_DOUBLE_EQ(s.iqr, 1.5);
+    const SampleStatistics one = describeSample({7});
+    EXPECT_DOUBLE_EQ(one.sd, 0);
+    EXPECT_DOUBLE_EQ(one.median, 7);
+    EXPECT_DOUBLE_EQ(describeSample({1, 2, 3}).median, 2);
+}
+
+TEST(BatchShard, PartsAreDisjointAndCoverEveryRow) {
+    for (std::size_t n : {1u, 2u, 3u, 7u}) {
+        for (std::size_t row = 0; row < 20; ++row) {
+            int owners = 0;
+            for (std::size_t i = 1; i <= n; ++i) owners += Shard{i, n}.owns(row);
+            EXPECT_EQ(owners, 1) << row << " of " << n;
+        }
+    }
+    const Shard s = parseShard("2/5", "--shard");
+    EXPECT_EQ(s.index, 2u);
+    EXPECT_EQ(s.count, 5u);
+    for (const char* bad : {"0/2", "3/2", "2", "a/b", "-1/2", "1/0"})
+        EXPECT_NE(errorOf([&] { parseShard(bad, "--shard"); }).find("--shard"), std::string::npos)
+            << bad;
+    EXPECT_EQ(slurmShard("", "", "").count, 1u);
+    EXPECT_EQ(slurmShard("0", "4", "0").index, 1u);
+    EXPECT_EQ(slurmShard("4", "4", "1").index, 4u);
+    EXPECT_EQ(slurmShard("3", "4", "").index, 4u);
+    EXPECT_NE(errorOf([] { slurmShard("5", "4", "1"); }).find("SLURM_ARRAY_TASK_ID"),
+              std::string::npos);
+}
+
+TEST(BatchRecord, Fnv1aKnownValues) {
+    // the published FNV-1a 64 test vectors
+    EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);
+    EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+    EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+// ---- the program ------------------------------------------------------------------------------
+
+/// relative path -> bytes of every file below `dir`; folders as "<name>/"
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        const std::string name = fs::relative(e.path(), dir).string();
+        files[e.is_directory() ? name + "/" : name] =
+            e.is_directory() ? "" : test::readText(e.path().string());
+    }
+    return files;
+}
+
+void expectSameFolders(const fs::path& a, const fs::path& b) {
+    const auto sa = snapshot(a), sb = snapshot(b);
+    ASSERT_EQ(sa.size(), sb.size()) << a << " vs " << b;
+    for (const auto& [name, bytes] : sa) {
+        ASSERT_TRUE(sb.count(name)) << name << " missing in " << b;
+        EXPECT_TRUE(sb.at(name) == bytes) << name << " differs between " << a << " and " << b;
+    }
+}
+
+/// A manifest of small trials over the embedded default stride and the Apache-2.0 trial.
+std::string smallManifest(const TempDir& tmp) {
+    const std::string raj = test::sourceFile("tests/data/rajagopal2016/");
+    const std::string path = tmp / "manifest.csv";
+    write(path,
+          "id,kinematics,moments,heel_strikes,resample,mass,speed\n"
+          "d70,,,,200,,1.25\n"
+          "d60,,,,200,60,\n"
+          "raj," +
+              raj + "coordinates.sto," + raj +
+              "id_walk.sto,0.45;1.4112,200,,1.25\n"
+              "d85,,,,250,85,1.1\n"
+              "d75,,,,150,75,\n");
+    return path;
+}
+
+const std::string kFast = " --stiffness 0,0.25,0.5,0.75,1 --no-plots";
+
+TEST(AppBatch, BadRowsFailAloneAndAreListed) {
+    TempDir tmp("exotendon-batch");
+    write(tmp / "manifest.csv",
+          "id,stride,mass,resample\n"
+          "ok,,,200\n"
+          "badmass,,abc,200\n"
+          "nofile,nowhere.csv,,200\n"
+          "short,\n"
+          "ok2,,80,200\n");
+    const AppRun run = runApp("batch " + quote(tmp / "manifest.csv") + " --out " +
+                              quote(tmp / "out") + kFast + " --jobs 2");
+    EXPECT_EQ(run.exitCode, 6) << run.output;
+    EXPECT_NE(run.output.find("2 trial(s) finished, 3 failed"), std::string::npos) << run.output;
+    const std::string failures = test::readText(tmp / "out/failures.csv");
+    const std::string m = (tmp.path() / "manifest.csv").string();
+    EXPECT_NE(failures.find("3,badmass,\"" + m + ":3, column mass: 'abc' is not a number"),
+              std::string::npos)
+        << failures;
+    EXPECT_NE(failures.find("4,nofile,\"" + m + ":4, column stride: no such file"), std::string::npos)
+        << failures;
+    EXPECT_NE(failures.find("5,short,\"" + m + ":5, column mass: missing"), std::string::npos)
+        << failures;
+    EXPECT_TRUE(fs::is_regular_file(tmp / "out/trials/ok/summary.json"));
+    EXPECT_TRUE(fs::is_regular_file(tmp / "out/trials/ok2/summary.json"));
+    EXPECT_FALSE(fs::exists(tmp / "out/trials/badmass"));
+    const std::string population = test::readText(tmp / "out/population.csv");
+    EXPECT_NE(population.find("\nok,2,"), std::string::npos) << population;
+    EXPECT_NE(population.find("\nok2,6,"), std::string::npos) << population;
+    EXPECT_NE(population.find("\n(n),,2,"), std::string::npos) << population;
+}
+
+TEST(AppBatch, DataErrorOfATrialNamesTheManifestRow) {
+    TempDir tmp("exotendon-batch");
+    write(tmp / "bad.csv", "time,ankle_angle,pf_moment\n0,0,0\n0.5,0,0\n0.4,0,0\n");
+    write(tmp / "manifest.csv", "id,stride\nbad,bad.csv\nok,\n");
+    const AppRun run =
+        runApp("batch " + quote(tmp / "manifest.csv") + " --out " + quote(tmp / "out") + kFast);
+    EXPECT_EQ(run.exitCode, 6) << run.output;
+    const std::string failures = test::readText(tmp / "out/failures.csv");
+    EXPECT_NE(failures.find("manifest.csv:2 (trial bad): " + (tmp.path() / "bad.csv").string()),
+              std::string::npos)
+        << failures;
+    EXPECT_TRUE(fs::is_regular_file(tmp / "out/trials/ok/summary.json"));
+}
+
+TEST(AppBatch, PopulationMatchesTheTrialsSummaries) {
+    TempDir tmp("exotendon-batch");
+    const std::string manifest = smallManifest(tmp);
+    const AppRun run = runApp("batch " + quote(manifest) + " --out " + quote(tmp / "out") + kFast);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    // each trial row repeats its summary.json's refined sweet spot; (mean) is their mean
+    const std::vector<std::string> lines = [&] {
+        std::vector<std::string> l;
+        std::istringstream in(test::readText(tmp / "out/population.csv"));
+        for (std::string s; std::getline(in, s);) l.push_back(s);
+        return l;
+    }();
+    ASSERT_EQ(lines.size(), 1u + 5 + 7);
+    double sum = 0;
+    for (std::size_t i = 1; i <= 5; ++i) {
+        const std::string id = lines[i].substr(0, lines[i].find(','));
+        const nlohmann::json j =
+            nlohmann::json::parse(test::readText(tmp / ("out/trials/" + id + "/summary.json")));
+        const double pct = j["sweet_spot"]["refined"]["percent_k_see"].get<double>();
+        std::vector<std::string> cells;
+        std::istringstream row(lines[i]);
+        for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+        EXPECT_DOUBLE_EQ(std::stod(cells[3]), pct) << id;
+        EXPECT_DOUBLE_EQ(
+            std::stod(cells[7]),
+            100 * (1 - j["sweet_spot"]["refined"]["cost_relative_to_no_exo"].get<double>()));
+        sum += pct;
+    }
+    EXPECT_EQ(lines[6].rfind("(n),,5,", 0), 0u) << lines[6];
+    std::istringstream mean(lines[7]);
+    std::vector<std::string> cells;
+    for (std::string c; std::getline(mean, c, ',');) cells.push_back(c);
+    EXPECT_EQ(cells[0], "(mean)");
+    EXPECT_NEAR(std::stod(cells[3]), sum / 5, 1e-12 * sum);
+}
+
+TEST(AppBatch, SerialParallelAndShardedMergedAreIdentical) {
+    TempDir tmp("exotendon-batch");
+    const std::string manifest = smallManifest(tmp);
+    const std::string m = "batch " + quote(manifest) + kFast + " --out ";
+    ASSERT_EQ(runApp(m + quote(tmp / "serial")).exitCode, 0);
+    const AppRun parallel = runApp(m + quote(tmp / "parallel") + " --jobs 2");
+    ASSERT_EQ(parallel.exitCode, 0) << parallel.output;
+    EXPECT_NE(parallel.output.find("about"), std::string::npos) << parallel.output;  // time left
+    expectSameFolders(tmp / "serial", tmp / "parallel");
+    // three shards, one of them chosen by Slurm's variables
+    ASSERT_EQ(runApp(m + quote(tmp / "s1") + " --shard 1/3").exitCode, 0);
+    ASSERT_EQ(runApp(m + quote(tmp / "s2") + " --shard 2/3 --jobs 2").exitCode, 0);
+    const AppRun slurm =
+        test::runShell("SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 " +
+                       quote(EXOTENDON_APP) + " " + m + quote(tmp / "s3") + " 2>&1");
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.output;
+    EXPECT_NE(slurm.output.find("in shard 3/3"), std::string::npos) << slurm.output;
+    EXPECT_TRUE(fs::exists(tmp / "s1/trials/d70"));
+    EXPECT_TRUE(fs::exists(tmp / "s1/trials/d85"));
+    EXPECT_FALSE(fs::exists(tmp / "s1/trials/d60"));
+    // a missing part is refused
+    const AppRun partial = runApp("merge " + quote(tmp / "s1") + " " + quote(tmp / "s2") +
+                                  " --no-plots --out " + quote(tmp / "partial"));
+    EXPECT_EQ(partial.exitCode, 2) << partial.output;
+    EXPECT_NE(partial.output.find("3/3 not given"), std::string::npos) << partial.output;
+    const AppRun merged = runApp("merge " + quote(tmp / "s3") + " " + quote(tmp / "s1") + " " +
+                                 quote(tmp / "s2") + " --no-plots --out " + quote(tmp / "merged"));
+    ASSERT_EQ(merged.exitCode, 0) << merged.output;
+    expectSameFolders(tmp / "serial", tmp / "merged");
+}
+
+TEST(AppBatch, ResumeSkipsFinishedTrialsAndRedoesACorruptedOne) {
+    TempDir tmp("exotendon-batch");
+    const std::string manifest = smallManifest(tmp);
+    const std::string m = "batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out");
+    ASSERT_EQ(runApp(m).exitCode, 0);
+    const auto before = snapshot(tmp / "out");
+    const fs::path kept = tmp.path() / "out/trials/d70/summary.csv";
+    const auto keptTime = fs::last_write_time(kept);
+    // corrupt one trial's file, delete another trial's series file
+    {
+        std::ofstream f(tmp / "out/trials/d60/summary.csv", std::ios::app);
+        f << "1,2,3\n";
+    }
+    const fs::path series = *fs::directory_iterator(tmp.path() / "out/trials/raj/series");
+    fs::remove(series);
+    const AppRun again = runApp(m);
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_NE(again.output.find("2 to run on 1 thread(s), 3 finished before (verified)"),
+              std::string::npos)
+        << again.output;
+    EXPECT_NE(again.output.find("d60 done"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("raj done"), std::string::npos) << again.output;
+    EXPECT_EQ(again.output.find("d70 done"), std::string::npos) << again.output;
+    EXPECT_EQ(fs::last_write_time(kept), keptTime);  // not rewritten
+    EXPECT_TRUE(snapshot(tmp / "out") == before);    // and everything as the first run wrote it
+    // a third run has nothing to do
+    const AppRun third = runApp(m);
+    EXPECT_NE(third.output.find("0 to run"), std::string::npos) << third.output;
+}
+
+TEST(AppBatch, RefusesAFolderItDidNotWrite) {
+    TempDir tmp("exotendon-batch");
+    const std::string manifest = smallManifest(tmp);
+    fs::create_directories(tmp / "thesis");
+    write(tmp / "thesis/chapter1.tex", "precious\n");
+    const AppRun run =
+        runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "thesis"));
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_NE(run.output.find("not an exotendon batch result"), std::string::npos) << run.output;
+    EXPECT_EQ(test::readText(tmp / "thesis/chapter1.tex"), "precious\n");
+    EXPECT_EQ(snapshot(tmp / "thesis").size(), 1u);
+    // a batch folder with a foreign file in it
+    ASSERT_EQ(runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out")).exitCode,
+              0);
+    write(tmp / "out/trials/notes.txt", "mine\n");
+    const AppRun again =
+        runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out"));
+    EXPECT_EQ(again.exitCode, 2) << again.output;
+    EXPECT_NE(again.output.find("'trials/notes.txt' is not one of the files"), std::string::npos)
+        << again.output;
+    EXPECT_EQ(test::readText(tmp / "out/trials/notes.txt"), "mine\n");
+    // a sweep result is not a batch folder either
+    ASSERT_EQ(runApp("sweep --no-plots --stiffness 0,1 --out " + quote(tmp / "sweep")).exitCode, 0);
+    const AppRun onSweep =
+        runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "sweep"));
+    EXPECT_EQ(onSweep.exitCode, 2) << onSweep.output;
+    EXPECT_NE(onSweep.output.find("sweep result, not a batch"), std::string::npos)
+        << onSweep.output;
+    // an output folder holding the manifest
+    const AppRun inside =
+        runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp.path().string()));
+    EXPECT_EQ(inside.exitCode, 2) << inside.output;
+}
+
+TEST(AppBatch, ExampleManifestRuns) {
+    TempDir tmp("exotendon-batch");
+    const AppRun run = runApp("batch " + quote(test::sourceFile("examples/manifest.csv")) +
+                              " --no-plots --jobs 2 --out " + quote(tmp / "out"));
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("7 trial(s) finished, 0 failed"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace exotendon
