@@ -138,7 +138,10 @@ void populationPlots(const std::string& out, bool noPlots, const Context& contex
         return;
     }
     const PlotOutcome outcome = makePlots(out, script);
-    if (!outcome.message.empty()) std::cerr << outcome.message << "\n";
+    if (outcome.ok)
+        std::cout << "figures: " << out << "/figures/ (population_sweet_spot, population_curves)\n";
+    else if (!outcome.message.empty())
+        std::cerr << outcome.message << "\n";
 }
 
 void report(const std::vector<Failure>& failures, std::size_t finished, const std::string& out) {
