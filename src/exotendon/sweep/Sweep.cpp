@@ -5,25 +5,54 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/model/Geometry.h"
 
 namespace exotendon {
+
+std::vector<StrideGeometry> prepareStrideGeometry(const AnkleModel& model,
+                                                  const std::vector<Stride>& strides,
+                                                  const ClutchOptions& clutch, Warnings& warnings) {
+    std::vector<StrideGeometry> out;
+    for (const Stride& stride : strides) {
+        checkStride(stride, 4);
+        const std::string label = "stride " + std::to_string(stride.index);
+        StrideGeometry g;
+        g.stride = stride;
+        g.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
+                                    clutch, label);
+        warnings.insert(warnings.end(), g.clutch.warnings.begin(), g.clutch.warnings.end());
+        Geometry path = calcGeometry(model, stride.angle);
+        g.mtuLength = std::move(path.length);
+        g.momentArm = std::move(path.momentArm);
+        out.push_back(std::move(g));
+    }
+    return out;
+}
 
 SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options) {
     if (strides.empty()) throw InputError("no stride to sweep");
+    Warnings warnings;
+    const std::vector<StrideGeometry> prepared =
+        prepareStrideGeometry(model, strides, options.clutch, warnings);
+    return runSweep(prepared, params, options, warnings);
+}
+
+SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                     const SweepOptions& options, const Warnings& warnings) {
+    if (strides.empty()) throw InputError("no stride to sweep");
     SweepResult result;
+    result.warnings = warnings;
     result.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
     result.tendonStiffness = params.muscle.tendonStiffness;
     result.passiveExcess = options.passiveExcess;
     const std::size_t nk = result.kFractions.size();
 
-    for (const Stride& stride : strides) {
-        const PreparedStride prepared =
-            prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
-        const InverseReplay& replay = prepared.replay;
+    for (const StrideGeometry& g : strides) {
+        const InverseReplay replay(params.muscle, g.stride, g.mtuLength, g.momentArm, g.clutch);
         StrideSweep ss;
-        ss.stride = stride;
-        ss.clutch = prepared.clutch();
+        ss.stride = g.stride;
+        ss.clutch = replay.clutch();
         ss.exoSlackLength = replay.exoSlackLength();
         ss.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept

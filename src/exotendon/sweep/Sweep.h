@@ -51,6 +51,29 @@ struct SweepResult {
     Warnings warnings;
 };
 
+/// A stride with what the skeleton and the clutch rule give once: its clutch timing (§5) and
+/// L_MTU, r at every sample (§3). A sweep of another muscle on the same skeleton (a Monte Carlo
+/// draw of `muscle.*` parameters) reuses it.
+struct StrideGeometry {
+    Stride stride;
+    ClutchTiming clutch;
+    std::vector<double> mtuLength;  ///< L_MTU per sample [m]
+    std::vector<double> momentArm;  ///< r per sample [m]
+};
+
+/// Checks each stride (as prepareStride: at least 4 samples, increasing times) and computes its
+/// clutch timing with `clutch` and its geometry with the skeleton of `model`; the clutch rule's
+/// warnings are appended to `warnings`.
+std::vector<StrideGeometry> prepareStrideGeometry(const AnkleModel& model,
+                                                  const std::vector<Stride>& strides,
+                                                  const ClutchOptions& clutch, Warnings& warnings);
+
+/// The sweep of the muscle and body of `params` on strides prepared by prepareStrideGeometry
+/// (with options.clutch); `warnings` (the preparation's) start the result's warnings. Gives
+/// exactly what runSweep gives. Safe to call from several threads at once.
+SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                     const SweepOptions& options, const Warnings& warnings = {});
+
 /// Runs the sweep on `strides` with the skeleton of `model`.
 ///
 /// Example:
