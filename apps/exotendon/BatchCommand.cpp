@@ -15,6 +15,7 @@
 #include "Commands.h"
 #include "exotendon/batch/BatchFolder.h"
 #include "exotendon/batch/Manifest.h"
+#include "exotendon/batch/Parallel.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
@@ -85,20 +86,6 @@ SweepCliOptions sweepOptions(const TrialSpec& t, const BatchCliOptions& bo,
 std::string trialError(const ManifestRow& row, const std::string& manifest,
                        const std::string& what) {
     return manifest + ":" + std::to_string(row.line) + " (trial " + row.id + "): " + what;
-}
-
-/// Runs `task(i)` for i < n on `jobs` threads (each takes the next index); returns when all are
-/// done. `task` must not throw.
-template <class Task>
-void runPool(std::size_t n, std::size_t jobs, Task task) {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i = next++; i < n; i = next++) task(i);
-    };
-    std::vector<std::thread> threads;
-    for (std::size_t j = 1; j < std::min(jobs, n); ++j) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
 }
 
 /// Progress on stderr: counts and the estimated time left.
@@ -219,7 +206,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
               << " thread(s), " << skipped << " finished before (verified)\n";
     std::vector<std::string> errors(jobs.size());
     Progress progress(jobs.size(), skipped);
-    runPool(jobs.size(), bo.jobs, [&](std::size_t i) {
+    parallelFor(jobs.size(), bo.jobs, [&](std::size_t i) {
         const Job& job = jobs[i];
         std::ostringstream log, warn;
         try {

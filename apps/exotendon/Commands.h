@@ -140,5 +140,6 @@ Command addPlotCommand(CLI::App& app, const Context& context);
 Command addCalibrateCommand(CLI::App& app, const Context& context);
 Command addBatchCommand(CLI::App& app, const Context& context);
 Command addMergeCommand(CLI::App& app, const Context& context);
+Command addUncertaintyCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

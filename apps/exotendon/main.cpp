@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
         app::addInfoCommand(app, context),      app::addSweepCommand(app, context),
         app::addPlotCommand(app, context),      app::addForwardCommand(app, context),
         app::addCalibrateCommand(app, context), app::addBatchCommand(app, context),
-        app::addMergeCommand(app, context)};
+        app::addMergeCommand(app, context),     app::addUncertaintyCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

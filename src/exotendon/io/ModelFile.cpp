@@ -357,6 +357,23 @@ std::string modelToJson(const ModelParams& params) {
     return root.dump(2) + "\n";
 }
 
+void validateModel(const ModelParams& params, const std::string& source) {
+    ModelParams p = params;
+    for (const Leaf& leaf : leaves())
+        if (leaf.number) checkNumber(leaf.key, leaf.rule, leaf.number(p), source);
+    checkRelations(p, source);
+}
+
+double& modelNumber(ModelParams& params, const std::string& key) {
+    std::string numeric;
+    for (const Leaf& leaf : leaves()) {
+        if (!leaf.number) continue;
+        if (key == leaf.key) return leaf.number(params);
+        numeric += (numeric.empty() ? "" : ", ") + std::string(leaf.key);
+    }
+    throw ModelParameterError(key, "not a numeric parameter of the model file; one of " + numeric);
+}
+
 void saveModelFile(const std::string& path, const ModelParams& params) {
     ModelParams p = params;
     for (const Leaf& leaf : leaves()) {

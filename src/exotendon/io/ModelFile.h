@@ -44,6 +44,16 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
 /// when non-empty. No validation.
 std::string modelToJson(const ModelParams& params);
 
+/// Checks `params` as parseModelJson does — every number by its key's rule, the relations
+/// between them — without JSON (for many models, e.g. Monte Carlo draws); throws
+/// ModelParameterError naming the key and `source`.
+void validateModel(const ModelParams& params, const std::string& source);
+
+/// The number of `params` at the model file's dotted key (e.g.
+/// "muscle.tendon_stiffness_N_per_m" [N/m]), to read or set; throws ModelParameterError if the
+/// key is not a numeric parameter (the message lists them).
+double& modelNumber(ModelParams& params, const std::string& key);
+
 /// Validates `params` as loadModelFile would (ModelParameterError naming the key; nothing is
 /// written then) and writes modelToJson(params) to `path` (InputError if it cannot be
 /// written). loadModelFile(path) then returns the same values, field by field.

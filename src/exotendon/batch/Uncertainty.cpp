@@ -1,0 +1,362 @@
+#include "exotendon/batch/Uncertainty.h"
+
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "exotendon/batch/Parallel.h"
+#include "exotendon/batch/Population.h"
+#include "exotendon/core/Errors.h"
+#include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/model/AnkleModel.h"
+
+namespace exotendon {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "exotendon-uncertainty-1";
+constexpr std::size_t kMaxSweeps = 100000000;
+
+[[noreturn]] void bad(const std::string& source, const std::string& key, const std::string& why) {
+    throw InputError(source, 0, key, why);
+}
+
+void onlyKeys(const Json& j, const std::set<std::string>& allowed, const std::string& source,
+              const std::string& where) {
+    for (const auto& item : j.items())
+        if (!allowed.count(item.key())) {
+            std::string list;
+            for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+            bad(source, where + item.key(), "unknown key; expected " + list);
+        }
+}
+
+double numberAt(const Json& j, const std::string& key, const std::string& source,
+                const std::string& where) {
+    if (!j.contains(key)) bad(source, where + key, "missing");
+    if (!j[key].is_number() || !std::isfinite(j[key].get<double>()))
+        bad(source, where + key, "expected a finite number, got " + j[key].dump());
+    return j[key].get<double>();
+}
+
+std::size_t countAt(const Json& j, const std::string& key, std::size_t fallback,
+                    const std::string& source, const std::string& where, std::size_t max) {
+    if (!j.contains(key)) return fallback;
+    if (!j[key].is_number_unsigned() || j[key].get<std::uint64_t>() > max)
+        bad(source, where + key,
+            "expected a whole number 0 … " + std::to_string(max) + ", got " + j[key].dump());
+    return j[key].get<std::size_t>();
+}
+
+Distribution distribution(const Json& j, const std::string& source, const std::string& where) {
+    if (!j.is_object()) bad(source, where, "expected an object with a distribution");
+    if (!j.contains("distribution") || !j["distribution"].is_string())
+        bad(source, where + ".distribution", "missing: uniform, normal or lognormal");
+    const std::string kind = j["distribution"].get<std::string>();
+    const std::string w = where + ".";
+    Distribution d;
+    if (kind == "uniform") {
+        onlyKeys(j, {"distribution", "min", "max"}, source, w);
+        d.a = d.min = numberAt(j, "min", source, w);
+        d.b = d.max = numberAt(j, "max", source, w);
+    } else if (kind == "normal") {
+        onlyKeys(j, {"distribution", "mean", "sd", "min", "max"}, source, w);
+        d.kind = Distribution::Kind::Normal;
+        d.a = numberAt(j, "mean", source, w);
+        d.b = numberAt(j, "sd", source, w);
+        if (!(d.b > 0)) bad(source, w + "sd", "must be > 0");
+    } else if (kind == "lognormal") {
+        onlyKeys(j, {"distribution", "median", "gsd", "min", "max"}, source, w);
+        d.kind = Distribution::Kind::LogNormal;
+        d.a = numberAt(j, "median", source, w);
+        d.b = numberAt(j, "gsd", source, w);
+        d.min = 0;
+        if (!(d.a > 0)) bad(source, w + "median", "must be > 0");
+        if (!(d.b > 1)) bad(source, w + "gsd", "the geometric SD must be > 1");
+    } else {
+        bad(source, w + "distribution", "'" + kind + "' is not uniform, normal or lognormal");
+    }
+    if (kind != "uniform") {
+        if (j.contains("min")) d.min = numberAt(j, "min", source, w);
+        if (j.contains("max")) d.max = numberAt(j, "max", source, w);
+        if (kind == "lognormal" && d.min < 0) bad(source, w + "min", "must be >= 0 (log-normal)");
+    }
+    if (!(d.min < d.max)) bad(source, w + "max", "must be > min");
+    // the truncated range must hold probability
+    if (d.kind != Distribution::Kind::Uniform && !(d.quantile(0.75) > d.quantile(0.25)))
+        bad(source, w + "min", "[min, max] lies too far in the tails of the distribution");
+    return d;
+}
+
+}  // namespace
+
+UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string& source,
+                                     const ModelParams& base) {
+    const Json j = Json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) bad(source, "", "not a JSON object");
+    onlyKeys(j, {"format", "seed", "draws", "sobol", "parameters", "description"}, source, "");
+    if (!j.contains("format") || j["format"] != kFormat)
+        bad(source, "format", std::string("missing or not \"") + kFormat + "\"");
+    UncertaintySpec s;
+    s.source = source;
+    s.seed = countAt(j, "seed", 0, source, "", 9007199254740992ull);
+    s.draws = countAt(j, "draws", 0, source, "", 10000000);
+    if (j.contains("sobol")) {
+        const Json& so = j["sobol"];
+        if (!so.is_object()) bad(source, "sobol", "expected an object");
+        onlyKeys(so, {"base_samples", "bootstrap", "confidence"}, source, "sobol.");
+        s.sobolSamples = countAt(so, "base_samples", 0, source, "sobol.", 1000000);
+        s.bootstrap = countAt(so, "bootstrap", 200, source, "sobol.", 100000);
+        if (so.contains("confidence")) {
+            s.confidence = numberAt(so, "confidence", source, "sobol.");
+            if (!(s.confidence > 0 && s.confidence < 1))
+                bad(source, "sobol.confidence", "must be in (0, 1), e.g. 0.95");
+        }
+        if (s.sobolSamples == 1) bad(source, "sobol.base_samples", "must be 0 or at least 2");
+    }
+    if (!j.contains("parameters") || !j["parameters"].is_object() || j["parameters"].empty())
+        bad(source, "parameters", "missing: at least one model parameter with a distribution");
+    for (const auto& item : j["parameters"].items()) {
+        ModelParams p = base;
+        modelNumber(p, item.key());  // a numeric key of the model file
+        const Distribution d = distribution(item.value(), source, "parameters." + item.key());
+        for (double end : {d.quantile(1e-12), d.quantile(1 - 1e-12)}) {
+            modelNumber(p, item.key()) = end;
+            try {
+                validateModel(p, source);
+            } catch (const ModelParameterError& e) {
+                bad(source, "parameters." + item.key(),
+                    "the range reaches " + detail::formatNumber(end) +
+                        ", which the model refuses (" + e.what() +
+                        "); give min and max within the parameter's valid range");
+            }
+        }
+        s.parameters.emplace_back(item.key(), d);
+    }
+    const std::size_t d = s.parameters.size();
+    if (s.draws + s.sobolSamples * (d + 2) > kMaxSweeps)
+        bad(source, "draws", "more than " + std::to_string(kMaxSweeps) + " sweeps in all");
+    if (s.draws == 0 && s.sobolSamples == 0)
+        bad(source, "draws", "0 draws and no Sobol' design: nothing to do");
+    return s;
+}
+
+UncertaintySpec readUncertaintySpec(const std::string& path, const ModelParams& base) {
+    return parseUncertaintySpec(detail::readText(path), path, base);
+}
+
+const std::vector<std::string>& sweetSpotOutputNames() {
+    static const std::vector<std::string> names = {"sweet_spot_percent_k_see",
+                                                   "sweet_spot_k_rot_Nm_per_rad", "saving_percent"};
+    return names;
+}
+
+SweetSpotModel::SweetSpotModel(const AnkleModel& model, const ModelParams& base,
+                               const std::vector<Stride>& strides, const SweepOptions& options,
+                               const std::vector<std::string>& keys)
+    : model_(model), base_(base), strides_(strides), options_(options), keys_(keys) {
+    options_.keepSeries = false;
+    for (const std::string& k : keys_) muscleOnly_ = muscleOnly_ && k.rfind("muscle.", 0) == 0;
+    if (muscleOnly_)
+        geometry_ = prepareStrideGeometry(model_, strides_, options_.clutch, warnings_);
+}
+
+ModelParams SweetSpotModel::paramsFor(const std::vector<double>& values) const {
+    ModelParams p = base_;
+    for (std::size_t i = 0; i < keys_.size(); ++i) modelNumber(p, keys_[i]) = values.at(i);
+    validateModel(p, "the drawn model");
+    return p;
+}
+
+SweetSpotOutput SweetSpotModel::operator()(const std::vector<double>& values) const {
+    const ModelParams p = paramsFor(values);
+    SweepResult r;
+    if (muscleOnly_) {
+        r = runSweep(geometry_, p, options_);
+    } else {
+        const AnkleModel model(p);
+        r = runSweep(model, p, strides_, options_);
+    }
+    const double rr = r.meanMomentArm * r.meanMomentArm;
+    SweetSpotOutput o;
+    o.percentKSee = 100 * r.sweetSpot.refinedKFraction;
+    o.nmPerRad = r.sweetSpot.refinedKFraction * r.tendonStiffness * rr;
+    o.saving = 100 * (1 - r.sweetSpot.refinedCostRelative);
+    return o;
+}
+
+UncertaintyResult runUncertainty(const SweetSpotModel& model, const UncertaintySpec& spec,
+                                 std::size_t jobs,
+                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+    const std::size_t d = spec.parameters.size();
+    auto values = [&](const std::vector<double>& u) {
+        std::vector<double> v(d);
+        for (std::size_t i = 0; i < d; ++i) v[i] = spec.parameters[i].second.quantile(u[i]);
+        return v;
+    };
+    UncertaintyResult result;
+    UniformStream stream(spec.seed);
+    for (std::size_t k = 0; k < spec.draws; ++k) {
+        std::vector<double> u(d);
+        for (double& x : u) x = stream.next();
+        result.drawValues.push_back(values(u));
+    }
+    std::vector<std::vector<double>> rows;
+    if (spec.sobolSamples > 0)
+        for (const auto& u : saltelliDesign(spec.sobolSamples, d, spec.seed + 2).rows())
+            rows.push_back(values(u));
+    const std::size_t total = spec.draws + rows.size();
+    std::vector<SweetSpotOutput> out(total);
+    std::vector<std::string> errors(total);
+    std::mutex mutex;
+    std::size_t done = 0;
+    parallelFor(total, jobs, [&](std::size_t i) {
+        const std::vector<double>& v = i < spec.draws ? result.drawValues[i] : rows[i - spec.draws];
+        try {
+            out[i] = model(v);
+        } catch (const std::exception& e) {
+            std::string at;
+            for (std::size_t p = 0; p < d; ++p)
+                at +=
+                    (p ? ", " : "") + spec.parameters[p].first + " = " + detail::formatNumber(v[p]);
+            errors[i] = (i < spec.draws ? "Monte Carlo draw " + std::to_string(i + 1)
+                                        : "Sobol' sample " + std::to_string(i - spec.draws + 1)) +
+                        " (" + at + "): " + e.what();
+        }
+        if (progress) {
+            std::lock_guard<std::mutex> lock(mutex);
+            progress(++done, total);
+        }
+    });
+    for (const std::string& e : errors)
+        if (!e.empty()) throw NumericalError(e);
+    result.draws.assign(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(spec.draws));
+    if (spec.sobolSamples > 0) {
+        for (int o = 0; o < 3; ++o) {
+            std::vector<double> f;
+            for (std::size_t i = spec.draws; i < total; ++i)
+                f.push_back(o == 0 ? out[i].percentKSee : o == 1 ? out[i].nmPerRad : out[i].saving);
+            result.sobol.push_back(sobolJansen(f, spec.sobolSamples, d, spec.bootstrap,
+                                               spec.confidence, spec.seed + 2));
+        }
+    }
+    return result;
+}
+
+namespace {
+double outputOf(const SweetSpotOutput& o, int which) {
+    return which == 0 ? o.percentKSee : which == 1 ? o.nmPerRad : o.saving;
+}
+}  // namespace
+
+Warnings writeUncertainty(const std::string& outDir, const UncertaintyResult& r,
+                          const UncertaintySpec& spec, const UncertaintyInputs& inputs) {
+    AtomicDirectory dir(outDir, {"uncertainty",
+                                 inputs.command,
+                                 [&] {
+                                     std::vector<std::string> f = inputs.files;
+                                     f.push_back(inputs.modelFile);
+                                     f.push_back(inputs.specFile);
+                                     return f;
+                                 }(),
+                                 {"figures"}});
+    const std::size_t d = spec.parameters.size();
+    const std::vector<std::string>& names = sweetSpotOutputNames();
+    // draws.csv
+    std::vector<std::string> labels = {"draw"};
+    std::vector<std::vector<double>> columns(1 + d + 3);
+    for (const auto& p : spec.parameters) labels.push_back(p.first);
+    labels.insert(labels.end(), names.begin(), names.end());
+    for (std::size_t k = 0; k < r.draws.size(); ++k) {
+        columns[0].push_back(static_cast<double>(k + 1));
+        for (std::size_t i = 0; i < d; ++i) columns[1 + i].push_back(r.drawValues[k][i]);
+        for (int o = 0; o < 3; ++o) columns[1 + d + o].push_back(outputOf(r.draws[k], o));
+    }
+    std::vector<const std::vector<double>*> pointers;
+    for (const auto& c : columns) pointers.push_back(&c);
+    if (!r.draws.empty()) writeCsv(dir.file("draws.csv"), labels, pointers);
+
+    nlohmann::ordered_json j;
+    j["program"] = "exotendon uncertainty";
+    j["inputs"] = {{"description", inputs.description}, {"files", inputs.files},
+                   {"model_file", inputs.modelFile},    {"uncertainty_file", inputs.specFile},
+                   {"command", inputs.command},         {"stiffness_fractions", inputs.kFractions}};
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& [key, dist] : spec.parameters) {
+        nlohmann::ordered_json p;
+        p["distribution"] = dist.kindName();
+        if (dist.kind == Distribution::Kind::Normal) p["mean"] = dist.a, p["sd"] = dist.b;
+        if (dist.kind == Distribution::Kind::LogNormal) p["median"] = dist.a, p["gsd"] = dist.b;
+        p["min"] = dist.min;
+        p["max"] = dist.max;
+        params[key] = p;
+    }
+    j["seed"] = spec.seed;
+    j["draws"] = spec.draws;
+    j["parameters"] = params;
+    nlohmann::ordered_json stats = nlohmann::ordered_json::object();
+    for (int o = 0; o < 3 && !r.draws.empty(); ++o) {
+        std::vector<double> x;
+        for (const SweetSpotOutput& s : r.draws) x.push_back(outputOf(s, o));
+        const SampleStatistics st = describeSample(x);
+        std::sort(x.begin(), x.end());
+        stats[names[o]] = {{"mean", st.mean},
+                           {"sd", st.sd},
+                           {"q2_5", quantileSorted(x, 0.025)},
+                           {"q25", st.q1},
+                           {"median", st.median},
+                           {"q75", st.q3},
+                           {"q97_5", quantileSorted(x, 0.975)}};
+    }
+    j["monte_carlo"] = stats;
+    std::string sobolCsv =
+        "output,parameter,first,first_low,first_high,total,total_low,total_high\n";
+    if (!r.sobol.empty()) {
+        nlohmann::ordered_json so;
+        so["base_samples"] = spec.sobolSamples;
+        so["sweeps"] = spec.sobolSamples * (d + 2);
+        so["bootstrap"] = spec.bootstrap;
+        so["confidence"] = spec.confidence;
+        so["estimators"] = "Saltelli sampling, Jansen (1999) first-order and total";
+        nlohmann::ordered_json idx = nlohmann::ordered_json::object();
+        for (int o = 0; o < 3; ++o) {
+            const SobolIndices& s = r.sobol[o];
+            nlohmann::ordered_json per = nlohmann::ordered_json::object();
+            per["variance"] = s.variance;
+            for (std::size_t i = 0; i < d; ++i) {
+                per[spec.parameters[i].first] = {{"first", s.first[i]},
+                                                 {"first_ci", {s.firstLow[i], s.firstHigh[i]}},
+                                                 {"total", s.total[i]},
+                                                 {"total_ci", {s.totalLow[i], s.totalHigh[i]}}};
+                sobolCsv += names[o] + "," + spec.parameters[i].first;
+                for (double v : {s.first[i], s.firstLow[i], s.firstHigh[i], s.total[i],
+                                 s.totalLow[i], s.totalHigh[i]})
+                    sobolCsv += "," + detail::formatNumber(v);
+                sobolCsv += "\n";
+            }
+            idx[names[o]] = per;
+        }
+        so["indices"] = idx;
+        j["sobol"] = so;
+        std::ofstream out(dir.file("sobol.csv"), std::ios::binary);
+        out << sobolCsv;
+        if (!out.flush()) throw InputError(dir.file("sobol.csv"), 0, "", "write failed");
+    }
+    {
+        std::ofstream out(dir.file("uncertainty.json"), std::ios::binary);
+        out << j.dump(2) << "\n";
+        if (!out.flush()) throw InputError(dir.file("uncertainty.json"), 0, "", "write failed");
+    }
+    dir.commit();
+    return dir.warnings();
+}
+
+}  // namespace exotendon

@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// Uncertainty of the sweet spot (§7) under uncertain model parameters: Monte Carlo draws of
+/// the parameters from the distributions of an uncertainty file, each draw a stiffness sweep of
+/// the strides, giving the distribution of the sweet spot (% K_SEE and N·m/rad) and of its cost
+/// saving; and the first-order and total Sobol' indices of these three outputs to each parameter
+/// (Saltelli sampling, Jansen's estimators, bootstrap intervals: batch/Sampling.h).
+///
+/// The uncertainty file (JSON; every key checked by name):
+/// @code
+/// {
+///   "format": "exotendon-uncertainty-1",
+///   "seed": 2016,                       // any whole number 0 … 2^53
+///   "draws": 1000,                      // Monte Carlo draws (0 = none)
+///   "sobol": {"base_samples": 256,      // N of the Saltelli design (0 = no indices);
+///             "bootstrap": 200,         //   N·(d + 2) sweeps
+///             "confidence": 0.95},      // optional; these are the defaults but base_samples 0
+///   "parameters": {                     // model-file keys (numbers), at least one
+///     "muscle.tendon_stiffness_N_per_m":
+///       {"distribution": "lognormal", "median": 390000, "gsd": 1.4, "min": 190000, "max": 800000},
+///     "muscle.max_isometric_force_N": {"distribution": "normal", "mean": 6000, "sd": 600,
+///                                      "min": 4000, "max": 8000},
+///     "muscle.max_shortening_velocity_m_per_s": {"distribution": "uniform", "min": 0.3, "max":
+///     0.6}
+///   }
+/// }
+/// @endcode
+/// uniform needs min < max; normal mean and sd > 0, lognormal median > 0 and gsd > 1, both with
+/// optional min < max (truncation). Both ends of every range must give a valid model (the model
+/// file's rules); a draw that breaks a relation between parameters fails the run naming it.
+/// Monte Carlo draw k (0-based) takes uniforms 0 … d−1 of the stream seeded with `seed` after
+/// k·d earlier ones; the Saltelli design uses the stream seeded with seed + 2 (its bootstrap
+/// seed + 3). Parameters not under `muscle.` rebuild the skeleton for every draw (slower).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exotendon/batch/Sampling.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/sweep/Sweep.h"
+
+namespace exotendon {
+
+class AnkleModel;
+
+struct UncertaintySpec {
+    std::string source;  ///< the file, for messages
+    std::uint64_t seed = 0;
+    std::size_t draws = 0;
+    std::size_t sobolSamples = 0, bootstrap = 200;
+    double confidence = 0.95;
+    std::vector<std::pair<std::string, Distribution>> parameters;  ///< in file order
+};
+
+/// Parses an uncertainty file's text (InputError naming `source` and the key at fault) and
+/// checks its ranges against `base` (ModelParameterError naming the key).
+UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string& source,
+                                     const ModelParams& base);
+/// reads and parses the file `path`
+UncertaintySpec readUncertaintySpec(const std::string& path, const ModelParams& base);
+
+/// The outputs of one sweep.
+struct SweetSpotOutput {
+    double percentKSee = 0;  ///< refined sweet spot [% K_SEE]
+    double nmPerRad = 0;     ///< K_EXO·r̄² there [N·m/rad]
+    double saving = 0;       ///< 100·(1 − cost relative to no exo) [%]
+};
+/// Names and units of the three outputs, in SweetSpotOutput order.
+const std::vector<std::string>& sweetSpotOutputNames();
+
+/// Sweeps of the model with parameters set, on strides whose geometry is prepared once.
+class SweetSpotModel {
+  public:
+    SweetSpotModel(const AnkleModel& model, const ModelParams& base,
+                   const std::vector<Stride>& strides, const SweepOptions& options,
+                   const std::vector<std::string>& keys);
+    /// the sweet spot with `values` (one per key) in place of the base's [their units]
+    SweetSpotOutput operator()(const std::vector<double>& values) const;
+    /// the model parameters used for `values` (validated)
+    ModelParams paramsFor(const std::vector<double>& values) const;
+
+  private:
+    const AnkleModel& model_;
+    ModelParams base_;
+    std::vector<Stride> strides_;
+    SweepOptions options_;
+    std::vector<std::string> keys_;
+    bool muscleOnly_ = true;
+    std::vector<StrideGeometry> geometry_;
+    Warnings warnings_;
+};
+
+struct UncertaintyResult {
+    std::vector<std::vector<double>> drawValues;  ///< per Monte Carlo draw, per parameter
+    std::vector<SweetSpotOutput> draws;           ///< per draw
+    std::vector<SobolIndices> sobol;              ///< per output (empty without a design)
+};
+
+/// Runs the Monte Carlo draws and the Saltelli design of `spec` on `jobs` threads; `progress`
+/// (may be empty) is called after each sweep with (sweeps done, sweeps in all), from any thread
+/// but one call at a time. The result does not depend on `jobs`.
+UncertaintyResult runUncertainty(const SweetSpotModel& model, const UncertaintySpec& spec,
+                                 std::size_t jobs,
+                                 const std::function<void(std::size_t, std::size_t)>& progress);
+
+/// What the run was given, for uncertainty.json.
+struct UncertaintyInputs {
+    std::string description, modelFile, specFile, command;
+    std::vector<std::string> files;
+    std::vector<double> kFractions;
+};
+
+/// Writes the folder (AtomicDirectory, kind "uncertainty"): draws.csv (draw, the parameters,
+/// the three outputs), sobol.csv (output, parameter, first and total index with their
+/// intervals), uncertainty.json (inputs, spec, statistics of each output: mean, SD, 2.5, 25,
+/// 50, 75 and 97.5 % quantiles; the indices). Returns the write's warnings.
+Warnings writeUncertainty(const std::string& outDir, const UncertaintyResult& result,
+                          const UncertaintySpec& spec, const UncertaintyInputs& inputs);
+
+}  // namespace exotendon
