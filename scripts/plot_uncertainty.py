@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""Figures of one `exotendon uncertainty` output folder.
+
+Usage:  /usr/bin/python3 scripts/plot_uncertainty.py [--quiet-missing-deps] [--] OUTDIR
+
+Reads OUTDIR/uncertainty.json, OUTDIR/draws.csv (Monte Carlo draws, if any) and OUTDIR/sobol.csv
+(if a Saltelli design was run) and writes OUTDIR/figures/<stem>.svg and <stem>.png for
+      uncertainty_histograms  histograms over the draws of the sweet spot (% K_SEE, A; N·m/rad,
+                              B) and of its cost saving (C), with the median and the central
+                              95 % of the draws
+      sensitivity             first-order and total Sobol' indices of the three outputs to each
+                              parameter, with their bootstrap confidence intervals
+(each only when its data exist). Drawn into a temporary folder and swapped in when complete.
+SVG ids: hist_* bars, median_*, interval_* markers, first_* and total_* index bars, ci_* their
+error bars. Byte-identical reruns (the plotting set-up of plot_sweep.py).
+
+Exit codes: 0 ok; 2 bad usage or not an uncertainty output; 3 matplotlib/numpy missing; 1 other.
+"""
+
+import csv
+import json
+import math
+import os
+import shutil
+import sys
+
+import plot_common
+from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
+
+PROG = "exotendon uncertainty (figures)"
+OUTPUTS = (("sweet_spot_percent_k_see", "sweet spot [% K_SEE]", "Sweet spot (K_EXO / K_SEE)"),
+           ("sweet_spot_k_rot_Nm_per_rad", "sweet spot [N·m/rad]", "Sweet spot (rotational)"),
+           ("saving_percent", "saving at the sweet spot [% of no exo]", "Cost saving there"))
+
+
+class NotAnUncertainty(Exception):
+    pass
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def setup_matplotlib():
+    matplotlib.rcParams.update({
+        "svg.hashsalt": "exotendon", "svg.fonttype": "none", "font.family": "DejaVu Sans",
+        "font.size": 9, "axes.titlesize": 9.5, "axes.labelsize": 9, "legend.fontsize": 8,
+        "xtick.labelsize": 8, "ytick.labelsize": 8, "axes.spines.top": False,
+        "axes.spines.right": False, "axes.grid": True, "grid.alpha": 0.25,
+        "grid.linewidth": 0.5, "lines.linewidth": 1.4, "legend.frameon": False,
+        "figure.dpi": 100, "savefig.dpi": 150,
+    })
+
+
+def quantile(sorted_x, p):
+    h = (len(sorted_x) - 1) * p
+    lo = int(math.floor(h))
+    if lo + 1 >= len(sorted_x):
+        return sorted_x[-1]
+    return sorted_x[lo] + (h - lo) * (sorted_x[lo + 1] - sorted_x[lo])
+
+
+def fig_histograms(header, rows):
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), constrained_layout=True)
+    letters = "ABC"
+    for ax, letter, (name, label, title) in zip(axes, letters, OUTPUTS):
+        j = header.index(name)
+        x = sorted(float(r[j]) for r in rows if r)
+        ax.hist(x, bins=min(40, max(5, int(math.sqrt(len(x))))), color="tab:blue", alpha=0.75,
+                gid=f"hist_{name}")
+        med, lo, hi = quantile(x, 0.5), quantile(x, 0.025), quantile(x, 0.975)
+        ax.axvline(med, color="black", gid=f"median_{name}", label=f"median {med:.3g}")
+        ax.axvspan(lo, hi, color="tab:orange", alpha=0.12, linewidth=0, gid=f"interval_{name}",
+                   label=f"95 %: {lo:.3g} … {hi:.3g}")
+        ax.set_xlabel(label)
+        ax.set_ylabel("draws")
+        ax.set_title(f"{letter}  {title}", loc="left")
+        ax.legend(loc="upper left")
+    return fig
+
+
+def fig_sensitivity(header, rows):
+    col = {n: i for i, n in enumerate(header)}
+    params = []
+    for r in rows:
+        if r and r[col["parameter"]] not in params:
+            params.append(r[col["parameter"]])
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), constrained_layout=True, sharey=True)
+    width = 0.38
+    for ax, letter, (name, label, title) in zip(axes, "ABC", OUTPUTS):
+        sel = {r[col["parameter"]]: r for r in rows if r and r[col["output"]] == name}
+        for k, (kind, colour, dx) in enumerate((("first", "tab:blue", -width / 2),
+                                                 ("total", "tab:red", width / 2))):
+            y = [float(sel[p][col[kind]]) for p in params]
+            lo = [float(sel[p][col[kind + "_low"]]) for p in params]
+            hi = [float(sel[p][col[kind + "_high"]]) for p in params]
+            xs = [i + dx for i in range(len(params))]
+            ax.bar(xs, y, width, color=colour, alpha=0.8, gid=f"{kind}_{name}",
+                   label="first-order S" if kind == "first" else "total S_T")
+            ax.errorbar(xs, y, yerr=[[max(0.0, v - l) for v, l in zip(y, lo)],
+                                     [max(0.0, h - v) for v, h in zip(y, hi)]],
+                        fmt="none", ecolor="black", capsize=2, linewidth=0.8,
+                        gid=f"ci_{kind}_{name}")
+        ax.set_xticks(range(len(params)))
+        ax.set_xticklabels([p.replace("muscle.", "") for p in params], rotation=30, ha="right",
+                           fontsize=7)
+        ax.axhline(0, color="black", linewidth=0.6)
+        ax.set_title(f"{letter}  {title}", loc="left")
+        if letter == "A":
+            ax.set_ylabel("Sobol' index")
+            ax.legend(loc="upper left")
+    return fig
+
+
+def save(fig, folder, stem):
+    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
+    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
+                metadata={"Software": None}, facecolor="white")
+    plt.close(fig)
+
+
+def make_all(outdir):
+    if not os.path.exists(os.path.join(outdir, "uncertainty.json")):
+        raise NotAnUncertainty(f"{outdir}/uncertainty.json is missing: not the output folder of "
+                               "exotendon uncertainty")
+    with open(os.path.join(outdir, "uncertainty.json")) as f:
+        json.load(f)
+    final = os.path.join(outdir, "figures")
+    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
+    old = os.path.join(outdir, f".figures.tmp-old-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    try:
+        draws = os.path.join(outdir, "draws.csv")
+        if os.path.exists(draws):
+            save(fig_histograms(*read_csv(draws)), tmp, "uncertainty_histograms")
+        sobol = os.path.join(outdir, "sobol.csv")
+        if os.path.exists(sobol):
+            save(fig_sensitivity(*read_csv(sobol)), tmp, "sensitivity")
+        if os.path.exists(final):
+            os.rename(final, old)
+        os.rename(tmp, final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if os.path.exists(old) and not os.path.exists(final):
+            os.rename(old, final)
+        raise
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def main(argv):
+    outdir, quiet_deps = parse_command_line(PROG, "plot_uncertainty.py", argv)
+    global matplotlib, plt, np
+    imported = import_matplotlib(PROG, quiet_deps)
+    if imported is None:
+        return MISSING_MATPLOTLIB_EXIT
+    matplotlib, plt, np = imported
+    setup_matplotlib()
+    try:
+        make_all(os.path.abspath(outdir))
+    except (NotAnUncertainty, ValueError, KeyError) as e:
+        plot_common.fail(PROG, str(e), 2)
+    except OSError as e:
+        plot_common.fail(PROG, f"cannot write the figures: {e}", 1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
