@@ -1,0 +1,192 @@
+// Uncertainty of the sweet spot (batch/Uncertainty.h): the uncertainty file's faults name the
+// key; draws follow the documented stream and transforms; a run is reproducible with the same
+// seed and independent of the thread count; the shared-geometry sweeps equal full sweeps; the
+// program writes the same bytes with --jobs 1 and 2.
+#include "exotendon/batch/Uncertainty.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/gait/Strides.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/sweep/Sweep.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+#include "support/TestStrides.h"
+
+namespace exotendon {
+namespace {
+
+using test::quote;
+using test::runApp;
+using test::TempDir;
+
+ModelParams calibrated() {
+    return loadModelFile(test::sourceFile("models/default_stride_calibrated.json"));
+}
+
+std::string spec(const std::string& parameters, const std::string& extra = "") {
+    return R"({"format": "exotendon-uncertainty-1", "seed": 7, "draws": 12)" + extra +
+           R"(, "parameters": {)" + parameters + "}}";
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        parseUncertaintySpec(text, "u.json", calibrated());
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(UncertaintySpec, FaultsNameTheKey) {
+    const std::string ok =
+        R"("muscle.tendon_stiffness_N_per_m": {"distribution": "uniform", "min": 2e5, "max": 4e5})";
+    EXPECT_EQ(errorOf(spec(ok)), "(no error)");
+    EXPECT_NE(errorOf(spec(ok, R"(, "drows": 3)")).find("u.json, column drows: unknown key"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"format": "x", "parameters": {}})").find("column format"),
+              std::string::npos);
+    EXPECT_NE(errorOf(spec(R"("muscle.tendon_stiffness_N_per_m": {"distribution": "beta"})"))
+                  .find("parameters.muscle.tendon_stiffness_N_per_m.distribution: 'beta'"),
+              std::string::npos);
+    EXPECT_NE(errorOf(spec(R"("muscle.tendon_stiffness_N_per_m":
+                {"distribution": "lognormal", "median": 3e5, "gsd": 0.5})"))
+                  .find("tendon_stiffness_N_per_m.gsd: the geometric SD must be > 1"),
+              std::string::npos);
+    EXPECT_NE(errorOf(spec(R"("muscle.tendon_stiffness_N_per_m":
+                {"distribution": "uniform", "min": 4e5, "max": 2e5})"))
+                  .find(".max: must be > min"),
+              std::string::npos);
+    // an unbounded normal reaches non-physical values of a positive parameter
+    const std::string unbounded = errorOf(
+        spec(R"("muscle.max_isometric_force_N": {"distribution": "normal", "mean": 10, "sd": 5})"));
+    EXPECT_NE(unbounded.find("parameters.muscle.max_isometric_force_N: the range reaches"),
+              std::string::npos)
+        << unbounded;
+    EXPECT_NE(unbounded.find("give min and max"), std::string::npos) << unbounded;
+    const std::string unknown =
+        errorOf(spec(R"("muscle.strength": {"distribution": "uniform", "min": 1, "max": 2})"));
+    EXPECT_NE(unknown.find("model parameter 'muscle.strength': not a numeric parameter"),
+              std::string::npos)
+        << unknown;
+    EXPECT_NE(errorOf(spec(ok, R"(, "sobol": {"base_samples": 8, "confidence": 1.5})"))
+                  .find("sobol.confidence"),
+              std::string::npos);
+}
+
+TEST(Uncertainty, DrawsFollowTheDocumentedStreamAndAreReproducible) {
+    const ModelParams params = calibrated();
+    const UncertaintySpec s =
+        parseUncertaintySpec(spec(R"("muscle.tendon_stiffness_N_per_m":
+                  {"distribution": "lognormal", "median": 270000, "gsd": 1.3, "min": 190000, "max": 800000},
+                "muscle.max_shortening_velocity_m_per_s": {"distribution": "uniform", "min": 0.4, "max": 0.6})",
+                                  R"(, "sobol": {"base_samples": 4, "bootstrap": 10})"),
+                             "u.json", params);
+    ASSERT_EQ(s.parameters.size(), 2u);
+    EXPECT_EQ(s.parameters[0].first, "muscle.tendon_stiffness_N_per_m");  // file order
+    const AnkleModel model(params);
+    SweepOptions options;
+    options.stiffnessFractions = {0, 0.2, 0.4, 0.6, 0.8, 1};
+    const SweetSpotModel sweeps(model, params, {test::defaultStride()}, options,
+                                {s.parameters[0].first, s.parameters[1].first});
+    const UncertaintyResult one = runUncertainty(sweeps, s, 1, {});
+    std::size_t calls = 0, last = 0;
+    const UncertaintyResult two =
+        runUncertainty(sweeps, s, 2, [&](std::size_t done, std::size_t total) {
+            ++calls;
+            EXPECT_GT(done, last);
+            last = done;
+            EXPECT_EQ(total, 12u + 4 * 4);
+        });
+    EXPECT_EQ(calls, 12u + 16);
+    ASSERT_EQ(one.draws.size(), 12u);
+    ASSERT_EQ(one.sobol.size(), 3u);
+    UniformStream stream(7);
+    for (std::size_t k = 0; k < 12; ++k) {
+        // draw k: the next two uniforms through the two quantile functions, by hand
+        const double u0 = stream.next(), u1 = stream.next();
+        const double lo = normalCdf(std::log(190000.0 / 270000) / std::log(1.3)),
+                     hi = normalCdf(std::log(800000.0 / 270000) / std::log(1.3));
+        EXPECT_NEAR(one.drawValues[k][0],
+                    270000 * std::pow(1.3, normalQuantile(lo + u0 * (hi - lo))), 1e-6);
+        EXPECT_DOUBLE_EQ(one.drawValues[k][1], 0.4 + u1 * 0.2);
+        EXPECT_EQ(one.draws[k].percentKSee, two.draws[k].percentKSee);
+        EXPECT_EQ(one.draws[k].saving, two.draws[k].saving);
+        EXPECT_EQ(one.draws[k].nmPerRad, two.draws[k].nmPerRad);
+    }
+    EXPECT_EQ(one.sobol[0].first, two.sobol[0].first);
+    EXPECT_EQ(one.sobol[2].totalHigh, two.sobol[2].totalHigh);
+    // the draws differ (the sweet spot moves with K_SEE)
+    EXPECT_NE(one.draws[0].percentKSee, one.draws[1].percentKSee);
+}
+
+TEST(Uncertainty, SharedGeometryEqualsAFullSweep) {
+    const ModelParams params = calibrated();
+    const AnkleModel model(params);
+    SweepOptions options;
+    options.stiffnessFractions = {0, 0.25, 0.5, 0.75, 1};
+    options.keepSeries = false;
+    const Stride stride = test::defaultStride();
+    ModelParams stiff = params;
+    stiff.muscle.tendonStiffness = 400000;
+    const SweepResult full = runSweep(model, stiff, {stride}, options);
+    const SweetSpotModel muscleOnly(model, params, {stride}, options,
+                                    {"muscle.tendon_stiffness_N_per_m"});
+    const SweetSpotOutput a = muscleOnly({400000});
+    EXPECT_EQ(a.percentKSee, 100 * full.sweetSpot.refinedKFraction);
+    EXPECT_EQ(a.saving, 100 * (1 - full.sweetSpot.refinedCostRelative));
+    EXPECT_DOUBLE_EQ(a.nmPerRad, full.sweetSpot.refinedKFraction * 400000 * full.meanMomentArm *
+                                     full.meanMomentArm);
+    // a geometry parameter rebuilds the skeleton: at its own value it gives the same
+    const SweetSpotModel rebuilt(
+        model, params, {stride}, options,
+        {"muscle.tendon_stiffness_N_per_m", "geometry.insertion_posterior_m"});
+    const SweetSpotOutput b = rebuilt({400000, params.geometry.insertionPosterior});
+    EXPECT_EQ(b.percentKSee, a.percentKSee);
+    EXPECT_EQ(b.saving, a.saving);
+    const SweetSpotOutput c = rebuilt({400000, 1.2 * params.geometry.insertionPosterior});
+    EXPECT_NE(c.nmPerRad, a.nmPerRad);  // a longer moment arm
+}
+
+TEST(AppUncertainty, SameSeedSameBytesWhateverTheThreads) {
+    TempDir tmp("exotendon-uncertainty");
+    {
+        std::ofstream f(tmp / "u.json");
+        f << spec(R"("muscle.tendon_stiffness_N_per_m":
+                  {"distribution": "lognormal", "median": 270000, "gsd": 1.3, "min": 190000, "max": 800000},
+                "muscle.max_isometric_force_N": {"distribution": "normal", "mean": 6000, "sd": 600, "min": 4500, "max": 7500})",
+                  R"(, "sobol": {"base_samples": 8, "bootstrap": 20})");
+    }
+    const std::string args =
+        "uncertainty " + quote(tmp / "u.json") + " --stiffness 0:0.2:1 --no-plots --out ";
+    const auto a = runApp(args + quote(tmp / "a") + " --jobs 1");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    EXPECT_NE(a.output.find("12 Monte Carlo draw(s) and 32 sweeps of a Saltelli design"),
+              std::string::npos)
+        << a.output;
+    const auto b = runApp(args + quote(tmp / "b") + " --jobs 2");
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    for (const char* f : {"draws.csv", "sobol.csv"})
+        EXPECT_EQ(test::readText(tmp / (std::string("a/") + f)),
+                  test::readText(tmp / (std::string("b/") + f)))
+            << f;
+    const std::string draws = test::readText(tmp / "a/draws.csv");
+    EXPECT_EQ(draws.rfind("draw,muscle.tendon_stiffness_N_per_m,muscle.max_isometric_force_N,"
+                          "sweet_spot_percent_k_see,sweet_spot_k_rot_Nm_per_rad,saving_percent\n",
+                          0),
+              0u)
+        << draws;
+    EXPECT_EQ(std::count(draws.begin(), draws.end(), '\n'), 13);
+    const auto bad =
+        runApp("uncertainty " + quote(tmp / "nothere.json") + " --out " + quote(tmp / "c"));
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(tmp / "c"));
+}
+
+}  // namespace
+}  // namespace exotendon
