@@ -98,8 +98,11 @@ if(EXOTENDON_BUILD_BENCH)
         add_executable(exotendon_bench ${EXOTENDON_BENCHES})
         target_link_libraries(exotendon_bench PRIVATE exotendon benchmark::benchmark
                               exotendon_warnings)
+        # the batch benchmark runs the real program
         target_compile_definitions(exotendon_bench PRIVATE
-            EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+            EXOTENDON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+            EXOTENDON_APP="$<TARGET_FILE:exotendon_app>")
+        add_dependencies(exotendon_bench exotendon_app)
     endif()
 endif()
 
