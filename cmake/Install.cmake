@@ -38,6 +38,9 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/" DESTINATION "${EXOTENDON_INSTALL
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_common.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/plot_population.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/plot_uncertainty.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/exotendon-batch.sbatch"
         DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")
 
 install(EXPORT exotendonTargets NAMESPACE exotendon:: FILE exotendonTargets.cmake

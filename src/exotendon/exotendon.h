@@ -11,7 +11,8 @@
 /// Everything is in namespace exotendon; SI units throughout (angles in rad, moments in N·m,
 /// plantarflexion moment positive, dorsiflexion angle positive). Bad input throws the types of
 /// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key),
-/// NumericalError. There is no global state.
+/// NumericalError. There is no global state (beyond the signal-cleanup registry of
+/// io/SignalCleanup.h, which is guarded by a mutex).
 ///
 /// This header includes model/AnkleModelSimbody.h (and others) and therefore Simbody.h (about
 /// 3.5 s of compile time); include the individual headers to avoid that. Targets that include it
@@ -108,6 +109,15 @@
 #include "exotendon/calibrate/CalibrationOutput.h"
 #include "exotendon/calibrate/CalibrationProblem.h"
 #include "exotendon/calibrate/Identifiability.h"
+
+// batch/: many trials (manifest, population summary, resumable shard folders, merging) and
+// the uncertainty of the sweet spot (distributions, Monte Carlo, Sobol' indices)
+#include "exotendon/batch/BatchFolder.h"
+#include "exotendon/batch/Manifest.h"
+#include "exotendon/batch/Parallel.h"
+#include "exotendon/batch/Population.h"
+#include "exotendon/batch/Sampling.h"
+#include "exotendon/batch/Uncertainty.h"
 
 // report/: figures from written outputs
 #include "exotendon/report/Plot.h"
