@@ -24,13 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace exotendon;
 
-const fs::path& scratch() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("exotendon-bench-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
+/// a scratch folder of this process (removed at the end of each benchmark)
+fs::path scratch() {
+    const fs::path d =
+        fs::temp_directory_path() / ("exotendon-bench-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
 }
 
 /// 50 trials: 25 of the default stride (mass 60 … 84 kg, every other one resampled to 800
@@ -62,7 +61,7 @@ void BM_BatchSweep(benchmark::State& state) {
     }
     state.counters["trials_per_second"] =
         benchmark::Counter(50, benchmark::Counter::kIsIterationInvariantRate);
-    fs::remove_all(out);
+    fs::remove_all(scratch());
 }
 
 void BM_MonteCarlo(benchmark::State& state) {

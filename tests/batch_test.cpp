@@ -248,7 +248,8 @@ TEST(AppBatch, BadRowsFailAloneAndAreListed) {
     EXPECT_NE(failures.find("3,badmass,\"" + m + ":3, column mass: 'abc' is not a number"),
               std::string::npos)
         << failures;
-    EXPECT_NE(failures.find("4,nofile,\"" + m + ":4, column stride: no such file"), std::string::npos)
+    EXPECT_NE(failures.find("4,nofile,\"" + m + ":4, column stride: no such file"),
+              std::string::npos)
         << failures;
     EXPECT_NE(failures.find("5,short,\"" + m + ":5, column mass: missing"), std::string::npos)
         << failures;
@@ -406,12 +407,37 @@ TEST(AppBatch, RefusesAFolderItDidNotWrite) {
     EXPECT_EQ(inside.exitCode, 2) << inside.output;
 }
 
+TEST(AppBatch, PopulationFiguresAreMadeAndReproducible) {
+    TempDir tmp("exotendon-batch");
+    write(tmp / "manifest.csv", "id,resample,mass\na,200,\nb,200,80\nc,200,62\n");
+    const std::string m = "batch " + quote(tmp / "manifest.csv") +
+                          " --stiffness 0,0.25,0.5,0.75,1 --out " + quote(tmp / "out");
+    const AppRun run = runApp(m);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("figures: "), std::string::npos) << run.output;
+    const std::string curves = test::readText(tmp / "out/figures/population_curves.svg");
+    for (const char* id :
+         {"trial_curve_0", "trial_curve_1", "trial_curve_2", "mean_curve", "sd_curve"})
+        EXPECT_NE(curves.find(std::string("id=\"") + id), std::string::npos) << id;
+    EXPECT_EQ(curves.find("trial_curve_3"), std::string::npos);
+    const std::string spots = test::readText(tmp / "out/figures/population_sweet_spot.svg");
+    for (const char* id : {"trial_sweet_spot_percent_k_see_2", "mean_saving_percent",
+                           "median_sweet_spot_k_rot_Nm_per_rad"})
+        EXPECT_NE(spots.find(std::string("id=\"") + id), std::string::npos) << id;
+    // a re-run resumes every trial and redraws the same bytes; the figures are the batch's own
+    const AppRun again = runApp(m);
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_NE(again.output.find("0 to run"), std::string::npos) << again.output;
+    EXPECT_EQ(test::readText(tmp / "out/figures/population_curves.svg"), curves);
+    EXPECT_EQ(test::readText(tmp / "out/figures/population_sweet_spot.svg"), spots);
+}
+
 TEST(AppBatch, ExampleManifestRuns) {
     TempDir tmp("exotendon-batch");
     const AppRun run = runApp("batch " + quote(test::sourceFile("examples/manifest.csv")) +
                               " --no-plots --jobs 2 --out " + quote(tmp / "out"));
     EXPECT_EQ(run.exitCode, 0) << run.output;
-    EXPECT_NE(run.output.find("7 trial(s) finished, 0 failed"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("8 trial(s) finished, 0 failed"), std::string::npos) << run.output;
 }
 
 }  // namespace

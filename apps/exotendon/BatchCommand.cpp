@@ -17,6 +17,7 @@
 #include "exotendon/batch/Manifest.h"
 #include "exotendon/batch/Parallel.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/io/Table.h"
@@ -92,8 +93,11 @@ std::string trialError(const ManifestRow& row, const std::string& manifest,
 class Progress {
   public:
     Progress(std::size_t total, std::size_t skipped) : total_(total), skipped_(skipped) {}
-    void done(const std::string& id, bool ok) {
+    void done(const std::string& id, bool ok, const std::string& warnings) {
         std::lock_guard<std::mutex> lock(mutex_);
+        std::istringstream lines(warnings);
+        for (std::string line; std::getline(lines, line);)
+            std::cerr << "trial " << id << ": " << line << "\n";
         ++done_;
         failed_ += !ok;
         const double elapsed =
@@ -155,6 +159,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
     parseStiffnessGrid(bo.sweep.stiffness);
     parseClutchEvent(bo.sweep.engage, "--engage");
     parseClutchEvent(bo.sweep.disengage, "--disengage");
+    if (!bo.sweep.in.maxMemory.empty()) MemoryBudget::parse(bo.sweep.in.maxMemory, "--max-memory");
     std::vector<std::string> inputs = {manifestPath};
     for (const ManifestRow& r : manifest.rows)
         for (const std::string& f : r.spec.files()) inputs.push_back(f);
@@ -224,7 +229,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
             errors[i] = trialError(*job.row, manifestPath, e.what());
             if (errors[i].empty()) errors[i] = "failed";
         }
-        progress.done(job.row->id, errors[i].empty());
+        progress.done(job.row->id, errors[i].empty(), warn.str());
     });
     for (std::size_t i = 0, k = 0; i < outcomes.size(); ++i) {
         if (outcomes[i].finished || !outcomes[i].error.empty()) continue;
