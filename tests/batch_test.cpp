@@ -394,6 +394,16 @@ TEST(AppBatch, RefusesAFolderItDidNotWrite) {
     EXPECT_NE(again.output.find("'trials/notes.txt' is not one of the files"), std::string::npos)
         << again.output;
     EXPECT_EQ(test::readText(tmp / "out/trials/notes.txt"), "mine\n");
+    fs::remove(tmp / "out/trials/notes.txt");
+    // a file that only looks like a trial record is not one
+    write(tmp / "out/trials/old.done.json", "{\"mine\": true}\n");
+    const AppRun record =
+        runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out"));
+    EXPECT_EQ(record.exitCode, 2) << record.output;
+    EXPECT_NE(record.output.find("'trials/old.done.json' is not one of the files"),
+              std::string::npos)
+        << record.output;
+    EXPECT_TRUE(fs::exists(tmp / "out/trials/old.done.json"));
     // a sweep result is not a batch folder either
     ASSERT_EQ(runApp("sweep --no-plots --stiffness 0,1 --out " + quote(tmp / "sweep")).exitCode, 0);
     const AppRun onSweep =

@@ -130,6 +130,16 @@ bool hasExotendonManifest(const fs::path& dir) {
     return j.is_object() && j.value("program", "") == "exotendon";
 }
 
+/// a trial record this program wrote (not merely a file with the record's suffix)
+bool isRecord(const fs::path& file) {
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(file, ec)) || !fs::is_regular_file(file, ec))
+        return false;
+    const nlohmann::json j = nlohmann::json::parse(readFile(file), nullptr, false);
+    return j.is_object() && j.contains("id") && j.contains("files") &&
+           j.value("command", "").rfind("exotendon sweep", 0) == 0;
+}
+
 bool contains(const fs::path& folder, const fs::path& file) {
     auto f = file.begin();
     for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
@@ -246,7 +256,7 @@ fs::path BatchFolder::check(const fs::path& out, const std::vector<std::string>&
         for (const auto& e : fs::directory_iterator(target / "trials")) {
             const std::string name = e.path().filename().string();
             if (isTemporary(name)) continue;
-            if (endsWith(name, kRecordSuffix) && e.is_regular_file()) continue;
+            if (endsWith(name, kRecordSuffix) && isRecord(e.path())) continue;
             if (e.is_directory() && !e.is_symlink() && hasExotendonManifest(e.path())) continue;
             foreign.push_back("trials/" + name);
         }
@@ -394,7 +404,8 @@ void BatchFolder::removeOtherTrials(const std::vector<std::string>& keep) const 
         const std::string name = e.path().filename().string();
         if (isTemporary(name)) continue;
         if (endsWith(name, kRecordSuffix)) {
-            if (!ids.count(name.substr(0, name.size() - std::string(kRecordSuffix).size())))
+            if (!ids.count(name.substr(0, name.size() - std::string(kRecordSuffix).size())) &&
+                isRecord(e.path()))
                 fs::remove(e.path(), ec);
         } else if (!ids.count(name) && e.is_directory() && !e.is_symlink() &&
                    hasExotendonManifest(e.path())) {
