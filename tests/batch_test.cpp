@@ -337,6 +337,13 @@ TEST(AppBatch, SerialParallelAndShardedMergedAreIdentical) {
                                   " --no-plots --out " + quote(tmp / "partial"));
     EXPECT_EQ(partial.exitCode, 2) << partial.output;
     EXPECT_NE(partial.output.find("3/3 not given"), std::string::npos) << partial.output;
+    const AppRun inside =
+        runApp("merge " + quote(tmp / "s1") + " " + quote(tmp / "s2") + " " + quote(tmp / "s3") +
+               " --no-plots --out " + quote(tmp / "s1/merged"));
+    EXPECT_EQ(inside.exitCode, 2) << inside.output;
+    EXPECT_NE(inside.output.find("lies inside the folder to merge"), std::string::npos)
+        << inside.output;
+    EXPECT_FALSE(fs::exists(tmp / "s1/merged"));
     const AppRun merged = runApp("merge " + quote(tmp / "s3") + " " + quote(tmp / "s1") + " " +
                                  quote(tmp / "s2") + " --no-plots --out " + quote(tmp / "merged"));
     ASSERT_EQ(merged.exitCode, 0) << merged.output;

@@ -279,16 +279,24 @@ int runMerge(const MergeCliOptions& mo, const Context& context) {
                              std::to_string(first.shard.count);
     if (!missingShards.empty())
         throw InputError("merge: shard(s) " + missingShards + " not given; merge needs every part");
-    for (const std::string& d : mo.dirs)
-        if (fs::weakly_canonical(fs::absolute(d)) == fs::weakly_canonical(fs::absolute(mo.out)))
-            throw InputError(mo.out, 0, "", "is one of the folders to merge; give a new --out");
+    // the merged folder may be neither one of the parts nor inside or around one
+    const fs::path outPath = fs::weakly_canonical(fs::absolute(mo.out));
+    auto within = [](const fs::path& inner, const fs::path& outer) {
+        const fs::path rel = inner.lexically_relative(outer);
+        return !rel.empty() && *rel.begin() != "..";
+    };
+    for (const std::string& d : mo.dirs) {
+        const fs::path part = fs::weakly_canonical(fs::absolute(d));
+        if (within(outPath, part) || within(part, outPath))
+            throw InputError(mo.out, 0, "",
+                             "is, contains or lies inside the folder to merge " + d +
+                                 "; give a --out beside the parts");
+    }
     const Manifest manifest = readManifest(first.manifest);
     if (manifest.rows.size() != first.rows)
         throw InputError(first.manifest, 0, "",
                          "has " + std::to_string(manifest.rows.size()) + " rows, the batch " +
                              std::to_string(first.rows) + ": the manifest changed since");
-    std::vector<std::string> inputs = {first.manifest};
-    for (const std::string& d : mo.dirs) inputs.push_back(absolute(d) + "/");
     BatchInfo info = first;
     info.shard = Shard{};
     const BatchFolder folder(mo.out, info, {first.manifest});
