@@ -153,7 +153,7 @@ TEST(Uncertainty, SharedGeometryEqualsAFullSweep) {
     EXPECT_NE(c.nmPerRad, a.nmPerRad);  // a longer moment arm
 }
 
-TEST(AppUncertainty, SameSeedSameBytesWhateverTheThreads) {
+TEST(AppUncertainty, SameSeedSameBytesWhateverTheThreadsAndShards) {
     TempDir tmp("exotendon-uncertainty");
     {
         std::ofstream f(tmp / "u.json");
@@ -171,10 +171,43 @@ TEST(AppUncertainty, SameSeedSameBytesWhateverTheThreads) {
         << a.output;
     const auto b = runApp(args + quote(tmp / "b") + " --jobs 2");
     ASSERT_EQ(b.exitCode, 0) << b.output;
-    for (const char* f : {"draws.csv", "sobol.csv"})
+    // every file alike: the recorded command leaves out --out, --jobs, --shard, --no-plots
+    for (const char* f : {"draws.csv", "sobol.csv", "uncertainty.json", ".exotendon-manifest.json"})
         EXPECT_EQ(test::readText(tmp / (std::string("a/") + f)),
                   test::readText(tmp / (std::string("b/") + f)))
             << f;
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(tmp / "a"),
+                            std::filesystem::directory_iterator()),
+              4);
+    // three parts (one of them chosen by Slurm's variables), merged: the same bytes again
+    ASSERT_EQ(runApp(args + quote(tmp / "p1") + " --shard 1/3").exitCode, 0);
+    ASSERT_EQ(runApp(args + quote(tmp / "p2") + " --shard 2/3 --jobs 2").exitCode, 0);
+    const auto slurm =
+        test::runShell("SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=3 " + quote(EXOTENDON_APP) +
+                       " " + args + quote(tmp / "p3") + " 2>&1");
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.output;
+    EXPECT_NE(slurm.output.find("shard 3/3: 14 sweeps"), std::string::npos) << slurm.output;
+    const auto partial = runApp("merge " + quote(tmp / "p1") + " " + quote(tmp / "p3") +
+                                " --no-plots --out " + quote(tmp / "partial"));
+    EXPECT_EQ(partial.exitCode, 2) << partial.output;
+    EXPECT_NE(partial.output.find("2/3 not given"), std::string::npos) << partial.output;
+    const auto merged = runApp("merge " + quote(tmp / "p3") + " " + quote(tmp / "p1") + " " +
+                               quote(tmp / "p2") + " --no-plots --out " + quote(tmp / "merged"));
+    ASSERT_EQ(merged.exitCode, 0) << merged.output;
+    for (const char* f : {"draws.csv", "sobol.csv", "uncertainty.json", ".exotendon-manifest.json"})
+        EXPECT_EQ(test::readText(tmp / (std::string("a/") + f)),
+                  test::readText(tmp / (std::string("merged/") + f)))
+            << f;
+    // a changed uncertainty file is noticed
+    {
+        std::ofstream f(tmp / "u.json", std::ios::app);
+        f << "\n";
+    }
+    const auto changed = runApp("merge " + quote(tmp / "p3") + " " + quote(tmp / "p1") + " " +
+                                quote(tmp / "p2") + " --no-plots --out " + quote(tmp / "merged2"));
+    EXPECT_EQ(changed.exitCode, 2) << changed.output;
+    EXPECT_NE(changed.output.find("changed since the shards were computed"), std::string::npos)
+        << changed.output;
     const std::string draws = test::readText(tmp / "a/draws.csv");
     EXPECT_EQ(draws.rfind("draw,muscle.tendon_stiffness_N_per_m,muscle.max_isometric_force_N,"
                           "sweet_spot_percent_k_see,sweet_spot_k_rot_Nm_per_rad,saving_percent\n",

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "exotendon/batch/Manifest.h"
 #include "exotendon/batch/Parallel.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
@@ -252,6 +254,13 @@ struct MergeCliOptions {
 };
 
 int runMerge(const MergeCliOptions& mo, const Context& context) {
+    {  // the parts of an uncertainty run?
+        const nlohmann::json m = nlohmann::json::parse(
+            detail::readText((fs::path(mo.dirs.front()) / AtomicDirectory::kManifest).string()),
+            nullptr, false);
+        if (m.is_object() && m.value("kind", "") == "uncertainty-shard")
+            return mergeUncertainty(mo.dirs, mo.out, mo.noPlots, context);
+    }
     std::vector<BatchInfo> infos;
     for (const std::string& d : mo.dirs) infos.push_back(BatchFolder::readInfo(d));
     const BatchInfo& first = infos.front();

@@ -22,9 +22,17 @@ struct Command {
 
 /// Everything main() knows that commands may need.
 struct Context {
-    std::string argv0;    ///< the program's argv[0]
-    std::string command;  ///< the whole command line, for reports
+    std::string argv0;              ///< the program's argv[0]
+    std::string command;            ///< the whole command line, for reports
+    std::vector<std::string> args;  ///< argv[1], argv[2], …
 };
+
+/// The command line without the options that do not change results (`dropped`, each with its
+/// value, `--opt VALUE` or `--opt=VALUE`; `droppedFlags` without one), words quoted for a POSIX
+/// shell where needed: what a run that shards or parallelises records, so that its parts and
+/// the whole read alike.
+std::string canonicalCommand(const Context& context, const std::vector<std::string>& dropped,
+                             const std::vector<std::string>& droppedFlags);
 
 /// The subject masses --scale-to-mass accepts [kg].
 inline constexpr double kMinBodyMass = 1, kMaxBodyMass = 1000;
@@ -141,5 +149,8 @@ Command addCalibrateCommand(CLI::App& app, const Context& context);
 Command addBatchCommand(CLI::App& app, const Context& context);
 Command addMergeCommand(CLI::App& app, const Context& context);
 Command addUncertaintyCommand(CLI::App& app, const Context& context);
+/// `exotendon merge` of the shard folders of an uncertainty run (`uncertainty --shard`).
+int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& out, bool noPlots,
+                     const Context& context);
 
 }  // namespace exotendon::app

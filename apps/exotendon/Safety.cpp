@@ -1,10 +1,12 @@
 // Checks the program makes before it computes: the output folder, the stage named when memory
 // runs out.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
 #include "Commands.h"
+#include "exotendon/batch/Manifest.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/MemoryBudget.h"
@@ -22,6 +24,26 @@ std::string& currentStage() {
 void setStage(const std::string& stage) { currentStage() = stage; }
 
 const std::string& stage() { return currentStage(); }
+
+std::string canonicalCommand(const Context& context, const std::vector<std::string>& dropped,
+                             const std::vector<std::string>& droppedFlags) {
+    auto in = [](const std::vector<std::string>& list, const std::string& word) {
+        return std::find(list.begin(), list.end(), word) != list.end();
+    };
+    std::string command = "exotendon";
+    for (std::size_t i = 0; i < context.args.size(); ++i) {
+        const std::string& a = context.args[i];
+        if (in(droppedFlags, a)) continue;
+        if (in(dropped, a)) {
+            ++i;  // and its value
+            continue;
+        }
+        const std::size_t eq = a.find('=');
+        if (eq != std::string::npos && in(dropped, a.substr(0, eq))) continue;
+        command += " " + shellWord(a);
+    }
+    return command;
+}
 
 std::string checkOutputFolder(const std::string& out, const std::string& kind,
                               const std::vector<std::string>& inputs) {

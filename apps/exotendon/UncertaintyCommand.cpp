@@ -2,16 +2,21 @@
 // parameters (batch/Uncertainty.h).
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <memory>
 
 #include "Commands.h"
+#include "exotendon/batch/BatchFolder.h"
 #include "exotendon/batch/Uncertainty.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
+#include "exotendon/io/Table.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/report/Plot.h"
 
@@ -22,8 +27,81 @@ namespace {
 struct UncertaintyCliOptions {
     std::string spec;
     std::size_t jobs = 1;
+    std::string shard;
     SweepCliOptions sweep;
 };
+
+std::string env(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? v : "";
+}
+
+std::string hex64(std::uint64_t v) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+/// Progress on stderr every 10 % with the estimated time left.
+std::function<void(std::size_t, std::size_t)> progressPrinter() {
+    auto start = std::chrono::steady_clock::now();
+    auto last = std::make_shared<std::size_t>(0);
+    return [start, last](std::size_t done, std::size_t total) {
+        const std::size_t tenth = done * 10 / total;
+        if (tenth == *last && done != total) return;
+        *last = tenth;
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << "uncertainty: " << done << "/" << total << " sweeps, "
+                  << formatValue("%.1f", elapsed) << " s"
+                  << (done < total
+                          ? ", about " +
+                                formatValue("%.0f", elapsed / static_cast<double>(done) *
+                                                        static_cast<double>(total - done)) +
+                                " s left"
+                          : std::string())
+                  << "\n";
+    };
+}
+
+void uncertaintyPlots(const std::string& out, const std::string& shown, const Context& context) {
+    try {
+        const std::string script = findResource("scripts/plot_uncertainty.py", context.argv0);
+        const PlotOutcome p = makePlots(out, script);
+        if (p.ok)
+            std::cout << "figures: " << shown << "/figures/ (uncertainty_histograms, "
+                      << "sensitivity)\n";
+        else if (!p.message.empty())
+            std::cerr << p.message << "\n";
+    } catch (const InputError& e) {
+        std::cerr << "warning: no figures: " << e.what() << "\n";
+    }
+}
+
+void printSummary(const UncertaintyResult& result, const std::vector<std::string>& keys,
+                  const std::string& shown) {
+    const std::vector<std::string>& names = sweetSpotOutputNames();
+    for (int o = 0; o < 3 && !result.draws.empty(); ++o) {
+        std::vector<double> x;
+        for (const SweetSpotOutput& s : result.draws)
+            x.push_back(o == 0 ? s.percentKSee : o == 1 ? s.nmPerRad : s.saving);
+        double mean = 0;
+        for (double v : x) mean += v / static_cast<double>(x.size());
+        std::sort(x.begin(), x.end());
+        std::cout << "  " << names[o] << ": mean " << formatValue("%.4g", mean)
+                  << ", 95 % of draws "
+                  << formatValue("%.4g", x[static_cast<std::size_t>(0.025 * (x.size() - 1))])
+                  << " … "
+                  << formatValue("%.4g", x[static_cast<std::size_t>(0.975 * (x.size() - 1))])
+                  << "\n";
+    }
+    for (std::size_t o = 0; o < result.sobol.size(); ++o)
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            std::cout << "  " << names[o] << " <- " << keys[i]
+                      << ": S = " << formatValue("%.3f", result.sobol[o].first[i])
+                      << ", S_T = " << formatValue("%.3f", result.sobol[o].total[i]) << "\n";
+    std::cout << "results: " << shown << "/ (draws.csv, sobol.csv, uncertainty.json)\n";
+}
 
 int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& context) {
     const SweepCliOptions& so = uo.sweep;
@@ -48,78 +126,55 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     for (const auto& p : spec.parameters) keys.push_back(p.first);
     const SweetSpotModel sweeps(model, params, loaded.strides, options, keys);
     const std::size_t d = keys.size();
+    const Shard shard = !uo.shard.empty()
+                            ? parseShard(uo.shard, "--shard")
+                            : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),
+                                         env("SLURM_ARRAY_TASK_MIN"));
+    const std::vector<std::vector<double>> rows = uncertaintySweeps(spec);
+    std::vector<std::size_t> which;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (shard.owns(i)) which.push_back(i);
     std::cout << "uncertainty: " << spec.draws << " Monte Carlo draw(s)"
               << (spec.sobolSamples > 0 ? " and " + std::to_string(spec.sobolSamples * (d + 2)) +
                                               " sweeps of a Saltelli design (N = " +
                                               std::to_string(spec.sobolSamples) + ", " +
                                               std::to_string(d) + " parameters)"
                                         : std::string())
-              << " of " << loaded.strides.size() << " stride(s) on " << uo.jobs
-              << " thread(s), seed " << spec.seed << "\n"
+              << " of " << loaded.strides.size() << " stride(s)"
+              << (shard.whole()
+                      ? std::string()
+                      : ", shard " + shard.text() + ": " + std::to_string(which.size()) + " sweeps")
+              << " on " << uo.jobs << " thread(s), seed " << spec.seed << "\n"
               << std::flush;
-    const auto start = std::chrono::steady_clock::now();
-    std::size_t lastPercent = 0;
-    const UncertaintyResult result =
-        runUncertainty(sweeps, spec, uo.jobs, [&](std::size_t done, std::size_t total) {
-            const std::size_t percent = done * 10 / total;
-            if (percent == lastPercent && done != total) return;
-            lastPercent = percent;
-            const double elapsed =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::cerr << "uncertainty: " << done << "/" << total << " sweeps, "
-                      << formatValue("%.1f", elapsed) << " s"
-                      << (done < total
-                              ? ", about " +
-                                    formatValue("%.0f", elapsed / static_cast<double>(done) *
-                                                            static_cast<double>(total - done)) +
-                                    " s left"
-                              : std::string())
-                      << "\n";
-        });
+    const std::vector<SweetSpotOutput> outputs =
+        evaluateSweeps(sweeps, spec, rows, which, uo.jobs, progressPrinter());
     UncertaintyInputs ui;
     ui.description = loaded.description;
     ui.files = loaded.files;
     ui.modelFile = modelPath;
     ui.specFile = uo.spec;
-    ui.command = context.command;
+    // what the parts and the whole record alike
+    ui.command = canonicalCommand(context, {"--out", "--jobs", "--shard"}, {"--no-plots"});
     ui.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
     setStage("writing " + out);
+    if (!shard.whole()) {
+        UncertaintyShard part;
+        part.index = shard.index;
+        part.count = shard.count;
+        part.totalSweeps = rows.size();
+        part.specDigest = hex64(fnv1a64(detail::readText(uo.spec)));
+        part.inputs = ui;
+        part.sweeps = which;
+        part.outputs = outputs;
+        printWarnings(writeUncertaintyShard(out, part));
+        std::cout << "shard " << shard.text() << " of the uncertainty run: " << so.out
+                  << "/shard.json; combine the parts with exotendon merge\n";
+        return 0;
+    }
+    const UncertaintyResult result = assembleUncertainty(spec, rows, outputs);
     printWarnings(writeUncertainty(out, result, spec, ui));
-    const std::vector<std::string>& names = sweetSpotOutputNames();
-    for (int o = 0; o < 3 && !result.draws.empty(); ++o) {
-        std::vector<double> x;
-        for (const SweetSpotOutput& s : result.draws)
-            x.push_back(o == 0 ? s.percentKSee : o == 1 ? s.nmPerRad : s.saving);
-        double mean = 0;
-        for (double v : x) mean += v / static_cast<double>(x.size());
-        std::sort(x.begin(), x.end());
-        std::cout << "  " << names[o] << ": mean " << formatValue("%.4g", mean)
-                  << ", 95 % of draws "
-                  << formatValue("%.4g", x[static_cast<std::size_t>(0.025 * (x.size() - 1))])
-                  << " … "
-                  << formatValue("%.4g", x[static_cast<std::size_t>(0.975 * (x.size() - 1))])
-                  << "\n";
-    }
-    for (std::size_t o = 0; o < result.sobol.size(); ++o)
-        for (std::size_t i = 0; i < d; ++i)
-            std::cout << "  " << names[o] << " <- " << keys[i]
-                      << ": S = " << formatValue("%.3f", result.sobol[o].first[i])
-                      << ", S_T = " << formatValue("%.3f", result.sobol[o].total[i]) << "\n";
-    std::cout << "results: " << so.out << "/ (draws.csv, sobol.csv, uncertainty.json)\n";
-    if (!so.noPlots) {
-        std::string script;
-        try {
-            script = findResource("scripts/plot_uncertainty.py", context.argv0);
-            const PlotOutcome p = makePlots(out, script);
-            if (p.ok)
-                std::cout << "figures: " << so.out << "/figures/ (uncertainty_histograms, "
-                          << "sensitivity)\n";
-            else if (!p.message.empty())
-                std::cerr << p.message << "\n";
-        } catch (const InputError& e) {
-            std::cerr << "warning: no figures: " << e.what() << "\n";
-        }
-    }
+    printSummary(result, keys, so.out);
+    if (!so.noPlots) uncertaintyPlots(out, so.out, context);
     return 0;
 }
 
@@ -152,10 +207,79 @@ Command addUncertaintyCommand(CLI::App& app, const Context& context) {
     cli->add_option("--jobs", uo->jobs, "sweeps run at once (threads)")
         ->capture_default_str()
         ->check(wholeNumber(1, 1024));
+    cli->add_option("--shard", uo->shard,
+                    "compute part I of N (sweeps i with i mod N = I-1; default from "
+                    "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set); exotendon merge "
+                    "combines the parts");
     cli->add_option("--out", s.out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", s.noPlots, "do not make the figures");
     return {cli, [uo, &context] { return runUncertaintyCommand(*uo, context); }};
+}
+
+int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& outDir, bool noPlots,
+                     const Context& context) {
+    std::vector<UncertaintyShard> parts;
+    for (const std::string& d : dirs) parts.push_back(readUncertaintyShard(d));
+    const UncertaintyShard& first = parts.front();
+    std::vector<int> seen(first.count + 1, 0);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const UncertaintyShard& p = parts[i];
+        if (p.inputs.command != first.inputs.command || p.specDigest != first.specDigest ||
+            p.totalSweeps != first.totalSweeps || p.count != first.count)
+            throw InputError(dirs[i], 0, "",
+                             "is a part of another uncertainty run than " + dirs.front() + " ('" +
+                                 p.inputs.command + "' vs '" + first.inputs.command +
+                                 "', or another uncertainty file or split)");
+        if (p.index < 1 || p.index > p.count || seen[p.index]++)
+            throw InputError(dirs[i], 0, "",
+                             "is shard " + std::to_string(p.index) + "/" + std::to_string(p.count) +
+                                 " again or out of range");
+    }
+    std::string missing;
+    for (std::size_t s = 1; s <= first.count; ++s)
+        if (!seen[s])
+            missing += (missing.empty() ? "" : ", ") + std::to_string(s) + "/" +
+                       std::to_string(first.count);
+    if (!missing.empty())
+        throw InputError("merge: shard(s) " + missing + " not given; merge needs every part");
+    // the run's own files, read again (paths as the run recorded them) and checked
+    const ModelParams params = loadModelFile(first.inputs.modelFile);
+    const std::string text = detail::readText(first.inputs.specFile);
+    if (hex64(fnv1a64(text)) != first.specDigest)
+        throw InputError(first.inputs.specFile, 0, "",
+                         "changed since the shards were computed (its digest differs); run them "
+                         "again");
+    const UncertaintySpec spec = parseUncertaintySpec(text, first.inputs.specFile, params);
+    const std::vector<std::vector<double>> rows = uncertaintySweeps(spec);
+    if (rows.size() != first.totalSweeps)
+        throw InputError(first.inputs.specFile, 0, "", "gives another number of sweeps");
+    std::vector<SweetSpotOutput> outputs(rows.size());
+    std::vector<char> filled(rows.size(), 0);
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        for (std::size_t k = 0; k < parts[i].sweeps.size(); ++k) {
+            const std::size_t s = parts[i].sweeps[k];
+            if (s >= rows.size() || s % first.count != parts[i].index - 1 || filled[s])
+                throw InputError(dirs[i], 0, "",
+                                 "holds sweep " + std::to_string(s + 1) + ", which is not its own");
+            outputs[s] = parts[i].outputs[k];
+            filled[s] = 1;
+        }
+    for (std::size_t s = 0; s < rows.size(); ++s)
+        if (!filled[s])
+            throw InputError("merge: sweep " + std::to_string(s + 1) + " is in no part");
+    std::vector<std::string> inputs = first.inputs.files;
+    inputs.push_back(first.inputs.modelFile);
+    inputs.push_back(first.inputs.specFile);
+    const std::string out = checkOutputFolder(outDir, "uncertainty", inputs);
+    const UncertaintyResult result = assembleUncertainty(spec, rows, outputs);
+    setStage("writing " + out);
+    printWarnings(writeUncertainty(out, result, spec, first.inputs));
+    std::vector<std::string> keys;
+    for (const auto& p : spec.parameters) keys.push_back(p.first);
+    printSummary(result, keys, outDir);
+    if (!noPlots) uncertaintyPlots(out, outDir, context);
+    return 0;
 }
 
 }  // namespace exotendon::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     context.argv0 = argc > 0 ? argv[0] : "";
     context.command = "exotendon";
     for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
+    for (int i = 1; i < argc; ++i) context.args.emplace_back(argv[i]);
 
     const std::vector<app::Command> commands = {
         app::addInfoCommand(app, context),      app::addSweepCommand(app, context),

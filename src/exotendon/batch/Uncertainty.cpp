@@ -193,62 +193,91 @@ SweetSpotOutput SweetSpotModel::operator()(const std::vector<double>& values) co
     return o;
 }
 
-UncertaintyResult runUncertainty(const SweetSpotModel& model, const UncertaintySpec& spec,
-                                 std::size_t jobs,
-                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<std::vector<double>> uncertaintySweeps(const UncertaintySpec& spec) {
     const std::size_t d = spec.parameters.size();
     auto values = [&](const std::vector<double>& u) {
         std::vector<double> v(d);
         for (std::size_t i = 0; i < d; ++i) v[i] = spec.parameters[i].second.quantile(u[i]);
         return v;
     };
-    UncertaintyResult result;
+    std::vector<std::vector<double>> rows;
     UniformStream stream(spec.seed);
     for (std::size_t k = 0; k < spec.draws; ++k) {
         std::vector<double> u(d);
         for (double& x : u) x = stream.next();
-        result.drawValues.push_back(values(u));
+        rows.push_back(values(u));
     }
-    std::vector<std::vector<double>> rows;
     if (spec.sobolSamples > 0)
         for (const auto& u : saltelliDesign(spec.sobolSamples, d, spec.seed + 2).rows())
             rows.push_back(values(u));
-    const std::size_t total = spec.draws + rows.size();
-    std::vector<SweetSpotOutput> out(total);
-    std::vector<std::string> errors(total);
+    return rows;
+}
+
+std::vector<SweetSpotOutput> evaluateSweeps(
+    const SweetSpotModel& model, const UncertaintySpec& spec,
+    const std::vector<std::vector<double>>& rows, const std::vector<std::size_t>& which,
+    std::size_t jobs, const std::function<void(std::size_t, std::size_t)>& progress) {
+    const std::size_t d = spec.parameters.size();
+    std::vector<SweetSpotOutput> out(which.size());
+    std::vector<std::string> errors(which.size());
     std::mutex mutex;
     std::size_t done = 0;
-    parallelFor(total, jobs, [&](std::size_t i) {
-        const std::vector<double>& v = i < spec.draws ? result.drawValues[i] : rows[i - spec.draws];
+    parallelFor(which.size(), jobs, [&](std::size_t k) {
+        const std::size_t i = which[k];
+        const std::vector<double>& v = rows.at(i);
         try {
-            out[i] = model(v);
+            out[k] = model(v);
         } catch (const std::exception& e) {
             std::string at;
             for (std::size_t p = 0; p < d; ++p)
                 at +=
                     (p ? ", " : "") + spec.parameters[p].first + " = " + detail::formatNumber(v[p]);
-            errors[i] = (i < spec.draws ? "Monte Carlo draw " + std::to_string(i + 1)
+            errors[k] = (i < spec.draws ? "Monte Carlo draw " + std::to_string(i + 1)
                                         : "Sobol' sample " + std::to_string(i - spec.draws + 1)) +
                         " (" + at + "): " + e.what();
         }
         if (progress) {
             std::lock_guard<std::mutex> lock(mutex);
-            progress(++done, total);
+            progress(++done, which.size());
         }
     });
     for (const std::string& e : errors)
         if (!e.empty()) throw NumericalError(e);
-    result.draws.assign(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(spec.draws));
+    return out;
+}
+
+UncertaintyResult assembleUncertainty(const UncertaintySpec& spec,
+                                      const std::vector<std::vector<double>>& rows,
+                                      const std::vector<SweetSpotOutput>& outputs) {
+    const std::size_t d = spec.parameters.size();
+    const std::size_t total = spec.draws + spec.sobolSamples * (d + 2);
+    if (rows.size() != total || outputs.size() != total)
+        throw std::logic_error("assembleUncertainty: " + std::to_string(outputs.size()) +
+                               " outputs for " + std::to_string(total) + " sweeps");
+    UncertaintyResult result;
+    result.drawValues.assign(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(spec.draws));
+    result.draws.assign(outputs.begin(), outputs.begin() + static_cast<std::ptrdiff_t>(spec.draws));
     if (spec.sobolSamples > 0) {
         for (int o = 0; o < 3; ++o) {
             std::vector<double> f;
             for (std::size_t i = spec.draws; i < total; ++i)
-                f.push_back(o == 0 ? out[i].percentKSee : o == 1 ? out[i].nmPerRad : out[i].saving);
+                f.push_back(o == 0   ? outputs[i].percentKSee
+                            : o == 1 ? outputs[i].nmPerRad
+                                     : outputs[i].saving);
             result.sobol.push_back(sobolJansen(f, spec.sobolSamples, d, spec.bootstrap,
                                                spec.confidence, spec.seed + 2));
         }
     }
     return result;
+}
+
+UncertaintyResult runUncertainty(const SweetSpotModel& model, const UncertaintySpec& spec,
+                                 std::size_t jobs,
+                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+    const std::vector<std::vector<double>> rows = uncertaintySweeps(spec);
+    std::vector<std::size_t> all(rows.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return assembleUncertainty(spec, rows, evaluateSweeps(model, spec, rows, all, jobs, progress));
 }
 
 namespace {
@@ -357,6 +386,80 @@ Warnings writeUncertainty(const std::string& outDir, const UncertaintyResult& r,
     }
     dir.commit();
     return dir.warnings();
+}
+
+namespace {
+constexpr const char* kShardFormat = "exotendon-uncertainty-shard-1";
+}
+
+Warnings writeUncertaintyShard(const std::string& outDir, const UncertaintyShard& shard) {
+    AtomicDirectory dir(outDir, {"uncertainty-shard",
+                                 shard.inputs.command,
+                                 [&] {
+                                     std::vector<std::string> f = shard.inputs.files;
+                                     f.push_back(shard.inputs.modelFile);
+                                     f.push_back(shard.inputs.specFile);
+                                     return f;
+                                 }(),
+                                 {}});
+    nlohmann::ordered_json j;
+    j["format"] = kShardFormat;
+    j["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+    j["total_sweeps"] = shard.totalSweeps;
+    j["spec_digest"] = shard.specDigest;
+    j["inputs"] = {{"description", shard.inputs.description},
+                   {"files", shard.inputs.files},
+                   {"model_file", shard.inputs.modelFile},
+                   {"uncertainty_file", shard.inputs.specFile},
+                   {"command", shard.inputs.command},
+                   {"stiffness_fractions", shard.inputs.kFractions}};
+    j["sweeps"] = shard.sweeps;  // 0-based
+    nlohmann::ordered_json outputs = nlohmann::ordered_json::array();
+    for (const SweetSpotOutput& o : shard.outputs)
+        outputs.push_back({o.percentKSee, o.nmPerRad, o.saving});
+    j["outputs"] = outputs;
+    {
+        std::ofstream out(dir.file("shard.json"), std::ios::binary);
+        out << j.dump(2) << "\n";
+        if (!out.flush()) throw InputError(dir.file("shard.json"), 0, "", "write failed");
+    }
+    dir.commit();
+    return dir.warnings();
+}
+
+UncertaintyShard readUncertaintyShard(const std::string& dir) {
+    const std::string path = dir + "/shard.json";
+    const nlohmann::json j = nlohmann::json::parse(detail::readText(path), nullptr, false);
+    if (!j.is_object() || j.value("format", "") != kShardFormat || !j.contains("inputs"))
+        throw InputError(path, 0, "format", "not a shard of exotendon uncertainty");
+    UncertaintyShard s;
+    const std::string text = j.value("shard", "");
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos) throw InputError(path, 0, "shard", "not I/N");
+    s.index = std::stoul(text.substr(0, slash));
+    s.count = std::stoul(text.substr(slash + 1));
+    s.totalSweeps = j.value("total_sweeps", std::size_t(0));
+    s.specDigest = j.value("spec_digest", "");
+    const nlohmann::json& in = j["inputs"];
+    s.inputs.description = in.value("description", "");
+    s.inputs.files = in.value("files", std::vector<std::string>());
+    s.inputs.modelFile = in.value("model_file", "");
+    s.inputs.specFile = in.value("uncertainty_file", "");
+    s.inputs.command = in.value("command", "");
+    s.inputs.kFractions = in.value("stiffness_fractions", std::vector<double>());
+    if (!j.contains("sweeps") || !j["sweeps"].is_array() || !j.contains("outputs") ||
+        !j["outputs"].is_array() || j["sweeps"].size() != j["outputs"].size())
+        throw InputError(path, 0, "sweeps", "missing or not matching the outputs");
+    for (std::size_t k = 0; k < j["sweeps"].size(); ++k) {
+        const nlohmann::json& o = j["outputs"][k];
+        if (!j["sweeps"][k].is_number_unsigned() || !o.is_array() || o.size() != 3 ||
+            !o[0].is_number() || !o[1].is_number() || !o[2].is_number())
+            throw InputError(path, 0, "outputs",
+                             "entry " + std::to_string(k + 1) + " is malformed");
+        s.sweeps.push_back(j["sweeps"][k].get<std::size_t>());
+        s.outputs.push_back({o[0].get<double>(), o[1].get<double>(), o[2].get<double>()});
+    }
+    return s;
 }
 
 }  // namespace exotendon

@@ -107,12 +107,45 @@ UncertaintyResult runUncertainty(const SweetSpotModel& model, const UncertaintyS
                                  std::size_t jobs,
                                  const std::function<void(std::size_t, std::size_t)>& progress);
 
+/// The model inputs of every sweep of the run, in order: the Monte Carlo draws, then the rows
+/// of the Saltelli design (SaltelliDesign::rows), each mapped through the distributions.
+std::vector<std::vector<double>> uncertaintySweeps(const UncertaintySpec& spec);
+
+/// The outputs of the sweeps `which` (indices into `rows`) on `jobs` threads, in the order of
+/// `which`; `progress` as for runUncertainty. Throws NumericalError naming the first failed
+/// sweep and its parameter values.
+std::vector<SweetSpotOutput> evaluateSweeps(
+    const SweetSpotModel& model, const UncertaintySpec& spec,
+    const std::vector<std::vector<double>>& rows, const std::vector<std::size_t>& which,
+    std::size_t jobs, const std::function<void(std::size_t, std::size_t)>& progress);
+
+/// The result from every sweep's output (`outputs[i]` of `rows[i]`): the draws and the Sobol'
+/// indices. runUncertainty = uncertaintySweeps, evaluateSweeps of all, assembleUncertainty.
+UncertaintyResult assembleUncertainty(const UncertaintySpec& spec,
+                                      const std::vector<std::vector<double>>& rows,
+                                      const std::vector<SweetSpotOutput>& outputs);
+
 /// What the run was given, for uncertainty.json.
 struct UncertaintyInputs {
     std::string description, modelFile, specFile, command;
     std::vector<std::string> files;
     std::vector<double> kFractions;
 };
+
+/// One shard of an uncertainty run (`--shard I/N`: the sweeps i with i mod N = I − 1).
+struct UncertaintyShard {
+    std::size_t index = 1, count = 1;
+    std::size_t totalSweeps = 0;           ///< sweeps of the whole run
+    std::string specDigest;                ///< FNV-1a of the uncertainty file's text (hex)
+    UncertaintyInputs inputs;              ///< as the whole run records them
+    std::vector<std::size_t> sweeps;       ///< 0-based sweep indices of this shard
+    std::vector<SweetSpotOutput> outputs;  ///< their outputs
+};
+/// Writes a shard folder (AtomicDirectory, kind "uncertainty-shard"): shard.json (the shard, the
+/// run's inputs, the file digest, the 0-based sweep indices and their three outputs).
+Warnings writeUncertaintyShard(const std::string& outDir, const UncertaintyShard& shard);
+/// Reads a shard folder; throws InputError if it is none.
+UncertaintyShard readUncertaintyShard(const std::string& dir);
 
 /// Writes the folder (AtomicDirectory, kind "uncertainty"): draws.csv (draw, the parameters,
 /// the three outputs), sobol.csv (output, parameter, first and total index with their
