@@ -51,7 +51,8 @@ std::string absolute(const std::string& path) {
 std::string trialOptions(const BatchCliOptions& bo) {
     const SweepCliOptions& s = bo.sweep;
     std::string o = "--stiffness " + shellWord(s.stiffness);
-    if (s.prominenceDeg != 1.0) o += " --prominence " + detail::formatNumber(s.prominenceDeg);
+    if (s.prominenceDeg != units::toDegrees(units::kDefaultProminence))
+        o += " --prominence " + formatNumber(s.prominenceDeg);
     if (s.engage != "auto") o += " --engage " + shellWord(s.engage);
     if (s.disengage != "auto") o += " --disengage " + shellWord(s.disengage);
     if (s.passiveExcess != "deviate") o += " --passive-excess " + s.passiveExcess;
@@ -70,7 +71,7 @@ SweepCliOptions sweepOptions(const TrialSpec& t, const BatchCliOptions& bo,
     in.grf = t.grf;
     in.grfColumn = t.grfColumn;
     for (double h : t.heelStrikes)
-        in.heelStrikes += (in.heelStrikes.empty() ? "" : ",") + detail::formatNumber(h);
+        in.heelStrikes += (in.heelStrikes.empty() ? "" : ",") + formatNumber(h);
     in.side = t.side;
     in.angleColumn = t.angleColumn;
     in.momentColumn = t.momentColumn;
@@ -158,7 +159,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
                             : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),
                                          env("SLURM_ARRAY_TASK_MIN"));
     // options are checked before anything is written
-    parseStiffnessGrid(bo.sweep.stiffness);
+    parseStiffnessGrid(bo.sweep.stiffness, "--stiffness");
     parseClutchEvent(bo.sweep.engage, "--engage");
     parseClutchEvent(bo.sweep.disengage, "--disengage");
     if (!bo.sweep.in.maxMemory.empty()) MemoryBudget::parse(bo.sweep.in.maxMemory, "--max-memory");
@@ -227,6 +228,8 @@ int runBatch(BatchCliOptions bo, const Context& context) {
             } catch (const std::bad_alloc&) {
                 throw std::runtime_error("out of memory while " + stage());
             }
+        } catch (const ParameterError& e) {  // library parameters named as options
+            errors[i] = trialError(*job.row, manifestPath, e.render(optionName));
         } catch (const std::exception& e) {
             errors[i] = trialError(*job.row, manifestPath, e.what());
             if (errors[i].empty()) errors[i] = "failed";

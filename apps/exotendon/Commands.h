@@ -11,6 +11,7 @@
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
+#include "exotendon/core/Units.h"
 
 namespace exotendon::app {
 
@@ -83,7 +84,7 @@ struct InputOptions {
 struct SweepCliOptions {
     InputOptions in;
     std::string stiffness = "0:0.1:1";
-    double prominenceDeg = 1.0;
+    double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     std::string engage = "auto", disengage = "auto";
     double speed = 0;
     std::string out = "results";
@@ -133,7 +134,11 @@ inline constexpr unsigned long long kMaxResample = 1000000;
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what);
 
-/// "warning: …" lines on stderr (or `out`).
+/// This program's option for a library parameter named in a ParameterError or a warning
+/// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.
+std::string optionName(const std::string& parameter);
+
+/// "warning: …" lines on stderr (or `out`), parameters named by their options.
 void printWarnings(const Warnings& warnings);
 void printWarnings(const Warnings& warnings, std::ostream& out);
 

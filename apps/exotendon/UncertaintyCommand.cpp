@@ -113,7 +113,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     inputs.push_back(uo.spec);
     const std::string out = checkOutputFolder(so.out, "uncertainty", inputs);
     SweepOptions options;
-    options.stiffnessFractions = parseStiffnessGrid(so.stiffness);
+    options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     options.clutch.engage = parseClutchEvent(so.engage, "--engage");
     options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/Table.h"
 
@@ -103,7 +104,7 @@ SampleStatistics describeSample(std::vector<double> x) {
 }
 
 namespace {
-std::string num(double v) { return detail::formatNumber(v); }
+std::string num(double v) { return formatNumber(v); }
 
 void writeText(const std::string& path, const std::string& text) {
     std::ofstream out = detail::openForWriting(path);

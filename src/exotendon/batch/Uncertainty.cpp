@@ -10,6 +10,7 @@
 #include "exotendon/batch/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -134,7 +135,7 @@ UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string&
                 validateModel(p, source);
             } catch (const ModelParameterError& e) {
                 bad(source, "parameters." + item.key(),
-                    "the range reaches " + detail::formatNumber(end) +
+                    "the range reaches " + formatNumber(end) +
                         ", which the model refuses (" + e.what() +
                         "); give min and max within the parameter's valid range");
             }
@@ -231,7 +232,7 @@ std::vector<SweetSpotOutput> evaluateSweeps(
             std::string at;
             for (std::size_t p = 0; p < d; ++p)
                 at +=
-                    (p ? ", " : "") + spec.parameters[p].first + " = " + detail::formatNumber(v[p]);
+                    (p ? ", " : "") + spec.parameters[p].first + " = " + formatNumber(v[p]);
             errors[k] = (i < spec.draws ? "Monte Carlo draw " + std::to_string(i + 1)
                                         : "Sobol' sample " + std::to_string(i - spec.draws + 1)) +
                         " (" + at + "): " + e.what();
@@ -368,7 +369,7 @@ Warnings writeUncertainty(const std::string& outDir, const UncertaintyResult& r,
                 sobolCsv += names[o] + "," + spec.parameters[i].first;
                 for (double v : {s.first[i], s.firstLow[i], s.firstHigh[i], s.total[i],
                                  s.totalLow[i], s.totalHigh[i]})
-                    sobolCsv += "," + detail::formatNumber(v);
+                    sobolCsv += "," + formatNumber(v);
                 sobolCsv += "\n";
             }
             idx[names[o]] = per;
