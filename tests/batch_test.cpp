@@ -188,6 +188,19 @@ TEST(BatchRecord, Fnv1aKnownValues) {
     EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);
     EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
     EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
+    // the 8-lane digest, by its definition: lane k hashes bytes k, k + 8, …
+    for (const std::string& text : {std::string(""), std::string("abc"),
+                                    std::string("the quick brown fox jumps over the lazy dog")}) {
+        std::string packed;
+        for (std::size_t k = 0; k < 8; ++k) {
+            std::string laneBytes;
+            for (std::size_t i = k; i < text.size(); i += 8) laneBytes += text[i];
+            const std::uint64_t lane = fnv1a64(laneBytes);
+            for (int b = 0; b < 8; ++b) packed += static_cast<char>((lane >> (8 * b)) & 0xff);
+        }
+        EXPECT_EQ(fnv1a64Lanes(text), fnv1a64(packed)) << text;
+    }
+    EXPECT_NE(fnv1a64Lanes("ab"), fnv1a64Lanes("ba"));
 }
 
 // ---- the program ------------------------------------------------------------------------------

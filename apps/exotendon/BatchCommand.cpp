@@ -183,10 +183,9 @@ int runBatch(BatchCliOptions bo, const Context& context) {
         TrialSpec spec;
         std::string command;
     };
-    std::vector<Job> jobs;
+    std::vector<Job> candidates;  // the shard's valid rows
     std::vector<RowOutcome> outcomes;
     std::vector<std::string> ids;
-    std::size_t skipped = 0;
     for (const ManifestRow& row : manifest.rows) {
         if (!shard.owns(row.index)) continue;
         RowOutcome o;
@@ -198,15 +197,26 @@ int runBatch(BatchCliOptions bo, const Context& context) {
             ids.push_back(row.id);
             TrialSpec spec = row.spec;
             spec.calibrate = spec.calibrate || bo.kind == "calibrate+sweep";
-            const std::string command = trialCommand(spec, info.trialOptions);
-            if (folder.isFinished(row.id, command)) {
-                o.finished = true;
-                ++skipped;
-            } else {
-                jobs.push_back({&row, spec, command});
-            }
+            candidates.push_back({&row, spec, trialCommand(spec, info.trialOptions)});
         }
         outcomes.push_back(o);
+    }
+    // which finished before (each verified against its record: read and digest every file)
+    std::vector<char> finished(candidates.size(), 0);
+    parallelFor(candidates.size(), bo.jobs, [&](std::size_t i) {
+        finished[i] = folder.isFinished(candidates[i].row->id, candidates[i].command);
+    });
+    std::vector<Job> jobs;
+    std::size_t skipped = 0;
+    for (std::size_t i = 0, k = 0; i < outcomes.size(); ++i) {
+        if (!outcomes[i].error.empty()) continue;
+        if (finished[k]) {
+            outcomes[i].finished = true;
+            ++skipped;
+        } else {
+            jobs.push_back(candidates[k]);
+        }
+        ++k;
     }
     std::cerr << "batch: " << outcomes.size() << " trial(s)"
               << (shard.whole() ? "" : " in shard " + shard.text()) << ", " << jobs.size()
@@ -244,7 +254,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
         ++k;
     }
     folder.removeOtherTrials(ids);
-    const std::vector<Failure> failures = folder.finish(outcomes);
+    const std::vector<Failure> failures = folder.finish(outcomes, bo.jobs);
     report(failures, outcomes.size() - failures.size(), folder.path().string());
     populationPlots(folder.path().string(), bo.sweep.noPlots, context);
     return failures.empty() ? 0 : kSomeTrialsFailed;

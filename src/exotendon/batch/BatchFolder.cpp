@@ -7,12 +7,14 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "exotendon/batch/Manifest.h"
+#include "exotendon/batch/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/io/AtomicDirectory.h"
@@ -78,8 +80,15 @@ void writeAtomically(const fs::path& path, const std::string& text) {
 }
 
 std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::ifstream in(p, std::ios::binary | std::ios::ate);
+    if (!in) return "";
+    const std::streamoff size = in.tellg();
+    if (size <= 0) return "";
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    in.seekg(0);
+    in.read(bytes.data(), size);
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+    return bytes;
 }
 
 std::string hex(std::uint64_t v) {
@@ -93,7 +102,7 @@ std::string digestOf(const fs::path& file) {
     if (fs::is_symlink(fs::symlink_status(file, ec)) || !fs::is_regular_file(file, ec))
         return "missing";
     const std::string bytes = readFile(file);
-    return std::to_string(bytes.size()) + ":" + hex(fnv1a64(bytes));
+    return std::to_string(bytes.size()) + ":" + hex(fnv1a64Lanes(bytes));
 }
 
 /// relative path → "<size>:<digest>" of the folder's manifest and of every file it lists
@@ -202,6 +211,21 @@ std::uint64_t fnv1a64(const std::string& bytes) {
         h *= 1099511628211ull;
     }
     return h;
+}
+
+std::uint64_t fnv1a64Lanes(const std::string& bytes) {
+    constexpr std::uint64_t basis = 14695981039346656037ull, prime = 1099511628211ull;
+    std::uint64_t lane[8];
+    for (std::uint64_t& l : lane) l = basis;
+    const std::size_t n = bytes.size(), whole = n - n % 8;
+    const unsigned char* p = reinterpret_cast<const unsigned char*>(bytes.data());
+    for (std::size_t i = 0; i < whole; i += 8)
+        for (int k = 0; k < 8; ++k) lane[k] = (lane[k] ^ p[i + k]) * prime;
+    for (std::size_t i = whole; i < n; ++i) lane[i - whole] = (lane[i - whole] ^ p[i]) * prime;
+    std::string packed;
+    for (std::uint64_t l : lane)
+        for (int b = 0; b < 8; ++b) packed += static_cast<char>((l >> (8 * b)) & 0xff);
+    return fnv1a64(packed);
 }
 
 fs::path BatchFolder::check(const fs::path& out, const std::vector<std::string>& inputs) {
@@ -414,14 +438,26 @@ void BatchFolder::removeOtherTrials(const std::vector<std::string>& keep) const 
     }
 }
 
-std::vector<Failure> BatchFolder::finish(const std::vector<RowOutcome>& rows) const {
+std::vector<Failure> BatchFolder::finish(const std::vector<RowOutcome>& rows,
+                                         std::size_t jobs) const {
+    std::vector<TrialResult> read(rows.size());
+    std::vector<std::exception_ptr> errors(rows.size());
+    parallelFor(rows.size(), jobs, [&](std::size_t i) {
+        if (!rows[i].finished) return;
+        try {
+            read[i] = readTrialResult(trialDir(rows[i].id), rows[i].id, rows[i].line);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    });
     std::vector<TrialResult> trials;
     std::vector<Failure> failures;
-    for (const RowOutcome& r : rows) {
-        if (r.finished)
-            trials.push_back(readTrialResult(trialDir(r.id), r.id, r.line));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (errors[i]) std::rethrow_exception(errors[i]);
+        if (rows[i].finished)
+            trials.push_back(std::move(read[i]));
         else
-            failures.push_back({r.line, r.id, r.error});
+            failures.push_back({rows[i].line, rows[i].id, rows[i].error});
     }
     const fs::path staging = out_ / (".exotendon-tmp-" + uniqueTag());
     SignalCleanup::add(staging);

@@ -9,9 +9,9 @@
 ///     OUT/population.csv, population_curves.csv, failures.csv   (written last, each atomically)
 ///     OUT/figures/                   plot_population.py (added later)
 ///     OUT/trials/<id>/               each trial's sweep folder, written atomically by writeSweep
-///     OUT/trials/<id>.done.json      the trial's record: its command and the size and FNV-1a
-///                                    digest of its folder's manifest and of every file that
-///                                    manifest lists, written after it
+///     OUT/trials/<id>.done.json      the trial's record: its command and the size and digest
+///                                    (fnv1a64Lanes) of its folder's manifest and of every file
+///                                    that manifest lists, written after it
 ///
 /// A trial counts as finished only when its record matches the trial's command and every file
 /// (isFinished); a re-run skips finished trials and redoes the others (a changed or missing
@@ -44,6 +44,10 @@ Shard slurmShard(const std::string& taskId, const std::string& count, const std:
 
 /// 64-bit FNV-1a of `bytes` (offset basis 14695981039346656037, prime 1099511628211).
 std::uint64_t fnv1a64(const std::string& bytes);
+/// The digest of a trial's file, FNV-1a in 8 lanes (8 times faster than one): lane k is the
+/// FNV-1a 64 of bytes k, k + 8, k + 16, …; the digest is the FNV-1a 64 of the 8 lane values,
+/// each as 8 bytes, least significant first.
+std::uint64_t fnv1a64Lanes(const std::string& bytes);
 
 /// What the manifest of a batch folder records.
 struct BatchInfo {
@@ -105,9 +109,9 @@ class BatchFolder {
     /// wrote: a folder with an exotendon manifest, a record).
     void removeOtherTrials(const std::vector<std::string>& keep) const;
     /// Writes population.csv, population_curves.csv and failures.csv for `rows` (in order; the
-    /// finished ones read from their folders), then the manifest listing them. Returns the
-    /// failures written.
-    std::vector<Failure> finish(const std::vector<RowOutcome>& rows) const;
+    /// finished ones read from their folders, on `jobs` threads), then the manifest listing
+    /// them. Returns the failures written.
+    std::vector<Failure> finish(const std::vector<RowOutcome>& rows, std::size_t jobs = 1) const;
 
   private:
     void writeManifest(const std::vector<std::string>& files) const;
