@@ -391,6 +391,15 @@ TEST(AppBatch, ResumeSkipsFinishedTrialsAndRedoesACorruptedOne) {
     // a third run has nothing to do
     const AppRun third = runApp(m);
     EXPECT_NE(third.output.find("0 to run"), std::string::npos) << third.output;
+    // what a run killed without cleanup leaves (SIGKILL): a trial without its record and the
+    // temporary folder of a process that is gone; the next run redoes the one, removes the other
+    fs::remove(tmp.path() / "out/trials/d85.done.json");
+    fs::create_directories(tmp.path() / "out/trials/d85.tmp-2147483600-3/series");
+    write(tmp / "out/trials/d85.tmp-2147483600-3/series/stride1_k00_0.000.csv", "half\n");
+    const AppRun fourth = runApp(m);
+    ASSERT_EQ(fourth.exitCode, 0) << fourth.output;
+    EXPECT_NE(fourth.output.find("1 to run"), std::string::npos) << fourth.output;
+    EXPECT_TRUE(snapshot(tmp / "out") == before);
 }
 
 TEST(AppBatch, RefusesAFolderItDidNotWrite) {

@@ -1,5 +1,6 @@
 #include "exotendon/batch/BatchFolder.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -421,12 +422,34 @@ void BatchFolder::copyTrial(const fs::path& fromBatch, const std::string& id) co
                     readFile(fromBatch / "trials" / (id + kRecordSuffix)));
 }
 
+namespace {
+/// `<name>.tmp-<pid>-<n>` (AtomicDirectory's and copyTrial's temporary folders) of a process
+/// that no longer runs: the leftover of a run killed without cleanup (SIGKILL, SIGPIPE)
+bool isStaleTemporary(const std::string& name) {
+    const std::size_t at = name.rfind(".tmp-");
+    if (at == std::string::npos) return false;
+    const std::string tag = name.substr(at + 5);
+    const std::size_t dash = tag.find('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 == tag.size() ||
+        tag.find_first_not_of("0123456789-") != std::string::npos ||
+        tag.find('-', dash + 1) != std::string::npos)
+        return false;
+    const long pid = std::stol(tag.substr(0, dash));
+    if (pid <= 0 || pid == static_cast<long>(::getpid())) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+}  // namespace
+
 void BatchFolder::removeOtherTrials(const std::vector<std::string>& keep) const {
     const std::set<std::string> ids(keep.begin(), keep.end());
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(out_ / "trials")) {
         const std::string name = e.path().filename().string();
-        if (isTemporary(name)) continue;
+        if (isTemporary(name)) {
+            if (e.is_directory() && !e.is_symlink() && isStaleTemporary(name))
+                fs::remove_all(e.path(), ec);
+            continue;
+        }
         if (endsWith(name, kRecordSuffix)) {
             if (!ids.count(name.substr(0, name.size() - std::string(kRecordSuffix).size())) &&
                 isRecord(e.path()))

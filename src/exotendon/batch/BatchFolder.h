@@ -106,7 +106,8 @@ class BatchFolder {
     /// atomically (a temporary sibling renamed into place).
     void copyTrial(const std::filesystem::path& fromBatch, const std::string& id) const;
     /// Removes the trial folders and records of ids not in `keep` (only those the program
-    /// wrote: a folder with an exotendon manifest, a record).
+    /// wrote: a folder with an exotendon manifest, a record), and the temporary folders
+    /// `<id>.tmp-<pid>-<n>` of runs that no longer run (killed without cleanup).
     void removeOtherTrials(const std::vector<std::string>& keep) const;
     /// Writes population.csv, population_curves.csv and failures.csv for `rows` (in order; the
     /// finished ones read from their folders, on `jobs` threads), then the manifest listing
