@@ -24,7 +24,9 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     // Before any work (a calibration takes seconds): may `--out` be written?
     const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
-    SweepInputs inputs;
+    // the model file: with --calibrate the start; the fitted one is written as model.json
+    SweepInputs inputs = so.in.describeInputs(loaded, modelPath, params, context);
+    inputs.command = command;  // a batch trial records its own sweep command
     if (so.calibrate) {
         log << "calibrating " << params.name << " on " << loaded.strides.size()
             << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
@@ -59,17 +61,10 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
         << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
-    inputs.description = loaded.description;
-    inputs.files = loaded.files;
-    inputs.heelStrikes = loaded.heelStrikes;
-    inputs.modelFile = modelPath;  // with --calibrate: the start; the fitted one is model.json
-    inputs.command = command;
-    inputs.momentScale = so.in.scaleToMass > 0 ? params.body.mass / so.in.scaleToMass : 1.0;
     inputs.speed = so.speed;
     inputs.prominenceThreshold = options.clutch.prominenceThreshold;
     inputs.engage = so.engage;
     inputs.disengage = so.disengage;
-    inputs.resample = so.in.resample;
     log << "writing " << loaded.strides.size() * result.kFractions.size() * 2 + 3 << " files\n";
     setStage("writing " + out);
     const Warnings writeWarnings = writeSweep(out, result, params, inputs);

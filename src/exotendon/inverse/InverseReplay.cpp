@@ -1,5 +1,6 @@
 #include "exotendon/inverse/InverseReplay.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,16 +18,119 @@ namespace {
 // quantity of the default run by more than 1.2e-8 relative).
 constexpr int kFullyActiveSubsteps = 4;
 
-// dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
-// `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active branch).
-double fullyActiveVelocity(const MuscleParams& p, double lce, double mtu) {
-    static const ContractionOptions options{};
-    const double capacity = p.maxIsometricForce * activeForceLength(p, lce);
-    const double demand = tendonForce(p, mtu - lce) - parallelElasticForce(p, lce);
-    // The active branch of calcContraction at a = 1 (the clamp as there).
-    const double fv =
-        std::clamp(demand / capacity, options.fvLow, calcForceVelocityHigh(p, options));
-    return inverseForceVelocity(p, fv);
+// The curves of core/Muscle.h with their per-model constants computed once (ln flResidual,
+// w·L_CE0, fvHigh): the same operations in the same order, so the same values bit for bit.
+struct Curves {
+    explicit Curves(const MuscleParams& muscle)
+        : p(muscle),
+          logResidual(std::log(muscle.curves.flResidual)),
+          width(muscle.curves.flWidth * muscle.optimalFascicleLength),
+          fvLow(ContractionOptions{}.fvLow),
+          fvHigh(calcForceVelocityHigh(muscle, ContractionOptions{})) {}
+    /// activeForceLength: f_L = exp(ln(flResidual)·|x|³), x = (L_CE − L_CE0)/(w·L_CE0)
+    double forceLength(double lce) const {
+        const double ax = std::abs((lce - p.optimalFascicleLength) / width);
+        return std::exp(logResidual * ax * ax * ax);
+    }
+    /// parallelElasticForce: F_PE = F_max·x² for L_CE > L_CE0, else 0
+    double passiveForce(double lce) const {
+        if (lce <= p.optimalFascicleLength) return 0;
+        const double x = (lce - p.optimalFascicleLength) / width;
+        return p.maxIsometricForce * x * x;
+    }
+    /// tendonForce: F_SEE = K_SEE·(L_SEE − L_SEE0) for L_SEE > L_SEE0, else 0
+    double tendonForce(double tendonLength) const {
+        const double stretch = tendonLength - p.tendonSlackLength;
+        return stretch > 0 ? p.tendonStiffness * stretch : 0;
+    }
+    /// forceVelocity: (V_max + V)/(V_max − K·V) shortening, N + (N − 1)(V − V_max)/(s·K·V +
+    /// V_max) lengthening
+    double forceVelocity(double v) const {
+        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
+        if (v < 0) return (vmax + v) / (vmax - k * v);  // denominator > vmax > 0
+        const double n = p.curves.fvEccentricN;
+        return n + (n - 1) * (v - vmax) / (p.curves.fvEccentricSlope * k * v + vmax);
+    }
+    /// inverseForceVelocity (±infinity outside the curve's range)
+    double inverseForceVelocity(double fv) const {
+        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
+        const double inf = std::numeric_limits<double>::infinity();
+        if (fv < 1) {
+            const double den = 1 + k * fv;
+            return den > 0 ? vmax * (fv - 1) / den : -inf;
+        }
+        const double n = p.curves.fvEccentricN;
+        const double den = (n - 1) + p.curves.fvEccentricSlope * k * (n - fv);
+        return den > 0 ? vmax * (fv - 1) / den : inf;
+    }
+    /// metabolicPower: a·F_max·V_max·f_met(−V_CE/V_max)
+    double metabolicPower(double a, double v) const {
+        const double vmax = p.maxShorteningVelocity;
+        const double x = -v / vmax;  // metabolicRateFactor
+        const double f =
+            x >= 0 ? 0.23 - 0.16 * std::exp(-8 * x) : 0.01 - 0.11 * x + 0.06 * std::exp(23 * x);
+        return a * p.maxIsometricForce * vmax * f;
+    }
+    // dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
+    // `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active
+    // branch, the clamp as there).
+    double fullyActiveVelocity(double lce, double mtu) const {
+        const double capacity = p.maxIsometricForce * forceLength(lce);
+        const double demand = tendonForce(mtu - lce) - passiveForce(lce);
+        return inverseForceVelocity(std::clamp(demand / capacity, fvLow, fvHigh));
+    }
+    const MuscleParams& p;
+    double logResidual, width, fvLow, fvHigh;
+};
+
+// L_CE [m] at t1 [s] of the fully active muscle from `lce` [m] at t0 [s], L_MTU interpolated
+// linearly from m0 to m1 [m] (RK4, kFullyActiveSubsteps steps).
+double integrateFullyActive(const Curves& c, double lce, double t0, double t1, double m0,
+                            double m1) {
+    const double h = (t1 - t0) / kFullyActiveSubsteps;
+    const auto mtuAt = [&](double t) { return m0 + (m1 - m0) * (t - t0) / (t1 - t0); };
+    for (int step = 0; step < kFullyActiveSubsteps; ++step) {
+        const double t = t0 + step * h;
+        const double k1 = c.fullyActiveVelocity(lce, mtuAt(t));
+        const double k2 = c.fullyActiveVelocity(lce + 0.5 * h * k1, mtuAt(t + 0.5 * h));
+        const double k3 = c.fullyActiveVelocity(lce + 0.5 * h * k2, mtuAt(t + 0.5 * h));
+        const double k4 = c.fullyActiveVelocity(lce + h * k3, mtuAt(t + h));
+        lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return lce;
+}
+
+// The demand state of every sample, or the passive equilibrium (calcUnitState): the same
+// operations as calcUnitState, branch free so that the compiler vectorises the loop.
+void calcDemandStates(std::size_t n, const MuscleParams& p, const double* __restrict exoMoment,
+                      const double* __restrict total, const double* __restrict arm,
+                      const double* __restrict mtu, const double* __restrict eqFascicle,
+                      const double* __restrict eqTendon, const double* __restrict eqForce,
+                      double* __restrict demandOut, double* __restrict passiveOut,
+                      double* __restrict fascicleOut, double* __restrict tendonOut,
+                      double* __restrict forceOut, double* __restrict excessOut) {
+    const double slack = p.tendonSlackLength, stiffness = p.tendonStiffness;
+    const double maxForce = p.maxIsometricForce, optimal = p.optimalFascicleLength;
+    const double width = p.curves.flWidth * optimal;
+    for (std::size_t i = 0; i < n; ++i) {
+        // max(0, m_PF_total − m_EXO), as `m_EXO < m_PF_total ? m_PF_total − m_EXO : 0`
+        const double demand = std::max(total[i] - exoMoment[i], 0.0);
+        const double demandForce = demand / arm[i];
+        const double tendon = slack + demandForce / stiffness;  // tendonLengthAtForce
+        const double fascicle = mtu[i] - tendon;
+        // F_PE = F_max·x² for L_CE > L_CE0, else 0, as F_max·x⁺·x⁺ (x⁺ = 0 exactly there)
+        const double x = std::max((fascicle - optimal) / width, 0.0);
+        const double passiveForce = maxForce * x * x;
+        // The branch as a 0/1 factor: m·u + (1 − m)·v is u or v exactly (finite values), and
+        // the compiler vectorises it (with -fno-trapping-math, CMakeLists.txt).
+        const double m = passiveForce > demandForce ? 1.0 : 0.0;
+        demandOut[i] = demand;
+        passiveOut[i] = m;
+        fascicleOut[i] = m * eqFascicle[i] + (1.0 - m) * fascicle;
+        tendonOut[i] = m * eqTendon[i] + (1.0 - m) * tendon;
+        forceOut[i] = m * eqForce[i] + (1.0 - m) * demandForce;
+        excessOut[i] = m * (eqForce[i] - demandForce) + 0.0;  // + 0.0: never −0
+    }
 }
 }  // namespace
 
@@ -57,6 +161,23 @@ InverseReplay::InverseReplay(const MuscleParams& muscle, const Stride& stride,
         (stride_.periodic ? stride_.period : stride_.time.back() - stride_.time.front());
     exoSlackLength_ = clutch_.engageIndex < n ? mtuLength_[clutch_.engageIndex]
                                               : std::numeric_limits<double>::quiet_NaN();
+    // What summarize() shares over stiffnesses: the passive equilibrium depends on L_MTU only.
+    pfTotal_.resize(n), equilibriumFascicle_.resize(n), equilibriumTendon_.resize(n);
+    equilibriumForce_.resize(n), halfInterval_.resize(n), ownedTime_.resize(n);
+    const std::vector<double>& t = stride_.time;
+    const double closing = stride_.periodic ? t[0] + stride_.period - t[n - 1] : 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        pfTotal_[i] = std::max(0.0, stride_.pfMoment[i]);
+        const PassiveEquilibrium eq = calcPassiveEquilibrium(muscle_, mtuLength_[i]);
+        equilibriumFascicle_[i] = eq.fascicleLength;
+        equilibriumTendon_[i] = mtuLength_[i] - eq.fascicleLength;
+        equilibriumForce_[i] = tendonForce(muscle_, equilibriumTendon_[i]);
+        // (as integrateTrapezoid and StrideSummary's durations form them)
+        halfInterval_[i] = i > 0 ? 0.5 * (t[i] - t[i - 1]) : 0.5 * closing;
+        const double left = i > 0 ? t[i] - t[i - 1] : closing;
+        const double right = i + 1 < n ? t[i + 1] - t[i] : closing;
+        ownedTime_[i] = 0.5 * (left + right);
+    }
 }
 
 StrideSeries InverseReplay::run(double exoStiffness, PassiveExcessPolicy policy) const {
@@ -195,6 +316,7 @@ void InverseReplay::solveActivations(StrideSeries& s, const std::vector<char>& p
 bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
                                       std::vector<char>& fullyActive) const {
     const MuscleParams& p = muscle_;
+    const Curves curves(p);
     const std::size_t n = stride_.size();
     bool any = false;
     for (std::size_t i0 = 0; i0 < n; ++i0) {
@@ -206,18 +328,8 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
         double lce = s.fascicleLength[from];
         if (i0 == 0) fullyActive[0] = 1;
         for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
-            const double t0 = s.time[k - 1], t1 = s.time[k];
-            const double m0 = s.mtuLength[k - 1], m1 = s.mtuLength[k];
-            const double h = (t1 - t0) / kFullyActiveSubsteps;
-            const auto mtuAt = [&](double t) { return m0 + (m1 - m0) * (t - t0) / (t1 - t0); };
-            for (int step = 0; step < kFullyActiveSubsteps; ++step) {
-                const double t = t0 + step * h;
-                const double k1 = fullyActiveVelocity(p, lce, mtuAt(t));
-                const double k2 = fullyActiveVelocity(p, lce + 0.5 * h * k1, mtuAt(t + 0.5 * h));
-                const double k3 = fullyActiveVelocity(p, lce + 0.5 * h * k2, mtuAt(t + 0.5 * h));
-                const double k4 = fullyActiveVelocity(p, lce + h * k3, mtuAt(t + h));
-                lce += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-            }
+            lce = integrateFullyActive(curves, lce, s.time[k - 1], s.time[k], s.mtuLength[k - 1],
+                                       s.mtuLength[k]);
             // Caught up: the fascicle is as short as the demand needs (F_SEE ≥ demand), so the
             // demand state resumes here.
             if (lce <= s.fascicleLength[k] || passive[k]) break;
@@ -226,6 +338,264 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
             s.tendonLength[k] = s.mtuLength[k] - lce;
             s.mtuForce[k] = tendonForce(p, s.tendonLength[k]);
             s.pfMomentMtu[k] = s.momentArm[k] * s.mtuForce[k];
+        }
+    }
+    return any;
+}
+
+}  // namespace exotendon
+
+namespace exotendon {
+
+void ReplayScratch::resize(std::size_t n) {
+    for (auto* v : {&exoMoment, &exoForce, &exoPower, &demand, &force, &fascicle, &tendon, &excess,
+                    &fascicleVelocity, &tendonVelocity, &activation, &activeForce, &passiveForce,
+                    &deficit, &metabolic, &passiveMask})
+        v->resize(n);
+    for (auto* v : {&fullyActive, &touched}) v->resize(n);
+}
+
+StrideSummary InverseReplay::summarize(double kExo, PassiveExcessPolicy policy,
+                                       const SummaryContext& context,
+                                       ReplayScratch& scratch) const {
+    const std::size_t n = stride_.size();
+    scratch.resize(n);
+    // linearSpringAssistance's series, written into the scratch
+    for (std::size_t i = 0; i < n; ++i) {
+        const double force =
+            exoSpringForce(kExo, mtuLength_[i], exoSlackLength_, clutch_.engaged(i));
+        scratch.exoForce[i] = force;
+        scratch.exoMoment[i] = force * momentArm_[i];
+        scratch.exoPower[i] = -force * mtuVelocity_[i];
+    }
+    return summarizeSeries(scratch.exoMoment.data(), scratch.exoForce.data(),
+                           scratch.exoPower.data(), kExo, policy, context, scratch);
+}
+
+StrideSummary InverseReplay::summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
+                                       const SummaryContext& context,
+                                       ReplayScratch& scratch) const {
+    const std::size_t n = stride_.size();
+    if (exo.moment.size() != n || exo.force.size() != n || exo.power.size() != n)
+        throw InputError(stride_.source, 0, "",
+                         "exoskeleton assistance has another sample count than the stride");
+    scratch.resize(n);
+    return summarizeSeries(exo.moment.data(), exo.force.data(), exo.power.data(), exo.stiffness,
+                           policy, context, scratch);
+}
+
+StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const double* exoForce,
+                                             const double* exoPower, double stiffness,
+                                             PassiveExcessPolicy policy,
+                                             const SummaryContext& context,
+                                             ReplayScratch& w) const {
+    const MuscleParams& p = muscle_;
+    const std::size_t n = stride_.size();
+    const double optimal = p.optimalFascicleLength;
+    // 1. The demand state of every sample, or the passive equilibrium.
+    calcDemandStates(n, p, exoMoment, pfTotal_.data(), momentArm_.data(), mtuLength_.data(),
+                     equilibriumFascicle_.data(), equilibriumTendon_.data(),
+                     equilibriumForce_.data(), w.demand.data(), w.passiveMask.data(),
+                     w.fascicle.data(), w.tendon.data(), w.force.data(), w.excess.data());
+    std::fill(w.fullyActive.begin(), w.fullyActive.end(), 0);
+    // 2. Velocities by the stride's difference operator, activations, and the fully active
+    // stretches where a = 1 is not enough (as run()).
+    difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
+    difference_.apply(w.tendon.data(), w.tendonVelocity.data());
+    solveScratch(w, false);
+    if (replaceScratch(w)) {
+        difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
+        difference_.apply(w.tendon.data(), w.tendonVelocity.data());
+        std::fill(w.touched.begin(), w.touched.end(), 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!w.fullyActive[i]) continue;
+            w.touched[i] = 1;
+            if (i > 0 || stride_.periodic) w.touched[(i + n - 1) % n] = 1;
+            if (i + 1 < n || stride_.periodic) w.touched[(i + 1) % n] = 1;
+        }
+        solveScratch(w, true);
+    }
+
+    // 3. summarizeStride's integrals, peaks and counts in one pass, two samples at a time. The
+    // trapezoid sum Σ h_i·(y_i + y_{i−1}) (h_i half the interval before sample i, closed around
+    // the cycle when periodic) is summed per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time
+    // sample i owns: the same sum reordered. Every integrand here is of one sign, so the
+    // reordering changes an integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13
+    // at worst; tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks and counts are exact.
+    using Pair = Eigen::Array2d;
+    const auto at = [](const double* v, std::size_t i) { return Eigen::Map<const Pair>(v + i); };
+    const double* owned = ownedTime_.data();
+    const double *force = w.force.data(), *arm = momentArm_.data(), *total = pfTotal_.data();
+    const double *mtuV = mtuVelocity_.data(), *ceV = w.fascicleVelocity.data();
+    const double *seeV = w.tendonVelocity.data(), *excess = w.excess.data();
+    const double *deficit = w.deficit.data(), *activation = w.activation.data();
+    const double *metabolic = w.metabolic.data(), *active = w.activeForce.data();
+    const double *passiveF = w.passiveForce.data(), *fascicle = w.fascicle.data();
+    const double compensate = policy == PassiveExcessPolicy::Compensate ? 1.0 : 0.0;
+    const double lowest = -std::numeric_limits<double>::infinity();
+    Pair act = Pair::Zero(), mtuPos = act, mtuNeg = act, cePos = act, ceNeg = act, seePos = act;
+    Pair seeNeg = act, exoPos = act, exoNeg = act, met = act, pf = act, df = act, pem = act;
+    Pair infeasibleTime = act, excessTime = act, infeasibleCount = act, excessCount = act;
+    Pair peakTotal = act, peakExo = Pair::Constant(lowest), peakActive = peakExo;
+    Pair peakPassive = peakExo, maxDeficit = peakExo, maxExcess = peakExo;
+    Pair maxExcessMoment = peakExo, maxFascicle = peakExo;
+    // Three passes of a few accumulators each (more would not fit the registers).
+    const auto works = [&](const auto& get) {
+        const auto T = get(owned), F = get(force);
+        act += get(activation) * T;
+        // (evaluated: an expression would keep a reference to the odd tail's temporaries)
+        const Pair pMtu = -F * get(mtuV), pCe = -F * get(ceV), pSee = -F * get(seeV);
+        const auto exoP = get(exoPower);
+        mtuPos += pMtu.max(0.0) * T, mtuNeg += pMtu.min(0.0) * T;
+        cePos += pCe.max(0.0) * T, ceNeg += pCe.min(0.0) * T;
+        seePos += pSee.max(0.0) * T, seeNeg += pSee.min(0.0) * T;
+        exoPos += exoP.max(0.0) * T, exoNeg += exoP.min(0.0) * T;
+        met += get(metabolic) * T;
+    };
+    const auto moments = [&](const auto& get) {
+        const auto T = get(owned), F = get(force), r = get(arm), e = get(excess);
+        const auto d = get(deficit);
+        pf += (r * F) * T;
+        // m_DF_mtu = (m_EXO − m_PF_total)⁺ + c·r·excess, c = 1 under Compensate (as run())
+        df += ((get(exoMoment) - get(total)).max(0.0) + compensate * (r * e)) * T;
+        pem += (r * e) * T;
+        const Pair isInfeasible = (d > 0.0).template cast<double>();
+        const Pair isExcess = (e > 0.0).template cast<double>();
+        infeasibleCount += isInfeasible, infeasibleTime += isInfeasible * T;
+        excessCount += isExcess, excessTime += isExcess * T;
+    };
+    const auto peaks = [&](const auto& get) {
+        const auto F = get(force), r = get(arm), e = get(excess), exoF = get(exoForce);
+        peakTotal = peakTotal.max(F + exoF);
+        peakExo = peakExo.max(exoF), peakActive = peakActive.max(get(active));
+        peakPassive = peakPassive.max(get(passiveF)), maxDeficit = maxDeficit.max(get(deficit));
+        maxExcess = maxExcess.max(e), maxExcessMoment = maxExcessMoment.max(r * e);
+        maxFascicle = maxFascicle.max(get(fascicle));
+    };
+    const std::size_t even = n - n % 2;
+    const auto pairs = [&](const auto& pass) {
+        for (std::size_t i = 0; i < even; i += 2) pass([&](const double* v) { return at(v, i); });
+    };
+    pairs(works), pairs(moments), pairs(peaks);
+    if (even < n) {
+        // An odd sample count: the last sample in lane 0; lane 1 repeats it owning no time, which
+        // adds nothing to the sums and peaks, and its counts are taken back.
+        const double countedInfeasible = infeasibleCount[1], countedExcess = excessCount[1];
+        const auto last = [&](const double* v) {
+            return Pair(v[even], v == owned ? 0.0 : v[even]);
+        };
+        works(last), moments(last), peaks(last);
+        infeasibleCount[1] = countedInfeasible, excessCount[1] = countedExcess;
+    }
+    StrideSummary r;
+    const auto total2 = [](const Pair& v) { return v[0] + v[1]; };
+    const auto max2 = [](const Pair& v) { return std::max(v[0], v[1]) + 0.0; };  // never −0
+    r.peakTotalForce = max2(peakTotal);
+    r.peakExoForce = max2(peakExo);
+    r.peakActiveForce = max2(peakActive);
+    r.peakPassiveForce = max2(peakPassive);
+    // max(L_CE/L_CE0) = max(L_CE)/L_CE0: a correctly rounded division by a positive constant is
+    // monotonic.
+    r.maxFascicleStrain = std::max(0.0, max2(maxFascicle) / optimal);
+    r.intActivation = total2(act);
+    r.wPosMtu = total2(mtuPos), r.wNegMtu = total2(mtuNeg);
+    r.wPosCe = total2(cePos), r.wNegCe = total2(ceNeg);
+    r.wPosSee = total2(seePos), r.wNegSee = total2(seeNeg);
+    r.wPosExo = total2(exoPos), r.wNegExo = total2(exoNeg);
+    r.wMet = total2(met);
+    r.intPfMomentMtu = total2(pf);
+    r.intDfMomentMtu = total2(df);
+    r.nInfeasible = total2(infeasibleCount);
+    r.infeasibleDuration = total2(infeasibleTime);
+    r.nPassiveExcess = total2(excessCount);
+    r.passiveExcessDuration = total2(excessTime);
+    r.maxForceDeficit = max2(maxDeficit);
+    r.maxPassiveExcess = max2(maxExcess);
+    r.maxPassiveExcessMoment = max2(maxExcessMoment);
+    r.intPassiveExcessMoment = total2(pem);
+
+    r.kFraction = context.kFraction;
+    r.kExo = stiffness;
+    r.kRotational = stiffness * meanMomentArm_ * meanMomentArm_;
+    r.wComp = context.compensationCost * r.intDfMomentMtu;
+    r.wTotal = r.wMet + r.wComp;
+    r.strideDuration = stride_.period;
+    r.metPower = r.wTotal / stride_.period;
+    r.metPowerPerKg = r.metPower / context.bodyMass;
+    r.costOfTransport =
+        context.speed > 0 ? r.wTotal / (context.bodyMass * context.speed * stride_.period) : 0.0;
+    return r;
+}
+
+void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
+    const MuscleParams& p = muscle_;
+    const Curves curves(p);
+    const std::size_t n = stride_.size();
+    const double optimal = p.optimalFascicleLength;
+    const double width = p.curves.flWidth * optimal;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (onlyTouched && !w.touched[i]) continue;
+        const double length = w.fascicle[i], velocity = w.fascicleVelocity[i];
+        double passiveForce = 0;  // parallelElasticForce(p, length)
+        if (length > optimal) {
+            const double x = (length - optimal) / width;
+            passiveForce = p.maxIsometricForce * x * x;
+        }
+        w.passiveForce[i] = passiveForce;
+        const double force = w.force[i];
+        if (w.fullyActive[i]) {
+            // the state of the fully active integration (as solveActivations)
+            const double demandForce = w.demand[i] / momentArm_[i];
+            w.activation[i] = 1.0;
+            w.deficit[i] = std::max(0.0, demandForce - force);
+            w.activeForce[i] = std::max(0.0, force - passiveForce);
+            w.metabolic[i] = curves.metabolicPower(1.0, velocity);
+            continue;
+        }
+        // solveActivation: where a = 0 (the passive branch, or no active demand) the active
+        // force a·F_max·f_L·max(f_V, 0) and P_met = a·F_max·V_max·f_met are +0 whatever the
+        // (finite, non-negative) factors, so f_L and f_V are not evaluated there.
+        const double activeDemand = force - passiveForce;
+        if (w.passiveMask[i] != 0 || activeDemand <= 0) {
+            w.activation[i] = 0.0, w.deficit[i] = 0.0, w.activeForce[i] = 0.0;
+            w.metabolic[i] = 0.0;
+            continue;
+        }
+        const double fl = curves.forceLength(length);
+        const double fv = curves.forceVelocity(velocity);
+        const double capacity = p.maxIsometricForce * fl * std::max(fv, 0.0);
+        double a = 1.0, deficit = 0.0;
+        if (activeDemand > capacity)
+            deficit = activeDemand - capacity;
+        else
+            a = activeDemand / capacity;
+        w.activation[i] = a;
+        w.deficit[i] = deficit;
+        w.activeForce[i] = a * p.maxIsometricForce * fl * std::max(fv, 0.0);  // activeFiberForce
+        w.metabolic[i] = curves.metabolicPower(a, velocity);
+    }
+}
+
+bool InverseReplay::replaceScratch(ReplayScratch& w) const {
+    const MuscleParams& p = muscle_;
+    const Curves curves(p);
+    const std::size_t n = stride_.size();
+    const std::vector<double>& time = stride_.time;
+    bool any = false;
+    for (std::size_t i0 = 0; i0 < n; ++i0) {
+        if (!(w.deficit[i0] > 0) || w.fullyActive[i0]) continue;
+        any = true;
+        const std::size_t from = i0 > 0 ? i0 - 1 : 0;
+        double lce = w.fascicle[from];
+        if (i0 == 0) w.fullyActive[0] = 1;
+        for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
+            lce = integrateFullyActive(curves, lce, time[k - 1], time[k], mtuLength_[k - 1],
+                                       mtuLength_[k]);
+            if (lce <= w.fascicle[k] || w.passiveMask[k] != 0) break;
+            w.fullyActive[k] = 1;
+            w.fascicle[k] = lce;
+            w.tendon[k] = mtuLength_[k] - lce;
+            w.force[k] = tendonForce(p, w.tendon[k]);
         }
     }
     return any;

@@ -56,9 +56,18 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
         strideSweep.exoSlackLength = replay.exoSlackLength();
         strideSweep.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;  // reused when the series are not kept
+        ReplayScratch fast;    // the summaries-only replay's working arrays
         if (options.keepSeries) strideSweep.series.resize(nk);
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
+            if (!options.keepSeries && j > 0) {
+                // K_EXO = 0 (j = 0) is replayed in full: the baseline conditions need its series.
+                const SummaryContext context{result.kFractions[j], strideSweep.compensationCost,
+                                             params.body.mass, options.speed};
+                strideSweep.summaries.push_back(
+                    replay.summarize(kExo, options.passiveExcess, context, fast));
+                continue;
+            }
             StrideSeries& series = options.keepSeries ? strideSweep.series[j] : scratch;
             replay.run(kExo, options.passiveExcess, series);
             const auto summarize = [&] {
