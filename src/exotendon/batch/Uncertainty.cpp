@@ -135,9 +135,8 @@ UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string&
                 validateModel(p, source);
             } catch (const ModelParameterError& e) {
                 bad(source, "parameters." + item.key(),
-                    "the range reaches " + formatNumber(end) +
-                        ", which the model refuses (" + e.what() +
-                        "); give min and max within the parameter's valid range");
+                    "the range reaches " + formatNumber(end) + ", which the model refuses (" +
+                        e.what() + "); give min and max within the parameter's valid range");
             }
         }
         s.parameters.emplace_back(item.key(), d);
@@ -231,8 +230,7 @@ std::vector<SweetSpotOutput> evaluateSweeps(
         } catch (const std::exception& e) {
             std::string at;
             for (std::size_t p = 0; p < d; ++p)
-                at +=
-                    (p ? ", " : "") + spec.parameters[p].first + " = " + formatNumber(v[p]);
+                at += (p ? ", " : "") + spec.parameters[p].first + " = " + formatNumber(v[p]);
             errors[k] = (i < spec.draws ? "Monte Carlo draw " + std::to_string(i + 1)
                                         : "Sobol' sample " + std::to_string(i - spec.draws + 1)) +
                         " (" + at + "): " + e.what();
