@@ -31,8 +31,16 @@ endif()
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+# The design optimiser (design/): NLopt's derivative-free methods (Debian libnlopt-cxx-dev).
+find_package(NLopt 2.7 REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+    set(EXOTENDON_NLOPT NLopt::nlopt_cxx)
+else()
+    set(EXOTENDON_NLOPT NLopt::nlopt)
+endif()
 
 add_library(exotendon_warnings INTERFACE)
 target_compile_options(exotendon_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -53,7 +61,7 @@ target_compile_options(exotendon INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-UNDEBUG>)
 # link order (STACK.md trap 2).
 target_link_libraries(exotendon
     PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>" SimTKsimbody SimTKmath
-           SimTKcommon Eigen3::Eigen
+           SimTKcommon Eigen3::Eigen ${EXOTENDON_NLOPT} Threads::Threads
     # Build-only: header-only JSON and the warning flags need not reach the installed package
     # (a static library's PRIVATE links are otherwise exported as $<LINK_ONLY:...>).
     PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:exotendon_warnings>)

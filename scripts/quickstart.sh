@@ -9,7 +9,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 packages=(cmake g++ ninja-build libsimbody-dev libsundials-dev libeigen3-dev libgtest-dev
-          libbenchmark-dev nlohmann-json3-dev libcli11-dev python3-matplotlib python3-numpy)
+          libbenchmark-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

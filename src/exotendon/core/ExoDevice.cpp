@@ -1,0 +1,258 @@
+#include "exotendon/core/ExoDevice.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
+
+namespace exotendon {
+
+namespace {
+void require(bool ok, const std::string& name, const std::string& message) {
+    if (!ok) throw InputError(name + ": " + message);
+}
+
+// Interval k of the table holding x (x_k ≤ x < x_{k+1}); the last interval for x beyond it.
+std::size_t tableInterval(const SpringLaw& law, double x) {
+    const auto& xs = law.tableStretch;
+    const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+    const std::size_t k = static_cast<std::size_t>(it - xs.begin());
+    return k == 0 ? 0 : std::min(k - 1, xs.size() - 2);
+}
+}  // namespace
+
+SpringLaw makeTableLaw(std::vector<double> stretch, std::vector<double> force,
+                       const std::string& name) {
+    const std::size_t n = stretch.size();
+    require(
+        n == force.size(), name,
+        "has " + std::to_string(n) + " stretches but " + std::to_string(force.size()) + " forces");
+    if (n < 2) throw InputError(name + ": needs at least 2 knots (got " + std::to_string(n) + ")");
+    for (std::size_t k = 0; k < n; ++k)
+        require(std::isfinite(stretch[k]) && std::isfinite(force[k]), name,
+                "knot " + std::to_string(k + 1) + " is not finite");
+    require(stretch[0] == 0 && force[0] == 0, name,
+            "the first knot must be (0 m, 0 N): every law is zero at zero stretch");
+    for (std::size_t k = 1; k < n; ++k) {
+        require(stretch[k] > stretch[k - 1], name,
+                "stretches must increase strictly (knot " + std::to_string(k + 1) + ": " +
+                    formatValue("%g", stretch[k]) + " m after " +
+                    formatValue("%g", stretch[k - 1]) + " m)");
+        require(force[k] >= force[k - 1], name,
+                "forces must not decrease (knot " + std::to_string(k + 1) + ": " +
+                    formatValue("%g", force[k]) + " N after " + formatValue("%g", force[k - 1]) +
+                    " N)");
+    }
+    std::vector<double> secant(n - 1), slope(n);
+    for (std::size_t k = 0; k + 1 < n; ++k)
+        secant[k] = (force[k + 1] - force[k]) / (stretch[k + 1] - stretch[k]);  // x increasing
+    slope[0] = secant[0];
+    slope[n - 1] = secant[n - 2];
+    for (std::size_t k = 1; k + 1 < n; ++k)
+        slope[k] = secant[k - 1] == 0 || secant[k] == 0 ? 0.0 : 0.5 * (secant[k - 1] + secant[k]);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        if (secant[k] == 0) {
+            slope[k] = slope[k + 1] = 0;
+            continue;
+        }
+        const double alpha = slope[k] / secant[k], beta = slope[k + 1] / secant[k];
+        const double r2 = alpha * alpha + beta * beta;
+        if (r2 > 9) {
+            const double tau = 3 / std::sqrt(r2);  // r2 > 9 > 0
+            slope[k] = tau * alpha * secant[k];
+            slope[k + 1] = tau * beta * secant[k];
+        }
+    }
+    SpringLaw law;
+    law.kind = SpringLaw::Kind::Table;
+    law.tableStretch = std::move(stretch);
+    law.tableForce = std::move(force);
+    law.tableSlope = std::move(slope);
+    return law;
+}
+
+void validate(const SpringLaw& law, const std::string& name) {
+    using K = SpringLaw::Kind;
+    const auto nonNegative = [&](double v, const char* key) {
+        require(std::isfinite(v) && v >= 0, name + "." + key,
+                "must be a finite number >= 0 (got " + formatValue("%g", v) + ")");
+    };
+    const auto positive = [&](double v, const char* key) {
+        require(std::isfinite(v) && v > 0, name + "." + key,
+                "must be a finite number > 0 (got " + formatValue("%g", v) + ")");
+    };
+    switch (law.kind) {
+        case K::Linear:
+            nonNegative(law.stiffness, "stiffness_N_per_m");
+            break;
+        case K::Bilinear:
+            nonNegative(law.stiffness, "stiffness_N_per_m");
+            nonNegative(law.stiffness2, "stiffness2_N_per_m");
+            positive(law.knee, "knee_m");
+            break;
+        case K::Progressive:
+            nonNegative(law.stiffness, "stiffness_N_per_m");
+            positive(law.referenceStretch, "reference_stretch_m");
+            break;
+        case K::Table:
+            require(law.tableStretch.size() >= 2 &&
+                        law.tableSlope.size() == law.tableStretch.size() &&
+                        law.tableForce.size() == law.tableStretch.size(),
+                    name + ".table", "must be made by makeTableLaw (knots and their slopes)");
+            break;
+    }
+}
+
+double springForce(const SpringLaw& law, double x) {
+    if (!(x > 0)) return 0.0;
+    switch (law.kind) {
+        case SpringLaw::Kind::Linear:
+            return law.stiffness * x;
+        case SpringLaw::Kind::Bilinear:
+            return x <= law.knee ? law.stiffness * x
+                                 : law.stiffness * law.knee + law.stiffness2 * (x - law.knee);
+        case SpringLaw::Kind::Progressive:
+            return law.stiffness * x * (1 + x / law.referenceStretch);  // x_ref > 0 (validate)
+        case SpringLaw::Kind::Table: {
+            const std::size_t n = law.tableStretch.size();
+            if (x >= law.tableStretch[n - 1])
+                return law.tableForce[n - 1] +
+                       law.tableSlope[n - 1] * (x - law.tableStretch[n - 1]);
+            const std::size_t k = tableInterval(law, x);
+            const double h = law.tableStretch[k + 1] - law.tableStretch[k];  // > 0 (makeTableLaw)
+            const double s = (x - law.tableStretch[k]) / h;
+            const double s2 = s * s, s3 = s2 * s;
+            return law.tableForce[k] * (2 * s3 - 3 * s2 + 1) +
+                   h * law.tableSlope[k] * (s3 - 2 * s2 + s) +
+                   law.tableForce[k + 1] * (-2 * s3 + 3 * s2) +
+                   h * law.tableSlope[k + 1] * (s3 - s2);
+        }
+    }
+    return 0.0;
+}
+
+double springEnergy(const SpringLaw& law, double x) {
+    if (!(x > 0)) return 0.0;
+    switch (law.kind) {
+        case SpringLaw::Kind::Linear:
+            return 0.5 * law.stiffness * x * x;
+        case SpringLaw::Kind::Bilinear: {
+            if (x <= law.knee) return 0.5 * law.stiffness * x * x;
+            const double beyond = x - law.knee;
+            return 0.5 * law.stiffness * law.knee * law.knee + law.stiffness * law.knee * beyond +
+                   0.5 * law.stiffness2 * beyond * beyond;
+        }
+        case SpringLaw::Kind::Progressive:
+            return law.stiffness * (0.5 * x * x + x * x * x / (3 * law.referenceStretch));
+        case SpringLaw::Kind::Table: {
+            const auto& xs = law.tableStretch;
+            const auto& fs = law.tableForce;
+            const auto& ms = law.tableSlope;
+            const std::size_t n = xs.size();
+            // ∫ over interval k from x_k to x_k + u·h
+            const auto partial = [&](std::size_t k, double u) {
+                const double h = xs[k + 1] - xs[k];
+                const double u2 = u * u, u3 = u2 * u, u4 = u3 * u;
+                return h * (fs[k] * (0.5 * u4 - u3 + u) + fs[k + 1] * (-0.5 * u4 + u3)) +
+                       h * h *
+                           (ms[k] * (0.25 * u4 - 2.0 / 3.0 * u3 + 0.5 * u2) +
+                            ms[k + 1] * (0.25 * u4 - u3 / 3.0));
+            };
+            double energy = 0;
+            std::size_t k = 0;
+            for (; k + 1 < n && xs[k + 1] <= x; ++k) energy += partial(k, 1.0);
+            if (k + 1 < n) return energy + partial(k, (x - xs[k]) / (xs[k + 1] - xs[k]));
+            const double beyond = x - xs[n - 1];
+            return energy + fs[n - 1] * beyond + 0.5 * ms[n - 1] * beyond * beyond;
+        }
+    }
+    return 0.0;
+}
+
+void calcSpringAssistance(const SpringDevice& device, const std::vector<double>& mtuLength,
+                          const std::vector<double>& momentArm,
+                          const std::vector<double>& mtuVelocity, const std::vector<char>& engaged,
+                          double slackLength, ExoAssistance& out) {
+    const std::size_t n = mtuLength.size();
+    if (momentArm.size() != n || mtuVelocity.size() != n || engaged.size() != n)
+        throw InputError(
+            "spring assistance: length, moment arm, velocity and engagement have "
+            "different sample counts");
+    const double rho = device.leverRatio;
+    const bool linear = device.law.kind == SpringLaw::Kind::Linear;
+    out.stiffness = linear ? device.law.stiffness : 0.0;
+    for (auto* v : {&out.moment, &out.force, &out.power, &out.engaged}) v->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool on = engaged[i] != 0;
+        const double stretch = rho * (mtuLength[i] - slackLength);
+        // (written as exoSpringForce writes the linear spring, so ρ = 1 is §5 bit for bit)
+        const double force = !(on && stretch > 0) ? 0.0
+                             : linear             ? device.law.stiffness * stretch
+                                                  : springForce(device.law, stretch);
+        out.engaged[i] = on ? 1.0 : 0.0;
+        out.force[i] = force;
+        out.moment[i] = force * (rho * momentArm[i]);
+        out.power[i] = -force * (rho * mtuVelocity[i]);
+    }
+}
+
+std::vector<char> angleEngagement(const std::vector<double>& angle, double thetaOn) {
+    std::vector<char> on(angle.size());
+    for (std::size_t i = 0; i < angle.size(); ++i) on[i] = angle[i] > thetaOn;
+    return on;
+}
+
+void validate(const PoweredProfile& p, const std::string& name) {
+    const auto finite = [&](double v, const char* key) {
+        require(std::isfinite(v), name + "." + key, "must be finite");
+    };
+    finite(p.onsetPercent, "onset_percent");
+    finite(p.peakPercent, "peak_percent");
+    finite(p.releasePercent, "release_percent");
+    finite(p.peakTorque, "peak_torque_Nm");
+    require(p.onsetPercent >= 0, name + ".onset_percent",
+            "must be >= 0 (got " + formatValue("%g", p.onsetPercent) + ")");
+    require(p.peakPercent > p.onsetPercent, name + ".peak_percent",
+            "must be after the onset (" + formatValue("%g", p.peakPercent) +
+                " <= " + formatValue("%g", p.onsetPercent) + ")");
+    require(p.releasePercent > p.peakPercent, name + ".release_percent",
+            "must be after the peak (" + formatValue("%g", p.releasePercent) +
+                " <= " + formatValue("%g", p.peakPercent) + ")");
+    require(p.releasePercent <= 100, name + ".release_percent",
+            "must be <= 100 (got " + formatValue("%g", p.releasePercent) + ")");
+    require(p.peakTorque >= 0, name + ".peak_torque_Nm",
+            "must be >= 0 (got " + formatValue("%g", p.peakTorque) + ")");
+}
+
+double poweredTorque(const PoweredProfile& p, double percent) {
+    if (!(percent > p.onsetPercent) || !(percent < p.releasePercent)) return 0.0;
+    if (percent <= p.peakPercent) {
+        const double s = (percent - p.onsetPercent) / (p.peakPercent - p.onsetPercent);  // > 0
+        return p.peakTorque * s * s * (3 - 2 * s);
+    }
+    const double s = (percent - p.peakPercent) / (p.releasePercent - p.peakPercent);  // > 0
+    return p.peakTorque * (1 - s * s * (3 - 2 * s));
+}
+
+void calcPoweredAssistance(const PoweredProfile& profile, const std::vector<double>& percent,
+                           const std::vector<double>& momentArm,
+                           const std::vector<double>& angularVelocity, ExoAssistance& out) {
+    const std::size_t n = percent.size();
+    if (momentArm.size() != n || angularVelocity.size() != n)
+        throw InputError(
+            "powered assistance: percent, moment arm and angular velocity have "
+            "different sample counts");
+    out.stiffness = 0;
+    for (auto* v : {&out.moment, &out.force, &out.power, &out.engaged}) v->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double torque = poweredTorque(profile, percent[i]);
+        out.engaged[i] =
+            percent[i] >= profile.onsetPercent && percent[i] < profile.releasePercent ? 1.0 : 0.0;
+        out.moment[i] = torque;
+        out.force[i] = momentArm[i] > 0 ? torque / momentArm[i] : 0.0;
+        out.power[i] = -torque * angularVelocity[i];
+    }
+}
+
+}  // namespace exotendon

@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The exoskeleton design space (§11) as plain functions: spring laws F_EXO(x) with their
+/// energies, the lever ratio ρ, spring engagement (a ratchet clutch, or an angle θ_on) and the
+/// powered four-parameter torque profile. Each device yields an ExoAssistance for a stride (one
+/// value per sample), which the inverse replay (§6) and the energetics (§7) take unchanged.
+///
+/// Springs, per sample i (x the spring's stretch, L_EXO0 the MTU length at engagement):
+///   x_i = ρ·(L_MTU,i − L_EXO0), F_EXO,i = F(x_i) while engaged (0 for x ≤ 0 or disengaged),
+///   m_EXO,i = F_EXO,i·ρ·r_i, P_EXO,i = −F_EXO,i·ρ·V_MTU,i (= −m_EXO·θ̇, the power it delivers).
+/// With the linear law and ρ = 1 this is the spring of §5 bit for bit.
+/// Powered, per sample: m_EXO,i = τ(p_i) (p_i the stride percentage), F_EXO,i = τ/r_i (the
+/// equivalent force on the MTU's line of action), P_EXO,i = −τ·θ̇_i, θ̇ = D·θ with the stride's
+/// difference operator; the motor's positive and negative work are ∫max(P, 0) and ∫min(P, 0).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/ExoAssistance.h"
+
+namespace exotendon {
+
+/// A spring law F(x), x the stretch beyond slack [m]; every law is 0 at x ≤ 0 and non-decreasing.
+struct SpringLaw {
+    enum class Kind {
+        Linear,       ///< F = K·x
+        Bilinear,     ///< F = K₁·x for x ≤ x₁, K₁·x₁ + K₂·(x − x₁) beyond
+        Progressive,  ///< F = K·x·(1 + x/x_ref) (stiffening)
+        Table         ///< monotone cubic (Fritsch–Carlson) through force–stretch knots
+    };
+    Kind kind = Kind::Linear;
+    double stiffness = 0;         ///< K (linear, progressive) or K₁ (bilinear) [N/m] ≥ 0
+    double stiffness2 = 0;        ///< K₂ of the bilinear law beyond the knee [N/m] ≥ 0
+    double knee = 0;              ///< x₁ of the bilinear law [m] > 0
+    double referenceStretch = 0;  ///< x_ref of the progressive law [m] > 0
+    /// table knots: stretch [m], strictly increasing, the first 0; force [N], non-decreasing,
+    /// the first 0; beyond the last knot the law continues linearly with the end slope
+    std::vector<double> tableStretch, tableForce;
+    /// dF/dx at each knot [N/m]: set by makeTableLaw (Fritsch–Carlson), not by hand
+    std::vector<double> tableSlope;
+};
+
+/// The table law through the knots (x_k [m], F_k [N]) with monotone cubic Hermite slopes
+/// (Fritsch & Carlson 1980): secants δ_k = (F_{k+1} − F_k)/(x_{k+1} − x_k); inner slopes
+/// m_k = (δ_{k−1} + δ_k)/2 (0 where either secant is 0), end slopes m_0 = δ_0,
+/// m_{n−1} = δ_{n−2}; then on each interval with α = m_k/δ_k, β = m_{k+1}/δ_k: if α² + β² > 9
+/// both are scaled by 3/√(α² + β²) (δ_k = 0: both 0). This keeps the cubic non-decreasing.
+/// Throws InputError naming `name` (e.g. "spring.table") if the knots are fewer than 2, of
+/// unequal count, not starting at (0, 0), not strictly increasing in stretch, decreasing in force
+/// or not finite.
+SpringLaw makeTableLaw(std::vector<double> stretch, std::vector<double> force,
+                       const std::string& name = "spring.table");
+
+/// Throws InputError naming `name` and the faulty parameter (e.g. "spring.knee_m") if `law` has
+/// a negative or non-finite stiffness, a knee or reference stretch ≤ 0 where its kind needs one,
+/// or a table not made by makeTableLaw.
+void validate(const SpringLaw& law, const std::string& name = "spring");
+
+/// F(x) [N] at stretch x [m] (0 for x ≤ 0):
+///   linear K·x; bilinear K₁·x (x ≤ x₁), K₁·x₁ + K₂·(x − x₁) (x > x₁); progressive K·x·(1 +
+///   x/x_ref); table: on [x_k, x_{k+1}], h = x_{k+1} − x_k, s = (x − x_k)/h, the cubic Hermite F =
+///   F_k·h00(s) + h·m_k·h10(s) + F_{k+1}·h01(s) + h·m_{k+1}·h11(s), h00 = 2s³ − 3s² + 1, h10 = s³ −
+///   2s² + s, h01 = −2s³ + 3s², h11 = s³ − s²; beyond the last knot F_{n−1} + m_{n−1}·(x −
+///   x_{n−1}).
+double springForce(const SpringLaw& law, double x);
+
+/// Energy stored at stretch x [m], E(x) = ∫₀ˣ F dx [J] (0 for x ≤ 0):
+///   linear K·x²/2; bilinear K₁·x²/2 (x ≤ x₁), K₁·x₁²/2 + K₁·x₁·(x − x₁) + K₂·(x − x₁)²/2;
+///   progressive K·(x²/2 + x³/(3·x_ref)); table: the Hermite integrals
+///   ∫₀ᵘ h00 = u⁴/2 − u³ + u, ∫₀ᵘ h10 = u⁴/4 − 2u³/3 + u²/2, ∫₀ᵘ h01 = −u⁴/2 + u³,
+///   ∫₀ᵘ h11 = u⁴/4 − u³/3 (times h, the h·m terms times h²), summed over the intervals.
+double springEnergy(const SpringLaw& law, double x);
+
+/// A spring exoskeleton of §11: law, lever and engagement.
+struct SpringDevice {
+    SpringLaw law;
+    double leverRatio = 1;  ///< ρ > 0: moment arm ρ·r, stretch ρ·(L_MTU − L_EXO0) [-]
+};
+
+/// A spring's assistance over a stride (see the file comment): `mtuLength` L_MTU [m],
+/// `momentArm` r [m], `mtuVelocity` V_MTU [m/s] per sample; `engaged[i]` true while it may act;
+/// `slackLength` L_EXO0 [m] (the MTU length at engagement; NaN if it never engages). `stiffness`
+/// goes to ExoAssistance::stiffness. Reuses the buffers of `out`.
+void calcSpringAssistance(const SpringDevice& device, const std::vector<double>& mtuLength,
+                          const std::vector<double>& momentArm,
+                          const std::vector<double>& mtuVelocity, const std::vector<char>& engaged,
+                          double slackLength, ExoAssistance& out);
+
+/// Samples where an `angle` engagement (§11, no clutch) acts: θ_i > θ_on [rad], in stance and
+/// swing alike. Its slack length is L_MTU(θ_on) (dorsiflexion lengthens the path, §3, so the
+/// spring is stretched exactly where θ > θ_on).
+std::vector<char> angleEngagement(const std::vector<double>& angle, double thetaOn);
+
+/// The four-parameter powered profile (§11): percentages of the stride, onset < peak < release,
+/// peak torque [N·m] ≥ 0.
+struct PoweredProfile {
+    double onsetPercent = 0;    ///< torque starts rising [% stride]
+    double peakPercent = 0;     ///< torque peaks [% stride]
+    double releasePercent = 0;  ///< torque is 0 again [% stride]
+    double peakTorque = 0;      ///< τ_peak [N·m]
+};
+
+/// Throws InputError naming `name` and the parameter (e.g. "powered.peak_percent") unless
+/// 0 ≤ onset < peak < release ≤ 100 and 0 ≤ τ_peak, all finite.
+void validate(const PoweredProfile& profile, const std::string& name = "powered");
+
+/// τ(p) [N·m] at stride percentage p: 0 outside [onset, release]; rising
+/// τ_peak·(3s² − 2s³), s = (p − onset)/(peak − onset), on [onset, peak]; falling
+/// τ_peak·(1 − 3s² + 2s³), s = (p − peak)/(release − peak), on [peak, release]. Both cubics have
+/// zero slope at their ends.
+double poweredTorque(const PoweredProfile& profile, double percent);
+
+/// The powered profile's assistance over a stride: `percent` p_i [% stride], `momentArm` r_i [m]
+/// (> 0), `angularVelocity` θ̇_i [rad/s] per sample (see the file comment). Engaged while
+/// onset ≤ p < release. Reuses the buffers of `out`.
+void calcPoweredAssistance(const PoweredProfile& profile, const std::vector<double>& percent,
+                           const std::vector<double>& momentArm,
+                           const std::vector<double>& angularVelocity, ExoAssistance& out);
+
+}  // namespace exotendon

@@ -1,0 +1,200 @@
+#include "exotendon/design/DesignEvaluator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Units.h"
+#include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/model/Geometry.h"
+
+namespace exotendon {
+
+namespace {
+constexpr double kMm = 1e-3;  // [m per mm]
+
+ClutchEventSpec eventSpec(ClutchEventSpec::Kind kind, double value) {
+    ClutchEventSpec e;
+    e.kind = kind;
+    e.value = kind == ClutchEventSpec::Kind::Angle ? units::fromDegrees(value) : value;
+    if (kind == ClutchEventSpec::Kind::Automatic) e.value = 0;
+    return e;
+}
+}  // namespace
+
+DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& params,
+                                 const std::vector<Stride>& strides, const DesignSpec& spec,
+                                 Warnings& warnings)
+    : model_(model), params_(params), spec_(spec) {
+    if (strides.empty()) throw InputError("no stride to design for");
+    validate(spec_, "design");
+    if (spec_.family == DeviceFamily::Table ||
+        (spec_.family == DeviceFamily::Angle && spec_.angleLaw == SpringLaw::Kind::Table))
+        table_ = makeTableLaw(spec_.tableStretch, spec_.tableForce, "design: spring.table");
+    ClutchOptions clutch;
+    clutch.prominenceThreshold = spec_.prominenceThreshold;
+    for (const Stride& s : strides)
+        strides_.push_back(prepareStride(model, params.muscle, s, clutch, warnings));
+    timings_.resize(strides_.size());
+    StrideSeries series;
+    for (const PreparedStride& p : strides_) {
+        const InverseReplay& replay = p.replay;
+        std::vector<double> omega;
+        replay.difference().apply(p.stride().angle, omega);
+        angularVelocity_.push_back(std::move(omega));
+        std::vector<double> pct(p.stride().size());
+        for (std::size_t i = 0; i < pct.size(); ++i) pct[i] = p.stride().percent(i);
+        percent_.push_back(std::move(pct));
+        replay.run(0.0, spec_.passiveExcess, series);
+        const auto summarize = [&](double c) {
+            return summarizeStride(series, params.muscle, 0.0, replay.meanMomentArm(), c,
+                                   params.body.mass, spec_.speed);
+        };
+        compensationCost_.push_back(compensationCostOf(summarize(0.0)));
+        noExo_.push_back(summarize(compensationCost_.back()));
+    }
+    noExoStatistics_ = summarizeStrides(noExo_);
+}
+
+const ClutchTiming& DesignEvaluator::timing(std::size_t j, const ClutchEventSpec& engage,
+                                            const ClutchEventSpec& disengage) const {
+    const TimingKey key{static_cast<int>(engage.kind), engage.value,
+                        static_cast<int>(disengage.kind), disengage.value};
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    auto& cache = timings_[j];
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+        const Stride& s = strides_[j].stride();
+        ClutchOptions options;
+        options.prominenceThreshold = spec_.prominenceThreshold;
+        options.engage = engage;
+        options.disengage = disengage;
+        it = cache
+                 .emplace(key,
+                          std::make_unique<ClutchTiming>(calcClutchTiming(
+                              s.time, s.angle, s.periodic, s.period, options, strides_[j].label)))
+                 .first;
+    }
+    return *it->second;  // entries are never removed: the reference stays valid
+}
+
+double DesignEvaluator::slackAtAngle(double thetaOn) const {
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    auto it = slackAtAngle_.find(thetaOn);
+    if (it == slackAtAngle_.end())
+        it = slackAtAngle_.emplace(thetaOn, calcGeometry(model_, {thetaOn}).length.at(0)).first;
+    return it->second;
+}
+
+void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratch) const {
+    using P = DesignParam;
+    const InverseReplay& replay = strides_[j].replay;
+    if (spec_.family == DeviceFamily::Powered) {
+        PoweredProfile profile;
+        profile.onsetPercent = d[P::Onset];
+        profile.peakPercent = d[P::Peak];
+        profile.releasePercent = d[P::Release];
+        profile.peakTorque = d[P::Torque];
+        calcPoweredAssistance(profile, percent_[j], replay.momentArm(), angularVelocity_[j],
+                              scratch.exo);
+        return;
+    }
+    const double kSee = params_.muscle.tendonStiffness;
+    SpringDevice device;
+    device.leverRatio = d[P::Lever];
+    const SpringLaw::Kind law =
+        spec_.family == DeviceFamily::Angle ? spec_.angleLaw : lawOf(spec_.family);
+    if (law == SpringLaw::Kind::Table) {
+        device.law = table_;
+        for (double& f : device.law.tableForce) f *= d[P::Scale];
+        for (double& m : device.law.tableSlope) m *= d[P::Scale];
+    } else {
+        device.law.kind = law;
+        device.law.stiffness = d[P::K] * kSee;
+        device.law.stiffness2 = d[P::K2] * kSee;
+        device.law.knee = d[P::Knee] * kMm;
+        device.law.referenceStretch = d[P::Xref] * kMm;
+    }
+    const std::size_t n = replay.mtuLength().size();
+    double slack;
+    if (spec_.family == DeviceFamily::Angle) {
+        const double thetaOn = units::fromDegrees(d[P::ThetaOn]);
+        scratch.engaged = angleEngagement(replay.stride().angle, thetaOn);
+        slack = slackAtAngle(thetaOn);
+    } else {
+        const ClutchTiming& t = timing(j, eventSpec(d.engageKind, d[P::Engage]),
+                                       eventSpec(d.disengageKind, d[P::Disengage]));
+        scratch.engaged.resize(n);
+        for (std::size_t i = 0; i < n; ++i) scratch.engaged[i] = t.engaged(i);
+        slack = t.engageIndex < n ? replay.mtuLength()[t.engageIndex] : 0.0;
+    }
+    calcSpringAssistance(device, replay.mtuLength(), replay.momentArm(), replay.mtuVelocity(),
+                         scratch.engaged, slack, scratch.exo);
+}
+
+DesignEvaluation DesignEvaluator::evaluate(const Design& design) const {
+    Scratch scratch;
+    return evaluate(design, scratch);
+}
+
+DesignEvaluation DesignEvaluator::evaluate(const Design& d, Scratch& scratch) const {
+    DesignEvaluation e;
+    e.invalid = checkDesign(spec_, d);
+    e.valid = e.invalid.empty();
+    if (!e.valid) return e;
+    const DesignConstraints& c = spec_.constraints;
+    double strain = 0, passive = 0, deficit = 0;
+    scratch.summaries.clear();
+    const double kFraction =
+        spec_.family == DeviceFamily::Powered ||
+                (spec_.family == DeviceFamily::Table ||
+                 (spec_.family == DeviceFamily::Angle && spec_.angleLaw == SpringLaw::Kind::Table))
+            ? 0.0
+            : d[DesignParam::K];
+    for (std::size_t j = 0; j < strides_.size(); ++j) {
+        assistance(d, j, scratch);
+        const InverseReplay& replay = strides_[j].replay;
+        replay.run(scratch.exo, spec_.passiveExcess, scratch.series);
+        scratch.summaries.push_back(summarizeStride(scratch.series, params_.muscle, kFraction,
+                                                    replay.meanMomentArm(), compensationCost_[j],
+                                                    params_.body.mass, spec_.speed));
+        const StrideSummary& s = scratch.summaries.back();
+        for (double m : scratch.exo.moment) e.peakExoMoment = std::max(e.peakExoMoment, m);
+        strain = std::max(strain, s.maxFascicleStrain);
+        passive = std::max(passive, s.maxPassiveExcessMoment);
+        deficit = std::max(deficit, s.maxForceDeficit);
+    }
+    e.statistics = summarizeStrides(scratch.summaries);
+    if (!std::isnan(c.maxExoTorque)) e.margins.push_back(c.maxExoTorque - e.peakExoMoment);
+    if (!std::isnan(c.maxFascicleStrain)) e.margins.push_back(c.maxFascicleStrain - strain);
+    if (!std::isnan(c.maxPassiveExcessMoment))
+        e.margins.push_back(c.maxPassiveExcessMoment - passive);
+    if (c.noForceDeficit) e.margins.push_back(-deficit);
+    e.feasible = std::all_of(e.margins.begin(), e.margins.end(), [](double m) { return m >= 0; });
+    return e;
+}
+
+std::vector<StrideSeries> DesignEvaluator::series(const Design& d) const {
+    const std::string problem = checkDesign(spec_, d);
+    if (!problem.empty()) throw InputError("design: " + problem);
+    Scratch scratch;
+    std::vector<StrideSeries> out(strides_.size());
+    for (std::size_t j = 0; j < strides_.size(); ++j) {
+        assistance(d, j, scratch);
+        strides_[j].replay.run(scratch.exo, spec_.passiveExcess, out[j]);
+    }
+    return out;
+}
+
+std::vector<ClutchTiming> DesignEvaluator::clutchTimings(const Design& d) const {
+    std::vector<ClutchTiming> out;
+    for (std::size_t j = 0; j < strides_.size(); ++j)
+        out.push_back(spec_.family == DeviceFamily::Angle || spec_.family == DeviceFamily::Powered
+                          ? strides_[j].clutch()
+                          : timing(j, eventSpec(d.engageKind, d[DesignParam::Engage]),
+                                   eventSpec(d.disengageKind, d[DesignParam::Disengage])));
+    return out;
+}
+
+}  // namespace exotendon

@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// The cost of one design (§11) over every stride: the device's ExoAssistance on each stride
+/// (core/ExoDevice.h), the inverse replay (§6) with it, the §7 summary of each stride (with the
+/// stride's own compensation cost C from its no-exo replay), their mean ± SD, and the
+/// constraints. A constraint holds for the design when it holds on every stride (its margin is
+/// the worst stride's): peak exo torque max m_EXO ≤ limit, max L_CE/L_CE0 ≤ limit, peak
+/// passive-excess moment ≤ limit, and (if asked) no force deficit. Margins are limit − value
+/// (force deficit: −max deficit [N]); a design is feasible when every margin is ≥ 0.
+///
+/// Device per stride: ratchet springs take the clutch timing of calcClutchTiming with the
+/// design's engage/disengage (automatic turning points, % stride or angle) and L_EXO0 = L_MTU at
+/// engagement; angle springs act where θ > θ_on with L_EXO0 = L_MTU(θ_on) from the skeleton;
+/// the powered profile uses θ̇ = D·θ (the stride's difference operator).
+///
+/// evaluate() is safe to call from several threads at once, each with its own Scratch.
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "exotendon/core/ExoDevice.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/design/DesignSpace.h"
+#include "exotendon/energetics/SweepStatistics.h"
+#include "exotendon/inverse/StridePreparation.h"
+
+namespace exotendon {
+
+class AnkleModel;
+
+/// What one design gives over the strides.
+struct DesignEvaluation {
+    bool valid = false;            ///< the design's values are admissible (checkDesign)
+    std::string invalid;           ///< why not
+    SummaryStatistics statistics;  ///< §7 summary, mean ± SD over strides
+    double peakExoMoment = 0;      ///< max over strides of max m_EXO [N·m]
+    std::vector<double> margins;   ///< per constraintNames(), the worst stride's
+    bool feasible = false;         ///< valid and every margin ≥ 0
+};
+
+class DesignEvaluator {
+  public:
+    /// Per-thread buffers.
+    struct Scratch {
+        ExoAssistance exo;
+        StrideSeries series;
+        std::vector<char> engaged;
+        std::vector<StrideSummary> summaries;
+    };
+
+    /// Prepares every stride (prepareStride with the automatic clutch and the spec's prominence
+    /// threshold; warnings appended to `warnings`), replays it without exo for C and keeps the
+    /// model for L_MTU(θ_on). Throws InputError for no strides or an invalid spec.
+    DesignEvaluator(const AnkleModel& model, const ModelParams& params,
+                    const std::vector<Stride>& strides, const DesignSpec& spec, Warnings& warnings);
+
+    /// The design's evaluation (see the file comment).
+    DesignEvaluation evaluate(const Design& design, Scratch& scratch) const;
+    DesignEvaluation evaluate(const Design& design) const;
+
+    /// The time series of every stride with `design` (for output files and figures).
+    std::vector<StrideSeries> series(const Design& design) const;
+    /// the clutch timing each stride takes with `design` (ratchet families; else automatic)
+    std::vector<ClutchTiming> clutchTimings(const Design& design) const;
+
+    /// the no-exo summaries, one per stride
+    const std::vector<StrideSummary>& noExo() const { return noExo_; }
+    /// their mean ± SD over strides
+    const SummaryStatistics& noExoStatistics() const { return noExoStatistics_; }
+    const std::vector<PreparedStride>& strides() const { return strides_; }
+    const DesignSpec& spec() const { return spec_; }
+
+  private:
+    // The assistance of `design` on stride j into scratch.exo; false (with `why`) if not valid.
+    void assistance(const Design& design, std::size_t j, Scratch& scratch) const;
+    const ClutchTiming& timing(std::size_t j, const ClutchEventSpec& engage,
+                               const ClutchEventSpec& disengage) const;
+    double slackAtAngle(double thetaOn) const;
+
+    const AnkleModel& model_;
+    ModelParams params_;
+    DesignSpec spec_;
+    SpringLaw table_;  // the table law of the spec (scale 1)
+    std::vector<PreparedStride> strides_;
+    std::vector<std::vector<double>> angularVelocity_, percent_;
+    std::vector<double> compensationCost_;
+    std::vector<StrideSummary> noExo_;
+    SummaryStatistics noExoStatistics_;
+    using TimingKey = std::tuple<int, double, int, double>;
+    mutable std::mutex cacheMutex_;
+    mutable std::vector<std::map<TimingKey, std::unique_ptr<ClutchTiming>>> timings_;
+    mutable std::map<double, double> slackAtAngle_;
+};
+
+}  // namespace exotendon

@@ -1,0 +1,362 @@
+#include "exotendon/design/DesignSpace.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
+
+namespace exotendon {
+
+namespace {
+struct ParamInfo {
+    const char* name;
+    const char* unit;
+};
+constexpr std::array<ParamInfo, kDesignParamCount> kParams = {{{"k", ""},
+                                                               {"k2", ""},
+                                                               {"knee", "mm"},
+                                                               {"xref", "mm"},
+                                                               {"scale", ""},
+                                                               {"lever", ""},
+                                                               {"engage", "%"},
+                                                               {"disengage", "%"},
+                                                               {"theta_on", "deg"},
+                                                               {"onset", "%"},
+                                                               {"peak", "%"},
+                                                               {"release", "%"},
+                                                               {"torque", "Nm"}}};
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+double number(const std::string& raw, const std::string& what, const std::string& expected) {
+    const std::string s = trim(raw);
+    char* end = nullptr;
+    errno = 0;
+    const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+        throw InputError(what + ": '" + s + "' is not a finite number; expected " + expected);
+    return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= s.size(); ++i)
+        if (i == s.size() || s[i] == sep)
+            parts.push_back(s.substr(start, i - start)), start = i + 1;
+    return parts;
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+constexpr std::size_t kMaxGridPoints = 100001;
+}  // namespace
+
+const char* toString(DeviceFamily f) {
+    switch (f) {
+        case DeviceFamily::Linear:
+            return "linear";
+        case DeviceFamily::Bilinear:
+            return "bilinear";
+        case DeviceFamily::Progressive:
+            return "progressive";
+        case DeviceFamily::Table:
+            return "table";
+        case DeviceFamily::Angle:
+            return "angle";
+        case DeviceFamily::Powered:
+            return "powered";
+    }
+    return "?";
+}
+
+DeviceFamily parseDeviceFamily(const std::string& name, const std::string& what) {
+    for (DeviceFamily f : {DeviceFamily::Linear, DeviceFamily::Bilinear, DeviceFamily::Progressive,
+                           DeviceFamily::Table, DeviceFamily::Angle, DeviceFamily::Powered})
+        if (name == toString(f)) return f;
+    throw InputError(what + ": unknown device family '" + name +
+                     "'; expected linear, bilinear, progressive, table, angle or powered");
+}
+
+SpringLaw::Kind lawOf(DeviceFamily f) {
+    switch (f) {
+        case DeviceFamily::Bilinear:
+            return SpringLaw::Kind::Bilinear;
+        case DeviceFamily::Progressive:
+            return SpringLaw::Kind::Progressive;
+        case DeviceFamily::Table:
+            return SpringLaw::Kind::Table;
+        default:
+            return SpringLaw::Kind::Linear;
+    }
+}
+
+const char* paramName(DesignParam p) { return kParams[static_cast<std::size_t>(p)].name; }
+const char* paramUnit(DesignParam p) { return kParams[static_cast<std::size_t>(p)].unit; }
+
+DesignParam parseDesignParam(const std::string& name, const std::string& what) {
+    std::string names;
+    for (std::size_t i = 0; i < kDesignParamCount; ++i) {
+        if (name == kParams[i].name) return static_cast<DesignParam>(i);
+        names += std::string(i ? ", " : "") + kParams[i].name;
+    }
+    throw InputError(what + ": unknown design parameter '" + name + "'; expected one of " + names);
+}
+
+std::vector<DesignParam> paramsOf(DeviceFamily family, SpringLaw::Kind angleLaw) {
+    using P = DesignParam;
+    if (family == DeviceFamily::Powered) return {P::Onset, P::Peak, P::Release, P::Torque};
+    const SpringLaw::Kind law = family == DeviceFamily::Angle ? angleLaw : lawOf(family);
+    std::vector<P> out;
+    switch (law) {
+        case SpringLaw::Kind::Linear:
+            out = {P::K};
+            break;
+        case SpringLaw::Kind::Bilinear:
+            out = {P::K, P::K2, P::Knee};
+            break;
+        case SpringLaw::Kind::Progressive:
+            out = {P::K, P::Xref};
+            break;
+        case SpringLaw::Kind::Table:
+            out = {P::Scale};
+            break;
+    }
+    out.push_back(P::Lever);
+    if (family == DeviceFamily::Angle) {
+        out.push_back(P::ThetaOn);
+    } else {
+        out.push_back(P::Engage);
+        out.push_back(P::Disengage);
+    }
+    return out;
+}
+
+MapDimension parseMapDimension(const std::string& raw, const std::string& what) {
+    const std::string text = trim(raw);
+    const auto eq = text.find('=');
+    if (eq == std::string::npos)
+        throw InputError(what + ": '" + text +
+                         "': expected name=start:step:stop or name=v1,v2,... (e.g. k=0:0.05:1)");
+    MapDimension d;
+    d.param = parseDesignParam(trim(text.substr(0, eq)), what);
+    std::string values = trim(text.substr(eq + 1));
+    const std::string label = what + " " + paramName(d.param);
+    const bool event = d.param == DesignParam::Engage || d.param == DesignParam::Disengage;
+    if (event) {
+        if (endsWith(values, "deg")) {
+            d.eventKind = ClutchEventSpec::Kind::Angle;
+            values.resize(values.size() - 3);
+        } else if (endsWith(values, "%")) {
+            values.resize(values.size() - 1);
+        }
+    } else {
+        const std::string unit = paramUnit(d.param);
+        if (!unit.empty() && endsWith(values, unit)) values.resize(values.size() - unit.size());
+    }
+    const std::string expected = "start:step:stop or a comma list of numbers";
+    if (values.find(':') != std::string::npos) {
+        const std::vector<std::string> p = split(values, ':');
+        if (p.size() != 3) throw InputError(label + ": '" + values + "': expected " + expected);
+        const double start = number(p[0], label, expected), step = number(p[1], label, expected),
+                     stop = number(p[2], label, expected);
+        if (!(step > 0)) throw InputError(label + ": the step must be > 0 (got " + p[1] + ")");
+        if (stop < start)
+            throw InputError(label + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
+        const double count = std::floor((stop - start) / step + 1e-9) + 1;
+        if (!(count <= static_cast<double>(kMaxGridPoints)))
+            throw InputError(label + ": more than " + std::to_string(kMaxGridPoints) + " values");
+        for (int i = 0; i < static_cast<int>(count); ++i)
+            d.values.push_back(std::round((start + step * i) * 1e12) / 1e12 + 0.0);
+    } else {
+        for (const std::string& part : split(values, ','))
+            d.values.push_back(number(part, label, expected) + 0.0);
+        std::sort(d.values.begin(), d.values.end());
+        d.values.erase(std::unique(d.values.begin(), d.values.end()), d.values.end());
+    }
+    return d;
+}
+
+std::vector<std::string> constraintNames(const DesignConstraints& c) {
+    std::vector<std::string> names;
+    if (!std::isnan(c.maxExoTorque)) names.push_back("exo_torque_margin_Nm");
+    if (!std::isnan(c.maxFascicleStrain)) names.push_back("strain_margin");
+    if (!std::isnan(c.maxPassiveExcessMoment)) names.push_back("passive_excess_margin_Nm");
+    if (c.noForceDeficit) names.push_back("force_deficit_margin_N");
+    return names;
+}
+
+Design defaultDesign() {
+    using P = DesignParam;
+    Design d;
+    d[P::K] = 0.5;
+    d[P::K2] = 1;
+    d[P::Knee] = 10;
+    d[P::Xref] = 10;
+    d[P::Scale] = 1;
+    d[P::Lever] = 1;
+    d[P::ThetaOn] = 0;
+    d[P::Onset] = 30;
+    d[P::Peak] = 50;
+    d[P::Release] = 60;
+    d[P::Torque] = 30;
+    return d;
+}
+
+namespace {
+// What is wrong with value `v` of parameter `p` on its own ("" if nothing); `kind` reads
+// engage/disengage.
+std::string rangeProblem(DesignParam p, double v, ClutchEventSpec::Kind kind) {
+    using P = DesignParam;
+    const auto fmt = [](double x) { return formatValue("%g", x); };
+    const std::string name = paramName(p);
+    if (!std::isfinite(v)) return name + " must be finite";
+    switch (p) {
+        case P::K:
+        case P::K2:
+        case P::Scale:
+            if (!(v >= 0 && v <= 100)) return name + " must be in [0, 100] (got " + fmt(v) + ")";
+            break;
+        case P::Torque:
+            if (!(v >= 0 && v <= 1e4))
+                return name + " must be in [0, 10000] N m (got " + fmt(v) + ")";
+            break;
+        case P::Knee:
+        case P::Xref:
+            if (!(v > 0 && v <= 1000))
+                return name + " must be in (0, 1000] mm (got " + fmt(v) + ")";
+            break;
+        case P::Lever:
+            if (!(v > 0 && v <= 10)) return name + " must be in (0, 10] (got " + fmt(v) + ")";
+            break;
+        case P::Engage:
+        case P::Disengage:
+            if (kind == ClutchEventSpec::Kind::Percent && !(v >= 0 && v < 100))
+                return name + " must be in [0, 100) % (got " + fmt(v) + ")";
+            if (kind == ClutchEventSpec::Kind::Angle && !(std::abs(v) < 90))
+                return name + " must be an angle within +-90 deg (got " + fmt(v) + ")";
+            break;
+        case P::ThetaOn:
+            if (!(std::abs(v) < 90))
+                return name + " must be an angle within +-90 deg (got " + fmt(v) + ")";
+            break;
+        case P::Onset:
+        case P::Peak:
+        case P::Release:
+            if (!(v >= 0 && v <= 100)) return name + " must be in [0, 100] % (got " + fmt(v) + ")";
+            break;
+    }
+    return "";
+}
+}  // namespace
+
+std::string checkDesign(const DesignSpec& spec, const Design& d) {
+    using P = DesignParam;
+    const auto fmt = [](double v) { return formatValue("%g", v); };
+    for (P p : paramsOf(spec.family, spec.angleLaw)) {
+        const std::string problem =
+            rangeProblem(p, d[p], p == P::Engage ? d.engageKind : d.disengageKind);
+        if (!problem.empty()) return problem;
+    }
+    if (spec.family == DeviceFamily::Powered) {
+        if (!(d[P::Peak] > d[P::Onset]))
+            return "peak (" + fmt(d[P::Peak]) + " %) must come after onset (" + fmt(d[P::Onset]) +
+                   " %)";
+        if (!(d[P::Release] > d[P::Peak]))
+            return "release (" + fmt(d[P::Release]) + " %) must come after peak (" +
+                   fmt(d[P::Peak]) + " %)";
+    }
+    if (spec.family != DeviceFamily::Angle && spec.family != DeviceFamily::Powered &&
+        d.engageKind == ClutchEventSpec::Kind::Percent &&
+        d.disengageKind == ClutchEventSpec::Kind::Percent && !(d[P::Disengage] > d[P::Engage]))
+        return "disengage (" + fmt(d[P::Disengage]) + " %) must come after engage (" +
+               fmt(d[P::Engage]) + " %)";
+    return "";
+}
+
+void validate(const DesignSpec& spec, const std::string& where) {
+    const auto fail = [&](const std::string& field, const std::string& message) {
+        throw InputError(where + ": " + field + ": " + message);
+    };
+    const std::vector<DesignParam> used = paramsOf(spec.family, spec.angleLaw);
+    if (spec.dimensions.size() > 3)
+        fail("map", "at most 3 dimensions (got " + std::to_string(spec.dimensions.size()) + ")");
+    std::set<DesignParam> seen;
+    for (const MapDimension& d : spec.dimensions) {
+        const std::string name = std::string("map.") + paramName(d.param);
+        if (std::find(used.begin(), used.end(), d.param) == used.end()) {
+            std::string list;
+            for (DesignParam p : used) list += std::string(list.empty() ? "" : ", ") + paramName(p);
+            fail(name, std::string("the ") + toString(spec.family) +
+                           " family has no such parameter; it has " + list);
+        }
+        if (!seen.insert(d.param).second) fail(name, "mapped twice");
+        if (d.values.empty()) fail(name, "no values");
+        for (double v : d.values)
+            if (!std::isfinite(v)) fail(name, "values must be finite");
+    }
+    if (spec.family == DeviceFamily::Table ||
+        (spec.family == DeviceFamily::Angle && spec.angleLaw == SpringLaw::Kind::Table))
+        makeTableLaw(spec.tableStretch, spec.tableForce, where + ": spring.table");
+    if (!(spec.maxEvaluations >= 1 && spec.maxEvaluations <= 100000))
+        fail("optimiser.max_evaluations",
+             "must be in 1 ... 100000 (got " + std::to_string(spec.maxEvaluations) + ")");
+    const DesignConstraints& c = spec.constraints;
+    if (!std::isnan(c.maxExoTorque) && !(c.maxExoTorque >= 0 && std::isfinite(c.maxExoTorque)))
+        fail("constraints.max_exo_torque_Nm", "must be a finite number >= 0");
+    if (!std::isnan(c.maxFascicleStrain) &&
+        !(c.maxFascicleStrain > 0 && std::isfinite(c.maxFascicleStrain)))
+        fail("constraints.max_fascicle_strain", "must be a finite number > 0");
+    if (!std::isnan(c.maxPassiveExcessMoment) &&
+        !(c.maxPassiveExcessMoment >= 0 && std::isfinite(c.maxPassiveExcessMoment)))
+        fail("constraints.max_passive_excess_moment_Nm", "must be a finite number >= 0");
+    for (double k : spec.linearGrid)
+        if (!(k >= 0 && k <= 100)) fail("linear_grid", "fractions of K_SEE must be in [0, 100]");
+    // Each parameter that is not mapped must be valid on its own (orderings between values,
+    // such as onset < peak, are checked per design: a map skips the designs that break them).
+    for (DesignParam p : used) {
+        if (seen.count(p)) continue;
+        const std::string problem =
+            rangeProblem(p, spec.base[p],
+                         p == DesignParam::Engage ? spec.base.engageKind : spec.base.disengageKind);
+        if (!problem.empty()) fail(std::string("design.") + paramName(p), problem);
+    }
+    for (const MapDimension& d : spec.dimensions)
+        for (double v : d.values) {
+            const std::string problem = rangeProblem(d.param, v, d.eventKind);
+            if (!problem.empty()) fail(std::string("map.") + paramName(d.param), problem);
+        }
+}
+
+std::vector<Design> mapDesigns(const DesignSpec& spec) {
+    Design base = spec.base;
+    for (const MapDimension& d : spec.dimensions) {
+        if (d.param == DesignParam::Engage) base.engageKind = d.eventKind;
+        if (d.param == DesignParam::Disengage) base.disengageKind = d.eventKind;
+    }
+    std::vector<Design> designs = {base};
+    for (const MapDimension& dim : spec.dimensions) {
+        std::vector<Design> next;
+        next.reserve(designs.size() * dim.values.size());
+        for (const Design& d : designs)
+            for (double v : dim.values) {
+                Design e = d;
+                e[dim.param] = v;
+                next.push_back(e);
+            }
+        designs = std::move(next);
+    }
+    return designs;
+}
+
+}  // namespace exotendon

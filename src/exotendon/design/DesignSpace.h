@@ -1,0 +1,145 @@
+#pragma once
+/// @file
+/// The design space of §11 as the design map sees it: device families, the named design
+/// parameters (in the units a user writes them), one design as a point, the dimensions of a map,
+/// the constraints, and the whole problem (DesignSpec). docs/design.md documents the names.
+///
+/// Parameters (name, unit as written, families):
+///   k          K / K_SEE [-]             linear, bilinear (K₁), progressive, angle
+///   k2         K₂ / K_SEE [-]            bilinear
+///   knee       x₁ [mm]                   bilinear
+///   xref       x_ref [mm]                progressive
+///   scale      table forces × [-]        table
+///   lever      ρ [-]                     every spring
+///   engage     [% stride] or [deg]       ratchet springs (linear, bilinear, progressive, table)
+///   disengage  [% stride] or [deg]       ratchet springs
+///   theta_on   θ_on [deg]                angle
+///   onset, peak, release [% stride]      powered
+///   torque     τ_peak [N·m]              powered
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Clutch.h"
+#include "exotendon/core/ExoDevice.h"
+#include "exotendon/core/PassiveExcess.h"
+
+namespace exotendon {
+
+/// A device family of §11. `angle` is a spring (its law `DesignSpec::angleLaw`) engaged by the
+/// ankle angle, without a clutch; the other spring families sit behind the ratchet clutch.
+enum class DeviceFamily { Linear, Bilinear, Progressive, Table, Angle, Powered };
+
+/// "linear", "bilinear", "progressive", "table", "angle", "powered".
+const char* toString(DeviceFamily family);
+/// The family named `name`; throws InputError naming `what` (e.g. "--family") otherwise.
+DeviceFamily parseDeviceFamily(const std::string& name, const std::string& what);
+/// The spring law of a spring family (Angle: none of its own; see DesignSpec::angleLaw).
+SpringLaw::Kind lawOf(DeviceFamily family);
+
+/// The design parameters, indexes into Design::values.
+enum class DesignParam : std::size_t {
+    K,
+    K2,
+    Knee,
+    Xref,
+    Scale,
+    Lever,
+    Engage,
+    Disengage,
+    ThetaOn,
+    Onset,
+    Peak,
+    Release,
+    Torque
+};
+inline constexpr std::size_t kDesignParamCount = 13;
+
+/// Name as written in maps, design files and designs.csv (e.g. "knee").
+const char* paramName(DesignParam p);
+/// Unit as written (e.g. "mm"; "" for the dimensionless).
+const char* paramUnit(DesignParam p);
+/// The parameter named `name`; throws InputError naming `what` otherwise (listing the names).
+DesignParam parseDesignParam(const std::string& name, const std::string& what);
+/// The parameters a design of `family` (with spring law `angleLaw` for Angle) uses, in output
+/// order.
+std::vector<DesignParam> paramsOf(DeviceFamily family, SpringLaw::Kind angleLaw);
+
+/// One design: every parameter's value in its written unit (unused ones are ignored), and how
+/// the ratchet's engage and disengage values are read.
+struct Design {
+    std::array<double, kDesignParamCount> values{};
+    ClutchEventSpec::Kind engageKind = ClutchEventSpec::Kind::Automatic;     ///< % or deg
+    ClutchEventSpec::Kind disengageKind = ClutchEventSpec::Kind::Automatic;  ///< % or deg
+
+    double& operator[](DesignParam p) { return values[static_cast<std::size_t>(p)]; }
+    double operator[](DesignParam p) const { return values[static_cast<std::size_t>(p)]; }
+};
+
+/// One mapped dimension: a parameter and its grid values (written units, increasing).
+struct MapDimension {
+    DesignParam param = DesignParam::K;
+    std::vector<double> values;
+    /// engage/disengage only: Percent or Angle (the grid's unit, `%` or `deg`)
+    ClutchEventSpec::Kind eventKind = ClutchEventSpec::Kind::Percent;
+};
+
+/// Parses `name=start:step:stop[unit]` or `name=v1,v2,...[unit]` (unit: `%` or `deg` for
+/// engage/disengage, default %; the parameter's own unit, optional, for the others). Throws
+/// InputError naming `what` (e.g. "--map") and saying what was expected.
+MapDimension parseMapDimension(const std::string& text, const std::string& what);
+
+/// Limits a design must meet (§11); NaN = no such constraint.
+struct DesignConstraints {
+    double maxExoTorque = std::numeric_limits<double>::quiet_NaN();       ///< peak m_EXO [N·m]
+    double maxFascicleStrain = std::numeric_limits<double>::quiet_NaN();  ///< max L_CE/L_CE0 [-]
+    /// peak passive-excess moment r·(F_MTU − demand) [N·m]
+    double maxPassiveExcessMoment = std::numeric_limits<double>::quiet_NaN();
+    bool noForceDeficit = false;  ///< no sample with a force deficit
+};
+
+/// The names of the constraint margins, in output order: "exo_torque_margin_Nm",
+/// "strain_margin", "passive_excess_margin_Nm", "force_deficit_margin_N" (only those set).
+std::vector<std::string> constraintNames(const DesignConstraints& c);
+
+/// The whole design problem.
+struct DesignSpec {
+    DeviceFamily family = DeviceFamily::Linear;
+    SpringLaw::Kind angleLaw = SpringLaw::Kind::Linear;  ///< the spring law of the angle family
+    /// table family: knots, stretch [m] and force [N] (scaled by `scale`)
+    std::vector<double> tableStretch, tableForce;
+    Design base;                           ///< values of the parameters not mapped
+    std::vector<MapDimension> dimensions;  ///< the map: 0 … 3 dimensions
+    DesignConstraints constraints;
+    bool optimise = false;
+    int maxEvaluations = 200;  ///< optimiser budget
+    /// the best linear auto-clutch spring is searched over these K / K_SEE (the comparison)
+    std::vector<double> linearGrid;
+    PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
+    double prominenceThreshold = 0;  ///< [rad], of the automatic clutch
+    double speed = 0;                ///< [m/s], 0 = unknown
+};
+
+/// The default base design of `family`: k 0.5, k2 1, knee 10 mm, xref 10 mm, scale 1, lever 1,
+/// engage and disengage automatic, theta_on 0 deg, onset 30 %, peak 50 %, release 60 %,
+/// torque 30 N·m.
+Design defaultDesign();
+
+/// Checks `spec` (family parameters, dimensions used by the family, no dimension twice, at most 3,
+/// values in range, table knots) and throws InputError naming `where` (the design file or
+/// "options") and the field at fault.
+void validate(const DesignSpec& spec, const std::string& where);
+
+/// Checks one design's values for `spec`'s family (k ≥ 0, knee > 0, lever > 0,
+/// 0 ≤ engage % < 100, onset < peak < release ≤ 100, torque ≥ 0, …); returns "" if valid, else
+/// what is wrong (naming the parameter).
+std::string checkDesign(const DesignSpec& spec, const Design& d);
+
+/// Every design of the map (the cartesian product of the dimensions over `spec.base`, the last
+/// dimension varying fastest); one design (the base) when nothing is mapped.
+std::vector<Design> mapDesigns(const DesignSpec& spec);
+
+}  // namespace exotendon
