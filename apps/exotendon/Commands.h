@@ -115,5 +115,6 @@ Command addSweepCommand(CLI::App& app, const Context& context);
 Command addForwardCommand(CLI::App& app, const Context& context);
 Command addPlotCommand(CLI::App& app, const Context& context);
 Command addCalibrateCommand(CLI::App& app, const Context& context);
+Command addDesignCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
 
     const std::vector<app::Command> commands = {
-        app::addInfoCommand(app, context), app::addSweepCommand(app, context),
-        app::addPlotCommand(app, context), app::addForwardCommand(app, context),
-        app::addCalibrateCommand(app, context)};
+        app::addInfoCommand(app, context),      app::addSweepCommand(app, context),
+        app::addPlotCommand(app, context),      app::addForwardCommand(app, context),
+        app::addCalibrateCommand(app, context), app::addDesignCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -307,7 +307,7 @@ void validate(const DesignSpec& spec, const std::string& where) {
     }
     if (spec.family == DeviceFamily::Table ||
         (spec.family == DeviceFamily::Angle && spec.angleLaw == SpringLaw::Kind::Table))
-        makeTableLaw(spec.tableStretch, spec.tableForce, where + ": spring.table");
+        makeTableLaw(spec.tableStretch, spec.tableForce, where + ": table");
     if (!(spec.maxEvaluations >= 1 && spec.maxEvaluations <= 100000))
         fail("optimiser.max_evaluations",
              "must be in 1 ... 100000 (got " + std::to_string(spec.maxEvaluations) + ")");

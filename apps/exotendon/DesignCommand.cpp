@@ -1,0 +1,238 @@
+// exotendon design: map and optimise exoskeleton designs (docs/model.md §11, docs/design.md).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
+#include "exotendon/design/DesignFile.h"
+#include "exotendon/design/DesignMap.h"
+#include "exotendon/design/DesignOutput.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/Resources.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/report/Plot.h"
+
+namespace exotendon::app {
+
+namespace {
+struct DesignCliOptions {
+    InputOptions in;
+    std::string designFile;
+    std::string family;
+    std::string law;
+    std::string table;
+    std::vector<std::string> maps;
+    std::vector<std::string> sets;
+    std::string engage, disengage;
+    double maxExoTorque = NAN, maxStrain = NAN, maxPassiveExcess = NAN;
+    bool noForceDeficit = false;
+    bool optimise = false;
+    int maxEvaluations = 0;
+    unsigned threads = 0;
+    double prominenceDeg = 1.0;
+    double speed = 0;
+    std::string out = "design";
+    bool noPlots = false;
+    std::string passiveExcess = "deviate";
+};
+
+// The map each family gets when none is given.
+std::vector<std::string> defaultMap(DeviceFamily f) {
+    switch (f) {
+        case DeviceFamily::Linear:
+            return {"k=0:0.05:1"};
+        case DeviceFamily::Bilinear:
+            return {"k=0:0.1:1", "knee=2:2:16"};
+        case DeviceFamily::Progressive:
+            return {"k=0:0.1:1", "xref=2:2:16"};
+        case DeviceFamily::Table:
+            return {"scale=0:0.1:2"};
+        case DeviceFamily::Angle:
+            return {"k=0:0.1:1", "theta_on=-10:2:10"};
+        case DeviceFamily::Powered:
+            return {"peak=35:2.5:55", "torque=0:5:60"};
+    }
+    return {};
+}
+
+DesignSpec buildSpec(const DesignCliOptions& o) {
+    DesignSpec spec;
+    spec.base = defaultDesign();
+    const bool fromOptions = !o.family.empty() || !o.law.empty() || !o.table.empty() ||
+                             !o.maps.empty() || !o.sets.empty() || !o.engage.empty() ||
+                             !o.disengage.empty() || !std::isnan(o.maxExoTorque) ||
+                             !std::isnan(o.maxStrain) || !std::isnan(o.maxPassiveExcess) ||
+                             o.noForceDeficit;
+    if (!o.designFile.empty()) {
+        if (fromOptions)
+            throw InputError(
+                "--design: give the design either as a file or as options (--family, --law, "
+                "--table, --map, --set, --engage, --disengage and the constraints), not both");
+        spec = loadDesignFile(o.designFile, spec);
+    } else {
+        if (!o.family.empty()) spec.family = parseDeviceFamily(o.family, "--family");
+        if (!o.law.empty()) {
+            if (spec.family != DeviceFamily::Angle)
+                throw InputError("--law: only --family angle takes a spring law of its choice");
+            const DeviceFamily f = parseDeviceFamily(o.law, "--law");
+            if (f == DeviceFamily::Angle || f == DeviceFamily::Powered)
+                throw InputError("--law: must be linear, bilinear, progressive or table");
+            spec.angleLaw = lawOf(f);
+        }
+        const bool tableLaw =
+            spec.family == DeviceFamily::Table ||
+            (spec.family == DeviceFamily::Angle && spec.angleLaw == SpringLaw::Kind::Table);
+        if (!o.table.empty()) {
+            if (!tableLaw) throw InputError("--table: only the table spring law takes knots");
+            parseTableKnots(o.table, "--table", spec.tableStretch, spec.tableForce);
+        } else if (tableLaw) {
+            throw InputError(
+                "--table: the table spring law needs its knots, e.g. --table "
+                "0:0,5:100,10:600 (stretch mm:force N)");
+        }
+        for (const std::string& s : o.sets) {
+            const auto eq = s.find('=');
+            if (eq == std::string::npos)
+                throw InputError("--set: '" + s + "': expected name=value, e.g. knee=8");
+            const DesignParam p = parseDesignParam(s.substr(0, eq), "--set");
+            if (p == DesignParam::Engage || p == DesignParam::Disengage)
+                setEventValue(spec.base, p, s.substr(eq + 1), "--set " + s.substr(0, eq));
+            else
+                spec.base[p] = parseNumberList(s.substr(eq + 1), "--set " + s.substr(0, eq)).at(0);
+        }
+        if (!o.engage.empty()) setEventValue(spec.base, DesignParam::Engage, o.engage, "--engage");
+        if (!o.disengage.empty())
+            setEventValue(spec.base, DesignParam::Disengage, o.disengage, "--disengage");
+        for (const std::string& m : o.maps.empty() ? defaultMap(spec.family) : o.maps)
+            spec.dimensions.push_back(parseMapDimension(m, "--map"));
+        spec.constraints.maxExoTorque = o.maxExoTorque;
+        spec.constraints.maxFascicleStrain = o.maxStrain;
+        spec.constraints.maxPassiveExcessMoment = o.maxPassiveExcess;
+        spec.constraints.noForceDeficit = o.noForceDeficit;
+    }
+    if (o.optimise) spec.optimise = true;
+    if (o.maxEvaluations > 0) spec.maxEvaluations = o.maxEvaluations;
+    spec.prominenceThreshold = units::fromDegrees(o.prominenceDeg);
+    spec.speed = o.speed;
+    spec.passiveExcess = toPassiveExcessPolicy(o.passiveExcess);
+    validate(spec, o.designFile.empty() ? "options" : o.designFile);
+    return spec;
+}
+
+int runDesignCommand(const DesignCliOptions& o, const Context& context) {
+    const DesignSpec spec = buildSpec(o);
+    const std::string modelPath = o.in.modelPath(context);
+    const ModelParams params = loadModelFile(modelPath);
+    const InputOptions::Loaded loaded = o.in.loadStrides(params, context);
+    std::vector<std::string> inputs = loaded.inputFiles(modelPath);
+    if (!o.designFile.empty()) inputs.push_back(o.designFile);
+    const std::string out = checkOutputFolder(o.out, "design", inputs);
+    const AnkleModel model(params);
+    std::cout << "mapping " << mapDesigns(spec).size() << " " << toString(spec.family)
+              << " design(s) on " << loaded.strides.size() << " stride(s)"
+              << (spec.optimise ? ", then optimising" : "") << "\n"
+              << std::flush;
+    setStage("mapping the designs");
+    DesignMapOptions mapOptions;
+    mapOptions.threads = o.threads;
+    const auto started = std::chrono::steady_clock::now();
+    bool shown = false;
+    mapOptions.progress = [&](std::size_t done, std::size_t total) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (elapsed < 1.0 && !shown) return;
+        shown = true;
+        std::cerr << "\rmapping: " << done << " / " << total << " designs ("
+                  << formatValue("%.0f", total ? 100.0 * static_cast<double>(done) /
+                                                     static_cast<double>(total)
+                                               : 100.0)
+                  << " %)" << (done == total ? "\n" : "") << std::flush;
+    };
+    DesignResult result = runDesign(model, params, loaded.strides, spec, mapOptions);
+    result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    SweepInputs record;
+    record.description = loaded.description;
+    record.files = loaded.files;
+    if (!o.designFile.empty()) record.files.push_back(o.designFile);
+    record.heelStrikes = loaded.heelStrikes;
+    record.modelFile = modelPath;
+    record.command = context.command;
+    record.momentScale = o.in.scaleToMass > 0 ? params.body.mass / o.in.scaleToMass : 1.0;
+    record.speed = o.speed;
+    record.prominenceThreshold = spec.prominenceThreshold;
+    record.resample = o.in.resample;
+    setStage("writing " + out);
+    const Warnings written = writeDesign(out, result, params, record);
+    printWarnings(result.warnings);
+    printWarnings(written);
+    std::cout << describeDesign(result) << "results: " << o.out
+              << "/ (designs.csv, comparison.csv, optimum.json, series/)\n";
+    if (!o.noPlots) {
+        std::cout << "making figures (matplotlib) ...\n" << std::flush;
+        PlotOutcome outcome;
+        try {
+            outcome = makePlots(out, findResource("scripts/plot_design.py", context.argv0));
+        } catch (const InputError& e) {
+            outcome.message = e.what();
+        }
+        (outcome.ok ? std::cout : std::cerr)
+            << (outcome.ok ? "" : "warning: ") << outcome.message << "\n";
+    }
+    return 0;
+}
+}  // namespace
+
+Command addDesignCommand(CLI::App& app, const Context& context) {
+    auto o = std::make_shared<DesignCliOptions>();
+    CLI::App* cli = app.add_subcommand(
+        "design",
+        "map and optimise exoskeleton designs: spring laws, lever, clutch timing, angle "
+        "engagement, powered profiles (docs/model.md §11, docs/design.md)");
+    o->in.addTo(*cli);
+    cli->add_option("--design", o->designFile, "design file (JSON, docs/design.md)");
+    cli->add_option("--family", o->family,
+                    "device family: linear, bilinear, progressive, table, angle or powered "
+                    "(default linear)");
+    cli->add_option("--law", o->law, "spring law of the angle family (default linear)");
+    cli->add_option("--table", o->table,
+                    "table spring knots: stretch_mm:force_N,... starting at 0:0");
+    cli->add_option("--map", o->maps,
+                    "mapped dimensions, e.g. k=0:0.05:1 engage=0:2:30% (1 to 3; default per "
+                    "family, docs/design.md)")
+        ->expected(1, 3);
+    cli->add_option("--set", o->sets, "values of parameters not mapped, e.g. knee=8 lever=1.2")
+        ->expected(1, 20);
+    cli->add_option("--engage", o->engage, "ratchet engage: auto, PCT (stride %) or ANGLEdeg");
+    cli->add_option("--disengage", o->disengage, "ratchet disengage: auto, PCT or ANGLEdeg");
+    cli->add_option("--max-exo-torque", o->maxExoTorque, "constraint: peak exo moment [N m]")
+        ->check(nonNegativeNumber());
+    cli->add_option("--max-strain", o->maxStrain, "constraint: max fascicle strain L_CE/L_CE0")
+        ->check(positiveNumber());
+    cli->add_option("--max-passive-excess", o->maxPassiveExcess,
+                    "constraint: peak passive-excess moment [N m]")
+        ->check(nonNegativeNumber());
+    cli->add_flag("--no-force-deficit", o->noForceDeficit,
+                  "constraint: no sample with a force deficit");
+    cli->add_flag("--optimise,--optimize", o->optimise,
+                  "refine the best grid design with NLopt's COBYLA within the map's bounds");
+    cli->add_option("--max-evaluations", o->maxEvaluations, "optimiser budget (default 200)")
+        ->check(wholeNumber(1, 100000));
+    cli->add_option("--threads", o->threads, "threads for the map (default: all cores)")
+        ->check(wholeNumber(1, 256));
+    cli->add_option("--prominence", o->prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(nonNegativeNumber());
+    cli->add_option("--speed", o->speed, "walking speed [m/s], for cost per distance")
+        ->check(positiveNumber());
+    cli->add_option("--out", o->out, "output folder (replaced whole when complete)")
+        ->capture_default_str();
+    addPassiveExcessOption(*cli, o->passiveExcess);
+    cli->add_flag("--no-plots", o->noPlots, "do not make the figures and report.html");
+    return {cli, [o, &context] { return runDesignCommand(*o, context); }};
+}
+
+}  // namespace exotendon::app

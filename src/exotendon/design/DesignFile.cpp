@@ -1,0 +1,305 @@
+#include "exotendon/design/DesignFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/io/OptionParsing.h"
+
+namespace exotendon {
+
+namespace {
+using Json = nlohmann::ordered_json;
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+// Parses strictly: a key given twice in one object is refused, a syntax error names line and
+// column.
+Json parseStrict(const std::string& text, const std::string& file) {
+    struct Frame {
+        std::string path;
+        std::set<std::string> keys;
+        std::string lastKey;
+    };
+    std::vector<Frame> stack;
+    const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        if (event == E::object_start) {
+            std::string path;
+            if (!stack.empty())
+                path = stack.back().path.empty() ? stack.back().lastKey
+                                                 : stack.back().path + "." + stack.back().lastKey;
+            stack.push_back({path, {}, {}});
+        } else if (event == E::object_end) {
+            stack.pop_back();
+        } else if (event == E::key && !stack.empty()) {
+            Frame& f = stack.back();
+            f.lastKey = parsed.get<std::string>();
+            if (!f.keys.insert(f.lastKey).second)
+                throw InputError(file, 0, "",
+                                 "field '" +
+                                     (f.path.empty() ? f.lastKey : f.path + "." + f.lastKey) +
+                                     "' is given twice");
+        }
+        return true;
+    };
+    try {
+        return Json::parse(text, callback);
+    } catch (const Json::parse_error& e) {
+        const std::size_t pos = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+        const std::size_t line = 1 + std::count(text.begin(), text.begin() + pos, '\n');
+        const std::size_t lineStart = pos == 0 ? std::string::npos : text.rfind('\n', pos - 1);
+        const std::size_t column = pos - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
+        std::string message = e.what();
+        const std::size_t colon = message.find(": ");
+        if (colon != std::string::npos) message = message.substr(colon + 2);
+        throw InputError(file, line, std::to_string(column), "JSON syntax error: " + message);
+    }
+}
+
+class Reader {
+  public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+        throw InputError(file_, 0, "", "field '" + field + "': " + message);
+    }
+    // Refuses keys of `object` (at `path`) that are not in `allowed`.
+    void onlyKeys(const Json& object, const std::string& path,
+                  const std::vector<std::string>& allowed) const {
+        if (!object.is_object()) fail(path, "must be an object { ... }");
+        for (const auto& item : object.items())
+            if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+                std::string list;
+                for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                fail(join(path, item.key()), "unknown field; expected one of " + list);
+            }
+    }
+    double number(const Json& v, const std::string& field) const {
+        if (!v.is_number()) fail(field, "must be a number");
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) fail(field, "must be finite");
+        return x;
+    }
+    std::string text(const Json& v, const std::string& field) const {
+        if (!v.is_string()) fail(field, "must be a string");
+        return v.get<std::string>();
+    }
+    bool boolean(const Json& v, const std::string& field) const {
+        if (!v.is_boolean()) fail(field, "must be true or false");
+        return v.get<bool>();
+    }
+    std::vector<double> numbers(const Json& v, const std::string& field) const {
+        if (!v.is_array()) fail(field, "must be an array of numbers");
+        std::vector<double> out;
+        for (std::size_t i = 0; i < v.size(); ++i)
+            out.push_back(number(v[i], field + "[" + std::to_string(i) + "]"));
+        return out;
+    }
+    static std::string join(const std::string& path, const std::string& key) {
+        return path.empty() ? key : path + "." + key;
+    }
+    // An InputError of a value parser, re-thrown naming the file and field.
+    template <class F>
+    auto withField(const std::string& field, F f) const {
+        try {
+            return f();
+        } catch (const InputError& e) {
+            std::string m = e.what();
+            const std::string prefix = field + ": ";
+            if (m.compare(0, prefix.size(), prefix) == 0) m = m.substr(prefix.size());
+            fail(field, m);
+        }
+    }
+    const std::string& file() const { return file_; }
+
+  private:
+    std::string file_;
+};
+
+std::vector<double> gridOf(const Reader& r, const Json& v, const std::string& field, DesignParam p,
+                           ClutchEventSpec::Kind& kind) {
+    if (v.is_array()) {
+        std::vector<double> values = r.numbers(v, field);
+        if (values.empty()) r.fail(field, "no values");
+        std::sort(values.begin(), values.end());
+        values.erase(std::unique(values.begin(), values.end()), values.end());
+        kind = ClutchEventSpec::Kind::Percent;
+        return values;
+    }
+    const std::string text = r.text(v, field);
+    return r.withField(field, [&] {
+        const MapDimension d = parseMapDimension(std::string(paramName(p)) + "=" + text, field);
+        kind = d.eventKind;
+        return d.values;
+    });
+}
+}  // namespace
+
+void setEventValue(Design& design, DesignParam param, const std::string& raw,
+                   const std::string& what) {
+    std::string s = trim(raw);
+    ClutchEventSpec::Kind& kind =
+        param == DesignParam::Engage ? design.engageKind : design.disengageKind;
+    if (s == "auto") {
+        kind = ClutchEventSpec::Kind::Automatic;
+        design[param] = 0;
+        return;
+    }
+    const bool angle = s.size() > 3 && s.compare(s.size() - 3, 3, "deg") == 0;
+    if (angle)
+        s.resize(s.size() - 3);
+    else if (!s.empty() && s.back() == '%')
+        s.pop_back();
+    const std::vector<double> v = parseNumberList(s, what);
+    if (v.size() != 1)
+        throw InputError(what +
+                         ": expected auto, a stride percentage (10 or 10%) or an angle "
+                         "(-2deg), got '" +
+                         raw + "'");
+    kind = angle ? ClutchEventSpec::Kind::Angle : ClutchEventSpec::Kind::Percent;
+    design[param] = v[0] + 0.0;
+}
+
+void parseTableKnots(const std::string& text, const std::string& what, std::vector<double>& stretch,
+                     std::vector<double>& force) {
+    stretch.clear();
+    force.clear();
+    std::stringstream in(text);
+    std::string pair;
+    while (std::getline(in, pair, ',')) {
+        const auto colon = pair.find(':');
+        if (colon == std::string::npos)
+            throw InputError(what + ": '" + trim(pair) +
+                             "': expected stretch_mm:force_N pairs, e.g. 0:0,5:200,10:900");
+        stretch.push_back(parseNumberList(pair.substr(0, colon), what).at(0) * 1e-3);
+        force.push_back(parseNumberList(pair.substr(colon + 1), what).at(0));
+    }
+    makeTableLaw(stretch, force, what);  // validates the knots
+}
+
+DesignSpec parseDesignJson(const std::string& text, const std::string& source,
+                           const DesignSpec& defaults) {
+    const Json root = parseStrict(text, source);
+    const Reader r(source);
+    r.onlyKeys(root, "",
+               {"family", "law", "design", "table", "map", "constraints", "optimise", "optimiser",
+                "linear_grid", "description"});
+    DesignSpec spec = defaults;
+    if (root.contains("description")) r.text(root["description"], "description");
+    if (root.contains("family"))
+        spec.family = r.withField("family", [&] {
+            return parseDeviceFamily(r.text(root["family"], "family"), "family");
+        });
+    if (root.contains("law")) {
+        if (spec.family != DeviceFamily::Angle)
+            r.fail("law", "only the angle family takes a spring law of its choice");
+        const std::string law = r.text(root["law"], "law");
+        const DeviceFamily f = r.withField("law", [&] { return parseDeviceFamily(law, "law"); });
+        if (f == DeviceFamily::Angle || f == DeviceFamily::Powered)
+            r.fail("law", "must be linear, bilinear, progressive or table");
+        spec.angleLaw = lawOf(f);
+    }
+    const std::vector<DesignParam> used = paramsOf(spec.family, spec.angleLaw);
+    std::vector<std::string> usedNames;
+    for (DesignParam p : used) usedNames.push_back(paramName(p));
+    if (root.contains("design")) {
+        const Json& d = root["design"];
+        r.onlyKeys(d, "design", usedNames);
+        for (const auto& item : d.items()) {
+            const std::string field = "design." + item.key();
+            const DesignParam p = parseDesignParam(item.key(), field);
+            if (p == DesignParam::Engage || p == DesignParam::Disengage) {
+                const std::string value = item.value().is_number()
+                                              ? std::to_string(r.number(item.value(), field))
+                                              : r.text(item.value(), field);
+                r.withField(field, [&] {
+                    setEventValue(spec.base, p, value, field);
+                    return 0;
+                });
+            } else {
+                spec.base[p] = r.number(item.value(), field);
+            }
+        }
+    }
+    if (root.contains("table")) {
+        const Json& t = root["table"];
+        r.onlyKeys(t, "table", {"stretch_mm", "force_N"});
+        if (!t.contains("stretch_mm")) r.fail("table.stretch_mm", "missing");
+        if (!t.contains("force_N")) r.fail("table.force_N", "missing");
+        std::vector<double> x = r.numbers(t["stretch_mm"], "table.stretch_mm");
+        for (double& v : x) v *= 1e-3;
+        spec.tableStretch = x;
+        spec.tableForce = r.numbers(t["force_N"], "table.force_N");
+        r.withField("table",
+                    [&] { return makeTableLaw(spec.tableStretch, spec.tableForce, "table"); });
+    }
+    if (root.contains("map")) {
+        const Json& m = root["map"];
+        r.onlyKeys(m, "map", usedNames);
+        spec.dimensions.clear();
+        for (const auto& item : m.items()) {
+            MapDimension d;
+            d.param = parseDesignParam(item.key(), "map." + item.key());
+            d.values = gridOf(r, item.value(), "map." + item.key(), d.param, d.eventKind);
+            spec.dimensions.push_back(d);
+        }
+    }
+    if (root.contains("constraints")) {
+        const Json& c = root["constraints"];
+        r.onlyKeys(c, "constraints",
+                   {"max_exo_torque_Nm", "max_fascicle_strain", "max_passive_excess_moment_Nm",
+                    "no_force_deficit"});
+        if (c.contains("max_exo_torque_Nm"))
+            spec.constraints.maxExoTorque =
+                r.number(c["max_exo_torque_Nm"], "constraints.max_exo_torque_Nm");
+        if (c.contains("max_fascicle_strain"))
+            spec.constraints.maxFascicleStrain =
+                r.number(c["max_fascicle_strain"], "constraints.max_fascicle_strain");
+        if (c.contains("max_passive_excess_moment_Nm"))
+            spec.constraints.maxPassiveExcessMoment = r.number(
+                c["max_passive_excess_moment_Nm"], "constraints.max_passive_excess_moment_Nm");
+        if (c.contains("no_force_deficit"))
+            spec.constraints.noForceDeficit =
+                r.boolean(c["no_force_deficit"], "constraints.no_force_deficit");
+    }
+    if (root.contains("optimise")) spec.optimise = r.boolean(root["optimise"], "optimise");
+    if (root.contains("optimiser")) {
+        const Json& o = root["optimiser"];
+        r.onlyKeys(o, "optimiser", {"max_evaluations"});
+        if (o.contains("max_evaluations")) {
+            const double v = r.number(o["max_evaluations"], "optimiser.max_evaluations");
+            if (!(v >= 1 && v <= 100000 && v == std::floor(v)))
+                r.fail("optimiser.max_evaluations", "must be a whole number in 1 ... 100000");
+            spec.maxEvaluations = static_cast<int>(v);
+        }
+    }
+    if (root.contains("linear_grid")) {
+        const Json& g = root["linear_grid"];
+        spec.linearGrid =
+            g.is_array() ? r.numbers(g, "linear_grid") : r.withField("linear_grid", [&] {
+                return parseStiffnessGrid(r.text(g, "linear_grid"));
+            });
+    }
+    // The rest (ranges, families' parameters, table present) names the field as validate does.
+    validate(spec, source);
+    return spec;
+}
+
+DesignSpec loadDesignFile(const std::string& path, const DesignSpec& defaults) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "", "cannot read the design file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseDesignJson(text.str(), path, defaults);
+}
+
+}  // namespace exotendon

@@ -1,0 +1,384 @@
+#include "exotendon/design/DesignOutput.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
+#include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/StorageFile.h"
+#include "exotendon/io/Table.h"
+
+namespace exotendon {
+
+namespace {
+using Json = nlohmann::ordered_json;
+using P = DesignParam;
+
+// The parameters written for a design (engage/disengage only when placed, not automatic).
+std::vector<DesignParam> writtenParams(const DesignSpec& spec, const Design& d) {
+    std::vector<DesignParam> out;
+    for (DesignParam p : paramsOf(spec.family, spec.angleLaw)) {
+        if (p == P::Engage && d.engageKind == ClutchEventSpec::Kind::Automatic) continue;
+        if (p == P::Disengage && d.disengageKind == ClutchEventSpec::Kind::Automatic) continue;
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::string columnName(DesignParam p, const Design& d) {
+    std::string name = paramName(p);
+    if (p == P::Engage || p == P::Disengage) {
+        const auto kind = p == P::Engage ? d.engageKind : d.disengageKind;
+        return name + (kind == ClutchEventSpec::Kind::Angle ? "_deg" : "_pct");
+    }
+    const std::string unit = paramUnit(p);
+    if (unit == "%") return name + "_pct";
+    return unit.empty() ? name : name + "_" + unit;
+}
+
+std::string eventText(ClutchEventSpec::Kind kind, double value) {
+    if (kind == ClutchEventSpec::Kind::Automatic) return "auto";
+    return detail::formatNumber(value) + (kind == ClutchEventSpec::Kind::Angle ? "deg" : "%");
+}
+
+Json designJson(const DesignSpec& spec, const Design& d) {
+    Json j;
+    for (DesignParam p : paramsOf(spec.family, spec.angleLaw)) {
+        if (p == P::Engage)
+            j["engage"] = eventText(d.engageKind, d[p]);
+        else if (p == P::Disengage)
+            j["disengage"] = eventText(d.disengageKind, d[p]);
+        else
+            j[paramName(p)] = d[p];
+    }
+    return j;
+}
+
+Json summaryJson(const StrideSummary& s) {
+    Json j;
+    for (const auto& [name, member] : strideSummaryFields()) j[name] = s.*member;
+    return j;
+}
+
+Json rowJson(const DesignSpec& spec, const DesignRow& row, double noExoCost) {
+    const DesignEvaluation& e = row.evaluation;
+    Json j;
+    j["design"] = designJson(spec, row.design);
+    j["valid"] = e.valid;
+    if (!e.valid) {
+        j["invalid"] = e.invalid;
+        return j;
+    }
+    j["w_total_J"] = e.statistics.mean.wTotal;
+    j["w_total_J_sd"] = e.statistics.sd.wTotal;
+    j["cost_relative_to_no_exo"] = noExoCost > 0 ? e.statistics.mean.wTotal / noExoCost : 1.0;
+    j["peak_exo_moment_Nm"] = e.peakExoMoment;
+    j["motor_or_spring_positive_work_J"] = e.statistics.mean.wPosExo;
+    j["motor_or_spring_negative_work_J"] = e.statistics.mean.wNegExo;
+    Json margins = Json::object();
+    const std::vector<std::string> names = constraintNames(spec.constraints);
+    for (std::size_t k = 0; k < names.size(); ++k) margins[names[k]] = e.margins.at(k);
+    j["constraint_margins"] = margins;
+    j["feasible"] = e.feasible;
+    j["summary_mean"] = summaryJson(e.statistics.mean);
+    return j;
+}
+
+Json clutchJson(const std::vector<ClutchTiming>& timings, const DesignResult& r) {
+    Json arr = Json::array();
+    for (std::size_t j = 0; j < timings.size() && j < r.optimumSeries.size(); ++j) {
+        const StrideSeries& s = r.optimumSeries[j];
+        const ClutchTiming& t = timings[j];
+        const auto event = [&](std::size_t i) -> Json {
+            if (i >= s.size()) return nullptr;
+            return {{"sample", i},
+                    {"time_s", s.time[i]},
+                    {"percent", 100 * (s.time[i] - s.time.front()) / s.period},
+                    {"angle_deg", units::toDegrees(s.angle[i])}};
+        };
+        arr.push_back({{"stride", j + 1},
+                       {"engage", event(t.engageIndex)},
+                       {"disengage", event(t.disengageIndex)}});
+    }
+    return arr;
+}
+
+void checkFinite(const Json& j, const std::string& where, const std::string& file) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>()))
+        throw NumericalError("refusing to write " + file + ": " + where + " is " +
+                             detail::formatNumber(j.get<double>()) +
+                             " (non-finite values are never written)");
+    if (j.is_object())
+        for (const auto& item : j.items())
+            checkFinite(item.value(), where + "/" + item.key(), file);
+    if (j.is_array())
+        for (std::size_t i = 0; i < j.size(); ++i)
+            checkFinite(j[i], where + "/" + std::to_string(i), file);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+    if (!out.flush()) throw InputError(path, 0, "", "write failed");
+}
+
+// One CSV row of a design: parameters, summary means, n, sd, rel, peak moment, margins, feasible.
+std::string csvRow(const DesignSpec& spec, const std::vector<DesignParam>& params,
+                   const DesignRow& row, double noExoCost) {
+    const DesignEvaluation& e = row.evaluation;
+    std::ostringstream o;
+    const auto num = [&](double v) {
+        if (!std::isfinite(v))
+            throw NumericalError("refusing to write designs.csv: a non-finite value (" +
+                                 detail::formatNumber(v) + ")");
+        o << ',' << detail::formatNumber(v);
+    };
+    for (DesignParam p : params) num(row.design[p]);
+    for (const auto& f : strideSummaryFields()) num(e.statistics.mean.*(f.second));
+    num(e.statistics.strideCount);
+    num(e.statistics.sd.wTotal);
+    num(noExoCost > 0 ? e.statistics.mean.wTotal / noExoCost : 1.0);
+    num(e.peakExoMoment);
+    for (double m : e.margins) num(m);
+    (void)spec;
+    o << ',' << (e.feasible ? "yes" : "no");
+    return o.str();
+}
+
+std::string csvHeader(const DesignSpec& spec, const std::vector<DesignParam>& params,
+                      const Design& sample, const std::string& first) {
+    std::string h = first;
+    for (DesignParam p : params) h += "," + columnName(p, sample);
+    for (const auto& f : strideSummaryFields()) h += std::string(",") + f.first;
+    h += ",n_strides,w_total_J_sd,w_total_rel,peak_exo_moment_Nm";
+    for (const std::string& n : constraintNames(spec.constraints)) h += "," + n;
+    return h + ",feasible";
+}
+
+void writeSeries(AtomicDirectory& dir, const std::string& stem, const StrideSeries& s,
+                 int strideIndex, const std::string& label) {
+    std::vector<std::string> labels;
+    std::vector<const std::vector<double>*> values;
+    for (const SeriesColumn& c : seriesColumns(s))
+        labels.push_back(c.label), values.push_back(c.values);
+    writeStorage(dir.file(stem + ".sto"), "exotendon_" + label, labels, values, false,
+                 {{"design", label},
+                  {"stride", std::to_string(strideIndex)},
+                  {"periodic", s.periodic ? "yes" : "no"}});
+    writeCsv(dir.file(stem + ".csv"), labels, values);
+}
+
+void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& params,
+                const SweepInputs& inputs) {
+    const DesignSpec& spec = r.spec;
+    const double noExoCost = r.noExoStatistics.mean.wTotal;
+    const Design& sample = r.rows.front().design;
+    const std::vector<DesignParam> written = writtenParams(spec, sample);
+    {
+        std::ostringstream csv;
+        csv << csvHeader(spec, written, sample, "design") << '\n';
+        for (std::size_t i = 0; i < r.rows.size(); ++i)
+            csv << i << csvRow(spec, written, r.rows[i], noExoCost) << '\n';
+        writeText(dir.file("designs.csv"), csv.str());
+    }
+    {
+        // comparison.csv: no exo, best linear spring, optimum. The parameter columns are the
+        // summary's (the two devices differ in family).
+        std::ostringstream csv;
+        csv << csvHeader(spec, {}, sample, "condition") << '\n';
+        DesignRow noExo;
+        noExo.evaluation.valid = true;
+        noExo.evaluation.statistics = r.noExoStatistics;
+        noExo.evaluation.margins.assign(r.optimum.evaluation.margins.size(), 0.0);
+        noExo.evaluation.feasible = true;
+        // no exo: the margins are those of the muscle alone (torque margin = the limit)
+        {
+            const DesignConstraints& c = spec.constraints;
+            std::size_t k = 0;
+            if (!std::isnan(c.maxExoTorque)) noExo.evaluation.margins[k++] = c.maxExoTorque;
+            double strain = 0, passive = 0, deficit = 0;
+            for (const StrideSummary& s : r.noExo) {
+                strain = std::max(strain, s.maxFascicleStrain);
+                passive = std::max(passive, s.maxPassiveExcessMoment);
+                deficit = std::max(deficit, s.maxForceDeficit);
+            }
+            if (!std::isnan(c.maxFascicleStrain))
+                noExo.evaluation.margins[k++] = c.maxFascicleStrain - strain;
+            if (!std::isnan(c.maxPassiveExcessMoment))
+                noExo.evaluation.margins[k++] = c.maxPassiveExcessMoment - passive;
+            if (c.noForceDeficit) noExo.evaluation.margins[k++] = -deficit;
+            noExo.evaluation.feasible =
+                std::all_of(noExo.evaluation.margins.begin(), noExo.evaluation.margins.end(),
+                            [](double m) { return m >= 0; });
+        }
+        csv << "no_exo" << csvRow(spec, {}, noExo, noExoCost) << '\n';
+        csv << "best_linear" << csvRow(spec, {}, r.bestLinear, noExoCost) << '\n';
+        csv << "optimum" << csvRow(spec, {}, r.optimum, noExoCost) << '\n';
+        writeText(dir.file("comparison.csv"), csv.str());
+    }
+    std::filesystem::create_directories(dir.path() / "series");
+    for (std::size_t j = 0; j < r.optimumSeries.size(); ++j) {
+        const int index = static_cast<int>(j + 1);
+        writeSeries(dir, "series/optimum_stride" + std::to_string(index), r.optimumSeries[j], index,
+                    "optimum");
+        writeSeries(dir, "series/best_linear_stride" + std::to_string(index), r.bestLinearSeries[j],
+                    index, "best_linear");
+    }
+
+    DesignSpec linearSpec;
+    linearSpec.family = DeviceFamily::Linear;
+    linearSpec.constraints = spec.constraints;
+    Json j;
+    j["program"] = "exotendon design";
+    j["inputs"] = {{"description", inputs.description},
+                   {"files", inputs.files},
+                   {"model_file", inputs.modelFile},
+                   {"model_name", params.name},
+                   {"passive_excess_policy", toString(spec.passiveExcess)},
+                   {"command", inputs.command},
+                   {"heel_strikes_s", inputs.heelStrikes},
+                   {"moment_scale", inputs.momentScale},
+                   {"speed_m_per_s", inputs.speed > 0 ? Json(inputs.speed) : Json(nullptr)},
+                   {"prominence_threshold_deg", units::toDegrees(spec.prominenceThreshold)},
+                   {"resample", inputs.resample}};
+    j["model"] = Json::parse(modelToJson(params));
+    j["family"] = toString(spec.family);
+    if (spec.family == DeviceFamily::Angle)
+        j["law"] =
+            toString(spec.angleLaw == SpringLaw::Kind::Linear        ? DeviceFamily::Linear
+                     : spec.angleLaw == SpringLaw::Kind::Bilinear    ? DeviceFamily::Bilinear
+                     : spec.angleLaw == SpringLaw::Kind::Progressive ? DeviceFamily::Progressive
+                                                                     : DeviceFamily::Table);
+    if (!spec.tableStretch.empty()) {
+        std::vector<double> mm;
+        for (double x : spec.tableStretch) mm.push_back(x * 1e3);
+        j["table"] = {{"stretch_mm", mm}, {"force_N", spec.tableForce}};
+    }
+    Json dims = Json::array();
+    for (const MapDimension& d : spec.dimensions) {
+        dims.push_back({{"name", paramName(d.param)},
+                        {"column", columnName(d.param, sample)},
+                        {"values", d.values}});
+    }
+    j["map"] = {{"dimensions", dims},
+                {"designs", r.rows.size()},
+                {"skipped", r.skipped},
+                {"feasible", std::count_if(r.rows.begin(), r.rows.end(), [](const DesignRow& x) {
+                     return x.evaluation.feasible;
+                 })}};
+    Json constraints = Json::object();
+    if (!std::isnan(spec.constraints.maxExoTorque))
+        constraints["max_exo_torque_Nm"] = spec.constraints.maxExoTorque;
+    if (!std::isnan(spec.constraints.maxFascicleStrain))
+        constraints["max_fascicle_strain"] = spec.constraints.maxFascicleStrain;
+    if (!std::isnan(spec.constraints.maxPassiveExcessMoment))
+        constraints["max_passive_excess_moment_Nm"] = spec.constraints.maxPassiveExcessMoment;
+    constraints["no_force_deficit"] = spec.constraints.noForceDeficit;
+    j["constraints"] = constraints;
+    j["no_exo"] = {{"w_total_J", noExoCost}, {"summary_mean", summaryJson(r.noExoStatistics.mean)}};
+    const bool haveBest = r.best < r.rows.size();
+    j["grid_best"] = haveBest ? rowJson(spec, r.rows[r.best], noExoCost) : Json(nullptr);
+    if (haveBest) j["grid_best"]["index"] = r.best;
+    const OptimiserResult& o = r.optimiser;
+    j["optimiser"] = {{"requested", spec.optimise},
+                      {"ran", o.ran},
+                      {"algorithm", o.algorithm.empty() ? "NLopt LN_COBYLA" : o.algorithm},
+                      {"status", o.status},
+                      {"evaluations", o.evaluations},
+                      {"max_evaluations", spec.maxEvaluations},
+                      {"start", o.ran ? rowJson(spec, o.start, noExoCost) : Json(nullptr)},
+                      {"result", o.ran ? rowJson(spec, o.result, noExoCost) : Json(nullptr)},
+                      {"final_point", o.ran ? rowJson(spec, o.last, noExoCost) : Json(nullptr)}};
+    j["optimum"] = rowJson(spec, r.optimum, noExoCost);
+    j["optimum"]["clutch"] = clutchJson(r.optimumClutch, r);
+    j["best_linear"] = rowJson(linearSpec, r.bestLinear, noExoCost);
+    j["best_linear"]["feasible_found"] = r.bestLinearFeasible;
+    j["best_linear"]["clutch"] = clutchJson(r.bestLinearClutch, r);
+    const double a = r.optimum.evaluation.statistics.mean.wTotal,
+                 b = r.bestLinear.evaluation.statistics.mean.wTotal;
+    j["gain_over_best_linear"] = {
+        {"w_total_J", b - a},
+        {"relative_to_best_linear", b > 0 ? (b - a) / b : 0.0},
+        {"relative_to_no_exo", noExoCost > 0 ? (b - a) / noExoCost : 0.0}};
+    Warnings warnings = r.warnings;
+    warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
+    j["warnings"] = warnings;
+    checkFinite(j, "", dir.file("optimum.json"));
+    writeText(dir.file("optimum.json"), j.dump(2) + "\n");
+}
+}  // namespace
+
+std::vector<std::string> designColumnNames(const DesignSpec& spec, const Design& sample) {
+    std::vector<std::string> out;
+    for (DesignParam p : writtenParams(spec, sample)) out.push_back(columnName(p, sample));
+    return out;
+}
+
+Warnings writeDesign(const std::string& outDir, const DesignResult& r, const ModelParams& params,
+                     const SweepInputs& inputs) {
+    std::vector<std::string> files = inputs.files;
+    files.push_back(inputs.modelFile);
+    AtomicDirectory dir(outDir, {"design", inputs.command, files, {"figures", "report.html"}});
+    const std::string untouched = "; nothing was written to " + dir.target().string() +
+                                  " (a previous result there is unchanged)";
+    try {
+        writeFiles(dir, r, params, inputs);
+    } catch (const NumericalError& e) {
+        throw NumericalError(e.what() + untouched);
+    } catch (const InputError& e) {
+        throw InputError(e.what() + untouched);
+    }
+    dir.commit();
+    return dir.warnings();
+}
+
+std::string describeDesign(const DesignResult& r) {
+    std::ostringstream o;
+    const double noExo = r.noExoStatistics.mean.wTotal;
+    const auto line = [&](const char* what, const DesignSpec& spec, const DesignRow& row) {
+        o << what << ": ";
+        bool first = true;
+        for (DesignParam p : paramsOf(spec.family, spec.angleLaw)) {
+            o << (first ? "" : ", ") << paramName(p) << " ";
+            const auto kind = p == P::Engage      ? row.design.engageKind
+                              : p == P::Disengage ? row.design.disengageKind
+                                                  : ClutchEventSpec::Kind::Percent;
+            if (kind == ClutchEventSpec::Kind::Automatic)
+                o << "auto";
+            else
+                o << formatValue("%.4g", row.design[p])
+                  << (kind == ClutchEventSpec::Kind::Angle ? "deg" : paramUnit(p));
+            first = false;
+        }
+        const double c = row.evaluation.statistics.mean.wTotal;
+        o << "; total metabolic cost " << formatValue("%.3f", c) << " J ("
+          << formatValue("%.1f", noExo > 0 ? 100 * c / noExo : 100.0) << " % of no exo)"
+          << (row.evaluation.feasible ? "" : ", INFEASIBLE") << "\n";
+    };
+    o << "family " << toString(r.spec.family) << ": " << r.rows.size() << " designs mapped";
+    if (r.skipped) o << " (" << r.skipped << " not admissible, skipped)";
+    o << ", " << std::count_if(r.rows.begin(), r.rows.end(), [](const DesignRow& x) {
+        return x.evaluation.feasible;
+    }) << " feasible\n";
+    if (r.best < r.rows.size()) line("best grid design", r.spec, r.rows[r.best]);
+    if (r.optimiser.ran)
+        o << "optimiser " << r.optimiser.algorithm << ": " << r.optimiser.evaluations
+          << " evaluations, " << r.optimiser.status << "\n";
+    line("optimum", r.spec, r.optimum);
+    DesignSpec linear;
+    linear.family = DeviceFamily::Linear;
+    line("best linear auto-clutch spring", linear, r.bestLinear);
+    const double a = r.optimum.evaluation.statistics.mean.wTotal,
+                 b = r.bestLinear.evaluation.statistics.mean.wTotal;
+    o << "gain over the best linear spring: " << formatValue("%.3f", b - a) << " J ("
+      << formatValue("%.1f", noExo > 0 ? 100 * (b - a) / noExo : 0.0) << " % of the no-exo cost)\n";
+    return o.str();
+}
+
+}  // namespace exotendon
