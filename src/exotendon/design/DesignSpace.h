@@ -79,6 +79,11 @@ struct Design {
     double operator[](DesignParam p) const { return values[static_cast<std::size_t>(p)]; }
 };
 
+/// The default base design: k 0.5, k2 1, knee 10 mm, xref 10 mm, scale 1, lever 1,
+/// engage and disengage automatic, theta_on 0 deg, onset 30 %, peak 50 %, release 60 %,
+/// torque 30 N·m.
+Design defaultDesign();
+
 /// One mapped dimension: a parameter and its grid values (written units, increasing).
 struct MapDimension {
     DesignParam param = DesignParam::K;
@@ -111,7 +116,7 @@ struct DesignSpec {
     SpringLaw::Kind angleLaw = SpringLaw::Kind::Linear;  ///< the spring law of the angle family
     /// table family: knots, stretch [m] and force [N] (scaled by `scale`)
     std::vector<double> tableStretch, tableForce;
-    Design base;                           ///< values of the parameters not mapped
+    Design base = defaultDesign();         ///< values of the parameters not mapped
     std::vector<MapDimension> dimensions;  ///< the map: 0 … 3 dimensions
     DesignConstraints constraints;
     bool optimise = false;
@@ -122,11 +127,6 @@ struct DesignSpec {
     double prominenceThreshold = 0;  ///< [rad], of the automatic clutch
     double speed = 0;                ///< [m/s], 0 = unknown
 };
-
-/// The default base design of `family`: k 0.5, k2 1, knee 10 mm, xref 10 mm, scale 1, lever 1,
-/// engage and disengage automatic, theta_on 0 deg, onset 30 %, peak 50 %, release 60 %,
-/// torque 30 N·m.
-Design defaultDesign();
 
 /// Checks `spec` (family parameters, dimensions used by the family, no dimension twice, at most 3,
 /// values in range, table knots) and throws InputError naming `where` (the design file or

@@ -1,0 +1,199 @@
+// End-to-end tests of `exotendon design`: the output folder, serial and parallel maps giving the
+// same designs.csv, several strides from OpenSim files, and design files with each kind of
+// error refused naming the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "exotendon/core/Errors.h"
+#include "exotendon/design/DesignFile.h"
+#include "exotendon/io/AtomicDirectory.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+
+namespace exotendon {
+namespace {
+
+using test::AppRun;
+using test::quote;
+using test::runApp;
+using test::TempDir;
+
+std::string readText(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream s(text);
+    std::string line;
+    while (std::getline(s, line)) out.push_back(line);
+    return out;
+}
+
+TEST(AppDesign, MapsAndOptimisesOnTheDefaultStride) {
+    TempDir tmp("exotendon-design");
+    const AppRun run = runApp(
+        "design --family bilinear --map k=0:0.25:1 knee=4:4:12 --set k2=1.5 --max-exo-torque 60 "
+        "--optimise --max-evaluations 40 --no-plots --out " +
+        quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const std::vector<std::string> csv = lines(readText(tmp / "out/designs.csv"));
+    ASSERT_EQ(csv.size(), 1u + 5u * 3u);
+    const std::string& header = csv[0];
+    for (const char* column :
+         {"design,k,k2,knee_mm,lever,k_frac", ",w_total_J,", ",exo_torque_margin_Nm,feasible"})
+        EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+    EXPECT_EQ(header.find("engage"), std::string::npos) << "automatic clutch: no engage column";
+    for (std::size_t i = 1; i < csv.size(); ++i) {
+        const std::string tail = csv[i].substr(csv[i].rfind(',') + 1);
+        EXPECT_TRUE(tail == "yes" || tail == "no") << csv[i];
+    }
+    const nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/optimum.json"));
+    EXPECT_EQ(j["family"], "bilinear");
+    EXPECT_EQ(j["optimiser"]["algorithm"], "NLopt LN_COBYLA");
+    EXPECT_TRUE(j["optimiser"]["ran"].get<bool>());
+    EXPECT_LE(j["optimum"]["w_total_J"].get<double>(), j["grid_best"]["w_total_J"].get<double>());
+    EXPECT_TRUE(j["optimum"]["feasible"].get<bool>());
+    EXPECT_GE(j["optimum"]["constraint_margins"]["exo_torque_margin_Nm"].get<double>(), 0.0);
+    EXPECT_EQ(j["best_linear"]["design"]["engage"], "auto");
+    EXPECT_EQ(j["map"]["designs"].get<int>(), 15);
+    for (const char* f : {"series/optimum_stride1.sto", "series/optimum_stride1.csv",
+                          "series/best_linear_stride1.sto", "series/best_linear_stride1.csv",
+                          "comparison.csv", AtomicDirectory::kManifest})
+        EXPECT_TRUE(std::filesystem::exists(tmp / ("out/" + std::string(f)))) << f;
+    const std::vector<std::string> comparison = lines(readText(tmp / "out/comparison.csv"));
+    ASSERT_EQ(comparison.size(), 4u);
+    EXPECT_EQ(comparison[1].substr(0, 7), "no_exo,");
+    EXPECT_EQ(comparison[3].substr(0, 8), "optimum,");
+}
+
+TEST(AppDesign, SerialAndParallelMapsWriteTheSameDesignsCsv) {
+    TempDir tmp("exotendon-design");
+    const std::string common =
+        "design --map k=0:0.1:1 engage=0:5:25% disengage=50:5:65% --max-strain 1.2 --no-plots";
+    const AppRun one = runApp(common + " --threads 1 --out " + quote(tmp / "one"));
+    ASSERT_EQ(one.exitCode, 0) << one.output;
+    const AppRun two = runApp(common + " --threads 2 --out " + quote(tmp / "two"));
+    ASSERT_EQ(two.exitCode, 0) << two.output;
+    const std::string a = readText(tmp / "one/designs.csv"), b = readText(tmp / "two/designs.csv");
+    EXPECT_EQ(lines(a).size(), 1u + 11u * 6u * 4u);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(readText(tmp / "one/comparison.csv"), readText(tmp / "two/comparison.csv"));
+}
+
+TEST(AppDesign, SeveralStridesFromOpenSimFiles) {
+    TempDir tmp("exotendon-design");
+    const std::string ik = test::rajagopal("coordinates.sto"), id = test::rajagopal("id_walk.sto");
+    const AppRun run = runApp("design --kinematics " + quote(ik) + " --moments " + quote(id) +
+                              " --heel-strikes 0.46,1.1,1.75 --resample 500 --family powered "
+                              "--map peak=40:5:55 torque=0:10:40 --no-plots --out " +
+                              quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/optimum.json"));
+    EXPECT_EQ(j["optimum"]["summary_mean"].size(), j["no_exo"]["summary_mean"].size());
+    EXPECT_TRUE(std::filesystem::exists(tmp / "out/series/optimum_stride2.sto"));
+    const std::vector<std::string> csv = lines(readText(tmp / "out/designs.csv"));
+    ASSERT_EQ(csv.size(), 1u + 4u * 5u);
+    EXPECT_NE(csv[0].find(",n_strides,w_total_J_sd,"), std::string::npos);
+    // torque 0 costs what no exo costs: relative cost exactly 1
+    const nlohmann::json& best = j["grid_best"];
+    EXPECT_LE(best["cost_relative_to_no_exo"].get<double>(), 1.0);
+}
+
+TEST(AppDesign, RefusesAFolderItDidNotWrite) {
+    TempDir tmp("exotendon-design");
+    std::filesystem::create_directories(tmp / "mine");
+    std::ofstream(tmp / "mine/notes.txt") << "keep me";
+    const AppRun run = runApp("design --no-plots --out " + quote(tmp / "mine"));
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_EQ(readText(tmp / "mine/notes.txt"), "keep me");
+}
+
+// Each kind of error in a design file, refused with the field named.
+TEST(DesignFile, EachKindOfErrorIsRefusedNamingTheField) {
+    struct Case {
+        std::string json, expected;
+    };
+    const std::vector<Case> cases = {
+        {R"({"family": "springy"})", "family"},
+        {R"({"family": "linear", "colour": 1})", "'colour': unknown field"},
+        {R"({"family": "linear", "design": {"knee": 5}})", "'design.knee': unknown field"},
+        {R"({"design": {"k": "half"}})", "'design.k': must be a number"},
+        {R"({"design": {"k": -1}})", "design.k"},
+        {R"({"design": {"lever": 0}})", "design.lever"},
+        {R"({"design": {"engage": "soon"}})", "design.engage"},
+        {R"({"map": {"k": "0:-1:1"}})", "map.k"},
+        {R"({"map": {"k": [0, "a"]}})", "map.k[1]"},
+        {R"({"map": {"theta_on": "0:1:5"}})", "map.theta_on"},
+        {R"({"family": "bilinear", "map": {"knee": "0:2:10"}})", "map.knee"},
+        {R"({"family": "table"})", "table"},
+        {R"({"family": "table", "table": {"stretch_mm": [0, 5], "force_N": [0, -1]}})",
+         "forces must not decrease"},
+        {R"({"family": "table", "table": {"stretch_mm": [0, 5]}})", "table.force_N"},
+        {R"({"constraints": {"max_exo_torque_Nm": -5}})", "constraints.max_exo_torque_Nm"},
+        {R"({"constraints": {"no_force_deficit": "yes"}})", "constraints.no_force_deficit"},
+        {R"({"constraints": {"max_strain": 1.2}})", "'constraints.max_strain': unknown field"},
+        {R"({"optimiser": {"max_evaluations": 2.5}})", "optimiser.max_evaluations"},
+        {R"({"optimise": 1})", "'optimise': must be true or false"},
+        {R"({"law": "linear"})", "'law'"},
+        {R"({"family": "angle", "law": "powered"})", "'law'"},
+        {R"({"family": "powered", "design": {"release": 120}})", "design.release"},
+        {R"({"design": {"k": 0.5, "k": 0.6}})", "'design.k' is given twice"},
+        {"{\"family\": \"linear\",\n  \"map\": {\"k\" \"0:0.1:1\"}}",
+         "d.json:2, column 23: JSON syntax error"},
+    };
+    for (const Case& c : cases) {
+        std::string message;
+        try {
+            parseDesignJson(c.json, "d.json", DesignSpec{});
+        } catch (const InputError& e) {
+            message = e.what();
+        }
+        EXPECT_NE(message.find(c.expected), std::string::npos)
+            << c.json << "\n  gave: " << (message.empty() ? "(accepted)" : message);
+        EXPECT_NE(message.find("d.json"), std::string::npos) << message;
+    }
+}
+
+TEST(DesignFile, AValidFileGivesItsSpec) {
+    const DesignSpec spec = parseDesignJson(R"({
+        "family": "angle", "law": "progressive",
+        "design": {"k": 0.3, "xref": 6, "lever": 1.2, "theta_on": 4},
+        "map": {"k": "0:0.1:0.5", "theta_on": [0, 5, 2.5]},
+        "constraints": {"max_exo_torque_Nm": 70, "no_force_deficit": true},
+        "optimise": true, "optimiser": {"max_evaluations": 50}})",
+                                            "d.json", DesignSpec{});
+    EXPECT_EQ(spec.family, DeviceFamily::Angle);
+    EXPECT_EQ(spec.angleLaw, SpringLaw::Kind::Progressive);
+    EXPECT_EQ(spec.base[DesignParam::Xref], 6.0);
+    EXPECT_EQ(spec.base[DesignParam::Lever], 1.2);
+    ASSERT_EQ(spec.dimensions.size(), 2u);
+    EXPECT_EQ(spec.dimensions[0].values.size(), 6u);
+    EXPECT_EQ(spec.dimensions[1].values, (std::vector<double>{0, 2.5, 5}));
+    EXPECT_EQ(spec.constraints.maxExoTorque, 70.0);
+    EXPECT_TRUE(spec.constraints.noForceDeficit);
+    EXPECT_TRUE(spec.optimise);
+    EXPECT_EQ(spec.maxEvaluations, 50);
+}
+
+TEST(AppDesign, DesignFileAndOptionsTogetherAreRefused) {
+    TempDir tmp("exotendon-design");
+    std::ofstream(tmp / "d.json") << R"({"family": "linear", "map": {"k": "0:0.5:1"}})";
+    const AppRun both = runApp("design --design " + quote(tmp / "d.json") +
+                               " --family bilinear --no-plots --out " + quote(tmp / "out"));
+    EXPECT_EQ(both.exitCode, 2) << both.output;
+    EXPECT_NE(both.output.find("either as a file or as options"), std::string::npos);
+    const AppRun file = runApp("design --design " + quote(tmp / "d.json") + " --no-plots --out " +
+                               quote(tmp / "out"));
+    ASSERT_EQ(file.exitCode, 0) << file.output;
+    EXPECT_EQ(lines(readText(tmp / "out/designs.csv")).size(), 4u);
+}
+
+}  // namespace
+}  // namespace exotendon

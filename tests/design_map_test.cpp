@@ -1,0 +1,126 @@
+// Design maps and the optimiser (design/DesignMap.h): parallel and serial maps agree bit for bit,
+// the optimiser's result is no worse than the best grid design and meets every constraint, and
+// the best linear spring is the sweep's grid minimum under the constraints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exotendon/design/DesignMap.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/sweep/Sweep.h"
+#include "support/TestParams.h"
+#include "support/TestStrides.h"
+
+namespace exotendon {
+namespace {
+
+using P = DesignParam;
+
+DesignSpec bilinearSpec() {
+    DesignSpec spec;
+    spec.family = DeviceFamily::Bilinear;
+    spec.base = defaultDesign();
+    spec.prominenceThreshold = M_PI / 180;
+    spec.dimensions = {parseMapDimension("k=0:0.1:1", "test"),
+                       parseMapDimension("knee=2:4:14", "test")};
+    return spec;
+}
+
+TEST(DesignMap, ParallelAndSerialMapsAreIdentical) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    DesignSpec spec = bilinearSpec();
+    spec.dimensions.push_back(parseMapDimension("engage=4:4:16%", "test"));
+    spec.constraints.maxExoTorque = 50;
+    Warnings w;
+    const DesignEvaluator evaluator(model, params, {test::defaultStride()}, spec, w);
+    const std::vector<Design> designs = mapDesigns(spec);
+    ASSERT_EQ(designs.size(), 11u * 4u * 4u);
+    std::size_t calls = 0;
+    DesignMapOptions serial{1, [&](std::size_t, std::size_t) { ++calls; }};
+    const std::vector<DesignRow> a = evaluateDesigns(evaluator, designs, serial);
+    const std::vector<DesignRow> b = evaluateDesigns(evaluator, designs, DesignMapOptions{3, {}});
+    EXPECT_GT(calls, 0u);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].design.values, b[i].design.values) << i;
+        EXPECT_EQ(a[i].design.values, designs[i].values) << i;
+        for (const auto& [name, member] : strideSummaryFields())
+            ASSERT_EQ(a[i].evaluation.statistics.mean.*member,
+                      b[i].evaluation.statistics.mean.*member)
+                << name << " of design " << i;
+        EXPECT_EQ(a[i].evaluation.margins, b[i].evaluation.margins) << i;
+        EXPECT_EQ(a[i].evaluation.feasible, b[i].evaluation.feasible) << i;
+    }
+    // the torque limit binds somewhere and not everywhere
+    const auto feasible =
+        std::count_if(a.begin(), a.end(), [](const DesignRow& r) { return r.evaluation.feasible; });
+    EXPECT_GT(feasible, 0);
+    EXPECT_LT(feasible, static_cast<long>(a.size()));
+}
+
+TEST(DesignMap, OptimiserIsNoWorseThanTheGridAndMeetsEveryConstraint) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    DesignSpec spec = bilinearSpec();
+    spec.constraints.maxExoTorque = 45;
+    spec.constraints.maxFascicleStrain = 1.3;
+    spec.constraints.noForceDeficit = true;
+    spec.optimise = true;
+    spec.maxEvaluations = 80;
+    const DesignResult r = runDesign(model, params, {test::defaultStride()}, spec, {2, {}});
+    ASSERT_LT(r.best, r.rows.size());
+    ASSERT_TRUE(r.optimiser.ran) << r.optimiser.status;
+    EXPECT_GT(r.optimiser.evaluations, 0);
+    EXPECT_LE(r.optimiser.evaluations, spec.maxEvaluations + 1);
+    const DesignRow& grid = r.rows[r.best];
+    EXPECT_LE(r.optimum.evaluation.statistics.mean.wTotal, grid.evaluation.statistics.mean.wTotal);
+    // Re-evaluated from its parameters alone, the optimum is what was reported, and feasible.
+    Warnings w;
+    const DesignEvaluator evaluator(model, params, {test::defaultStride()}, spec, w);
+    const DesignEvaluation again = evaluator.evaluate(r.optimum.design);
+    EXPECT_EQ(again.statistics.mean.wTotal, r.optimum.evaluation.statistics.mean.wTotal);
+    ASSERT_EQ(again.margins.size(), 3u);
+    EXPECT_LE(again.peakExoMoment, 45.0);
+    EXPECT_LE(again.statistics.mean.maxFascicleStrain, 1.3);
+    EXPECT_EQ(again.statistics.mean.maxForceDeficit, 0.0);
+    for (double m : again.margins) EXPECT_GE(m, 0.0);
+    EXPECT_TRUE(again.feasible);
+    // within the map's bounds
+    EXPECT_GE(r.optimum.design[P::K], 0.0);
+    EXPECT_LE(r.optimum.design[P::K], 1.0);
+    EXPECT_GE(r.optimum.design[P::Knee], 2.0);
+    EXPECT_LE(r.optimum.design[P::Knee], 14.0);
+    // Every feasible grid design costs at least the grid best.
+    for (const DesignRow& row : r.rows) {
+        if (!row.evaluation.feasible) continue;
+        EXPECT_GE(row.evaluation.statistics.mean.wTotal, grid.evaluation.statistics.mean.wTotal);
+    }
+}
+
+TEST(DesignMap, BestLinearSpringIsTheSweepMinimumUnderTheConstraints) {
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    DesignSpec spec = bilinearSpec();
+    spec.constraints.maxExoTorque = 40;
+    const DesignResult r = runDesign(model, params, {test::defaultStride()}, spec, {2, {}});
+    // The same search by hand on the sweep: the cheapest k of 0:0.01:1 whose peak m_EXO ≤ 40 N·m.
+    SweepOptions options;
+    for (int i = 0; i <= 100; ++i) options.stiffnessFractions.push_back(0.01 * i);
+    options.clutch.prominenceThreshold = M_PI / 180;
+    const SweepResult sweep = runSweep(model, params, {test::defaultStride()}, options);
+    double bestCost = INFINITY, bestK = -1;
+    for (std::size_t j = 0; j < sweep.kFractions.size(); ++j) {
+        const StrideSeries& s = sweep.strides[0].series[j];
+        double peak = 0;
+        for (double m : s.exoMoment) peak = std::max(peak, m);
+        const double cost = sweep.strides[0].summaries[j].wTotal;
+        if (peak <= 40 && cost < bestCost) bestCost = cost, bestK = sweep.kFractions[j];
+    }
+    ASSERT_TRUE(r.bestLinearFeasible);
+    EXPECT_EQ(r.bestLinear.design[P::K], bestK);
+    EXPECT_EQ(r.bestLinear.evaluation.statistics.mean.wTotal, bestCost);
+}
+
+}  // namespace
+}  // namespace exotendon
