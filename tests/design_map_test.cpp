@@ -109,14 +109,17 @@ TEST(DesignMap, BestLinearSpringIsTheSweepMinimumUnderTheConstraints) {
     for (int i = 0; i <= 100; ++i) options.stiffnessFractions.push_back(0.01 * i);
     options.clutch.prominenceThreshold = M_PI / 180;
     const SweepResult sweep = runSweep(model, params, {test::defaultStride()}, options);
+    options.keepSeries = false;  // the summaries-only path the design map takes
+    const SweepResult fast = runSweep(model, params, {test::defaultStride()}, options);
     double bestCost = INFINITY, bestK = -1;
-    for (std::size_t j = 0; j < sweep.kFractions.size(); ++j) {
+    for (std::size_t j = 1; j < sweep.kFractions.size(); ++j) {
         const StrideSeries& s = sweep.strides[0].series[j];
         double peak = 0;
         for (double m : s.exoMoment) peak = std::max(peak, m);
-        const double cost = sweep.strides[0].summaries[j].wTotal;
+        const double cost = fast.strides[0].summaries[j].wTotal;
         if (peak <= 40 && cost < bestCost) bestCost = cost, bestK = sweep.kFractions[j];
     }
+    ASSERT_GT(bestK, 0.0);  // (K_EXO = 0 costs more than the best spring)
     ASSERT_TRUE(r.bestLinearFeasible);
     EXPECT_EQ(r.bestLinear.design[P::K], bestK);
     EXPECT_EQ(r.bestLinear.evaluation.statistics.mean.wTotal, bestCost);

@@ -155,10 +155,11 @@ DesignEvaluation DesignEvaluator::evaluate(const Design& d, Scratch& scratch) co
     for (std::size_t j = 0; j < strides_.size(); ++j) {
         assistance(d, j, scratch);
         const InverseReplay& replay = strides_[j].replay;
-        replay.run(scratch.exo, spec_.passiveExcess, scratch.series);
-        scratch.summaries.push_back(summarizeStride(scratch.series, params_.muscle, kFraction,
-                                                    replay.meanMomentArm(), compensationCost_[j],
-                                                    params_.body.mass, spec_.speed));
+        // the summaries-only fast path: summarizeStride(run(exo)) bit for bit
+        const SummaryContext context{kFraction, compensationCost_[j], params_.body.mass,
+                                     spec_.speed};
+        scratch.summaries.push_back(
+            replay.summarize(scratch.exo, spec_.passiveExcess, context, scratch.replay));
         const StrideSummary& s = scratch.summaries.back();
         for (double m : scratch.exo.moment) e.peakExoMoment = std::max(e.peakExoMoment, m);
         strain = std::max(strain, s.maxFascicleStrain);

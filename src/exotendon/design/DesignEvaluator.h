@@ -48,7 +48,7 @@ class DesignEvaluator {
     /// Per-thread buffers.
     struct Scratch {
         ExoAssistance exo;
-        StrideSeries series;
+        ReplayScratch replay;
         std::vector<char> engaged;
         std::vector<StrideSummary> summaries;
     };
