@@ -36,6 +36,7 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/exotendon/" DESTINATION include/exo
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/models/" DESTINATION "${EXOTENDON_INSTALL_DATADIR}/models")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/" DESTINATION "${EXOTENDON_INSTALL_DATADIR}/data")
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/plot_design.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_common.py"
         DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")

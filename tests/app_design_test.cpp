@@ -19,6 +19,7 @@ namespace {
 using test::AppRun;
 using test::quote;
 using test::runApp;
+using test::runShell;
 using test::TempDir;
 
 std::string readText(const std::filesystem::path& p) {
@@ -193,6 +194,45 @@ TEST(AppDesign, DesignFileAndOptionsTogetherAreRefused) {
                                quote(tmp / "out"));
     ASSERT_EQ(file.exitCode, 0) << file.output;
     EXPECT_EQ(lines(readText(tmp / "out/designs.csv")).size(), 4u);
+}
+
+}  // namespace
+}  // namespace exotendon
+
+namespace exotendon {
+namespace {
+
+// The figures (scripts/plot_design.py, run by the program): all four, each as SVG and PNG, the
+// heat map with hatched infeasible cells and both markers, reruns byte-identical.
+TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
+    TempDir tmp("exotendon-design");
+    const AppRun run = runApp(
+        "design --map k=0:0.2:1 engage=10:2:16% --max-exo-torque 45 --optimise "
+        "--max-evaluations 20 --out " +
+        quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    if (run.output.find("matplotlib is not available") != std::string::npos)
+        GTEST_SKIP() << "matplotlib missing";
+    for (const char* stem : {"design_map", "design_map_torque", "optimum_moments", "cost_breakdown"})
+        for (const char* ext : {".svg", ".png"})
+            EXPECT_TRUE(std::filesystem::exists(tmp / ("out/figures/" + std::string(stem) + ext)))
+                << stem << ext;
+    const std::string map = readText(tmp / "out/figures/design_map.svg");
+    EXPECT_NE(map.find("id=\"optimum\""), std::string::npos);
+    EXPECT_NE(map.find("id=\"grid_best\""), std::string::npos);
+    EXPECT_NE(map.find("id=\"hatch_"), std::string::npos) << "the torque limit binds at high k";
+    const std::string moments = readText(tmp / "out/figures/optimum_moments.svg");
+    for (const char* gid : {"line_optimum_exo", "line_optimum_comp", "line_best_linear_demand",
+                            "line_best_linear_mtu"})
+        EXPECT_NE(moments.find(std::string("id=\"") + gid + "\""), std::string::npos) << gid;
+    EXPECT_TRUE(std::filesystem::exists(tmp / "out/report.html"));
+    const std::string before = readText(tmp / "out/figures/cost_breakdown.svg");
+    const AppRun again = runShell("/usr/bin/python3 " +
+                                  quote(test::sourceFile("scripts/plot_design.py")) + " " +
+                                  quote(tmp / "out") + " 2>&1");
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_EQ(readText(tmp / "out/figures/cost_breakdown.svg"), before);
+    EXPECT_EQ(readText(tmp / "out/figures/design_map.svg"), map);
 }
 
 }  // namespace

@@ -1,0 +1,378 @@
+#!/usr/bin/python3
+"""Figures and an HTML report of one `exotendon design` output folder (docs/design.md).
+
+Usage:  /usr/bin/python3 scripts/plot_design.py [--quiet-missing-deps] [--] OUTDIR
+
+Reads OUTDIR/designs.csv, comparison.csv, optimum.json and series/{optimum,best_linear}_stride1.csv
+and writes OUTDIR/figures/<stem>.svg and <stem>.png for the stems
+    design_map        total metabolic cost relative to no exo over the first two mapped
+                      dimensions (the lowest over any further dimension), infeasible cells
+                      hatched, the best grid design and the optimiser's result marked; with one
+                      mapped dimension the cost along it, infeasible designs hatched
+    design_map_torque the same map of the peak exo moment
+    optimum_moments   for the optimum and the best linear auto-clutch spring, side by side: the
+                      biological demand, the exo moment, the MTU's moment and the compensation
+    cost_breakdown    W_met and W_comp (and the device's positive and negative work) for no exo,
+                      the best linear spring and the optimum
+and OUTDIR/report.html. As plot_sweep.py: the figures are drawn into a temporary folder and
+swapped in whole; reruns give byte-identical files; every plotted artist carries an SVG id
+(gid): cell_* heat-map cells, hatch_* infeasible cells, line_* lines, bar_* bars, optimum and
+grid_best the markers.
+
+Exit codes: 0 ok; 2 bad usage or OUTDIR is not a design output; 3 matplotlib/numpy missing; 1
+other failures.
+"""
+
+import csv
+import html
+import json
+import math
+import os
+import shutil
+import sys
+
+import plot_common
+from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
+
+PROG = "exotendon plot (design)"
+FIGURE_STEMS = ("design_map", "design_map_torque", "optimum_moments", "cost_breakdown")
+
+
+class NotADesign(Exception):
+    """The folder lacks a file or a column a design output has (exit code 2)."""
+
+
+def read_csv(path):
+    """{column: list} with numbers as floats and other cells (yes/no, names) as text."""
+    if not os.path.exists(path):
+        raise NotADesign(f"{path} is missing (not an exotendon design output folder)")
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise NotADesign(f"{path} is empty")
+    header = rows[0]
+    columns = {name: [] for name in header}
+    for line, row in enumerate(rows[1:], start=2):
+        if not row:
+            continue
+        if len(row) != len(header):
+            raise NotADesign(f"{path}:{line}: {len(row)} cells, the header has {len(header)}")
+        for name, cell in zip(header, row):
+            try:
+                columns[name].append(float(cell))
+            except ValueError:
+                columns[name].append(cell)
+    return columns
+
+
+class Design:
+    def __init__(self, outdir):
+        self.outdir = outdir
+        self.designs = read_csv(os.path.join(outdir, "designs.csv"))
+        self.comparison = read_csv(os.path.join(outdir, "comparison.csv"))
+        path = os.path.join(outdir, "optimum.json")
+        if not os.path.exists(path):
+            raise NotADesign(f"{path} is missing (not an exotendon design output folder)")
+        with open(path) as f:
+            self.info = json.load(f)
+        for name in ("w_total_rel", "feasible", "peak_exo_moment_Nm"):
+            if name not in self.designs:
+                raise NotADesign(f"designs.csv has no column {name}")
+        self.dims = self.info["map"]["dimensions"]
+        self.series = {}
+        for which in ("optimum", "best_linear"):
+            p = os.path.join(outdir, "series", f"{which}_stride1.csv")
+            self.series[which] = read_csv(p)
+
+
+def setup_matplotlib():
+    matplotlib.rcParams.update({
+        "font.family": "DejaVu Sans",
+        "font.size": 9,
+        "axes.titlesize": 9.5,
+        "axes.labelsize": 9,
+        "legend.fontsize": 8,
+        "xtick.labelsize": 8,
+        "ytick.labelsize": 8,
+        "axes.spines.top": False,
+        "axes.spines.right": False,
+        "legend.frameon": False,
+        "figure.dpi": 100,
+        "savefig.dpi": 150,
+        "hatch.linewidth": 0.6,
+    })
+
+
+LABELS = {"k": "K / K_SEE", "k2": "K₂ / K_SEE", "knee_mm": "knee x₁ [mm]",
+          "xref_mm": "x_ref [mm]", "scale": "table scale", "lever": "lever ρ",
+          "engage_pct": "engage [% stride]", "engage_deg": "engage [deg]",
+          "disengage_pct": "disengage [% stride]", "disengage_deg": "disengage [deg]",
+          "theta_on_deg": "θ_on [deg]", "onset_pct": "onset [% stride]",
+          "peak_pct": "peak [% stride]", "release_pct": "release [% stride]",
+          "torque_Nm": "peak torque [N·m]"}
+
+
+def label(column):
+    return LABELS.get(column, column)
+
+
+def design_value(row_json, name):
+    v = row_json["design"][name]
+    if isinstance(v, str):  # engage/disengage "12%", "-2deg"
+        return float(v.rstrip("%").replace("deg", "")) if v != "auto" else math.nan
+    return v
+
+
+def fig_map(d, quantity, title, unit_label):
+    fig, ax = plt.subplots(figsize=(6.2, 4.4))
+    q = d.designs[quantity]
+    feasible = [v == "yes" for v in d.designs["feasible"]]
+    grid_best = d.info.get("grid_best")
+    optimum = d.info["optimum"]
+    caption = ""
+    if len(d.dims) == 0:
+        ax.bar([0], [q[0]], gid="bar_design")
+        caption = "One design (nothing mapped)."
+    elif len(d.dims) == 1:
+        col = d.dims[0]["column"]
+        x = d.designs[col]
+        ax.plot(x, q, "-o", ms=3, color="#1f4e79", gid="line_map")
+        for xi, qi, ok in zip(x, q, feasible):
+            if not ok:
+                ax.bar([xi], [qi], width=(max(x) - min(x)) / max(len(x), 1) or 1, color="none",
+                       edgecolor="0.5", hatch="///", gid="hatch_design")
+        ax.set_xlabel(label(col))
+        ax.set_ylabel(unit_label)
+        if grid_best:
+            key = "cost_relative_to_no_exo" if quantity == "w_total_rel" else quantity
+            ax.plot([design_value(grid_best, d.dims[0]["name"])], [grid_best[key]], "s",
+                    color="#d62728", ms=7, gid="grid_best", label="best grid design")
+        caption = f"{title} along {label(col)}; hatched: infeasible."
+    else:
+        cx, cy = d.dims[0]["column"], d.dims[1]["column"]
+        xs, ys = d.dims[0]["values"], d.dims[1]["values"]
+        ix = {v: i for i, v in enumerate(xs)}
+        iy = {v: i for i, v in enumerate(ys)}
+        best = np.full((len(ys), len(xs)), np.nan)
+        anyfeasible = np.zeros((len(ys), len(xs)), dtype=bool)
+        for xv, yv, qv, ok in zip(d.designs[cx], d.designs[cy], q, feasible):
+            i, j = iy.get(yv), ix.get(xv)
+            if i is None or j is None:
+                continue
+            if ok:
+                anyfeasible[i, j] = True
+                best[i, j] = qv if math.isnan(best[i, j]) else min(best[i, j], qv)
+        # cells without a feasible design show the lowest value of any design, hatched
+        for xv, yv, qv, ok in zip(d.designs[cx], d.designs[cy], q, feasible):
+            i, j = iy.get(yv), ix.get(xv)
+            if i is None or j is None or anyfeasible[i, j]:
+                continue
+            best[i, j] = qv if math.isnan(best[i, j]) else min(best[i, j], qv)
+
+        def edges(v):
+            v = list(v)
+            if len(v) == 1:
+                return [v[0] - 0.5, v[0] + 0.5]
+            mids = [(a + b) / 2 for a, b in zip(v[:-1], v[1:])]
+            return [v[0] - (mids[0] - v[0])] + mids + [v[-1] + (v[-1] - mids[-1])]
+
+        ex, ey = edges(xs), edges(ys)
+        mesh = ax.pcolormesh(ex, ey, np.ma.masked_invalid(best), cmap="viridis_r", shading="flat")
+        mesh.set_gid("cell_map")
+        cb = fig.colorbar(mesh, ax=ax)
+        cb.set_label(unit_label)
+        for i in range(len(ys)):
+            for j in range(len(xs)):
+                if not anyfeasible[i, j] and not math.isnan(best[i, j]):
+                    ax.add_patch(matplotlib.patches.Rectangle(
+                        (ex[j], ey[i]), ex[j + 1] - ex[j], ey[i + 1] - ey[i], fill=False,
+                        hatch="///", edgecolor="white", linewidth=0, gid=f"hatch_{i}_{j}"))
+        if grid_best:
+            ax.plot([design_value(grid_best, d.dims[0]["name"])],
+                    [design_value(grid_best, d.dims[1]["name"])], "s", mfc="none", mec="#d62728",
+                    ms=9, mew=1.6, gid="grid_best", label="best grid design")
+        ax.plot([design_value(optimum, d.dims[0]["name"])],
+                [design_value(optimum, d.dims[1]["name"])], "*", color="#d62728", ms=12,
+                gid="optimum", label="optimum")
+        ax.set_xlabel(label(cx))
+        ax.set_ylabel(label(cy))
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
+        more = (" (the lowest over " + ", ".join(label(x["column"]) for x in d.dims[2:]) + ")"
+                if len(d.dims) > 2 else "")
+        caption = (f"{title} over {label(cx)} and {label(cy)}{more}; hatched: no feasible design "
+                   "in the cell; square: best grid design; star: optimum.")
+    ax.set_title(f"{d.info['family']} family: {title}")
+    fig.tight_layout()
+    return fig, caption
+
+
+def fig_design_map(d):
+    return fig_map(d, "w_total_rel", "total metabolic cost", "W_total / W_total(no exo)")
+
+
+def fig_design_map_torque(d):
+    return fig_map(d, "peak_exo_moment_Nm", "peak exo moment", "peak m_EXO [N·m]")
+
+
+def fig_optimum_moments(d):
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
+    for ax, which, title in zip(axes, ("optimum", "best_linear"),
+                                (f"optimum ({d.info['family']})", "best linear auto-clutch spring")):
+        s = d.series[which]
+        t0 = s["time"][0]
+        period = d.info["optimum"]["summary_mean"]["stride_duration_s"]
+        pct = [100 * (t - t0) / period for t in s["time"]]
+        ax.plot(pct, s["pf_moment_total_Nm"], color="0.2", lw=1.6, label="biological demand",
+                gid=f"line_{which}_demand")
+        ax.plot(pct, s["exo_moment_Nm"], color="#d62728", label="exo", gid=f"line_{which}_exo")
+        ax.plot(pct, s["pf_moment_mtu_Nm"], color="#1f77b4", label="MTU (plantarflexors)",
+                gid=f"line_{which}_mtu")
+        ax.plot(pct, s["df_moment_mtu_Nm"], color="#ff7f0e", ls="--",
+                label="compensation (dorsiflexors)", gid=f"line_{which}_comp")
+        ax.set_title(title)
+        ax.set_xlabel("stride [%]")
+        ax.set_xlim(0, 100)
+    axes[0].set_ylabel("moment [N·m]")
+    axes[0].legend(loc="upper left")
+    fig.tight_layout()
+    return fig, ("Ankle moments over the first stride: the biological plantarflexion demand, "
+                 "the exo's moment, what the MTU delivers and the dorsiflexors' compensation.")
+
+
+def fig_cost_breakdown(d):
+    c = d.comparison
+    names = {"no_exo": "no exo", "best_linear": "best linear", "optimum": "optimum"}
+    conditions = c["condition"]
+    x = np.arange(len(conditions))
+    fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.4))
+    ax = axes[0]
+    met, comp = c["w_met_J"], c["w_comp_J"]
+    ax.bar(x, met, 0.6, color="#1f77b4", label="W_met (plantarflexors)", gid="bar_met")
+    ax.bar(x, comp, 0.6, bottom=met, color="#ff7f0e", label="W_comp (compensation)",
+           gid="bar_comp")
+    for xi, total in zip(x, c["w_total_J"]):
+        ax.text(xi, total, f"{total:.1f} J", ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(x, [names.get(n, n) for n in conditions])
+    ax.set_ylabel("metabolic cost per stride [J]")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    ax = axes[1]
+    ax.bar(x - 0.18, c["w_pos_exo_J"], 0.34, color="#2ca02c", label="W⁺ device", gid="bar_wpos")
+    ax.bar(x + 0.18, c["w_neg_exo_J"], 0.34, color="#9467bd", label="W⁻ device", gid="bar_wneg")
+    ax.axhline(0, color="0.3", lw=0.6)
+    ax.set_xticks(x, [names.get(n, n) for n in conditions])
+    ax.set_ylabel("device work per stride [J]")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    fig.tight_layout()
+    return fig, ("Metabolic cost (mean over strides) without exo, with the best linear "
+                 "auto-clutch spring and with the optimum; right: the device's positive and "
+                 "negative work (a motor's is energy a battery supplies).")
+
+
+FIGURES = {
+    "design_map": ("Design map: total cost", fig_design_map),
+    "design_map_torque": ("Design map: peak exo moment", fig_design_map_torque),
+    "optimum_moments": ("Moments of the optimum and the best linear spring", fig_optimum_moments),
+    "cost_breakdown": ("Cost breakdown", fig_cost_breakdown),
+}
+
+
+def save(fig, folder, stem):
+    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
+    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
+                metadata={"Software": None}, facecolor="white")
+    plt.close(fig)
+
+
+def esc(v):
+    return html.escape(str(v))
+
+
+def fmt(v):
+    return f"{v:.4g}" if isinstance(v, float) else esc(v)
+
+
+def row_html(title, row):
+    if not row:
+        return f"<tr><th>{esc(title)}</th><td colspan=4>none</td></tr>"
+    design = ", ".join(f"{esc(k)} {fmt(v)}" for k, v in row["design"].items())
+    return (f"<tr><th>{esc(title)}</th><td>{design}</td><td>{fmt(row.get('w_total_J', ''))}</td>"
+            f"<td>{fmt(row.get('cost_relative_to_no_exo', ''))}</td>"
+            f"<td>{'yes' if row.get('feasible') else 'no'}</td></tr>")
+
+
+def report_html(d, captions):
+    i = d.info
+    o = i["optimiser"]
+    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>exotendon design</title>",
+             "<style>body{font-family:sans-serif;max-width:60em;margin:auto}"
+             "td,th{padding:2px 8px;text-align:left}</style></head><body>",
+             f"<h1>exotendon design: {esc(i['family'])} family</h1>",
+             f"<p>{esc(i['inputs']['description'])}; model {esc(i['inputs']['model_name'])}; "
+             f"{esc(i['map']['designs'])} designs, {esc(i['map']['feasible'])} feasible.</p>",
+             "<table><tr><th></th><th>design</th><th>W_total [J]</th><th>rel. no exo</th>"
+             "<th>feasible</th></tr>",
+             row_html("best grid design", i.get("grid_best")),
+             row_html("optimum", i["optimum"]),
+             row_html("best linear auto-clutch", i["best_linear"]), "</table>",
+             f"<p>Optimiser {esc(o['algorithm'])}: ran {esc(o['ran'])}, {esc(o['status'])}, "
+             f"{esc(o['evaluations'])} evaluations.</p>"]
+    for stem in FIGURE_STEMS:
+        parts.append(f"<h2>{esc(FIGURES[stem][0])}</h2><img src='figures/{stem}.svg' "
+                     f"style='max-width:100%'><p>{esc(captions[stem])}</p>")
+    if i["warnings"]:
+        parts.append("<h2>Warnings</h2><ul>" + "".join(f"<li>{esc(w)}</li>" for w in i["warnings"])
+                     + "</ul>")
+    parts.append("<p>Numbers: <a href='designs.csv'>designs.csv</a>, <a href='comparison.csv'>"
+                 "comparison.csv</a>, <a href='optimum.json'>optimum.json</a>.</p></body></html>")
+    return "\n".join(parts) + "\n"
+
+
+def make_all(outdir):
+    d = Design(outdir)
+    final = os.path.join(outdir, "figures")
+    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
+    old = os.path.join(outdir, f".figures.old-{os.getpid()}")
+    report_tmp = os.path.join(outdir, f".report.html.tmp-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    try:
+        captions = {}
+        for stem in FIGURE_STEMS:
+            fig, captions[stem] = FIGURES[stem][1](d)
+            save(fig, tmp, stem)
+        with open(report_tmp, "w", encoding="utf-8") as f:
+            f.write(report_html(d, captions))
+        if os.path.exists(final):
+            os.rename(final, old)
+        os.rename(tmp, final)
+        os.replace(report_tmp, os.path.join(outdir, "report.html"))
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if os.path.exists(old) and not os.path.exists(final):
+            os.rename(old, final)
+        if os.path.exists(report_tmp):
+            os.remove(report_tmp)
+        raise
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def main(argv):
+    outdir, quiet_deps = parse_command_line(PROG, "plot_design.py", argv)
+    global matplotlib, plt, np
+    imported = import_matplotlib(PROG, quiet_deps)
+    if imported is None:
+        return MISSING_MATPLOTLIB_EXIT
+    matplotlib, plt, np = imported
+    import matplotlib.patches  # noqa: F401  (hatched cells)
+    setup_matplotlib()
+    try:
+        make_all(os.path.abspath(outdir))
+    except NotADesign as e:
+        plot_common.fail(PROG, str(e), 2)
+    except OSError as e:
+        plot_common.fail(PROG, f"cannot write the figures: {e}", 1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
