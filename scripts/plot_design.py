@@ -177,9 +177,18 @@ def fig_map(d, quantity, title, unit_label):
             return [v[0] - (mids[0] - v[0])] + mids + [v[-1] + (v[-1] - mids[-1])]
 
         ex, ey = edges(xs), edges(ys)
-        mesh = ax.pcolormesh(ex, ey, np.ma.masked_invalid(best), cmap="viridis_r", shading="flat")
+        # the colour scale spans the feasible cells (infeasible ones above it saturate)
+        finite = best[np.isfinite(best)]
+        shown = best[anyfeasible & np.isfinite(best)]
+        vmin = float(finite.min()) if finite.size else 0.0
+        vmax = float(shown.max()) if shown.size else (float(finite.max()) if finite.size else 1.0)
+        if not vmax > vmin:
+            vmax = vmin + 1e-9
+        mesh = ax.pcolormesh(ex, ey, np.ma.masked_invalid(best), cmap="viridis_r", shading="flat",
+                             vmin=vmin, vmax=vmax)
         mesh.set_gid("cell_map")
-        cb = fig.colorbar(mesh, ax=ax)
+        cb = fig.colorbar(mesh, ax=ax, extend="max" if finite.size and finite.max() > vmax
+                          else "neither")
         cb.set_label(unit_label)
         for i in range(len(ys)):
             for j in range(len(xs)):

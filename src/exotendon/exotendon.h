@@ -48,6 +48,7 @@
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ExoAssistance.h"
+#include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
@@ -95,6 +96,11 @@
 #include "exotendon/forward/StrideSignals.h"
 
 // energetics/: per-stride work and metabolic cost, statistics, sweet spot
+#include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/design/DesignFile.h"
+#include "exotendon/design/DesignMap.h"
+#include "exotendon/design/DesignOutput.h"
+#include "exotendon/design/DesignSpace.h"
 #include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"

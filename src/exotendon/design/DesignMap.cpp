@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 
 namespace exotendon {
 
@@ -264,6 +265,13 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
             r.optimum = r.optimiser.result;
         else
             r.warnings.push_back("the optimiser did not run: " + r.optimiser.status);
+    }
+    for (const MapDimension& d : spec.dimensions) {
+        const double v = r.optimum.design[d.param];
+        if (d.values.size() > 1 && (v <= d.values.front() || v >= d.values.back()))
+            r.warnings.push_back(std::string("the optimum lies at the edge of the map in ") +
+                                 paramName(d.param) + " (" + formatValue("%g", v) +
+                                 "); widen the map to bracket it");
     }
     r.optimumSeries = evaluator.series(r.optimum.design);
     r.optimumClutch = evaluator.clutchTimings(r.optimum.design);
