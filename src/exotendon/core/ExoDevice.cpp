@@ -255,4 +255,28 @@ void calcPoweredAssistance(const PoweredProfile& profile, const std::vector<doub
     }
 }
 
+ExoOutput calcExoOutput(const ExoDevice& device, bool clutchEngaged, double clutchSlackLength,
+                        double angle, double percent, double mtuLength, double momentArm,
+                        double mtuVelocity) {
+    ExoOutput out;
+    if (device.kind == ExoDevice::Kind::Powered) {
+        const double torque = poweredTorque(device.powered, percent);
+        out.engaged =
+            percent >= device.powered.onsetPercent && percent < device.powered.releasePercent;
+        out.moment = torque;
+        out.force = momentArm > 0 ? torque / momentArm : 0.0;
+        out.power = -out.force * mtuVelocity;
+        return out;
+    }
+    const bool angleSpring = device.kind == ExoDevice::Kind::AngleSpring;
+    out.engaged = angleSpring ? angle > device.thetaOn : clutchEngaged;
+    const double rho = device.spring.leverRatio;
+    const double slack = angleSpring ? device.angleSlackLength : clutchSlackLength;
+    const double stretch = rho * (mtuLength - slack);
+    out.force = out.engaged && stretch > 0 ? springForce(device.spring.law, stretch) : 0.0;
+    out.moment = out.force * (rho * momentArm);
+    out.power = -out.force * (rho * mtuVelocity);
+    return out;
+}
+
 }  // namespace exotendon

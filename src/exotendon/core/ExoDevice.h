@@ -118,4 +118,36 @@ void calcPoweredAssistance(const PoweredProfile& profile, const std::vector<doub
                            const std::vector<double>& momentArm,
                            const std::vector<double>& angularVelocity, ExoAssistance& out);
 
+/// Any device of §11 at one instant, for the forward simulation (§8), which finds the ratchet's
+/// events itself (core/ClutchEvents.h) and prescribes the powered torque in time.
+struct ExoDevice {
+    enum class Kind {
+        RatchetSpring,  ///< `spring` behind the ratchet clutch (engaged, L_EXO0 from its events)
+        AngleSpring,    ///< `spring` acting while θ > θ_on, slack length L_MTU(θ_on)
+        Powered         ///< `powered` torque profile over the stride
+    };
+    Kind kind = Kind::RatchetSpring;
+    SpringDevice spring;
+    double thetaOn = 0;           ///< θ_on [rad] (AngleSpring)
+    double angleSlackLength = 0;  ///< L_MTU(θ_on) [m] (AngleSpring)
+    PoweredProfile powered;
+};
+
+/// What a device delivers at one instant.
+struct ExoOutput {
+    double force = 0;   ///< F_EXO along its line of action [N] (powered: τ/r)
+    double moment = 0;  ///< m_EXO, plantarflexing positive [N·m]
+    double power = 0;   ///< power delivered, −m_EXO·θ̇ [W]
+    bool engaged = false;
+};
+
+/// `device` at one instant: ratchet springs take `clutchEngaged` and `clutchSlackLength` L_EXO0
+/// [m] (the clutch's state), angle springs `angle` θ [rad], the powered profile `percent` (of the
+/// stride [%]); all take L_MTU `mtuLength` [m], r `momentArm` [m] (> 0) and V_MTU `mtuVelocity`
+/// [m/s] = r·θ̇. The formulas are the file comment's, per sample (P = −F·ρ·V_MTU for springs,
+/// −τ·V_MTU/r for the powered profile).
+ExoOutput calcExoOutput(const ExoDevice& device, bool clutchEngaged, double clutchSlackLength,
+                        double angle, double percent, double mtuLength, double momentArm,
+                        double mtuVelocity);
+
 }  // namespace exotendon

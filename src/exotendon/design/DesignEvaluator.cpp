@@ -87,19 +87,8 @@ double DesignEvaluator::slackAtAngle(double thetaOn) const {
     return it->second;
 }
 
-void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratch) const {
+SpringDevice DesignEvaluator::springOf(const Design& d) const {
     using P = DesignParam;
-    const InverseReplay& replay = strides_[j].replay;
-    if (spec_.family == DeviceFamily::Powered) {
-        PoweredProfile profile;
-        profile.onsetPercent = d[P::Onset];
-        profile.peakPercent = d[P::Peak];
-        profile.releasePercent = d[P::Release];
-        profile.peakTorque = d[P::Torque];
-        calcPoweredAssistance(profile, percent_[j], replay.momentArm(), angularVelocity_[j],
-                              scratch.exo);
-        return;
-    }
     const double kSee = params_.muscle.tendonStiffness;
     SpringDevice device;
     device.leverRatio = d[P::Lever];
@@ -116,6 +105,49 @@ void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratc
         device.law.knee = d[P::Knee] * kMm;
         device.law.referenceStretch = d[P::Xref] * kMm;
     }
+    return device;
+}
+
+ExoDevice DesignEvaluator::forwardDevice(const Design& d) const {
+    using P = DesignParam;
+    const std::string problem = checkDesign(spec_, d);
+    if (!problem.empty()) throw InputError("design: " + problem);
+    ExoDevice device;
+    if (spec_.family == DeviceFamily::Powered) {
+        device.kind = ExoDevice::Kind::Powered;
+        device.powered = {d[P::Onset], d[P::Peak], d[P::Release], d[P::Torque]};
+        return device;
+    }
+    device.spring = springOf(d);
+    if (spec_.family == DeviceFamily::Angle) {
+        device.kind = ExoDevice::Kind::AngleSpring;
+        device.thetaOn = units::fromDegrees(d[P::ThetaOn]);
+        device.angleSlackLength = slackAtAngle(device.thetaOn);
+        return device;
+    }
+    if (d.engageKind != ClutchEventSpec::Kind::Automatic ||
+        d.disengageKind != ClutchEventSpec::Kind::Automatic)
+        throw InputError(
+            "design: the forward simulation takes the automatic ratchet clutch "
+            "only (engage and disengage auto)");
+    device.kind = ExoDevice::Kind::RatchetSpring;
+    return device;
+}
+
+void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratch) const {
+    using P = DesignParam;
+    const InverseReplay& replay = strides_[j].replay;
+    if (spec_.family == DeviceFamily::Powered) {
+        PoweredProfile profile;
+        profile.onsetPercent = d[P::Onset];
+        profile.peakPercent = d[P::Peak];
+        profile.releasePercent = d[P::Release];
+        profile.peakTorque = d[P::Torque];
+        calcPoweredAssistance(profile, percent_[j], replay.momentArm(), angularVelocity_[j],
+                              scratch.exo);
+        return;
+    }
+    const SpringDevice device = springOf(d);
     const std::size_t n = replay.mtuLength().size();
     double slack;
     if (spec_.family == DeviceFamily::Angle) {

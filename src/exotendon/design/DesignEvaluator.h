@@ -65,6 +65,10 @@ class DesignEvaluator {
 
     /// The time series of every stride with `design` (for output files and figures).
     std::vector<StrideSeries> series(const Design& design) const;
+    /// The device of `design` for the forward simulation (core/ExoDevice.h). Throws InputError
+    /// for a ratchet placed by % or angle (the forward simulation implements the automatic
+    /// clutch only) or an invalid design.
+    ExoDevice forwardDevice(const Design& design) const;
     /// the clutch timing each stride takes with `design` (ratchet families; else automatic)
     std::vector<ClutchTiming> clutchTimings(const Design& design) const;
 
@@ -76,8 +80,10 @@ class DesignEvaluator {
     const DesignSpec& spec() const { return spec_; }
 
   private:
-    // The assistance of `design` on stride j into scratch.exo; false (with `why`) if not valid.
+    // The assistance of `design` on stride j into scratch.exo.
     void assistance(const Design& design, std::size_t j, Scratch& scratch) const;
+    // The spring of a spring design (law with its parameters in SI, lever).
+    SpringDevice springOf(const Design& design) const;
     const ClutchTiming& timing(std::size_t j, const ClutchEventSpec& engage,
                                const ClutchEventSpec& disengage) const;
     double slackAtAngle(double thetaOn) const;

@@ -27,6 +27,8 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
     : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
     validate(config_.muscle);
     if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
+    if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
+        throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
         throw std::invalid_argument("ForwardModel: free mode needs the foot inertia");
     const int base = config_.mode == ForwardMode::Free ? 2 : 0;
@@ -74,10 +76,21 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.fascicleVelocity = c.fascicleVelocity;
     s.tendonForce = c.tendonForce, s.passiveForce = c.passiveForce;
     s.activeForce = c.activeForce, s.forceLength = c.forceLength, s.forceVelocity = c.forceVelocity;
-    s.exoEngaged = clutch_.isEngaged();
-    s.exoForce =
-        exoSpringForce(config_.exoStiffness, s.mtuLength, clutch_.slackLength, s.exoEngaged);
-    s.exoMoment = s.exoForce * s.momentArm;
+    if (config_.useDevice) {
+        const double period = signals_->getPeriod();
+        const double percent = period > 0 ? 100.0 * (t - clutch_.strideStart) / period : 0.0;
+        const ExoOutput exo =
+            calcExoOutput(config_.device, clutch_.isEngaged(), clutch_.slackLength, s.angle,
+                          percent, s.mtuLength, s.momentArm, s.mtuVelocity);
+        s.exoEngaged = exo.engaged;
+        s.exoForce = exo.force, s.exoMoment = exo.moment, s.exoPower = exo.power;
+    } else {
+        s.exoEngaged = clutch_.isEngaged();
+        s.exoForce =
+            exoSpringForce(config_.exoStiffness, s.mtuLength, clutch_.slackLength, s.exoEngaged);
+        s.exoMoment = s.exoForce * s.momentArm;
+        s.exoPower = -s.exoForce * s.mtuVelocity;
+    }
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, t, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;

@@ -22,6 +22,7 @@
 #include "exotendon/core/ActivationDynamics.h"
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ContractionDynamics.h"
+#include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/forward/OdeSystem.h"
 #include "exotendon/forward/PathTable.h"
@@ -43,7 +44,11 @@ struct ForwardModelConfig {
     NeuralSignal neural;      ///< activation or excitation input
     double exoStiffness = 0;  ///< K_EXO [N/m]
     ClutchEventRule clutch;   ///< guard and timing of the clutch events
-    double footInertia = 0;   ///< I_foot about the ankle [kg·m²] (free mode)
+    /// another device of §11 instead of the linear spring at exoStiffness (prescribed mode only;
+    /// its ratchet, if any, takes `clutch`)
+    bool useDevice = false;
+    ExoDevice device;
+    double footInertia = 0;  ///< I_foot about the ankle [kg·m²] (free mode)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8 (free mode)
 };
 
@@ -54,6 +59,7 @@ struct ForwardSample {
     double fascicleLength, fascicleVelocity, activation, excitation;
     double tendonForce, passiveForce, activeForce, forceLength, forceVelocity;
     double exoForce, exoMoment;
+    double exoPower;  ///< power the exo delivers, −m_EXO·θ̇ [W]
     bool exoEngaged;
     double pfDemand, dfBaseline, dfCompensation;
     double externalMoment;  ///< M_ext of the free ankle (StrideSignals.h) [N·m]

@@ -57,7 +57,7 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
         s.mtuPower.push_back(-x.tendonForce * x.mtuVelocity);
         s.fasciclePower.push_back(-x.tendonForce * x.fascicleVelocity);
         s.tendonPower.push_back(-x.tendonForce * (x.mtuVelocity - x.fascicleVelocity));
-        s.exoPower.push_back(-x.exoForce * x.mtuVelocity);
+        s.exoPower.push_back(x.exoPower);
         s.metabolicPower.push_back(metabolicPower(muscle, x.activation, x.fascicleVelocity));
     }
     return s;
@@ -131,16 +131,21 @@ ForwardRun collectStrides(CvodeIntegrator& integrator, std::vector<double>& y,
 
 }  // namespace
 
-ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
-                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
-                           const NeuralSignal& neural, double exoStiffness,
-                           double initialFascicleLength, double initialActivation,
-                           const ForwardOptions& options) {
+namespace {
+ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                        const Stride& stride, const ClutchTiming& clutch, double footInertia,
+                        const NeuralSignal& neural, double exoStiffness, const ExoDevice* device,
+                        double initialFascicleLength, double initialActivation,
+                        const ForwardOptions& options) {
     checkStrideCount(stride, options);
     auto signals = std::make_shared<const StrideSignals>(stride);
-    ForwardModel model(
-        makeConfig(muscle, stride, clutch, footInertia, neural, exoStiffness, options), path,
-        signals);
+    ForwardModelConfig config =
+        makeConfig(muscle, stride, clutch, footInertia, neural, exoStiffness, options);
+    if (device) {
+        config.useDevice = true;
+        config.device = *device;
+    }
+    ForwardModel model(std::move(config), path, signals);
     CvodeIntegrator integrator(model, options.integrator);
     const double t0 = stride.time.front();
     std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
@@ -149,6 +154,60 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
         integrator, y,
         [&](double t, const std::vector<double>& v) { return model.calcSample(t, v.data()); },
         muscle, stride, exoStiffness, options);
+}
+}  // namespace
+
+ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                           const Stride& stride, const ClutchTiming& clutch, double footInertia,
+                           const NeuralSignal& neural, double exoStiffness,
+                           double initialFascicleLength, double initialActivation,
+                           const ForwardOptions& options) {
+    return simulateFast(muscle, std::move(path), stride, clutch, footInertia, neural, exoStiffness,
+                        nullptr, initialFascicleLength, initialActivation, options);
+}
+
+ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
+                                     std::shared_ptr<const PathTable> path, const Stride& stride,
+                                     const ClutchTiming& clutch, const NeuralSignal& neural,
+                                     const ExoDevice& device, double initialFascicleLength,
+                                     double initialActivation, const ForwardOptions& options) {
+    if (options.mode != ForwardMode::Prescribed)
+        throw InputError(
+            "the forward simulation takes a device of §11 with prescribed "
+            "kinematics only");
+    return simulateFast(muscle, std::move(path), stride, clutch, 0.0, neural, 0.0, &device,
+                        initialFascicleLength, initialActivation, options);
+}
+
+ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,
+                                            const ClutchTiming& clutch, const NeuralSignal& neural,
+                                            const ExoDevice& device, double initialFascicleLength,
+                                            double initialActivation,
+                                            const ForwardOptions& options) {
+    if (options.mode != ForwardMode::Prescribed)
+        throw InputError(
+            "the forward simulation takes a device of §11 with prescribed "
+            "kinematics only");
+    checkStrideCount(stride, options);
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModelConfig config =
+        makeConfig(params.muscle, stride, clutch, 0.0, neural, 0.0, options);
+    config.useDevice = true;
+    config.device = device;
+    const SimbodyForwardModel model(params, config, signals);
+    const double t0 = stride.time.front();
+    const SimTK::State initial =
+        model.makeInitialState(t0, initialFascicleLength, initialActivation);
+    SimbodyOdeSystem system(model, initial);
+    CvodeIntegrator integrator(system, options.integrator);
+    std::vector<double> y = system.getY(initial);
+    integrator.initialize(t0, y);
+    return collectStrides(
+        integrator, y,
+        [&](double t, const std::vector<double>& v) {
+            return model.calcSample(system.updState(t, v.data()));
+        },
+        params.muscle, stride, 0.0, options);
 }
 
 ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,

@@ -82,6 +82,24 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                            double initialFascicleLength, double initialActivation,
                            const ForwardOptions& options);
 
+/// The same with any device of §11 (core/ExoDevice.h) instead of the linear spring, on the fast
+/// engine: prescribed kinematics only (InputError otherwise); a ratchet spring takes the clutch
+/// events of `clutch` (the automatic rule), the powered profile its torque at the stride
+/// percentage since the last heel strike. Its StrideSeries carry the device's F_EXO, m_EXO and
+/// P_EXO (exoStiffness 0).
+ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
+                                     std::shared_ptr<const PathTable> path, const Stride& stride,
+                                     const ClutchTiming& clutch, const NeuralSignal& neural,
+                                     const ExoDevice& device, double initialFascicleLength,
+                                     double initialActivation, const ForwardOptions& options);
+
+/// The same on the Simbody system of record (ClutchSpringForce with the device).
+ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,
+                                            const ClutchTiming& clutch, const NeuralSignal& neural,
+                                            const ExoDevice& device, double initialFascicleLength,
+                                            double initialActivation,
+                                            const ForwardOptions& options);
+
 /// The same with the Simbody system of record (ForwardEngine::Simbody): its own AnkleModel from
 /// `params`, the foot inertia of its body, CVODE realizing Simbody in every right-hand side.
 ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,

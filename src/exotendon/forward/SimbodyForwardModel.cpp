@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "exotendon/core/Errors.h"
+
 namespace exotendon {
 
 namespace {
@@ -74,6 +76,8 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
                                          const ForwardModelConfig& config,
                                          std::shared_ptr<const StrideSignals> signals)
     : config_(config), signals_(std::move(signals)), model_(params) {
+    if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
+        throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     AnkleModelSimbody& sb = model_.updSimbody();
     MuscleForce::Config mc;
     mc.muscle = config_.muscle;
@@ -81,7 +85,9 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
     mc.activationTimeConstants = config_.activationTimeConstants;
     mc.neural = config_.neural;
     muscle_ = MuscleForce(sb.updForces(), sb, mc);
-    spring_ = ClutchSpringForce(sb.updForces(), sb, config_.exoStiffness, config_.clutch);
+    spring_ = config_.useDevice
+                  ? ClutchSpringForce(sb.updForces(), sb, config_.device, config_.clutch)
+                  : ClutchSpringForce(sb.updForces(), sb, config_.exoStiffness, config_.clutch);
     const ClutchSpringForce::Handlers ch = spring_.addEventHandlers(
         sb.updSystem(), signals_->getStartTime(), signals_->getPeriod(), signals_->isPeriodic());
     triggers_.push_back(ch.turn);
@@ -142,8 +148,15 @@ ForwardSample SimbodyForwardModel::calcSample(const SimTK::State& state) const {
     s.forceLength = c.forceLength, s.forceVelocity = c.forceVelocity;
     const ClutchEventState clutch = spring_.getClutchState(state);
     s.exoEngaged = clutch.isEngaged();
-    s.exoForce = spring_.calcSpringForce(state);
-    s.exoMoment = s.exoForce * s.momentArm;
+    if (config_.useDevice) {
+        const ExoOutput exo = spring_.calcExoOutput(state);
+        s.exoEngaged = exo.engaged;
+        s.exoForce = exo.force, s.exoMoment = exo.moment, s.exoPower = exo.power;
+    } else {
+        s.exoForce = spring_.calcSpringForce(state);
+        s.exoMoment = s.exoForce * s.momentArm;
+        s.exoPower = -s.exoForce * s.mtuVelocity;
+    }
     const AnkleMoments m = calcAnkleMoments(*signals_, config_.footInertia, s.time, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;

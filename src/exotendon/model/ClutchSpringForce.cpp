@@ -8,8 +8,13 @@ namespace exotendon {
 class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
   public:
     Impl(const SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
-         double stiffness, const ClutchEventRule& rule)
-        : forces_(forces), model_(model), stiffness_(stiffness), rule_(rule) {}
+         double stiffness, const ClutchEventRule& rule, const ExoDevice* device)
+        : forces_(forces),
+          model_(model),
+          stiffness_(stiffness),
+          rule_(rule),
+          useDevice_(device != nullptr),
+          device_(device ? *device : ExoDevice{}) {}
 
     void realizeTopology(SimTK::State& state) const override {
         const ClutchEventState initial;
@@ -19,11 +24,30 @@ class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        if (useDevice_) {
+            const ExoOutput exo = calcOutput(state);
+            model_.getFoot().applyOneMobilityForce(state, 0, -exo.moment, mobilityForces);
+            return;
+        }
         const PathGeometry path = model_.calcPathGeometry(state);
         const ClutchEventState clutch = getClutchState(state);
         const double force =
             exoSpringForce(stiffness_, path.length, clutch.slackLength, clutch.isEngaged());
         model_.getFoot().applyOneMobilityForce(state, 0, -path.momentArm * force, mobilityForces);
+    }
+    // The device's output (State realized to Velocity): V_MTU = r·θ̇, the stride percentage since
+    // the last heel strike.
+    ExoOutput calcOutput(const SimTK::State& state) const {
+        const PathGeometry path = model_.calcPathGeometry(state);
+        const ClutchEventState clutch = getClutchState(state);
+        const double angle = model_.getFoot().getOneQ(state, 0);
+        const double omega = model_.getFoot().getOneU(state, 0);
+        const double period = rule_.strideDuration;
+        const double percent =
+            period > 0 ? 100.0 * (state.getTime() - clutch.strideStart) / period : 0.0;
+        return exotendon::calcExoOutput(device_, clutch.isEngaged(), clutch.slackLength, angle,
+                                        percent, path.length, path.momentArm,
+                                        path.momentArm * omega);
     }
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
@@ -50,6 +74,8 @@ class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
     const AnkleModelSimbody& model_;
     double stiffness_;
     ClutchEventRule rule_;
+    bool useDevice_;
+    ExoDevice device_;
     mutable SimTK::DiscreteVariableIndex stateIndex_;
 };
 
@@ -97,7 +123,25 @@ class HeelStrikeSchedule : public SimTK::ScheduledEventHandler {
 ClutchSpringForce::ClutchSpringForce(SimTK::GeneralForceSubsystem& forces,
                                      const AnkleModelSimbody& model, double exoStiffness,
                                      const ClutchEventRule& rule)
-    : SimTK::Force::Custom(forces, new Impl(forces, model, exoStiffness, rule)) {}
+    : SimTK::Force::Custom(forces, new Impl(forces, model, exoStiffness, rule, nullptr)) {}
+
+ClutchSpringForce::ClutchSpringForce(SimTK::GeneralForceSubsystem& forces,
+                                     const AnkleModelSimbody& model, const ExoDevice& device,
+                                     const ClutchEventRule& rule)
+    : SimTK::Force::Custom(forces, new Impl(forces, model, 0.0, rule, &device)) {}
+
+ExoOutput ClutchSpringForce::calcExoOutput(const SimTK::State& state) const {
+    const Impl& m = getImpl();
+    if (m.useDevice_) return m.calcOutput(state);
+    ExoOutput out;
+    const PathGeometry path = m.model_.calcPathGeometry(state);
+    const ClutchEventState c = getClutchState(state);
+    out.engaged = c.isEngaged();
+    out.force = exoSpringForce(m.stiffness_, path.length, c.slackLength, out.engaged);
+    out.moment = out.force * path.momentArm;
+    out.power = -out.force * (path.momentArm * m.model_.getFoot().getOneU(state, 0));
+    return out;
+}
 
 const ClutchSpringForce::Impl& ClutchSpringForce::getImpl() const {
     return static_cast<const Impl&>(getImplementation());
@@ -112,6 +156,7 @@ void ClutchSpringForce::setClutchState(SimTK::State& state, const ClutchEventSta
 }
 
 double ClutchSpringForce::calcSpringForce(const SimTK::State& state) const {
+    if (getImpl().useDevice_) return getImpl().calcOutput(state).force;
     const ClutchEventState c = getClutchState(state);
     return exoSpringForce(getImpl().stiffness_, getImpl().model_.calcPathGeometry(state).length,
                           c.slackLength, c.isEngaged());

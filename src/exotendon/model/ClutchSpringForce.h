@@ -18,6 +18,7 @@
 #include <Simbody.h>
 
 #include "exotendon/core/ClutchEvents.h"
+#include "exotendon/core/ExoDevice.h"
 #include "exotendon/model/AnkleModelSimbody.h"
 
 namespace exotendon {
@@ -27,6 +28,13 @@ class ClutchSpringForce : public SimTK::Force::Custom {
     /// K_EXO [N/m] ≥ 0; `rule` from makeClutchEventRule().
     ClutchSpringForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
                       double exoStiffness, const ClutchEventRule& rule);
+    /// Any device of §11 (core/ExoDevice.h) instead of the linear spring: a ratchet spring with
+    /// its law and lever (moment ρ·r·F), an angle-engaged spring (θ > θ_on, no clutch), or the
+    /// powered torque τ at the stride percentage since the last heel strike (rule.strideDuration);
+    /// applied as the mobility torque −m_EXO. The clutch state and events are kept as for the
+    /// linear spring (only ratchet springs act on them). Needs State realized to Velocity.
+    ClutchSpringForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
+                      const ExoDevice& device, const ClutchEventRule& rule);
     ClutchSpringForce() = default;
 
     double getStiffness() const;  ///< K_EXO [N/m]
@@ -35,8 +43,10 @@ class ClutchSpringForce : public SimTK::Force::Custom {
     ClutchEventState getClutchState(const SimTK::State& state) const;
     void setClutchState(SimTK::State& state, const ClutchEventState& clutch) const;
 
-    /// F_EXO [N] (State realized to Position).
+    /// F_EXO [N] (State realized to Position; to Velocity with a device).
     double calcSpringForce(const SimTK::State& state) const;
+    /// F_EXO, m_EXO, P_EXO = −m_EXO·θ̇ and whether it acts (State realized to Velocity).
+    ExoOutput calcExoOutput(const SimTK::State& state) const;
 
     /// The heel strike at the State's time (realizes Position). Returns the transition.
     ClutchTransition applyHeelStrike(SimTK::State& state) const;

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The forward simulation (§8) of one design (§11): prescribed kinematics, driven per stride by
+/// the activation of the design's own inverse replay (§6), starting from its fascicle length, with
+/// the device in the forward model (core/ExoDevice.h: the spring law and lever behind the
+/// automatic ratchet, the angle-engaged spring, or the powered torque prescribed in time). §8's
+/// consistency says the result reproduces the design's inverse energetics (every §7 quantity
+/// within 1 %); tests/design_forward_test.cpp checks it.
+
+#include <vector>
+
+#include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/forward/ForwardSimulation.h"
+
+namespace exotendon {
+
+/// Per stride of the evaluator: the design's inverse and forward summaries and the forward run.
+struct DesignForwardResult {
+    std::vector<StrideSummary> inverse;  ///< summarizeStride of the inverse replay's series
+    std::vector<StrideSummary> forward;  ///< summarizeStride of the simulated stride
+    std::vector<ForwardRun> runs;
+};
+
+/// Simulates `design` on every stride of `evaluator` with the skeleton of `model` (its path
+/// tabulated once) and `options` (mode prescribed; engine fast, or Simbody for the system of
+/// record; one stride per input stride).
+/// Throws InputError for what the forward model does not take (DesignEvaluator::forwardDevice).
+DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const AnkleModel& model,
+                                   const ModelParams& params, const Design& design,
+                                   const ForwardOptions& options = {});
+
+}  // namespace exotendon
