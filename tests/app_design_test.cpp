@@ -213,7 +213,8 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
     ASSERT_EQ(run.exitCode, 0) << run.output;
     if (run.output.find("matplotlib is not available") != std::string::npos)
         GTEST_SKIP() << "matplotlib missing";
-    for (const char* stem : {"design_map", "design_map_torque", "optimum_moments", "cost_breakdown"})
+    for (const char* stem :
+         {"design_map", "design_map_torque", "optimum_moments", "cost_breakdown"})
         for (const char* ext : {".svg", ".png"})
             EXPECT_TRUE(std::filesystem::exists(tmp / ("out/figures/" + std::string(stem) + ext)))
                 << stem << ext;
@@ -227,12 +228,38 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
         EXPECT_NE(moments.find(std::string("id=\"") + gid + "\""), std::string::npos) << gid;
     EXPECT_TRUE(std::filesystem::exists(tmp / "out/report.html"));
     const std::string before = readText(tmp / "out/figures/cost_breakdown.svg");
-    const AppRun again = runShell("/usr/bin/python3 " +
-                                  quote(test::sourceFile("scripts/plot_design.py")) + " " +
-                                  quote(tmp / "out") + " 2>&1");
+    const AppRun again =
+        runShell("/usr/bin/python3 " + quote(test::sourceFile("scripts/plot_design.py")) + " " +
+                 quote(tmp / "out") + " 2>&1");
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_EQ(readText(tmp / "out/figures/cost_breakdown.svg"), before);
     EXPECT_EQ(readText(tmp / "out/figures/design_map.svg"), map);
+}
+
+}  // namespace
+}  // namespace exotendon
+
+namespace exotendon {
+namespace {
+
+// --forward: the optimum simulated forward (prescribed kinematics, its inverse activation)
+// reproduces its inverse energetics within 1 % (§8's consistency), as optimum.json reports.
+TEST(AppDesign, ForwardCheckOfTheOptimum) {
+    TempDir tmp("exotendon-design");
+    const AppRun run = runApp(
+        "design --family powered --map peak=40:5:55 torque=10:10:50 --optimise "
+        "--max-evaluations 30 --forward --no-plots --out " +
+        quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("forward simulation of the optimum"), std::string::npos);
+    const nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/optimum.json"));
+    ASSERT_TRUE(j.contains("forward_check")) << j.dump(1);
+    const nlohmann::json& s = j["forward_check"]["strides"].at(0);
+    EXPECT_LE(s["max_relative_deviation"].get<double>(), 0.01);
+    EXPECT_NEAR(s["w_total_J_forward"].get<double>(), s["w_total_J_inverse"].get<double>(),
+                0.01 * s["w_total_J_inverse"].get<double>());
+    EXPECT_NEAR(s["w_total_J_inverse"].get<double>(), j["optimum"]["w_total_J"].get<double>(),
+                1e-9 * j["optimum"]["w_total_J"].get<double>());
 }
 
 }  // namespace

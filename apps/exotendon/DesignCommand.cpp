@@ -37,6 +37,7 @@ struct DesignCliOptions {
     double speed = 0;
     std::string out = "design";
     bool noPlots = false;
+    bool forward = false;
     std::string passiveExcess = "deviate";
 };
 
@@ -153,6 +154,10 @@ int runDesignCommand(const DesignCliOptions& o, const Context& context) {
                   << " %)" << (done == total ? "\n" : "") << std::flush;
     };
     DesignResult result = runDesign(model, params, loaded.strides, spec, mapOptions);
+    if (o.forward) {
+        setStage("simulating the optimum forward");
+        checkOptimumForward(result, model, params, loaded.strides);
+    }
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     SweepInputs record;
     record.description = loaded.description;
@@ -231,6 +236,9 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", o->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, o->passiveExcess);
+    cli->add_flag("--forward", o->forward,
+                  "simulate the optimum forward (prescribed kinematics, its inverse activation) "
+                  "and report how closely it reproduces the inverse energetics");
     cli->add_flag("--no-plots", o->noPlots, "do not make the figures and report.html");
     return {cli, [o, &context] { return runDesignCommand(*o, context); }};
 }

@@ -11,6 +11,7 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/design/DesignForward.h"
 
 namespace exotendon {
 
@@ -310,6 +311,49 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     r.bestLinearSeries = linearEvaluator.series(r.bestLinear.design);
     r.bestLinearClutch = linearEvaluator.clutchTimings(r.bestLinear.design);
     return r;
+}
+
+void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelParams& params,
+                         const std::vector<Stride>& strides) {
+    Warnings ignored;  // the strides' warnings are already in r.warnings
+    const DesignEvaluator evaluator(model, params, strides, r.spec, ignored);
+    try {
+        const DesignForwardResult f = simulateDesign(evaluator, model, params, r.optimum.design);
+        r.forwardInverse = f.inverse;
+        r.forwardSummaries = f.forward;
+        for (const PreparedStride& p : evaluator.strides())
+            r.forwardMeanMomentArm.push_back(p.replay.meanMomentArm());
+    } catch (const InputError& e) {
+        r.forwardError = e.what();
+        r.warnings.push_back("the optimum was not simulated forward: " + r.forwardError);
+    }
+}
+
+double maxRelativeDeviation(const StrideSummary& inverse, const StrideSummary& forward,
+                            const StrideSummary& noExo, std::size_t samples, double meanMomentArm) {
+    const double n = static_cast<double>(samples);
+    const std::vector<std::pair<std::string, double>> deviationScale = {
+        {"max_force_deficit_N", noExo.peakTotalForce},
+        {"max_passive_excess_N", noExo.peakTotalForce},
+        {"max_passive_excess_moment_Nm", noExo.peakTotalForce * meanMomentArm},
+        {"int_passive_excess_moment_Nms", noExo.intPfMomentMtu},
+        {"w_comp_J", noExo.wMet},
+        {"int_df_moment_mtu_Nms", noExo.intPfMomentMtu},
+        {"peak_exo_force_N", noExo.peakTotalForce},
+        {"w_pos_exo_J", noExo.wPosMtu},
+        {"w_neg_exo_J", noExo.wPosMtu},
+        {"n_infeasible", n},
+        {"n_passive_excess", n},
+        {"infeasible_duration_s", noExo.strideDuration},
+        {"passive_excess_duration_s", noExo.strideDuration}};
+    double worst = 0;
+    for (const auto& [name, member] : strideSummaryFields()) {
+        double scale = std::max(std::abs(inverse.*member), std::abs(noExo.*member));
+        for (const auto& [deviation, s] : deviationScale)
+            if (name == deviation) scale = std::max(scale, s);
+        if (scale > 0) worst = std::max(worst, std::abs(forward.*member - inverse.*member) / scale);
+    }
+    return worst;
 }
 
 }  // namespace exotendon

@@ -78,6 +78,12 @@ struct DesignResult {
     std::vector<StrideSummary> noExo;                           ///< per stride
     SummaryStatistics noExoStatistics;
     double tendonStiffness = 0;  ///< K_SEE [N/m]
+    /// the optimum's forward simulation (checkOptimumForward): per stride, its inverse and
+    /// forward summaries; empty unless checked
+    std::vector<StrideSummary> forwardInverse, forwardSummaries;
+    std::vector<double> forwardMeanMomentArm;  ///< r̄ per stride [m]
+    std::string
+        forwardError;  ///< why the forward check could not run ("" if it ran or was not asked)
     Warnings warnings;
 };
 
@@ -86,5 +92,21 @@ struct DesignResult {
 DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
                        const std::vector<Stride>& strides, const DesignSpec& spec,
                        const DesignMapOptions& options);
+
+/// Simulates the optimum forward (design/DesignForward.h: prescribed kinematics, its own inverse
+/// activation) and stores both summaries in `result`; a design the forward model does not take (a
+/// ratchet placed by % or angle) is recorded in forwardError, not thrown.
+void checkOptimumForward(DesignResult& result, const AnkleModel& model, const ModelParams& params,
+                         const std::vector<Stride>& strides);
+
+/// The largest |forward − inverse| / scale over the §7 quantities of one stride (the rule of
+/// §8's consistency check, tests/forward_summary_roundtrip_test.cpp): the scale is the larger of
+/// the quantity's inverse value and its no-exo value `noExo`; quantities that vanish without exo
+/// take what they deviate from (force-deficit and passive-excess peaks the no-exo peak total
+/// force, the excess moment r̄ times it, its integral and ∫m_DF_mtu the no-exo ∫m_PF_mtu, W_comp
+/// the no-exo W_met, the exo's force and work the no-exo peak total force and W⁺_MTU), sample
+/// counts the stride's `samples` and durations its duration.
+double maxRelativeDeviation(const StrideSummary& inverse, const StrideSummary& forward,
+                            const StrideSummary& noExo, std::size_t samples, double meanMomentArm);
 
 }  // namespace exotendon

@@ -306,6 +306,28 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         {"w_total_J", b - a},
         {"relative_to_best_linear", b > 0 ? (b - a) / b : 0.0},
         {"relative_to_no_exo", noExoCost > 0 ? (b - a) / noExoCost : 0.0}};
+    if (!r.forwardSummaries.empty() || !r.forwardError.empty()) {
+        Json f;
+        f["mode"] = "prescribed kinematics, the optimum's inverse activation";
+        if (!r.forwardError.empty()) f["error"] = r.forwardError;
+        Json strides = Json::array();
+        for (std::size_t s = 0; s < r.forwardSummaries.size(); ++s) {
+            const StrideSummary &a = r.forwardInverse[s], &b = r.forwardSummaries[s];
+            strides.push_back(
+                {{"stride", s + 1},
+                 {"w_total_J_inverse", a.wTotal},
+                 {"w_total_J_forward", b.wTotal},
+                 {"w_met_J_inverse", a.wMet},
+                 {"w_met_J_forward", b.wMet},
+                 {"w_pos_exo_J_inverse", a.wPosExo},
+                 {"w_pos_exo_J_forward", b.wPosExo},
+                 {"max_relative_deviation",
+                  maxRelativeDeviation(a, b, r.noExo.at(s), r.optimumSeries.at(s).size(),
+                                       r.forwardMeanMomentArm.at(s))}});
+        }
+        f["strides"] = strides;
+        j["forward_check"] = f;
+    }
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
     j["warnings"] = warnings;
@@ -378,6 +400,16 @@ std::string describeDesign(const DesignResult& r) {
                  b = r.bestLinear.evaluation.statistics.mean.wTotal;
     o << "gain over the best linear spring: " << formatValue("%.3f", b - a) << " J ("
       << formatValue("%.1f", noExo > 0 ? 100 * (b - a) / noExo : 0.0) << " % of the no-exo cost)\n";
+    for (std::size_t k = 0; k < r.forwardSummaries.size(); ++k)
+        o << "forward simulation of the optimum, stride " << k + 1 << ": total metabolic cost "
+          << formatValue("%.3f", r.forwardSummaries[k].wTotal) << " J (inverse "
+          << formatValue("%.3f", r.forwardInverse[k].wTotal)
+          << " J); largest deviation of a summary quantity "
+          << formatValue("%.3f",
+                         100 * maxRelativeDeviation(r.forwardInverse[k], r.forwardSummaries[k],
+                                                    r.noExo.at(k), r.optimumSeries.at(k).size(),
+                                                    r.forwardMeanMomentArm.at(k)))
+          << " %\n";
     return o.str();
 }
 
