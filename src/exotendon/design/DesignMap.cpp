@@ -269,7 +269,9 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     }
     for (const MapDimension& d : spec.dimensions) {
         const double v = r.optimum.design[d.param];
-        if (d.values.size() > 1 && (v <= d.values.front() || v >= d.values.back()))
+        const double margin = 1e-3 * (d.values.back() - d.values.front());
+        if (d.values.size() > 1 &&
+            (v <= d.values.front() + margin || v >= d.values.back() - margin))
             r.warnings.push_back(std::string("the optimum lies at the edge of the map in ") +
                                  paramName(d.param) + " (" + formatValue("%g", v) +
                                  "); widen the map to bracket it");
