@@ -264,3 +264,37 @@ TEST(AppDesign, ForwardCheckOfTheOptimum) {
 
 }  // namespace
 }  // namespace exotendon
+
+namespace exotendon {
+namespace {
+
+TEST(AppDesign, BadOptionsAreRefusedNamingTheOption) {
+    TempDir tmp("exotendon-design");
+    struct Case {
+        std::string args, expected;
+    };
+    const std::vector<Case> cases = {
+        {"--family springy", "--family: unknown device family 'springy'"},
+        {"--map colour=0:1:2", "--map: unknown design parameter 'colour'"},
+        {"--map k=1:0.1:0", "stop (0) is below start (1)"},
+        {"--map knee=2:2:10", "map.knee: the linear family has no such parameter"},
+        {"--map k=0:0.5:1 k=0:0.2:1", "map.k: mapped twice"},
+        {"--family table", "--table: the table spring law needs its knots"},
+        {"--table 0:0,5:100", "--table: only the table spring law takes knots"},
+        {"--family table --table 0:0,5:100,3:200", "stretches must increase"},
+        {"--set lever", "--set: 'lever': expected name=value"},
+        {"--set lever=0", "design.lever: lever must be in (0, 10]"},
+        {"--law bilinear", "--law: only --family angle"},
+        {"--family powered --map torque=0:10:20 --set onset=-5", "design.onset"},
+        {"--map engage=0:5:120%", "map.engage: engage must be in [0, 100) %"},
+    };
+    for (const Case& c : cases) {
+        const AppRun run = runApp("design --no-plots " + c.args + " --out " + quote(tmp / "out"));
+        EXPECT_EQ(run.exitCode, 2) << c.args << "\n" << run.output;
+        EXPECT_NE(run.output.find(c.expected), std::string::npos) << c.args << "\n" << run.output;
+        EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << c.args;
+    }
+}
+
+}  // namespace
+}  // namespace exotendon
