@@ -9,11 +9,11 @@
 #include "exotendon/core/Units.h"
 #include "exotendon/design/DesignFile.h"
 #include "exotendon/design/DesignMap.h"
-#include "exotendon/design/DesignOutput.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/DesignOutput.h"
 #include "exotendon/report/Plot.h"
 
 namespace exotendon::app {

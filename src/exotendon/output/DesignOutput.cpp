@@ -1,4 +1,4 @@
-#include "exotendon/design/DesignOutput.h"
+#include "exotendon/output/DesignOutput.h"
 
 #include <cmath>
 #include <filesystem>
@@ -9,10 +9,8 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/AtomicDirectory.h"
-#include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
-#include "exotendon/io/StorageFile.h"
-#include "exotendon/io/Table.h"
+#include "exotendon/output/OutputFiles.h"
 
 namespace exotendon {
 
@@ -44,7 +42,7 @@ std::string columnName(DesignParam p, const Design& d) {
 
 std::string eventText(ClutchEventSpec::Kind kind, double value) {
     if (kind == ClutchEventSpec::Kind::Automatic) return "auto";
-    return detail::formatNumber(value) + (kind == ClutchEventSpec::Kind::Angle ? "deg" : "%");
+    return formatNumber(value) + (kind == ClutchEventSpec::Kind::Angle ? "deg" : "%");
 }
 
 Json designJson(const DesignSpec& spec, const Design& d) {
@@ -109,25 +107,6 @@ Json clutchJson(const std::vector<ClutchTiming>& timings, const DesignResult& r)
     return arr;
 }
 
-void checkFinite(const Json& j, const std::string& where, const std::string& file) {
-    if (j.is_number_float() && !std::isfinite(j.get<double>()))
-        throw NumericalError("refusing to write " + file + ": " + where + " is " +
-                             detail::formatNumber(j.get<double>()) +
-                             " (non-finite values are never written)");
-    if (j.is_object())
-        for (const auto& item : j.items())
-            checkFinite(item.value(), where + "/" + item.key(), file);
-    if (j.is_array())
-        for (std::size_t i = 0; i < j.size(); ++i)
-            checkFinite(j[i], where + "/" + std::to_string(i), file);
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    out << text;
-    if (!out.flush()) throw InputError(path, 0, "", "write failed");
-}
-
 // One CSV row of a design: parameters, summary means, n, sd, rel, peak moment, margins, feasible.
 std::string csvRow(const DesignSpec& spec, const std::vector<DesignParam>& params,
                    const DesignRow& row, double noExoCost) {
@@ -136,8 +115,8 @@ std::string csvRow(const DesignSpec& spec, const std::vector<DesignParam>& param
     const auto num = [&](double v) {
         if (!std::isfinite(v))
             throw NumericalError("refusing to write designs.csv: a non-finite value (" +
-                                 detail::formatNumber(v) + ")");
-        o << ',' << detail::formatNumber(v);
+                                 formatNumber(v) + ")");
+        o << ',' << formatNumber(v);
     };
     for (DesignParam p : params) num(row.design[p]);
     for (const auto& f : strideSummaryFields()) num(e.statistics.mean.*(f.second));
@@ -163,15 +142,10 @@ std::string csvHeader(const DesignSpec& spec, const std::vector<DesignParam>& pa
 
 void writeSeries(AtomicDirectory& dir, const std::string& stem, const StrideSeries& s,
                  int strideIndex, const std::string& label) {
-    std::vector<std::string> labels;
-    std::vector<const std::vector<double>*> values;
-    for (const SeriesColumn& c : seriesColumns(s))
-        labels.push_back(c.label), values.push_back(c.values);
-    writeStorage(dir.file(stem + ".sto"), "exotendon_" + label, labels, values, false,
-                 {{"design", label},
-                  {"stride", std::to_string(strideIndex)},
-                  {"periodic", s.periodic ? "yes" : "no"}});
-    writeCsv(dir.file(stem + ".csv"), labels, values);
+    writeSeriesFiles(dir, stem, "exotendon_" + label, s,
+                     {{"design", label},
+                      {"stride", std::to_string(strideIndex)},
+                      {"periodic", s.periodic ? "yes" : "no"}});
 }
 
 void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& params,
@@ -185,7 +159,7 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         csv << csvHeader(spec, written, sample, "design") << '\n';
         for (std::size_t i = 0; i < r.rows.size(); ++i)
             csv << i << csvRow(spec, written, r.rows[i], noExoCost) << '\n';
-        writeText(dir.file("designs.csv"), csv.str());
+        writeTextFile(dir.file("designs.csv"), csv.str());
     }
     {
         // comparison.csv: no exo, best linear spring, optimum. The parameter columns are the
@@ -220,7 +194,7 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         csv << "no_exo" << csvRow(spec, {}, noExo, noExoCost) << '\n';
         csv << "best_linear" << csvRow(spec, {}, r.bestLinear, noExoCost) << '\n';
         csv << "optimum" << csvRow(spec, {}, r.optimum, noExoCost) << '\n';
-        writeText(dir.file("comparison.csv"), csv.str());
+        writeTextFile(dir.file("comparison.csv"), csv.str());
     }
     std::filesystem::create_directories(dir.path() / "series");
     for (std::size_t j = 0; j < r.optimumSeries.size(); ++j) {
@@ -330,9 +304,8 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
     }
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
-    j["warnings"] = warnings;
-    checkFinite(j, "", dir.file("optimum.json"));
-    writeText(dir.file("optimum.json"), j.dump(2) + "\n");
+    j["warnings"] = warningsJson(warnings);
+    writeJsonFile(dir.file("optimum.json"), j);
 }
 }  // namespace
 

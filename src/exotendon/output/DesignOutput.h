@@ -19,7 +19,7 @@
 
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/design/DesignMap.h"
-#include "exotendon/sweep/SweepOutput.h"
+#include "exotendon/output/SweepOutput.h"
 
 namespace exotendon {
 
