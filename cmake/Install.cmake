@@ -39,6 +39,7 @@ install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_design.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py"
                  "${PROJECT_SOURCE_DIR}/scripts/plot_common.py"
+                 "${PROJECT_SOURCE_DIR}/scripts/sweep_report.py"
         DESTINATION "${EXOTENDON_INSTALL_DATADIR}/scripts")
 
 install(EXPORT exotendonTargets NAMESPACE exotendon:: FILE exotendonTargets.cmake

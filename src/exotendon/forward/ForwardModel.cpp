@@ -90,7 +90,8 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     }
     const AnkleMoments m = calcAnkleMoments(data, config_.footInertia, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
-    s.pfDemand = m.pfDemand, s.dfBaseline = m.dfBaseline, s.dfCompensation = m.dfCompensation;
+    s.pfMomentTotal = m.pfMomentTotal, s.dfBaseline = m.dfBaseline,
+    s.dfCompensation = m.dfCompensation;
     s.externalMoment = m.external;
     s.branch = branch_;
     return s;
@@ -99,7 +100,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
 void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
     const ForwardSample s = calcSample(t, y);
     if (config_.mode == ForwardMode::Free) {
-        const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfDemand};
+        const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfMomentTotal};
         ydot[0] = s.angularVelocity;
         ydot[1] =
             calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce, s.exoForce, m);

@@ -61,7 +61,7 @@ struct ForwardSample {
     double exoForce, exoMoment;
     double exoPower;  ///< power the exo delivers, −m_EXO·θ̇ [W]
     bool exoEngaged;
-    double pfDemand, dfBaseline, dfCompensation;
+    double pfMomentTotal, dfBaseline, dfCompensation;
     double externalMoment;  ///< M_ext of the free ankle (StrideSignals.h) [N·m]
     ContractionBranch branch;
 };
