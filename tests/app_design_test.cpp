@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exotendon/core/Errors.h"
-#include "exotendon/design/DesignFile.h"
+#include "exotendon/io/DesignFile.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"

@@ -7,7 +7,7 @@
 #include "Commands.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
-#include "exotendon/design/DesignFile.h"
+#include "exotendon/io/DesignFile.h"
 #include "exotendon/design/DesignMap.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/OptionParsing.h"

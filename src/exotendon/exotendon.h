@@ -45,6 +45,7 @@
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/DesignSpace.h"
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ExoAssistance.h"
@@ -62,6 +63,7 @@
 // cleanup, installed resources
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/DesignFile.h"
 #include "exotendon/io/FascicleFile.h"
 #include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/MemoryBudget.h"
@@ -97,11 +99,12 @@
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
 
-// energetics/: per-stride work and metabolic cost, statistics, sweet spot
+// design/: the design map of §11, its optimiser and the optimum's forward check
 #include "exotendon/design/DesignEvaluator.h"
-#include "exotendon/design/DesignFile.h"
+#include "exotendon/design/DesignForward.h"
 #include "exotendon/design/DesignMap.h"
-#include "exotendon/design/DesignSpace.h"
+
+// energetics/: per-stride work and metabolic cost, statistics, sweet spot
 #include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"

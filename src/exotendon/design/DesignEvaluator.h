@@ -22,10 +22,10 @@
 #include <tuple>
 #include <vector>
 
+#include "exotendon/core/DesignSpace.h"
 #include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Stride.h"
-#include "exotendon/design/DesignSpace.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/inverse/StridePreparation.h"
 

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "exotendon/core/DesignSpace.h"
 #include "exotendon/design/DesignEvaluator.h"
-#include "exotendon/design/DesignSpace.h"
 
 namespace exotendon {
 

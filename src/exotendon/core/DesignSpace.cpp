@@ -1,4 +1,4 @@
-#include "exotendon/design/DesignSpace.h"
+#include "exotendon/core/DesignSpace.h"
 
 #include <algorithm>
 #include <cerrno>

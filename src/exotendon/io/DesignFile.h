@@ -20,7 +20,7 @@
 
 #include <string>
 
-#include "exotendon/design/DesignSpace.h"
+#include "exotendon/core/DesignSpace.h"
 
 namespace exotendon {
 

@@ -1,4 +1,4 @@
-#include "exotendon/design/DesignFile.h"
+#include "exotendon/io/DesignFile.h"
 
 #include <algorithm>
 #include <cmath>
