@@ -9,7 +9,9 @@ and writes OUTDIR/figures/<stem>.svg and <stem>.png for the stems
                       dimensions (the lowest over any further dimension), infeasible cells
                       hatched, the best grid design and the optimiser's result marked; with one
                       mapped dimension the cost along it, infeasible designs hatched
-    design_map_torque the same map of the peak exo moment
+    design_map_torque, design_map_strain, design_map_exo_work
+                      the same maps of the peak exo moment, the peak fascicle strain and the
+                      device's positive work
     optimum_moments   for the optimum and the best linear auto-clutch spring, side by side: the
                       biological demand, the exo moment, the MTU's moment and the compensation
     cost_breakdown    W_met and W_comp (and the device's positive and negative work) for no exo,
@@ -35,7 +37,8 @@ import plot_common
 from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
 
 PROG = "exotendon plot (design)"
-FIGURE_STEMS = ("design_map", "design_map_torque", "optimum_moments", "cost_breakdown")
+FIGURE_STEMS = ("design_map", "design_map_torque", "design_map_strain", "design_map_exo_work",
+                "optimum_moments", "cost_breakdown")
 
 
 class NotADesign(Exception):
@@ -144,8 +147,9 @@ def fig_map(d, quantity, title, unit_label):
         ax.set_xlabel(label(col))
         ax.set_ylabel(unit_label)
         if grid_best:
-            key = "cost_relative_to_no_exo" if quantity == "w_total_rel" else quantity
-            ax.plot([design_value(grid_best, d.dims[0]["name"])], [grid_best[key]], "s",
+            key = {"w_total_rel": "cost_relative_to_no_exo"}.get(quantity, quantity)
+            value = grid_best.get(key, grid_best["summary_mean"].get(quantity, math.nan))
+            ax.plot([design_value(grid_best, d.dims[0]["name"])], [value], "s",
                     color="#d62728", ms=7, gid="grid_best", label="best grid design")
         caption = f"{title} along {label(col)}; hatched: infeasible."
     else:
@@ -223,6 +227,14 @@ def fig_design_map_torque(d):
     return fig_map(d, "peak_exo_moment_Nm", "peak exo moment", "peak m_EXO [N·m]")
 
 
+def fig_design_map_strain(d):
+    return fig_map(d, "max_ce_strain", "peak fascicle strain", "max L_CE / L_CE0")
+
+
+def fig_design_map_exo_work(d):
+    return fig_map(d, "w_pos_exo_J", "device positive work", "W⁺ of the device [J]")
+
+
 def fig_optimum_moments(d):
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
     for ax, which, title in zip(axes, ("optimum", "best_linear"),
@@ -280,6 +292,8 @@ def fig_cost_breakdown(d):
 FIGURES = {
     "design_map": ("Design map: total cost", fig_design_map),
     "design_map_torque": ("Design map: peak exo moment", fig_design_map_torque),
+    "design_map_strain": ("Design map: peak fascicle strain", fig_design_map_strain),
+    "design_map_exo_work": ("Design map: device positive work", fig_design_map_exo_work),
     "optimum_moments": ("Moments of the optimum and the best linear spring", fig_optimum_moments),
     "cost_breakdown": ("Cost breakdown", fig_cost_breakdown),
 }

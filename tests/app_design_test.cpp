@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "exotendon/core/Errors.h"
-#include "exotendon/io/DesignFile.h"
 #include "exotendon/io/AtomicDirectory.h"
+#include "exotendon/io/DesignFile.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
