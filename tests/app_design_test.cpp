@@ -202,7 +202,7 @@ TEST(AppDesign, DesignFileAndOptionsTogetherAreRefused) {
 namespace exotendon {
 namespace {
 
-// The figures (scripts/plot_design.py, run by the program): all four, each as SVG and PNG, the
+// The figures (scripts/plot_design.py, run by the program): all six, each as SVG and PNG, the
 // heat map with hatched infeasible cells and both markers, reruns byte-identical.
 TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
     TempDir tmp("exotendon-design");
@@ -213,8 +213,8 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
     ASSERT_EQ(run.exitCode, 0) << run.output;
     if (run.output.find("matplotlib is not available") != std::string::npos)
         GTEST_SKIP() << "matplotlib missing";
-    for (const char* stem :
-         {"design_map", "design_map_torque", "optimum_moments", "cost_breakdown"})
+    for (const char* stem : {"design_map", "design_map_torque", "design_map_strain",
+                             "design_map_exo_work", "optimum_moments", "cost_breakdown"})
         for (const char* ext : {".svg", ".png"})
             EXPECT_TRUE(std::filesystem::exists(tmp / ("out/figures/" + std::string(stem) + ext)))
                 << stem << ext;
