@@ -211,8 +211,8 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
         "--max-evaluations 20 --out " +
         quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
-    if (run.output.find("matplotlib is not available") != std::string::npos)
-        GTEST_SKIP() << "matplotlib missing";
+    ASSERT_EQ(run.output.find("matplotlib is not available"), std::string::npos)
+        << "the figures need Debian's python3-matplotlib (scripts/quickstart.sh installs it)";
     for (const char* stem : {"design_map", "design_map_torque", "design_map_strain",
                              "design_map_exo_work", "optimum_moments", "cost_breakdown"})
         for (const char* ext : {".svg", ".png"})
