@@ -163,5 +163,6 @@ Command addUncertaintyCommand(CLI::App& app, const Context& context);
 /// `exotendon merge` of the shard folders of an uncertainty run (`uncertainty --shard`).
 int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& out, bool noPlots,
                      const Context& context);
+Command addDesignCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

@@ -46,9 +46,11 @@
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/DesignSpace.h"
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ExoAssistance.h"
+#include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/FascicleSeries.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
@@ -62,6 +64,7 @@
 // cleanup, installed resources
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/DesignFile.h"
 #include "exotendon/io/FascicleFile.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/ModelFile.h"
@@ -97,6 +100,11 @@
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
 
+// design/: the design map of §11, its optimiser and the optimum's forward check
+#include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/design/DesignForward.h"
+#include "exotendon/design/DesignMap.h"
+
 // energetics/: per-stride work and metabolic cost, statistics, sweet spot
 #include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
@@ -113,6 +121,7 @@
 
 // output/: the output folders of sweep, forward and calibrate, and the writers they share
 #include "exotendon/output/CalibrationOutput.h"
+#include "exotendon/output/DesignOutput.h"
 #include "exotendon/output/ForwardOutput.h"
 #include "exotendon/output/OutputFiles.h"
 #include "exotendon/output/SummaryTables.h"
