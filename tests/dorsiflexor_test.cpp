@@ -281,3 +281,29 @@ TEST(StiffnessInDeviceUnits, SeveralStridesConvertWithTheMeanMomentArm) {
 
 }  // namespace
 }  // namespace exotendon
+
+namespace exotendon {
+namespace {
+TEST(Section12Columns, TheSummariesOnlySweepGivesTheSameSection7Rows) {
+    const ModelParams p = calibratedModel();
+    const AnkleModel model(p);
+    SweepOptions full = options({0, 0.4, 0.8});
+    full.keepSeries = false;
+    SweepOptions fast = full;
+    fast.section12 = false;
+    const SweepResult a = runSweep(model, p, {test::defaultStride()}, full);
+    const SweepResult b = runSweep(model, p, {test::defaultStride()}, fast);
+    for (std::size_t j = 0; j < a.kFractions.size(); ++j)
+        for (const auto& [name, member] : strideSummaryFields()) {
+            const double x = a.strides[0].summaries[j].*member;
+            const double y = b.strides[0].summaries[j].*member;
+            if (isSection12Field(member))
+                EXPECT_EQ(y, 0.0) << name;
+            else
+                EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), std::abs(y))) << name << " " << j;
+        }
+    fast.metabolics = MetabolicModel::Bhargava2004;
+    EXPECT_THROW(runSweep(model, p, {test::defaultStride()}, fast), ParameterError);
+}
+}  // namespace
+}  // namespace exotendon

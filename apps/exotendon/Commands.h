@@ -3,6 +3,7 @@
 // function that runs it; main() parses, runs the chosen one and maps exceptions to exit codes.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
+#include "exotendon/core/Units.h"
+#include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/output/SweepOutput.h"
 
 namespace exotendon::app {
@@ -22,9 +25,17 @@ struct Command {
 
 /// Everything main() knows that commands may need.
 struct Context {
-    std::string argv0;    ///< the program's argv[0]
-    std::string command;  ///< the whole command line, for reports
+    std::string argv0;              ///< the program's argv[0]
+    std::string command;            ///< the whole command line, for reports
+    std::vector<std::string> args;  ///< argv[1], argv[2], …
 };
+
+/// The command line without the options that do not change results (`dropped`, each with its
+/// value, `--opt VALUE` or `--opt=VALUE`; `droppedFlags` without one), words quoted for a POSIX
+/// shell where needed: what a run that shards or parallelises records, so that its parts and
+/// the whole read alike.
+std::string canonicalCommand(const Context& context, const std::vector<std::string>& dropped,
+                             const std::vector<std::string>& droppedFlags);
 
 /// The subject masses --scale-to-mass accepts [kg].
 inline constexpr double kMinBodyMass = 1, kMaxBodyMass = 1000;
@@ -76,13 +87,38 @@ struct InputOptions {
                                const ModelParams& params, const Context& context) const;
 };
 
+/// The options of `exotendon sweep` (also what `exotendon batch` runs for each trial).
+struct SweepCliOptions {
+    InputOptions in;
+    std::string stiffness = "0:0.1:1";
+    std::string stiffnessRot;  // N·m/rad grid, replaces --stiffness when given (§12)
+    std::string metabolics = "minetti-alexander";
+    std::string compensation = "constant";
+    double pfShare = kDefaultPfShare;
+    double prominenceDeg = units::toDegrees(units::kDefaultProminence);
+    std::string engage = "auto", disengage = "auto";
+    double speed = 0;
+    std::string out = "results";
+    bool noPlots = false;
+    std::string passiveExcess = "deviate";
+    bool calibrate = false;
+};
+
+/// Runs a sweep as `exotendon sweep` does, without the figures: checks `so.out`, (calibrates,)
+/// sweeps and writes the folder; `command` is recorded in it; the text summary goes to `log`,
+/// warnings to `warn`. Returns the folder written (resolved). Throws as the sweep does. Safe to
+/// call from several threads at once (on different output folders).
+std::string runSweepJob(const SweepCliOptions& so, const Context& context,
+                        const std::string& command, std::ostream& log, std::ostream& warn);
+
 /// Registers `--passive-excess deviate|compensate` (§6.4) on a subcommand, stored in `policy`.
 void addPassiveExcessOption(CLI::App& app, std::string& policy);
 /// The policy named by the option's value.
 PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy);
-/// Names what the program is doing, for the out-of-memory message (exit 4).
+/// Names what the program is doing, for the out-of-memory message (exit 4). Per thread: each
+/// worker of a batch names its own stage.
 void setStage(const std::string& stage);
-/// the stage last set ("starting" before any)
+/// the stage this thread last set ("starting" before any)
 const std::string& stage();
 
 /// Before computing: checks that `out` may be written (io/AtomicDirectory.h: new, empty or a
@@ -113,8 +149,9 @@ void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& stride
 /// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.
 std::string optionName(const std::string& parameter);
 
-/// "warning: …" lines on stderr, parameters named by their options.
+/// "warning: …" lines on stderr (or `out`), parameters named by their options.
 void printWarnings(const Warnings& warnings);
+void printWarnings(const Warnings& warnings, std::ostream& out);
 
 /// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency
 /// is reported on stderr and is not an error (the numerical outputs stand). Returns true if made.
@@ -125,5 +162,12 @@ Command addSweepCommand(CLI::App& app, const Context& context);
 Command addForwardCommand(CLI::App& app, const Context& context);
 Command addPlotCommand(CLI::App& app, const Context& context);
 Command addCalibrateCommand(CLI::App& app, const Context& context);
+Command addBatchCommand(CLI::App& app, const Context& context);
+Command addMergeCommand(CLI::App& app, const Context& context);
+Command addUncertaintyCommand(CLI::App& app, const Context& context);
+/// `exotendon merge` of the shard folders of an uncertainty run (`uncertainty --shard`).
+int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& out, bool noPlots,
+                     const Context& context);
+Command addDesignCommand(CLI::App& app, const Context& context);
 
 }  // namespace exotendon::app

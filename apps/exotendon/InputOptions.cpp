@@ -38,10 +38,12 @@ std::string optionName(const std::string& parameter) {
     return it == options.end() ? parameter : it->second;
 }
 
-void printWarnings(const Warnings& warnings) {
+void printWarnings(const Warnings& warnings, std::ostream& out) {
     for (const std::string& w : warnings)
-        std::cerr << "warning: " << renderParameterNames(w, optionName) << "\n";
+        out << "warning: " << renderParameterNames(w, optionName) << "\n";
 }
+
+void printWarnings(const Warnings& warnings) { printWarnings(warnings, std::cerr); }
 
 void addPassiveExcessOption(CLI::App& app, std::string& policy) {
     app.add_option("--passive-excess", policy,

@@ -18,11 +18,14 @@ int main(int argc, char** argv) {
     context.argv0 = argc > 0 ? argv[0] : "";
     context.command = "exotendon";
     for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
+    for (int i = 1; i < argc; ++i) context.args.emplace_back(argv[i]);
 
     const std::vector<app::Command> commands = {
-        app::addInfoCommand(app, context), app::addSweepCommand(app, context),
-        app::addPlotCommand(app, context), app::addForwardCommand(app, context),
-        app::addCalibrateCommand(app, context)};
+        app::addInfoCommand(app, context),      app::addSweepCommand(app, context),
+        app::addPlotCommand(app, context),      app::addForwardCommand(app, context),
+        app::addCalibrateCommand(app, context), app::addBatchCommand(app, context),
+        app::addMergeCommand(app, context),     app::addUncertaintyCommand(app, context),
+        app::addDesignCommand(app, context)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -10,8 +10,9 @@
 ///
 /// Everything is in namespace exotendon; SI units throughout (angles in rad, moments in N·m,
 /// plantarflexion moment positive, dorsiflexion angle positive). Bad input throws the types of
-/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key), ParameterError (a library parameter, named as in the code),
-/// NumericalError. There is no global state.
+/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key),
+/// ParameterError (a library parameter, named as in the code), NumericalError. There is no global
+/// state (beyond the signal-cleanup registry of io/SignalCleanup.h, which is guarded by a mutex).
 ///
 /// This header includes model/AnkleModelSimbody.h (and others) and therefore Simbody.h (about
 /// 3.5 s of compile time); include the individual headers to avoid that. Targets that include it
@@ -45,9 +46,11 @@
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/DesignSpace.h"
 #include "exotendon/core/Differences.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/ExoAssistance.h"
+#include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/FascicleSeries.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Metabolics.h"
@@ -62,10 +65,11 @@
 // cleanup, installed resources
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/DesignFile.h"
 #include "exotendon/io/FascicleFile.h"
-#include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/ModelFile.h"
+#include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/io/SignalCleanup.h"
@@ -98,6 +102,11 @@
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
 
+// design/: the design map of §11, its optimiser and the optimum's forward check
+#include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/design/DesignForward.h"
+#include "exotendon/design/DesignMap.h"
+
 // energetics/: per-stride work and metabolic cost, statistics, sweet spot
 #include "exotendon/energetics/BaselineConditions.h"
 #include "exotendon/energetics/StrideSummary.h"
@@ -114,10 +123,20 @@
 
 // output/: the output folders of sweep, forward and calibrate, and the writers they share
 #include "exotendon/output/CalibrationOutput.h"
+#include "exotendon/output/DesignOutput.h"
 #include "exotendon/output/ForwardOutput.h"
 #include "exotendon/output/OutputFiles.h"
 #include "exotendon/output/SummaryTables.h"
 #include "exotendon/output/SweepOutput.h"
+
+// batch/: many trials (manifest, population summary, resumable shard folders, merging) and
+// the uncertainty of the sweet spot (distributions, Monte Carlo, Sobol' indices)
+#include "exotendon/batch/BatchFolder.h"
+#include "exotendon/batch/Manifest.h"
+#include "exotendon/batch/Parallel.h"
+#include "exotendon/batch/Population.h"
+#include "exotendon/batch/Sampling.h"
+#include "exotendon/batch/Uncertainty.h"
 
 // report/: figures from written outputs
 #include "exotendon/report/Plot.h"

@@ -7,6 +7,7 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
 
 namespace exotendon {
@@ -30,17 +31,62 @@ std::vector<double> fractionsOf(const std::vector<double>& rotational, double me
 }
 }  // namespace
 
+std::vector<StrideGeometry> prepareStrideGeometry(const AnkleModel& model,
+                                                  const std::vector<Stride>& strides,
+                                                  const ClutchOptions& clutch, Warnings& warnings) {
+    std::vector<StrideGeometry> out;
+    for (const Stride& stride : strides) {
+        checkStride(stride, 4);
+        const std::string label = "stride " + std::to_string(stride.index);
+        StrideGeometry g;
+        g.stride = stride;
+        g.clutch = calcClutchTiming(stride.time, stride.angle, stride.periodic, stride.period,
+                                    clutch, label);
+        warnings.insert(warnings.end(), g.clutch.warnings.begin(), g.clutch.warnings.end());
+        Geometry path = calcGeometry(model, stride.angle);
+        g.mtuLength = std::move(path.length);
+        g.momentArm = std::move(path.momentArm);
+        if (model.getParams().hasDorsiflexor) {
+            Geometry df = calcDorsiflexorGeometry(model, stride.angle);
+            g.dfLength = std::move(df.length);
+            g.dfMomentArm = std::move(df.momentArm);
+        }
+        out.push_back(std::move(g));
+    }
+    return out;
+}
+
 SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                      const std::vector<Stride>& strides, const SweepOptions& options) {
+    if (strides.empty()) throw InputError("no stride to sweep");
+    Warnings warnings;
+    const std::vector<StrideGeometry> prepared =
+        prepareStrideGeometry(model, strides, options.clutch, warnings);
+    return runSweep(prepared, params, options, warnings);
+}
+
+SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                     const SweepOptions& options, const Warnings& warnings) {
     if (strides.empty()) throw InputError("no stride to sweep");
     if (options.compensation == Compensation::Muscle && !params.hasDorsiflexor)
         throw ParameterError("compensation", "muscle",
                              "needs a dorsiflexor, and model '" + params.name +
                                  "' has no dorsiflexor block (docs/model.md §12)");
+    if (!options.section12 && (options.metabolics != MetabolicModel::MinettiAlexander ||
+                               options.compensation != Compensation::Constant))
+        throw ParameterError("section12", "false",
+                             "the summaries-only sweep has minetti-alexander and the constant "
+                             "compensation only");
     if (!(options.pfShare >= 0 && options.pfShare <= 1))
         throw ParameterError("pfShare", formatNumber(options.pfShare),
                              "the plantarflexors' share of whole-body cost must lie in [0, 1]");
+    for (const StrideGeometry& g : strides)
+        if (params.hasDorsiflexor && g.dfLength.size() != g.stride.size())
+            throw InputError("stride " + std::to_string(g.stride.index) +
+                             " was prepared without the dorsiflexor's path (prepare it with a "
+                             "model that has the dorsiflexor block)");
     SweepResult result;
+    result.warnings = warnings;
     result.tendonStiffness = params.muscle.tendonStiffness;
     result.passiveExcess = options.passiveExcess;
     result.metabolics = options.metabolics;
@@ -48,20 +94,13 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     result.hasDorsiflexor = params.hasDorsiflexor;
     result.pfShare = options.pfShare;
 
-    // Every stride prepared first: a grid in N·m/rad needs the mean moment arm over strides.
-    std::vector<PreparedStride> prepared;
-    std::vector<Geometry> dfGeometry;
-    for (const Stride& stride : strides) {
-        prepared.push_back(
-            prepareStride(model, params.muscle, stride, options.clutch, result.warnings));
-        if (params.hasDorsiflexor)
-            dfGeometry.push_back(calcDorsiflexorGeometry(model, stride.angle));
-    }
-    std::vector<double> momentArms;
-    for (const PreparedStride& p : prepared) momentArms.push_back(p.replay.meanMomentArm());
+    // Every replay set up first: a grid in N·m/rad needs the mean moment arm over strides.
+    std::vector<InverseReplay> replays;
+    for (const StrideGeometry& g : strides)
+        replays.emplace_back(params.muscle, g.stride, g.mtuLength, g.momentArm, g.clutch);
     double rSum = 0;  // as summarizeStiffnessGrid averages them
-    for (double r : momentArms) rSum += r;
-    const double meanMomentArm = rSum / static_cast<double>(momentArms.size());
+    for (const InverseReplay& r : replays) rSum += r.meanMomentArm();
+    const double meanMomentArm = rSum / static_cast<double>(replays.size());
     result.kFractions =
         normalizeStiffnessGrid(options.stiffnessRotational.empty()
                                    ? options.stiffnessFractions
@@ -69,18 +108,31 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                                                  params.muscle.tendonStiffness));
     const std::size_t nk = result.kFractions.size();
 
-    for (std::size_t si = 0; si < prepared.size(); ++si) {
-        const InverseReplay& replay = prepared[si].replay;
+    for (std::size_t si = 0; si < strides.size(); ++si) {
+        const StrideGeometry& g = strides[si];
+        const InverseReplay& replay = replays[si];
         StrideSweep strideSweep;
-        strideSweep.stride = strides[si];
-        strideSweep.clutch = prepared[si].clutch();
+        strideSweep.stride = g.stride;
+        strideSweep.clutch = replay.clutch();
         strideSweep.exoSlackLength = replay.exoSlackLength();
         strideSweep.meanMomentArm = replay.meanMomentArm();
         StrideSeries scratch;    // reused when the series are not kept
         StrideSeries dfScratch;  // the dorsiflexor's replay, reused
+        ReplayScratch fast;      // the summaries-only replay's working arrays
         if (options.keepSeries) strideSweep.series.resize(nk);
+        // The §12 columns (the other metabolic models, the dorsiflexor's demand) need the series:
+        // the summaries-only replay only when they are not wanted.
+        const bool summariesOnly = !options.keepSeries && !options.section12;
         for (std::size_t j = 0; j < nk; ++j) {
             const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
+            if (summariesOnly && j > 0) {
+                // K_EXO = 0 (j = 0) is replayed in full: the baseline conditions need its series.
+                const SummaryContext context{result.kFractions[j], strideSweep.compensationCost,
+                                             params.body.mass, options.speed};
+                strideSweep.summaries.push_back(
+                    replay.summarize(kExo, options.passiveExcess, context, fast));
+                continue;
+            }
             StrideSeries& series = options.keepSeries ? strideSweep.series[j] : scratch;
             replay.run(kExo, options.passiveExcess, series);
             const auto summarize = [&] {
@@ -94,6 +146,12 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                     calcBaselineConditions(series, params.muscle.optimalFascicleLength);
             }
             StrideSummary summary = summarize();
+            if (summariesOnly) {  // j = 0: as the fast path's rows, without the §12 columns
+                for (const auto& field : strideSummaryFields())
+                    if (isSection12Field(field.second)) summary.*(field.second) = 0;
+                strideSweep.summaries.push_back(summary);
+                continue;
+            }
             if (params.hasDorsiflexor) {
                 // Without compensation the demand is the data's own, as at K_EXO = 0: the same
                 // replay, so its results are copied rather than recomputed.
@@ -103,9 +161,8 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
                 if (noCompensation) {
                     copyDorsiflexor(summary, strideSweep.summaries.front());
                 } else {
-                    replayDorsiflexor(params.dorsiflexor, strideSweep.stride, series,
-                                      dfGeometry[si].length, dfGeometry[si].momentArm,
-                                      strideSweep.clutch, dfScratch);
+                    replayDorsiflexor(params.dorsiflexor, g.stride, series, g.dfLength,
+                                      g.dfMomentArm, g.clutch, dfScratch);
                     addDorsiflexor(summary, dfScratch, params.dorsiflexor.muscle,
                                    options.metabolics);
                 }
@@ -121,6 +178,9 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
         result.strides.push_back(std::move(strideSweep));
     }
 
+    std::vector<double> momentArms;
+    for (const StrideSweep& strideSweep : result.strides)
+        momentArms.push_back(strideSweep.meanMomentArm);
     std::vector<std::vector<StrideSummary>> perStiffness(nk);
     for (std::size_t j = 0; j < nk; ++j)
         for (const StrideSweep& strideSweep : result.strides)

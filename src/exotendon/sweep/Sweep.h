@@ -32,6 +32,11 @@ struct SweepOptions {
     ClutchOptions clutch;    ///< clutch rule (§5)
     double speed = 0;        ///< walking speed [m/s]; ≤ 0 = unknown
     bool keepSeries = true;  ///< keep every time series (for output files)
+    /// compute the §12 columns (all three metabolic models, the dorsiflexor's replay); false
+    /// with keepSeries false: the summaries-only replay (InverseReplay::summarize), which leaves
+    /// those columns 0 (isSection12Field) and needs the minetti-alexander model and the constant
+    /// compensation
+    bool section12 = true;
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4
 };
 
@@ -64,11 +69,37 @@ struct SweepResult {
     Warnings warnings;
 };
 
+/// A stride with what the skeleton and the clutch rule give once: its clutch timing (§5) and
+/// L_MTU, r at every sample (§3). A sweep of another muscle on the same skeleton (a Monte Carlo
+/// draw of `muscle.*` parameters) reuses it.
+struct StrideGeometry {
+    Stride stride;
+    ClutchTiming clutch;
+    std::vector<double> mtuLength;  ///< L_MTU per sample [m]
+    std::vector<double> momentArm;  ///< r per sample [m]
+    std::vector<double> dfLength;   ///< dorsiflexor path L_DF per sample [m] (§12; empty without)
+    std::vector<double> dfMomentArm;  ///< r_DF per sample [m] (§12; empty without)
+};
+
+/// Checks each stride (as prepareStride: at least 4 samples, increasing times) and computes its
+/// clutch timing with `clutch` and its geometry with the skeleton of `model` (with the
+/// dorsiflexor's path when the model has one); the clutch rule's warnings are appended to
+/// `warnings`.
+std::vector<StrideGeometry> prepareStrideGeometry(const AnkleModel& model,
+                                                  const std::vector<Stride>& strides,
+                                                  const ClutchOptions& clutch, Warnings& warnings);
+
+/// The sweep of the muscle and body of `params` on strides prepared by prepareStrideGeometry
+/// (with options.clutch); `warnings` (the preparation's) start the result's warnings. Gives
+/// exactly what runSweep gives. Safe to call from several threads at once.
+SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                     const SweepOptions& options, const Warnings& warnings = {});
+
 /// Runs the sweep on `strides` with the skeleton of `model`. With a dorsiflexor in the model
 /// (§12), at every stiffness each stride's dorsiflexor demand m_DF_total = max(0, −m_PF) +
 /// m_DF_mtu is replayed too (an InverseReplay of the dorsiflexor unit on its own path, at
-/// K_EXO = 0), giving its activation and W_met,DF. Throws InputError for `compensation = muscle`
-/// without a dorsiflexor.
+/// K_EXO = 0), giving its activation and W_met,DF. Throws a ParameterError for
+/// `compensation = muscle` without a dorsiflexor.
 ///
 /// Example:
 /// @code
