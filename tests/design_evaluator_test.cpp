@@ -56,6 +56,7 @@ TEST(DesignEvaluator, LinearAutoClutchIsTheSweepBitForBit) {
     options.keepSeries = true;
     const SweepResult withSeries = runSweep(model, params, {stride}, options);
     options.keepSeries = false;
+    options.section12 = false;  // the design's summaries have no §12 columns (isSection12Field)
     const SweepResult summaries = runSweep(model, params, {stride}, options);
     Warnings w;
     const DesignEvaluator evaluator(model, params, {stride}, specOf(DeviceFamily::Linear), w);
@@ -75,7 +76,9 @@ TEST(DesignEvaluator, LinearAutoClutchIsTheSweepBitForBit) {
             if (j > 0) {
                 EXPECT_EQ(summaries.strides[0].summaries[j].*member, b.*member) << name;
             }
-            // the full replay's summary (K_EXO = 0 of the sweep, and summary.csv) to rounding
+            // the full replay's summary (K_EXO = 0 of the sweep, and summary.csv) to rounding,
+            // but for the §12 columns, which only the full sweep computes
+            if (isSection12Field(member)) continue;
             const double full = withSeries.strides[0].summaries[j].*member;
             EXPECT_NEAR(full, b.*member, 1e-12 * std::max(1.0, std::abs(full))) << name;
         }

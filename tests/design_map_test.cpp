@@ -110,6 +110,7 @@ TEST(DesignMap, BestLinearSpringIsTheSweepMinimumUnderTheConstraints) {
     options.clutch.prominenceThreshold = M_PI / 180;
     const SweepResult sweep = runSweep(model, params, {test::defaultStride()}, options);
     options.keepSeries = false;  // the summaries-only path the design map takes
+    options.section12 = false;   // (without the §12 columns)
     const SweepResult fast = runSweep(model, params, {test::defaultStride()}, options);
     double bestCost = INFINITY, bestK = -1;
     for (std::size_t j = 1; j < sweep.kFractions.size(); ++j) {
