@@ -1,6 +1,11 @@
-"""Shared by exotendon's plotting scripts (plot_sweep.py, plot_calibration.py): the command line
-`SCRIPT [--quiet-missing-deps] [--] OUTDIR`, the matplotlib import with its documented exit code 3,
-and error exits. Imported from the scripts' own folder."""
+"""Shared by exotendon's plotting scripts (plot_sweep.py, plot_calibration.py, plot_design.py,
+plot_population.py, plot_uncertainty.py): the command line `SCRIPT [--quiet-missing-deps] [--]
+OUTDIR`, the matplotlib import with its documented exit code 3, the house style, saving a figure
+deterministically (SVG and PNG, no dates or software stamps), swapping a complete figures folder
+(and report page) into place, the scripts' main(), and error exits. Imported from the scripts'
+own folder."""
+import os
+import shutil
 import sys
 
 MISSING_MATPLOTLIB_EXIT = 3
@@ -45,3 +50,88 @@ def import_matplotlib(prog, quiet):
     matplotlib.rcParams["svg.hashsalt"] = "exotendon"
     matplotlib.rcParams["svg.fonttype"] = "none"
     return matplotlib, plt, np
+
+
+# The house style of every figure (fixed SVG hash salt and text as text: reruns are identical).
+HOUSE_STYLE = {
+    "svg.hashsalt": "exotendon",
+    "svg.fonttype": "none",
+    "font.family": "DejaVu Sans",
+    "font.size": 9,
+    "axes.titlesize": 9.5,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "xtick.labelsize": 8,
+    "ytick.labelsize": 8,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "axes.grid": True,
+    "grid.alpha": 0.25,
+    "grid.linewidth": 0.5,
+    "lines.linewidth": 1.4,
+    "legend.frameon": False,
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+}
+
+
+def apply_house_style(matplotlib, **overrides):
+    """Sets HOUSE_STYLE, then `overrides` (rcParams names with dots written as "__")."""
+    matplotlib.rcParams.update(HOUSE_STYLE)
+    matplotlib.rcParams.update({k.replace("__", "."): v for k, v in overrides.items()})
+
+
+def save_figure(plt, fig, folder, stem):
+    """FOLDER/STEM.svg and .png of `fig` without dates or software stamps; closes it."""
+    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
+    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
+                metadata={"Software": None}, facecolor="white")
+    plt.close(fig)
+
+
+def replace_figures(outdir, draw, old_prefix=".figures.old-"):
+    """Calls draw(tmp) to fill a temporary folder beside OUTDIR/figures, then swaps it in for
+    figures/ (and, when draw returns a text, writes it as OUTDIR/report.html); a failure leaves
+    the previous figures and report as they were."""
+    final = os.path.join(outdir, "figures")
+    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
+    old = os.path.join(outdir, f"{old_prefix}{os.getpid()}")
+    report_tmp = os.path.join(outdir, f".report.html.tmp-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    try:
+        report = draw(tmp)
+        if report is not None:
+            with open(report_tmp, "w", encoding="utf-8") as f:
+                f.write(report)
+        if os.path.exists(final):
+            os.rename(final, old)
+        os.rename(tmp, final)
+        if report is not None:
+            os.replace(report_tmp, os.path.join(outdir, "report.html"))
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if os.path.exists(old) and not os.path.exists(final):
+            os.rename(old, final)
+        if os.path.exists(report_tmp):
+            os.remove(report_tmp)
+        raise
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def run(prog, script, argv, start, make_all, not_an_output=()):
+    """A script's main(): parses the command line, imports matplotlib (exit 3 without it),
+    hands (matplotlib, pyplot, numpy) to start(), then make_all(absolute OUTDIR); an exception
+    of the types `not_an_output` exits 2 (the folder is not this script's kind), OSError 1."""
+    outdir, quiet_deps = parse_command_line(prog, script, argv)
+    imported = import_matplotlib(prog, quiet_deps)
+    if imported is None:
+        return MISSING_MATPLOTLIB_EXIT
+    start(imported)
+    try:
+        make_all(os.path.abspath(outdir))
+    except not_an_output as e:
+        fail(prog, str(e), 2)
+    except OSError as e:
+        fail(prog, f"cannot write the figures: {e}", 1)
+    return 0

@@ -30,11 +30,9 @@ import html
 import json
 import math
 import os
-import shutil
 import sys
 
 import plot_common
-from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
 
 PROG = "exotendon plot (design)"
 FIGURE_STEMS = ("design_map", "design_map_torque", "design_map_strain", "design_map_exo_work",
@@ -88,22 +86,6 @@ class Design:
             self.series[which] = read_csv(p)
 
 
-def setup_matplotlib():
-    matplotlib.rcParams.update({
-        "font.family": "DejaVu Sans",
-        "font.size": 9,
-        "axes.titlesize": 9.5,
-        "axes.labelsize": 9,
-        "legend.fontsize": 8,
-        "xtick.labelsize": 8,
-        "ytick.labelsize": 8,
-        "axes.spines.top": False,
-        "axes.spines.right": False,
-        "legend.frameon": False,
-        "figure.dpi": 100,
-        "savefig.dpi": 150,
-        "hatch.linewidth": 0.6,
-    })
 
 
 LABELS = {"k": "K / K_SEE", "k2": "K₂ / K_SEE", "knee_mm": "knee x₁ [mm]",
@@ -299,11 +281,6 @@ FIGURES = {
 }
 
 
-def save(fig, folder, stem):
-    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
-    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
-                metadata={"Software": None}, facecolor="white")
-    plt.close(fig)
 
 
 def esc(v):
@@ -352,49 +329,27 @@ def report_html(d, captions):
 
 def make_all(outdir):
     d = Design(outdir)
-    final = os.path.join(outdir, "figures")
-    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
-    old = os.path.join(outdir, f".figures.old-{os.getpid()}")
-    report_tmp = os.path.join(outdir, f".report.html.tmp-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    try:
+
+    def draw(folder):
         captions = {}
         for stem in FIGURE_STEMS:
             fig, captions[stem] = FIGURES[stem][1](d)
-            save(fig, tmp, stem)
-        with open(report_tmp, "w", encoding="utf-8") as f:
-            f.write(report_html(d, captions))
-        if os.path.exists(final):
-            os.rename(final, old)
-        os.rename(tmp, final)
-        os.replace(report_tmp, os.path.join(outdir, "report.html"))
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if os.path.exists(old) and not os.path.exists(final):
-            os.rename(old, final)
-        if os.path.exists(report_tmp):
-            os.remove(report_tmp)
-        raise
-    shutil.rmtree(old, ignore_errors=True)
+            plot_common.save_figure(plt, fig, folder, stem)
+        return report_html(d, captions)
+
+    plot_common.replace_figures(outdir, draw)
+
+
+def start(modules):
+    global matplotlib, plt, np
+    matplotlib, plt, np = modules
+    import matplotlib.patches  # noqa: F401  (hatched cells)
+    plot_common.apply_house_style(matplotlib, axes__grid=False, lines__linewidth=1.5,
+                                  hatch__linewidth=0.6)
 
 
 def main(argv):
-    outdir, quiet_deps = parse_command_line(PROG, "plot_design.py", argv)
-    global matplotlib, plt, np
-    imported = import_matplotlib(PROG, quiet_deps)
-    if imported is None:
-        return MISSING_MATPLOTLIB_EXIT
-    matplotlib, plt, np = imported
-    import matplotlib.patches  # noqa: F401  (hatched cells)
-    setup_matplotlib()
-    try:
-        make_all(os.path.abspath(outdir))
-    except NotADesign as e:
-        plot_common.fail(PROG, str(e), 2)
-    except OSError as e:
-        plot_common.fail(PROG, f"cannot write the figures: {e}", 1)
-    return 0
+    return plot_common.run(PROG, "plot_design.py", argv, start, make_all, NotADesign)
 
 
 if __name__ == "__main__":

@@ -23,11 +23,9 @@ imported by this interpreter; 1 other failures.
 import csv
 import math
 import os
-import shutil
 import sys
 
 import plot_common
-from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
 
 PROG = "exotendon batch (figures)"
 FIGURE_STEMS = ("population_sweet_spot", "population_curves")
@@ -74,27 +72,6 @@ class Population:
                        for j in range(3, len(cheader))}
 
 
-def setup_matplotlib():
-    matplotlib.rcParams.update({
-        "svg.hashsalt": "exotendon",
-        "svg.fonttype": "none",
-        "font.family": "DejaVu Sans",
-        "font.size": 9,
-        "axes.titlesize": 9.5,
-        "axes.labelsize": 9,
-        "legend.fontsize": 8,
-        "xtick.labelsize": 8,
-        "ytick.labelsize": 8,
-        "axes.spines.top": False,
-        "axes.spines.right": False,
-        "axes.grid": True,
-        "grid.alpha": 0.25,
-        "grid.linewidth": 0.5,
-        "lines.linewidth": 1.4,
-        "legend.frameon": False,
-        "figure.dpi": 100,
-        "savefig.dpi": 150,
-    })
 
 
 def stats(x):
@@ -166,50 +143,27 @@ def fig_curves(pop):
 FIGURES = {"population_sweet_spot": fig_sweet_spot, "population_curves": fig_curves}
 
 
-def save(fig, folder, stem):
-    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
-    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
-                metadata={"Software": None}, facecolor="white")
-    plt.close(fig)
 
 
 def make_all(outdir):
     pop = Population(outdir)
-    final = os.path.join(outdir, "figures")
-    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
-    old = os.path.join(outdir, f".figures.tmp-old-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    try:
+
+    def draw(folder):
         for stem in FIGURE_STEMS:
             fig, _ = FIGURES[stem](pop)
-            save(fig, tmp, stem)
-        if os.path.exists(final):
-            os.rename(final, old)
-        os.rename(tmp, final)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if os.path.exists(old) and not os.path.exists(final):
-            os.rename(old, final)
-        raise
-    shutil.rmtree(old, ignore_errors=True)
+            plot_common.save_figure(plt, fig, folder, stem)
+
+    plot_common.replace_figures(outdir, draw, old_prefix=".figures.tmp-old-")
+
+
+def start(modules):
+    global matplotlib, plt, np
+    matplotlib, plt, np = modules
+    plot_common.apply_house_style(matplotlib)
 
 
 def main(argv):
-    outdir, quiet_deps = parse_command_line(PROG, "plot_population.py", argv)
-    global matplotlib, plt, np
-    imported = import_matplotlib(PROG, quiet_deps)
-    if imported is None:
-        return MISSING_MATPLOTLIB_EXIT
-    matplotlib, plt, np = imported
-    setup_matplotlib()
-    try:
-        make_all(os.path.abspath(outdir))
-    except NotABatch as e:
-        plot_common.fail(PROG, str(e), 2)
-    except OSError as e:
-        plot_common.fail(PROG, f"cannot write the figures: {e}", 1)
-    return 0
+    return plot_common.run(PROG, "plot_population.py", argv, start, make_all, NotABatch)
 
 
 if __name__ == "__main__":

@@ -31,12 +31,10 @@ import json
 import math
 import os
 import re
-import shutil
 import sys
 
 import plot_common
 from sweep_report import report_html
-from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
 
 PROG = "exotendon plot"
 FIGURE_STEMS = ("moments", "peak_forces", "fascicle_strain", "powers", "positive_work",
@@ -223,28 +221,6 @@ K_LABEL = r"$K_\mathrm{EXO}$ (% $K_\mathrm{SEE}$)"
 STRIDE_LABEL = "% stride"
 
 
-def setup_matplotlib():
-    matplotlib.use("Agg")
-    matplotlib.rcParams.update({
-        "svg.hashsalt": "exotendon",
-        "svg.fonttype": "none",
-        "font.family": "DejaVu Sans",
-        "font.size": 9,
-        "axes.titlesize": 9.5,
-        "axes.labelsize": 9,
-        "legend.fontsize": 8,
-        "xtick.labelsize": 8,
-        "ytick.labelsize": 8,
-        "axes.spines.top": False,
-        "axes.spines.right": False,
-        "axes.grid": True,
-        "grid.alpha": 0.25,
-        "grid.linewidth": 0.5,
-        "lines.linewidth": 1.4,
-        "legend.frameon": False,
-        "figure.dpi": 100,
-        "savefig.dpi": 150,
-    })
 
 
 def stiffness_colours(sweep):
@@ -622,11 +598,6 @@ FIGURES = {
 }
 
 
-def save(fig, folder, stem):
-    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
-    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
-                metadata={"Software": None}, facecolor="white")
-    plt.close(fig)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -634,49 +605,26 @@ def save(fig, folder, stem):
 
 def make_all(outdir):
     sweep = Sweep(outdir)
-    final = os.path.join(outdir, "figures")
-    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
-    old = os.path.join(outdir, f".figures.old-{os.getpid()}")
-    report_tmp = os.path.join(outdir, f".report.html.tmp-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    try:
+
+    def draw(folder):
         captions = {}
         for stem in FIGURE_STEMS:
             fig, captions[stem] = FIGURES[stem][1](sweep)
-            save(fig, tmp, stem)
-        with open(report_tmp, "w", encoding="utf-8") as f:
-            f.write(report_html(sweep, [(stem, FIGURES[stem][0], captions[stem])
-                                        for stem in FIGURE_STEMS]))
-        if os.path.exists(final):
-            os.rename(final, old)
-        os.rename(tmp, final)
-        os.replace(report_tmp, os.path.join(outdir, "report.html"))
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if os.path.exists(old) and not os.path.exists(final):
-            os.rename(old, final)
-        if os.path.exists(report_tmp):
-            os.remove(report_tmp)
-        raise
-    shutil.rmtree(old, ignore_errors=True)
+            plot_common.save_figure(plt, fig, folder, stem)
+        return report_html(sweep, [(stem, FIGURES[stem][0], captions[stem])
+                                   for stem in FIGURE_STEMS])
+
+    plot_common.replace_figures(outdir, draw)
+
+
+def start(modules):
+    global matplotlib, plt, np
+    matplotlib, plt, np = modules
+    plot_common.apply_house_style(matplotlib)
 
 
 def main(argv):
-    outdir, quiet_deps = parse_command_line(PROG, "plot_sweep.py", argv)
-    global matplotlib, plt, np
-    imported = import_matplotlib(PROG, quiet_deps)
-    if imported is None:
-        return MISSING_MATPLOTLIB_EXIT
-    matplotlib, plt, np = imported
-    setup_matplotlib()
-    try:
-        make_all(os.path.abspath(outdir))
-    except NotASweep as e:
-        fail(str(e), 2)
-    except OSError as e:
-        fail(f"cannot write the figures: {e}", 1)
-    return 0
+    return plot_common.run(PROG, "plot_sweep.py", argv, start, make_all, NotASweep)
 
 
 if __name__ == "__main__":

@@ -21,11 +21,9 @@ import csv
 import json
 import math
 import os
-import shutil
 import sys
 
 import plot_common
-from plot_common import MISSING_MATPLOTLIB_EXIT, import_matplotlib, parse_command_line
 
 PROG = "exotendon uncertainty (figures)"
 OUTPUTS = (("sweet_spot_percent_k_see", "sweet spot [% K_SEE]", "Sweet spot (K_EXO / K_SEE)"),
@@ -43,15 +41,6 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
-def setup_matplotlib():
-    matplotlib.rcParams.update({
-        "svg.hashsalt": "exotendon", "svg.fonttype": "none", "font.family": "DejaVu Sans",
-        "font.size": 9, "axes.titlesize": 9.5, "axes.labelsize": 9, "legend.fontsize": 8,
-        "xtick.labelsize": 8, "ytick.labelsize": 8, "axes.spines.top": False,
-        "axes.spines.right": False, "axes.grid": True, "grid.alpha": 0.25,
-        "grid.linewidth": 0.5, "lines.linewidth": 1.4, "legend.frameon": False,
-        "figure.dpi": 100, "savefig.dpi": 150,
-    })
 
 
 def quantile(sorted_x, p):
@@ -114,11 +103,6 @@ def fig_sensitivity(header, rows):
     return fig
 
 
-def save(fig, folder, stem):
-    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
-    fig.savefig(os.path.join(folder, stem + ".png"), format="png",
-                metadata={"Software": None}, facecolor="white")
-    plt.close(fig)
 
 
 def make_all(outdir):
@@ -127,44 +111,28 @@ def make_all(outdir):
                                "exotendon uncertainty")
     with open(os.path.join(outdir, "uncertainty.json")) as f:
         json.load(f)
-    final = os.path.join(outdir, "figures")
-    tmp = os.path.join(outdir, f".figures.tmp-{os.getpid()}")
-    old = os.path.join(outdir, f".figures.tmp-old-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    try:
+
+    def draw(folder):
         draws = os.path.join(outdir, "draws.csv")
         if os.path.exists(draws):
-            save(fig_histograms(*read_csv(draws)), tmp, "uncertainty_histograms")
+            plot_common.save_figure(plt, fig_histograms(*read_csv(draws)), folder,
+                                    "uncertainty_histograms")
         sobol = os.path.join(outdir, "sobol.csv")
         if os.path.exists(sobol):
-            save(fig_sensitivity(*read_csv(sobol)), tmp, "sensitivity")
-        if os.path.exists(final):
-            os.rename(final, old)
-        os.rename(tmp, final)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if os.path.exists(old) and not os.path.exists(final):
-            os.rename(old, final)
-        raise
-    shutil.rmtree(old, ignore_errors=True)
+            plot_common.save_figure(plt, fig_sensitivity(*read_csv(sobol)), folder, "sensitivity")
+
+    plot_common.replace_figures(outdir, draw, old_prefix=".figures.tmp-old-")
+
+
+def start(modules):
+    global matplotlib, plt, np
+    matplotlib, plt, np = modules
+    plot_common.apply_house_style(matplotlib)
 
 
 def main(argv):
-    outdir, quiet_deps = parse_command_line(PROG, "plot_uncertainty.py", argv)
-    global matplotlib, plt, np
-    imported = import_matplotlib(PROG, quiet_deps)
-    if imported is None:
-        return MISSING_MATPLOTLIB_EXIT
-    matplotlib, plt, np = imported
-    setup_matplotlib()
-    try:
-        make_all(os.path.abspath(outdir))
-    except (NotAnUncertainty, ValueError, KeyError) as e:
-        plot_common.fail(PROG, str(e), 2)
-    except OSError as e:
-        plot_common.fail(PROG, f"cannot write the figures: {e}", 1)
-    return 0
+    return plot_common.run(PROG, "plot_uncertainty.py", argv, start, make_all,
+                           (NotAnUncertainty, ValueError, KeyError))
 
 
 if __name__ == "__main__":
