@@ -319,18 +319,8 @@ Warnings writeDesign(const std::string& outDir, const DesignResult& r, const Mod
                      const SweepInputs& inputs) {
     std::vector<std::string> files = inputs.files;
     files.push_back(inputs.modelFile);
-    AtomicDirectory dir(outDir, {"design", inputs.command, files, {"figures", "report.html"}});
-    const std::string untouched = "; nothing was written to " + dir.target().string() +
-                                  " (a previous result there is unchanged)";
-    try {
-        writeFiles(dir, r, params, inputs);
-    } catch (const NumericalError& e) {
-        throw NumericalError(e.what() + untouched);
-    } catch (const InputError& e) {
-        throw InputError(e.what() + untouched);
-    }
-    dir.commit();
-    return dir.warnings();
+    return writeOutputFolder(outDir, {"design", inputs.command, files, {"figures", "report.html"}},
+                             [&](AtomicDirectory& dir) { writeFiles(dir, r, params, inputs); });
 }
 
 std::string describeDesign(const DesignResult& r) {

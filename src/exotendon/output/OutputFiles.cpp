@@ -38,6 +38,24 @@ std::string csvLine(const std::vector<std::string>& cells, const std::string& pa
 }
 }  // namespace
 
+Warnings writeOutputFolder(const std::string& outDir, const AtomicDirectory::Spec& spec,
+                           const std::function<void(AtomicDirectory&)>& write) {
+    AtomicDirectory dir(outDir, spec);
+    // A failure while writing names the temporary folder, which is removed on the way out: say
+    // so, and that the target was not touched.
+    const std::string untouched = "; nothing was written to " + dir.target().string() +
+                                  " (a previous result there is unchanged)";
+    try {
+        write(dir);
+    } catch (const NumericalError& e) {
+        throw NumericalError(e.what() + untouched);
+    } catch (const InputError& e) {
+        throw InputError(e.what() + untouched);
+    }
+    dir.commit();
+    return dir.warnings();
+}
+
 void writeTextFile(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << text;

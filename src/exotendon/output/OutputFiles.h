@@ -5,16 +5,23 @@
 /// (core/Format.h; shortest text that reads back exactly) and a non-finite number is never
 /// written — the writers throw NumericalError naming the file and the place instead.
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/io/AtomicDirectory.h"
 
 namespace exotendon {
 
-class AtomicDirectory;
+/// Writes the output folder `outDir` as `spec` says, whole or not at all: `write` fills the
+/// temporary folder, then it replaces the target. A failure while writing says that nothing was
+/// written to the target (a previous result there is unchanged). Returns the folder's warnings.
+Warnings writeOutputFolder(const std::string& outDir, const AtomicDirectory::Spec& spec,
+                           const std::function<void(AtomicDirectory&)>& write);
 
 /// Writes `text` to `path`; throws InputError naming it if that fails.
 void writeTextFile(const std::string& path, const std::string& text);

@@ -208,20 +208,8 @@ Warnings writeSweep(const std::string& outDir, const SweepResult& r, const Model
                     const SweepInputs& inputs) {
     std::vector<std::string> files = inputs.files;
     files.push_back(inputs.modelFile);
-    AtomicDirectory dir(outDir, {"sweep", inputs.command, files, {"figures", "report.html"}});
-    // A failure while writing names the temporary folder, which is removed on the way out: say
-    // so, and that the target was not touched.
-    const std::string untouched = "; nothing was written to " + dir.target().string() +
-                                  " (a previous result there is unchanged)";
-    try {
-        writeFiles(dir, r, params, inputs);
-    } catch (const NumericalError& e) {
-        throw NumericalError(e.what() + untouched);
-    } catch (const InputError& e) {
-        throw InputError(e.what() + untouched);
-    }
-    dir.commit();
-    return dir.warnings();
+    return writeOutputFolder(outDir, {"sweep", inputs.command, files, {"figures", "report.html"}},
+                             [&](AtomicDirectory& dir) { writeFiles(dir, r, params, inputs); });
 }
 
 std::string describeSweep(const SweepResult& r, const ModelParams& params) {
