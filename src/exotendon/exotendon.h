@@ -55,6 +55,7 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
@@ -131,7 +132,6 @@
 // the uncertainty of the sweet spot (distributions, Monte Carlo, Sobol' indices)
 #include "exotendon/batch/BatchFolder.h"
 #include "exotendon/batch/Manifest.h"
-#include "exotendon/batch/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/batch/Sampling.h"
 #include "exotendon/batch/Uncertainty.h"

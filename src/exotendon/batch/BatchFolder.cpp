@@ -15,7 +15,7 @@
 #include <set>
 
 #include "exotendon/batch/Manifest.h"
-#include "exotendon/batch/Parallel.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/io/AtomicDirectory.h"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "exotendon/batch/Parallel.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"

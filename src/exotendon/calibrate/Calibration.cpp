@@ -3,18 +3,15 @@
 #include <simmath/Optimizer.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <random>
-#include <thread>
 
 #include "exotendon/calibrate/CalibrationProblem.h"
 #include "exotendon/core/Clutch.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/model/AnkleModel.h"
@@ -134,27 +131,8 @@ class Tracker {
         const std::size_t left =
             options_.maxEvaluations > evaluations_ ? options_.maxEvaluations - evaluations_ : 0;
         const std::size_t todo = std::min(n, left);
-        unsigned threads =
-            options_.threads ? options_.threads : std::thread::hardware_concurrency();
-        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(todo)));
-        std::atomic<std::size_t> next{0};
-        std::exception_ptr error;
-        std::mutex errorMutex;
-        const auto work = [&] {
-            for (std::size_t j; (j = next++) < todo;) {
-                try {
-                    terms[j] = problem_.evaluate(points[j]);
-                } catch (...) {
-                    const std::lock_guard<std::mutex> lock(errorMutex);
-                    if (!error) error = std::current_exception();
-                }
-            }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-        work();
-        for (std::thread& t : pool) t.join();
-        if (error) std::rethrow_exception(error);
+        parallelFor(todo, threadCount(options_.threads, todo),
+                    [&](std::size_t j) { terms[j] = problem_.evaluate(points[j]); });
         std::vector<double> values(n);
         for (std::size_t j = 0; j < n; ++j) {
             if (exhausted()) {

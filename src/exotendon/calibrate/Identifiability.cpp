@@ -2,13 +2,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
+
+#include "exotendon/core/Parallel.h"
 
 namespace exotendon {
 
@@ -70,26 +68,8 @@ IdentifiabilityReport analyzeIdentifiability(const ScaledObjective& objective,
     }
     std::vector<double> values(points.size());
     {
-        unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(points.size())));
-        std::atomic<std::size_t> next{0};
-        std::exception_ptr error;
-        std::mutex errorMutex;
-        const auto work = [&] {
-            for (std::size_t k; (k = next++) < points.size();) {
-                try {
-                    values[k] = objective(points[k]);
-                } catch (...) {
-                    const std::lock_guard<std::mutex> lock(errorMutex);
-                    if (!error) error = std::current_exception();
-                }
-            }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-        work();
-        for (std::thread& t : pool) t.join();
-        if (error) std::rethrow_exception(error);
+        parallelFor(points.size(), threadCount(options.threads, points.size()),
+                    [&](std::size_t k) { values[k] = objective(points[k]); });
         report.evaluations += points.size();
     }
     Eigen::MatrixXd H =
