@@ -16,7 +16,7 @@
 #include "Commands.h"
 #include "exotendon/batch/BatchFolder.h"
 #include "exotendon/batch/Manifest.h"
-#include "exotendon/batch/Parallel.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/MemoryBudget.h"
