@@ -12,8 +12,8 @@
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
-#include "exotendon/sweep/Sweep.h"
 #include "exotendon/output/SweepOutput.h"
+#include "exotendon/sweep/Sweep.h"
 #include "support/RunApp.h"
 
 namespace exotendon {

@@ -131,6 +131,7 @@ TEST(Uncertainty, SharedGeometryEqualsAFullSweep) {
     SweepOptions options;
     options.stiffnessFractions = {0, 0.25, 0.5, 0.75, 1};
     options.keepSeries = false;
+    options.section12 = false;  // the uncertainty run's own replay: summaries only
     const Stride stride = test::defaultStride();
     ModelParams stiff = params;
     stiff.muscle.tendonStiffness = 400000;

@@ -15,9 +15,9 @@
 #include <set>
 
 #include "exotendon/batch/Manifest.h"
-#include "exotendon/core/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/SignalCleanup.h"
 #include "exotendon/io/Table.h"

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "exotendon/core/Parallel.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Parallel.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
@@ -164,6 +164,10 @@ SweetSpotModel::SweetSpotModel(const AnkleModel& model, const ModelParams& base,
                                const std::vector<std::string>& keys)
     : model_(model), base_(base), strides_(strides), options_(options), keys_(keys) {
     options_.keepSeries = false;
+    // The sweet spot and its saving need neither the other metabolic models nor the dorsiflexor
+    // unless one of them prices the cost: then the summaries-only replay serves.
+    options_.section12 = !(options_.metabolics == MetabolicModel::MinettiAlexander &&
+                           options_.compensation == Compensation::Constant);
     for (const std::string& k : keys_) muscleOnly_ = muscleOnly_ && k.rfind("muscle.", 0) == 0;
     if (muscleOnly_)
         geometry_ = prepareStrideGeometry(model_, strides_, options_.clutch, warnings_);

@@ -133,10 +133,10 @@ void checkTimeSteps(const Table& t) {
         if (steps[i] >= kMinStepFraction * median) continue;
         throw InputError(t.source, line(i + 1), t.labels.front(),
                          "time " + formatNumber(time[i + 1]) + " is only " +
-                             formatValue("%.3g", steps[i]) + " s after " +
-                             formatNumber(time[i]) + " on line " + std::to_string(line(i)) +
-                             ", less than " + formatNumber(kMinStepFraction) +
-                             " of the median step (" + formatValue("%.6g", median) +
+                             formatValue("%.3g", steps[i]) + " s after " + formatNumber(time[i]) +
+                             " on line " + std::to_string(line(i)) + ", less than " +
+                             formatNumber(kMinStepFraction) + " of the median step (" +
+                             formatValue("%.6g", median) +
                              " s): a duplicated or jittered frame? Remove the row (or resample "
                              "output of a variable-step integrator to a uniform grid)");
     }
