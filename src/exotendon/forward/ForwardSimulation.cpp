@@ -201,59 +201,22 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                         nullptr, initialFascicleLength, initialActivation, options);
 }
 
-ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
-                                     std::shared_ptr<const PathTable> path, const Stride& stride,
-                                     const ClutchTiming& clutch, const NeuralSignal& neural,
-                                     const ExoDevice& device, double initialFascicleLength,
-                                     double initialActivation, const ForwardOptions& options) {
+namespace {
+// Devices of §11 enter the forward model in prescribed mode only.
+void checkDeviceMode(const ForwardOptions& options) {
     if (options.mode != ForwardMode::Prescribed)
         throw InputError(
             "the forward simulation takes a device of §11 with prescribed "
             "kinematics only");
-    return simulateFast(muscle, std::move(path), stride, clutch, 0.0, neural, 0.0, &device,
-                        initialFascicleLength, initialActivation, options);
 }
 
-ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,
-                                            const ClutchTiming& clutch, const NeuralSignal& neural,
-                                            const ExoDevice& device, double initialFascicleLength,
-                                            double initialActivation,
-                                            const ForwardOptions& options) {
-    if (options.mode != ForwardMode::Prescribed)
-        throw InputError(
-            "the forward simulation takes a device of §11 with prescribed "
-            "kinematics only");
-    checkStrideCount(stride, options);
-    auto signals = std::make_shared<const StrideSignals>(stride);
-    ForwardModelConfig config =
-        makeConfig(params.muscle, stride, clutch, 0.0, neural, 0.0, options);
-    config.useDevice = true;
-    config.device = device;
-    const SimbodyForwardModel model(params, config, signals);
-    const double t0 = stride.time.front();
-    const SimTK::State initial =
-        model.makeInitialState(t0, initialFascicleLength, initialActivation);
-    SimbodyOdeSystem system(model, initial);
-    CvodeIntegrator integrator(system, options.integrator);
-    std::vector<double> y = system.getY(initial);
-    integrator.initialize(t0, y);
-    return collectStrides(
-        integrator, y,
-        [&](double t, const std::vector<double>& v) {
-            return model.calcSample(system.updState(t, v.data()));
-        },
-        params.muscle, stride, 0.0, options);
-}
-
-ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,
-                                  const ClutchTiming& clutch, const NeuralSignal& neural,
-                                  double exoStiffness, double initialFascicleLength,
-                                  double initialActivation, const ForwardOptions& options) {
-    checkStrideCount(stride, options);
-    auto signals = std::make_shared<const StrideSignals>(stride);
-    const SimbodyForwardModel model(
-        params, makeConfig(params.muscle, stride, clutch, 0.0, neural, exoStiffness, options),
-        signals);
+// Integrates the Simbody system built from `params` and `config` by CVODE, the strides collected
+// as the fast engine's are.
+ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& config,
+                           std::shared_ptr<const StrideSignals> signals, const Stride& stride,
+                           double exoStiffness, double initialFascicleLength,
+                           double initialActivation, const ForwardOptions& options) {
+    const SimbodyForwardModel model(params, config, std::move(signals));
     const double t0 = stride.time.front();
     const SimTK::State initial =
         model.makeInitialState(t0, initialFascicleLength, initialActivation);
@@ -267,6 +230,44 @@ ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& strid
             return model.calcSample(system.updState(t, v.data()));
         },
         params.muscle, stride, exoStiffness, options);
+}
+}  // namespace
+
+ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
+                                     std::shared_ptr<const PathTable> path, const Stride& stride,
+                                     const ClutchTiming& clutch, const NeuralSignal& neural,
+                                     const ExoDevice& device, double initialFascicleLength,
+                                     double initialActivation, const ForwardOptions& options) {
+    checkDeviceMode(options);
+    return simulateFast(muscle, std::move(path), stride, clutch, 0.0, neural, 0.0, &device,
+                        initialFascicleLength, initialActivation, options);
+}
+
+ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,
+                                            const ClutchTiming& clutch, const NeuralSignal& neural,
+                                            const ExoDevice& device, double initialFascicleLength,
+                                            double initialActivation,
+                                            const ForwardOptions& options) {
+    checkDeviceMode(options);
+    checkStrideCount(stride, options);
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModelConfig config =
+        makeConfig(params.muscle, stride, clutch, 0.0, neural, 0.0, options);
+    config.useDevice = true;
+    config.device = device;
+    return simulateSimbody(params, config, signals, stride, 0.0, initialFascicleLength,
+                           initialActivation, options);
+}
+
+ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& stride,
+                                  const ClutchTiming& clutch, const NeuralSignal& neural,
+                                  double exoStiffness, double initialFascicleLength,
+                                  double initialActivation, const ForwardOptions& options) {
+    checkStrideCount(stride, options);
+    auto signals = std::make_shared<const StrideSignals>(stride);
+    return simulateSimbody(
+        params, makeConfig(params.muscle, stride, clutch, 0.0, neural, exoStiffness, options),
+        signals, stride, exoStiffness, initialFascicleLength, initialActivation, options);
 }
 
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
