@@ -29,7 +29,8 @@ IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& o) {
 struct CvodeIntegrator::Impl {
     SUNContext context = nullptr;
     void* cvode = nullptr;
-    N_Vector y = nullptr;
+    N_Vector y = nullptr;   // CVODE's output: the state at its last return
+    N_Vector yi = nullptr;  // interpolated outputs (one-step mode)
     SUNMatrix matrix = nullptr;
     SUNLinearSolver solver = nullptr;
     OdeSystem* system = nullptr;
@@ -43,6 +44,7 @@ struct CvodeIntegrator::Impl {
         if (solver) SUNLinSolFree(solver);
         if (matrix) SUNMatDestroy(matrix);
         if (y) N_VDestroy(y);
+        if (yi) N_VDestroy(yi);
         if (context) SUNContext_Free(&context);
     }
 
@@ -99,6 +101,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
         throw NumericalError(
             "SUNDIALS: N_VNew_Serial returned a foreign or wrong-sized vector (link SUNDIALS "
             "statically with hidden symbols; see STACK.md)");
+    m.yi = N_VClone(m.y);
+    if (!m.yi) throw NumericalError("SUNDIALS: N_VClone failed");
     m.cvode = CVodeCreate(CV_BDF, m.context);
     if (!m.cvode) throw NumericalError("SUNDIALS: CVodeCreate failed");
 }
@@ -157,7 +161,9 @@ void CvodeIntegrator::initialize(double t0, const std::vector<double>& y0) {
         reinitialize(t0, y0.data());
         --accumulated_.reinitializations;  // a restart by the caller, not an event
     }
-    time_ = t0;
+    time_ = reached_ = t0;
+    pending_ = Pending::None;
+    current_ = y0;
 }
 
 void CvodeIntegrator::reinitialize(double t, const double* y) {
@@ -168,6 +174,7 @@ void CvodeIntegrator::reinitialize(double t, const double* y) {
     if (flag < 0) fail(flag, "CVodeReInit");
     ++accumulated_.reinitializations;
     restarted_ = true;
+    time_ = reached_ = t;
 }
 
 IntegratorStats CvodeIntegrator::getStats() const {
@@ -189,44 +196,165 @@ IntegratorStats CvodeIntegrator::getStats() const {
 }
 
 void CvodeIntegrator::advanceTo(double tout, std::vector<double>& y) {
-    Impl& m = *impl_;
     if (!initialized_) throw std::logic_error("CvodeIntegrator: advanceTo before initialize");
-    y.resize(m.n);
-    while (time_ < tout) {
+    y.resize(impl_->n);
+    if (!(tout > time_)) {  // nothing to integrate: the current state
+        y = current_;
+        return;
+    }
+    integrate({tout}, tout,
+              [&](std::size_t, double, const double* v) { std::copy(v, v + impl_->n, y.begin()); });
+}
+
+void CvodeIntegrator::integrate(const std::vector<double>& times, double tEnd,
+                                const Output& output) {
+    if (!initialized_) throw std::logic_error("CvodeIntegrator: integrate before initialize");
+    if (!(tEnd >= time_))
+        throw std::invalid_argument("CvodeIntegrator: integrate to a time before the current one");
+    for (std::size_t i = 0; i < times.size(); ++i)
+        if (!(times[i] >= (i == 0 ? time_ : times[i - 1])) || !(times[i] <= tEnd))
+            throw std::invalid_argument(
+                "CvodeIntegrator: output times must be non-decreasing within [now, tEnd]");
+    if (options_.outputMode == CvodeOutputMode::Normal)
+        integrateNormal(times, tEnd, output);
+    else
+        integrateOneStep(times, tEnd, output);
+}
+
+// The former loop: one CVode call in CV_NORMAL mode per output time, with the stop times of the
+// scheduled events; CVODE interpolates at the output time and checks the roots up to it.
+void CvodeIntegrator::integrateNormal(const std::vector<double>& times, double tEnd,
+                                      const Output& output) {
+    Impl& m = *impl_;
+    std::size_t i = 0;
+    for (;;) {
+        for (; i < times.size() && times[i] <= time_; ++i) output(i, times[i], current_.data());
+        if (time_ >= tEnd) return;
+        const double tout = i < times.size() ? times[i] : tEnd;
+        while (time_ < tout) {
+            const double next = system_.getNextScheduledTime(time_);
+            int flag = 0;
+            if (std::isfinite(next) && (flag = CVodeSetStopTime(m.cvode, next)) < 0)
+                fail(flag, "CVodeSetStopTime");
+            const double target = std::min(tout, std::isfinite(next) ? next : tout);
+            sunrealtype tret = time_;
+            m.error = nullptr;
+            flag = CVode(m.cvode, target, m.y, &tret, CV_NORMAL);
+            restarted_ = false;
+            if (flag < 0) fail(flag, "CVode");
+            time_ = reached_ = tret;
+            if (flag == CV_ROOT_RETURN) {
+                if ((flag = CVodeGetRootInfo(m.cvode, m.rootsFound.data())) < 0)
+                    fail(flag, "CVodeGetRootInfo");
+                pending_ = Pending::Root;
+                handleReachedEvent();
+            } else if (flag == CV_TSTOP_RETURN || (std::isfinite(next) && time_ >= next)) {
+                reached_ = next;
+                pending_ = Pending::Stop;
+                handleReachedEvent();
+            }
+        }
+        const double* yp = N_VGetArrayPointer(m.y);
+        current_.assign(yp, yp + m.n);
+    }
+}
+
+// One internal step per CVode call (CV_ONE_STEP); the outputs inside the step just taken are
+// interpolated on its polynomial (CVodeGetDky), those at an event's time come after the event.
+void CvodeIntegrator::integrateOneStep(const std::vector<double>& times, double tEnd,
+                                       const Output& output) {
+    Impl& m = *impl_;
+    std::size_t i = 0;
+    double* buffer = N_VGetArrayPointer(m.yi);
+    // the outputs before `limit` (and at it when `inclusive`), all within [time_, reached_]
+    const auto emit = [&](double limit, bool inclusive) {
+        for (; i < times.size() && (times[i] < limit || (inclusive && times[i] == limit)); ++i) {
+            if (times[i] == time_) {
+                output(i, times[i], current_.data());
+            } else {
+                interpolate(times[i], buffer);
+                output(i, times[i], buffer);
+            }
+        }
+    };
+    for (;;) {
+        if (reached_ > time_ || pending_ != Pending::None) {
+            if (reached_ > tEnd) {  // tEnd lies inside the last step, before its end (or event)
+                emit(tEnd, true);
+                if (tEnd > time_) {
+                    interpolate(tEnd, current_.data());
+                    time_ = tEnd;
+                }
+                return;
+            }
+            emit(reached_, pending_ == Pending::None);  // an event comes before outputs at its time
+            if (pending_ != Pending::None) {
+                handleReachedEvent();
+            } else {
+                time_ = reached_;
+                const double* yp = N_VGetArrayPointer(m.y);
+                current_.assign(yp, yp + m.n);
+            }
+        }
+        emit(time_, true);
+        if (time_ >= tEnd) return;
         const double next = system_.getNextScheduledTime(time_);
         int flag = 0;
         if (std::isfinite(next) && (flag = CVodeSetStopTime(m.cvode, next)) < 0)
             fail(flag, "CVodeSetStopTime");
-        const double target = std::min(tout, std::isfinite(next) ? next : tout);
+        // tout only sets the first step after a (re)start (CVODE's initial step estimate): the
+        // next output or event, as a CV_NORMAL call would have it
+        double tout = i < times.size() ? times[i] : tEnd;
+        if (std::isfinite(next)) tout = std::min(tout, next);
         sunrealtype tret = time_;
         m.error = nullptr;
-        flag = CVode(m.cvode, target, m.y, &tret, CV_NORMAL);
+        flag = CVode(m.cvode, tout, m.y, &tret, CV_ONE_STEP);
         restarted_ = false;
         if (flag < 0) fail(flag, "CVode");
-        time_ = tret;
-        double* yp = N_VGetArrayPointer(m.y);
-        std::vector<SystemEvent> acted;
+        reached_ = tret;
         if (flag == CV_ROOT_RETURN) {
             if ((flag = CVodeGetRootInfo(m.cvode, m.rootsFound.data())) < 0)
                 fail(flag, "CVodeGetRootInfo");
-            try {
-                acted = system_.handleWitnessEvents(time_, yp, m.rootsFound);
-            } catch (...) {
-                m.error = std::current_exception();
-                fail(-1, "event handler");
-            }
-        } else if (flag == CV_TSTOP_RETURN || (std::isfinite(next) && time_ >= next)) {
-            time_ = next;
-            acted = system_.handleScheduledEvent(time_, yp);
-            // Always restart at a scheduled time: the stop time is consumed.
-            for (const SystemEvent& a : acted) events_.push_back({time_, a});
-            reinitialize(time_, yp);
-            continue;
+            pending_ = Pending::Root;
+        } else if (flag == CV_TSTOP_RETURN || (std::isfinite(next) && tret >= next)) {
+            reached_ = next;
+            pending_ = Pending::Stop;
         }
-        for (const SystemEvent& a : acted) events_.push_back({time_, a});
-        if (!acted.empty()) reinitialize(time_, yp);
     }
-    std::copy(N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.y) + m.n, y.begin());
+}
+
+void CvodeIntegrator::interpolate(double t, double* y) const {
+    const Impl& m = *impl_;
+    if (t == reached_) {  // CVODE's own return value there
+        const double* yp = N_VGetArrayPointer(m.y);
+        std::copy(yp, yp + m.n, y);
+        return;
+    }
+    const int flag = CVodeGetDky(m.cvode, t, 0, m.yi);
+    if (flag < 0) fail(flag, "CVodeGetDky");
+    const double* yi = N_VGetArrayPointer(m.yi);
+    if (yi != y) std::copy(yi, yi + m.n, y);
+}
+
+void CvodeIntegrator::handleReachedEvent() {
+    Impl& m = *impl_;
+    time_ = reached_;
+    double* yp = N_VGetArrayPointer(m.y);
+    std::vector<SystemEvent> acted;
+    const Pending what = pending_;
+    pending_ = Pending::None;
+    try {
+        acted = what == Pending::Root ? system_.handleWitnessEvents(time_, yp, m.rootsFound)
+                                      : system_.handleScheduledEvent(time_, yp);
+    } catch (...) {
+        m.error = std::current_exception();
+        fail(-1, "event handler");
+    }
+    for (const SystemEvent& a : acted) events_.push_back({time_, a});
+    // Always restart at a scheduled time (the stop time is consumed); at a root when the
+    // handler acted.
+    if (what == Pending::Stop || !acted.empty()) reinitialize(time_, yp);
+    current_.assign(yp, yp + m.n);
 }
 
 }  // namespace exotendon

@@ -8,6 +8,16 @@
 /// changed discontinuously, so the method restarts at order 1). Statistics accumulate over
 /// re-initialisations.
 ///
+/// Outputs (integrate(), advanceTo()): by default CVODE returns after every internal step
+/// (CV_ONE_STEP) and the outputs that fall inside the step just taken are interpolated by
+/// CVodeGetDky from the step's own polynomial, so an output costs one interpolation and the
+/// root functions are evaluated at the steps only. CvodeOutputMode::Normal is the reference:
+/// one CVode call in CV_NORMAL mode per output time (CVODE also checks the roots between the
+/// previous output and this one, evaluating the witnesses at every output time). Both take the
+/// same internal steps; the located event times agree to CVODE's root tolerance
+/// (≈ 100·ε·(|t| + |h|)), so the trajectories agree far inside the integration tolerance
+/// (tests/forward_one_step_test.cpp).
+///
 /// Errors: a CVODE failure (convergence, error test, too many steps, a failing right-hand side)
 /// throws NumericalError naming the CVODE return flag, CVODE's own message, the time and every
 /// state value. An exception thrown inside the system's callbacks is carried across CVODE's C
@@ -18,6 +28,7 @@
 /// SimTKmath exports an old copy of the same C symbols; the constructor checks the N_Vector it
 /// gets (N_VGetVectorID / N_VGetLength) and throws if a foreign implementation answered.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,11 +37,18 @@
 
 namespace exotendon {
 
+/// How CVODE returns the outputs (see the file comment).
+enum class CvodeOutputMode {
+    OneStep,  ///< one internal step per CVode call, outputs interpolated inside it (default)
+    Normal    ///< one CVode call per output time (CV_NORMAL; the former behaviour, a reference)
+};
+
 struct CvodeOptions {
     double relativeTolerance = 1e-6;  ///< rtol [-]
     double absoluteTolerance = 1e-8;  ///< atol, in the units of the (normalised) states
     long maxSteps = 200000;           ///< per call of advanceTo() between events
     double maxStepSize = 0;           ///< 0 = unlimited [s]
+    CvodeOutputMode outputMode = CvodeOutputMode::OneStep;
 };
 
 /// Integrator statistics (sums over re-initialisations).
@@ -66,6 +84,16 @@ class CvodeIntegrator {
     /// tout (interpolated by CVODE between internal steps).
     void advanceTo(double tout, std::vector<double>& y);
 
+    /// Called at each output time: (index into the output times, time [s], state there). The
+    /// system's discrete state is the one at that time: events located before it have been
+    /// handled, an event at exactly that time too (as advanceTo() does).
+    using Output = std::function<void(std::size_t, double, const double*)>;
+    /// Integrates to tEnd [s], handling every event on the way, and calls `output` at each of
+    /// `times` (non-decreasing, within [getTime(), tEnd]) with the state interpolated there. An
+    /// event located after tEnd within the last internal step is handled when the integration
+    /// continues (a later call), as advanceTo() would locate it then.
+    void integrate(const std::vector<double>& times, double tEnd, const Output& output);
+
     double getTime() const { return time_; }
     /// statistics so far
     IntegratorStats getStats() const;
@@ -77,6 +105,11 @@ class CvodeIntegrator {
     struct Impl;
     void reinitialize(double t, const double* y);
     [[noreturn]] void fail(int flag, const char* call) const;
+    void integrateNormal(const std::vector<double>& times, double tEnd, const Output& output);
+    void integrateOneStep(const std::vector<double>& times, double tEnd, const Output& output);
+    // handles the event CVODE returned at reached_ (a root or the stop time); time_ = reached_
+    void handleReachedEvent();
+    void interpolate(double t, double* y) const;
 
     OdeSystem& system_;
     CvodeOptions options_;
@@ -84,6 +117,13 @@ class CvodeIntegrator {
     double time_ = 0;
     bool initialized_ = false;
     bool restarted_ = false;  // re-initialised, no CVode call since
+    // One-step mode: CVODE's last return is at reached_ ≥ time_; its step's polynomial
+    // interpolates on [time_, reached_]. pending_: that return was a root or the stop time whose
+    // event is not handled yet (it lay after the caller's tEnd).
+    enum class Pending { None, Root, Stop };
+    double reached_ = 0;
+    Pending pending_ = Pending::None;
+    std::vector<double> current_;  // the state at time_
     IntegratorStats accumulated_;
     std::vector<IntegratorEvent> events_;
 };

@@ -130,35 +130,39 @@ ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,
     return config;
 }
 
-// The strides of one run: `integrator` advanced over the stride's samples (shifted by k·T for
-// the k-th stride in a row), `sampleAt(t, y)` giving every quantity at a sample.
+// The strides of one run: `integrator` taken through the stride's samples (shifted by k·T for
+// the k-th stride in a row) in one integrate() call, `sampleAt(t, y)` giving every quantity at a
+// sample; a periodic run ends at the next heel strike (the first sample of the stride after).
 template <typename SampleAt>
-ForwardRun collectStrides(CvodeIntegrator& integrator, std::vector<double>& y,
-                          const SampleAt& sampleAt, const MuscleParams& muscle,
-                          const Stride& stride, double exoStiffness,
+ForwardRun collectStrides(CvodeIntegrator& integrator, const SampleAt& sampleAt,
+                          const MuscleParams& muscle, const Stride& stride, double exoStiffness,
                           const ForwardOptions& options) {
     ForwardRun run;
-    std::vector<ForwardSample> samples(stride.size());
-    for (int k = 0; k < options.strideCount; ++k) {
-        const double shift = k * stride.period;
-        double maxDev = 0, maxDevTime = stride.time.front() + shift, sumSq = 0;
-        for (std::size_t i = 0; i < stride.size(); ++i) {
-            const double t = stride.time[i] + shift;
-            if (t > integrator.getTime()) integrator.advanceTo(t, y);
-            samples[i] = sampleAt(t, y);
-            const double dev = samples[i].angle - stride.angle[i];
-            if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
-            sumSq += dev * dev;
-        }
+    const std::size_t n = stride.size();
+    const std::size_t count = static_cast<std::size_t>(options.strideCount);
+    std::vector<double> times(n * count);
+    for (std::size_t k = 0; k < count; ++k)
+        for (std::size_t i = 0; i < n; ++i)
+            times[k * n + i] = stride.time[i] + static_cast<double>(k) * stride.period;
+    const double tEnd = stride.periodic
+                            ? stride.time.front() + static_cast<double>(count) * stride.period
+                            : times.back();
+    std::vector<ForwardSample> samples(n);
+    double maxDev = 0, maxDevTime = 0, sumSq = 0;
+    integrator.integrate(times, tEnd, [&](std::size_t j, double t, const double* y) {
+        const std::size_t i = j % n;
+        if (i == 0) maxDev = 0, maxDevTime = t, sumSq = 0;
+        samples[i] = sampleAt(t, y);
+        const double dev = samples[i].angle - stride.angle[i];
+        if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
+        sumSq += dev * dev;
+        if (i + 1 < n) return;
         run.strides.push_back(makeStrideSeries(samples, muscle, stride.periodic, stride.period,
                                                exoStiffness, options.passiveExcess));
         run.maxAngleDeviation.push_back(maxDev);
         run.maxAngleDeviationTime.push_back(maxDevTime);
-        run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(stride.size())));
-    }
-    // A periodic run ends at the next heel strike (the first sample of the stride after).
-    if (stride.periodic)
-        integrator.advanceTo(stride.time.front() + options.strideCount * stride.period, y);
+        run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(n)));
+    });
     run.stats = integrator.getStats();
     run.events = integrator.getEvents();
     return run;
@@ -183,12 +187,10 @@ ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTa
     ForwardModel model(std::move(config), path, signals);
     CvodeIntegrator integrator(model, options.integrator);
     const double t0 = stride.time.front();
-    std::vector<double> y = model.initialize(t0, initialFascicleLength, initialActivation);
-    integrator.initialize(t0, y);
+    integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
     return collectStrides(
-        integrator, y,
-        [&](double t, const std::vector<double>& v) { return model.calcSample(t, v.data()); },
-        muscle, stride, exoStiffness, options);
+        integrator, [&](double t, const double* v) { return model.calcSample(t, v); }, muscle,
+        stride, exoStiffness, options);
 }
 }  // namespace
 
@@ -222,13 +224,10 @@ ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& 
         model.makeInitialState(t0, initialFascicleLength, initialActivation);
     SimbodyOdeSystem system(model, initial);
     CvodeIntegrator integrator(system, options.integrator);
-    std::vector<double> y = system.getY(initial);
-    integrator.initialize(t0, y);
+    integrator.initialize(t0, system.getY(initial));
     return collectStrides(
-        integrator, y,
-        [&](double t, const std::vector<double>& v) {
-            return model.calcSample(system.updState(t, v.data()));
-        },
+        integrator,
+        [&](double t, const double* v) { return model.calcSample(system.updState(t, v)); },
         params.muscle, stride, exoStiffness, options);
 }
 }  // namespace
