@@ -119,5 +119,93 @@ TEST(CoreSpline, PeriodicSplineWrapsSmoothly) {
     EXPECT_NEAR(s.secondDerivative(period - 1e-12), s.secondDerivative(0.0), 1e-6);
 }
 
+// The periodic wrap without fmod (CubicSpline::wrap) gives the bits of fmod(fmod(d, T) + T, T):
+// at the edges of [−T, T] (where the rounding of d + T decides), inside, and beyond.
+TEST(CoreSpline, PeriodicWrapEqualsTheFmodFormulaBitForBit) {
+    for (const double period : {1.1417, 2.0, 0.03, 1e-3 * 1141.7}) {
+        const auto reference = [&](double d) {
+            return std::fmod(std::fmod(d, period) + period, period);
+        };
+        std::vector<double> cases = {0.0,
+                                     -0.0,
+                                     period,
+                                     -period,
+                                     std::nextafter(period, 0.0),
+                                     std::nextafter(-period, 0.0),
+                                     std::nextafter(0.0, 1.0),
+                                     std::nextafter(0.0, -1.0),
+                                     -1e-17,
+                                     -1e-300,
+                                     1e-17,
+                                     2.5 * period,
+                                     -2.5 * period,
+                                     7 * period};
+        for (int k = -3000; k <= 3000; ++k) cases.push_back(period * k / 1000.0 + 1e-15 * k);
+        for (const double d : cases) {
+            const double w = CubicSpline::wrap(d, period), r = reference(d);
+            EXPECT_EQ(std::signbit(w), std::signbit(r)) << d;
+            EXPECT_EQ(w, r) << "d = " << d << ", T = " << period;
+        }
+    }
+}
+
+// The periodic spline's second derivatives at the knots are those of the textbook construction
+// (cyclic tridiagonal system by Sherman-Morrison, two separate Thomas solves), bit for bit: the
+// spline solves both right-hand sides in one elimination with the same operations.
+TEST(CoreSpline, PeriodicSecondDerivativesEqualTwoSeparateSolvesBitForBit) {
+    const std::size_t n = 997;
+    const double period = 1.1417;
+    std::vector<double> x(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = 0.25 + period * static_cast<double>(i) / static_cast<double>(n) +
+               1e-5 * std::sin(3.0 * static_cast<double>(i));  // slightly non-uniform
+        y[i] = std::sin(2 * M_PI * x[i] / period) + 0.1 * std::cos(17.0 * x[i]);
+    }
+    const CubicSpline spline(x, y, true, period);
+    // reference: knots with the closing one, h, d; rows of the cyclic system
+    std::vector<double> xs = x, ys = y;
+    xs.push_back(x.front() + period), ys.push_back(y.front());
+    std::vector<double> h(n), d(n);
+    for (std::size_t i = 0; i < n; ++i) h[i] = xs[i + 1] - xs[i], d[i] = (ys[i + 1] - ys[i]) / h[i];
+    std::vector<double> lo(n), di(n), up(n), rhs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t im = (i + n - 1) % n;
+        lo[i] = h[im], di[i] = 2 * (h[im] + h[i]), up[i] = h[i], rhs[i] = 6 * (d[i] - d[im]);
+    }
+    const auto thomas = [](std::vector<double> l, std::vector<double> m, std::vector<double> u,
+                           std::vector<double> r) {
+        const std::size_t k = m.size();
+        for (std::size_t i = 1; i < k; ++i) {
+            const double w = l[i] / m[i - 1];
+            m[i] -= w * u[i - 1];
+            r[i] -= w * r[i - 1];
+        }
+        std::vector<double> out(k);
+        out[k - 1] = r[k - 1] / m[k - 1];
+        for (std::size_t i = k - 1; i-- > 0;) out[i] = (r[i] - u[i] * out[i + 1]) / m[i];
+        return out;
+    };
+    const double gamma = -di[0], alpha = up[n - 1], beta = lo[0];
+    di[0] -= gamma;
+    di[n - 1] -= alpha * beta / gamma;
+    std::vector<double> u(n, 0.0);
+    u[0] = gamma, u[n - 1] = alpha;
+    std::vector<double> loT = lo, upT = up;
+    loT[0] = 0, upT[n - 1] = 0;
+    const std::vector<double> a = thomas(loT, di, upT, rhs), z = thomas(loT, di, upT, u);
+    const double factor = (a[0] + beta * a[n - 1] / gamma) / (1 + z[0] + beta * z[n - 1] / gamma);
+    std::vector<double> m(n + 1);
+    for (std::size_t i = 0; i < n; ++i) m[i] = a[i] - factor * z[i];
+    m[n] = m[0];
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const double q : {x[i], 0.5 * (xs[i] + xs[i + 1])}) {
+            const CubicSpline::Point p = spline.locatePoint(q);
+            const std::size_t k = p.interval;
+            const double expected = m[k] + (m[k + 1] - m[k]) * (p.x - xs[k]) / (xs[k + 1] - xs[k]);
+            EXPECT_EQ(spline.secondDerivativeAt(p), expected) << i;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -74,8 +74,7 @@ Error errorOf(const ForwardRun& run, const ForwardRun& reference) {
         for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
             EXPECT_EQ(a.time[i], b.time[i]);
             d.force = std::max(d.force, std::abs(a.mtuForce[i] - b.mtuForce[i]) / peak);
-            d.length =
-                std::max(d.length, std::abs(a.fascicleLength[i] - b.fascicleLength[i]) / l0);
+            d.length = std::max(d.length, std::abs(a.fascicleLength[i] - b.fascicleLength[i]) / l0);
             d.angle = std::max(d.angle, std::abs(a.angle[i] - b.angle[i]));
         }
     }
@@ -88,37 +87,52 @@ Error errorOf(const ForwardRun& run, const ForwardRun& reference) {
     return d;
 }
 
-// At the benchmark's rtol 1e-6 the one-step outputs are as accurate as the CV_NORMAL ones: both
-// measured against a CV_NORMAL run at rtol 1e-10, the one-step error is at most twice the
-// normal one (plus 1e-9, the reference's own error), in F_SEE, L_CE, θ and the event times. The
-// two do not agree bit for bit: the root finder brackets differ (step end against output time),
-// the located times differ by ~1e-14 s and the step-size control then takes other steps, so
-// each carries its own integration error of the size the tolerance allows.
-void checkAccuracy(ForwardMode mode, double kFrac) {
-    const Setup& s = setup();
-    const ForwardRun reference = s.run(mode, kFrac, CvodeOutputMode::Normal, 1e-10, 1e-12);
-    const ForwardRun oneStep = s.run(mode, kFrac, CvodeOutputMode::OneStep, 1e-6, 1e-8);
-    const ForwardRun normal = s.run(mode, kFrac, CvodeOutputMode::Normal, 1e-6, 1e-8);
-    const Error a = errorOf(oneStep, reference), b = errorOf(normal, reference);
-    std::printf(
-        "k = %.1f: one step / normal: F_SEE %.2e / %.2e, L_CE %.2e / %.2e, θ %.2e / %.2e rad, "
-        "events %.2e / %.2e s; steps %ld / %ld\n",
-        kFrac, a.force, b.force, a.length, b.length, a.angle, b.angle, a.eventTime, b.eventTime,
-        oneStep.stats.steps, normal.stats.steps);
-    EXPECT_LE(a.force, 2 * b.force + 1e-9);
-    EXPECT_LE(a.length, 2 * b.length + 1e-9);
-    EXPECT_LE(a.angle, 2 * b.angle + 1e-9);
-    EXPECT_LE(a.eventTime, 2 * b.eventTime + 1e-9);
-    // the same steps give the same values: outputs at the step ends are CVODE's own
-    EXPECT_GT(oneStep.stats.steps, 0.8 * normal.stats.steps);
-    EXPECT_LT(oneStep.stats.steps, 1.2 * normal.stats.steps);
+struct Bounds {
+    double force, length, angle, eventTime;
+};
+
+void expectWithin(const Error& e, const Bounds& b) {
+    EXPECT_LE(e.force, b.force);
+    EXPECT_LE(e.length, b.length);
+    EXPECT_LE(e.angle, b.angle);
+    EXPECT_LE(e.eventTime, b.eventTime);
 }
 
-TEST(ForwardOneStep, PrescribedAsAccurateAsNormalOutputs) { checkAccuracy(ForwardMode::Prescribed, 0.4); }
+// The one-step outputs (interpolated inside CVODE's steps; no restart at the clutch events of
+// prescribed kinematics) against the CV_NORMAL outputs (one CVode call per output, the former
+// integrator). They do not agree bit for bit: the root finder's brackets differ (step end
+// against output time), the located times differ by ~1e-14 s, and the step-size control then
+// takes other steps, so each run carries its own integration error of the size its tolerance
+// allows. Hence: (1) at rtol 1e-10 the two agree within `tight` (the interpolation and the event
+// handling are right to the integration accuracy); (2) at the benchmark's rtol 1e-6 both lie
+// within `loose` of the rtol-1e-10 reference (the one-step run is as accurate as the former).
+void checkAccuracy(ForwardMode mode, double kFrac, const Bounds& tight, const Bounds& loose) {
+    const Setup& s = setup();
+    const ForwardRun reference = s.run(mode, kFrac, CvodeOutputMode::Normal, 1e-10, 1e-12);
+    const ForwardRun oneStepTight = s.run(mode, kFrac, CvodeOutputMode::OneStep, 1e-10, 1e-12);
+    const ForwardRun oneStep = s.run(mode, kFrac, CvodeOutputMode::OneStep, 1e-6, 1e-8);
+    const ForwardRun normal = s.run(mode, kFrac, CvodeOutputMode::Normal, 1e-6, 1e-8);
+    const Error t = errorOf(oneStepTight, reference);
+    const Error a = errorOf(oneStep, reference), b = errorOf(normal, reference);
+    std::printf(
+        "%s k = %.1f, rtol 1e-10: one step vs normal: F_SEE %.2e, L_CE %.2e, θ %.2e rad, events "
+        "%.2e s\n  rtol 1e-6, vs the reference, one step / normal: F_SEE %.2e / %.2e, L_CE "
+        "%.2e / %.2e, θ %.2e / %.2e rad, events %.2e / %.2e s; steps %ld / %ld\n",
+        mode == ForwardMode::Free ? "free" : "prescribed", kFrac, t.force, t.length, t.angle,
+        t.eventTime, a.force, b.force, a.length, b.length, a.angle, b.angle, a.eventTime,
+        b.eventTime, oneStep.stats.steps, normal.stats.steps);
+    expectWithin(t, tight);
+    expectWithin(a, loose);
+    expectWithin(b, loose);
+}
 
-TEST(ForwardOneStep, FreeAsAccurateAsNormalOutputs) {
-    checkAccuracy(ForwardMode::Free, 0.0);
-    checkAccuracy(ForwardMode::Free, 0.4);
+TEST(ForwardOneStep, PrescribedAgreesWithNormalOutputs) {
+    checkAccuracy(ForwardMode::Prescribed, 0.4, {1e-7, 1e-7, 0, 1e-9}, {2e-4, 5e-5, 0, 1e-8});
+}
+
+TEST(ForwardOneStep, FreeAgreesWithNormalOutputs) {
+    for (double k : {0.0, 0.4})
+        checkAccuracy(ForwardMode::Free, k, {1e-7, 1e-7, 1e-7, 1e-8}, {2e-3, 5e-4, 5e-4, 2e-5});
 }
 
 }  // namespace

@@ -59,15 +59,17 @@ ForwardOptions prescribed(ForwardOptions f) {
 // force at heel strike.
 StrideSeries runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
                        const ClutchTiming& clutch, const ActivationPattern& pattern,
-                       const ForwardOptions& forward) {
+                       const ForwardOptions& forward,
+                       std::shared_ptr<const StrideSignals> signals) {
     const PathTable::Value v = path.path->calcPath(stride.angle.front());
     const double force = std::max(0.0, stride.pfMoment.front()) / v.momentArm;
     const double lce =
         std::max(0.2 * muscle.optimalFascicleLength,
                  v.length - muscle.tendonSlackLength - force / muscle.tendonStiffness);
     const NeuralSignal neural = pattern.toSignal(stride);
-    ForwardRun run = simulateStrides(muscle, path.path, stride, clutch, path.footInertia, neural,
-                                     0.0, lce, neural.getValue(stride.time.front()), forward);
+    ForwardRun run =
+        simulateStrides(muscle, path.path, stride, clutch, path.footInertia, neural, 0.0, lce,
+                        neural.getValue(stride.time.front()), forward, std::move(signals));
     return std::move(run.strides.at(0));
 }
 
@@ -137,6 +139,7 @@ Problem::Problem(const ModelParams& start, const std::vector<Stride>& strides,
         StrideData d;
         d.stride = s;
         d.clutch = clutchOf(s, forward_);
+        d.signals = std::make_shared<const StrideSignals>(s);
         for (std::size_t i = 0; i < s.size(); ++i) {
             d.demand.push_back(std::max(0.0, s.pfMoment[i]));
             peak_ = std::max(peak_, d.demand.back());
@@ -188,7 +191,7 @@ CalibrationTerms Problem::evaluate(const std::vector<double>& z, std::vector<Str
                     params.muscle, replayNoExo(params.muscle, path, d.stride, d.clutch),
                     d.stanceEnd, options_.baselineMargin);
             const StrideSeries s =
-                runStride(params.muscle, path, d.stride, d.clutch, pattern, forward_);
+                runStride(params.muscle, path, d.stride, d.clutch, pattern, forward_, d.signals);
             accumulateResiduals(d, s, params.muscle, normalized_, lengthRef_,
                                 options_.ascendingMargin, sums);
             if (fits) {

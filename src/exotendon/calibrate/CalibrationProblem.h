@@ -30,9 +30,11 @@ ForwardOptions prescribed(ForwardOptions forward);
 
 /// One forward stride of the calibration: activation input `pattern`, K_EXO = 0, L_CE(t0) from
 /// the data's force at heel strike, L_CE = L_MTU − L_SEE0 − max(0, m_PF)/(r·K_SEE).
+/// `signals`: the stride's splines when the caller holds them (built from `stride` when null).
 StrideSeries runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
                        const ClutchTiming& clutch, const ActivationPattern& pattern,
-                       const ForwardOptions& forward);
+                       const ForwardOptions& forward,
+                       std::shared_ptr<const StrideSignals> signals = nullptr);
 
 /// The clutch timing of `stride` with the forward options' clutch rule.
 ClutchTiming clutchOf(const Stride& stride, const ForwardOptions& forward);
@@ -44,8 +46,9 @@ StrideFit makeFit(const Stride& stride, const StrideSeries& s, const MuscleParam
 struct StrideData {
     Stride stride;
     ClutchTiming clutch;
-    std::vector<double> demand;    // max(0, m_PF)
-    std::vector<double> fascicle;  // measured, NaN where none
+    std::shared_ptr<const StrideSignals> signals;  // the stride's splines, for every evaluation
+    std::vector<double> demand;                    // max(0, m_PF)
+    std::vector<double> fascicle;                  // measured, NaN where none
     std::vector<char> loaded;
     std::size_t stanceEnd = 0;  // last sample of stance (BaselineConditions.h)
 };

@@ -22,26 +22,50 @@ std::vector<double> solveTridiagonal(const std::vector<double>& lo, std::vector<
     return x;
 }
 
-// Cyclic tridiagonal system (lo_0 couples x_{n−1}, up_{n−1} couples x_0), by Sherman-Morrison.
+// Cyclic tridiagonal system (lo_0 couples x_{n−1}, up_{n−1} couples x_0), by Sherman-Morrison:
+// the two tridiagonal solves share one elimination (the same operations, so the same values, as
+// two separate solves).
 std::vector<double> solveCyclicTridiagonal(const std::vector<double>& lo, std::vector<double> di,
-                                           const std::vector<double>& up,
-                                           const std::vector<double>& rhs) {
+                                           const std::vector<double>& up, std::vector<double> x) {
     const std::size_t n = di.size();
     const double gamma = -di[0], alpha = up[n - 1], beta = lo[0];
     di[0] -= gamma;
     di[n - 1] -= alpha * beta / gamma;
-    std::vector<double> u(n, 0.0);
-    u[0] = gamma, u[n - 1] = alpha;
-    std::vector<double> loT = lo, upT = up;
-    loT[0] = 0, upT[n - 1] = 0;
-    const std::vector<double> x = solveTridiagonal(loT, di, upT, rhs);
-    const std::vector<double> z = solveTridiagonal(loT, di, upT, u);
+    std::vector<double> z(n, 0.0);
+    z[0] = gamma, z[n - 1] = alpha;
+    // lo_0 and up_{n−1} (the corner terms) are not read below
+    for (std::size_t i = 1; i < n; ++i) {
+        const double w = lo[i] / di[i - 1];
+        di[i] -= w * up[i - 1];
+        x[i] -= w * x[i - 1];
+        z[i] -= w * z[i - 1];
+    }
+    x[n - 1] = x[n - 1] / di[n - 1];
+    z[n - 1] = z[n - 1] / di[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) {
+        x[i] = (x[i] - up[i] * x[i + 1]) / di[i];
+        z[i] = (z[i] - up[i] * z[i + 1]) / di[i];
+    }
     const double factor = (x[0] + beta * x[n - 1] / gamma) / (1 + z[0] + beta * z[n - 1] / gamma);
-    std::vector<double> out(n);
-    for (std::size_t i = 0; i < n; ++i) out[i] = x[i] - factor * z[i];
-    return out;
+    for (std::size_t i = 0; i < n; ++i) x[i] -= factor * z[i];
+    return x;
 }
 }  // namespace
+
+double CubicSpline::wrap(double d, double period) {
+    // fmod(d, T) = d exactly for |d| < T (fmod is exact), and for s = fl(d + T) the outer fmod
+    // is s − T on [T, 2T) (exact by Sterbenz's lemma), s on [0, T) and 0 at s = 2T or s = T:
+    // the same bits as the general formula, without the two divisions of fmod.
+    if (d >= 0 && d < period) {
+        const double s = d + period;
+        return s < 2 * period ? s - period : 0.0;
+    }
+    if (d < 0 && d >= -period) {
+        const double s = d + period;
+        return s < period ? s : 0.0;
+    }
+    return std::fmod(std::fmod(d, period) + period, period);
+}
 
 CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic, double period)
     : x_(std::move(x)), y_(std::move(y)), periodic_(periodic), period_(period) {
@@ -97,8 +121,7 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool peri
 }
 
 std::size_t CubicSpline::locate(double& x) const {
-    if (periodic_)
-        x = x_.front() + std::fmod(std::fmod(x - x_.front(), period_) + period_, period_);
+    if (periodic_) x = x_.front() + wrap(x - x_.front(), period_);
     // The last knot ≤ x (0 if none), as upper_bound would find it: guessed from the mean
     // spacing (exact on the uniform grids of strides and path tables) and corrected by walking a
     // few knots; binary search where the guess is far off (non-uniform knots) or x is not finite.

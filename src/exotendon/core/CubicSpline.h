@@ -44,6 +44,10 @@ class CubicSpline {
         return periodic_ == other.periodic_ && period_ == other.period_ && x_ == other.x_;
     }
 
+    /// fmod(fmod(d, T) + T, T) [unit of x], the periodic wrap of an offset d from the first knot
+    /// into [0, T) for T > 0, bit for bit (for |d| ≤ T without fmod's divisions).
+    static double wrap(double d, double period);
+
   private:
     std::size_t locate(double& x) const;  // wraps x when periodic; returns the interval index
     std::vector<double> x_, y_, m_;       // knots (periodic: with the closing knot), values, y''

@@ -31,6 +31,7 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
     fascicleIndex_ = base;
     activationIndex_ = config_.neural.isExcitation() ? base + 1 : -1;
     stateCount_ = static_cast<std::size_t>(base + (config_.neural.isExcitation() ? 2 : 1));
+    neuralOnStrideKnots_ = config_.neural.getSpline().sameKnots(signals_->angleSpline());
 }
 
 std::string ForwardModel::getStateName(std::size_t i) const {
@@ -46,7 +47,8 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     const MuscleParams& p = config_.muscle;
     ForwardSample s{};
     s.time = t;
-    const StrideSignals::Values data = signals_->evaluate(t);
+    const CubicSpline::Point point = signals_->locate(t);
+    const StrideSignals::Values data = signals_->evaluateAt(point);
     if (config_.mode == ForwardMode::Free) {
         s.angle = y[0], s.angularVelocity = y[1];
     } else {
@@ -65,7 +67,8 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.mtuLength = path.length, s.momentArm = path.momentArm;
     s.mtuVelocity = path.momentArm * s.angularVelocity;
     s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
-    const double input = config_.neural.getValue(t);
+    const double input =
+        neuralOnStrideKnots_ ? config_.neural.getValueAt(point) : config_.neural.getValue(t);
     s.excitation = config_.neural.isExcitation() ? input : 0.0;
     s.activation = activationIndex_ >= 0 ? y[activationIndex_] : input;
     const ContractionResult c = calcContraction(p, config_.contraction, branch_, s.activation,
@@ -113,16 +116,17 @@ void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
 
 void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
     double angle = 0, velocity = 0;
+    const CubicSpline::Point p = signals_->locate(t);
     if (config_.mode == ForwardMode::Free) {
         angle = y[0], velocity = y[1];
     } else {
-        const CubicSpline::Point p = signals_->angleSpline().locatePoint(t);
         angle = signals_->angleSpline().valueAt(p);
         velocity = signals_->angleSpline().derivativeAt(p);
     }
     g[0] = calcClutchWitness(velocity);
-    const double activation =
-        activationIndex_ >= 0 ? y[activationIndex_] : config_.neural.getValue(t);
+    const double activation = activationIndex_ >= 0  ? y[activationIndex_]
+                              : neuralOnStrideKnots_ ? config_.neural.getValueAt(p)
+                                                     : config_.neural.getValue(t);
     const auto w = calcContractionWitnesses(
         config_.muscle, config_.contraction, branch_, activation,
         y[fascicleIndex_] * config_.muscle.optimalFascicleLength, path_->calcPath(angle).length);
@@ -174,6 +178,18 @@ std::vector<SystemEvent> ForwardModel::handleScheduledEvent(double t, double* y)
     e.clutch = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
     if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = clutch_.slackLength;
     return {e};
+}
+
+bool ForwardModel::changesDynamics(const SystemEvent& event) const {
+    switch (event.kind) {
+        case SystemEventKind::ClutchEngaged:
+        case SystemEventKind::ClutchReleased:
+            return config_.mode == ForwardMode::Free;
+        case SystemEventKind::HeelStrike:
+            return config_.mode == ForwardMode::Free && event.clutch != ClutchTransition::None;
+        default:
+            return true;
+    }
 }
 
 std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, double activation) {

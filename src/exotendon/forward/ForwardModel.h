@@ -80,6 +80,9 @@ class ForwardModel : public OdeSystem {
                                                  const std::vector<int>& crossing) override;
     double getNextScheduledTime(double t) const override;
     std::vector<SystemEvent> handleScheduledEvent(double t, double* y) override;
+    /// Branch switches change the right-hand side; the clutch changes it in free mode only (the
+    /// exo's moment moves the foot), where a heel strike that only re-arms it changes nothing.
+    bool changesDynamics(const SystemEvent& event) const override;
 
     /// Initial continuous state at t0 [s]: θ, θ̇ from the data (free mode), fascicle length
     /// [m], activation [-] (used with an excitation input). Also sets the discrete state: the
@@ -105,6 +108,7 @@ class ForwardModel : public OdeSystem {
     std::shared_ptr<const StrideSignals> signals_;
     std::size_t stateCount_;
     int fascicleIndex_, activationIndex_;
+    bool neuralOnStrideKnots_;  // the neural signal shares the stride's located point
     ContractionBranch branch_ = ContractionBranch::Passive;
     ClutchEventState clutch_;
 };

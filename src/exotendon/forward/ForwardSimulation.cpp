@@ -175,9 +175,10 @@ ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTa
                         const Stride& stride, const ClutchTiming& clutch, double footInertia,
                         const NeuralSignal& neural, double exoStiffness, const ExoDevice* device,
                         double initialFascicleLength, double initialActivation,
-                        const ForwardOptions& options) {
+                        const ForwardOptions& options,
+                        std::shared_ptr<const StrideSignals> signals) {
     checkStrideCount(stride, options);
-    auto signals = std::make_shared<const StrideSignals>(stride);
+    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
     ForwardModelConfig config =
         makeConfig(muscle, stride, clutch, footInertia, neural, exoStiffness, options);
     if (device) {
@@ -198,9 +199,11 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                            const Stride& stride, const ClutchTiming& clutch, double footInertia,
                            const NeuralSignal& neural, double exoStiffness,
                            double initialFascicleLength, double initialActivation,
-                           const ForwardOptions& options) {
+                           const ForwardOptions& options,
+                           std::shared_ptr<const StrideSignals> signals) {
     return simulateFast(muscle, std::move(path), stride, clutch, footInertia, neural, exoStiffness,
-                        nullptr, initialFascicleLength, initialActivation, options);
+                        nullptr, initialFascicleLength, initialActivation, options,
+                        std::move(signals));
 }
 
 namespace {
@@ -239,7 +242,7 @@ ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
                                      double initialActivation, const ForwardOptions& options) {
     checkDeviceMode(options);
     return simulateFast(muscle, std::move(path), stride, clutch, 0.0, neural, 0.0, &device,
-                        initialFascicleLength, initialActivation, options);
+                        initialFascicleLength, initialActivation, options, nullptr);
 }
 
 ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,
@@ -290,6 +293,7 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
         const InverseReplay& replay = prepared.replay;
         const std::string& label = prepared.label;
+        const auto signals = std::make_shared<const StrideSignals>(stride);  // every stiffness
         ForwardStrideResult fs;
         fs.stride = stride;
         fs.clutch = prepared.clutch();
@@ -316,7 +320,7 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                     ? simulateStridesSimbody(params, stride, fs.clutch, neural, kExo,
                                              inverse.fascicleLength.front(), a0, options)
                     : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
-                                      kExo, inverse.fascicleLength.front(), a0, options);
+                                      kExo, inverse.fascicleLength.front(), a0, options, signals);
             for (std::size_t s = 0; s < c.run.strides.size(); ++s) {
                 const auto summarize = [&](double cost) {
                     return summarizeStride(c.run.strides[s], params.muscle, kFrac, fs.meanMomentArm,

@@ -75,11 +75,14 @@ struct ForwardRun {
 /// neural input `neural`, starting from fascicle length `initialFascicleLength` [m] and (with an
 /// excitation input) activation `initialActivation` [-]. `clutch` is the clutch timing of the
 /// data (calcClutchTiming), `footInertia` the foot's inertia about the ankle [kg·m²].
+/// `signals`: the stride's splines, StrideSignals(stride), when the caller holds them (runForward
+/// over a stiffness grid, the calibration's evaluations); built here when null.
 ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
                            const Stride& stride, const ClutchTiming& clutch, double footInertia,
                            const NeuralSignal& neural, double exoStiffness,
                            double initialFascicleLength, double initialActivation,
-                           const ForwardOptions& options);
+                           const ForwardOptions& options,
+                           std::shared_ptr<const StrideSignals> signals = nullptr);
 
 /// The same with any device of §11 (core/ExoDevice.h) instead of the linear spring, on the fast
 /// engine: prescribed kinematics only (InputError otherwise); a ratchet spring takes the clutch

@@ -71,6 +71,14 @@ class OdeSystem {
         (void)t, (void)y;
         return {};
     }
+    /// Whether an event the handler acted on changed the right-hand side (or y), so that the
+    /// integrator must restart there. An event that changes only what the outputs report (the
+    /// clutch under prescribed kinematics, which the muscle does not feel) needs no restart: the
+    /// integration goes on through it with its order and step size.
+    virtual bool changesDynamics(const SystemEvent& event) const {
+        (void)event;
+        return true;
+    }
 };
 
 }  // namespace exotendon

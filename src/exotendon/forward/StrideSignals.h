@@ -52,8 +52,12 @@ class StrideSignals {
         double angularAcceleration;  ///< θ̈ [rad/s²]
         double moment;               ///< m_PF [N·m]
     };
-    Values evaluate(double t) const {
-        const CubicSpline::Point p = angle_.locatePoint(t);
+    Values evaluate(double t) const { return evaluateAt(locate(t)); }
+    /// t [s] located on the stride's knots (shared by every spline on them, e.g. an activation
+    /// signal on the stride's samples)
+    CubicSpline::Point locate(double t) const { return angle_.locatePoint(t); }
+    /// the four at a located point
+    Values evaluateAt(const CubicSpline::Point& p) const {
         return {angle_.valueAt(p), angle_.derivativeAt(p), angle_.secondDerivativeAt(p),
                 moment_.valueAt(p)};
     }
