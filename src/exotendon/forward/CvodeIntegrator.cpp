@@ -108,7 +108,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
         throw NumericalError("SUNDIALS: N_VEnableFusedOps_Serial failed");
     m.yi = N_VClone(m.y);
     if (!m.yi) throw NumericalError("SUNDIALS: N_VClone failed");
-    m.cvode = CVodeCreate(std::getenv("EXO_ADAMS") ? CV_ADAMS : CV_BDF, m.context);
+    m.cvode = CVodeCreate(CV_BDF, m.context);
     if (!m.cvode) throw NumericalError("SUNDIALS: CVodeCreate failed");
 }
 
@@ -151,11 +151,6 @@ void CvodeIntegrator::initialize(double t0, const std::vector<double>& y0) {
         if (!m.matrix || !m.solver) throw NumericalError("SUNDIALS: dense linear solver failed");
         if ((flag = CVodeSetLinearSolver(m.cvode, m.solver, m.matrix)) < 0)
             fail(flag, "CVodeSetLinearSolver");
-        if (std::getenv("EXO_STALD")) CVodeSetStabLimDet(m.cvode, SUNTRUE);
-        if (std::getenv("EXO_NLS"))
-            CVodeSetNonlinConvCoef(m.cvode, std::atof(std::getenv("EXO_NLS")));
-        if (std::getenv("EXO_MAXORD"))
-            CVodeSetMaxOrd(m.cvode, std::atoi(std::getenv("EXO_MAXORD")));
         if ((flag = CVodeSetMaxNumSteps(m.cvode, options_.maxSteps)) < 0)
             fail(flag, "CVodeSetMaxNumSteps");
         if (options_.maxStepSize > 0 && (flag = CVodeSetMaxStep(m.cvode, options_.maxStepSize)) < 0)
@@ -180,11 +175,8 @@ void CvodeIntegrator::reinitialize(double t, const double* y) {
     Impl& m = *impl_;
     accumulated_ = getStats();  // CVodeReInit zeroes CVODE's own counters
     std::copy(y, y + m.n, N_VGetArrayPointer(m.y));
-    sunrealtype hcur = 0;
-    if (initialized_) CVodeGetCurrentStep(m.cvode, &hcur);
     const int flag = CVodeReInit(m.cvode, t, m.y);
     if (flag < 0) fail(flag, "CVodeReInit");
-    if (std::getenv("EXO_H0")) CVodeSetInitStep(m.cvode, hcur * std::atof(std::getenv("EXO_H0")));
     ++accumulated_.reinitializations;
     restarted_ = true;
     time_ = reached_ = t;
@@ -325,13 +317,6 @@ void CvodeIntegrator::integrateOneStep(const std::vector<double>& times, double 
         restarted_ = false;
         if (flag < 0) fail(flag, "CVode");
         reached_ = tret;
-        if (std::getenv("EXO_TRACE")) {
-            int q = 0;
-            double h = 0;
-            CVodeGetLastOrder(m.cvode, &q);
-            CVodeGetLastStep(m.cvode, &h);
-            std::fprintf(stderr, "STEP %.6f %d %.3e %d\n", tret, q, h, flag);
-        }
         if (flag == CV_ROOT_RETURN) {
             if ((flag = CVodeGetRootInfo(m.cvode, m.rootsFound.data())) < 0)
                 fail(flag, "CVodeGetRootInfo");
