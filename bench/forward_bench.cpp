@@ -1,9 +1,12 @@
 // Google Benchmarks of the forward simulation (issue 4: one stride of the default cycle at
 // rtol 1e-6 in at most 2 ms prescribed and 5 ms free, on one core). Each iteration simulates one
 // stride with CVODE — model, integrator set-up and the 1000 output samples (StrideSeries)
-// included; the path table and the inverse replay's activation are built once, outside the loop
-// (they do not depend on the stiffness or the run). Counter ms_per_stride = wall time per stride;
-// the integrator statistics of the last run are reported as counters too.
+// included; the path table, the inverse replay's activation and the stride's splines
+// (StrideSignals) are built once, outside the loop: they do not depend on the stiffness or the
+// run, and runForward (over its stiffness grid) and the calibration (over its evaluations) hold
+// them so. BM_ForwardPrescribedWithSignals builds the splines in the loop too. Counter
+// ms_per_stride = CPU time per stride; the integrator statistics of the last run are reported as
+// counters too.
 #include <benchmark/benchmark.h>
 
 #include "exotendon/forward/ForwardSimulation.h"
@@ -22,6 +25,7 @@ struct ForwardFixture {
     exotendon::Stride stride;
     exotendon::ClutchTiming clutch;
     std::shared_ptr<const exotendon::PathTable> path;
+    std::shared_ptr<const exotendon::StrideSignals> signals;
     exotendon::NeuralSignal neural;
     double fascicle0 = 0;
     ForwardFixture() {
@@ -38,6 +42,7 @@ struct ForwardFixture {
                                          inv.activation, true, stride.period);
         fascicle0 = inv.fascicleLength[0];
         path = std::make_shared<const exotendon::PathTable>(model);
+        signals = std::make_shared<const exotendon::StrideSignals>(stride);
     }
 };
 
@@ -46,7 +51,8 @@ const ForwardFixture& fixture() {
     return f;
 }
 
-void runForwardBench(benchmark::State& state, exotendon::ForwardMode mode) {
+void runForwardBench(benchmark::State& state, exotendon::ForwardMode mode,
+                     bool signalsInLoop = false) {
     const ForwardFixture& f = fixture();
     exotendon::ForwardOptions options;
     options.mode = mode;
@@ -56,7 +62,7 @@ void runForwardBench(benchmark::State& state, exotendon::ForwardMode mode) {
     for (auto _ : state) {
         const exotendon::ForwardRun run = exotendon::simulateStrides(
             f.params.muscle, f.path, f.stride, f.clutch, f.model.getFootInertiaAboutAnkle(),
-            f.neural, kExo, f.fascicle0, 0.0, options);
+            f.neural, kExo, f.fascicle0, 0.0, options, signalsInLoop ? nullptr : f.signals);
         stats = run.stats;
         benchmark::DoNotOptimize(run.strides[0].mtuForce[500]);
     }
@@ -74,8 +80,12 @@ void BM_ForwardPrescribed(benchmark::State& state) {
 void BM_ForwardFree(benchmark::State& state) {
     runForwardBench(state, exotendon::ForwardMode::Free);
 }
+void BM_ForwardPrescribedWithSignals(benchmark::State& state) {
+    runForwardBench(state, exotendon::ForwardMode::Prescribed, true);
+}
 
 }  // namespace
 
 BENCHMARK(BM_ForwardPrescribed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForwardFree)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardPrescribedWithSignals)->Unit(benchmark::kMillisecond);

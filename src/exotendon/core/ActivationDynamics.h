@@ -62,11 +62,6 @@ class NeuralSignal {
     bool empty() const { return !spline_; }
     /// the signal at time t [s], clamped to [0, 1]
     double getValue(double t) const { return std::clamp((*spline_)(t), 0.0, 1.0); }
-    /// the same at a point located on the signal's knots (CubicSpline::sameKnots): the value
-    /// of getValue(t) for the point located at t, bit for bit
-    double getValueAt(const CubicSpline::Point& p) const {
-        return std::clamp(spline_->valueAt(p), 0.0, 1.0);
-    }
     const CubicSpline& getSpline() const { return *spline_; }  ///< the interpolating spline
 
   private:

@@ -192,4 +192,16 @@ std::vector<double> CubicSpline::operator()(const std::vector<double>& xs) const
     return out;
 }
 
+PiecewiseCubic::PiecewiseCubic(const CubicSpline& spline) {
+    const std::vector<double>& x = spline.knots();
+    const std::vector<double>& y = spline.values();
+    const std::vector<double>& m = spline.secondDerivatives();
+    c_.resize(x.size() - 1);
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+        const double h = x[i + 1] - x[i];  // > 0: the knots increase strictly
+        c_[i] = {x[i], y[i], (y[i + 1] - y[i]) / h - h * (2 * m[i] + m[i + 1]) / 6, m[i] / 2,
+                 (m[i + 1] - m[i]) / (6 * h)};
+    }
+}
+
 }  // namespace exotendon

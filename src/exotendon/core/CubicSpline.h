@@ -44,6 +44,11 @@ class CubicSpline {
         return periodic_ == other.periodic_ && period_ == other.period_ && x_ == other.x_;
     }
 
+    /// the knots (periodic: with the closing knot x_0 + T), values and second derivatives there
+    const std::vector<double>& knots() const { return x_; }
+    const std::vector<double>& values() const { return y_; }
+    const std::vector<double>& secondDerivatives() const { return m_; }
+
     /// fmod(fmod(d, T) + T, T) [unit of x], the periodic wrap of an offset d from the first knot
     /// into [0, T) for T > 0, bit for bit (for |d| ≤ T without fmod's divisions).
     static double wrap(double d, double period);
@@ -54,6 +59,40 @@ class CubicSpline {
     bool periodic_;
     double period_;
     double inverseStep_ = 0;  // (number of intervals)/(x_N − x_0) [1/unit of x]
+};
+
+/// The polynomial form of a CubicSpline, for evaluations in a hot loop (the forward model's
+/// right-hand side: forward/StrideSignals.h, forward/PathTable.h). On interval i, with
+/// s = x − x_i, h_i = x_{i+1} − x_i and m the second derivatives at the knots,
+///     y(s)  = y_i + s·(b_i + s·(c_i + s·d_i)),
+///     b_i = (y_{i+1} − y_i)/h_i − h_i·(2·m_i + m_{i+1})/6,  c_i = m_i/2,  d_i = (m_{i+1} −
+///     m_i)/(6·h_i), y'(s) = b_i + s·(2·c_i + 3·d_i·s),  y''(s) = 2·c_i + 6·d_i·s,
+/// evaluated by Horner's rule without a division. The same cubic as CubicSpline's valueAt,
+/// derivativeAt and secondDerivativeAt to rounding (a few units in the last place of the
+/// largest term), not bit for bit. Points come from the spline's own locatePoint.
+class PiecewiseCubic {
+  public:
+    explicit PiecewiseCubic(const CubicSpline& spline);
+    double valueAt(const CubicSpline::Point& p) const {
+        const Coefficients& k = c_[p.interval];
+        const double s = p.x - k.x;
+        return k.y + s * (k.b + s * (k.c + s * k.d));
+    }
+    double derivativeAt(const CubicSpline::Point& p) const {
+        const Coefficients& k = c_[p.interval];
+        const double s = p.x - k.x;
+        return k.b + s * (2 * k.c + 3 * k.d * s);
+    }
+    double secondDerivativeAt(const CubicSpline::Point& p) const {
+        const Coefficients& k = c_[p.interval];
+        return 2 * k.c + 6 * k.d * (p.x - k.x);
+    }
+
+  private:
+    struct Coefficients {
+        double x, y, b, c, d;  // interval start x_i, y_i and the coefficients above
+    };
+    std::vector<Coefficients> c_;
 };
 
 }  // namespace exotendon

@@ -151,6 +151,9 @@ void CvodeIntegrator::initialize(double t0, const std::vector<double>& y0) {
         if (!m.matrix || !m.solver) throw NumericalError("SUNDIALS: dense linear solver failed");
         if ((flag = CVodeSetLinearSolver(m.cvode, m.solver, m.matrix)) < 0)
             fail(flag, "CVodeSetLinearSolver");
+        if (options_.jacobianEvalFrequency > 0 &&
+            (flag = CVodeSetJacEvalFrequency(m.cvode, options_.jacobianEvalFrequency)) < 0)
+            fail(flag, "CVodeSetJacEvalFrequency");
         if ((flag = CVodeSetMaxNumSteps(m.cvode, options_.maxSteps)) < 0)
             fail(flag, "CVodeSetMaxNumSteps");
         if (options_.maxStepSize > 0 && (flag = CVodeSetMaxStep(m.cvode, options_.maxStepSize)) < 0)

@@ -48,6 +48,10 @@ struct CvodeOptions {
     double absoluteTolerance = 1e-8;  ///< atol, in the units of the (normalised) states
     long maxSteps = 200000;           ///< per call of advanceTo() between events
     double maxStepSize = 0;           ///< 0 = unlimited [s]
+    /// Most steps between (difference-quotient) Jacobians, CVodeSetJacEvalFrequency; CVODE
+    /// re-evaluates the Jacobian at most at a linear-solver setup (every ≤ 20 steps, and after a
+    /// convergence failure). 0: CVODE's default, 51.
+    long jacobianEvalFrequency = 0;
     CvodeOutputMode outputMode = CvodeOutputMode::OneStep;
 };
 

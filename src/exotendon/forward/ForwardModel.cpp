@@ -1,5 +1,6 @@
 #include "exotendon/forward/ForwardModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -20,9 +21,12 @@ SystemEvent branchSwitchEvent(ContractionBranch to, const std::array<int, 3>& cr
 
 ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
                            std::shared_ptr<const StrideSignals> signals)
-    : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
+    : config_(std::move(config)),
+      path_(std::move(path)),
+      signals_(std::move(signals)),
+      neural_(config_.neural.empty() ? throw std::invalid_argument("ForwardModel: no neural input")
+                                     : config_.neural.getSpline()) {
     validate(config_.muscle);
-    if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
     if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
         throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
@@ -43,12 +47,29 @@ std::string ForwardModel::getStateName(std::size_t i) const {
     return OdeSystem::getStateName(i);
 }
 
+double ForwardModel::neuralAt(double t, const CubicSpline::Point& stridePoint) const {
+    const double v = neuralOnStrideKnots_
+                         ? neural_.valueAt(stridePoint)
+                         : neural_.valueAt(config_.neural.getSpline().locatePoint(t));
+    return std::clamp(v, 0.0, 1.0);  // as NeuralSignal::getValue
+}
+
 ForwardSample ForwardModel::calcSample(double t, const double* y) const {
+    return evaluate(t, y, false);
+}
+
+ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly) const {
     const MuscleParams& p = config_.muscle;
     ForwardSample s{};
     s.time = t;
     const CubicSpline::Point point = signals_->locate(t);
-    const StrideSignals::Values data = signals_->evaluateAt(point);
+    StrideSignals::Values data{};
+    if (muscleOnly) {  // θ and θ̇ only
+        data.angle = signals_->angleAt(point);
+        data.angularVelocity = signals_->angularVelocityAt(point);
+    } else {
+        data = signals_->evaluateAt(point);
+    }
     if (config_.mode == ForwardMode::Free) {
         s.angle = y[0], s.angularVelocity = y[1];
     } else {
@@ -67,8 +88,7 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.mtuLength = path.length, s.momentArm = path.momentArm;
     s.mtuVelocity = path.momentArm * s.angularVelocity;
     s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
-    const double input =
-        neuralOnStrideKnots_ ? config_.neural.getValueAt(point) : config_.neural.getValue(t);
+    const double input = neuralAt(t, point);
     s.excitation = config_.neural.isExcitation() ? input : 0.0;
     s.activation = activationIndex_ >= 0 ? y[activationIndex_] : input;
     const ContractionResult c = calcContraction(p, config_.contraction, branch_, s.activation,
@@ -76,6 +96,8 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.fascicleVelocity = c.fascicleVelocity;
     s.tendonForce = c.tendonForce, s.passiveForce = c.passiveForce;
     s.activeForce = c.activeForce, s.forceLength = c.forceLength, s.forceVelocity = c.forceVelocity;
+    s.branch = branch_;
+    if (muscleOnly) return s;
     if (config_.useDevice) {
         const double period = signals_->getPeriod();
         const double percent = period > 0 ? 100.0 * (t - clutch_.strideStart) / period : 0.0;
@@ -96,12 +118,12 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     s.pfMomentTotal = m.pfMomentTotal, s.dfBaseline = m.dfBaseline,
     s.dfCompensation = m.dfCompensation;
     s.externalMoment = m.external;
-    s.branch = branch_;
     return s;
 }
 
 void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
-    const ForwardSample s = calcSample(t, y);
+    // under prescribed kinematics the exo and the moments do not enter dL_CE/dt or da/dt
+    const ForwardSample s = evaluate(t, y, config_.mode == ForwardMode::Prescribed);
     if (config_.mode == ForwardMode::Free) {
         const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfMomentTotal};
         ydot[0] = s.angularVelocity;
@@ -120,13 +142,11 @@ void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
     if (config_.mode == ForwardMode::Free) {
         angle = y[0], velocity = y[1];
     } else {
-        angle = signals_->angleSpline().valueAt(p);
-        velocity = signals_->angleSpline().derivativeAt(p);
+        angle = signals_->angleAt(p);
+        velocity = signals_->angularVelocityAt(p);
     }
     g[0] = calcClutchWitness(velocity);
-    const double activation = activationIndex_ >= 0  ? y[activationIndex_]
-                              : neuralOnStrideKnots_ ? config_.neural.getValueAt(p)
-                                                     : config_.neural.getValue(t);
+    const double activation = activationIndex_ >= 0 ? y[activationIndex_] : neuralAt(t, p);
     const auto w = calcContractionWitnesses(
         config_.muscle, config_.contraction, branch_, activation,
         y[fascicleIndex_] * config_.muscle.optimalFascicleLength, path_->calcPath(angle).length);
@@ -204,7 +224,7 @@ std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, d
     const double angle = config_.mode == ForwardMode::Free ? y[0] : signals_->getAngle(t0);
     const double mtuLength = path_->calcPath(angle).length;
     applyHeelStrike(config_.clutch, clutch_, t0, angle, mtuLength);
-    const double a = activationIndex_ >= 0 ? activation : config_.neural.getValue(t0);
+    const double a = activationIndex_ >= 0 ? activation : neuralAt(t0, signals_->locate(t0));
     branch_ =
         initialContractionBranch(config_.muscle, config_.contraction, a, fascicleLength, mtuLength);
     return y;

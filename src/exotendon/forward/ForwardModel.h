@@ -103,12 +103,18 @@ class ForwardModel : public OdeSystem {
     int getActivationIndex() const { return activationIndex_; }
 
   private:
+    // calcSample; with `muscleOnly` (prescribed kinematics' right-hand side) only the time,
+    // angles, path, activation and contraction fields
+    ForwardSample evaluate(double t, const double* y, bool muscleOnly) const;
+
     ForwardModelConfig config_;
     std::shared_ptr<const PathTable> path_;
     std::shared_ptr<const StrideSignals> signals_;
     std::size_t stateCount_;
     int fascicleIndex_, activationIndex_;
     bool neuralOnStrideKnots_;  // the neural signal shares the stride's located point
+    PiecewiseCubic neural_;     // its spline's polynomial form
+    double neuralAt(double t, const CubicSpline::Point& stridePoint) const;  // clamped to [0, 1]
     ContractionBranch branch_ = ContractionBranch::Passive;
     ClutchEventState clutch_;
 };

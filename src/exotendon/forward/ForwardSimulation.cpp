@@ -186,7 +186,14 @@ ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTa
         config.device = *device;
     }
     ForwardModel model(std::move(config), path, signals);
-    CvodeIntegrator integrator(model, options.integrator);
+    CvodeOptions integratorOptions = options.integrator;
+    // Prescribed kinematics: one state (two with activation dynamics), so a Jacobian is one
+    // right-hand side; a fresh one at every linear-solver setup keeps the Newton iteration
+    // converging through the stiff transient after a switch to the active branch (the capacity
+    // a·F_max·f_L starts at its threshold there), which costs fewer steps than it adds.
+    if (options.mode == ForwardMode::Prescribed && integratorOptions.jacobianEvalFrequency == 0)
+        integratorOptions.jacobianEvalFrequency = 1;
+    CvodeIntegrator integrator(model, integratorOptions);
     const double t0 = stride.time.front();
     integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
     return collectStrides(

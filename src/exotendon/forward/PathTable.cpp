@@ -35,7 +35,9 @@ PathTable::PathTable(double minAngle, double maxAngle, const std::vector<double>
     : minAngle_(minAngle),
       maxAngle_(maxAngle),
       length_(grid, std::move(geometry.length)),
-      momentArm_(grid, std::move(geometry.momentArm)) {}
+      momentArm_(grid, std::move(geometry.momentArm)),
+      lengthPolynomial_(length_),
+      momentArmPolynomial_(momentArm_) {}
 
 PathTable::PathTable(const AnkleModel& model)
     : PathTable(model, units::fromDegrees(-85), units::fromDegrees(85), units::fromDegrees(0.25)) {}
@@ -47,7 +49,7 @@ PathTable::Value PathTable::calcPath(double angle) const {
                              std::to_string(units::toDegrees(minAngle_)) + ", " +
                              std::to_string(units::toDegrees(maxAngle_)) + "] deg");
     const CubicSpline::Point p = length_.locatePoint(angle);  // the splines share their knots
-    return {length_.valueAt(p), momentArm_.valueAt(p)};
+    return {lengthPolynomial_.valueAt(p), momentArmPolynomial_.valueAt(p)};
 }
 
 }  // namespace exotendon

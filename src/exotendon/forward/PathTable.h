@@ -42,6 +42,7 @@ class PathTable {
     PathTable(double minAngle, double maxAngle, const std::vector<double>& grid, Geometry geometry);
     double minAngle_, maxAngle_;
     CubicSpline length_, momentArm_;
+    PiecewiseCubic lengthPolynomial_, momentArmPolynomial_;  // evaluated (core/CubicSpline.h)
 };
 
 }  // namespace exotendon
