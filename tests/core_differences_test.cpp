@@ -207,5 +207,38 @@ TEST(CoreSpline, PeriodicSecondDerivativesEqualTwoSeparateSolvesBitForBit) {
     }
 }
 
+// The polynomial form gives the spline's cubic to rounding: values, first and second derivatives
+// at every knot, midpoint and a point near each interval's end, periodic and not-a-knot.
+TEST(CoreSpline, PolynomialFormEqualsTheSplineToRounding) {
+    const std::size_t n = 400;
+    for (const bool periodic : {true, false}) {
+        const double period = 1.1417;
+        std::vector<double> x(n), y(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            x[i] = period * static_cast<double>(i) / static_cast<double>(n);
+            y[i] = 0.3 * std::sin(2 * M_PI * x[i] / period) + 0.05 * std::cos(11.0 * x[i]) - 0.1;
+        }
+        const CubicSpline spline(x, y, periodic, period);
+        const PiecewiseCubic poly(spline);
+        double maxValue = 0, maxSlope = 0, maxCurvature = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const CubicSpline::Point p = spline.locatePoint(x[i]);
+            maxValue = std::max(maxValue, std::abs(spline.valueAt(p)));
+            maxSlope = std::max(maxSlope, std::abs(spline.derivativeAt(p)));
+            maxCurvature = std::max(maxCurvature, std::abs(spline.secondDerivativeAt(p)));
+        }
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            for (const double q : {x[i], 0.5 * (x[i] + x[i + 1]), x[i + 1] - 1e-9}) {
+                const CubicSpline::Point p = spline.locatePoint(q);
+                EXPECT_NEAR(poly.valueAt(p), spline.valueAt(p), 1e-15 * maxValue) << q;
+                EXPECT_NEAR(poly.derivativeAt(p), spline.derivativeAt(p), 1e-13 * maxSlope) << q;
+                EXPECT_NEAR(poly.secondDerivativeAt(p), spline.secondDerivativeAt(p),
+                            1e-12 * maxCurvature)
+                    << q;
+            }
+        }
+    }
+}
+
 }  // namespace
 }  // namespace exotendon

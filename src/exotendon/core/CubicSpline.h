@@ -62,7 +62,7 @@ class CubicSpline {
 };
 
 /// The polynomial form of a CubicSpline, for evaluations in a hot loop (the forward model's
-/// right-hand side: forward/StrideSignals.h, forward/PathTable.h). On interval i, with
+/// right-hand side: the MTU path of forward/PathTable.h). On interval i, with
 /// s = x − x_i, h_i = x_{i+1} − x_i and m the second derivatives at the knots,
 ///     y(s)  = y_i + s·(b_i + s·(c_i + s·d_i)),
 ///     b_i = (y_{i+1} − y_i)/h_i − h_i·(2·m_i + m_{i+1})/6,  c_i = m_i/2,  d_i = (m_{i+1} −

@@ -21,12 +21,9 @@ SystemEvent branchSwitchEvent(ContractionBranch to, const std::array<int, 3>& cr
 
 ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
                            std::shared_ptr<const StrideSignals> signals)
-    : config_(std::move(config)),
-      path_(std::move(path)),
-      signals_(std::move(signals)),
-      neural_(config_.neural.empty() ? throw std::invalid_argument("ForwardModel: no neural input")
-                                     : config_.neural.getSpline()) {
+    : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
     validate(config_.muscle);
+    if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
     if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
         throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
@@ -48,10 +45,10 @@ std::string ForwardModel::getStateName(std::size_t i) const {
 }
 
 double ForwardModel::neuralAt(double t, const CubicSpline::Point& stridePoint) const {
-    const double v = neuralOnStrideKnots_
-                         ? neural_.valueAt(stridePoint)
-                         : neural_.valueAt(config_.neural.getSpline().locatePoint(t));
-    return std::clamp(v, 0.0, 1.0);  // as NeuralSignal::getValue
+    // the same value as NeuralSignal::getValue(t), bit for bit (one interval search less)
+    return neuralOnStrideKnots_
+               ? std::clamp(config_.neural.getSpline().valueAt(stridePoint), 0.0, 1.0)
+               : config_.neural.getValue(t);
 }
 
 ForwardSample ForwardModel::calcSample(double t, const double* y) const {

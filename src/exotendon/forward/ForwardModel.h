@@ -113,8 +113,8 @@ class ForwardModel : public OdeSystem {
     std::size_t stateCount_;
     int fascicleIndex_, activationIndex_;
     bool neuralOnStrideKnots_;  // the neural signal shares the stride's located point
-    PiecewiseCubic neural_;     // its spline's polynomial form
-    double neuralAt(double t, const CubicSpline::Point& stridePoint) const;  // clamped to [0, 1]
+    // the neural input at t, located at `stridePoint` on the stride's knots
+    double neuralAt(double t, const CubicSpline::Point& stridePoint) const;
     ContractionBranch branch_ = ContractionBranch::Passive;
     ClutchEventState clutch_;
 };

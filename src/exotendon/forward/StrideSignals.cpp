@@ -21,8 +21,6 @@ const Stride& checked(const Stride& s) {
 StrideSignals::StrideSignals(const Stride& stride)
     : angle_(checked(stride).time, stride.angle, stride.periodic, stride.period),
       moment_(stride.time, stride.pfMoment, stride.periodic, stride.period),
-      anglePolynomial_(angle_),
-      momentPolynomial_(moment_),
       start_(stride.time.front()),
       period_(stride.period),
       periodic_(stride.periodic) {

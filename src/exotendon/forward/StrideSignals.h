@@ -39,23 +39,13 @@ class StrideSignals {
     /// Splines through `stride` (at least 4 samples; throws InputError otherwise).
     explicit StrideSignals(const Stride& stride);
 
-    // Evaluated in their polynomial form (core/CubicSpline.h PiecewiseCubic: the splines'
-    // cubics without divisions, to rounding).
-    double getAngle(double t) const { return angleAt(locate(t)); }  ///< [rad]
-    double getAngularVelocity(double t) const {                     ///< [rad/s]
-        return angularVelocityAt(locate(t));
-    }
-    double getAngularAcceleration(double t) const {  ///< [rad/s²]
-        return anglePolynomial_.secondDerivativeAt(locate(t));
-    }
-    double getPlantarflexionMoment(double t) const {  ///< m_PF [N·m]
-        return momentPolynomial_.valueAt(locate(t));
-    }
+    double getAngle(double t) const { return angle_(t); }                       ///< [rad]
+    double getAngularVelocity(double t) const { return angle_.derivative(t); }  ///< [rad/s]
+    double getAngularAcceleration(double t) const { return angle_.secondDerivative(t); }
+    double getPlantarflexionMoment(double t) const { return moment_(t); }  ///< m_PF [N·m]
     /// θ [rad] and θ̇ [rad/s] at a located point
-    double angleAt(const CubicSpline::Point& p) const { return anglePolynomial_.valueAt(p); }
-    double angularVelocityAt(const CubicSpline::Point& p) const {
-        return anglePolynomial_.derivativeAt(p);
-    }
+    double angleAt(const CubicSpline::Point& p) const { return angle_.valueAt(p); }
+    double angularVelocityAt(const CubicSpline::Point& p) const { return angle_.derivativeAt(p); }
 
     /// All four at time t [s] with one interval search (the splines share their knots): the
     /// same values as the getters, bit for bit.
@@ -71,8 +61,8 @@ class StrideSignals {
     CubicSpline::Point locate(double t) const { return angle_.locatePoint(t); }
     /// the four at a located point
     Values evaluateAt(const CubicSpline::Point& p) const {
-        return {anglePolynomial_.valueAt(p), anglePolynomial_.derivativeAt(p),
-                anglePolynomial_.secondDerivativeAt(p), momentPolynomial_.valueAt(p)};
+        return {angle_.valueAt(p), angle_.derivativeAt(p), angle_.secondDerivativeAt(p),
+                moment_.valueAt(p)};
     }
 
     const CubicSpline& angleSpline() const { return angle_; }  ///< θ(t)
@@ -83,7 +73,6 @@ class StrideSignals {
 
   private:
     CubicSpline angle_, moment_;
-    PiecewiseCubic anglePolynomial_, momentPolynomial_;
     double start_, period_;
     bool periodic_;
 };
