@@ -130,6 +130,18 @@ ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,
     return config;
 }
 
+// The integrator's options for a run, both engines. Prescribed kinematics: one state (two with
+// activation dynamics), so a Jacobian is one right-hand side; a fresh one at every linear-solver
+// setup keeps the Newton iteration converging through the stiff transient after a switch to the
+// active branch (the capacity a·F_max·f_L starts at its threshold there), which saves more steps
+// than it costs.
+CvodeOptions integratorOptionsFor(const ForwardOptions& options) {
+    CvodeOptions o = options.integrator;
+    if (options.mode == ForwardMode::Prescribed && o.jacobianEvalFrequency == 0)
+        o.jacobianEvalFrequency = 1;
+    return o;
+}
+
 // The strides of one run: `integrator` taken through the stride's samples (shifted by k·T for
 // the k-th stride in a row) in one integrate() call, `sampleAt(t, y)` giving every quantity at a
 // sample; a periodic run ends at the next heel strike (the first sample of the stride after).
@@ -186,14 +198,7 @@ ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTa
         config.device = *device;
     }
     ForwardModel model(std::move(config), path, signals);
-    CvodeOptions integratorOptions = options.integrator;
-    // Prescribed kinematics: one state (two with activation dynamics), so a Jacobian is one
-    // right-hand side; a fresh one at every linear-solver setup keeps the Newton iteration
-    // converging through the stiff transient after a switch to the active branch (the capacity
-    // a·F_max·f_L starts at its threshold there), which costs fewer steps than it adds.
-    if (options.mode == ForwardMode::Prescribed && integratorOptions.jacobianEvalFrequency == 0)
-        integratorOptions.jacobianEvalFrequency = 1;
-    CvodeIntegrator integrator(model, integratorOptions);
+    CvodeIntegrator integrator(model, integratorOptionsFor(options));
     const double t0 = stride.time.front();
     integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
     return collectStrides(
@@ -233,7 +238,7 @@ ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& 
     const SimTK::State initial =
         model.makeInitialState(t0, initialFascicleLength, initialActivation);
     SimbodyOdeSystem system(model, initial);
-    CvodeIntegrator integrator(system, options.integrator);
+    CvodeIntegrator integrator(system, integratorOptionsFor(options));
     integrator.initialize(t0, system.getY(initial));
     return collectStrides(
         integrator,
