@@ -206,5 +206,151 @@ TEST(InverseFastSummary, Subject01StrideEqualsTheFullPath) {
     EXPECT_EQ(hits.compared, 2 * 51);
 }
 
+// The windowed totals (calcTotals with the stride's baseline: only the samples a device changes
+// are replayed) against the whole replay, every sum and peak to 1e-12 relative, at each
+// stiffness of `fractions` and both policies, with the metabolic models of §12. Returns how many
+// conditions were windowed (replayed fewer samples than the stride has).
+int compareWindowed(const Case& c, const std::vector<double>& fractions) {
+    const ReplayBaseline baseline = c.replay.calcBaseline();
+    ReplayScratch whole, windowed;
+    int narrower = 0;
+    for (PassiveExcessPolicy policy :
+         {PassiveExcessPolicy::Deviate, PassiveExcessPolicy::Compensate})
+        for (double frac : fractions) {
+            const ExoAssistance exo =
+                c.replay.linearSpringAssistance(frac * c.params.muscle.tendonStiffness);
+            const ReplayTotals a =
+                c.replay.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
+                                    policy, true, nullptr, whole);
+            const ReplayTotals b =
+                c.replay.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
+                                    policy, true, &baseline, windowed);
+            const auto [first, last] = c.replay.replayedRange(windowed);
+            narrower += last - first < c.stride.size();
+            const std::string where = "k = " + std::to_string(frac) + " (" + toString(policy) + ")";
+            for (int k = 0; k < ReplayTotals::kSumCount; ++k)
+                EXPECT_LE(std::abs(a.sum[k] - b.sum[k]),
+                          1e-12 * std::max(std::abs(a.sum[k]), std::abs(b.sum[k])))
+                    << "sum " << k << " at " << where;
+            for (int k = 0; k < ReplayTotals::kPeakCount; ++k)
+                EXPECT_EQ(a.peak[k], b.peak[k]) << "peak " << k << " at " << where;
+            // m_DF_mtu where the window replayed equals the whole replay's
+            for (std::size_t i = first; i < last; ++i)
+                EXPECT_EQ(c.replay.dfMomentMtu(windowed)[i], c.replay.dfMomentMtu(whole)[i]) << i;
+        }
+    return narrower;
+}
+
+TEST(InverseWindowedTotals, DefaultStrideEqualsTheWholeReplay) {
+    const Case c = makeCase(test::baselineParams(), test::defaultStride());
+    const int narrower = compareWindowed(c, grid(1.5, 0.01));
+    EXPECT_GT(narrower, 250);  // the window is what makes it fast: most conditions used one
+}
+
+TEST(InverseWindowedTotals, PassiveBranchAndLongFullyActiveStretches) {
+    ModelParams params = test::baselineParams();
+    params.muscle.tendonSlackLength -= 0.006;
+    Stride stride = test::defaultStride();
+    for (double& m : stride.pfMoment) m *= 3;
+    compareWindowed(makeCase(params, stride), grid(1.0, 0.05));
+}
+
+TEST(InverseWindowedTotals, NonPeriodicStrideWithInfeasibleEnds) {
+    Stride stride = test::defaultStride();
+    stride.periodic = false;
+    stride.period = stride.time.back() - stride.time.front();
+    const std::size_t n = stride.size();
+    for (std::size_t i = 0; i < 40; ++i) stride.pfMoment[i] = 150.0 * (1.0 + 0.02 * i);
+    for (std::size_t i = n - 30; i < n; ++i) stride.pfMoment[i] = 140.0;
+    compareWindowed(makeCase(test::baselineParams(), stride), grid(1.0, 0.05));
+}
+
+TEST(InverseWindowedTotals, DeviceThatExceedsTheDemandAndNoDevice) {
+    const Case c = makeCase(test::baselineParams(), test::defaultStride());
+    const std::size_t n = c.stride.size();
+    const ReplayBaseline baseline = c.replay.calcBaseline();
+    ReplayScratch whole, windowed;
+    for (double peak : {20.0, 60.0, 150.0}) {
+        ExoAssistance exo;
+        for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double phase = (c.stride.time[i] - c.stride.time[0]) / c.stride.period;
+            if (phase < 0.4 || phase > 0.65) continue;
+            exo.moment[i] = peak * std::sin(M_PI * (phase - 0.4) / 0.25);
+            exo.force[i] = exo.moment[i] / c.replay.momentArm()[i];
+            exo.power[i] = -exo.force[i] * c.replay.mtuVelocity()[i];
+        }
+        const ReplayTotals a =
+            c.replay.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
+                                PassiveExcessPolicy::Compensate, true, nullptr, whole);
+        const ReplayTotals b =
+            c.replay.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
+                                PassiveExcessPolicy::Compensate, true, &baseline, windowed);
+        for (int k = 0; k < ReplayTotals::kSumCount; ++k)
+            EXPECT_LE(std::abs(a.sum[k] - b.sum[k]),
+                      1e-12 * std::max(std::abs(a.sum[k]), std::abs(b.sum[k])))
+                << "sum " << k << " at peak " << peak;
+        EXPECT_GT(a.sum[ReplayTotals::ExoExcess], 0.0);
+        const auto [first, last] = c.replay.replayedRange(windowed);
+        EXPECT_LT(last - first, n / 2);  // the profile acts on a quarter of the stride
+    }
+    // no device: the baseline's totals, nothing replayed
+    const ReplayTotals none =
+        c.replay.calcTotals(nullptr, nullptr, nullptr, nullptr, PassiveExcessPolicy::Deviate, true,
+                            &baseline, windowed);
+    const ReplayTotals all = c.replay.calcTotals(
+        nullptr, nullptr, nullptr, nullptr, PassiveExcessPolicy::Deviate, true, nullptr, whole);
+    for (int k = 0; k < ReplayTotals::kSumCount; ++k) EXPECT_EQ(none.sum[k], all.sum[k]) << k;
+    EXPECT_EQ(c.replay.replayedRange(windowed).second, 0u);
+    EXPECT_GT(all.sum[ReplayTotals::Umberger], all.sum[ReplayTotals::Metabolic] * 0.1);
+}
+
+TEST(InverseWindowedTotals, DevicePulseWhereTheBaselineStretchStarts) {
+    // The baseline itself has fully active stretches (three times the data's demand); a short
+    // pulse of assistance where the first one starts moves that stretch, so the samples after
+    // the pulse differ from the baseline's until both stretches have ended: the window must run
+    // on past the pulse for as long (else the totals after it would be the baseline's).
+    ModelParams params = test::baselineParams();
+    Stride stride = test::defaultStride();
+    for (double& m : stride.pfMoment) m *= 3;
+    const Case c = makeCase(params, stride);
+    const std::size_t n = c.stride.size();
+    const StrideSeries noExo = c.replay.run(0.0);
+    std::size_t start = 0;
+    while (start < n && !(noExo.forceDeficit[start] > 0)) ++start;
+    ASSERT_GT(start, 20u);
+    ASSERT_LT(start + 20, n);
+    const ReplayBaseline baseline = c.replay.calcBaseline();
+    ReplayScratch whole, windowed;
+    int longer = 0;
+    for (double share : {0.1, 0.3, 0.6}) {
+        ExoAssistance exo;
+        for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
+        for (std::size_t i = start - 6; i <= start + 6; ++i)
+            exo.moment[i] = share * noExo.pfMomentTotal[start] *
+                            std::sin(M_PI * static_cast<double>(i - start + 7) / 14.0);
+        const ReplayTotals a =
+            c.replay.calcTotals(exo.moment.data(), nullptr, nullptr, nullptr,
+                                PassiveExcessPolicy::Deviate, true, nullptr, whole);
+        const ReplayTotals b =
+            c.replay.calcTotals(exo.moment.data(), nullptr, nullptr, nullptr,
+                                PassiveExcessPolicy::Deviate, true, &baseline, windowed);
+        for (int k = 0; k < ReplayTotals::kSumCount; ++k)
+            EXPECT_LE(std::abs(a.sum[k] - b.sum[k]),
+                      1e-12 * std::max(std::abs(a.sum[k]), std::abs(b.sum[k])))
+                << "sum " << k << " at share " << share;
+        for (int k = 0; k < ReplayTotals::kPeakCount; ++k) EXPECT_EQ(a.peak[k], b.peak[k]) << k;
+        longer += c.replay.replayedRange(windowed).second > start + 12;
+    }
+    EXPECT_GT(longer, 0);
+}
+
+TEST(InverseWindowedTotals, Subject01StrideEqualsTheWholeReplay) {
+    EXOTENDON_REQUIRE_UNLICENSED(test::subject01File("subject01_walk_IK.mot"),
+                                 test::subject01File("subject01_walk_ID.sto"));
+    const Case c = makeCase(test::baselineParams(), test::subject01RightStride());
+    compareWindowed(c, grid(1.0, 0.02));
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -55,6 +55,14 @@ void DifferenceOperator::apply(const double* y, double* out) const {
         w0_[n - 1] * y[j0_[n - 1]] + w1_[n - 1] * y[j1_[n - 1]] + w2_[n - 1] * y[j2_[n - 1]];
 }
 
+void DifferenceOperator::apply(const double* y, double* out, std::size_t lo, std::size_t hi) const {
+    const std::size_t n = w0_.size();
+    assert(lo <= hi && hi <= n);
+    for (std::size_t i = lo; i < hi; ++i)
+        out[i] = i == 0 || i + 1 == n ? w0_[i] * y[j0_[i]] + w1_[i] * y[j1_[i]] + w2_[i] * y[j2_[i]]
+                                      : w0_[i] * y[i - 1] + w1_[i] * y[i] + w2_[i] * y[i + 1];
+}
+
 std::vector<double> DifferenceOperator::apply(const std::vector<double>& y) const {
     std::vector<double> out;
     apply(y, out);

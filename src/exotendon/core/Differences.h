@@ -27,6 +27,9 @@ class DifferenceOperator {
 
     /// Same on raw arrays of size() values (`out` must not alias `y`); no allocation.
     void apply(const double* y, double* out) const;
+    /// Same at samples lo ≤ i < hi ≤ size() only (the values apply() gives there, bit for bit;
+    /// `y` is read at their neighbours too).
+    void apply(const double* y, double* out, std::size_t lo, std::size_t hi) const;
 
     std::size_t size() const { return w0_.size(); }
 

@@ -134,16 +134,21 @@ std::array<double, 3> metabolicWorks(const StrideSeries& s, const MuscleParams& 
 }
 
 namespace {
-double& modelField(StrideSummary& r, MetabolicModel m, bool dorsiflexor) {
+// The member holding W_met of model `m` (of the dorsiflexor with `dorsiflexor`).
+double StrideSummary::*modelMember(MetabolicModel m, bool dorsiflexor) {
+    using S = StrideSummary;
     switch (m) {
         case MetabolicModel::Umberger2010:
-            return dorsiflexor ? r.dfWMetUmberger2010 : r.wMetUmberger2010;
+            return dorsiflexor ? &S::dfWMetUmberger2010 : &S::wMetUmberger2010;
         case MetabolicModel::Bhargava2004:
-            return dorsiflexor ? r.dfWMetBhargava2004 : r.wMetBhargava2004;
+            return dorsiflexor ? &S::dfWMetBhargava2004 : &S::wMetBhargava2004;
         case MetabolicModel::MinettiAlexander:
             break;
     }
-    return dorsiflexor ? r.dfWMetMinettiAlexander : r.wMetMinettiAlexander;
+    return dorsiflexor ? &S::dfWMetMinettiAlexander : &S::wMetMinettiAlexander;
+}
+double& modelField(StrideSummary& r, MetabolicModel m, bool dorsiflexor) {
+    return r.*modelMember(m, dorsiflexor);
 }
 
 // W_total from W_met and W_comp, and the mean powers and cost per distance of it.
@@ -156,6 +161,10 @@ void setTotals(StrideSummary& r, double bodyMass, double speed) {
                             : 0.0;
 }
 }  // namespace
+
+double metabolicWorkOf(const StrideSummary& r, MetabolicModel model, bool dorsiflexor) {
+    return r.*modelMember(model, dorsiflexor);
+}
 
 void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
                     MetabolicModel metabolics) {

@@ -111,6 +111,10 @@ StrideSummary summarizeStride(const StrideSeries& s, const MuscleParams& muscle,
 void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
                     MetabolicModel metabolics);
 
+/// The W_met of `model` in `r`: wMetMinettiAlexander, wMetUmberger2010 or wMetBhargava2004, or
+/// with `dorsiflexor` the dorsiflexor's dfWMet… columns [J].
+double metabolicWorkOf(const StrideSummary& r, MetabolicModel model, bool dorsiflexor);
+
 /// Copies the dorsiflexor's columns (those addDorsiflexor fills) from `from` to `r`.
 void copyDorsiflexor(StrideSummary& r, const StrideSummary& from);
 

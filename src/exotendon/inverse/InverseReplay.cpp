@@ -7,6 +7,7 @@
 
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/Muscle.h"
 
 namespace exotendon {
@@ -347,10 +348,16 @@ bool InverseReplay::replaceInfeasible(StrideSeries& s, const std::vector<char>& 
 
 namespace exotendon {
 
+void ReplayTotals::add(const ReplayTotals& other) {
+    for (int k = 0; k < kSumCount; ++k) sum[k] += other.sum[k];
+    for (int k = 0; k < kPeakCount; ++k) peak[k] = std::max(peak[k], other.peak[k]);
+}
+
 void ReplayScratch::resize(std::size_t n) {
+    if (zeros.size() != n) zeros.assign(n, 0.0);
     for (auto* v : {&exoMoment, &exoForce, &exoPower, &demand, &force, &fascicle, &tendon, &excess,
                     &fascicleVelocity, &tendonVelocity, &activation, &activeForce, &passiveForce,
-                    &deficit, &metabolic, &passiveMask})
+                    &deficit, &metabolic, &forceLength, &passiveMask, &dfMoment})
         v->resize(n);
     for (auto* v : {&fullyActive, &touched}) v->resize(n);
 }
@@ -368,8 +375,10 @@ StrideSummary InverseReplay::summarize(double kExo, PassiveExcessPolicy policy,
         scratch.exoMoment[i] = force * momentArm_[i];
         scratch.exoPower[i] = -force * mtuVelocity_[i];
     }
-    return summarizeSeries(scratch.exoMoment.data(), scratch.exoForce.data(),
-                           scratch.exoPower.data(), kExo, policy, context, scratch);
+    const ReplayTotals totals =
+        calcTotals(scratch.exoMoment.data(), scratch.exoForce.data(), scratch.exoPower.data(),
+                   nullptr, policy, false, nullptr, scratch);
+    return summaryOf(totals, kExo, policy, context);
 }
 
 StrideSummary InverseReplay::summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
@@ -379,66 +388,167 @@ StrideSummary InverseReplay::summarize(const ExoAssistance& exo, PassiveExcessPo
     if (exo.moment.size() != n || exo.force.size() != n || exo.power.size() != n)
         throw InputError(stride_.source, 0, "",
                          "exoskeleton assistance has another sample count than the stride");
-    scratch.resize(n);
-    return summarizeSeries(exo.moment.data(), exo.force.data(), exo.power.data(), exo.stiffness,
-                           policy, context, scratch);
+    const ReplayTotals totals = calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(),
+                                           nullptr, policy, false, nullptr, scratch);
+    return summaryOf(totals, exo.stiffness, policy, context);
 }
 
-StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const double* exoForce,
-                                             const double* exoPower, double stiffness,
-                                             PassiveExcessPolicy policy,
-                                             const SummaryContext& context,
-                                             ReplayScratch& w) const {
-    const MuscleParams& p = muscle_;
+ReplayBaseline InverseReplay::calcBaseline() const {
     const std::size_t n = stride_.size();
-    const double optimal = p.optimalFascicleLength;
+    ReplayScratch w;
+    w.resize(n);
+    const double* zero = w.zeros.data();
+    replayRange(pfTotal_.data(), zero, 0, n, w);
+    ReplayBaseline b;
+    b.fascicle = w.fascicle;
+    b.tendon = w.tendon;
+    b.fullyActive = w.fullyActive;
+    b.before.resize(n + 1);
+    b.after.resize(n + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        b.before[i + 1] = b.before[i];
+        b.before[i + 1].add(accumulate(pfTotal_.data(), zero, zero, zero, i, i + 1, true, w));
+    }
+    for (std::size_t i = n; i-- > 0;) {
+        b.after[i] = accumulate(pfTotal_.data(), zero, zero, zero, i, i + 1, true, w);
+        b.after[i].add(b.after[i + 1]);
+    }
+    b.total = accumulate(pfTotal_.data(), zero, zero, zero, 0, n, true, w);
+    return b;
+}
+
+ReplayTotals InverseReplay::calcTotals(const double* exoMoment, const double* exoForce,
+                                       const double* exoPower, const double* demandTotal,
+                                       PassiveExcessPolicy policy, bool metabolicModels,
+                                       const ReplayBaseline* baseline, ReplayScratch& w) const {
+    const std::size_t n = stride_.size();
+    w.resize(n);
+    const double* zero = w.zeros.data();
+    if (!exoMoment) exoMoment = zero;
+    if (!exoForce) exoForce = zero;
+    if (!exoPower) exoPower = zero;
+    const double* total = demandTotal ? demandTotal : pfTotal_.data();
+    const bool compensate = policy == PassiveExcessPolicy::Compensate;
+    // m_DF_mtu of the replayed samples, as run() forms it
+    const auto compensation = [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t i = lo; i < hi; ++i)
+            w.dfMoment[i] = (exoMoment[i] < total[i] ? 0.0 : exoMoment[i] - total[i]) +
+                            (compensate ? momentArm_[i] * w.excess[i] : 0.0);
+        w.first = lo, w.last = hi;
+    };
+    if (baseline) {
+        // The samples whose demand the device changes: [s, e).
+        std::size_t s = n, e = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (exoMoment[i] != 0 || exoForce[i] != 0 || exoPower[i] != 0 ||
+                total[i] != pfTotal_[i]) {
+                if (s == n) s = i;
+                e = i + 1;
+            }
+        if (s == n) {
+            w.first = w.last = 0;
+            return baseline->total;
+        }
+        // The window [lo, hi) holds every sample whose state or velocity can change (the states
+        // at [s, e), the three-point velocities at [s − 1, e], a sample of margin each side),
+        // widened until no fully active stretch of the baseline or of the device's replay
+        // crosses its ends; its end samples then keep the baseline's states, so the samples
+        // outside it keep the baseline's values. Too near the stride's ends (the one-sided or
+        // periodic stencils) the whole stride is replayed.
+        std::size_t lo = s >= 2 ? s - 2 : 0, hi = std::min(n, e + 2);
+        for (int attempt = 0; attempt < 8; ++attempt) {
+            const std::vector<char>& stretch = baseline->fullyActive;
+            while (lo > 0 && (stretch[lo - 1] || stretch[lo])) --lo;
+            while (hi < n && (stretch[hi - 1] || stretch[hi])) ++hi;
+            if (lo < 3 || hi + 3 > n) break;
+            w.fascicle[lo - 1] = baseline->fascicle[lo - 1];
+            w.tendon[lo - 1] = baseline->tendon[lo - 1];
+            w.fascicle[hi] = baseline->fascicle[hi];
+            w.tendon[hi] = baseline->tendon[hi];
+            w.fullyActive[lo - 1] = w.fullyActive[hi] = 0;
+            if (replayRange(total, exoMoment, lo, hi, w) && !w.fullyActive[lo] &&
+                !w.fullyActive[hi - 1]) {
+                compensation(lo, hi);
+                ReplayTotals t = baseline->before[lo];
+                t.add(accumulate(total, exoMoment, exoForce, exoPower, lo, hi, metabolicModels, w));
+                t.add(baseline->after[hi]);
+                return t;
+            }
+            const std::size_t widen = std::size_t{16} << attempt;
+            lo = lo > widen ? lo - widen : 0;
+            hi = std::min(n, hi + widen);
+        }
+    }
+    replayRange(total, exoMoment, 0, n, w);
+    compensation(0, n);
+    return accumulate(total, exoMoment, exoForce, exoPower, 0, n, metabolicModels, w);
+}
+
+bool InverseReplay::replayRange(const double* total, const double* exoMoment, std::size_t lo,
+                                std::size_t hi, ReplayScratch& w) const {
+    const std::size_t n = stride_.size();
+    const bool whole = lo == 0 && hi == n;
     // 1. The demand state of every sample, or the passive equilibrium.
-    calcDemandStates(n, p, exoMoment, pfTotal_.data(), momentArm_.data(), mtuLength_.data(),
-                     equilibriumFascicle_.data(), equilibriumTendon_.data(),
-                     equilibriumForce_.data(), w.demand.data(), w.passiveMask.data(),
-                     w.fascicle.data(), w.tendon.data(), w.force.data(), w.excess.data());
-    std::fill(w.fullyActive.begin(), w.fullyActive.end(), 0);
+    calcDemandStates(hi - lo, muscle_, exoMoment + lo, total + lo, momentArm_.data() + lo,
+                     mtuLength_.data() + lo, equilibriumFascicle_.data() + lo,
+                     equilibriumTendon_.data() + lo, equilibriumForce_.data() + lo,
+                     w.demand.data() + lo, w.passiveMask.data() + lo, w.fascicle.data() + lo,
+                     w.tendon.data() + lo, w.force.data() + lo, w.excess.data() + lo);
+    std::fill(w.fullyActive.begin() + lo, w.fullyActive.begin() + hi, 0);
     // 2. Velocities by the stride's difference operator, activations, and the fully active
     // stretches where a = 1 is not enough (as run()).
-    difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
-    difference_.apply(w.tendon.data(), w.tendonVelocity.data());
-    solveScratch(w, false);
-    if (replaceScratch(w)) {
-        difference_.apply(w.fascicle.data(), w.fascicleVelocity.data());
-        difference_.apply(w.tendon.data(), w.tendonVelocity.data());
+    difference_.apply(w.fascicle.data(), w.fascicleVelocity.data(), lo, hi);
+    difference_.apply(w.tendon.data(), w.tendonVelocity.data(), lo, hi);
+    solveScratch(w, false, lo, hi);
+    bool ok = true;
+    if (!replaceScratch(w, lo, hi, ok)) return true;
+    if (!ok) return false;
+    difference_.apply(w.fascicle.data(), w.fascicleVelocity.data(), lo, hi);
+    difference_.apply(w.tendon.data(), w.tendonVelocity.data(), lo, hi);
+    if (whole)
         std::fill(w.touched.begin(), w.touched.end(), 0);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!w.fullyActive[i]) continue;
-            w.touched[i] = 1;
-            if (i > 0 || stride_.periodic) w.touched[(i + n - 1) % n] = 1;
-            if (i + 1 < n || stride_.periodic) w.touched[(i + 1) % n] = 1;
-        }
-        solveScratch(w, true);
+    else  // (lo ≥ 1, hi < n: the neighbours of the window's samples exist)
+        std::fill(w.touched.begin() + (lo - 1), w.touched.begin() + (hi + 1), 0);
+    for (std::size_t i = lo; i < hi; ++i) {
+        if (!w.fullyActive[i]) continue;
+        w.touched[i] = 1;
+        if (i > 0 || stride_.periodic) w.touched[(i + n - 1) % n] = 1;
+        if (i + 1 < n || stride_.periodic) w.touched[(i + 1) % n] = 1;
     }
+    solveScratch(w, true, lo, hi);
+    return true;
+}
 
-    // 3. summarizeStride's integrals, peaks and counts in one pass, two samples at a time. The
-    // trapezoid sum Σ h_i·(y_i + y_{i−1}) (h_i half the interval before sample i, closed around
-    // the cycle when periodic) is summed per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time
-    // sample i owns: the same sum reordered. Every integrand here is of one sign, so the
-    // reordering changes an integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13
-    // at worst; tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks and counts are exact.
+ReplayTotals InverseReplay::accumulate(const double* total, const double* exoMoment,
+                                       const double* exoForce, const double* exoPower,
+                                       std::size_t lo, std::size_t hi, bool metabolicModels,
+                                       const ReplayScratch& w) const {
+    ReplayTotals r;
+    if (hi <= lo) return r;
+    // summarizeStride's integrals, peaks and counts, two samples at a time. The trapezoid sum
+    // Σ h_i·(y_i + y_{i−1}) (h_i half the interval before sample i, closed around the cycle when
+    // periodic) is summed per sample, Σ y_i·T_i with T_i = h_i + h_{i+1} the time sample i owns:
+    // the same sum reordered. Every integrand here is of one sign, so the reordering changes an
+    // integral by a few units in the last place (relative ≤ N·ε ≈ 2e-13 at worst;
+    // tests/inverse_fast_summary_test.cpp checks 1e-12). Peaks and counts are exact.
     using Pair = Eigen::Array2d;
     const auto at = [](const double* v, std::size_t i) { return Eigen::Map<const Pair>(v + i); };
     const double* owned = ownedTime_.data();
-    const double *force = w.force.data(), *arm = momentArm_.data(), *total = pfTotal_.data();
+    const double *force = w.force.data(), *arm = momentArm_.data();
     const double *mtuV = mtuVelocity_.data(), *ceV = w.fascicleVelocity.data();
     const double *seeV = w.tendonVelocity.data(), *excess = w.excess.data();
     const double *deficit = w.deficit.data(), *activation = w.activation.data();
     const double *metabolic = w.metabolic.data(), *active = w.activeForce.data();
     const double *passiveF = w.passiveForce.data(), *fascicle = w.fascicle.data();
-    const double compensate = policy == PassiveExcessPolicy::Compensate ? 1.0 : 0.0;
+    const double* demand = w.demand.data();
     const double lowest = -std::numeric_limits<double>::infinity();
     Pair act = Pair::Zero(), mtuPos = act, mtuNeg = act, cePos = act, ceNeg = act, seePos = act;
     Pair seeNeg = act, exoPos = act, exoNeg = act, met = act, pf = act, df = act, pem = act;
-    Pair infeasibleTime = act, excessTime = act, infeasibleCount = act, excessCount = act;
-    Pair peakTotal = act, peakExo = Pair::Constant(lowest), peakActive = peakExo;
-    Pair peakPassive = peakExo, maxDeficit = peakExo, maxExcess = peakExo;
-    Pair maxExcessMoment = peakExo, maxFascicle = peakExo;
+    Pair demandSum = act, infeasibleTime = act, excessTime = act, infeasibleCount = act;
+    Pair excessCount = act;
+    Pair peakTotal = Pair::Constant(lowest), peakExo = peakTotal, peakActive = peakTotal;
+    Pair peakPassive = peakTotal, maxDeficit = peakTotal, maxExcess = peakTotal;
+    Pair maxExcessMoment = peakTotal, maxFascicle = peakTotal, peakActivation = peakTotal;
     // Three passes of a few accumulators each (more would not fit the registers).
     const auto works = [&](const auto& get) {
         const auto T = get(owned), F = get(force);
@@ -456,9 +566,11 @@ StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const doub
         const auto T = get(owned), F = get(force), r = get(arm), e = get(excess);
         const auto d = get(deficit);
         pf += (r * F) * T;
-        // m_DF_mtu = (m_EXO − m_PF_total)⁺ + c·r·excess, c = 1 under Compensate (as run())
-        df += ((get(exoMoment) - get(total)).max(0.0) + compensate * (r * e)) * T;
+        // m_DF_mtu = (m_EXO − m_PF_total)⁺ + c·r·excess, c = 1 under Compensate (as run()): its
+        // two parts
+        df += (get(exoMoment) - get(total)).max(0.0) * T;
         pem += (r * e) * T;
+        demandSum += get(demand) * T;
         const Pair isInfeasible = (d > 0.0).template cast<double>();
         const Pair isExcess = (e > 0.0).template cast<double>();
         infeasibleCount += isInfeasible, infeasibleTime += isInfeasible * T;
@@ -471,13 +583,14 @@ StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const doub
         peakPassive = peakPassive.max(get(passiveF)), maxDeficit = maxDeficit.max(get(deficit));
         maxExcess = maxExcess.max(e), maxExcessMoment = maxExcessMoment.max(r * e);
         maxFascicle = maxFascicle.max(get(fascicle));
+        peakActivation = peakActivation.max(get(activation));
     };
-    const std::size_t even = n - n % 2;
+    const std::size_t even = lo + (hi - lo) - (hi - lo) % 2;
     const auto pairs = [&](const auto& pass) {
-        for (std::size_t i = 0; i < even; i += 2) pass([&](const double* v) { return at(v, i); });
+        for (std::size_t i = lo; i < even; i += 2) pass([&](const double* v) { return at(v, i); });
     };
     pairs(works), pairs(moments), pairs(peaks);
-    if (even < n) {
+    if (even < hi) {
         // An odd sample count: the last sample in lane 0; lane 1 repeats it owning no time, which
         // adds nothing to the sums and peaks, and its counts are taken back.
         const double countedInfeasible = infeasibleCount[1], countedExcess = excessCount[1];
@@ -487,32 +600,77 @@ StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const doub
         works(last), moments(last), peaks(last);
         infeasibleCount[1] = countedInfeasible, excessCount[1] = countedExcess;
     }
-    StrideSummary r;
+    using T = ReplayTotals;
     const auto total2 = [](const Pair& v) { return v[0] + v[1]; };
-    const auto max2 = [](const Pair& v) { return std::max(v[0], v[1]) + 0.0; };  // never −0
-    r.peakTotalForce = max2(peakTotal);
-    r.peakExoForce = max2(peakExo);
-    r.peakActiveForce = max2(peakActive);
-    r.peakPassiveForce = max2(peakPassive);
+    const auto max2 = [](const Pair& v) { return std::max(v[0], v[1]); };
+    r.sum[T::Activation] = total2(act);
+    r.sum[T::MtuPositive] = total2(mtuPos), r.sum[T::MtuNegative] = total2(mtuNeg);
+    r.sum[T::CePositive] = total2(cePos), r.sum[T::CeNegative] = total2(ceNeg);
+    r.sum[T::SeePositive] = total2(seePos), r.sum[T::SeeNegative] = total2(seeNeg);
+    r.sum[T::ExoPositive] = total2(exoPos), r.sum[T::ExoNegative] = total2(exoNeg);
+    r.sum[T::Metabolic] = total2(met);
+    r.sum[T::PfMoment] = total2(pf);
+    r.sum[T::ExoExcess] = total2(df);
+    r.sum[T::ExcessMoment] = total2(pem);
+    r.sum[T::Demand] = total2(demandSum);
+    r.sum[T::InfeasibleCount] = total2(infeasibleCount);
+    r.sum[T::InfeasibleTime] = total2(infeasibleTime);
+    r.sum[T::ExcessCount] = total2(excessCount);
+    r.sum[T::ExcessTime] = total2(excessTime);
+    r.peak[T::TotalForce] = max2(peakTotal);
+    r.peak[T::ExoForce] = max2(peakExo);
+    r.peak[T::ActiveForce] = max2(peakActive);
+    r.peak[T::PassiveForce] = max2(peakPassive);
+    r.peak[T::Deficit] = max2(maxDeficit);
+    r.peak[T::Excess] = max2(maxExcess);
+    r.peak[T::ExcessMomentPeak] = max2(maxExcessMoment);
+    r.peak[T::Fascicle] = max2(maxFascicle);
+    r.peak[T::ActivationPeak] = max2(peakActivation);
+    if (metabolicModels) {
+        // §12's other models, with the excitation equal to the activation (the inverse replay)
+        double umberger = 0, bhargava = 0;
+        for (std::size_t i = lo; i < hi; ++i) {
+            const double a = activation[i];
+            const MetabolicSample x{a,         a,           fascicle[i],     ceV[i],
+                                    active[i], passiveF[i], w.forceLength[i]};
+            umberger += umberger2010Power(muscle_, x) * owned[i];
+            bhargava += bhargava2004Power(muscle_, x) * owned[i];
+        }
+        r.sum[T::Umberger] = umberger, r.sum[T::Bhargava] = bhargava;
+    }
+    return r;
+}
+
+StrideSummary InverseReplay::summaryOf(const ReplayTotals& t, double stiffness,
+                                       PassiveExcessPolicy policy,
+                                       const SummaryContext& context) const {
+    using T = ReplayTotals;
+    StrideSummary r;
+    const auto peak = [&](T::Peak k) { return t.peak[k] + 0.0; };  // never −0
+    r.peakTotalForce = std::max(0.0, peak(T::TotalForce));
+    r.peakExoForce = peak(T::ExoForce);
+    r.peakActiveForce = peak(T::ActiveForce);
+    r.peakPassiveForce = peak(T::PassiveForce);
     // max(L_CE/L_CE0) = max(L_CE)/L_CE0: a correctly rounded division by a positive constant is
     // monotonic.
-    r.maxFascicleStrain = std::max(0.0, max2(maxFascicle) / optimal);
-    r.intActivation = total2(act);
-    r.wPosMtu = total2(mtuPos), r.wNegMtu = total2(mtuNeg);
-    r.wPosCe = total2(cePos), r.wNegCe = total2(ceNeg);
-    r.wPosSee = total2(seePos), r.wNegSee = total2(seeNeg);
-    r.wPosExo = total2(exoPos), r.wNegExo = total2(exoNeg);
-    r.wMet = total2(met);
-    r.intPfMomentMtu = total2(pf);
-    r.intDfMomentMtu = total2(df);
-    r.nInfeasible = total2(infeasibleCount);
-    r.infeasibleDuration = total2(infeasibleTime);
-    r.nPassiveExcess = total2(excessCount);
-    r.passiveExcessDuration = total2(excessTime);
-    r.maxForceDeficit = max2(maxDeficit);
-    r.maxPassiveExcess = max2(maxExcess);
-    r.maxPassiveExcessMoment = max2(maxExcessMoment);
-    r.intPassiveExcessMoment = total2(pem);
+    r.maxFascicleStrain = std::max(0.0, peak(T::Fascicle) / muscle_.optimalFascicleLength);
+    r.intActivation = t.sum[T::Activation];
+    r.wPosMtu = t.sum[T::MtuPositive], r.wNegMtu = t.sum[T::MtuNegative];
+    r.wPosCe = t.sum[T::CePositive], r.wNegCe = t.sum[T::CeNegative];
+    r.wPosSee = t.sum[T::SeePositive], r.wNegSee = t.sum[T::SeeNegative];
+    r.wPosExo = t.sum[T::ExoPositive], r.wNegExo = t.sum[T::ExoNegative];
+    r.wMet = t.sum[T::Metabolic];
+    r.intPfMomentMtu = t.sum[T::PfMoment];
+    r.intDfMomentMtu = t.sum[T::ExoExcess] +
+                       (policy == PassiveExcessPolicy::Compensate ? t.sum[T::ExcessMoment] : 0.0);
+    r.nInfeasible = t.sum[T::InfeasibleCount];
+    r.infeasibleDuration = t.sum[T::InfeasibleTime];
+    r.nPassiveExcess = t.sum[T::ExcessCount];
+    r.passiveExcessDuration = t.sum[T::ExcessTime];
+    r.maxForceDeficit = peak(T::Deficit);
+    r.maxPassiveExcess = peak(T::Excess);
+    r.maxPassiveExcessMoment = peak(T::ExcessMomentPeak);
+    r.intPassiveExcessMoment = t.sum[T::ExcessMoment];
 
     r.kFraction = context.kFraction;
     r.kExo = stiffness;
@@ -527,13 +685,13 @@ StrideSummary InverseReplay::summarizeSeries(const double* exoMoment, const doub
     return r;
 }
 
-void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
+void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched, std::size_t lo,
+                                 std::size_t hi) const {
     const MuscleParams& p = muscle_;
     const Curves curves(p);
-    const std::size_t n = stride_.size();
     const double optimal = p.optimalFascicleLength;
     const double width = p.curves.flWidth * optimal;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = lo; i < hi; ++i) {
         if (onlyTouched && !w.touched[i]) continue;
         const double length = w.fascicle[i], velocity = w.fascicleVelocity[i];
         double passiveForce = 0;  // parallelElasticForce(p, length)
@@ -550,15 +708,17 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
             w.deficit[i] = std::max(0.0, demandForce - force);
             w.activeForce[i] = std::max(0.0, force - passiveForce);
             w.metabolic[i] = curves.metabolicPower(1.0, velocity);
+            w.forceLength[i] = curves.forceLength(length);
             continue;
         }
         // solveActivation: where a = 0 (the passive branch, or no active demand) the active
         // force a·F_max·f_L·max(f_V, 0) and P_met = a·F_max·V_max·f_met are +0 whatever the
-        // (finite, non-negative) factors, so f_L and f_V are not evaluated there.
+        // (finite, non-negative) factors, so f_L and f_V are not evaluated there (f_L is kept as
+        // 1: at a = 0 no metabolic model of §12 depends on it).
         const double activeDemand = force - passiveForce;
         if (w.passiveMask[i] != 0 || activeDemand <= 0) {
             w.activation[i] = 0.0, w.deficit[i] = 0.0, w.activeForce[i] = 0.0;
-            w.metabolic[i] = 0.0;
+            w.metabolic[i] = 0.0, w.forceLength[i] = 1.0;
             continue;
         }
         const double fl = curves.forceLength(length);
@@ -573,22 +733,25 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched) const {
         w.deficit[i] = deficit;
         w.activeForce[i] = a * p.maxIsometricForce * fl * std::max(fv, 0.0);  // activeFiberForce
         w.metabolic[i] = curves.metabolicPower(a, velocity);
+        w.forceLength[i] = fl;
     }
 }
 
-bool InverseReplay::replaceScratch(ReplayScratch& w) const {
+bool InverseReplay::replaceScratch(ReplayScratch& w, std::size_t lo, std::size_t hi,
+                                   bool& ok) const {
     const MuscleParams& p = muscle_;
     const Curves curves(p);
     const std::size_t n = stride_.size();
     const std::vector<double>& time = stride_.time;
     bool any = false;
-    for (std::size_t i0 = 0; i0 < n; ++i0) {
+    for (std::size_t i0 = lo; i0 < hi; ++i0) {
         if (!(w.deficit[i0] > 0) || w.fullyActive[i0]) continue;
         any = true;
         const std::size_t from = i0 > 0 ? i0 - 1 : 0;
         double lce = w.fascicle[from];
         if (i0 == 0) w.fullyActive[0] = 1;
-        for (std::size_t k = std::max<std::size_t>(from + 1, 1); k < n; ++k) {
+        std::size_t k = std::max<std::size_t>(from + 1, 1);
+        for (; k < hi; ++k) {
             lce = integrateFullyActive(curves, lce, time[k - 1], time[k], mtuLength_[k - 1],
                                        mtuLength_[k]);
             if (lce <= w.fascicle[k] || w.passiveMask[k] != 0) break;
@@ -597,6 +760,8 @@ bool InverseReplay::replaceScratch(ReplayScratch& w) const {
             w.tendon[k] = mtuLength_[k] - lce;
             w.force[k] = tendonForce(p, w.tendon[k]);
         }
+        // a stretch still running at the window's end (the whole stride ends at n)
+        if (k == hi && hi < n) ok = false;
     }
     return any;
 }

@@ -23,6 +23,10 @@
 ///     forward simulation driven by this activation reaches (§8);
 ///   powers P = F·(−V) and the CE metabolic power P_met = a·F_max·V_max·f_met.
 
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "exotendon/core/Clutch.h"
@@ -45,18 +49,86 @@ struct SummaryContext {
     double speed = 0;             ///< walking speed [m/s]; ≤ 0 = unknown
 };
 
-/// Reusable working arrays of InverseReplay::summarize(): one per thread; after the first call
-/// on a stride of a given size no call allocates. Opaque.
+/// The integrals, peaks and counts of one replay over its samples (§7, and §12's other metabolic
+/// models), before any price or context is applied. Integrals are Σ y_i·T_i with T_i the time
+/// sample i owns (half of each neighbouring interval, closed around the cycle when periodic):
+/// the trapezoid rule, summed per sample. Peaks are maxima over the samples (−∞ for none).
+struct ReplayTotals {
+    enum Sum : int {
+        Activation,       ///< ∫a dt [s]
+        MtuPositive,      ///< ∫max(P_MTU, 0) dt [J]
+        MtuNegative,      ///< ∫min(P_MTU, 0) dt [J]
+        CePositive,       ///< CE [J]
+        CeNegative,       ///< [J]
+        SeePositive,      ///< SEE [J]
+        SeeNegative,      ///< [J]
+        ExoPositive,      ///< the device's P_EXO [J]
+        ExoNegative,      ///< [J]
+        Metabolic,        ///< ∫P_met dt, minetti-alexander [J]
+        Umberger,         ///< ∫P_met dt, umberger2010 (with metabolic models; else 0) [J]
+        Bhargava,         ///< ∫P_met dt, bhargava2004 (with metabolic models; else 0) [J]
+        PfMoment,         ///< ∫m_PF_mtu dt [N·m·s]
+        ExoExcess,        ///< ∫(m_EXO − m_PF_total)⁺ dt [N·m·s]
+        ExcessMoment,     ///< ∫r·(passive excess) dt [N·m·s]
+        Demand,           ///< ∫m_PF_demand dt [N·m·s]
+        InfeasibleCount,  ///< samples with a force deficit
+        InfeasibleTime,   ///< the time they own [s]
+        ExcessCount,      ///< samples with passive excess
+        ExcessTime,       ///< [s]
+        kSumCount
+    };
+    enum Peak : int {
+        TotalForce,        ///< F_MTU + F_EXO [N]
+        ExoForce,          ///< F_EXO [N]
+        ActiveForce,       ///< a·F_max·f_L·f_V [N]
+        PassiveForce,      ///< F_PE [N]
+        Deficit,           ///< force deficit [N]
+        Excess,            ///< passive excess [N]
+        ExcessMomentPeak,  ///< r·(passive excess) [N·m]
+        Fascicle,          ///< L_CE [m]
+        ActivationPeak,    ///< a [-]
+        kPeakCount
+    };
+    std::array<double, kSumCount> sum{};
+    std::array<double, kPeakCount> peak = filled(-std::numeric_limits<double>::infinity());
+
+    /// Adds the sums of `other` and keeps the larger peaks.
+    void add(const ReplayTotals& other);
+
+  private:
+    static std::array<double, kPeakCount> filled(double v) {
+        std::array<double, kPeakCount> a;
+        a.fill(v);
+        return a;
+    }
+};
+
+/// Reusable working arrays of InverseReplay::summarize() and calcTotals(): one per thread; after
+/// the first call on a stride of a given size no call allocates. Opaque.
 class ReplayScratch {
   private:
     friend class InverseReplay;
     void resize(std::size_t n);
-    std::vector<double> exoMoment, exoForce, exoPower;  // the linear spring's, per sample
+    std::vector<double> exoMoment, exoForce, exoPower, zeros;  // the linear spring's; zeros
     std::vector<double> demand, force, fascicle, tendon, excess;
     std::vector<double> fascicleVelocity, tendonVelocity;
-    std::vector<double> activation, activeForce, passiveForce, deficit, metabolic;
+    std::vector<double> activation, activeForce, passiveForce, deficit, metabolic, forceLength;
     std::vector<double> passiveMask;  // 1 on the passive branch, else 0
     std::vector<char> fullyActive, touched;
+    std::vector<double> dfMoment;     // m_DF_mtu of the replayed samples
+    std::size_t first = 0, last = 0;  // the samples replayed
+};
+
+/// The replay without exo of one stride kept for InverseReplay::calcTotals(): its final states
+/// and its running totals (over the samples before and after each sample), so that a device's
+/// totals need the replay only where the device changes it. Opaque; made by calcBaseline().
+class ReplayBaseline {
+  private:
+    friend class InverseReplay;
+    std::vector<ReplayTotals> before, after;  // totals over [0, i) and [i, n), n + 1 each
+    std::vector<double> fascicle, tendon;     // the final states
+    std::vector<char> fullyActive;
+    ReplayTotals total;
 };
 
 /// The replay of one stride, set up once (geometry, clutch timing, difference operator) and run
@@ -126,6 +198,37 @@ class InverseReplay {
     StrideSummary summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
                             const SummaryContext& context, ReplayScratch& scratch) const;
 
+    /// The totals (ReplayTotals) of the replay with the device series `exoMoment` [N·m],
+    /// `exoForce` [N] and `exoPower` [W] (n values each; nullptr: 0) and with the demand
+    /// `demandTotal` [N·m] in place of m_PF_total = max(0, m_PF) where given (n values ≥ 0; the
+    /// dorsiflexor's demand under a device, §12). `metabolicModels`: also ∫P_met of umberger2010
+    /// and bhargava2004 (core/Metabolics.h, excitation = activation). The replay is run()'s,
+    /// operation for operation. With `baseline` (calcBaseline of this replay) only the samples
+    /// the device changes are replayed — those where its series are not 0 or the demand differs,
+    /// widened by the stencil of the differences and by every fully active stretch that crosses
+    /// them — and the totals of the others are the baseline's: the same values, the sums
+    /// reordered (a few units in the last place). Throws nothing; the arrays are not checked.
+    ReplayTotals calcTotals(const double* exoMoment, const double* exoForce, const double* exoPower,
+                            const double* demandTotal, PassiveExcessPolicy policy,
+                            bool metabolicModels, const ReplayBaseline* baseline,
+                            ReplayScratch& scratch) const;
+    /// The replay without exo, for calcTotals() (with the stride's own demand; the baseline's
+    /// totals include the metabolic models).
+    ReplayBaseline calcBaseline() const;
+    /// The StrideSummary of `totals` (the fields summarizeStride() fills but those of §12).
+    StrideSummary summaryOf(const ReplayTotals& totals, double stiffness,
+                            PassiveExcessPolicy policy, const SummaryContext& context) const;
+    /// The series of m_DF_mtu = (m_EXO − m_PF_total)⁺ + c·r·(passive excess) (c = 1 under
+    /// Compensate) of the last calcTotals() on `scratch`, valid at the samples it replayed
+    /// (all, without baseline) [N·m]; the others are the baseline's.
+    const std::vector<double>& dfMomentMtu(const ReplayScratch& scratch) const {
+        return scratch.dfMoment;
+    }
+    /// The samples [first, last) the last calcTotals() on `scratch` replayed.
+    std::pair<std::size_t, std::size_t> replayedRange(const ReplayScratch& scratch) const {
+        return {scratch.first, scratch.last};
+    }
+
     /// The linear ratchet-clutched spring of §5 at `exoStiffness` [N/m]:
     ///   F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ while engaged, m_EXO = F_EXO·r, P_EXO = −F_EXO·V_MTU.
     ExoAssistance linearSpringAssistance(double exoStiffness) const;
@@ -145,6 +248,7 @@ class InverseReplay {
     double exoSlackLength() const { return exoSlackLength_; }
     const ClutchTiming& clutch() const { return clutch_; }
     const Stride& stride() const { return stride_; }
+    const MuscleParams& muscle() const { return muscle_; }
 
   private:
     // Activation, forces and powers of the samples marked in `which` (velocities differenced).
@@ -156,16 +260,21 @@ class InverseReplay {
     bool replaceInfeasible(StrideSeries& s, const std::vector<char>& passive,
                            std::vector<char>& fullyActive) const;
 
-    // The summaries-only replay on the exo series of `scratch` or of a device (pointers to n
-    // values each).
-    StrideSummary summarizeSeries(const double* exoMoment, const double* exoForce,
-                                  const double* exoPower, double stiffness,
-                                  PassiveExcessPolicy policy, const SummaryContext& context,
-                                  ReplayScratch& scratch) const;
-    // solveActivations on the scratch arrays (all samples, or those marked in scratch.touched).
-    void solveScratch(ReplayScratch& w, bool onlyTouched) const;
-    // replaceInfeasible on the scratch arrays.
-    bool replaceScratch(ReplayScratch& w) const;
+    // The replay of samples [lo, hi) on the arrays of `w` (the demand states, velocities,
+    // activations and fully active stretches; everything outside [lo, hi) is the baseline's, its
+    // states at lo − 1 and hi already in `w`). [0, n) is the whole stride, with its periodic
+    // wrap. Returns false if a fully active stretch would run on past hi < n.
+    bool replayRange(const double* total, const double* exoMoment, std::size_t lo, std::size_t hi,
+                     ReplayScratch& w) const;
+    // The totals of samples [lo, hi) of the replay in `w`.
+    ReplayTotals accumulate(const double* total, const double* exoMoment, const double* exoForce,
+                            const double* exoPower, std::size_t lo, std::size_t hi,
+                            bool metabolicModels, const ReplayScratch& w) const;
+    // solveActivations on the scratch arrays at [lo, hi) (all, or those marked in w.touched).
+    void solveScratch(ReplayScratch& w, bool onlyTouched, std::size_t lo, std::size_t hi) const;
+    // replaceInfeasible on the scratch arrays at [lo, hi); false in `ok` if a stretch runs on
+    // past hi < n.
+    bool replaceScratch(ReplayScratch& w, std::size_t lo, std::size_t hi, bool& ok) const;
 
     MuscleParams muscle_;
     Stride stride_;
