@@ -4,6 +4,7 @@
 
 #include "exotendon/gait/Strides.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -91,6 +92,44 @@ void runReplayBench(benchmark::State& state, bool device) {
 void BM_ReplaySummary(benchmark::State& state) { runReplayBench(state, false); }
 void BM_ReplaySummaryDevice(benchmark::State& state) { runReplayBench(state, true); }
 
+// StrideSummarizer (the sweep's default path: every §12 column, the replay run only where the
+// spring acts) at 101 stiffnesses on the prepared default stride, without its set-up; with
+// `setUp` the set-up alone (the no-exo replay in full and both baselines), per sample.
+void runSummarizerBench(benchmark::State& state, bool setUp) {
+    const Fixture& f = fixture();
+    Warnings w;
+    ClutchOptions clutch;
+    clutch.prominenceThreshold = M_PI / 180;
+    ModelParams params = f.params;
+    params.hasDorsiflexor = false;
+    const PreparedStride prepared = prepareStride(f.model, params.muscle, f.stride, clutch, w);
+    SummarizerOptions o;
+    o.bodyMass = params.body.mass;
+    if (setUp) {
+        for (auto _ : state)
+            benchmark::DoNotOptimize(
+                StrideSummarizer(prepared.replay, nullptr, {}, {}, o).noExo().wTotal);
+        state.counters["ns_per_sample"] = benchmark::Counter(
+            static_cast<double>(f.stride.size()) * 1e-9,
+            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+        return;
+    }
+    const StrideSummarizer summarizer(prepared.replay, nullptr, {}, {}, o);
+    StrideSummarizer::Scratch scratch;
+    for (auto _ : state) {
+        double sum = 0;
+        for (int i = 1; i <= 101; ++i)
+            sum += summarizer.summarize(0.01 * i * params.muscle.tendonStiffness, 0.01 * i, scratch)
+                       .wTotal;
+        benchmark::DoNotOptimize(sum);
+    }
+    state.counters["ns_per_sample"] = benchmark::Counter(
+        static_cast<double>(f.stride.size()) * 101.0 * 1e-9,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_StrideSummarizer(benchmark::State& state) { runSummarizerBench(state, false); }
+void BM_StrideSummarizerSetUp(benchmark::State& state) { runSummarizerBench(state, true); }
+
 void BM_Geometry(benchmark::State& state) {
     const Fixture& f = fixture();
     for (auto _ : state) benchmark::DoNotOptimize(calcGeometry(f.model, f.stride.angle).length[0]);
@@ -109,5 +148,7 @@ BENCHMARK(BM_ReplaySummaryDevice)->Unit(benchmark::kMillisecond);
 // Both cores, each thread with its own replay and scratch (a design search's layout): the
 // counter is then wall time per (design × sample) over the two threads.
 BENCHMARK(BM_ReplaySummaryDevice)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StrideSummarizer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StrideSummarizerSetUp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Geometry)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -46,7 +46,8 @@ DesignSpec specOf(DeviceFamily family) {
 TEST(DesignEvaluator, LinearAutoClutchIsTheSweepBitForBit) {
     // The linear spring behind the automatic clutch through the device interface is the sweep:
     // its series are the sweep's series (run), its summaries the sweep's summaries-only path
-    // (InverseReplay::summarize at K_EXO, used for every stiffness but K_EXO = 0), bit for bit.
+    // (StrideSummarizer, used for every stiffness but K_EXO = 0) bit for bit, and the full
+    // replay's summaries (summary.csv) to 1e-12, every column of §12 included.
     const ModelParams params = test::baselineParams();
     const AnkleModel model(params);
     const Stride stride = test::defaultStride();
@@ -56,32 +57,24 @@ TEST(DesignEvaluator, LinearAutoClutchIsTheSweepBitForBit) {
     options.keepSeries = true;
     const SweepResult withSeries = runSweep(model, params, {stride}, options);
     options.keepSeries = false;
-    options.section12 = false;  // the design's summaries have no §12 columns (isSection12Field)
     const SweepResult summaries = runSweep(model, params, {stride}, options);
     Warnings w;
     const DesignEvaluator evaluator(model, params, {stride}, specOf(DeviceFamily::Linear), w);
-    const InverseReplay& replay = evaluator.strides().at(0).replay;
-    ReplayScratch scratch;
     for (std::size_t j = 0; j < options.stiffnessFractions.size(); ++j) {
         Design d = defaultDesign();
         d[P::K] = options.stiffnessFractions[j];
         const DesignEvaluation e = evaluator.evaluate(d);
         ASSERT_TRUE(e.valid);
         const StrideSummary& b = e.statistics.mean;
-        const StrideSummary direct = replay.summarize(
-            d[P::K] * params.muscle.tendonStiffness, PassiveExcessPolicy::Deviate,
-            {d[P::K], withSeries.strides[0].compensationCost, params.body.mass, 0.0}, scratch);
         for (const auto& [name, member] : strideSummaryFields()) {
-            EXPECT_EQ(direct.*member, b.*member) << name << " at k = " << d[P::K];
             if (j > 0) {
                 EXPECT_EQ(summaries.strides[0].summaries[j].*member, b.*member) << name;
             }
-            // the full replay's summary (K_EXO = 0 of the sweep, and summary.csv) to rounding,
-            // but for the §12 columns, which only the full sweep computes
-            if (isSection12Field(member)) continue;
             const double full = withSeries.strides[0].summaries[j].*member;
-            EXPECT_NEAR(full, b.*member, 1e-12 * std::max(1.0, std::abs(full))) << name;
+            EXPECT_NEAR(full, b.*member, 1e-12 * std::max(1.0, std::abs(full)))
+                << name << " at k = " << d[P::K];
         }
+        EXPECT_GT(b.wMetUmberger2010, 0.0);  // the §12 columns are there
         const StrideSeries series = evaluator.series(d).at(0);
         const auto x = seriesColumns(withSeries.strides[0].series[j]), y = seriesColumns(series);
         for (std::size_t c = 0; c < x.size(); ++c)

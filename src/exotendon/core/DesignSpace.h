@@ -24,7 +24,9 @@
 #include <vector>
 
 #include "exotendon/core/Clutch.h"
+#include "exotendon/core/Compensation.h"
 #include "exotendon/core/ExoDevice.h"
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/PassiveExcess.h"
 
 namespace exotendon {
@@ -126,6 +128,12 @@ struct DesignSpec {
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
     double prominenceThreshold = 0;  ///< [rad], of the automatic clutch
     double speed = 0;                ///< [m/s], 0 = unknown
+    /// §12: the metabolic model that drives W_total (and the optimum), the price of the
+    /// compensation (`muscle` needs the model's dorsiflexor), the plantarflexors' share of
+    /// whole-body cost [-]
+    MetabolicModel metabolics = MetabolicModel::MinettiAlexander;
+    Compensation compensation = Compensation::Constant;
+    double pfShare = kDefaultPfShare;
 };
 
 /// Checks `spec` (family parameters, dimensions used by the family, no dimension twice, at most 3,

@@ -53,7 +53,11 @@ namespace {
 struct Recruitment {
     double sine, cosine;
 };
-Recruitment recruitment(double u) { return {std::sin(0.5 * kPi * u), std::cos(0.5 * kPi * u)}; }
+// (u = 0, the common case of a stride, exactly: sin 0 = 0, cos 0 = 1)
+Recruitment recruitment(double u) {
+    return u == 0 ? Recruitment{0.0, 1.0}
+                  : Recruitment{std::sin(0.5 * kPi * u), std::cos(0.5 * kPi * u)};
+}
 
 double umberger(const MuscleParams& p, const MetabolicSample& x, const UmbergerOptions& o,
                 const Recruitment& r) {
@@ -69,7 +73,7 @@ double umberger(const MuscleParams& p, const MetabolicSample& x, const UmbergerO
     }
     const double lengthRatio = x.fascicleLength / p.optimalFascicleLength;
     const double hAm = 128 * (1 - f) + 25;
-    const double am = o.aerobicFactor * std::pow(A, 0.6) *
+    const double am = o.aerobicFactor * (A == 0 ? 0.0 : std::pow(A, 0.6)) *  // 0^0.6 = 0
                       (lengthRatio <= 1 ? hAm : (0.4 + 0.6 * x.forceLength) * hAm);
 
     const double vNorm = x.fascicleVelocity / p.optimalFascicleLength;  // [L_CE0/s]
@@ -135,10 +139,14 @@ double bhargava2004Power(const MuscleParams& p, const MetabolicSample& x,
     return bhargava(p, x, o, recruitment(x.excitation));
 }
 
-MetabolicPowers metabolicPowers(const MuscleParams& muscle, const MetabolicSample& x) {
+std::array<double, 2> calcOpenSimModelPowers(const MuscleParams& muscle, const MetabolicSample& x) {
     const Recruitment r = recruitment(x.excitation);
-    return {metabolicPower(muscle, x.activation, x.fascicleVelocity),
-            umberger(muscle, x, UmbergerOptions{}, r), bhargava(muscle, x, BhargavaOptions{}, r)};
+    return {umberger(muscle, x, UmbergerOptions{}, r), bhargava(muscle, x, BhargavaOptions{}, r)};
+}
+
+MetabolicPowers metabolicPowers(const MuscleParams& muscle, const MetabolicSample& x) {
+    const std::array<double, 2> p = calcOpenSimModelPowers(muscle, x);
+    return {metabolicPower(muscle, x.activation, x.fascicleVelocity), p[0], p[1]};
 }
 
 double metabolicPowerOf(MetabolicModel model, const MuscleParams& muscle,

@@ -109,6 +109,10 @@ struct MetabolicPowers {
 /// options; equal to metabolicPowerOf for each model.
 MetabolicPowers metabolicPowers(const MuscleParams& muscle, const MetabolicSample& x);
 
+/// umberger2010 and bhargava2004 [W] at once (the recruitment's sine and cosine computed once),
+/// each with its default options: {umberger2010Power, bhargava2004Power}.
+std::array<double, 2> calcOpenSimModelPowers(const MuscleParams& muscle, const MetabolicSample& x);
+
 /// Metabolic power [W] of `model` at sample `x` (minetti-alexander uses a and V_CE only).
 double metabolicPowerOf(MetabolicModel model, const MuscleParams& muscle, const MetabolicSample& x);
 

@@ -37,7 +37,17 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
     for (const Stride& s : strides)
         strides_.push_back(prepareStride(model, params.muscle, s, clutch, warnings));
     timings_.resize(strides_.size());
-    StrideSeries series;
+    if (spec_.compensation == Compensation::Muscle && !params.hasDorsiflexor)
+        throw ParameterError("compensation", "muscle",
+                             "needs a dorsiflexor, and model '" + params.name +
+                                 "' has no dorsiflexor block (docs/model.md §12)");
+    SummarizerOptions options;
+    options.policy = spec_.passiveExcess;
+    options.metabolics = spec_.metabolics;
+    options.compensation = spec_.compensation;
+    options.pfShare = spec_.pfShare;
+    options.bodyMass = params.body.mass;
+    options.speed = spec_.speed;
     for (const PreparedStride& p : strides_) {
         const InverseReplay& replay = p.replay;
         std::vector<double> omega;
@@ -46,13 +56,12 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
         std::vector<double> pct(p.stride().size());
         for (std::size_t i = 0; i < pct.size(); ++i) pct[i] = p.stride().percent(i);
         percent_.push_back(std::move(pct));
-        replay.run(0.0, spec_.passiveExcess, series);
-        const auto summarize = [&](double c) {
-            return summarizeStride(series, params.muscle, 0.0, replay.meanMomentArm(), c,
-                                   params.body.mass, spec_.speed);
-        };
-        compensationCost_.push_back(compensationCostOf(summarize(0.0)));
-        noExo_.push_back(summarize(compensationCost_.back()));
+        Geometry df;
+        if (params.hasDorsiflexor) df = calcDorsiflexorGeometry(model, p.stride().angle);
+        summarizers_.push_back(std::make_unique<StrideSummarizer>(
+            replay, params.hasDorsiflexor ? &params_.dorsiflexor : nullptr, std::move(df.length),
+            std::move(df.momentArm), options));
+        noExo_.push_back(summarizers_.back()->noExo());
     }
     noExoStatistics_ = summarizeStrides(noExo_);
 }
@@ -186,12 +195,8 @@ DesignEvaluation DesignEvaluator::evaluate(const Design& d, Scratch& scratch) co
             : d[DesignParam::K];
     for (std::size_t j = 0; j < strides_.size(); ++j) {
         assistance(d, j, scratch);
-        const InverseReplay& replay = strides_[j].replay;
-        // the summaries-only fast path: summarizeStride(run(exo)) bit for bit
-        const SummaryContext context{kFraction, compensationCost_[j], params_.body.mass,
-                                     spec_.speed};
         scratch.summaries.push_back(
-            replay.summarize(scratch.exo, spec_.passiveExcess, context, scratch.replay));
+            summarizers_[j]->summarize(scratch.exo, kFraction, scratch.replay));
         const StrideSummary& s = scratch.summaries.back();
         for (double m : scratch.exo.moment) e.peakExoMoment = std::max(e.peakExoMoment, m);
         strain = std::max(strain, s.maxFascicleStrain);

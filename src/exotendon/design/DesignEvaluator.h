@@ -11,7 +11,9 @@
 /// Device per stride: ratchet springs take the clutch timing of calcClutchTiming with the
 /// design's engage/disengage (automatic turning points, % stride or angle) and L_EXO0 = L_MTU at
 /// engagement; angle springs act where θ > θ_on with L_EXO0 = L_MTU(θ_on) from the skeleton;
-/// the powered profile uses θ̇ = D·θ (the stride's difference operator).
+/// the powered profile uses θ̇ = D·θ (the stride's difference operator). Each stride's summary is
+/// its StrideSummarizer's (inverse/StrideSummarizer.h: every §12 column, the spec's metabolic
+/// model and compensation; the replay run only where the device acts).
 ///
 /// evaluate() is safe to call from several threads at once, each with its own Scratch.
 
@@ -28,6 +30,7 @@
 #include "exotendon/core/Stride.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
 
 namespace exotendon {
 
@@ -48,14 +51,16 @@ class DesignEvaluator {
     /// Per-thread buffers.
     struct Scratch {
         ExoAssistance exo;
-        ReplayScratch replay;
+        StrideSummarizer::Scratch replay;
         std::vector<char> engaged;
         std::vector<StrideSummary> summaries;
     };
 
     /// Prepares every stride (prepareStride with the automatic clutch and the spec's prominence
-    /// threshold; warnings appended to `warnings`), replays it without exo for C and keeps the
-    /// model for L_MTU(θ_on). Throws InputError for no strides or an invalid spec.
+    /// threshold; warnings appended to `warnings`; the dorsiflexor's path when the model has one),
+    /// replays it without exo (StrideSummarizer) and keeps the model for L_MTU(θ_on). Throws
+    /// InputError for no strides or an invalid spec, ParameterError for `compensation = muscle`
+    /// with a model that has no dorsiflexor.
     DesignEvaluator(const AnkleModel& model, const ModelParams& params,
                     const std::vector<Stride>& strides, const DesignSpec& spec, Warnings& warnings);
 
@@ -93,8 +98,8 @@ class DesignEvaluator {
     DesignSpec spec_;
     SpringLaw table_;  // the table law of the spec (scale 1)
     std::vector<PreparedStride> strides_;
+    std::vector<std::unique_ptr<StrideSummarizer>> summarizers_;  // one per stride
     std::vector<std::vector<double>> angularVelocity_, percent_;
-    std::vector<double> compensationCost_;
     std::vector<StrideSummary> noExo_;
     SummaryStatistics noExoStatistics_;
     using TimingKey = std::tuple<int, double, int, double>;

@@ -103,13 +103,6 @@ bool isSection12Field(double StrideSummary::*member) {
     return std::find(fields.begin(), fields.end(), member) != fields.end();
 }
 
-const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscle" : "constant"; }
-
-Compensation parseCompensation(const std::string& name) {
-    if (name == "constant") return Compensation::Constant;
-    if (name == "muscle") return Compensation::Muscle;
-    throw ParameterError("compensation", name, "unknown choice; known: constant, muscle");
-}
 
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {
     const std::array<double, 3> w = metabolicWorks(s, muscle);

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "exotendon/core/Compensation.h"
 #include "exotendon/core/Metabolics.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/StrideSeries.h"
@@ -78,12 +79,6 @@ struct StrideSummary {
 /// InverseReplay::summarize, which leaves them 0.
 bool isSection12Field(double StrideSummary::*member);
 
-/// How the compensatory dorsiflexor moment is priced (§12).
-enum class Compensation { Constant, Muscle };
-/// "constant", "muscle"
-const char* toString(Compensation c);
-/// "constant" or "muscle"; otherwise a ParameterError of the parameter `compensation`.
-Compensation parseCompensation(const std::string& name);
 
 /// W_met [J] of `model` over the stride: ∫P_met dt with the excitation equal to the activation
 /// (the inverse replay, §12); minetti-alexander takes s.metabolicPower as it is.
@@ -124,9 +119,6 @@ void copyDorsiflexor(StrideSummary& r, const StrideSummary& from);
 void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
                        double bodyMass, double speed);
 
-/// The plantarflexors' share of whole-body metabolic cost the paper uses (Umberger's estimate,
-/// §12), the default of the whole-body estimate [-].
-inline constexpr double kDefaultPfShare = 0.27;
 
 /// The whole-body estimate (§12): r.wholeBodyChange = pfShare·(W_total/W_total(0) − 1), 0 when
 /// W_total(0) = 0.

@@ -455,7 +455,11 @@ ReplayTotals InverseReplay::calcTotals(const double* exoMoment, const double* ex
         // crosses its ends; its end samples then keep the baseline's states, so the samples
         // outside it keep the baseline's values. Too near the stride's ends (the one-sided or
         // periodic stencils) the whole stride is replayed.
-        std::size_t lo = s >= 2 ? s - 2 : 0, hi = std::min(n, e + 2);
+        // (the right margin: the fully active stretches at push-off mostly end within 20
+        // samples of the device's last one; a window wider than needed costs only its extra
+        // samples, a retry the whole window. The window depends on the device alone, so the
+        // totals do not depend on what the scratch did before.)
+        std::size_t lo = s >= 2 ? s - 2 : 0, hi = std::min(n, e + 24);
         for (int attempt = 0; attempt < 8; ++attempt) {
             const std::vector<char>& stretch = baseline->fullyActive;
             while (lo > 0 && (stretch[lo - 1] || stretch[lo])) --lo;
@@ -633,8 +637,9 @@ ReplayTotals InverseReplay::accumulate(const double* total, const double* exoMom
             const double a = activation[i];
             const MetabolicSample x{a,         a,           fascicle[i],     ceV[i],
                                     active[i], passiveF[i], w.forceLength[i]};
-            umberger += umberger2010Power(muscle_, x) * owned[i];
-            bhargava += bhargava2004Power(muscle_, x) * owned[i];
+            const std::array<double, 2> p = calcOpenSimModelPowers(muscle_, x);
+            umberger += p[0] * owned[i];
+            bhargava += p[1] * owned[i];
         }
         r.sum[T::Umberger] = umberger, r.sum[T::Bhargava] = bhargava;
     }

@@ -13,10 +13,10 @@ StrideSummarizer::StrideSummarizer(const InverseReplay& replay,
                                    const SummarizerOptions& options)
     : replay_(replay),
       options_(options),
-      dorsiflexor_(dorsiflexor),
       dfLength_(std::move(dfLength)),
       dfMomentArm_(std::move(dfMomentArm)) {
     const std::size_t n = replay_.stride().size();
+    if (dorsiflexor) dorsiflexor_ = *dorsiflexor;
     if (options_.compensation == Compensation::Muscle && !dorsiflexor_)
         throw ParameterError("compensation", "muscle", "needs a dorsiflexor (§12)");
     if (dorsiflexor_ && (dfLength_.size() != n || dfMomentArm_.size() != n))

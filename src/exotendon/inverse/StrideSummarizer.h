@@ -22,6 +22,7 @@
 /// @endcode
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "exotendon/core/ExoAssistance.h"
@@ -55,9 +56,9 @@ class StrideSummarizer {
     };
 
     /// `replay` (the plantarflexors' replay of the stride) must outlive the summarizer.
-    /// `dorsiflexor` (nullptr: none) with its path per sample of the stride, `dfLength` L_DF [m]
-    /// and `dfMomentArm` r_DF > 0 [m] (calcDorsiflexorGeometry). Throws InputError for a path of
-    /// another size, ParameterError for `compensation = muscle` without a dorsiflexor.
+    /// `dorsiflexor` (nullptr: none; copied) with its path per sample of the stride, `dfLength`
+    /// L_DF [m] and `dfMomentArm` r_DF > 0 [m] (calcDorsiflexorGeometry). Throws InputError for a
+    /// path of another size, ParameterError for `compensation = muscle` without a dorsiflexor.
     StrideSummarizer(const InverseReplay& replay, const DorsiflexorParams* dorsiflexor,
                      std::vector<double> dfLength, std::vector<double> dfMomentArm,
                      const SummarizerOptions& options);
@@ -85,7 +86,7 @@ class StrideSummarizer {
   private:
     const InverseReplay& replay_;
     SummarizerOptions options_;
-    const DorsiflexorParams* dorsiflexor_;
+    std::optional<DorsiflexorParams> dorsiflexor_;  // a copy
     std::vector<double> dfLength_, dfMomentArm_;
     std::unique_ptr<InverseReplay> dfReplay_;  // the dorsiflexor's replay of the no-exo demand
     ReplayBaseline pfBaseline_, dfBaseline_;

@@ -5,8 +5,8 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
-#include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
 
@@ -116,64 +116,68 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
         strideSweep.clutch = replay.clutch();
         strideSweep.exoSlackLength = replay.exoSlackLength();
         strideSweep.meanMomentArm = replay.meanMomentArm();
-        StrideSeries scratch;    // reused when the series are not kept
-        StrideSeries dfScratch;  // the dorsiflexor's replay, reused
-        ReplayScratch fast;      // the summaries-only replay's working arrays
         if (options.keepSeries) strideSweep.series.resize(nk);
-        // The §12 columns (the other metabolic models, the dorsiflexor's demand) need the series:
-        // the summaries-only replay only when they are not wanted.
-        const bool summariesOnly = !options.keepSeries && !options.section12;
-        for (std::size_t j = 0; j < nk; ++j) {
-            const double kExo = result.kFractions[j] * params.muscle.tendonStiffness;
-            if (summariesOnly && j > 0) {
-                // K_EXO = 0 (j = 0) is replayed in full: the baseline conditions need its series.
-                const SummaryContext context{result.kFractions[j], strideSweep.compensationCost,
-                                             params.body.mass, options.speed};
-                strideSweep.summaries.push_back(
-                    replay.summarize(kExo, options.passiveExcess, context, fast));
-                continue;
-            }
-            StrideSeries& series = options.keepSeries ? strideSweep.series[j] : scratch;
-            replay.run(kExo, options.passiveExcess, series);
+        const auto kExoAt = [&](std::size_t j) {
+            return result.kFractions[j] * params.muscle.tendonStiffness;
+        };
+        if (!options.keepSeries && !options.section12) {
+            // The summaries-only replay without §12's columns (they stay 0); K_EXO = 0 (j = 0) is
+            // replayed in full: the baseline conditions need its series.
+            StrideSeries series;
+            ReplayScratch fast;
+            replay.run(0.0, options.passiveExcess, series);
             const auto summarize = [&] {
-                return summarizeStride(series, params.muscle, result.kFractions[j],
+                return summarizeStride(series, params.muscle, result.kFractions[0],
                                        strideSweep.meanMomentArm, strideSweep.compensationCost,
                                        params.body.mass, options.speed, options.metabolics);
             };
-            if (j == 0) {
-                strideSweep.compensationCost = compensationCostOf(summarize());
-                strideSweep.baseline =
-                    calcBaselineConditions(series, params.muscle.optimalFascicleLength);
-            }
+            strideSweep.compensationCost = compensationCostOf(summarize());
+            strideSweep.baseline =
+                calcBaselineConditions(series, params.muscle.optimalFascicleLength);
             StrideSummary summary = summarize();
-            if (summariesOnly) {  // j = 0: as the fast path's rows, without the §12 columns
-                for (const auto& field : strideSummaryFields())
-                    if (isSection12Field(field.second)) summary.*(field.second) = 0;
-                strideSweep.summaries.push_back(summary);
+            for (const auto& field : strideSummaryFields())
+                if (isSection12Field(field.second)) summary.*(field.second) = 0;
+            strideSweep.summaries.push_back(summary);
+            for (std::size_t j = 1; j < nk; ++j) {
+                const SummaryContext context{result.kFractions[j], strideSweep.compensationCost,
+                                             params.body.mass, options.speed};
+                strideSweep.summaries.push_back(
+                    replay.summarize(kExoAt(j), options.passiveExcess, context, fast));
+            }
+            result.strides.push_back(std::move(strideSweep));
+            continue;
+        }
+        // Every column of §12: the K_EXO = 0 row from its series, the others replayed only where
+        // the spring acts (inverse/StrideSummarizer.h), or in full when the series are kept.
+        SummarizerOptions summarizerOptions;
+        summarizerOptions.policy = options.passiveExcess;
+        summarizerOptions.metabolics = options.metabolics;
+        summarizerOptions.compensation = options.compensation;
+        summarizerOptions.pfShare = options.pfShare;
+        summarizerOptions.bodyMass = params.body.mass;
+        summarizerOptions.speed = options.speed;
+        const StrideSummarizer summarizer(replay,
+                                          params.hasDorsiflexor ? &params.dorsiflexor : nullptr,
+                                          g.dfLength, g.dfMomentArm, summarizerOptions);
+        strideSweep.compensationCost = summarizer.compensationCost();
+        strideSweep.dfWMetNoExo = summarizer.noExo().dfWMet;
+        strideSweep.baseline =
+            calcBaselineConditions(summarizer.noExoSeries(), params.muscle.optimalFascicleLength);
+        StrideSummary noExo = summarizer.noExo();
+        noExo.kFraction = result.kFractions[0];
+        strideSweep.summaries.push_back(noExo);
+        if (options.keepSeries) strideSweep.series[0] = summarizer.noExoSeries();
+        StrideSummarizer::Scratch scratch;
+        StrideSeries dfScratch;
+        for (std::size_t j = 1; j < nk; ++j) {
+            if (options.keepSeries) {
+                replay.run(kExoAt(j), options.passiveExcess, strideSweep.series[j]);
+                strideSweep.summaries.push_back(summarizer.summarizeSeries(
+                    strideSweep.series[j], result.kFractions[j], dfScratch));
                 continue;
             }
-            if (params.hasDorsiflexor) {
-                // Without compensation the demand is the data's own, as at K_EXO = 0: the same
-                // replay, so its results are copied rather than recomputed.
-                const bool noCompensation =
-                    j > 0 && std::all_of(series.dfMomentMtu.begin(), series.dfMomentMtu.end(),
-                                         [](double m) { return m == 0; });
-                if (noCompensation) {
-                    copyDorsiflexor(summary, strideSweep.summaries.front());
-                } else {
-                    replayDorsiflexor(params.dorsiflexor, g.stride, series, g.dfLength,
-                                      g.dfMomentArm, g.clutch, dfScratch);
-                    addDorsiflexor(summary, dfScratch, params.dorsiflexor.muscle,
-                                   options.metabolics);
-                }
-                if (j == 0) strideSweep.dfWMetNoExo = summary.dfWMet;
-            }
-            applyCompensation(summary, strideSweep.dfWMetNoExo, options.compensation,
-                              params.body.mass, options.speed);
-            setWholeBodyChange(summary,
-                               j == 0 ? summary.wTotal : strideSweep.summaries.front().wTotal,
-                               options.pfShare);
-            strideSweep.summaries.push_back(summary);
+            strideSweep.summaries.push_back(
+                summarizer.summarize(kExoAt(j), result.kFractions[j], scratch));
         }
         result.strides.push_back(std::move(strideSweep));
     }
