@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "exotendon/core/Clutch.h"
+#include "exotendon/core/ClutchEvents.h"
 
 namespace exotendon {
 namespace {
@@ -206,6 +207,120 @@ TEST(CoreClutch, ProminenceEqualToTheThresholdIsAccepted) {
             EXPECT_TRUE(t.engagedAtHeelStrike);
         }
     }
+}
+
+// The forward clutch rule of placed events (core/ClutchEvents.h) on a hand-made stride: 10
+// samples 0.1 s apart (T = 1 s), θ = 0, 1, 3, 6, 8, 9, 7, 4, 1, 0 deg.
+struct PlacedStride {
+    std::vector<double> time, angle;
+    PlacedStride() {
+        for (int i = 0; i < 10; ++i) time.push_back(0.1 * i);
+        for (double a : {0, 1, 3, 6, 8, 9, 7, 4, 1, 0}) angle.push_back(a * kDeg);
+    }
+    ClutchEventRule rule(const ClutchOptions& o, ClutchGuard guard) const {
+        const ClutchTiming t = calcClutchTiming(time, angle, true, 1.0, o, "stride 1");
+        return makeClutchEventRule(t, time, angle, 1.0, o, guard);
+    }
+};
+
+// Percentages are scheduled at the samples calcClutchTiming places them at: 25 % → sample 3
+// (0.3 s, the first at or after 25 %), 61 % → sample 7 (0.7 s); engaged at 0.3 s with L_EXO0 the
+// length given then, released at 0.7 s; nothing is scheduled once released; a heel strike re-arms.
+TEST(CoreClutchEvents, PercentPlacedEventsAreScheduledAtTheInverseSamples) {
+    const PlacedStride s;
+    ClutchOptions o;
+    o.engage = {ClutchEventSpec::Kind::Percent, 25};
+    o.disengage = {ClutchEventSpec::Kind::Percent, 61};
+    const ClutchEventRule rule = s.rule(o, ClutchGuard::DataTurningPoints);
+    EXPECT_TRUE(rule.hasScheduledEvents());
+    EXPECT_EQ(rule.angleWitnessCount(), 0);
+    ClutchEventState c;
+    EXPECT_EQ(applyHeelStrike(rule, c, 0.0, 0.0, 0.30), ClutchTransition::None);
+    EXPECT_EQ(c.phase, ClutchPhase::Armed);
+    EXPECT_NEAR(calcNextClutchTime(rule, c, 0.0), 0.3, 1e-12);
+    EXPECT_EQ(applyClutchTime(rule, c, 0.2, 0.31), ClutchTransition::None);  // nothing due
+    // a turning point does not act on events placed by percentage
+    EXPECT_EQ(applyAngleTurn(rule, c, 0.3, +1, 0.0, 0.31), ClutchTransition::None);
+    EXPECT_EQ(applyClutchTime(rule, c, 0.3, 0.32), ClutchTransition::Engaged);
+    EXPECT_DOUBLE_EQ(c.slackLength, 0.32);
+    EXPECT_NEAR(calcNextClutchTime(rule, c, 0.3), 0.7, 1e-12);
+    EXPECT_EQ(applyClutchTime(rule, c, 0.7, 0.33), ClutchTransition::Released);
+    EXPECT_TRUE(std::isinf(calcNextClutchTime(rule, c, 0.7)));
+    // the next stride: the same offsets from its heel strike at 1 s
+    applyHeelStrike(rule, c, 1.0, 0.0, 0.30);
+    EXPECT_NEAR(calcNextClutchTime(rule, c, 1.0), 1.3, 1e-12);
+    // 0 % engages at heel strike
+    o.engage = {ClutchEventSpec::Kind::Percent, 0};
+    const ClutchEventRule atHeelStrike = s.rule(o, ClutchGuard::DataTurningPoints);
+    ClutchEventState h;
+    EXPECT_EQ(applyHeelStrike(atHeelStrike, h, 0.0, 0.0, 0.29), ClutchTransition::Engaged);
+    EXPECT_DOUBLE_EQ(h.slackLength, 0.29);
+    EXPECT_NEAR(calcNextClutchTime(atHeelStrike, h, 0.0), 0.7, 1e-12);
+}
+
+// Angles: engage where θ rises through 5° (calcClutchTiming: sample 3, θ = 6°), disengage where
+// it falls through 5° after that (sample 7, θ = 4°). Prescribed (DataTurningPoints): the
+// witnesses are θ − 6° and θ − 4°, crossings count within 1.5 samples (0.15 s) of 0.3 s and 0.7 s
+// and in their direction only. Free (AngleDrop): the witnesses are θ − 5°, any crossing counts.
+TEST(CoreClutchEvents, AnglePlacedEventsAreWitnessCrossings) {
+    const PlacedStride s;
+    ClutchOptions o;
+    o.engage = {ClutchEventSpec::Kind::Angle, 5 * kDeg};
+    o.disengage = {ClutchEventSpec::Kind::Angle, 5 * kDeg};
+    const ClutchEventRule rule = s.rule(o, ClutchGuard::DataTurningPoints);
+    EXPECT_EQ(rule.angleWitnessCount(), 2);
+    EXPECT_FALSE(rule.hasScheduledEvents());
+    EXPECT_NEAR(calcClutchAngleWitness(rule, ClutchEvent::Engage, 7 * kDeg), 1 * kDeg, 1e-15);
+    EXPECT_NEAR(calcClutchAngleWitness(rule, ClutchEvent::Disengage, 7 * kDeg), 3 * kDeg, 1e-15);
+    ClutchEventState c;
+    applyHeelStrike(rule, c, 0.0, 0.0, 0.30);
+    // falling, the disengage witness while armed, or too far from 0.3 s: nothing
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.28, ClutchEvent::Engage, -1, 0.31),
+              ClutchTransition::None);
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.28, ClutchEvent::Disengage, -1, 0.31),
+              ClutchTransition::None);
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.10, ClutchEvent::Engage, +1, 0.31),
+              ClutchTransition::None);
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.30, ClutchEvent::Engage, +1, 0.32),
+              ClutchTransition::Engaged);
+    EXPECT_DOUBLE_EQ(c.slackLength, 0.32);
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.70, ClutchEvent::Disengage, +1, 0.33),
+              ClutchTransition::None);  // rising: not a disengage crossing
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.70, ClutchEvent::Disengage, -1, 0.33),
+              ClutchTransition::Released);
+    EXPECT_EQ(c.phase, ClutchPhase::Released);
+    // the disengage sample's angle: θ − 4° at 7°
+    const ClutchEventRule free = s.rule(o, ClutchGuard::AngleDrop);
+    EXPECT_NEAR(calcClutchAngleWitness(free, ClutchEvent::Engage, 7 * kDeg), 2 * kDeg, 1e-15);
+    EXPECT_NEAR(calcClutchAngleWitness(free, ClutchEvent::Disengage, 7 * kDeg), 2 * kDeg, 1e-15);
+    ClutchEventState f;
+    applyHeelStrike(free, f, 0.0, 0.0, 0.30);
+    EXPECT_EQ(applyAngleCrossing(free, f, 0.05, ClutchEvent::Engage, +1, 0.31),
+              ClutchTransition::Engaged);  // any time in the free ankle
+    EXPECT_EQ(applyAngleCrossing(free, f, 0.90, ClutchEvent::Disengage, -1, 0.31),
+              ClutchTransition::Released);
+    // the rising turn of an automatic rule does not act on angle-placed events
+    ClutchEventState g;
+    applyHeelStrike(free, g, 0.0, 0.0, 0.30);
+    EXPECT_EQ(applyAngleTurn(free, g, 0.05, +1, -3 * kDeg, 0.31), ClutchTransition::None);
+}
+
+// In the free ankle a scheduled disengagement may come before an angle engagement: the clutch is
+// released for the rest of the stride (no transition: it never engaged) and no longer engages.
+TEST(CoreClutchEvents, ScheduledReleaseBeforeEngagementKeepsTheClutchOff) {
+    const PlacedStride s;
+    ClutchOptions o;
+    o.engage = {ClutchEventSpec::Kind::Angle, 5 * kDeg};
+    o.disengage = {ClutchEventSpec::Kind::Percent, 61};
+    const ClutchEventRule rule = s.rule(o, ClutchGuard::AngleDrop);
+    EXPECT_EQ(rule.angleWitnessCount(), 1);
+    ClutchEventState c;
+    applyHeelStrike(rule, c, 0.0, 0.0, 0.30);
+    EXPECT_NEAR(calcNextClutchTime(rule, c, 0.0), 0.7, 1e-12);
+    EXPECT_EQ(applyClutchTime(rule, c, 0.7, 0.31), ClutchTransition::None);
+    EXPECT_EQ(c.phase, ClutchPhase::Released);
+    EXPECT_EQ(applyAngleCrossing(rule, c, 0.8, ClutchEvent::Engage, +1, 0.31),
+              ClutchTransition::None);
 }
 
 }  // namespace

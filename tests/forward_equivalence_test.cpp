@@ -49,7 +49,7 @@ struct Setup {
                                      true, stride.period);
         config.exoStiffness = kExo;
         config.clutch = makeClutchEventRule(
-            clutch, stride.time, stride.period, co,
+            clutch, stride.time, stride.angle, stride.period, co,
             mode == ForwardMode::Free ? ClutchGuard::AngleDrop : ClutchGuard::DataTurningPoints);
         config.footInertia = model.getFootInertiaAboutAnkle();
         signals = std::make_shared<const StrideSignals>(stride);

@@ -86,8 +86,8 @@ TEST(ForwardEvents, ClutchAtTurningPointsOfTheInterpolatedAngle) {
     config.muscle = params.muscle;
     config.neural = neural;
     config.exoStiffness = kExo;
-    config.clutch = makeClutchEventRule(clutch, stride.time, stride.period, options.clutch,
-                                        ClutchGuard::DataTurningPoints);
+    config.clutch = makeClutchEventRule(clutch, stride.time, stride.angle, stride.period,
+                                        options.clutch, ClutchGuard::DataTurningPoints);
     ForwardModel fm(config, path, std::make_shared<const StrideSignals>(stride));
     CvodeIntegrator integrator(fm, options.integrator);
     std::vector<double> y = fm.initialize(stride.time[0], inv.fascicleLength[0], 0);

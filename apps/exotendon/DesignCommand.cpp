@@ -38,6 +38,7 @@ struct DesignCliOptions {
     std::string out = "design";
     bool noPlots = false;
     bool forward = false;
+    std::string forwardCheck;  // "", prescribed or free
     std::string passiveExcess = "deviate";
 };
 
@@ -154,9 +155,10 @@ int runDesignCommand(const DesignCliOptions& o, const Context& context) {
                   << " %)" << (done == total ? "\n" : "") << std::flush;
     };
     DesignResult result = runDesign(model, params, loaded.strides, spec, mapOptions);
-    if (o.forward) {
+    if (o.forward || !o.forwardCheck.empty()) {
         setStage("simulating the optimum forward");
-        checkOptimumForward(result, model, params, loaded.strides);
+        checkOptimumForward(result, model, params, loaded.strides,
+                            o.forwardCheck == "free" ? ForwardMode::Free : ForwardMode::Prescribed);
     }
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
     SweepInputs record;
@@ -238,7 +240,13 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     addPassiveExcessOption(*cli, o->passiveExcess);
     cli->add_flag("--forward", o->forward,
                   "simulate the optimum forward (prescribed kinematics, its inverse activation) "
-                  "and report how closely it reproduces the inverse energetics");
+                  "and report how closely it reproduces the inverse energetics (= --forward-check "
+                  "prescribed)");
+    cli->add_option("--forward-check", o->forwardCheck,
+                    "simulate the optimum forward with its inverse activation: prescribed "
+                    "(kinematics of the data; reproduces the inverse energetics) or free (the "
+                    "ankle answers to the muscle and the device; reports its departure)")
+        ->check(CLI::IsMember({"prescribed", "free"}));
     cli->add_flag("--no-plots", o->noPlots, "do not make the figures and report.html");
     return {cli, [o, &context] { return runDesignCommand(*o, context); }};
 }

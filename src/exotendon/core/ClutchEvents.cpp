@@ -1,28 +1,43 @@
 #include "exotendon/core/ClutchEvents.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
 
 #include "exotendon/core/Errors.h"
 
 namespace exotendon {
 
 ClutchEventRule makeClutchEventRule(const ClutchTiming& timing, const std::vector<double>& time,
-                                    double period, const ClutchOptions& options,
-                                    ClutchGuard guard) {
-    if (options.engage.kind != ClutchEventSpec::Kind::Automatic ||
-        options.disengage.kind != ClutchEventSpec::Kind::Automatic)
-        throw ParameterError("", "",
-                             "the forward simulation places clutch events at the ankle's turning "
-                             "points only ({engage} and {disengage} automatic)");
+                                    const std::vector<double>& angle, double period,
+                                    const ClutchOptions& options, ClutchGuard guard) {
+    using Kind = ClutchEventSpec::Kind;
     ClutchEventRule rule;
     rule.guard = guard;
     rule.strideDuration = period;
     rule.engageWindowFraction = options.engageWindowFraction;
     rule.prominenceThreshold = options.prominenceThreshold;
-    rule.engageAtHeelStrike = timing.engagedAtHeelStrike;
+    rule.engageKind = options.engage.kind;
+    rule.disengageKind = options.disengage.kind;
+    if (rule.engageKind == Kind::Angle) rule.engageAngle = options.engage.value;
+    if (rule.disengageKind == Kind::Angle) rule.disengageAngle = options.disengage.value;
     const std::size_t n = time.size();
+    // a percentage at the stride's first sample engages at heel strike
+    rule.engageAtHeelStrike = rule.engageKind == Kind::Automatic ? timing.engagedAtHeelStrike
+                              : rule.engageKind == Kind::Percent ? n > 0 && timing.engageIndex == 0
+                                                                 : false;
     if (n == 0) return rule;
-    if (!timing.engagedAtHeelStrike && timing.engageIndex < n)
+    if (angle.size() != n)
+        throw InputError("clutch events: the stride has " + std::to_string(n) + " times and " +
+                         std::to_string(angle.size()) + " angles");
+    if (guard == ClutchGuard::DataTurningPoints) {  // the data's angle at the event's sample
+        if (rule.engageKind == Kind::Angle && timing.engageIndex < n)
+            rule.engageAngle = angle[timing.engageIndex];
+        if (rule.disengageKind == Kind::Angle && timing.disengageIndex < n)
+            rule.disengageAngle = angle[timing.disengageIndex];
+    }
+    if (!rule.engageAtHeelStrike && timing.engageIndex < n)
         rule.engageOffset = time[timing.engageIndex] - time.front();
     if (timing.disengageIndex < n)
         rule.disengageOffset = time[timing.disengageIndex] - time.front();
@@ -52,6 +67,13 @@ ClutchTransition applyAngleTurn(const ClutchEventRule& rule, ClutchEventState& s
     }
     state.peakAngle = std::max(state.peakAngle, angle);
     const double sinceHeelStrike = t - state.strideStart;
+    // only events placed automatically act on turning points
+    const bool automatic = state.phase == ClutchPhase::Armed
+                               ? rule.engageKind == ClutchEventSpec::Kind::Automatic
+                           : state.phase == ClutchPhase::Engaged
+                               ? rule.disengageKind == ClutchEventSpec::Kind::Automatic
+                               : false;
+    if (!automatic) return ClutchTransition::None;
     bool counted = false;
     if (rule.guard == ClutchGuard::AngleDrop) {
         counted = state.peakAngle - angle >= rule.prominenceThreshold;
@@ -72,6 +94,79 @@ ClutchTransition applyAngleTurn(const ClutchEventRule& rule, ClutchEventState& s
     if (state.phase == ClutchPhase::Engaged) {
         state.phase = ClutchPhase::Released;
         return ClutchTransition::Released;
+    }
+    return ClutchTransition::None;
+}
+
+double calcClutchAngleWitness(const ClutchEventRule& rule, ClutchEvent event, double angle) {
+    const double target = event == ClutchEvent::Engage ? rule.engageAngle : rule.disengageAngle;
+    return std::isnan(target) ? 0.0 : angle - target;
+}
+
+ClutchTransition applyAngleCrossing(const ClutchEventRule& rule, ClutchEventState& state, double t,
+                                    ClutchEvent event, int direction, double mtuLength) {
+    using Kind = ClutchEventSpec::Kind;
+    const bool engage = event == ClutchEvent::Engage;
+    // engage: an armed clutch, θ rising through θ_engage; disengage: an engaged one, falling
+    if (engage ? !(rule.engageKind == Kind::Angle && state.phase == ClutchPhase::Armed &&
+                   direction > 0)
+               : !(rule.disengageKind == Kind::Angle && state.phase == ClutchPhase::Engaged &&
+                   direction < 0))
+        return ClutchTransition::None;
+    if (rule.guard == ClutchGuard::DataTurningPoints) {
+        const double target = engage ? rule.engageOffset : rule.disengageOffset;
+        if (!(std::abs(t - state.strideStart - target) <= rule.timeTolerance))  // false for NaN
+            return ClutchTransition::None;
+    }
+    if (engage) {
+        state.phase = ClutchPhase::Engaged;
+        state.slackLength = mtuLength;
+        return ClutchTransition::Engaged;
+    }
+    state.phase = ClutchPhase::Released;
+    return ClutchTransition::Released;
+}
+
+namespace {
+// The scheduled engage and disengage times of the current stride [s] (NaN: none in this phase).
+std::pair<double, double> scheduledClutchTimes(const ClutchEventRule& rule,
+                                               const ClutchEventState& state) {
+    using Kind = ClutchEventSpec::Kind;
+    const double none = std::nan("");
+    const bool armed = state.phase == ClutchPhase::Armed;
+    const double engage = rule.engageKind == Kind::Percent && armed && !rule.engageAtHeelStrike
+                              ? state.strideStart + rule.engageOffset
+                              : none;
+    const double disengage =
+        rule.disengageKind == Kind::Percent && (armed || state.phase == ClutchPhase::Engaged)
+            ? state.strideStart + rule.disengageOffset
+            : none;
+    return {engage, disengage};
+}
+}  // namespace
+
+double calcNextClutchTime(const ClutchEventRule& rule, const ClutchEventState& state, double t) {
+    const double tol = 1e-9 * rule.strideDuration;
+    const auto [engage, disengage] = scheduledClutchTimes(rule, state);
+    double next = std::numeric_limits<double>::infinity();
+    for (double x : {engage, disengage})
+        if (x > t + tol) next = std::min(next, x);  // false for NaN
+    return next;
+}
+
+ClutchTransition applyClutchTime(const ClutchEventRule& rule, ClutchEventState& state, double t,
+                                 double mtuLength) {
+    const double tol = 1e-9 * rule.strideDuration;
+    const auto [engage, disengage] = scheduledClutchTimes(rule, state);
+    if (std::abs(t - engage) <= tol) {  // false for NaN
+        state.phase = ClutchPhase::Engaged;
+        state.slackLength = mtuLength;
+        return ClutchTransition::Engaged;
+    }
+    if (std::abs(t - disengage) <= tol) {
+        const bool wasEngaged = state.isEngaged();
+        state.phase = ClutchPhase::Released;
+        return wasEngaged ? ClutchTransition::Released : ClutchTransition::None;
     }
     return ClutchTransition::None;
 }

@@ -125,13 +125,18 @@ ExoDevice DesignEvaluator::forwardDevice(const Design& d) const {
         device.angleSlackLength = slackAtAngle(device.thetaOn);
         return device;
     }
-    if (d.engageKind != ClutchEventSpec::Kind::Automatic ||
-        d.disengageKind != ClutchEventSpec::Kind::Automatic)
-        throw InputError(
-            "design: the forward simulation takes the automatic ratchet clutch "
-            "only (engage and disengage auto)");
     device.kind = ExoDevice::Kind::RatchetSpring;
     return device;
+}
+
+ClutchOptions DesignEvaluator::clutchOptions(const Design& d) const {
+    ClutchOptions options;
+    options.prominenceThreshold = spec_.prominenceThreshold;
+    if (spec_.family != DeviceFamily::Angle && spec_.family != DeviceFamily::Powered) {
+        options.engage = eventSpec(d.engageKind, d[DesignParam::Engage]);
+        options.disengage = eventSpec(d.disengageKind, d[DesignParam::Disengage]);
+    }
+    return options;
 }
 
 void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratch) const {

@@ -65,10 +65,13 @@ class DesignEvaluator {
 
     /// The time series of every stride with `design` (for output files and figures).
     std::vector<StrideSeries> series(const Design& design) const;
-    /// The device of `design` for the forward simulation (core/ExoDevice.h). Throws InputError
-    /// for a ratchet placed by % or angle (the forward simulation implements the automatic
-    /// clutch only) or an invalid design.
+    /// The device of `design` for the forward simulation (core/ExoDevice.h; a ratchet's events
+    /// come from clutchOptions and clutchTimings). Throws InputError for an invalid design.
     ExoDevice forwardDevice(const Design& design) const;
+    /// The clutch options of `design`: the spec's prominence threshold and, for ratchet families,
+    /// the design's engage/disengage placements (automatic, % stride, angle [rad]) — what
+    /// clutchTimings() gives to calcClutchTiming and the forward simulation to its clutch rule.
+    ClutchOptions clutchOptions(const Design& design) const;
     /// the clutch timing each stride takes with `design` (ratchet families; else automatic)
     std::vector<ClutchTiming> clutchTimings(const Design& design) const;
 

@@ -17,10 +17,12 @@ DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const Ankle
             ? design[DesignParam::K]
             : 0.0;
     ForwardOptions fo = options;
-    fo.mode = ForwardMode::Prescribed;
     fo.strideCount = 1;
     fo.passiveExcess = spec.passiveExcess;
-    fo.clutch.prominenceThreshold = spec.prominenceThreshold;
+    fo.clutch = evaluator.clutchOptions(design);
+    // the clutch timing the inverse replay of `design` takes on each stride
+    const std::vector<ClutchTiming> timings = evaluator.clutchTimings(design);
+    const double footInertia = model.getFootInertiaAboutAnkle();
     DesignForwardResult out;
     for (std::size_t j = 0; j < evaluator.strides().size(); ++j) {
         const PreparedStride& p = evaluator.strides()[j];
@@ -30,10 +32,13 @@ DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const Ankle
         const double l0 = inverse[j].fascicleLength.front();
         const double a0 = neural.getValue(stride.time.front());
         ForwardRun run = fo.engine == ForwardEngine::Simbody
-                             ? simulateStridesSimbodyWithDevice(params, stride, p.clutch(), neural,
+                             ? simulateStridesSimbodyWithDevice(params, stride, timings[j], neural,
                                                                 device, l0, a0, fo)
-                             : simulateStridesWithDevice(params.muscle, path, stride, p.clutch(),
-                                                         neural, device, l0, a0, fo);
+                             : simulateStridesWithDevice(params.muscle, path, stride, timings[j],
+                                                         footInertia, neural, device, l0, a0, fo);
+        // the device's K_EXO as the inverse series carries it (ExoAssistance::stiffness: the
+        // linear law's K, else 0); it labels the summary (k_exo, k_rot), nothing simulated
+        for (StrideSeries& s : run.strides) s.exoStiffness = inverse[j].exoStiffness;
         // each stride's own C, from its no-exo replay (as the map costs it)
         const double c = compensationCostOf(evaluator.noExo()[j]);
         const auto summarize = [&](const StrideSeries& s) {

@@ -1,11 +1,14 @@
 #pragma once
 /// @file
-/// The forward simulation (§8) of one design (§11): prescribed kinematics, driven per stride by
-/// the activation of the design's own inverse replay (§6), starting from its fascicle length, with
-/// the device in the forward model (core/ExoDevice.h: the spring law and lever behind the
-/// automatic ratchet, the angle-engaged spring, or the powered torque prescribed in time). §8's
-/// consistency says the result reproduces the design's inverse energetics (every §7 quantity
-/// within 1 %); tests/design_forward_test.cpp checks it.
+/// The forward simulation (§8) of one design (§11): prescribed kinematics (or the free ankle),
+/// driven per stride by the activation of the design's own inverse replay (§6), starting from its
+/// fascicle length, with the device in the forward model (core/ExoDevice.h: the spring law and
+/// lever behind the ratchet — its events automatic, or placed by stride percentage or ankle angle
+/// as the inverse replay places them, core/ClutchEvents.h —, the angle-engaged spring, or the
+/// powered torque prescribed in time). §8's consistency says that with prescribed kinematics the
+/// result reproduces the design's inverse energetics (every §7 quantity within 1 %);
+/// tests/design_forward_test.cpp checks it. With the free ankle the foot answers to the device
+/// and departs from the data where the muscle and the device do not give the data's moment.
 
 #include <vector>
 
@@ -22,9 +25,9 @@ struct DesignForwardResult {
 };
 
 /// Simulates `design` on every stride of `evaluator` with the skeleton of `model` (its path
-/// tabulated once) and `options` (mode prescribed; engine fast, or Simbody for the system of
-/// record; one stride per input stride).
-/// Throws InputError for what the forward model does not take (DesignEvaluator::forwardDevice).
+/// tabulated once) and `options` (its mode, prescribed by default; engine fast, or Simbody for
+/// the system of record; one stride per input stride; the clutch options are the design's).
+/// Throws InputError for an invalid design (DesignEvaluator::forwardDevice).
 DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const AnkleModel& model,
                                    const ModelParams& params, const Design& design,
                                    const ForwardOptions& options = {});

@@ -316,16 +316,24 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
 }
 
 void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelParams& params,
-                         const std::vector<Stride>& strides) {
+                         const std::vector<Stride>& strides, ForwardMode mode) {
     Warnings ignored;  // the strides' warnings are already in r.warnings
     const DesignEvaluator evaluator(model, params, strides, r.spec, ignored);
+    r.forwardMode = mode;
     try {
-        const DesignForwardResult f = simulateDesign(evaluator, model, params, r.optimum.design);
+        ForwardOptions options;
+        options.mode = mode;
+        const DesignForwardResult f =
+            simulateDesign(evaluator, model, params, r.optimum.design, options);
         r.forwardInverse = f.inverse;
         r.forwardSummaries = f.forward;
         for (const PreparedStride& p : evaluator.strides())
             r.forwardMeanMomentArm.push_back(p.replay.meanMomentArm());
-    } catch (const InputError& e) {
+        for (const ForwardRun& run : f.runs) {
+            r.forwardMaxAngleDeviation.push_back(run.maxAngleDeviation.at(0));
+            r.forwardMaxAngleDeviationTime.push_back(run.maxAngleDeviationTime.at(0));
+        }
+    } catch (const std::runtime_error& e) {  // InputError; NumericalError (the free ankle)
         r.forwardError = e.what();
         r.warnings.push_back("the optimum was not simulated forward: " + r.forwardError);
     }

@@ -22,6 +22,7 @@
 
 #include "exotendon/core/DesignSpace.h"
 #include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/forward/ForwardModel.h"
 
 namespace exotendon {
 
@@ -81,7 +82,10 @@ struct DesignResult {
     /// the optimum's forward simulation (checkOptimumForward): per stride, its inverse and
     /// forward summaries; empty unless checked
     std::vector<StrideSummary> forwardInverse, forwardSummaries;
-    std::vector<double> forwardMeanMomentArm;  ///< r̄ per stride [m]
+    std::vector<double> forwardMeanMomentArm;           ///< r̄ per stride [m]
+    ForwardMode forwardMode = ForwardMode::Prescribed;  ///< the forward check's kinematics
+    /// per stride: max |θ − θ_data| of the forward check and where [rad, s] (0 when prescribed)
+    std::vector<double> forwardMaxAngleDeviation, forwardMaxAngleDeviationTime;
     std::string
         forwardError;  ///< why the forward check could not run ("" if it ran or was not asked)
     Warnings warnings;
@@ -93,11 +97,13 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
                        const std::vector<Stride>& strides, const DesignSpec& spec,
                        const DesignMapOptions& options);
 
-/// Simulates the optimum forward (design/DesignForward.h: prescribed kinematics, its own inverse
-/// activation) and stores both summaries in `result`; a design the forward model does not take (a
-/// ratchet placed by % or angle) is recorded in forwardError, not thrown.
+/// Simulates the optimum forward (design/DesignForward.h: prescribed kinematics or the free ankle
+/// as `mode` says, its own inverse activation) and stores both summaries and the angle's
+/// departure from the data in `result`; a design the forward simulation fails on is recorded in
+/// forwardError, not thrown.
 void checkOptimumForward(DesignResult& result, const AnkleModel& model, const ModelParams& params,
-                         const std::vector<Stride>& strides);
+                         const std::vector<Stride>& strides,
+                         ForwardMode mode = ForwardMode::Prescribed);
 
 /// The largest |forward − inverse| / scale over the §7 quantities of one stride (the rule of
 /// §8's consistency check, tests/forward_summary_roundtrip_test.cpp): the scale is the larger of

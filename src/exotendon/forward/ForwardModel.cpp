@@ -1,5 +1,6 @@
 #include "exotendon/forward/ForwardModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -23,8 +24,6 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
     : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
     validate(config_.muscle);
     if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
-    if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
-        throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
         throw std::invalid_argument("ForwardModel: free mode needs the foot inertia");
     const int base = config_.mode == ForwardMode::Free ? 2 : 0;
@@ -102,8 +101,12 @@ void ForwardModel::calcDerivative(double t, const double* y, double* ydot) {
     if (config_.mode == ForwardMode::Free) {
         const AnkleMoments m{s.dfBaseline, s.dfCompensation, s.externalMoment, s.pfMomentTotal};
         ydot[0] = s.angularVelocity;
-        ydot[1] =
-            calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce, s.exoForce, m);
+        // a device's moment is m_EXO (lever, powered torque); the linear spring's r·F_EXO
+        ydot[1] = config_.useDevice
+                      ? calcAnkleAccelerationWithExoMoment(config_.footInertia, s.momentArm,
+                                                           s.tendonForce, s.exoMoment, m)
+                      : calcAnkleAcceleration(config_.footInertia, s.momentArm, s.tendonForce,
+                                              s.exoForce, m);
     }
     ydot[fascicleIndex_] = s.fascicleVelocity / config_.muscle.optimalFascicleLength;
     if (activationIndex_ >= 0)
@@ -127,7 +130,30 @@ void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
         config_.muscle, config_.contraction, branch_, activation,
         y[fascicleIndex_] * config_.muscle.optimalFascicleLength, path_->calcPath(angle).length);
     for (int k = 0; k < kContractionWitnessCount; ++k) g[1 + k] = w[k];
+    int k = 1 + kContractionWitnessCount;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage})
+        if ((event == ClutchEvent::Engage
+                 ? config_.clutch.engageKind
+                 : config_.clutch.disengageKind) == ClutchEventSpec::Kind::Angle)
+            g[k++] = calcClutchAngleWitness(config_.clutch, event, angle);
 }
+
+namespace {
+// The event record of a clutch transition at a sample taken before it (`slackLength` L_EXO0 after
+// an engagement [m]).
+SystemEvent clutchEvent(ClutchTransition tr, const ForwardSample& before, double slackLength) {
+    SystemEvent e;
+    e.angle = before.angle;
+    if (tr == ClutchTransition::Engaged) {
+        e.kind = SystemEventKind::ClutchEngaged;
+        e.exoSlackLength = slackLength;
+    } else if (tr == ClutchTransition::Released) {
+        e.kind = SystemEventKind::ClutchReleased;
+        e.exoForce = before.exoForce;
+    }
+    return e;
+}
+}  // namespace
 
 std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
                                                            const std::vector<int>& crossing) {
@@ -136,17 +162,7 @@ std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
     if (crossing[0] != 0) {
         const ClutchTransition tr =
             applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
-        SystemEvent e;
-        e.angle = s.angle;
-        if (tr == ClutchTransition::Engaged) {
-            e.kind = SystemEventKind::ClutchEngaged;
-            e.exoSlackLength = clutch_.slackLength;
-            acted.push_back(e);
-        } else if (tr == ClutchTransition::Released) {
-            e.kind = SystemEventKind::ClutchReleased;
-            e.exoForce = s.exoForce;
-            acted.push_back(e);
-        }
+        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
     }
     const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
     if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {
@@ -158,22 +174,47 @@ std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
             acted.push_back(branchSwitchEvent(next, muscleCrossing));
         }
     }
+    std::size_t k = 1 + kContractionWitnessCount;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage}) {
+        if ((event == ClutchEvent::Engage
+                 ? config_.clutch.engageKind
+                 : config_.clutch.disengageKind) != ClutchEventSpec::Kind::Angle)
+            continue;
+        const int direction = crossing[k++];
+        if (direction == 0) continue;
+        const ClutchTransition tr =
+            applyAngleCrossing(config_.clutch, clutch_, t, event, direction, s.mtuLength);
+        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
+    }
     return acted;
 }
 
 double ForwardModel::getNextScheduledTime(double t) const {
-    if (!signals_->isPeriodic()) return std::numeric_limits<double>::infinity();
-    return calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t, false);
+    const double clutchTime = calcNextClutchTime(config_.clutch, clutch_, t);
+    if (!signals_->isPeriodic()) return clutchTime;
+    return std::min(clutchTime,
+                    calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t, false));
 }
 
 std::vector<SystemEvent> ForwardModel::handleScheduledEvent(double t, double* y) {
     const ForwardSample s = calcSample(t, y);
-    SystemEvent e;
-    e.kind = SystemEventKind::HeelStrike;
-    e.angle = s.angle;
-    e.clutch = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
-    if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = clutch_.slackLength;
-    return {e};
+    std::vector<SystemEvent> acted;
+    // a clutch event placed by percentage, if one is due at t (before a heel strike at the same
+    // instant: it belongs to the stride now ending)
+    const ClutchTransition tr = applyClutchTime(config_.clutch, clutch_, t, s.mtuLength);
+    if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
+    const bool heelStrike = signals_->isPeriodic() &&
+                            calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t,
+                                               true) <= t + 1e-9 * signals_->getPeriod();
+    if (heelStrike) {
+        SystemEvent e;
+        e.kind = SystemEventKind::HeelStrike;
+        e.angle = s.angle;
+        e.clutch = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
+        if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = clutch_.slackLength;
+        acted.push_back(e);
+    }
+    return acted;
 }
 
 std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, double activation) {

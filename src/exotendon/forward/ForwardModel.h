@@ -12,8 +12,10 @@
 ///   free mode:       [θ, θ̇, L_CE/L_CE0, (a)]       θ [rad], θ̇ [rad/s];
 /// a is a state only with an excitation input (activation dynamics); an activation input is used
 /// as given. Discrete state: the contraction branch and the clutch (ClutchEventState).
-/// Witnesses: [θ̇ (clutch turning points), w₀, w₁, w₂ (contraction branch)]. Scheduled events:
-/// heel strikes at t_0 + k·T (k ≥ 1) for a periodic stride.
+/// Witnesses: [θ̇ (clutch turning points), w₀, w₁, w₂ (contraction branch)], then θ − θ_engage
+/// and θ − θ_disengage for clutch events placed by angle (core/ClutchEvents.h). Scheduled
+/// events: heel strikes at t_0 + k·T (k ≥ 1) for a periodic stride, and clutch events placed by
+/// stride percentage (calcNextClutchTime).
 
 #include <memory>
 #include <string>
@@ -44,8 +46,8 @@ struct ForwardModelConfig {
     NeuralSignal neural;      ///< activation or excitation input
     double exoStiffness = 0;  ///< K_EXO [N/m]
     ClutchEventRule clutch;   ///< guard and timing of the clutch events
-    /// another device of §11 instead of the linear spring at exoStiffness (prescribed mode only;
-    /// its ratchet, if any, takes `clutch`)
+    /// another device of §11 instead of the linear spring at exoStiffness (its ratchet, if any,
+    /// takes `clutch`; in free mode its moment m_EXO acts on the foot)
     bool useDevice = false;
     ExoDevice device;
     double footInertia = 0;  ///< I_foot about the ankle [kg·m²] (free mode)
@@ -72,7 +74,10 @@ class ForwardModel : public OdeSystem {
                  std::shared_ptr<const StrideSignals> signals);
 
     std::size_t getStateCount() const override { return stateCount_; }
-    std::size_t getWitnessCount() const override { return 1 + kContractionWitnessCount; }
+    std::size_t getWitnessCount() const override {
+        return static_cast<std::size_t>(1 + kContractionWitnessCount +
+                                        config_.clutch.angleWitnessCount());
+    }
     std::string getStateName(std::size_t i) const override;
     void calcDerivative(double t, const double* y, double* ydot) override;
     void calcWitnesses(double t, const double* y, double* g) override;

@@ -122,7 +122,7 @@ ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,
     config.neural = neural;
     config.exoStiffness = exoStiffness;
     config.clutch =
-        makeClutchEventRule(clutch, stride.time, stride.period, options.clutch,
+        makeClutchEventRule(clutch, stride.time, stride.angle, stride.period, options.clutch,
                             options.mode == ForwardMode::Free ? ClutchGuard::AngleDrop
                                                               : ClutchGuard::DataTurningPoints);
     config.footInertia = footInertia;
@@ -202,14 +202,6 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
 }
 
 namespace {
-// Devices of §11 enter the forward model in prescribed mode only.
-void checkDeviceMode(const ForwardOptions& options) {
-    if (options.mode != ForwardMode::Prescribed)
-        throw InputError(
-            "the forward simulation takes a device of §11 with prescribed "
-            "kinematics only");
-}
-
 // Integrates the Simbody system built from `params` and `config` by CVODE, the strides collected
 // as the fast engine's are.
 ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& config,
@@ -235,11 +227,11 @@ ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& 
 
 ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
                                      std::shared_ptr<const PathTable> path, const Stride& stride,
-                                     const ClutchTiming& clutch, const NeuralSignal& neural,
-                                     const ExoDevice& device, double initialFascicleLength,
-                                     double initialActivation, const ForwardOptions& options) {
-    checkDeviceMode(options);
-    return simulateFast(muscle, std::move(path), stride, clutch, 0.0, neural, 0.0, &device,
+                                     const ClutchTiming& clutch, double footInertia,
+                                     const NeuralSignal& neural, const ExoDevice& device,
+                                     double initialFascicleLength, double initialActivation,
+                                     const ForwardOptions& options) {
+    return simulateFast(muscle, std::move(path), stride, clutch, footInertia, neural, 0.0, &device,
                         initialFascicleLength, initialActivation, options);
 }
 
@@ -248,7 +240,6 @@ ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Str
                                             const ExoDevice& device, double initialFascicleLength,
                                             double initialActivation,
                                             const ForwardOptions& options) {
-    checkDeviceMode(options);
     checkStrideCount(stride, options);
     auto signals = std::make_shared<const StrideSignals>(stride);
     ForwardModelConfig config =

@@ -82,15 +82,17 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                            const ForwardOptions& options);
 
 /// The same with any device of §11 (core/ExoDevice.h) instead of the linear spring, on the fast
-/// engine: prescribed kinematics only (InputError otherwise); a ratchet spring takes the clutch
-/// events of `clutch` (the automatic rule), the powered profile its torque at the stride
-/// percentage since the last heel strike. Its StrideSeries carry the device's F_EXO, m_EXO and
-/// P_EXO (exoStiffness 0).
+/// engine: a ratchet spring takes the clutch events of `clutch` and options.clutch (turning
+/// points, or events placed by stride percentage or ankle angle: core/ClutchEvents.h), the powered
+/// profile its torque at the stride percentage since the last heel strike; in free mode the foot
+/// (inertia `footInertia` [kg·m²]) answers to the device's moment m_EXO. Its StrideSeries carry
+/// the device's F_EXO, m_EXO and P_EXO (exoStiffness 0).
 ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
                                      std::shared_ptr<const PathTable> path, const Stride& stride,
-                                     const ClutchTiming& clutch, const NeuralSignal& neural,
-                                     const ExoDevice& device, double initialFascicleLength,
-                                     double initialActivation, const ForwardOptions& options);
+                                     const ClutchTiming& clutch, double footInertia,
+                                     const NeuralSignal& neural, const ExoDevice& device,
+                                     double initialFascicleLength, double initialActivation,
+                                     const ForwardOptions& options);
 
 /// The same on the Simbody system of record (ClutchSpringForce with the device).
 ForwardRun simulateStridesSimbodyWithDevice(const ModelParams& params, const Stride& stride,

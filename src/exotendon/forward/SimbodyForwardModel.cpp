@@ -1,5 +1,6 @@
 #include "exotendon/forward/SimbodyForwardModel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
@@ -49,7 +50,7 @@ class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
         const double passive = muscle_.calcContraction(state).passiveForce;
         const AnkleMoments m =
             calcAnkleMoments(*signals_, inertia_, state.getTime(),
-                             spring_.calcSpringForce(state) * r, r * passive, policy_);
+                             spring_.calcExoOutput(state).moment, r * passive, policy_);
         model_.getFoot().applyOneMobilityForce(
             state, 0, m.dfBaseline + m.dfCompensation + m.external, mobilityForces);
     }
@@ -70,8 +71,6 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
                                          const ForwardModelConfig& config,
                                          std::shared_ptr<const StrideSignals> signals)
     : config_(config), signals_(std::move(signals)), model_(params) {
-    if (config_.useDevice && config_.mode != ForwardMode::Prescribed)
-        throw InputError("the forward simulation takes a device of §11 in prescribed mode only");
     AnkleModelSimbody& sb = model_.updSimbody();
     MuscleForce::Config mc;
     mc.muscle = config_.muscle;
@@ -87,6 +86,7 @@ SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
     triggers_.push_back(ch.turn);
     for (const SimTK::TriggeredEventHandler* h : muscle_.addEventHandlers(sb.updSystem()))
         triggers_.push_back(h);
+    for (const SimTK::TriggeredEventHandler* h : ch.angleCrossings) triggers_.push_back(h);
     config_.footInertia = model_.getFootInertiaAboutAnkle();
     if (isPrescribed()) {
         SimTK::MobilizedBody& foot = sb.updMatter().updMobilizedBody(sb.getFootIndex());
@@ -245,24 +245,62 @@ std::vector<SystemEvent> SimbodyOdeSystem::handleWitnessEvents(double t, double*
     const std::array<int, 3> mc = {crossing[1], crossing[2], crossing[3]};
     if (mc != std::array<int, 3>{0, 0, 0} && model_.getMuscle().applyWitnessCrossings(state_, mc))
         acted.push_back(branchSwitchEvent(model_.getMuscle().getBranch(state_), mc));
+    // the angle witnesses of clutch events placed by angle (engage first)
+    const ClutchEventRule& rule = model_.getConfig().clutch;
+    std::size_t k = 4;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage}) {
+        if ((event == ClutchEvent::Engage ? rule.engageKind : rule.disengageKind) !=
+            ClutchEventSpec::Kind::Angle)
+            continue;
+        const int direction = crossing[k++];
+        if (direction == 0) continue;
+        const ForwardSample before = model_.calcSample(state_);
+        const ClutchTransition tr = model_.getSpring().applyAngleCrossing(state_, event, direction);
+        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, before, state_));
+    }
     return acted;
+}
+
+SystemEvent SimbodyOdeSystem::clutchEvent(ClutchTransition tr, const ForwardSample& before,
+                                          const SimTK::State& after) const {
+    SystemEvent e;
+    e.angle = before.angle;
+    if (tr == ClutchTransition::Engaged) {
+        e.kind = SystemEventKind::ClutchEngaged;
+        e.exoSlackLength = model_.getSpring().getClutchState(after).slackLength;
+    } else {
+        e.kind = SystemEventKind::ClutchReleased;
+        e.exoForce = before.exoForce;
+    }
+    return e;
 }
 
 double SimbodyOdeSystem::getNextScheduledTime(double t) const {
     const StrideSignals& s = model_.getSignals();
-    if (!s.isPeriodic()) return std::numeric_limits<double>::infinity();
-    return calcNextHeelStrike(s.getStartTime(), s.getPeriod(), t, false);
+    const double clutchTime = model_.getSpring().getNextClutchTime(state_, t);
+    if (!s.isPeriodic()) return clutchTime;
+    return std::min(clutchTime, calcNextHeelStrike(s.getStartTime(), s.getPeriod(), t, false));
 }
 
 std::vector<SystemEvent> SimbodyOdeSystem::handleScheduledEvent(double t, double* y) {
     load(t, y);
-    SystemEvent e;
-    e.kind = SystemEventKind::HeelStrike;
-    e.angle = model_.calcSample(state_).angle;
-    e.clutch = model_.getSpring().applyHeelStrike(state_);
-    if (e.clutch == ClutchTransition::Engaged)
-        e.exoSlackLength = model_.getSpring().getClutchState(state_).slackLength;
-    return {e};
+    std::vector<SystemEvent> acted;
+    // a clutch event placed by percentage, if one is due at t (as ForwardModel)
+    const ForwardSample before = model_.calcSample(state_);
+    const ClutchTransition tr = model_.getSpring().applyClutchTime(state_);
+    if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, before, state_));
+    const StrideSignals& s = model_.getSignals();
+    if (s.isPeriodic() &&
+        calcNextHeelStrike(s.getStartTime(), s.getPeriod(), t, true) <= t + 1e-9 * s.getPeriod()) {
+        SystemEvent e;
+        e.kind = SystemEventKind::HeelStrike;
+        e.angle = before.angle;
+        e.clutch = model_.getSpring().applyHeelStrike(state_);
+        if (e.clutch == ClutchTransition::Engaged)
+            e.exoSlackLength = model_.getSpring().getClutchState(state_).slackLength;
+        acted.push_back(e);
+    }
+    return acted;
 }
 
 }  // namespace exotendon

@@ -53,7 +53,8 @@ class SimbodyForwardModel {
     const ForwardModelConfig& getConfig() const { return config_; }
     const StrideSignals& getSignals() const { return *signals_; }
     bool isPrescribed() const { return config_.mode == ForwardMode::Prescribed; }
-    /// witness handlers in ForwardModel's order: θ̇, w₀, w₁, w₂
+    /// witness handlers in ForwardModel's order: θ̇, w₀, w₁, w₂, then the angle witnesses of
+    /// clutch events placed by angle
     const std::vector<const SimTK::TriggeredEventHandler*>& getTriggers() const {
         return triggers_;
     }
@@ -76,7 +77,7 @@ class SimbodyOdeSystem : public OdeSystem {
     SimbodyOdeSystem(const SimbodyForwardModel& model, const SimTK::State& initial);
 
     std::size_t getStateCount() const override;
-    std::size_t getWitnessCount() const override { return 4; }
+    std::size_t getWitnessCount() const override { return model_.getTriggers().size(); }
     void calcDerivative(double t, const double* y, double* ydot) override;
     void calcWitnesses(double t, const double* y, double* g) override;
     std::vector<SystemEvent> handleWitnessEvents(double t, double* y,
@@ -91,6 +92,9 @@ class SimbodyOdeSystem : public OdeSystem {
 
   private:
     void load(double t, const double* y);
+    // the record of a clutch transition (`before` sampled before it, `after` the State after)
+    SystemEvent clutchEvent(ClutchTransition tr, const ForwardSample& before,
+                            const SimTK::State& after) const;
     const SimbodyForwardModel& model_;
     SimTK::State state_;
 };

@@ -103,6 +103,51 @@ class TurnTrigger : public SimTK::TriggeredEventHandler {
     const AnkleModelSimbody& model_;
 };
 
+// θ − θ_event of an event placed by angle; triggers on its direction only (engage rising,
+// disengage falling), so the handler knows the direction.
+class AngleCrossingTrigger : public SimTK::TriggeredEventHandler {
+  public:
+    AngleCrossingTrigger(const ClutchSpringForce& spring, const AnkleModelSimbody& model,
+                         ClutchEvent event)
+        : SimTK::TriggeredEventHandler(SimTK::Stage::Position),
+          spring_(spring),
+          model_(model),
+          event_(event) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(event == ClutchEvent::Engage);
+        getTriggerInfo().setTriggerOnFallingSignTransition(event == ClutchEvent::Disengage);
+        getTriggerInfo().setRequiredLocalizationTimeWindow(kEventLocalizationWindow);
+    }
+    SimTK::Real getValue(const SimTK::State& state) const override {
+        return calcClutchAngleWitness(spring_.getRule(), event_,
+                                      model_.getFoot().getOneQ(state, 0));
+    }
+    void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+        spring_.applyAngleCrossing(state, event_, event_ == ClutchEvent::Engage ? +1 : -1);
+    }
+
+  private:
+    ClutchSpringForce spring_;
+    const AnkleModelSimbody& model_;
+    ClutchEvent event_;
+};
+
+// The clutch events placed by stride percentage.
+class ClutchSchedule : public SimTK::ScheduledEventHandler {
+  public:
+    explicit ClutchSchedule(const ClutchSpringForce& spring) : spring_(spring) {}
+    SimTK::Real getNextEventTime(const SimTK::State& state, bool includeCurrent) const override {
+        const double t = state.getTime();
+        return spring_.getNextClutchTime(
+            state, includeCurrent ? t - 2e-9 * spring_.getRule().strideDuration : t);
+    }
+    void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+        spring_.applyClutchTime(state);
+    }
+
+  private:
+    ClutchSpringForce spring_;
+};
+
 class HeelStrikeSchedule : public SimTK::ScheduledEventHandler {
   public:
     HeelStrikeSchedule(const ClutchSpringForce& spring, double t0, double period)
@@ -184,6 +229,31 @@ ClutchTransition ClutchSpringForce::applyAngleTurn(SimTK::State& state, int dire
     return tr;
 }
 
+ClutchTransition ClutchSpringForce::applyAngleCrossing(SimTK::State& state, ClutchEvent event,
+                                                       int direction) const {
+    const Impl& m = getImpl();
+    m.model_.getSystem().realize(state, SimTK::Stage::Position);
+    ClutchEventState c = getClutchState(state);
+    const ClutchTransition tr = exotendon::applyAngleCrossing(
+        m.rule_, c, state.getTime(), event, direction, m.model_.calcPathGeometry(state).length);
+    setClutchState(state, c);
+    return tr;
+}
+
+ClutchTransition ClutchSpringForce::applyClutchTime(SimTK::State& state) const {
+    const Impl& m = getImpl();
+    m.model_.getSystem().realize(state, SimTK::Stage::Position);
+    ClutchEventState c = getClutchState(state);
+    const ClutchTransition tr = exotendon::applyClutchTime(m.rule_, c, state.getTime(),
+                                                           m.model_.calcPathGeometry(state).length);
+    setClutchState(state, c);
+    return tr;
+}
+
+double ClutchSpringForce::getNextClutchTime(const SimTK::State& state, double t) const {
+    return calcNextClutchTime(getImpl().rule_, getClutchState(state), t);
+}
+
 ClutchSpringForce::Handlers ClutchSpringForce::addEventHandlers(SimTK::MultibodySystem& system,
                                                                 double t0, double period,
                                                                 bool periodic) const {
@@ -195,6 +265,20 @@ ClutchSpringForce::Handlers ClutchSpringForce::addEventHandlers(SimTK::Multibody
         auto* hs = new HeelStrikeSchedule(*this, t0, period);
         system.addEventHandler(hs);
         h.heelStrike = hs;
+    }
+    const ClutchEventRule& rule = getImpl().rule_;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage}) {
+        if ((event == ClutchEvent::Engage ? rule.engageKind : rule.disengageKind) !=
+            ClutchEventSpec::Kind::Angle)
+            continue;
+        auto* trigger = new AngleCrossingTrigger(*this, getImpl().model_, event);
+        system.addEventHandler(trigger);
+        h.angleCrossings.push_back(trigger);
+    }
+    if (rule.hasScheduledEvents()) {
+        auto* schedule = new ClutchSchedule(*this);
+        system.addEventHandler(schedule);
+        h.clutchSchedule = schedule;
     }
     return h;
 }

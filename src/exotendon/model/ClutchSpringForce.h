@@ -9,13 +9,19 @@
 /// only in this element's event handlers (addEventHandlers()):
 ///   - a scheduled heel strike at t_0 + k·T (k ≥ 1, periodic strides): applyHeelStrike();
 ///   - a trigger on the witness θ̇ (required stage Dynamics; rising = plantar→dorsiflexion turn,
-///     falling = maximum): applyAngleTurn(), which engages (L_EXO0 = L_MTU now) or releases.
+///     falling = maximum): applyAngleTurn(), which engages (L_EXO0 = L_MTU now) or releases;
+///   - for clutch events placed by ankle angle, a trigger on θ − θ_engage (rising) and on
+///     θ − θ_disengage (falling): applyAngleCrossing();
+///   - for clutch events placed by stride percentage, a schedule at the rule's times after the
+///     last heel strike (calcNextClutchTime): applyClutchTime().
 /// Force while engaged: F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ (core exoSpringForce), applied as the
 /// mobility torque −r·F_EXO on the pin (it plantarflexes). Any integrator that honours Simbody's
 /// event handlers (a TimeStepper, or CvodeIntegrator through forward/SimbodyForwardModel.h) gets
 /// the same clutch.
 
 #include <Simbody.h>
+
+#include <vector>
 
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ExoDevice.h"
@@ -52,12 +58,23 @@ class ClutchSpringForce : public SimTK::Force::Custom {
     ClutchTransition applyHeelStrike(SimTK::State& state) const;
     /// A zero of θ̇ at the State's time, `direction` +1 rising / −1 falling (realizes Position).
     ClutchTransition applyAngleTurn(SimTK::State& state, int direction) const;
+    /// A zero of the angle witness of `event` at the State's time (realizes Position).
+    ClutchTransition applyAngleCrossing(SimTK::State& state, ClutchEvent event,
+                                        int direction) const;
+    /// The scheduled clutch event due at the State's time, if any (realizes Position).
+    ClutchTransition applyClutchTime(SimTK::State& state) const;
+    /// The next scheduled clutch event strictly after t [s] in the State's clutch state.
+    double getNextClutchTime(const SimTK::State& state, double t) const;
 
-    /// Adds the θ̇ trigger and, for a periodic stride starting at t0 [s] with period T [s], the
-    /// heel-strike schedule t0 + k·T (k ≥ 1) to `system`, which owns them.
+    /// Adds the θ̇ trigger, the angle triggers and the clutch schedule the rule needs, and, for a
+    /// periodic stride starting at t0 [s] with period T [s], the heel-strike schedule t0 + k·T
+    /// (k ≥ 1) to `system`, which owns them.
     struct Handlers {
         const SimTK::TriggeredEventHandler* turn;
         const SimTK::ScheduledEventHandler* heelStrike;  ///< null when not periodic
+        /// θ − θ_engage, then θ − θ_disengage, for the events placed by angle
+        std::vector<const SimTK::TriggeredEventHandler*> angleCrossings;
+        const SimTK::ScheduledEventHandler* clutchSchedule;  ///< null without % events
     };
     Handlers addEventHandlers(SimTK::MultibodySystem& system, double t0, double period,
                               bool periodic) const;

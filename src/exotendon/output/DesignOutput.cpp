@@ -282,7 +282,10 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         {"relative_to_no_exo", noExoCost > 0 ? (b - a) / noExoCost : 0.0}};
     if (!r.forwardSummaries.empty() || !r.forwardError.empty()) {
         Json f;
-        f["mode"] = "prescribed kinematics, the optimum's inverse activation";
+        const bool free = r.forwardMode == ForwardMode::Free;
+        f["mode"] = free ? "free ankle, the optimum's inverse activation"
+                         : "prescribed kinematics, the optimum's inverse activation";
+        f["kinematics"] = free ? "free" : "prescribed";
         if (!r.forwardError.empty()) f["error"] = r.forwardError;
         Json strides = Json::array();
         for (std::size_t s = 0; s < r.forwardSummaries.size(); ++s) {
@@ -297,7 +300,9 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
                  {"w_pos_exo_J_forward", b.wPosExo},
                  {"max_relative_deviation",
                   maxRelativeDeviation(a, b, r.noExo.at(s), r.optimumSeries.at(s).size(),
-                                       r.forwardMeanMomentArm.at(s))}});
+                                       r.forwardMeanMomentArm.at(s))},
+                 {"max_angle_deviation_deg", units::toDegrees(r.forwardMaxAngleDeviation.at(s))},
+                 {"max_angle_deviation_time_s", r.forwardMaxAngleDeviationTime.at(s)}});
         }
         f["strides"] = strides;
         j["forward_check"] = f;
@@ -364,7 +369,9 @@ std::string describeDesign(const DesignResult& r) {
     o << "gain over the best linear spring: " << formatValue("%.3f", b - a) << " J ("
       << formatValue("%.1f", noExo > 0 ? 100 * (b - a) / noExo : 0.0) << " % of the no-exo cost)\n";
     for (std::size_t k = 0; k < r.forwardSummaries.size(); ++k)
-        o << "forward simulation of the optimum, stride " << k + 1 << ": total metabolic cost "
+        o << "forward simulation of the optimum ("
+          << (r.forwardMode == ForwardMode::Free ? "free ankle" : "prescribed kinematics")
+          << "), stride " << k + 1 << ": total metabolic cost "
           << formatValue("%.3f", r.forwardSummaries[k].wTotal) << " J (inverse "
           << formatValue("%.3f", r.forwardInverse[k].wTotal)
           << " J); largest deviation of a summary quantity "
@@ -372,7 +379,13 @@ std::string describeDesign(const DesignResult& r) {
                          100 * maxRelativeDeviation(r.forwardInverse[k], r.forwardSummaries[k],
                                                     r.noExo.at(k), r.optimumSeries.at(k).size(),
                                                     r.forwardMeanMomentArm.at(k)))
-          << " %\n";
+          << " %"
+          << (r.forwardMode == ForwardMode::Free
+                  ? "; the ankle departs from the data by up to " +
+                        formatValue("%.3f", units::toDegrees(r.forwardMaxAngleDeviation.at(k))) +
+                        " deg"
+                  : std::string())
+          << "\n";
     return o.str();
 }
 
