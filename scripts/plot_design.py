@@ -12,6 +12,12 @@ and writes OUTDIR/figures/<stem>.svg and <stem>.png for the stems
     design_map_torque, design_map_strain, design_map_exo_work
                       the same maps of the peak exo moment, the peak fascicle strain and the
                       device's positive work
+    heatmap_<QUANTITY>
+                      one for each designs.csv column optimum.json's "heatmaps" names (the
+                      design command's --heatmap, the design file's "heatmaps"): the same map of
+                      that quantity, each cell showing its cheapest design (the lowest W_total of
+                      its feasible designs, of all when none is feasible) when a third dimension
+                      is mapped
     optimum_moments   for the optimum and the best linear auto-clutch spring, side by side: the
                       biological demand, the exo moment, the MTU's moment and the compensation
     cost_breakdown    W_met and W_comp (and the device's positive and negative work) for no exo,
@@ -80,6 +86,12 @@ class Design:
             if name not in self.designs:
                 raise NotADesign(f"designs.csv has no column {name}")
         self.dims = self.info["map"]["dimensions"]
+        self.heatmaps = list(self.info.get("heatmaps", []))
+        for name in self.heatmaps:
+            if name not in self.designs or not all(isinstance(v, float)
+                                                   for v in self.designs[name]):
+                raise NotADesign(f"optimum.json asks for a heat map of {name}, which is not a "
+                                 "numeric column of designs.csv")
         self.series = {}
         for which in ("optimum", "best_linear"):
             p = os.path.join(outdir, "series", f"{which}_stride1.csv")
@@ -108,7 +120,10 @@ def design_value(row_json, name):
     return v
 
 
-def fig_map(d, quantity, title, unit_label):
+def fig_map(d, quantity, title, unit_label, cheapest=False):
+    """The map of `quantity`; a cell with several designs (a third mapped dimension) shows the
+    lowest value of its feasible designs, or with `cheapest` the value of its cheapest feasible
+    design (lowest W_total); cells without a feasible design do the same over all, hatched."""
     fig, ax = plt.subplots(figsize=(6.2, 4.4))
     q = d.designs[quantity]
     feasible = [v == "yes" for v in d.designs["feasible"]]
@@ -130,7 +145,8 @@ def fig_map(d, quantity, title, unit_label):
         ax.set_ylabel(unit_label)
         if grid_best:
             key = {"w_total_rel": "cost_relative_to_no_exo"}.get(quantity, quantity)
-            value = grid_best.get(key, grid_best["summary_mean"].get(quantity, math.nan))
+            value = (q[int(grid_best["index"])] if cheapest and "index" in grid_best else
+                     grid_best.get(key, grid_best["summary_mean"].get(quantity, math.nan)))
             ax.plot([design_value(grid_best, d.dims[0]["name"])], [value], "s",
                     color="#d62728", ms=7, gid="grid_best", label="best grid design")
         caption = f"{title} along {label(col)}; hatched: infeasible."
@@ -141,19 +157,27 @@ def fig_map(d, quantity, title, unit_label):
         iy = {v: i for i, v in enumerate(ys)}
         best = np.full((len(ys), len(xs)), np.nan)
         anyfeasible = np.zeros((len(ys), len(xs)), dtype=bool)
-        for xv, yv, qv, ok in zip(d.designs[cx], d.designs[cy], q, feasible):
+        # the ordering key of a cell's designs: the quantity itself, or (cheapest) the cost
+        rank = d.designs["w_total_rel"] if cheapest else q
+        key = np.full((len(ys), len(xs)), np.nan)
+
+        def take(i, j, qv, rv):
+            if math.isnan(key[i, j]) or rv < key[i, j]:
+                key[i, j], best[i, j] = rv, qv
+
+        for xv, yv, qv, rv, ok in zip(d.designs[cx], d.designs[cy], q, rank, feasible):
             i, j = iy.get(yv), ix.get(xv)
             if i is None or j is None:
                 continue
             if ok:
                 anyfeasible[i, j] = True
-                best[i, j] = qv if math.isnan(best[i, j]) else min(best[i, j], qv)
-        # cells without a feasible design show the lowest value of any design, hatched
-        for xv, yv, qv, ok in zip(d.designs[cx], d.designs[cy], q, feasible):
+                take(i, j, qv, rv)
+        # cells without a feasible design show the value of any design, hatched
+        for xv, yv, qv, rv, ok in zip(d.designs[cx], d.designs[cy], q, rank, feasible):
             i, j = iy.get(yv), ix.get(xv)
             if i is None or j is None or anyfeasible[i, j]:
                 continue
-            best[i, j] = qv if math.isnan(best[i, j]) else min(best[i, j], qv)
+            take(i, j, qv, rv)
 
         def edges(v):
             v = list(v)
@@ -192,7 +216,8 @@ def fig_map(d, quantity, title, unit_label):
         ax.set_xlabel(label(cx))
         ax.set_ylabel(label(cy))
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
-        more = (" (the lowest over " + ", ".join(label(x["column"]) for x in d.dims[2:]) + ")"
+        over = ", ".join(label(x["column"]) for x in d.dims[2:])
+        more = ((f" (the cheapest design over {over})" if cheapest else f" (the lowest over {over})")
                 if len(d.dims) > 2 else "")
         caption = (f"{title} over {label(cx)} and {label(cy)}{more}; hatched: no feasible design "
                    "in the cell; square: best grid design; star: optimum.")
@@ -215,6 +240,28 @@ def fig_design_map_strain(d):
 
 def fig_design_map_exo_work(d):
     return fig_map(d, "w_pos_exo_J", "device positive work", "W⁺ of the device [J]")
+
+
+# Titles of the quantities a heat map is likely asked for (others are titled by their column).
+QUANTITY_TITLES = {"w_total_J": "total metabolic cost", "w_total_rel": "total metabolic cost",
+                   "w_met_J": "plantarflexor metabolic cost", "w_comp_J": "compensation cost",
+                   "max_ce_strain": "peak fascicle strain", "w_pos_exo_J": "device positive work",
+                   "w_neg_exo_J": "device negative work", "peak_exo_moment_Nm": "peak exo moment",
+                   "max_force_deficit_N": "peak force deficit",
+                   "max_passive_excess_moment_Nm": "peak passive-excess moment"}
+
+
+def fig_heatmap(d, quantity):
+    return fig_map(d, quantity, QUANTITY_TITLES.get(quantity, quantity), quantity, cheapest=True)
+
+
+def figure_list(d):
+    """(stem, title, draw) of every figure of `d`: the fixed ones, then the chosen heat maps."""
+    out = [(stem, FIGURES[stem][0], FIGURES[stem][1]) for stem in FIGURE_STEMS]
+    for q in d.heatmaps:
+        out.append((f"heatmap_{q}", f"Heat map: {QUANTITY_TITLES.get(q, q)} ({q})",
+                    lambda d, q=q: fig_heatmap(d, q)))
+    return out
 
 
 def fig_optimum_moments(d):
@@ -316,8 +363,8 @@ def report_html(d, captions):
              row_html("best linear auto-clutch", i["best_linear"]), "</table>",
              f"<p>Optimiser {esc(o['algorithm'])}: ran {esc(o['ran'])}, {esc(o['status'])}, "
              f"{esc(o['evaluations'])} evaluations.</p>"]
-    for stem in FIGURE_STEMS:
-        parts.append(f"<h2>{esc(FIGURES[stem][0])}</h2><img src='figures/{stem}.svg' "
+    for stem, title, _ in figure_list(d):
+        parts.append(f"<h2>{esc(title)}</h2><img src='figures/{stem}.svg' "
                      f"style='max-width:100%'><p>{esc(captions[stem])}</p>")
     if i["warnings"]:
         parts.append("<h2>Warnings</h2><ul>" + "".join(f"<li>{esc(w)}</li>" for w in i["warnings"])
@@ -332,8 +379,8 @@ def make_all(outdir):
 
     def draw(folder):
         captions = {}
-        for stem in FIGURE_STEMS:
-            fig, captions[stem] = FIGURES[stem][1](d)
+        for stem, _, draw_figure in figure_list(d):
+            fig, captions[stem] = draw_figure(d)
             plot_common.save_figure(plt, fig, folder, stem)
         return report_html(d, captions)
 

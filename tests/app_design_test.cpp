@@ -146,6 +146,9 @@ TEST(DesignFile, EachKindOfErrorIsRefusedNamingTheField) {
         {R"({"family": "angle", "law": "powered"})", "'law'"},
         {R"({"family": "powered", "design": {"release": 120}})", "design.release"},
         {R"({"design": {"k": 0.5, "k": 0.6}})", "'design.k' is given twice"},
+        {R"({"heatmaps": "w_met_J"})", "'heatmaps': must be an array"},
+        {R"({"heatmaps": ["w_met_J", 3]})", "'heatmaps[1]': must be a string"},
+        {R"({"heatmaps": ["w_met_J", "w_met_J"]})", "'heatmaps[1]': 'w_met_J' is listed twice"},
         {"{\"family\": \"linear\",\n  \"map\": {\"k\" \"0:0.1:1\"}}",
          "d.json:2, column 23: JSON syntax error"},
     };
@@ -287,6 +290,11 @@ TEST(AppDesign, BadOptionsAreRefusedNamingTheOption) {
         {"--law bilinear", "--law: only --family angle"},
         {"--family powered --map torque=0:10:20 --set onset=-5", "design.onset"},
         {"--map engage=0:5:120%", "map.engage: engage must be in [0, 100) %"},
+        {"--heatmap w_met_J,colour", "--heatmap: unknown quantity 'colour'"},
+        {"--heatmap w_met_J,,w_pos_exo_J", "--heatmap: 'w_met_J,,w_pos_exo_J': an empty name"},
+        // a margin column exists only with its constraint
+        {"--heatmap exo_torque_margin_Nm", "--heatmap: unknown quantity 'exo_torque_margin_Nm'"},
+        {"--forward-check sideways", "--forward-check"},
     };
     for (const Case& c : cases) {
         const AppRun run = runApp("design --no-plots " + c.args + " --out " + quote(tmp / "out"));
@@ -294,6 +302,105 @@ TEST(AppDesign, BadOptionsAreRefusedNamingTheOption) {
         EXPECT_NE(run.output.find(c.expected), std::string::npos) << c.args << "\n" << run.output;
         EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << c.args;
     }
+}
+
+}  // namespace
+}  // namespace exotendon
+
+namespace exotendon {
+namespace {
+
+// --heatmap and the design file's "heatmaps": one more heat map per chosen designs.csv column
+// (scripts/plot_design.py, from optimum.json's "heatmaps"), hatched infeasible cells and both
+// markers as the cost map, in report.html, reruns byte-identical; an unknown name in a design file
+// is refused naming the file, the field and the name, and listing the valid names.
+TEST(AppDesign, HeatMapsOfChosenQuantities) {
+    TempDir tmp("exotendon-design");
+    const AppRun run = runApp(
+        "design --map k=0:0.2:1 engage=10:2:16% disengage=55:5:65% --max-exo-torque 45 "
+        "--heatmap w_met_J,exo_torque_margin_Nm --heatmap max_ce_strain --out " +
+        quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ASSERT_EQ(run.output.find("matplotlib is not available"), std::string::npos)
+        << "the figures need Debian's python3-matplotlib (scripts/quickstart.sh installs it)";
+    const nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/optimum.json"));
+    EXPECT_EQ(j["heatmaps"], nlohmann::json({"w_met_J", "exo_torque_margin_Nm", "max_ce_strain"}));
+    const std::string header = lines(readText(tmp / "out/designs.csv")).at(0);
+    for (const char* q : {"w_met_J", "exo_torque_margin_Nm", "max_ce_strain"}) {
+        EXPECT_NE(("," + header + ",").find("," + std::string(q) + ","), std::string::npos) << q;
+        for (const char* ext : {".svg", ".png"})
+            EXPECT_TRUE(
+                std::filesystem::exists(tmp / ("out/figures/heatmap_" + std::string(q) + ext)))
+                << q << ext;
+    }
+    const std::string map = readText(tmp / "out/figures/heatmap_w_met_J.svg");
+    EXPECT_NE(map.find("id=\"cell_map\""), std::string::npos);
+    EXPECT_NE(map.find("id=\"optimum\""), std::string::npos);
+    EXPECT_NE(map.find("id=\"grid_best\""), std::string::npos);
+    EXPECT_NE(map.find("id=\"hatch_"), std::string::npos) << "the torque limit binds at high k";
+    EXPECT_NE(map.find("w_met_J"), std::string::npos) << "the colour bar names the column";
+    EXPECT_NE(readText(tmp / "out/report.html").find("figures/heatmap_max_ce_strain.svg"),
+              std::string::npos);
+    const AppRun again =
+        runShell("/usr/bin/python3 " + quote(test::sourceFile("scripts/plot_design.py")) + " " +
+                 quote(tmp / "out") + " 2>&1");
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_EQ(readText(tmp / "out/figures/heatmap_w_met_J.svg"), map);
+
+    // the design file's field
+    std::ofstream(tmp / "d.json")
+        << R"({"family": "powered", "map": {"peak": "40:5:50", "torque": "10:10:30"},
+               "heatmaps": ["w_pos_exo_J"]})";
+    const AppRun file = runApp("design --design " + quote(tmp / "d.json") +
+                               " --heatmap w_neg_exo_J --out " + quote(tmp / "out2"));
+    ASSERT_EQ(file.exitCode, 0) << file.output;
+    for (const char* q : {"w_pos_exo_J", "w_neg_exo_J"})
+        EXPECT_TRUE(
+            std::filesystem::exists(tmp / ("out2/figures/heatmap_" + std::string(q) + ".svg")))
+            << q;
+    std::ofstream(tmp / "bad.json") << R"({"heatmaps": ["w_met_J", "colour"]})";
+    const AppRun bad = runApp("design --design " + quote(tmp / "bad.json") + " --no-plots --out " +
+                              quote(tmp / "out3"));
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_NE(bad.output.find("bad.json"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("field 'heatmaps': unknown quantity 'colour'"), std::string::npos)
+        << bad.output;
+    EXPECT_NE(bad.output.find("valid: k_frac, "), std::string::npos) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(tmp / "out3"));
+}
+
+// The forward check of a ratchet placed by stride percentage reproduces its inverse energetics
+// within 1 % (§8), and --forward-check free runs the free ankle and reports how far the foot
+// departs from the data.
+TEST(AppDesign, ForwardChecksOfAPercentPlacedRatchet) {
+    TempDir tmp("exotendon-design");
+    const std::string map = "design --map k=0.2:0.2:0.8 engage=8:4:16% --disengage 60% --no-plots ";
+    const AppRun run = runApp(map + "--forward --out " + quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(run.output.find("not simulated forward"), std::string::npos) << run.output;
+    nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/optimum.json"));
+    ASSERT_TRUE(j.contains("forward_check")) << j.dump(1);
+    EXPECT_EQ(j["forward_check"]["kinematics"], "prescribed");
+    EXPECT_FALSE(j["forward_check"].contains("error"));
+    EXPECT_EQ(j["optimum"]["design"]["disengage"], "60%");
+    const nlohmann::json s = j["forward_check"]["strides"].at(0);
+    EXPECT_LE(s["max_relative_deviation"].get<double>(), 0.01);
+    EXPECT_NEAR(s["w_total_J_forward"].get<double>(), s["w_total_J_inverse"].get<double>(),
+                0.01 * s["w_total_J_inverse"].get<double>());
+
+    const AppRun free = runApp(map + "--forward-check free --out " + quote(tmp / "free"));
+    ASSERT_EQ(free.exitCode, 0) << free.output;
+    EXPECT_NE(free.output.find("forward simulation of the optimum (free ankle)"), std::string::npos)
+        << free.output;
+    EXPECT_NE(free.output.find("the ankle departs from the data by up to"), std::string::npos);
+    j = nlohmann::json::parse(readText(tmp / "free/optimum.json"));
+    EXPECT_EQ(j["forward_check"]["kinematics"], "free");
+    const nlohmann::json& f = j["forward_check"]["strides"].at(0);
+    EXPECT_GE(f["max_angle_deviation_deg"].get<double>(), 0.0);
+    EXPECT_LT(f["max_angle_deviation_deg"].get<double>(), 90.0);
+    EXPECT_GT(f["w_total_J_forward"].get<double>(), 0.0);
+    // the same inverse: the free check starts from the same design and inverse cost
+    EXPECT_EQ(f["w_total_J_inverse"], s["w_total_J_inverse"]);
 }
 
 }  // namespace

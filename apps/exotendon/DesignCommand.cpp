@@ -1,8 +1,10 @@
 // exotendon design: map and optimise exoskeleton designs (docs/model.md §11, docs/design.md).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "Commands.h"
 #include "exotendon/core/Format.h"
@@ -38,7 +40,8 @@ struct DesignCliOptions {
     std::string out = "design";
     bool noPlots = false;
     bool forward = false;
-    std::string forwardCheck;  // "", prescribed or free
+    std::string forwardCheck;           // "", prescribed or free
+    std::vector<std::string> heatmaps;  // as given: names, each possibly "a,b,c"
     std::string passiveExcess = "deviate";
 };
 
@@ -75,6 +78,8 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
                 "--design: give the design either as a file or as options (--family, --law, "
                 "--table, --map, --set, --engage, --disengage and the constraints), not both");
         spec = loadDesignFile(o.designFile, spec);
+        const std::string problem = checkHeatmapQuantities(spec.heatmaps, spec);
+        if (!problem.empty()) throw InputError(o.designFile, 0, "", "field 'heatmaps': " + problem);
     } else {
         if (!o.family.empty()) spec.family = parseDeviceFamily(o.family, "--family");
         if (!o.law.empty()) {
@@ -116,6 +121,23 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
         spec.constraints.maxPassiveExcessMoment = o.maxPassiveExcess;
         spec.constraints.noForceDeficit = o.noForceDeficit;
     }
+    // --heatmap adds to the design file's heat maps (a name given again is drawn once)
+    std::vector<std::string> heatmaps;
+    for (const std::string& item : o.heatmaps) {
+        std::stringstream list(item);
+        std::string name;
+        while (std::getline(list, name, ',')) {
+            if (name.empty())
+                throw InputError("--heatmap: '" + item +
+                                 "': an empty name; expected QUANTITY[,QUANTITY...]");
+            heatmaps.push_back(name);
+        }
+    }
+    const std::string problem = checkHeatmapQuantities(heatmaps, spec);
+    if (!problem.empty()) throw InputError("--heatmap: " + problem);
+    for (const std::string& name : heatmaps)
+        if (std::find(spec.heatmaps.begin(), spec.heatmaps.end(), name) == spec.heatmaps.end())
+            spec.heatmaps.push_back(name);
     if (o.optimise) spec.optimise = true;
     if (o.maxEvaluations > 0) spec.maxEvaluations = o.maxEvaluations;
     spec.prominenceThreshold = units::fromDegrees(o.prominenceDeg);
@@ -247,6 +269,10 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
                     "(kinematics of the data; reproduces the inverse energetics) or free (the "
                     "ankle answers to the muscle and the device; reports its departure)")
         ->check(CLI::IsMember({"prescribed", "free"}));
+    cli->add_option("--heatmap", o->heatmaps,
+                    "also draw a heat map of each QUANTITY (designs.csv column names, e.g. "
+                    "w_met_J,max_ce_strain) over the first two mapped dimensions")
+        ->expected(1, 20);
     cli->add_flag("--no-plots", o->noPlots, "do not make the figures and report.html");
     return {cli, [o, &context] { return runDesignCommand(*o, context); }};
 }

@@ -126,6 +126,9 @@ struct DesignSpec {
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;
     double prominenceThreshold = 0;  ///< [rad], of the automatic clutch
     double speed = 0;                ///< [m/s], 0 = unknown
+    /// figures only: designs.csv columns to draw a heat map of each over the first two mapped
+    /// dimensions (checked against designs.csv's columns by output/DesignOutput.h)
+    std::vector<std::string> heatmaps;
 };
 
 /// Checks `spec` (family parameters, dimensions used by the family, no dimension twice, at most 3,

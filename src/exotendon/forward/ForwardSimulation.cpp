@@ -58,8 +58,10 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
         const double demand = std::max(0.0, x.pfMomentTotal - x.exoMoment);
         const double demandForce = demand / x.momentArm;
         const double excess = passiveExcessForce(x.tendonForce, x.passiveForce, demandForce);
+        // fully active as the inverse replay's a = 1; an activation input interpolated through
+        // the replay's samples meets 1 at a knot only to its rounding (≈ 1e-14 below)
         const double deficit =
-            x.activation >= 1.0 ? std::max(0.0, demandForce - x.tendonForce) : 0.0;
+            x.activation >= 1.0 - 1e-12 ? std::max(0.0, demandForce - x.tendonForce) : 0.0;
         s.time.push_back(x.time);
         s.angle.push_back(x.angle);
         s.pfMomentTotal.push_back(x.pfMomentTotal);

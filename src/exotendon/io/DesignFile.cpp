@@ -192,7 +192,7 @@ DesignSpec parseDesignJson(const std::string& text, const std::string& source,
     const Reader r(source);
     r.onlyKeys(root, "",
                {"family", "law", "design", "table", "map", "constraints", "optimise", "optimiser",
-                "linear_grid", "description"});
+                "linear_grid", "heatmaps", "description"});
     DesignSpec spec = defaults;
     if (root.contains("description")) r.text(root["description"], "description");
     if (root.contains("family"))
@@ -288,6 +288,19 @@ DesignSpec parseDesignJson(const std::string& text, const std::string& source,
             g.is_array() ? r.numbers(g, "linear_grid") : r.withField("linear_grid", [&] {
                 return parseStiffnessGrid(r.text(g, "linear_grid"));
             });
+    }
+    if (root.contains("heatmaps")) {
+        const Json& h = root["heatmaps"];
+        if (!h.is_array()) r.fail("heatmaps", "must be an array of designs.csv column names");
+        spec.heatmaps.clear();
+        for (std::size_t i = 0; i < h.size(); ++i) {
+            const std::string field = "heatmaps[" + std::to_string(i) + "]";
+            const std::string name = r.text(h[i], field);
+            if (name.empty()) r.fail(field, "must not be empty");
+            if (std::find(spec.heatmaps.begin(), spec.heatmaps.end(), name) != spec.heatmaps.end())
+                r.fail(field, "'" + name + "' is listed twice");
+            spec.heatmaps.push_back(name);
+        }
     }
     // The rest (ranges, families' parameters, table present) names the field as validate does.
     validate(spec, source);

@@ -1,5 +1,6 @@
 #include "exotendon/output/DesignOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,9 +135,7 @@ std::string csvHeader(const DesignSpec& spec, const std::vector<DesignParam>& pa
                       const Design& sample, const std::string& first) {
     std::string h = first;
     for (DesignParam p : params) h += "," + columnName(p, sample);
-    for (const auto& f : strideSummaryFields()) h += std::string(",") + f.first;
-    h += ",n_strides,w_total_J_sd,w_total_rel,peak_exo_moment_Nm";
-    for (const std::string& n : constraintNames(spec.constraints)) h += "," + n;
+    for (const std::string& n : designQuantityColumns(spec)) h += "," + n;
     return h + ",feasible";
 }
 
@@ -307,6 +306,7 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         f["strides"] = strides;
         j["forward_check"] = f;
     }
+    j["heatmaps"] = spec.heatmaps;  // the extra heat maps scripts/plot_design.py draws
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
     j["warnings"] = warningsJson(warnings);
@@ -318,6 +318,28 @@ std::vector<std::string> designColumnNames(const DesignSpec& spec, const Design&
     std::vector<std::string> out;
     for (DesignParam p : writtenParams(spec, sample)) out.push_back(columnName(p, sample));
     return out;
+}
+
+std::vector<std::string> designQuantityColumns(const DesignSpec& spec) {
+    std::vector<std::string> out;
+    for (const auto& f : strideSummaryFields()) out.push_back(f.first);
+    for (const char* n : {"n_strides", "w_total_J_sd", "w_total_rel", "peak_exo_moment_Nm"})
+        out.push_back(n);
+    for (const std::string& n : constraintNames(spec.constraints)) out.push_back(n);
+    return out;
+}
+
+std::string checkHeatmapQuantities(const std::vector<std::string>& quantities,
+                                   const DesignSpec& spec) {
+    const std::vector<std::string> valid = designQuantityColumns(spec);
+    for (const std::string& q : quantities) {
+        if (std::find(valid.begin(), valid.end(), q) != valid.end()) continue;
+        std::string list;
+        for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+        return "unknown quantity '" + q +
+               "' (not a quantity column of designs.csv); valid: " + list;
+    }
+    return "";
 }
 
 Warnings writeDesign(const std::string& outDir, const DesignResult& r, const ModelParams& params,

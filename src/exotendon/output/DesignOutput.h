@@ -31,6 +31,16 @@ Warnings writeDesign(const std::string& outDir, const DesignResult& result,
 /// The column names of a design's parameters in designs.csv (e.g. "knee_mm", "engage_pct").
 std::vector<std::string> designColumnNames(const DesignSpec& spec, const Design& sample);
 
+/// The quantity columns of designs.csv for `spec`, in their order: every §7 summary quantity,
+/// n_strides, w_total_J_sd, w_total_rel, peak_exo_moment_Nm and one margin column per
+/// constraint — what a heat map (DesignSpec::heatmaps) may show.
+std::vector<std::string> designQuantityColumns(const DesignSpec& spec);
+
+/// "" if every name of `quantities` is one of designQuantityColumns(spec), else a message naming
+/// the first one that is not and listing the valid names.
+std::string checkHeatmapQuantities(const std::vector<std::string>& quantities,
+                                   const DesignSpec& spec);
+
 /// The human summary printed on stdout: designs mapped, best grid design, optimiser, optimum
 /// against the best linear spring.
 std::string describeDesign(const DesignResult& result);
