@@ -1,8 +1,10 @@
 // §8 consistency for the devices of §11: prescribed kinematics driven by a design's own inverse
 // activation reproduces every §7 quantity of the design's inverse replay within 1 % — for the
 // optimum of a design map (bilinear law with a lever, automatic ratchet), an angle-engaged
-// progressive spring, a table spring and a powered profile, on the default stride with the model
-// calibrated on it. "Within 1 %" as in tests/forward_summary_roundtrip_test.cpp: against the
+// progressive spring, a table spring, a powered profile and the optima of ratchets placed by
+// stride percentage and by ankle angle (their forward clutch events where the inverse timing
+// places them), on the default stride with the model calibrated on it; and the free ankle with a
+// device. "Within 1 %" as in tests/forward_summary_roundtrip_test.cpp: against the
 // larger of the quantity's value with the device and without exo; deviations that vanish without
 // exo against what they deviate from, sample counts and durations against the stride.
 #include <gtest/gtest.h>
