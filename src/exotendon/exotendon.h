@@ -93,6 +93,7 @@
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
 
 // forward/: the CVODE integrator and the forward simulation of a stride
 #include "exotendon/forward/CvodeIntegrator.h"
