@@ -134,6 +134,9 @@ struct DesignSpec {
     MetabolicModel metabolics = MetabolicModel::MinettiAlexander;
     Compensation compensation = Compensation::Constant;
     double pfShare = kDefaultPfShare;
+    /// figures only: designs.csv columns to draw a heat map of each over the first two mapped
+    /// dimensions (checked against designs.csv's columns by output/DesignOutput.h)
+    std::vector<std::string> heatmaps;
 };
 
 /// Checks `spec` (family parameters, dimensions used by the family, no dimension twice, at most 3,
