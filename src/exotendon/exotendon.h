@@ -44,6 +44,7 @@
 #include "exotendon/core/ActivationDynamics.h"
 #include "exotendon/core/Clutch.h"
 #include "exotendon/core/ClutchEvents.h"
+#include "exotendon/core/Compensation.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/CubicSpline.h"
 #include "exotendon/core/DesignSpace.h"
