@@ -126,5 +126,54 @@ TEST(DesignMap, BestLinearSpringIsTheSweepMinimumUnderTheConstraints) {
     EXPECT_EQ(r.bestLinear.evaluation.statistics.mean.wTotal, bestCost);
 }
 
+TEST(DesignMap, Section12ChoicesPriceTheMapAndTheComparisonAlike) {
+    // --metabolics umberger2010 --compensation muscle: every row is the sweep's row with the same
+    // choices (bit for bit), its W_total the chosen model's W_met plus the dorsiflexor's extra
+    // cost, and the best linear spring is sought with the same prices, so that over a grid that
+    // contains the map's it is no dearer than the map's best (it was priced by the defaults
+    // before, which made the comparison meaningless).
+    const ModelParams params = test::baselineParams();
+    const AnkleModel model(params);
+    const Stride stride = test::defaultStride();
+    DesignSpec spec;
+    spec.family = DeviceFamily::Linear;
+    spec.base = defaultDesign();
+    spec.prominenceThreshold = M_PI / 180;
+    spec.dimensions = {parseMapDimension("k=0:0.1:1", "test")};
+    spec.metabolics = MetabolicModel::Umberger2010;
+    spec.compensation = Compensation::Muscle;
+    spec.pfShare = 0.4;
+    const DesignResult r = runDesign(model, params, {stride}, spec, DesignMapOptions{1, {}});
+    ASSERT_EQ(r.rows.size(), 11u);
+    SweepOptions options;
+    options.stiffnessFractions.clear();
+    for (const DesignRow& row : r.rows) options.stiffnessFractions.push_back(row.design[P::K]);
+    options.clutch.prominenceThreshold = M_PI / 180;
+    options.keepSeries = false;
+    options.metabolics = MetabolicModel::Umberger2010;
+    options.compensation = Compensation::Muscle;
+    options.pfShare = 0.4;
+    const SweepResult sweep = runSweep(model, params, {stride}, options);
+    int compensated = 0;
+    for (std::size_t j = 0; j < r.rows.size(); ++j) {
+        const StrideSummary& d = r.rows[j].evaluation.statistics.mean;
+        for (const auto& [name, member] : strideSummaryFields())
+            EXPECT_EQ(sweep.strides[0].summaries[j].*member, d.*member) << name << " row " << j;
+        EXPECT_DOUBLE_EQ(d.wTotal, d.wMetUmberger2010 + d.wCompMuscle);
+        EXPECT_NEAR(d.wholeBodyChange,
+                    0.4 * (d.wTotal / r.rows[0].evaluation.statistics.mean.wTotal - 1), 1e-12);
+        compensated += d.wCompMuscle > 0;
+    }
+    EXPECT_GT(compensated, 3);
+    ASSERT_LT(r.best, r.rows.size());
+    EXPECT_LE(r.bestLinear.evaluation.statistics.mean.wTotal,
+              r.rows[r.best].evaluation.statistics.mean.wTotal);
+    // a dorsiflexor is needed to price by the muscle
+    ModelParams noDorsiflexor = params;
+    noDorsiflexor.hasDorsiflexor = false;
+    Warnings w;
+    EXPECT_THROW(DesignEvaluator(model, noDorsiflexor, {stride}, spec, w), ParameterError);
+}
+
 }  // namespace
 }  // namespace exotendon

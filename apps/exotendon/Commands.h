@@ -115,6 +115,9 @@ std::string runSweepJob(const SweepCliOptions& so, const Context& context,
 void addPassiveExcessOption(CLI::App& app, std::string& policy);
 /// The policy named by the option's value.
 PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy);
+/// --metabolics, --compensation and --pf-share (§12), for sweep and design.
+void addMetabolicOptions(CLI::App& app, std::string& metabolics, std::string& compensation,
+                         double& pfShare);
 /// Names what the program is doing, for the out-of-memory message (exit 4). Per thread: each
 /// worker of a batch names its own stage.
 void setStage(const std::string& stage);

@@ -43,6 +43,8 @@ struct DesignCliOptions {
     std::string forwardCheck;           // "", prescribed or free
     std::vector<std::string> heatmaps;  // as given: names, each possibly "a,b,c"
     std::string passiveExcess = "deviate";
+    std::string metabolics = "minetti-alexander", compensation = "constant";
+    double pfShare = kDefaultPfShare;
 };
 
 // The map each family gets when none is given.
@@ -143,6 +145,9 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
     spec.prominenceThreshold = units::fromDegrees(o.prominenceDeg);
     spec.speed = o.speed;
     spec.passiveExcess = toPassiveExcessPolicy(o.passiveExcess);
+    spec.metabolics = parseMetabolicModel(o.metabolics);
+    spec.compensation = parseCompensation(o.compensation);
+    spec.pfShare = o.pfShare;
     validate(spec, o.designFile.empty() ? "options" : o.designFile);
     return spec;
 }
@@ -260,6 +265,7 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", o->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, o->passiveExcess);
+    addMetabolicOptions(*cli, o->metabolics, o->compensation, o->pfShare);
     cli->add_flag("--forward", o->forward,
                   "simulate the optimum forward (prescribed kinematics, its inverse activation) "
                   "and report how closely it reproduces the inverse energetics (= --forward-check "

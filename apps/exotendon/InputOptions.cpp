@@ -53,6 +53,26 @@ void addPassiveExcessOption(CLI::App& app, std::string& policy) {
         ->check(CLI::IsMember({"deviate", "compensate"}));
 }
 
+void addMetabolicOptions(CLI::App& app, std::string& metabolics, std::string& compensation,
+                         double& pfShare) {
+    app.add_option("--metabolics", metabolics,
+                   "metabolic model that drives W_total (the sweet spot, the optimum): "
+                   "minetti-alexander, "
+                   "umberger2010 or bhargava2004 (all three are reported; docs/model.md §12)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"minetti-alexander", "umberger2010", "bhargava2004"}));
+    app.add_option("--compensation", compensation,
+                   "price of the compensatory dorsiflexor moment: constant (C of §7) or muscle "
+                   "(the modelled dorsiflexor's extra metabolic cost, §12)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"constant", "muscle"}));
+    app.add_option("--pf-share", pfShare,
+                   "plantarflexors' share of whole-body metabolic cost, for the whole-body "
+                   "estimate (§12)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+}
+
 PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy) {
     if (policy == "deviate") return PassiveExcessPolicy::Deviate;
     if (policy == "compensate") return PassiveExcessPolicy::Compensate;

@@ -111,21 +111,7 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
                     "K_EXO in device units, K_EXO r^2 [N m/rad] (r the mean moment arm over the "
                     "strides): start:step:stop or a comma list; replaces --stiffness")
         ->excludes("--stiffness");
-    cli->add_option("--metabolics", so->metabolics,
-                    "metabolic model that drives W_total and the sweet spot: minetti-alexander, "
-                    "umberger2010 or bhargava2004 (all three are reported; docs/model.md §12)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"minetti-alexander", "umberger2010", "bhargava2004"}));
-    cli->add_option("--compensation", so->compensation,
-                    "price of the compensatory dorsiflexor moment: constant (C of §7) or muscle "
-                    "(the modelled dorsiflexor's extra metabolic cost, §12)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"constant", "muscle"}));
-    cli->add_option("--pf-share", so->pfShare,
-                    "plantarflexors' share of whole-body metabolic cost, for the whole-body "
-                    "estimate (§12)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+    addMetabolicOptions(*cli, so->metabolics, so->compensation, so->pfShare);
     cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
         ->capture_default_str()
         ->check(nonNegativeNumber());

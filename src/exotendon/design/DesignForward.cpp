@@ -43,7 +43,7 @@ DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const Ankle
         const double c = compensationCostOf(evaluator.noExo()[j]);
         const auto summarize = [&](const StrideSeries& s) {
             return summarizeStride(s, params.muscle, kFraction, p.replay.meanMomentArm(), c,
-                                   params.body.mass, spec.speed);
+                                   params.body.mass, spec.speed, spec.metabolics);
         };
         out.inverse.push_back(summarize(inverse[j]));
         out.forward.push_back(summarize(run.strides.at(0)));

@@ -280,13 +280,14 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     r.optimumClutch = evaluator.clutchTimings(r.optimum.design);
 
     // The comparison: the linear spring of §5 behind the automatic clutch, lever 1.
-    DesignSpec linear;
+    // Priced as the map is (constraints, policy, §12's model and compensation, speed).
+    DesignSpec linear = spec;
     linear.family = DeviceFamily::Linear;
+    linear.angleLaw = SpringLaw::Kind::Linear;
+    linear.tableStretch.clear(), linear.tableForce.clear();
     linear.base = defaultDesign();
-    linear.constraints = spec.constraints;
-    linear.passiveExcess = spec.passiveExcess;
-    linear.prominenceThreshold = spec.prominenceThreshold;
-    linear.speed = spec.speed;
+    linear.optimise = false;
+    linear.heatmaps.clear();
     MapDimension k;
     k.param = DesignParam::K;
     k.values = spec.linearGrid;

@@ -103,7 +103,6 @@ bool isSection12Field(double StrideSummary::*member) {
     return std::find(fields.begin(), fields.end(), member) != fields.end();
 }
 
-
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {
     const std::array<double, 3> w = metabolicWorks(s, muscle);
     return model == MetabolicModel::Umberger2010   ? w[1]

@@ -79,7 +79,6 @@ struct StrideSummary {
 /// InverseReplay::summarize, which leaves them 0.
 bool isSection12Field(double StrideSummary::*member);
 
-
 /// W_met [J] of `model` over the stride: ∫P_met dt with the excitation equal to the activation
 /// (the inverse replay, §12); minetti-alexander takes s.metabolicPower as it is.
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model);
@@ -118,7 +117,6 @@ void copyDorsiflexor(StrideSummary& r, const StrideSummary& from);
 /// `speed` [m/s] ≤ 0 means unknown.
 void applyCompensation(StrideSummary& r, double dfWMetNoExo, Compensation compensation,
                        double bodyMass, double speed);
-
 
 /// The whole-body estimate (§12): r.wholeBodyChange = pfShare·(W_total/W_total(0) − 1), 0 when
 /// W_total(0) = 0.

@@ -99,6 +99,14 @@ StrideSummary StrideSummarizer::summarize(const ExoAssistance& exo, double kFrac
     using T = ReplayTotals;
     const T t = replay_.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
                                    o.policy, true, &pfBaseline_, scratch.pf);
+    if (replay_.replayedRange(scratch.pf).second == 0) {
+        // the device changes nothing: the no-exo row itself (its series' sums)
+        StrideSummary r = noExo_;
+        r.kFraction = kFraction;
+        r.kExo = exo.stiffness;
+        r.kRotational = exo.stiffness * replay_.meanMomentArm() * replay_.meanMomentArm();
+        return r;
+    }
     const SummaryContext context{kFraction, compensationCost_, o.bodyMass, o.speed};
     StrideSummary r = replay_.summaryOf(t, exo.stiffness, o.policy, context);
     r.wMetMinettiAlexander = t.sum[T::Metabolic];
