@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/io/AtomicDirectory.h"
@@ -105,6 +106,44 @@ TEST(AppDesign, SeveralStridesFromOpenSimFiles) {
     // torque 0 costs what no exo costs: relative cost exactly 1
     const nlohmann::json& best = j["grid_best"];
     EXPECT_LE(best["cost_relative_to_no_exo"].get<double>(), 1.0);
+
+    // §12's choices on the same files: the dorsiflexor prices the compensation, bhargava2004
+    // drives W_total, both recorded; every row carries all three models' W_met
+    const AppRun priced = runApp(
+        "design --kinematics " + quote(ik) + " --moments " + quote(id) +
+        " --heel-strikes 0.46,1.1,1.75 --resample 500 --map k=0:0.25:1 --compensation muscle "
+        "--metabolics bhargava2004 --no-plots --out " +
+        quote(tmp / "priced"));
+    ASSERT_EQ(priced.exitCode, 0) << priced.output;
+    const nlohmann::json p = nlohmann::json::parse(readText(tmp / "priced/optimum.json"));
+    EXPECT_EQ(p["inputs"]["metabolics"], "bhargava2004");
+    EXPECT_EQ(p["inputs"]["compensation"], "muscle");
+    const std::vector<std::string> rows = lines(readText(tmp / "priced/designs.csv"));
+    ASSERT_EQ(rows.size(), 1u + 5u);
+    const auto column = [&](const std::string& name) {
+        std::stringstream header(rows[0]);
+        std::string cell;
+        for (std::size_t c = 0; std::getline(header, cell, ','); ++c)
+            if (cell == name) return c;
+        ADD_FAILURE() << "no column " << name;
+        return std::size_t{0};
+    };
+    const auto value = [&](std::size_t row, std::size_t c) {
+        std::stringstream line(rows[row]);
+        std::string cell;
+        for (std::size_t i = 0; i <= c; ++i) std::getline(line, cell, ',');
+        return std::stod(cell);
+    };
+    const std::size_t total = column("w_total_J"), met = column("w_met_bhargava2004_J");
+    const std::size_t comp = column("w_comp_muscle_J"), umberger = column("w_met_umberger2010_J");
+    double maxComp = 0;
+    for (std::size_t row = 1; row < rows.size(); ++row) {
+        EXPECT_NEAR(value(row, total), value(row, met) + value(row, comp),
+                    1e-9 * value(row, total));
+        EXPECT_GT(value(row, umberger), 0.0);
+        maxComp = std::max(maxComp, value(row, comp));
+    }
+    EXPECT_GT(maxComp, 0.0);  // at K = K_SEE the spring exceeds the demand somewhere
 }
 
 TEST(AppDesign, RefusesAFolderItDidNotWrite) {
@@ -295,6 +334,9 @@ TEST(AppDesign, BadOptionsAreRefusedNamingTheOption) {
         // a margin column exists only with its constraint
         {"--heatmap exo_torque_margin_Nm", "--heatmap: unknown quantity 'exo_torque_margin_Nm'"},
         {"--forward-check sideways", "--forward-check"},
+        {"--metabolics lactate", "--metabolics"},
+        {"--compensation free", "--compensation"},
+        {"--pf-share 1.5", "--pf-share"},
     };
     for (const Case& c : cases) {
         const AppRun run = runApp("design --no-plots " + c.args + " --out " + quote(tmp / "out"));
