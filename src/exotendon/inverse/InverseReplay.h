@@ -175,8 +175,8 @@ class InverseReplay {
     /// integral by a few units in the last place (tests/inverse_fast_summary_test.cpp,
     /// docs/performance.md). C of a stride: compensationCostOf(summarize(0, policy, {0, 0, …})).
     /// The §12 columns (isSection12Field: the other metabolic models, the dorsiflexor, both
-    /// compensation prices, the whole-body estimate) need the series and are left 0, so the
-    /// sweep, which reports them, replays in full.
+    /// compensation prices, the whole-body estimate) are left 0; StrideSummarizer
+    /// (inverse/StrideSummarizer.h) fills them, on calcTotals().
     StrideSummary summarize(double exoStiffness, PassiveExcessPolicy policy,
                             const SummaryContext& context, ReplayScratch& scratch) const;
     /// The same with any device's assistance `exo` (core/ExoAssistance.h; its moment, force and
