@@ -14,6 +14,7 @@
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
+#include "support/TestDevices.h"
 #include "support/TestParams.h"
 #include "support/TestStrides.h"
 
@@ -115,13 +116,7 @@ TEST(InverseFastSummary, NonPeriodicStrideWithInfeasibleStartAndEnd) {
     // Not periodic (one-sided differences and open integrals at the ends), and a demand so high
     // at the first samples that the stride starts infeasible (the fully active stretch from
     // sample 0).
-    Stride stride = test::defaultStride();
-    stride.periodic = false;
-    stride.period = stride.time.back() - stride.time.front();
-    const std::size_t n = stride.size();
-    for (std::size_t i = 0; i < 40; ++i) stride.pfMoment[i] = 150.0 * (1.0 + 0.02 * i);
-    for (std::size_t i = n - 30; i < n; ++i) stride.pfMoment[i] = 140.0;
-    const Case c = makeCase(test::baselineParams(), stride);
+    const Case c = makeCase(test::baselineParams(), test::openStrideWithInfeasibleEnds());
     const Hits hits = compareGrid(c, grid(1.0, 0.1));
     EXPECT_EQ(hits.infeasible, hits.compared);
 }
@@ -131,17 +126,7 @@ TEST(InverseFastSummary, DeviceAssistanceEqualsTheFullPath) {
     // then a half sine peaking at 60 N·m (more than the demand near its ends: compensation by
     // the dorsiflexors), with its own force and power series.
     const Case c = makeCase(test::baselineParams(), test::defaultStride());
-    const std::size_t n = c.stride.size();
-    ExoAssistance exo;
-    for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double phase = (c.stride.time[i] - c.stride.time[0]) / c.stride.period;
-        if (phase < 0.4 || phase > 0.65) continue;
-        exo.moment[i] = 60.0 * std::sin(M_PI * (phase - 0.4) / 0.25);
-        exo.force[i] = exo.moment[i] / c.replay.momentArm()[i];
-        exo.power[i] = -exo.force[i] * c.replay.mtuVelocity()[i];
-        exo.engaged[i] = 1;
-    }
+    const ExoAssistance exo = test::halfSineTorque(c.replay, 60.0);
     ReplayScratch scratch;
     const double mass = c.params.body.mass;
     for (PassiveExcessPolicy policy :
@@ -256,13 +241,8 @@ TEST(InverseWindowedTotals, PassiveBranchAndLongFullyActiveStretches) {
 }
 
 TEST(InverseWindowedTotals, NonPeriodicStrideWithInfeasibleEnds) {
-    Stride stride = test::defaultStride();
-    stride.periodic = false;
-    stride.period = stride.time.back() - stride.time.front();
-    const std::size_t n = stride.size();
-    for (std::size_t i = 0; i < 40; ++i) stride.pfMoment[i] = 150.0 * (1.0 + 0.02 * i);
-    for (std::size_t i = n - 30; i < n; ++i) stride.pfMoment[i] = 140.0;
-    compareWindowed(makeCase(test::baselineParams(), stride), grid(1.0, 0.05));
+    compareWindowed(makeCase(test::baselineParams(), test::openStrideWithInfeasibleEnds()),
+                    grid(1.0, 0.05));
 }
 
 TEST(InverseWindowedTotals, DeviceThatExceedsTheDemandAndNoDevice) {
@@ -271,15 +251,7 @@ TEST(InverseWindowedTotals, DeviceThatExceedsTheDemandAndNoDevice) {
     const ReplayBaseline baseline = c.replay.calcBaseline();
     ReplayScratch whole, windowed;
     for (double peak : {20.0, 60.0, 150.0}) {
-        ExoAssistance exo;
-        for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            const double phase = (c.stride.time[i] - c.stride.time[0]) / c.stride.period;
-            if (phase < 0.4 || phase > 0.65) continue;
-            exo.moment[i] = peak * std::sin(M_PI * (phase - 0.4) / 0.25);
-            exo.force[i] = exo.moment[i] / c.replay.momentArm()[i];
-            exo.power[i] = -exo.force[i] * c.replay.mtuVelocity()[i];
-        }
+        const ExoAssistance exo = test::halfSineTorque(c.replay, peak);
         const ReplayTotals a =
             c.replay.calcTotals(exo.moment.data(), exo.force.data(), exo.power.data(), nullptr,
                                 PassiveExcessPolicy::Compensate, true, nullptr, whole);

@@ -9,6 +9,7 @@
 #include "exotendon/inverse/StrideSummarizer.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
+#include "support/TestDevices.h"
 #include "support/TestParams.h"
 #include "support/TestStrides.h"
 
@@ -92,17 +93,7 @@ TEST(StrideSummarizer, WithoutDorsiflexorAndAHeavierDemand) {
 
 TEST(StrideSummarizer, PoweredDeviceAndRefusals) {
     const Prepared p = prepare(test::baselineParams(), test::defaultStride());
-    const std::size_t n = p.stride.size();
-    ExoAssistance exo;
-    for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double phase = (p.stride.time[i] - p.stride.time[0]) / p.stride.period;
-        if (phase < 0.4 || phase > 0.65) continue;
-        exo.moment[i] = 90.0 * std::sin(M_PI * (phase - 0.4) / 0.25);
-        exo.force[i] = exo.moment[i] / p.replay.momentArm()[i];
-        exo.power[i] = -exo.force[i] * p.replay.mtuVelocity()[i];
-        exo.engaged[i] = 1;
-    }
+    const ExoAssistance exo = test::halfSineTorque(p.replay, 90.0);
     SummarizerOptions o;
     o.compensation = Compensation::Muscle;
     o.bodyMass = p.params.body.mass;

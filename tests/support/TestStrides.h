@@ -16,6 +16,18 @@ inline Stride defaultStride() {
 
 /// Four samples 10 ms apart, θ = 0, m_PF = 1 N·m, non-periodic (period 0.03 s): the smallest
 /// stride the replay accepts, for tests of its checks.
+/// The default cycle cut open (not periodic: one-sided differences, open integrals) with a demand
+/// so high at the first 40 and the last 30 samples that it starts and ends infeasible.
+inline Stride openStrideWithInfeasibleEnds() {
+    Stride stride = defaultStride();
+    stride.periodic = false;
+    stride.period = stride.time.back() - stride.time.front();
+    const std::size_t n = stride.size();
+    for (std::size_t i = 0; i < 40; ++i) stride.pfMoment[i] = 150.0 * (1.0 + 0.02 * i);
+    for (std::size_t i = n - 30; i < n; ++i) stride.pfMoment[i] = 140.0;
+    return stride;
+}
+
 inline Stride flatFourSampleStride() {
     Stride stride;
     stride.time = {0.0, 0.01, 0.02, 0.03};

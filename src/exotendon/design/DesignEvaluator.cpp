@@ -41,13 +41,8 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
         throw ParameterError("compensation", "muscle",
                              "needs a dorsiflexor, and model '" + params.name +
                                  "' has no dorsiflexor block (docs/model.md §12)");
-    SummarizerOptions options;
-    options.policy = spec_.passiveExcess;
-    options.metabolics = spec_.metabolics;
-    options.compensation = spec_.compensation;
-    options.pfShare = spec_.pfShare;
-    options.bodyMass = params.body.mass;
-    options.speed = spec_.speed;
+    const SummarizerOptions options{spec_.passiveExcess, spec_.metabolics, spec_.compensation,
+                                    spec_.pfShare,       params.body.mass, spec_.speed};
     for (const PreparedStride& p : strides_) {
         const InverseReplay& replay = p.replay;
         std::vector<double> omega;

@@ -149,13 +149,9 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
         }
         // Every column of §12: the K_EXO = 0 row from its series, the others replayed only where
         // the spring acts (inverse/StrideSummarizer.h), or in full when the series are kept.
-        SummarizerOptions summarizerOptions;
-        summarizerOptions.policy = options.passiveExcess;
-        summarizerOptions.metabolics = options.metabolics;
-        summarizerOptions.compensation = options.compensation;
-        summarizerOptions.pfShare = options.pfShare;
-        summarizerOptions.bodyMass = params.body.mass;
-        summarizerOptions.speed = options.speed;
+        const SummarizerOptions summarizerOptions{options.passiveExcess, options.metabolics,
+                                                  options.compensation,  options.pfShare,
+                                                  params.body.mass,      options.speed};
         const StrideSummarizer summarizer(replay,
                                           params.hasDorsiflexor ? &params.dorsiflexor : nullptr,
                                           g.dfLength, g.dfMomentArm, summarizerOptions);
