@@ -44,6 +44,7 @@
 #include "exotendon/core/ActivationDynamics.h"
 #include "exotendon/core/Clutch.h"
 #include "exotendon/core/ClutchEvents.h"
+#include "exotendon/core/Compensation.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/CubicSpline.h"
 #include "exotendon/core/DesignSpace.h"
@@ -93,6 +94,7 @@
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/InverseReplay.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
 
 // forward/: the CVODE integrator and the forward simulation of a stride
 #include "exotendon/forward/CvodeIntegrator.h"

@@ -37,7 +37,12 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
     for (const Stride& s : strides)
         strides_.push_back(prepareStride(model, params.muscle, s, clutch, warnings));
     timings_.resize(strides_.size());
-    StrideSeries series;
+    if (spec_.compensation == Compensation::Muscle && !params.hasDorsiflexor)
+        throw ParameterError("compensation", "muscle",
+                             "needs a dorsiflexor, and model '" + params.name +
+                                 "' has no dorsiflexor block (docs/model.md §12)");
+    const SummarizerOptions options{spec_.passiveExcess, spec_.metabolics, spec_.compensation,
+                                    spec_.pfShare,       params.body.mass, spec_.speed};
     for (const PreparedStride& p : strides_) {
         const InverseReplay& replay = p.replay;
         std::vector<double> omega;
@@ -46,13 +51,12 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
         std::vector<double> pct(p.stride().size());
         for (std::size_t i = 0; i < pct.size(); ++i) pct[i] = p.stride().percent(i);
         percent_.push_back(std::move(pct));
-        replay.run(0.0, spec_.passiveExcess, series);
-        const auto summarize = [&](double c) {
-            return summarizeStride(series, params.muscle, 0.0, replay.meanMomentArm(), c,
-                                   params.body.mass, spec_.speed);
-        };
-        compensationCost_.push_back(compensationCostOf(summarize(0.0)));
-        noExo_.push_back(summarize(compensationCost_.back()));
+        Geometry df;
+        if (params.hasDorsiflexor) df = calcDorsiflexorGeometry(model, p.stride().angle);
+        summarizers_.push_back(std::make_unique<StrideSummarizer>(
+            replay, params.hasDorsiflexor ? &params_.dorsiflexor : nullptr, std::move(df.length),
+            std::move(df.momentArm), options));
+        noExo_.push_back(summarizers_.back()->noExo());
     }
     noExoStatistics_ = summarizeStrides(noExo_);
 }
@@ -125,13 +129,18 @@ ExoDevice DesignEvaluator::forwardDevice(const Design& d) const {
         device.angleSlackLength = slackAtAngle(device.thetaOn);
         return device;
     }
-    if (d.engageKind != ClutchEventSpec::Kind::Automatic ||
-        d.disengageKind != ClutchEventSpec::Kind::Automatic)
-        throw InputError(
-            "design: the forward simulation takes the automatic ratchet clutch "
-            "only (engage and disengage auto)");
     device.kind = ExoDevice::Kind::RatchetSpring;
     return device;
+}
+
+ClutchOptions DesignEvaluator::clutchOptions(const Design& d) const {
+    ClutchOptions options;
+    options.prominenceThreshold = spec_.prominenceThreshold;
+    if (spec_.family != DeviceFamily::Angle && spec_.family != DeviceFamily::Powered) {
+        options.engage = eventSpec(d.engageKind, d[DesignParam::Engage]);
+        options.disengage = eventSpec(d.disengageKind, d[DesignParam::Disengage]);
+    }
+    return options;
 }
 
 void DesignEvaluator::assistance(const Design& d, std::size_t j, Scratch& scratch) const {
@@ -186,12 +195,8 @@ DesignEvaluation DesignEvaluator::evaluate(const Design& d, Scratch& scratch) co
             : d[DesignParam::K];
     for (std::size_t j = 0; j < strides_.size(); ++j) {
         assistance(d, j, scratch);
-        const InverseReplay& replay = strides_[j].replay;
-        // the summaries-only fast path: summarizeStride(run(exo)) bit for bit
-        const SummaryContext context{kFraction, compensationCost_[j], params_.body.mass,
-                                     spec_.speed};
         scratch.summaries.push_back(
-            replay.summarize(scratch.exo, spec_.passiveExcess, context, scratch.replay));
+            summarizers_[j]->summarize(scratch.exo, kFraction, scratch.replay));
         const StrideSummary& s = scratch.summaries.back();
         for (double m : scratch.exo.moment) e.peakExoMoment = std::max(e.peakExoMoment, m);
         strain = std::max(strain, s.maxFascicleStrain);

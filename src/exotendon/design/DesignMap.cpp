@@ -280,13 +280,14 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     r.optimumClutch = evaluator.clutchTimings(r.optimum.design);
 
     // The comparison: the linear spring of §5 behind the automatic clutch, lever 1.
-    DesignSpec linear;
+    // Priced as the map is (constraints, policy, §12's model and compensation, speed).
+    DesignSpec linear = spec;
     linear.family = DeviceFamily::Linear;
+    linear.angleLaw = SpringLaw::Kind::Linear;
+    linear.tableStretch.clear(), linear.tableForce.clear();
     linear.base = defaultDesign();
-    linear.constraints = spec.constraints;
-    linear.passiveExcess = spec.passiveExcess;
-    linear.prominenceThreshold = spec.prominenceThreshold;
-    linear.speed = spec.speed;
+    linear.optimise = false;
+    linear.heatmaps.clear();
     MapDimension k;
     k.param = DesignParam::K;
     k.values = spec.linearGrid;
@@ -316,16 +317,24 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
 }
 
 void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelParams& params,
-                         const std::vector<Stride>& strides) {
+                         const std::vector<Stride>& strides, ForwardMode mode) {
     Warnings ignored;  // the strides' warnings are already in r.warnings
     const DesignEvaluator evaluator(model, params, strides, r.spec, ignored);
+    r.forwardMode = mode;
     try {
-        const DesignForwardResult f = simulateDesign(evaluator, model, params, r.optimum.design);
+        ForwardOptions options;
+        options.mode = mode;
+        const DesignForwardResult f =
+            simulateDesign(evaluator, model, params, r.optimum.design, options);
         r.forwardInverse = f.inverse;
         r.forwardSummaries = f.forward;
         for (const PreparedStride& p : evaluator.strides())
             r.forwardMeanMomentArm.push_back(p.replay.meanMomentArm());
-    } catch (const InputError& e) {
+        for (const ForwardRun& run : f.runs) {
+            r.forwardMaxAngleDeviation.push_back(run.maxAngleDeviation.at(0));
+            r.forwardMaxAngleDeviationTime.push_back(run.maxAngleDeviationTime.at(0));
+        }
+    } catch (const std::runtime_error& e) {  // InputError; NumericalError (the free ankle)
         r.forwardError = e.what();
         r.warnings.push_back("the optimum was not simulated forward: " + r.forwardError);
     }

@@ -103,14 +103,6 @@ bool isSection12Field(double StrideSummary::*member) {
     return std::find(fields.begin(), fields.end(), member) != fields.end();
 }
 
-const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscle" : "constant"; }
-
-Compensation parseCompensation(const std::string& name) {
-    if (name == "constant") return Compensation::Constant;
-    if (name == "muscle") return Compensation::Muscle;
-    throw ParameterError("compensation", name, "unknown choice; known: constant, muscle");
-}
-
 double metabolicWork(const StrideSeries& s, const MuscleParams& muscle, MetabolicModel model) {
     const std::array<double, 3> w = metabolicWorks(s, muscle);
     return model == MetabolicModel::Umberger2010   ? w[1]
@@ -134,16 +126,21 @@ std::array<double, 3> metabolicWorks(const StrideSeries& s, const MuscleParams& 
 }
 
 namespace {
-double& modelField(StrideSummary& r, MetabolicModel m, bool dorsiflexor) {
+// The member holding W_met of model `m` (of the dorsiflexor with `dorsiflexor`).
+double StrideSummary::*modelMember(MetabolicModel m, bool dorsiflexor) {
+    using S = StrideSummary;
     switch (m) {
         case MetabolicModel::Umberger2010:
-            return dorsiflexor ? r.dfWMetUmberger2010 : r.wMetUmberger2010;
+            return dorsiflexor ? &S::dfWMetUmberger2010 : &S::wMetUmberger2010;
         case MetabolicModel::Bhargava2004:
-            return dorsiflexor ? r.dfWMetBhargava2004 : r.wMetBhargava2004;
+            return dorsiflexor ? &S::dfWMetBhargava2004 : &S::wMetBhargava2004;
         case MetabolicModel::MinettiAlexander:
             break;
     }
-    return dorsiflexor ? r.dfWMetMinettiAlexander : r.wMetMinettiAlexander;
+    return dorsiflexor ? &S::dfWMetMinettiAlexander : &S::wMetMinettiAlexander;
+}
+double& modelField(StrideSummary& r, MetabolicModel m, bool dorsiflexor) {
+    return r.*modelMember(m, dorsiflexor);
 }
 
 // W_total from W_met and W_comp, and the mean powers and cost per distance of it.
@@ -156,6 +153,10 @@ void setTotals(StrideSummary& r, double bodyMass, double speed) {
                             : 0.0;
 }
 }  // namespace
+
+double metabolicWorkOf(const StrideSummary& r, MetabolicModel model, bool dorsiflexor) {
+    return r.*modelMember(model, dorsiflexor);
+}
 
 void addDorsiflexor(StrideSummary& r, const StrideSeries& df, const MuscleParams& dfMuscle,
                     MetabolicModel metabolics) {

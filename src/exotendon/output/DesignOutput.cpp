@@ -1,5 +1,6 @@
 #include "exotendon/output/DesignOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,9 +135,7 @@ std::string csvHeader(const DesignSpec& spec, const std::vector<DesignParam>& pa
                       const Design& sample, const std::string& first) {
     std::string h = first;
     for (DesignParam p : params) h += "," + columnName(p, sample);
-    for (const auto& f : strideSummaryFields()) h += std::string(",") + f.first;
-    h += ",n_strides,w_total_J_sd,w_total_rel,peak_exo_moment_Nm";
-    for (const std::string& n : constraintNames(spec.constraints)) h += "," + n;
+    for (const std::string& n : designQuantityColumns(spec)) h += "," + n;
     return h + ",feasible";
 }
 
@@ -215,6 +214,9 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
                    {"model_file", inputs.modelFile},
                    {"model_name", params.name},
                    {"passive_excess_policy", toString(spec.passiveExcess)},
+                   {"metabolics", metabolicModelName(spec.metabolics)},
+                   {"compensation", toString(spec.compensation)},
+                   {"pf_share", spec.pfShare},
                    {"command", inputs.command},
                    {"heel_strikes_s", inputs.heelStrikes},
                    {"moment_scale", inputs.momentScale},
@@ -282,7 +284,10 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
         {"relative_to_no_exo", noExoCost > 0 ? (b - a) / noExoCost : 0.0}};
     if (!r.forwardSummaries.empty() || !r.forwardError.empty()) {
         Json f;
-        f["mode"] = "prescribed kinematics, the optimum's inverse activation";
+        const bool free = r.forwardMode == ForwardMode::Free;
+        f["mode"] = free ? "free ankle, the optimum's inverse activation"
+                         : "prescribed kinematics, the optimum's inverse activation";
+        f["kinematics"] = free ? "free" : "prescribed";
         if (!r.forwardError.empty()) f["error"] = r.forwardError;
         Json strides = Json::array();
         for (std::size_t s = 0; s < r.forwardSummaries.size(); ++s) {
@@ -297,11 +302,14 @@ void writeFiles(AtomicDirectory& dir, const DesignResult& r, const ModelParams& 
                  {"w_pos_exo_J_forward", b.wPosExo},
                  {"max_relative_deviation",
                   maxRelativeDeviation(a, b, r.noExo.at(s), r.optimumSeries.at(s).size(),
-                                       r.forwardMeanMomentArm.at(s))}});
+                                       r.forwardMeanMomentArm.at(s))},
+                 {"max_angle_deviation_deg", units::toDegrees(r.forwardMaxAngleDeviation.at(s))},
+                 {"max_angle_deviation_time_s", r.forwardMaxAngleDeviationTime.at(s)}});
         }
         f["strides"] = strides;
         j["forward_check"] = f;
     }
+    j["heatmaps"] = spec.heatmaps;  // the extra heat maps scripts/plot_design.py draws
     Warnings warnings = r.warnings;
     warnings.insert(warnings.end(), dir.warnings().begin(), dir.warnings().end());
     j["warnings"] = warningsJson(warnings);
@@ -313,6 +321,28 @@ std::vector<std::string> designColumnNames(const DesignSpec& spec, const Design&
     std::vector<std::string> out;
     for (DesignParam p : writtenParams(spec, sample)) out.push_back(columnName(p, sample));
     return out;
+}
+
+std::vector<std::string> designQuantityColumns(const DesignSpec& spec) {
+    std::vector<std::string> out;
+    for (const auto& f : strideSummaryFields()) out.push_back(f.first);
+    for (const char* n : {"n_strides", "w_total_J_sd", "w_total_rel", "peak_exo_moment_Nm"})
+        out.push_back(n);
+    for (const std::string& n : constraintNames(spec.constraints)) out.push_back(n);
+    return out;
+}
+
+std::string checkHeatmapQuantities(const std::vector<std::string>& quantities,
+                                   const DesignSpec& spec) {
+    const std::vector<std::string> valid = designQuantityColumns(spec);
+    for (const std::string& q : quantities) {
+        if (std::find(valid.begin(), valid.end(), q) != valid.end()) continue;
+        std::string list;
+        for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+        return "unknown quantity '" + q +
+               "' (not a quantity column of designs.csv); valid: " + list;
+    }
+    return "";
 }
 
 Warnings writeDesign(const std::string& outDir, const DesignResult& r, const ModelParams& params,
@@ -364,7 +394,9 @@ std::string describeDesign(const DesignResult& r) {
     o << "gain over the best linear spring: " << formatValue("%.3f", b - a) << " J ("
       << formatValue("%.1f", noExo > 0 ? 100 * (b - a) / noExo : 0.0) << " % of the no-exo cost)\n";
     for (std::size_t k = 0; k < r.forwardSummaries.size(); ++k)
-        o << "forward simulation of the optimum, stride " << k + 1 << ": total metabolic cost "
+        o << "forward simulation of the optimum ("
+          << (r.forwardMode == ForwardMode::Free ? "free ankle" : "prescribed kinematics")
+          << "), stride " << k + 1 << ": total metabolic cost "
           << formatValue("%.3f", r.forwardSummaries[k].wTotal) << " J (inverse "
           << formatValue("%.3f", r.forwardInverse[k].wTotal)
           << " J); largest deviation of a summary quantity "
@@ -372,7 +404,13 @@ std::string describeDesign(const DesignResult& r) {
                          100 * maxRelativeDeviation(r.forwardInverse[k], r.forwardSummaries[k],
                                                     r.noExo.at(k), r.optimumSeries.at(k).size(),
                                                     r.forwardMeanMomentArm.at(k)))
-          << " %\n";
+          << " %"
+          << (r.forwardMode == ForwardMode::Free
+                  ? "; the ankle departs from the data by up to " +
+                        formatValue("%.3f", units::toDegrees(r.forwardMaxAngleDeviation.at(k))) +
+                        " deg"
+                  : std::string())
+          << "\n";
     return o.str();
 }
 
