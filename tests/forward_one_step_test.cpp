@@ -106,6 +106,8 @@ void expectWithin(const Error& e, const Bounds& b) {
 // allows. Hence: (1) at rtol 1e-10 the two agree within `tight` (the interpolation and the event
 // handling are right to the integration accuracy); (2) at the benchmark's rtol 1e-6 both lie
 // within `loose` of the rtol-1e-10 reference (the one-step run is as accurate as the former).
+// The free ankle's events are turning points of θ̇, located to Δθ̇/θ̈ with θ̈ small there: at
+// rtol 1e-6 either loop places them up to ≈ 3e-4 s from the reference (docs/performance.md).
 void checkAccuracy(ForwardMode mode, double kFrac, const Bounds& tight, const Bounds& loose) {
     const Setup& s = setup();
     const ForwardRun reference = s.run(mode, kFrac, CvodeOutputMode::Normal, 1e-10, 1e-12);
@@ -132,7 +134,7 @@ TEST(ForwardOneStep, PrescribedAgreesWithNormalOutputs) {
 
 TEST(ForwardOneStep, FreeAgreesWithNormalOutputs) {
     for (double k : {0.0, 0.4})
-        checkAccuracy(ForwardMode::Free, k, {1e-7, 1e-7, 1e-7, 1e-8}, {2e-3, 5e-4, 5e-4, 2e-5});
+        checkAccuracy(ForwardMode::Free, k, {1e-7, 1e-7, 1e-7, 1e-8}, {2e-3, 5e-4, 5e-4, 3e-4});
 }
 
 }  // namespace
