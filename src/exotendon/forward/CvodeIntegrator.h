@@ -4,9 +4,10 @@
 /// and a dense direct linear solver (difference-quotient Jacobian), scalar relative and absolute
 /// tolerances, CVODE's root finding on the OdeSystem's witness functions, stop times at its
 /// scheduled events. At every located root or scheduled time it calls the system's handler and,
-/// when the handler acted, re-initialises CVODE (CVodeReInit: the right-hand side may have
-/// changed discontinuously, so the method restarts at order 1). Statistics accumulate over
-/// re-initialisations.
+/// when an event it acted on changed the dynamics (OdeSystem::changesDynamics), re-initialises
+/// CVODE (CVodeReInit: the right-hand side may have changed discontinuously, so the method
+/// restarts at order 1); otherwise the integration goes on through the event. Statistics
+/// accumulate over re-initialisations.
 ///
 /// Outputs (integrate(), advanceTo()): by default CVODE returns after every internal step
 /// (CV_ONE_STEP) and the outputs that fall inside the step just taken are interpolated by
@@ -14,8 +15,9 @@
 /// root functions are evaluated at the steps only. CvodeOutputMode::Normal is the reference:
 /// one CVode call in CV_NORMAL mode per output time (CVODE also checks the roots between the
 /// previous output and this one, evaluating the witnesses at every output time). Both take the
-/// same internal steps; the located event times agree to CVODE's root tolerance
-/// (≈ 100·ε·(|t| + |h|)), so the trajectories agree far inside the integration tolerance
+/// same internal steps up to the first located root; there the root finder's brackets differ
+/// (step end against output time), the located times by ~1e-14 s, and the step-size control may
+/// take other steps afterwards: the two agree to the integration accuracy, not bit for bit
 /// (tests/forward_one_step_test.cpp).
 ///
 /// Errors: a CVODE failure (convergence, error test, too many steps, a failing right-hand side)
