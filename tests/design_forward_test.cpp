@@ -203,6 +203,18 @@ ForwardClutchEvents clutchEventsOf(const ForwardRun& run) {
     return out;
 }
 
+// A linear ratchet mapped over K (0.2 … 1) and the two placements `engage` and `disengage`
+// (map dimensions as --map takes them), to be optimised with 30 evaluations.
+DesignSpec placedRatchetMap(const std::string& engage, const std::string& disengage) {
+    DesignSpec spec;
+    spec.prominenceThreshold = M_PI / 180;
+    spec.dimensions = {parseMapDimension("k=0.2:0.2:1", "test"), parseMapDimension(engage, "test"),
+                       parseMapDimension(disengage, "test")};
+    spec.optimise = true;
+    spec.maxEvaluations = 30;
+    return spec;
+}
+
 // A ratchet placed by stride percentage (§5's clutch-timing studies): the optimum of a map over
 // K, engage % and disengage % reproduces its inverse energetics within 1 %, and the forward
 // clutch engages and releases at the samples where calcClutchTiming places the events (the first
@@ -210,13 +222,7 @@ ForwardClutchEvents clutchEventsOf(const ForwardRun& run) {
 TEST(DesignForward, OptimumOfAPercentPlacedRatchet) {
     const ModelParams params = calibratedDefaultModel();
     const AnkleModel model(params);
-    DesignSpec spec;
-    spec.prominenceThreshold = M_PI / 180;
-    spec.dimensions = {parseMapDimension("k=0.2:0.2:1", "test"),
-                       parseMapDimension("engage=6:3:18%", "test"),
-                       parseMapDimension("disengage=50:4:66%", "test")};
-    spec.optimise = true;
-    spec.maxEvaluations = 30;
+    const DesignSpec spec = placedRatchetMap("engage=6:3:18%", "disengage=50:4:66%");
     const Stride stride = test::defaultStride();
     const DesignResult r = runDesign(model, params, {stride}, spec, {2, {}});
     ASSERT_TRUE(r.optimiser.ran) << r.optimiser.status;
@@ -254,13 +260,7 @@ TEST(DesignForward, OptimumOfAPercentPlacedRatchet) {
 TEST(DesignForward, OptimumOfAnAnglePlacedRatchet) {
     const ModelParams params = calibratedDefaultModel();
     const AnkleModel model(params);
-    DesignSpec spec;
-    spec.prominenceThreshold = M_PI / 180;
-    spec.dimensions = {parseMapDimension("k=0.2:0.2:1", "test"),
-                       parseMapDimension("engage=-1:2:7deg", "test"),
-                       parseMapDimension("disengage=6:3:15deg", "test")};
-    spec.optimise = true;
-    spec.maxEvaluations = 30;
+    const DesignSpec spec = placedRatchetMap("engage=-1:2:7deg", "disengage=6:3:15deg");
     const Stride stride = test::defaultStride();
     const DesignResult r = runDesign(model, params, {stride}, spec, {2, {}});
     ASSERT_TRUE(r.optimiser.ran) << r.optimiser.status;
