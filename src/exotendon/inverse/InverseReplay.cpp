@@ -188,8 +188,13 @@ StrideSeries InverseReplay::run(double exoStiffness, PassiveExcessPolicy policy)
 }
 
 ExoAssistance InverseReplay::linearSpringAssistance(double exoStiffness) const {
-    const std::size_t n = stride_.size();
     ExoAssistance exo;
+    linearSpringAssistance(exoStiffness, exo);
+    return exo;
+}
+
+void InverseReplay::linearSpringAssistance(double exoStiffness, ExoAssistance& exo) const {
+    const std::size_t n = stride_.size();
     exo.stiffness = exoStiffness;
     for (auto* v : {&exo.moment, &exo.force, &exo.power, &exo.engaged}) v->resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -200,7 +205,6 @@ ExoAssistance InverseReplay::linearSpringAssistance(double exoStiffness) const {
         exo.moment[i] = force * momentArm_[i];
         exo.power[i] = -force * mtuVelocity_[i];
     }
-    return exo;
 }
 
 void InverseReplay::run(double kExo, PassiveExcessPolicy policy, StrideSeries& s) const {
@@ -355,9 +359,9 @@ void ReplayTotals::add(const ReplayTotals& other) {
 
 void ReplayScratch::resize(std::size_t n) {
     if (zeros.size() != n) zeros.assign(n, 0.0);
-    for (auto* v : {&exoMoment, &exoForce, &exoPower, &demand, &force, &fascicle, &tendon, &excess,
-                    &fascicleVelocity, &tendonVelocity, &activation, &activeForce, &passiveForce,
-                    &deficit, &metabolic, &forceLength, &passiveMask, &dfMoment})
+    for (auto* v : {&demand, &force, &fascicle, &tendon, &excess, &fascicleVelocity,
+                    &tendonVelocity, &activation, &activeForce, &passiveForce, &deficit, &metabolic,
+                    &forceLength, &passiveMask, &dfMoment})
         v->resize(n);
     for (auto* v : {&fullyActive, &touched}) v->resize(n);
 }
@@ -365,20 +369,8 @@ void ReplayScratch::resize(std::size_t n) {
 StrideSummary InverseReplay::summarize(double kExo, PassiveExcessPolicy policy,
                                        const SummaryContext& context,
                                        ReplayScratch& scratch) const {
-    const std::size_t n = stride_.size();
-    scratch.resize(n);
-    // linearSpringAssistance's series, written into the scratch
-    for (std::size_t i = 0; i < n; ++i) {
-        const double force =
-            exoSpringForce(kExo, mtuLength_[i], exoSlackLength_, clutch_.engaged(i));
-        scratch.exoForce[i] = force;
-        scratch.exoMoment[i] = force * momentArm_[i];
-        scratch.exoPower[i] = -force * mtuVelocity_[i];
-    }
-    const ReplayTotals totals =
-        calcTotals(scratch.exoMoment.data(), scratch.exoForce.data(), scratch.exoPower.data(),
-                   nullptr, policy, false, nullptr, scratch);
-    return summaryOf(totals, kExo, policy, context);
+    linearSpringAssistance(kExo, scratch.linear);
+    return summarize(scratch.linear, policy, context, scratch);
 }
 
 StrideSummary InverseReplay::summarize(const ExoAssistance& exo, PassiveExcessPolicy policy,
@@ -405,12 +397,15 @@ ReplayBaseline InverseReplay::calcBaseline() const {
     b.fullyActive = w.fullyActive;
     b.before.resize(n + 1);
     b.after.resize(n + 1);
+    std::vector<ReplayTotals> single(n);  // each sample's own
+    for (std::size_t i = 0; i < n; ++i)
+        single[i] = accumulate(pfTotal_.data(), zero, zero, zero, i, i + 1, true, w);
     for (std::size_t i = 0; i < n; ++i) {
         b.before[i + 1] = b.before[i];
-        b.before[i + 1].add(accumulate(pfTotal_.data(), zero, zero, zero, i, i + 1, true, w));
+        b.before[i + 1].add(single[i]);
     }
     for (std::size_t i = n; i-- > 0;) {
-        b.after[i] = accumulate(pfTotal_.data(), zero, zero, zero, i, i + 1, true, w);
+        b.after[i] = single[i];
         b.after[i].add(b.after[i + 1]);
     }
     b.total = accumulate(pfTotal_.data(), zero, zero, zero, 0, n, true, w);

@@ -109,7 +109,8 @@ class ReplayScratch {
   private:
     friend class InverseReplay;
     void resize(std::size_t n);
-    std::vector<double> exoMoment, exoForce, exoPower, zeros;  // the linear spring's; zeros
+    ExoAssistance linear;       // the linear spring's series
+    std::vector<double> zeros;  // n zeros
     std::vector<double> demand, force, fascicle, tendon, excess;
     std::vector<double> fascicleVelocity, tendonVelocity;
     std::vector<double> activation, activeForce, passiveForce, deficit, metabolic, forceLength;
@@ -232,6 +233,8 @@ class InverseReplay {
     /// The linear ratchet-clutched spring of §5 at `exoStiffness` [N/m]:
     ///   F_EXO = K_EXO·(L_MTU − L_EXO0)⁺ while engaged, m_EXO = F_EXO·r, P_EXO = −F_EXO·V_MTU.
     ExoAssistance linearSpringAssistance(double exoStiffness) const;
+    /// Same, into `exo` (its buffers reused).
+    void linearSpringAssistance(double exoStiffness, ExoAssistance& exo) const;
 
     /// L_MTU per sample [m] (from the skeleton)
     const std::vector<double>& mtuLength() const { return mtuLength_; }

@@ -71,22 +71,8 @@ StrideSummary StrideSummarizer::summarizeSeries(const StrideSeries& series, doub
 
 StrideSummary StrideSummarizer::summarize(double exoStiffness, double kFraction,
                                           Scratch& scratch) const {
-    ExoAssistance& exo = scratch.linear;
-    const std::size_t n = replay_.stride().size();
-    for (auto* v : {&exo.moment, &exo.force, &exo.power}) v->resize(n);
-    const std::vector<double>& mtu = replay_.mtuLength();
-    const std::vector<double>& arm = replay_.momentArm();
-    const std::vector<double>& velocity = replay_.mtuVelocity();
-    // linearSpringAssistance's series (§5), without its `engaged` series
-    for (std::size_t i = 0; i < n; ++i) {
-        const double force = exoSpringForce(exoStiffness, mtu[i], replay_.exoSlackLength(),
-                                            replay_.clutch().engaged(i));
-        exo.force[i] = force;
-        exo.moment[i] = force * arm[i];
-        exo.power[i] = -force * velocity[i];
-    }
-    exo.stiffness = exoStiffness;
-    return summarize(exo, kFraction, scratch);
+    replay_.linearSpringAssistance(exoStiffness, scratch.linear);
+    return summarize(scratch.linear, kFraction, scratch);
 }
 
 StrideSummary StrideSummarizer::summarize(const ExoAssistance& exo, double kFraction,

@@ -52,7 +52,6 @@ class StrideSummarizer {
         ReplayScratch pf, df;
         std::vector<double> dfDemand;
         ExoAssistance linear;
-        StrideSeries series, dfSeries;
     };
 
     /// `replay` (the plantarflexors' replay of the stride) must outlive the summarizer.
