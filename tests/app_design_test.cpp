@@ -270,9 +270,8 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
         EXPECT_NE(moments.find(std::string("id=\"") + gid + "\""), std::string::npos) << gid;
     EXPECT_TRUE(std::filesystem::exists(tmp / "out/report.html"));
     const std::string before = readText(tmp / "out/figures/cost_breakdown.svg");
-    const AppRun again =
-        runShell("/usr/bin/python3 " + quote(test::sourceFile("scripts/plot_design.py")) + " " +
-                 quote(tmp / "out") + " 2>&1");
+    // `exotendon plot DIR` redraws a design folder with the design figures, the same bytes
+    const AppRun again = runApp("plot " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_EQ(readText(tmp / "out/figures/cost_breakdown.svg"), before);
     EXPECT_EQ(readText(tmp / "out/figures/design_map.svg"), map);
@@ -383,9 +382,8 @@ TEST(AppDesign, HeatMapsOfChosenQuantities) {
     EXPECT_NE(map.find("w_met_J"), std::string::npos) << "the colour bar names the column";
     EXPECT_NE(readText(tmp / "out/report.html").find("figures/heatmap_max_ce_strain.svg"),
               std::string::npos);
-    const AppRun again =
-        runShell("/usr/bin/python3 " + quote(test::sourceFile("scripts/plot_design.py")) + " " +
-                 quote(tmp / "out") + " 2>&1");
+    // `exotendon plot DIR` redraws a design folder with the design figures, the same bytes
+    const AppRun again = runApp("plot " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_EQ(readText(tmp / "out/figures/heatmap_w_met_J.svg"), map);
 

@@ -33,6 +33,70 @@ TEST(ForwardApp, PrescribedAndFreeRunsWriteTheirOutputs) {
     }
 }
 
+// --engage/--disengage place the clutch events as in the sweep (stride % or ankle angle), for
+// both modes and both engines' options; the data's clutch and the simulated events agree.
+TEST(ForwardApp, PlacedClutchEventsByPercentAndAngle) {
+    test::TempDir tmp("exotendon-forward");
+    for (const std::string mode : {"prescribed", "free"}) {
+        const std::string out = tmp / ("pct-" + mode);
+        const test::AppRun r = test::runApp("forward --mode " + mode +
+                                            " --stiffness 0.3 --engage 20% --disengage 55 " +
+                                            "--out " + test::quote(out));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const auto j = nlohmann::json::parse(test::readText(out + "/summary.json"));
+        EXPECT_EQ(j["options"]["engage"], "20%");
+        EXPECT_EQ(j["options"]["disengage"], "55");
+        const auto& st = j["strides"][0];
+        const double T = st["duration_s"].get<double>();
+        const double dt = T / (st["samples"].get<double>() - 1);
+        // the data's clutch: the first samples at or after 20 % and 55 % of the stride
+        EXPECT_GE(st["clutch_data"]["engage"]["percent"].get<double>(), 20.0 - 1e-9);
+        EXPECT_LT(st["clutch_data"]["engage"]["percent"].get<double>(), 20.0 + 100 * dt / T);
+        EXPECT_GE(st["clutch_data"]["disengage"]["percent"].get<double>(), 55.0 - 1e-9);
+        EXPECT_LT(st["clutch_data"]["disengage"]["percent"].get<double>(), 55.0 + 100 * dt / T);
+        // the simulated stride acts on them at those times
+        double engaged = -1, released = -1;
+        for (const auto& e : st["runs"][1]["events"]) {
+            if (e["event"] == "clutch_engaged" && engaged < 0) engaged = e["time_s"].get<double>();
+            if (e["event"] == "clutch_released" && released < 0)
+                released = e["time_s"].get<double>();
+        }
+        const double t0 = st["clutch_data"]["engage"]["time_s"].get<double>() -
+                          st["clutch_data"]["engage"]["percent"].get<double>() / 100 * T;
+        EXPECT_NEAR(engaged - t0, 0.20 * T, dt + 1e-9) << mode;
+        EXPECT_NEAR(released - t0, 0.55 * T, dt + 1e-9) << mode;
+    }
+    {
+        // by angle: engage where θ first rises through -5°, in prescribed mode at the data's
+        // crossing
+        const std::string out = tmp / "angle";
+        const test::AppRun r =
+            test::runApp("forward --stiffness 0.3 --engage -5deg --out " + test::quote(out));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const auto j = nlohmann::json::parse(test::readText(out + "/summary.json"));
+        const auto& st = j["strides"][0];
+        const double angle = st["clutch_data"]["engage"]["angle_deg"].get<double>();
+        EXPECT_GE(angle, -5.0);
+        EXPECT_LT(angle, -4.0);
+        bool found = false;
+        for (const auto& e : st["runs"][1]["events"])
+            if (e["event"] == "clutch_engaged") {
+                found = true;
+                EXPECT_NEAR(e["angle_deg"].get<double>(), -5.0, 0.5);
+            }
+        EXPECT_TRUE(found);
+    }
+    // a bad placement is refused naming the option, before anything is written
+    for (const std::string bad : {"--engage 120", "--disengage 10degrees", "--engage -95deg"}) {
+        const std::string out = tmp / "bad";
+        const test::AppRun r =
+            test::runApp("forward --stiffness 0 " + bad + " --out " + test::quote(out));
+        EXPECT_EQ(r.exitCode, 2) << bad << "\n" << r.output;
+        EXPECT_NE(r.output.find(bad.substr(0, bad.find(' '))), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+    }
+}
+
 TEST(ForwardApp, ExcitationFileAndBadInputs) {
     test::TempDir tmp("exotendon-forward");
     {

@@ -424,6 +424,35 @@ TEST(ReportPlot, MissingScriptIsReported) {
     EXPECT_NE(outcome.message.find(script), std::string::npos) << outcome.message;
 }
 
+// `exotendon plot DIR` picks the script by what the folder holds.
+TEST(ReportPlot, ScriptOfEachKindOfOutputFolder) {
+    TempDir tmp("exotendon_report_plot_kinds");
+    auto folder = [&](const std::string& name, std::initializer_list<const char*> files) {
+        const fs::path dir = tmp.path() / name;
+        fs::create_directories(dir);
+        for (const char* f : files) std::ofstream(dir / f) << "{}";
+        return dir.string();
+    };
+    EXPECT_EQ(plotScriptOf(folder("sweep", {"summary.csv", "summary.json"})),
+              "scripts/plot_sweep.py");
+    EXPECT_EQ(plotScriptOf(
+                  folder("sweep-calibrated", {"summary.csv", "summary.json", "calibration.json"})),
+              "scripts/plot_sweep.py");
+    EXPECT_EQ(plotScriptOf(folder("design", {"designs.csv", "optimum.json", "summary.json"})),
+              "scripts/plot_design.py");
+    EXPECT_EQ(plotScriptOf(folder("calibrate", {"calibration.json", "fit.csv", "model.json"})),
+              "scripts/plot_calibration.py");
+    EXPECT_EQ(plotScriptOf(folder("uncertainty", {"uncertainty.json", "draws.csv"})),
+              "scripts/plot_uncertainty.py");
+    EXPECT_EQ(plotScriptOf(folder("batch", {"population.csv", "population_curves.csv"})),
+              "scripts/plot_population.py");
+    EXPECT_EQ(plotScriptOf((tmp.path() / "absent").string()), "scripts/plot_sweep.py");
+    // a folder named like a file of another kind is not taken for one
+    EXPECT_EQ(plotScriptOf(folder("odd", {"summary.csv"})), "scripts/plot_sweep.py");
+    fs::create_directories(tmp.path() / "odd" / "optimum.json");
+    EXPECT_EQ(plotScriptOf((tmp.path() / "odd").string()), "scripts/plot_sweep.py");
+}
+
 TEST(ReportPlot, DefaultScriptAndInterpreter) {
     const std::string script = defaultPlotScript("");
     EXPECT_TRUE(fs::is_regular_file(script)) << script;

@@ -128,16 +128,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     printWarnings(writeWarnings);
     std::cout << describeCalibration(result) << "results: " << co.out
               << "/ (model.json, calibration.json, activation_pattern.csv, fit.csv)\n";
-    if (!co.noPlots) {
-        std::cout << "making figures (matplotlib) ...\n" << std::flush;
-        PlotOutcome outcome;
-        try {
-            outcome = makePlots(out, findResource("scripts/plot_calibration.py", context.argv0));
-        } catch (const InputError& e) {  // the plot script is not installed
-            outcome.message = e.what();
-        }
-        if (!outcome.ok) std::cerr << "warning: " << outcome.message << "\n";
-    }
+    if (!co.noPlots) reportPlots(out, context);
     return 0;
 }
 }  // namespace

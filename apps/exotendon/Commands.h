@@ -156,8 +156,9 @@ std::string optionName(const std::string& parameter);
 void printWarnings(const Warnings& warnings);
 void printWarnings(const Warnings& warnings, std::ostream& out);
 
-/// Makes the figures and report.html of the sweep folder `outDir`; a missing plotting dependency
-/// is reported on stderr and is not an error (the numerical outputs stand). Returns true if made.
+/// Makes the figures of the output folder `outDir` with the script of its kind (plotScriptOf:
+/// sweep, forward, design, calibrate, ...); a missing plotting dependency is reported on stderr
+/// and is not an error (the numerical outputs stand). Returns true if made.
 bool reportPlots(const std::string& outDir, const Context& context);
 
 Command addInfoCommand(CLI::App& app, const Context& context);

@@ -205,17 +205,7 @@ int runDesignCommand(const DesignCliOptions& o, const Context& context) {
     printWarnings(written);
     std::cout << describeDesign(result) << "results: " << o.out
               << "/ (designs.csv, comparison.csv, optimum.json, series/)\n";
-    if (!o.noPlots) {
-        std::cout << "making figures (matplotlib) ...\n" << std::flush;
-        PlotOutcome outcome;
-        try {
-            outcome = makePlots(out, findResource("scripts/plot_design.py", context.argv0));
-        } catch (const InputError& e) {
-            outcome.message = e.what();
-        }
-        (outcome.ok ? std::cout : std::cerr)
-            << (outcome.ok ? "" : "warning: ") << outcome.message << "\n";
-    }
+    if (!o.noPlots) reportPlots(out, context);
     return 0;
 }
 }  // namespace

@@ -39,6 +39,7 @@ struct ForwardCliOptions {
     std::string out = "results-forward";
     std::string passiveExcess = "deviate";
     std::string engine = "fast";
+    std::string engage = "auto", disengage = "auto";
 };
 
 int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
@@ -53,6 +54,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.integrator.absoluteTolerance = fo.atol;
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
     options.clutch.prominenceThreshold = units::fromDegrees(fo.prominenceDeg);
+    options.clutch.engage = parseClutchEvent(fo.engage, "--engage");
+    options.clutch.disengage = parseClutchEvent(fo.disengage, "--disengage");
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;
@@ -102,6 +105,8 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     if (!fo.activationFile.empty()) inputs.common.files.push_back(fo.activationFile);
     inputs.common.speed = fo.speed;
     inputs.common.prominenceThreshold = options.clutch.prominenceThreshold;
+    inputs.common.engage = fo.engage;
+    inputs.common.disengage = fo.disengage;
     inputs.activation = activationText;
     inputs.options = options;
     setStage("writing " + out);
@@ -162,6 +167,10 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
         ->check(nonNegativeNumber());
     cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
         ->check(positiveNumber());
+    cli->add_option("--engage", fo->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
+        ->capture_default_str();
+    cli->add_option("--disengage", fo->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
+        ->capture_default_str();
     addPassiveExcessOption(*cli, fo->passiveExcess);
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();

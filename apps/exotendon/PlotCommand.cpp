@@ -1,8 +1,9 @@
-// exotendon plot DIR: (re)make the figures and report.html of a sweep output folder.
+// exotendon plot DIR: (re)make the figures of an output folder (the script its kind has).
 #include <iostream>
 #include <memory>
 
 #include "Commands.h"
+#include "exotendon/io/Resources.h"
 #include "exotendon/report/Plot.h"
 
 namespace exotendon::app {
@@ -11,7 +12,7 @@ bool reportPlots(const std::string& outDir, const Context& context) {
     std::cout << "making figures (matplotlib) ...\n" << std::flush;
     PlotOutcome outcome;
     try {
-        outcome = makePlots(outDir, defaultPlotScript(context.argv0));
+        outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0));
     } catch (const InputError& e) {  // the plot script is not installed
         outcome.message = e.what();
     }
@@ -22,11 +23,14 @@ bool reportPlots(const std::string& outDir, const Context& context) {
 
 Command addPlotCommand(CLI::App& app, const Context& context) {
     auto dir = std::make_shared<std::string>();
-    CLI::App* cli =
-        app.add_subcommand("plot", "make the figures and report.html of a sweep output folder");
-    cli->add_option("DIR", *dir, "output folder of exotendon sweep")->required();
+    CLI::App* cli = app.add_subcommand(
+        "plot",
+        "(re)make the figures of an output folder: sweep and forward (with report.html), design, "
+        "calibrate, uncertainty, batch");
+    cli->add_option("DIR", *dir, "output folder of an exotendon command")->required();
     return {cli, [dir, &context] {
-                const PlotOutcome outcome = makePlots(*dir, defaultPlotScript(context.argv0));
+                const PlotOutcome outcome =
+                    makePlots(*dir, findResource(plotScriptOf(*dir), context.argv0));
                 (outcome.ok ? std::cout : std::cerr) << outcome.message << "\n";
                 if (outcome.ok) return 0;
                 return outcome.exitCode == 2 ? 2 : 5;

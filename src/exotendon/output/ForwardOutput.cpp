@@ -250,7 +250,9 @@ Warnings writeForward(const std::string& outDir, const ForwardResult& r, const M
                     {"capacity_on_fraction", o.contraction.capacityOn},
                     {"fv_low", o.contraction.fvLow},
                     {"max_lengthening_factor", o.contraction.maxLengtheningFactor},
-                    {"prominence_threshold_deg", o.clutch.prominenceThreshold / kDeg}};
+                    {"prominence_threshold_deg", o.clutch.prominenceThreshold / kDeg},
+                    {"engage", in.engage},
+                    {"disengage", in.disengage}};
     j["stiffness_fractions"] = r.kFractions;
     j["tendon_stiffness_N_per_m"] = r.tendonStiffness;
     nlohmann::json strides = nlohmann::json::array();

@@ -91,6 +91,19 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     return outcome;
 }
 
+std::string plotScriptOf(const std::string& outDir) {
+    namespace fs = std::filesystem;
+    auto has = [&](const char* name) {
+        std::error_code ec;
+        return fs::is_regular_file(fs::path(outDir) / name, ec);
+    };
+    if (has("optimum.json")) return "scripts/plot_design.py";
+    if (has("uncertainty.json")) return "scripts/plot_uncertainty.py";
+    if (has("population.csv")) return "scripts/plot_population.py";
+    if (has("calibration.json") && !has("summary.csv")) return "scripts/plot_calibration.py";
+    return "scripts/plot_sweep.py";
+}
+
 std::string defaultPlotScript(const std::string& argv0) {
     return findResource("scripts/plot_sweep.py", argv0);
 }

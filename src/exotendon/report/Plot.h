@@ -44,6 +44,17 @@ std::string plotPython(const std::string& python = kDefaultPython);
 PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
                       const std::string& python = kDefaultPython);
 
+/// The plotting script of an output folder of the program, chosen by what the folder holds
+/// (relative to the installation, for findResource):
+///   optimum.json                          exotendon design       scripts/plot_design.py
+///   uncertainty.json                      exotendon uncertainty  scripts/plot_uncertainty.py
+///   population.csv                        exotendon batch/merge  scripts/plot_population.py
+///   calibration.json, no summary.csv      exotendon calibrate    scripts/plot_calibration.py
+///   anything else (sweep, forward)                               scripts/plot_sweep.py
+/// (a sweep with --calibrate also holds calibration.json, beside its summary.csv). The script
+/// itself checks the folder and refuses one that is not of its kind (exit code 2).
+std::string plotScriptOf(const std::string& outDir);
+
 /// Path of scripts/plot_sweep.py found by findResource (throws InputError listing the places
 /// searched when none has it). `argv0` is the program's argv[0] (may be empty).
 std::string defaultPlotScript(const std::string& argv0);
