@@ -61,6 +61,52 @@ TEST(ModelAnkleGeometry, SimbodyPathEqualsClosedForm) {
     }
 }
 
+// The moment arm from the pin's hinge column equals ê·(J_I − J_O)·e_u with Simbody's station
+// Jacobian, for the plantarflexor's and the dorsiflexor's stations (to rounding); calcGeometry's
+// values are those of the Simbody system realized to Stage::Position at each sample.
+TEST(ModelAnkleGeometry, HingeColumnMomentArmEqualsTheStationJacobian) {
+    const ModelParams params = baselineParams();
+    ASSERT_TRUE(params.hasDorsiflexor);
+    const AnkleModel model(params);
+    const AnkleModelSimbody& simbody = model.getSimbody();
+    SimTK::State state = simbody.getDefaultState();
+    auto jacobianMomentArm = [&](const SimTK::Vec3& origin, const SimTK::Vec3& insertion) {
+        const SimTK::MobilizedBodyIndex bodies[2] = {simbody.getFootIndex(),
+                                                     simbody.getShankIndex()};
+        const SimTK::Vec3 stations[2] = {insertion, origin};
+        SimTK::Vector unitSpeed(state.getNU(), 0.0);
+        unitSpeed[simbody.getFoot().getFirstUIndex(state)] = 1.0;
+        SimTK::Vector_<SimTK::Vec3> v;
+        simbody.getMatter().multiplyByStationJacobian(
+            state, SimTK::ArrayViewConst_<SimTK::MobilizedBodyIndex>(bodies, bodies + 2),
+            SimTK::ArrayViewConst_<SimTK::Vec3>(stations, stations + 2), unitSpeed, v);
+        const SimTK::Vec3 path = simbody.getFoot().findStationLocationInGround(state, insertion) -
+                                 simbody.getShank().findStationLocationInGround(state, origin);
+        return SimTK::dot(path / path.norm(), v[0] - v[1]);
+    };
+    const std::vector<double> angles = anglesMinus30To30();
+    // calcGeometry realizes the position kinematics only: the same values as a full realize
+    const Geometry geometry = calcGeometry(model, angles);
+    const Geometry dfGeometry = calcDorsiflexorGeometry(model, angles);
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+        const double angle = angles[i];
+        simbody.getFoot().setOneQ(state, 0, angle);
+        simbody.getSystem().realize(state, SimTK::Stage::Position);
+        EXPECT_EQ(geometry.length[i], simbody.calcPathGeometry(state).length);
+        EXPECT_EQ(geometry.momentArm[i], simbody.calcPathGeometry(state).momentArm);
+        EXPECT_EQ(dfGeometry.length[i], simbody.calcDorsiflexorPathGeometry(state).length);
+        EXPECT_EQ(dfGeometry.momentArm[i], simbody.calcDorsiflexorPathGeometry(state).momentArm);
+        const double pf =
+            jacobianMomentArm(simbody.getOriginInShank(), simbody.getInsertionInFoot());
+        EXPECT_NEAR(simbody.calcPathGeometry(state).momentArm, pf, 1e-15 * std::abs(pf))
+            << "θ = " << angle / kDeg << "°";
+        const double df = jacobianMomentArm(simbody.getDorsiflexorOriginInShank(),
+                                            simbody.getDorsiflexorInsertionInFoot());
+        EXPECT_NEAR(simbody.calcDorsiflexorPathGeometry(state).momentArm, -df, 1e-15 * std::abs(df))
+            << "θ = " << angle / kDeg << "°";
+    }
+}
+
 TEST(ModelAnkleGeometry, RestLengthAndMomentArmAtZero) {
     const ModelParams params = baselineParams();
     const AnkleModel model(params);

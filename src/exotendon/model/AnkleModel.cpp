@@ -163,24 +163,24 @@ PathGeometry AnkleModelSimbody::calcDorsiflexorPathGeometry(const SimTK::State& 
 PathGeometry AnkleModelSimbody::calcStraightPath(const SimTK::State& state,
                                                  const SimTK::Vec3& origin,
                                                  const SimTK::Vec3& insertion) const {
-    const SimTK::Vec3 path = getFoot().findStationLocationInGround(state, insertion) -
-                             getShank().findStationLocationInGround(state, origin);
+    const SimTK::MobilizedBody::Pin& foot = getFoot();
+    const SimTK::Vec3 insertionInGround = foot.findStationLocationInGround(state, insertion);
+    const SimTK::Vec3 path =
+        insertionInGround - getShank().findStationLocationInGround(state, origin);
     const double length = path.norm();
     if (!(length > 0.0) || !std::isfinite(length))
         throw NumericalError("MTU path length is " + str(length) +
                              " m (origin and insertion coincide?)");
 
-    // Station Jacobian times the unit speed of the foot's pin (Position stage): the stations'
-    // velocities per unit θ̇, so ê·(J_I − J_O)·e_u = dL_MTU/dθ. (Cheaper than forming J.)
-    const SimTK::MobilizedBodyIndex bodies[2] = {footIndex_, shankIndex_};
-    const SimTK::Vec3 stations[2] = {insertion, origin};
-    SimTK::Vector unitSpeed(state.getNU(), 0.0);
-    unitSpeed[getFoot().getFirstUIndex(state)] = 1.0;
-    SimTK::Vector_<SimTK::Vec3> stationVelocity;
-    matter_.multiplyByStationJacobian(
-        state, SimTK::ArrayViewConst_<SimTK::MobilizedBodyIndex>(bodies, bodies + 2),
-        SimTK::ArrayViewConst_<SimTK::Vec3>(stations, stations + 2), unitSpeed, stationVelocity);
-    return {length, SimTK::dot(path / length, stationVelocity[0] - stationVelocity[1])};
+    // dL_MTU/dθ = ê·(dp_I/dθ − dp_O/dθ), the stations' velocities per unit θ̇ (Position stage):
+    // the origin is on the shank, which the pin does not move; the insertion is on the foot, whose
+    // velocity in the shank per unit θ̇ is the pin's hinge column H = (ω, v) at the foot's origin
+    // (Simbody's V_PB_G), so dp_I/dθ = v + ω × (p_I − p_B). The same as the station Jacobian's
+    // column, without building it (tests/model_ankle_test.cpp compares them).
+    const SimTK::SpatialVec hinge = foot.getHCol(state, SimTK::MobilizerUIndex(0));
+    const SimTK::Vec3 arm = insertionInGround - foot.getBodyOriginLocation(state);
+    const SimTK::Vec3 insertionVelocity = hinge[1] + hinge[0] % arm;
+    return {length, SimTK::dot(path / length, insertionVelocity)};
 }
 
 PathKinematics AnkleModelSimbody::calcPathKinematics(const SimTK::State& state) const {

@@ -70,10 +70,12 @@ class AnkleModelSimbody {
     /// The default State (θ = 0, θ̇ = 0), topology-realized; refreshed first if stale.
     const SimTK::State& getDefaultState() const;
 
-    /// From a State realized to at least Stage::Position: L_MTU = |p_I − p_O| from Simbody's
-    /// station locations in Ground, and r = ê·(J_I − J_O)·e_u, ê = (p_I − p_O)/L_MTU, from
-    /// Simbody's station Jacobians times the unit speed e_u of the foot's pin: the lengthening
-    /// velocity at θ̇ = 1 (the State's own u is not used).
+    /// From a State whose position kinematics are realized (Stage::Position, or
+    /// SimbodyMatterSubsystem::realizePositionKinematics): L_MTU = |p_I − p_O| from Simbody's
+    /// station locations in Ground, and r = ê·(J_I − J_O)·e_u, ê = (p_I − p_O)/L_MTU, the
+    /// lengthening velocity at θ̇ = 1 (the State's own u is not used): the origin is on the shank,
+    /// so J_O·e_u = 0, and J_I·e_u = v + ω × (p_I − p_B) with (ω, v) the pin's hinge column
+    /// (Simbody's getHCol) and p_B the foot's origin.
     PathGeometry calcPathGeometry(const SimTK::State& state) const;
     /// The dorsiflexor's path (§12), as calcPathGeometry() for its stations: L_DF and
     /// r_DF = −dL_DF/dθ (> 0: its tension dorsiflexes). Throws ModelParameterError

@@ -15,6 +15,7 @@ Geometry sampleGeometry(const AnkleModel& model, const std::vector<double>& angl
     const AnkleModelSimbody& simbody = model.getSimbody();
     const SimTK::MobilizedBody::Pin& foot = simbody.getFoot();
     SimTK::State state = simbody.getDefaultState();
+    simbody.getSystem().realize(state, SimTK::Stage::Instance);
 
     Geometry geometry;
     geometry.length.reserve(angle.size());
@@ -23,7 +24,9 @@ Geometry sampleGeometry(const AnkleModel& model, const std::vector<double>& angl
         if (!std::isfinite(angle[i]))
             throw InputError("ankle angle at sample " + std::to_string(i) + " is not finite");
         foot.setOneQ(state, 0, angle[i]);
-        simbody.getSystem().realize(state, SimTK::Stage::Position);
+        // the bodies' poses and the pin's hinge matrix for this q, which is all the path needs:
+        // Stage::Position's kinematics without the rest of the stage (tested equal to it)
+        simbody.getMatter().realizePositionKinematics(state);
         const PathGeometry path = pathOf(simbody, state);
         geometry.length.push_back(path.length);
         geometry.momentArm.push_back(path.momentArm);

@@ -26,9 +26,10 @@ struct Geometry {
 };
 
 /// L_MTU and r at every angle θ [rad] (dorsiflexion positive). Per sample: sets q = θ in a State
-/// of its own, realizes Stage::Position, and takes L_MTU from Simbody's station locations and r
-/// from Simbody's station Jacobians (AnkleModelSimbody::calcPathGeometry()): one Position-stage
-/// realize per sample, no Velocity stage. Works on a copy of the default State, not on the
+/// of its own, realizes the matter subsystem's position kinematics (the bodies' poses and the
+/// pin's hinge matrix: what Stage::Position computes for the path, with the same values), and
+/// takes L_MTU from Simbody's station locations and r from the pin's hinge column
+/// (AnkleModelSimbody::calcPathGeometry()). Works on a copy of the default State, not on the
 /// model's scratch State. Throws InputError for a non-finite angle (naming the 0-based sample).
 Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle);
 
