@@ -102,6 +102,7 @@
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/forward/OdeSystem.h"
 #include "exotendon/forward/PathTable.h"
+#include "exotendon/forward/ShortVectorOps.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/forward/ShortVectorOps.h"
 
 namespace exotendon {
 
@@ -106,6 +107,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
     // the whole integration.
     if (N_VEnableFusedOps_Serial(m.y, SUNTRUE) != 0)
         throw NumericalError("SUNDIALS: N_VEnableFusedOps_Serial failed");
+    // ... and the short-vector versions of the most called operations (the same bits)
+    installShortVectorOps(m.y);
     m.yi = N_VClone(m.y);
     if (!m.yi) throw NumericalError("SUNDIALS: N_VClone failed");
     m.cvode = CVodeCreate(CV_BDF, m.context);
