@@ -2,8 +2,9 @@
 plot_population.py, plot_uncertainty.py): the command line `SCRIPT [--quiet-missing-deps] [--]
 OUTDIR`, the matplotlib import with its documented exit code 3, the house style, saving a figure
 deterministically (SVG and PNG, no dates or software stamps), swapping a complete figures folder
-(and report page) into place, the scripts' main(), and error exits. Imported from the scripts'
-own folder."""
+(and report page) into place, reading their CSV inputs, the scripts' main(), and error exits.
+Imported from the scripts' own folder."""
+import csv
 import os
 import shutil
 import sys
@@ -79,6 +80,41 @@ def apply_house_style(matplotlib, **overrides):
     """Sets HOUSE_STYLE, then `overrides` (rcParams names with dots written as "__")."""
     matplotlib.rcParams.update(HOUSE_STYLE)
     matplotlib.rcParams.update({k.replace("__", "."): v for k, v in overrides.items()})
+
+
+def starter(namespace, **overrides):
+    """A start() for run(): binds matplotlib, plt and np in `namespace` (a script's globals())
+    and sets the house style with `overrides` (as apply_house_style)."""
+    def start(modules):
+        namespace["matplotlib"], namespace["plt"], namespace["np"] = modules
+        apply_house_style(modules[0], **overrides)
+    return start
+
+
+def read_rows(path, error):
+    """(header, rows) of the CSV file `path`; raises `error` (an exception type) when the file
+    has no line."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise error(f"{path} is empty")
+    return rows[0], rows[1:]
+
+
+def read_columns(path, error, cell_value):
+    """The CSV file `path` as {column: list of cell_value(cell, column, line)}, blank lines
+    skipped; raises `error` (an exception type) when the file is empty or a row's length is not
+    the header's."""
+    header, rows = read_rows(path, error)
+    columns = {name: [] for name in header}
+    for line, row in enumerate(rows, start=2):
+        if not row:
+            continue
+        if len(row) != len(header):
+            raise error(f"{path}:{line}: {len(row)} cells, the header has {len(header)}")
+        for name, cell in zip(header, row):
+            columns[name].append(cell_value(cell, name, line))
+    return columns
 
 
 def save_figure(plt, fig, folder, stem):

@@ -31,7 +31,6 @@ Exit codes: 0 ok; 2 bad usage or OUTDIR is not a design output; 3 matplotlib/num
 other failures.
 """
 
-import csv
 import html
 import json
 import math
@@ -40,6 +39,8 @@ import sys
 
 import plot_common
 
+# matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
+matplotlib = plt = np = None
 PROG = "exotendon plot (design)"
 FIGURE_STEMS = ("design_map", "design_map_torque", "design_map_strain", "design_map_exo_work",
                 "optimum_moments", "cost_breakdown")
@@ -49,27 +50,18 @@ class NotADesign(Exception):
     """The folder lacks a file or a column a design output has (exit code 2)."""
 
 
+def number_or_text(cell, name, line):
+    try:
+        return float(cell)
+    except ValueError:
+        return cell
+
+
 def read_csv(path):
     """{column: list} with numbers as floats and other cells (yes/no, names) as text."""
     if not os.path.exists(path):
         raise NotADesign(f"{path} is missing (not an exotendon design output folder)")
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise NotADesign(f"{path} is empty")
-    header = rows[0]
-    columns = {name: [] for name in header}
-    for line, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(header):
-            raise NotADesign(f"{path}:{line}: {len(row)} cells, the header has {len(header)}")
-        for name, cell in zip(header, row):
-            try:
-                columns[name].append(float(cell))
-            except ValueError:
-                columns[name].append(cell)
-    return columns
+    return plot_common.read_columns(path, NotADesign, number_or_text)
 
 
 class Design:
@@ -387,15 +379,10 @@ def make_all(outdir):
     plot_common.replace_figures(outdir, draw)
 
 
-def start(modules):
-    global matplotlib, plt, np
-    matplotlib, plt, np = modules
-    import matplotlib.patches  # noqa: F401  (hatched cells)
-    plot_common.apply_house_style(matplotlib, axes__grid=False, lines__linewidth=1.5,
-                                  hatch__linewidth=0.6)
-
-
 def main(argv):
+    # pyplot imports matplotlib.patches (the hatched cells)
+    start = plot_common.starter(globals(), axes__grid=False, lines__linewidth=1.5,
+                                hatch__linewidth=0.6)
     return plot_common.run(PROG, "plot_design.py", argv, start, make_all, NotADesign)
 
 

@@ -20,13 +20,14 @@ Exit codes: 0 ok; 2 bad usage, or OUTDIR is not a batch output; 3 matplotlib/num
 imported by this interpreter; 1 other failures.
 """
 
-import csv
 import math
 import os
 import sys
 
 import plot_common
 
+# matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
+matplotlib = plt = np = None
 PROG = "exotendon batch (figures)"
 FIGURE_STEMS = ("population_sweet_spot", "population_curves")
 
@@ -38,11 +39,7 @@ class NotABatch(Exception):
 def read_rows(path):
     if not os.path.exists(path):
         raise NotABatch(f"{path} is missing: not the output folder of exotendon batch")
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise NotABatch(f"{path} is empty")
-    return rows[0], rows[1:]
+    return plot_common.read_rows(path, NotABatch)
 
 
 def number(cell):
@@ -156,14 +153,9 @@ def make_all(outdir):
     plot_common.replace_figures(outdir, draw, old_prefix=".figures.tmp-old-")
 
 
-def start(modules):
-    global matplotlib, plt, np
-    matplotlib, plt, np = modules
-    plot_common.apply_house_style(matplotlib)
-
-
 def main(argv):
-    return plot_common.run(PROG, "plot_population.py", argv, start, make_all, NotABatch)
+    return plot_common.run(PROG, "plot_population.py", argv, plot_common.starter(globals()),
+                           make_all, NotABatch)
 
 
 if __name__ == "__main__":

@@ -29,7 +29,6 @@ missing); 3 matplotlib/numpy cannot be imported by this interpreter (with
 failures.
 """
 
-import csv
 import json
 import math
 import os
@@ -39,6 +38,8 @@ import sys
 import plot_common
 from sweep_report import report_html
 
+# matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
+matplotlib = plt = np = None
 PROG = "exotendon plot"
 FIGURE_STEMS = ("moments", "peak_forces", "fascicle_strain", "powers", "positive_work",
                 "activation_cost")
@@ -62,23 +63,13 @@ def fail(message, code):
 
 def read_table(path):
     """A CSV file as {column: list of floats} (numbers; empty cells become NaN)."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise NotASweep(f"{path} is empty")
-    header = rows[0]
-    columns = {name: [] for name in header}
-    for line, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(header):
-            raise NotASweep(f"{path}:{line}: {len(row)} cells, the header has {len(header)}")
-        for name, cell in zip(header, row):
-            try:
-                columns[name].append(float(cell) if cell.strip() else math.nan)
-            except ValueError:
-                raise NotASweep(f"{path}:{line}, column {name}: not a number: {cell!r}")
-    return columns
+    def number(cell, name, line):
+        try:
+            return float(cell) if cell.strip() else math.nan
+        except ValueError:
+            raise NotASweep(f"{path}:{line}, column {name}: not a number: {cell!r}")
+
+    return plot_common.read_columns(path, NotASweep, number)
 
 
 def need_columns(table, names, where):
@@ -676,14 +667,9 @@ def make_all(outdir):
     plot_common.replace_figures(outdir, draw)
 
 
-def start(modules):
-    global matplotlib, plt, np
-    matplotlib, plt, np = modules
-    plot_common.apply_house_style(matplotlib)
-
-
 def main(argv):
-    return plot_common.run(PROG, "plot_sweep.py", argv, start, make_all, NotASweep)
+    return plot_common.run(PROG, "plot_sweep.py", argv, plot_common.starter(globals()), make_all,
+                           NotASweep)
 
 
 if __name__ == "__main__":

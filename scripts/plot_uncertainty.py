@@ -25,6 +25,8 @@ import sys
 
 import plot_common
 
+# matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
+matplotlib = plt = np = None
 PROG = "exotendon uncertainty (figures)"
 OUTPUTS = (("sweet_spot_percent_k_see", "sweet spot [% K_SEE]", "Sweet spot (K_EXO / K_SEE)"),
            ("sweet_spot_k_rot_Nm_per_rad", "sweet spot [N·m/rad]", "Sweet spot (rotational)"),
@@ -124,15 +126,9 @@ def make_all(outdir):
     plot_common.replace_figures(outdir, draw, old_prefix=".figures.tmp-old-")
 
 
-def start(modules):
-    global matplotlib, plt, np
-    matplotlib, plt, np = modules
-    plot_common.apply_house_style(matplotlib)
-
-
 def main(argv):
-    return plot_common.run(PROG, "plot_uncertainty.py", argv, start, make_all,
-                           (NotAnUncertainty, ValueError, KeyError))
+    return plot_common.run(PROG, "plot_uncertainty.py", argv, plot_common.starter(globals()),
+                           make_all, (NotAnUncertainty, ValueError, KeyError))
 
 
 if __name__ == "__main__":
