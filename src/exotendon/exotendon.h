@@ -57,6 +57,7 @@
 #include "exotendon/core/Metabolics.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Muscle.h"
+#include "exotendon/core/NumberText.h"
 #include "exotendon/core/Parallel.h"
 #include "exotendon/core/PassiveExcess.h"
 #include "exotendon/core/Stride.h"

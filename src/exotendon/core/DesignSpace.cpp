@@ -1,13 +1,13 @@
 #include "exotendon/core/DesignSpace.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 #include <set>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/NumberText.h"
 
 namespace exotendon {
 
@@ -38,28 +38,13 @@ std::string trim(const std::string& s) {
 
 double number(const std::string& raw, const std::string& what, const std::string& expected) {
     const std::string s = trim(raw);
-    char* end = nullptr;
-    errno = 0;
-    const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-        throw InputError(what + ": '" + s + "' is not a finite number; expected " + expected);
-    return v;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> parts;
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= s.size(); ++i)
-        if (i == s.size() || s[i] == sep)
-            parts.push_back(s.substr(start, i - start)), start = i + 1;
-    return parts;
+    if (const std::optional<double> v = finiteNumber(s)) return *v;
+    throw InputError(what + ": '" + s + "' is not a finite number; expected " + expected);
 }
 
 bool endsWith(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
-
-constexpr std::size_t kMaxGridPoints = 100001;
 }  // namespace
 
 const char* toString(DeviceFamily f) {
@@ -164,23 +149,13 @@ MapDimension parseMapDimension(const std::string& raw, const std::string& what) 
         const std::string unit = paramUnit(d.param);
         if (!unit.empty() && endsWith(values, unit)) values.resize(values.size() - unit.size());
     }
-    const std::string expected = "start:step:stop or a comma list of numbers";
-    if (values.find(':') != std::string::npos) {
-        const std::vector<std::string> p = split(values, ':');
-        if (p.size() != 3) throw InputError(label + ": '" + values + "': expected " + expected);
-        const double start = number(p[0], label, expected), step = number(p[1], label, expected),
-                     stop = number(p[2], label, expected);
-        if (!(step > 0)) throw InputError(label + ": the step must be > 0 (got " + p[1] + ")");
-        if (stop < start)
-            throw InputError(label + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
-        const double count = std::floor((stop - start) / step + 1e-9) + 1;
-        if (!(count <= static_cast<double>(kMaxGridPoints)))
-            throw InputError(label + ": more than " + std::to_string(kMaxGridPoints) + " values");
-        for (int i = 0; i < static_cast<int>(count); ++i)
-            d.values.push_back(std::round((start + step * i) * 1e12) / 1e12 + 0.0);
-    } else {
-        for (const std::string& part : split(values, ','))
-            d.values.push_back(number(part, label, expected) + 0.0);
+    GridSyntax syntax;
+    syntax.label = label;
+    syntax.expected = "start:step:stop or a comma list of numbers";
+    syntax.noun = "values";
+    syntax.number = [&](const std::string& s) { return number(s, label, syntax.expected); };
+    d.values = parseValueGrid(values, syntax);
+    if (values.find(':') == std::string::npos) {  // a list: sorted, each value once
         std::sort(d.values.begin(), d.values.end());
         d.values.erase(std::unique(d.values.begin(), d.values.end()), d.values.end());
     }

@@ -1,12 +1,12 @@
 #include "exotendon/io/OptionParsing.h"
 
-#include <cerrno>
 #include <clocale>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/NumberText.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
@@ -17,61 +17,34 @@ namespace {
 double number(const std::string& raw, const std::string& option, const std::string& expected) {
     const std::string s = detail::trim(raw);
     if (s.empty()) throw InputError(option + ": empty value; expected " + expected);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-        throw InputError(option + ": '" + s + "' is not a finite number; expected " + expected);
-    return v;
+    if (const std::optional<double> v = finiteNumber(s)) return *v;
+    throw InputError(option + ": '" + s + "' is not a finite number; expected " + expected);
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> parts;
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= s.size(); ++i)
-        if (i == s.size() || s[i] == sep)
-            parts.push_back(s.substr(start, i - start)), start = i + 1;
-    return parts;
-}
-}  // namespace
-
-namespace {
-// A grid `start:step:stop` or a comma list. `what` names one value in messages ("stiffness
-// fraction"), `unit` follows a bound (" x K_SEE"), `expected` says what was expected.
+// A grid `start:step:stop` or a comma list (parseValueGrid). `what` names one value in messages
+// ("stiffness fraction"), `unit` follows a bound (" x K_SEE"), `expected` says what was expected.
 std::vector<double> parseGrid(const std::string& text, const std::string& option,
                               const std::string& what, const std::string& unit,
                               const std::string& expected, double maxValue) {
-    std::vector<double> grid;
-    if (text.find(':') != std::string::npos) {
-        const std::vector<std::string> p = split(text, ':');
-        if (p.size() != 3) throw InputError(option + ": '" + text + "': expected " + expected);
-        const double start = number(p[0], option, expected), step = number(p[1], option, expected),
-                     stop = number(p[2], option, expected);
-        if (!(step > 0)) throw InputError(option + ": the step must be > 0 (got " + p[1] + ")");
-        for (double v : {start, stop})  // before the rounding below, which overflows near 1e296
-            if (std::abs(v) > maxValue)
-                throw InputError(option + ": " + detail::trim(v == start ? p[0] : p[2]) +
-                                 " is above the largest " + what + ", " + formatNumber(maxValue) +
-                                 unit);
-        if (stop < start)
-            throw InputError(option + ": stop (" + p[2] + ") is below start (" + p[0] + ")");
-        const double count = std::floor((stop - start) / step + 1e-9) + 1;
-        if (count > 100001) throw InputError(option + ": more than 100001 stiffnesses");
-        // Rounded to 12 decimals so that 0:0.1:1 gives 0.3, not 0.30000000000000004.
-        for (int i = 0; i < static_cast<int>(count); ++i)
-            grid.push_back(std::round((start + step * i) * 1e12) / 1e12);
-    } else {
-        for (const std::string& part : split(text, ','))
-            grid.push_back(number(part, option, expected));
-    }
-    for (double& v : grid) {
+    GridSyntax syntax;
+    syntax.label = option;
+    syntax.expected = expected;
+    syntax.noun = "stiffnesses";
+    syntax.number = [&](const std::string& s) { return number(s, option, expected); };
+    // start and stop before the rounding of the range, which overflows near 1e296
+    syntax.checkBound = [&](double v, const std::string& raw) {
+        if (std::abs(v) > maxValue)
+            throw InputError(option + ": " + detail::trim(raw) + " is above the largest " + what +
+                             ", " + formatNumber(maxValue) + unit);
+    };
+    const std::vector<double> grid = parseValueGrid(text, syntax);
+    for (double v : grid) {
         if (v < 0)
             throw InputError(option + ": " + what + (what.back() == 's' ? "es" : "s") +
                              " must be >= 0 (got " + formatNumber(v) + ")");
         if (v > maxValue)
             throw InputError(option + ": " + what + " " + formatNumber(v) +
                              " is above the largest, " + formatNumber(maxValue) + unit);
-        v += 0.0;  // -0 -> +0
     }
     return grid;
 }
@@ -113,7 +86,7 @@ ClutchEventSpec parseClutchEvent(const std::string& raw, const std::string& opti
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
     std::vector<double> values;
-    for (const std::string& part : split(text, ','))
+    for (const std::string& part : splitAt(text, ','))
         values.push_back(number(part, option, "comma-separated numbers"));
     return values;
 }
