@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "support/FolderContents.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
@@ -23,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::AppRun;
+using test::folderContents;
 using test::quote;
 using test::runApp;
 using test::TempDir;
@@ -84,15 +86,6 @@ std::vector<std::string> listing(const fs::path& dir) {
         names.push_back(fs::relative(e.path(), dir).string());
     std::sort(names.begin(), names.end());
     return names;
-}
-
-/// relative path -> bytes, for every file below `dir`
-std::map<std::string, std::string> contents(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file())
-            files[fs::relative(e.path(), dir).string()] = test::readText(e.path().string());
-    return files;
 }
 
 std::string testName(const ::testing::TestParamInfo<Case>& info) {
@@ -175,7 +168,7 @@ TEST(AppBadInputsAtomic, FailedWriteKeepsThePreviousResult) {
     const std::string out = tmp / "out";
     const AppRun first = runApp("sweep --stiffness 0:0.5:1 --out " + quote(out));
     ASSERT_EQ(first.exitCode, 0) << first.output;
-    const std::map<std::string, std::string> previous = contents(out);
+    const std::map<std::string, std::string> previous = folderContents(out);
     ASSERT_GE(previous.size(), 3u + 2 * 3);  // summary.csv/json, strides.csv, series (+ figures)
     const std::size_t entries = listing(tmp.path()).size();  // files and folders
 
@@ -185,7 +178,7 @@ TEST(AppBadInputsAtomic, FailedWriteKeepsThePreviousResult) {
     EXPECT_EQ(nan.exitCode, 4) << nan.output;
     EXPECT_NE(nan.output.find("non-finite"), std::string::npos) << nan.output;
     EXPECT_NE(nan.output.find("nothing was written to " + out), std::string::npos) << nan.output;
-    EXPECT_EQ(contents(out), previous);
+    EXPECT_EQ(folderContents(out), previous);
     EXPECT_EQ(listing(tmp.path()).size(), entries);
 
     // 2. A write that fails half-way: the shell limits file size (512-byte blocks in dash) and
@@ -205,7 +198,7 @@ TEST(AppBadInputsAtomic, FailedWriteKeepsThePreviousResult) {
     EXPECT_EQ(WEXITSTATUS(status), 2) << output;
     EXPECT_NE(output.find("write failed"), std::string::npos) << output;
     EXPECT_NE(output.find("a previous result there is unchanged"), std::string::npos) << output;
-    EXPECT_EQ(contents(out), previous);
+    EXPECT_EQ(folderContents(out), previous);
     EXPECT_EQ(listing(tmp.path()).size(), entries);
     for (const std::string& name : listing(tmp.path())) {
         EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;

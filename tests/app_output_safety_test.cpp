@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/FolderContents.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
@@ -30,20 +31,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::AppRun;
+using test::folderContents;
 using test::quote;
 using test::runApp;
 using test::TempDir;
 
 const std::string kManifest = ".exotendon-manifest.json";
-
-/// relative path -> bytes of every file below `dir`
-std::map<std::string, std::string> contents(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file())
-            files[fs::relative(e.path(), dir).string()] = test::readText(e.path().string());
-    return files;
-}
 
 /// names of the entries of `dir`, sorted
 std::vector<std::string> entries(const fs::path& dir) {
@@ -71,7 +64,7 @@ TEST(AppOutputSafety, OutDotInAFolderOfTheUsersIsRefusedAndNothingIsLost) {
     TempDir tmp("exotendon-safety-dot");
     const fs::path thesis = tmp.path() / "thesis";
     makeUserFolder(thesis);
-    const auto before = contents(thesis);
+    const auto before = folderContents(thesis);
     for (const char* command :
          {"sweep --no-plots --stiffness 0,0.5", "forward --stiffness 0", "calibrate --no-plots"}) {
         const std::string shell = "cd " + quote(thesis.string()) + " && " + quote(EXOTENDON_APP) +
@@ -83,7 +76,7 @@ TEST(AppOutputSafety, OutDotInAFolderOfTheUsersIsRefusedAndNothingIsLost) {
         EXPECT_NE(output.find(thesis.string() + ": refusing to replace this folder"),
                   std::string::npos);
         EXPECT_NE(output.find("'chapters'"), std::string::npos);  // the first foreign entry
-        EXPECT_EQ(contents(thesis), before);
+        EXPECT_EQ(folderContents(thesis), before);
         EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"thesis"});
     }
 }
@@ -95,7 +88,7 @@ TEST(AppOutputSafety, OutHoldingAnInputIsRefused) {
     fs::create_directories(data);
     fs::copy_file(test::sourceFile("data/default_stride.csv"), data / "stride.csv");
     fs::copy_file(test::sourceFile("models/baseline.json"), data / "model.json");
-    const auto before = contents(data);
+    const auto before = folderContents(data);
     for (const std::string& args :
          {"sweep --no-plots --stride " + quote((data / "stride.csv").string()) + " --out " +
               quote(data.string()),
@@ -107,7 +100,7 @@ TEST(AppOutputSafety, OutHoldingAnInputIsRefused) {
         SCOPED_TRACE(args + "\n" + run.output);
         EXPECT_EQ(run.exitCode, 2);
         EXPECT_NE(run.output.find("the output folder contains the input file"), std::string::npos);
-        EXPECT_EQ(contents(data), before);
+        EXPECT_EQ(folderContents(data), before);
         EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"data"});
     }
 }
@@ -168,7 +161,7 @@ TEST(AppOutputSafety, SignalDuringALargeWriteLeavesThePreviousResultAndNoTempora
     const fs::path out = tmp.path() / "out";
     ASSERT_EQ(runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(out.string())).exitCode,
               0);
-    const auto previous = contents(out);
+    const auto previous = folderContents(out);
     for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
         SCOPED_TRACE("signal " + std::to_string(sig));
         const std::string log = tmp / "log.txt";
@@ -198,7 +191,7 @@ TEST(AppOutputSafety, SignalDuringALargeWriteLeavesThePreviousResultAndNoTempora
         EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << output;
         EXPECT_NE(output.find("interrupted by"), std::string::npos) << output;
         EXPECT_TRUE(strays(tmp.path(), "out").empty()) << output;
-        EXPECT_TRUE(contents(out) == previous) << "the previous result changed";
+        EXPECT_TRUE(folderContents(out) == previous) << "the previous result changed";
     }
 }
 

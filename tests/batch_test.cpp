@@ -15,6 +15,7 @@
 #include "exotendon/batch/Manifest.h"
 #include "exotendon/batch/Population.h"
 #include "exotendon/core/Errors.h"
+#include "support/FolderContents.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
@@ -23,6 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::AppRun;
+using test::folderContents;
+using test::Folders;
 using test::quote;
 using test::runApp;
 using test::TempDir;
@@ -205,19 +208,8 @@ TEST(BatchRecord, Fnv1aKnownValues) {
 
 // ---- the program ------------------------------------------------------------------------------
 
-/// relative path -> bytes of every file below `dir`; folders as "<name>/"
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        const std::string name = fs::relative(e.path(), dir).string();
-        files[e.is_directory() ? name + "/" : name] =
-            e.is_directory() ? "" : test::readText(e.path().string());
-    }
-    return files;
-}
-
 void expectSameFolders(const fs::path& a, const fs::path& b) {
-    const auto sa = snapshot(a), sb = snapshot(b);
+    const auto sa = folderContents(a, Folders::Listed), sb = folderContents(b, Folders::Listed);
     ASSERT_EQ(sa.size(), sb.size()) << a << " vs " << b;
     for (const auto& [name, bytes] : sa) {
         ASSERT_TRUE(sb.count(name)) << name << " missing in " << b;
@@ -368,7 +360,7 @@ TEST(AppBatch, ResumeSkipsFinishedTrialsAndRedoesACorruptedOne) {
     const std::string manifest = smallManifest(tmp);
     const std::string m = "batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out");
     ASSERT_EQ(runApp(m).exitCode, 0);
-    const auto before = snapshot(tmp / "out");
+    const auto before = folderContents(tmp / "out", Folders::Listed);
     const fs::path kept = tmp.path() / "out/trials/d70/summary.csv";
     const auto keptTime = fs::last_write_time(kept);
     // corrupt one trial's file, delete another trial's series file
@@ -387,7 +379,8 @@ TEST(AppBatch, ResumeSkipsFinishedTrialsAndRedoesACorruptedOne) {
     EXPECT_NE(again.output.find("raj done"), std::string::npos) << again.output;
     EXPECT_EQ(again.output.find("d70 done"), std::string::npos) << again.output;
     EXPECT_EQ(fs::last_write_time(kept), keptTime);  // not rewritten
-    EXPECT_TRUE(snapshot(tmp / "out") == before);    // and everything as the first run wrote it
+    EXPECT_TRUE(folderContents(tmp / "out", Folders::Listed) ==
+                before);  // and everything as the first run wrote it
     // a third run has nothing to do
     const AppRun third = runApp(m);
     EXPECT_NE(third.output.find("0 to run"), std::string::npos) << third.output;
@@ -399,7 +392,7 @@ TEST(AppBatch, ResumeSkipsFinishedTrialsAndRedoesACorruptedOne) {
     const AppRun fourth = runApp(m);
     ASSERT_EQ(fourth.exitCode, 0) << fourth.output;
     EXPECT_NE(fourth.output.find("1 to run"), std::string::npos) << fourth.output;
-    EXPECT_TRUE(snapshot(tmp / "out") == before);
+    EXPECT_TRUE(folderContents(tmp / "out", Folders::Listed) == before);
 }
 
 TEST(AppBatch, RefusesAFolderItDidNotWrite) {
@@ -412,7 +405,7 @@ TEST(AppBatch, RefusesAFolderItDidNotWrite) {
     EXPECT_EQ(run.exitCode, 2) << run.output;
     EXPECT_NE(run.output.find("not an exotendon batch result"), std::string::npos) << run.output;
     EXPECT_EQ(test::readText(tmp / "thesis/chapter1.tex"), "precious\n");
-    EXPECT_EQ(snapshot(tmp / "thesis").size(), 1u);
+    EXPECT_EQ(folderContents(tmp / "thesis", Folders::Listed).size(), 1u);
     // a batch folder with a foreign file in it
     ASSERT_EQ(runApp("batch " + quote(manifest) + kFast + " --out " + quote(tmp / "out")).exitCode,
               0);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/FolderContents.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
@@ -18,33 +19,22 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::AppRun;
+using test::folderContents;
+using test::Folders;
 using test::quote;
 using test::runApp;
 using test::TempDir;
-
-/// relative path -> bytes of every file below `dir`; folders as "<name>/" with no content
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        const std::string name = fs::relative(e.path(), dir).string();
-        if (e.is_directory())
-            files[name + "/"] = "";
-        else
-            files[name] = test::readText(e.path().string());
-    }
-    return files;
-}
 
 /// Runs `exotendon <args> --out <out>` twice; returns the folder of the second run after checking
 /// it equals the first byte for byte.
 std::map<std::string, std::string> runTwice(const std::string& args, const std::string& out) {
     const AppRun first = runApp(args + " --out " + quote(out));
     EXPECT_EQ(first.exitCode, 0) << first.output;
-    const std::map<std::string, std::string> a = snapshot(out);
+    const std::map<std::string, std::string> a = folderContents(out, Folders::Listed);
     const AppRun second = runApp(args + " --out " + quote(out));
     EXPECT_EQ(second.exitCode, 0) << second.output;
     EXPECT_EQ(first.output, second.output);
-    const std::map<std::string, std::string> b = snapshot(out);
+    const std::map<std::string, std::string> b = folderContents(out, Folders::Listed);
     EXPECT_GT(a.size(), 3u);
     EXPECT_EQ(a.size(), b.size());
     for (const auto& [name, bytes] : a) {
@@ -74,7 +64,7 @@ TEST(Determinism, ReadmeMainCommandTwiceIsBitwiseIdentical) {
     TempDir other("exotendon-determinism");
     const AppRun run = runApp("sweep --out " + quote(other / "elsewhere"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
-    const auto b = snapshot(other / "elsewhere");
+    const auto b = folderContents(other / "elsewhere", Folders::Listed);
     ASSERT_EQ(a.size(), b.size());
     for (const auto& [name, bytes] : a) {
         std::string swapped = bytes;

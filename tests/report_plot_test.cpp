@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "exotendon/report/Plot.h"
+#include "support/FolderContents.h"
 #include "support/Paths.h"
 #include "support/RunApp.h"
 
@@ -27,6 +28,7 @@ namespace exotendon {
 namespace {
 
 namespace fs = std::filesystem;
+using test::folderContents;
 using test::quote;
 using test::readText;
 using test::runApp;
@@ -230,15 +232,6 @@ void checkReport(const fs::path& outDir) {
     EXPECT_EQ(html.find("https://"), std::string::npos) << "the report must work offline";
 }
 
-/// Contents of every file below `dir`, by relative path.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-        if (entry.is_regular_file())
-            files[fs::relative(entry.path(), dir).string()] = readText(entry.path().string());
-    return files;
-}
-
 /// Names in `dir` that are neither the sweep outputs nor figures/ and report.html.
 std::vector<std::string> leftovers(const fs::path& dir) {
     const std::set<std::string> known = {"summary.csv",
@@ -280,10 +273,10 @@ TEST(ReportPlot, RerunGivesIdenticalFiles) {
     const fs::path out = tmp.path() / "sweep";
     runSweep("", out);
     ensurePlots(out);
-    const auto first = snapshot(out);
+    const auto first = folderContents(out);
     const PlotOutcome again = makePlots(out.string(), plotScript());
     ASSERT_TRUE(again.ok) << again.message;
-    const auto second = snapshot(out);
+    const auto second = folderContents(out);
     ASSERT_EQ(first.size(), second.size());
     for (const auto& [name, text] : first) {
         ASSERT_TRUE(second.count(name)) << name;
@@ -316,7 +309,7 @@ TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
     ScopedEnv env("EXOTENDON_PYTHON", missing);
     EXPECT_EQ(plotPython(), missing);
     runSweep("", out);  // once sweep plots by default, it must still succeed
-    const auto before = snapshot(out);
+    const auto before = folderContents(out);
 
     const PlotOutcome outcome = makePlots(out.string(), plotScript());
     EXPECT_FALSE(outcome.ok);
@@ -326,7 +319,7 @@ TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
               "exotendon plot: matplotlib is not available for /usr/bin/python3 "
               "(install python3-matplotlib)");
 
-    EXPECT_TRUE(snapshot(out) == before);
+    EXPECT_TRUE(folderContents(out) == before);
     for (const std::string& name : kNumericFiles) EXPECT_TRUE(fs::is_regular_file(out / name));
     EXPECT_FALSE(fs::exists(out / "figures"));
     EXPECT_FALSE(fs::exists(out / "report.html"));
@@ -353,13 +346,13 @@ TEST(ReportPlot, PythonWithoutMatplotlibLeavesTheNumbersIntact) {
     const fs::path out = tmp.path() / "sweep";
     ScopedEnv env("EXOTENDON_PYTHON", pyenv);
     runSweep("", out);
-    const auto before = snapshot(out);
+    const auto before = folderContents(out);
 
     const PlotOutcome outcome = makePlots(out.string(), plotScript());
     EXPECT_FALSE(outcome.ok);
     EXPECT_EQ(outcome.exitCode, kPlotMissingDependencyExit);
     EXPECT_EQ(outcome.message, missingMatplotlibMessage(pyenv));
-    EXPECT_TRUE(snapshot(out) == before);
+    EXPECT_TRUE(folderContents(out) == before);
     EXPECT_FALSE(fs::exists(out / "figures"));
     EXPECT_FALSE(fs::exists(out / "report.html"));
     EXPECT_TRUE(leftovers(out).empty());
@@ -401,7 +394,7 @@ TEST(ReportPlot, FailedRunKeepsThePreviousFigures) {
     const fs::path out = tmp.path() / "sweep";
     runSweep("", out);
     ensurePlots(out);
-    const auto before = snapshot(out / "figures");
+    const auto before = folderContents(out / "figures");
     const std::string report = readText((out / "report.html").string());
     ASSERT_EQ(before.size(), 2 * kStems.size());
 
@@ -410,7 +403,7 @@ TEST(ReportPlot, FailedRunKeepsThePreviousFigures) {
     const PlotOutcome outcome = makePlots(out.string(), plotScript());
     EXPECT_FALSE(outcome.ok);
     EXPECT_EQ(outcome.exitCode, 2);
-    EXPECT_TRUE(snapshot(out / "figures") == before);
+    EXPECT_TRUE(folderContents(out / "figures") == before);
     EXPECT_EQ(readText((out / "report.html").string()), report);
     EXPECT_TRUE(leftovers(out).empty());
 }
