@@ -388,16 +388,9 @@ Command addBatchCommand(CLI::App& app, const Context& context) {
                     "run part I of N (rows p with p mod N = I-1); default from "
                     "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
     SweepCliOptions& s = bo->sweep;
-    cli->add_option("--stiffness", s.stiffness,
-                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
-        ->capture_default_str();
-    cli->add_option("--prominence", s.prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
-    cli->add_option("--engage", s.engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--disengage", s.disengage, "clutch disengage: auto, PCT or ANGLEdeg")
-        ->capture_default_str();
+    addStiffnessOption(*cli, s.stiffness);
+    addProminenceOption(*cli, s.prominenceDeg);
+    addClutchEventOptions(*cli, s.engage, s.disengage);
     addPassiveExcessOption(*cli, s.passiveExcess);
     cli->add_option("--max-memory", s.in.maxMemory, "memory budget of each trial, e.g. 8G");
     cli->add_flag("--no-plots", s.noPlots, "do not make the population figures");

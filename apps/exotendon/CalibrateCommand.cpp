@@ -196,9 +196,7 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     cli->add_option("--atol", co->atol, "CVODE absolute tolerance (normalised states)")
         ->capture_default_str()
         ->check(positiveNumber());
-    cli->add_option("--prominence", co->prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
+    addProminenceOption(*cli, co->prominenceDeg);
     cli->add_option("--out", co->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", co->noPlots, "do not make the figures");

@@ -115,6 +115,14 @@ std::string runSweepJob(const SweepCliOptions& so, const Context& context,
 void addPassiveExcessOption(CLI::App& app, std::string& policy);
 /// The policy named by the option's value.
 PassiveExcessPolicy toPassiveExcessPolicy(const std::string& policy);
+/// `--stiffness` (K_EXO as fractions of K_SEE, a grid), stored in `grid`, its default shown.
+void addStiffnessOption(CLI::App& app, std::string& grid);
+/// `--prominence` (minimum turning-point prominence [deg], >= 0), its default shown.
+void addProminenceOption(CLI::App& app, double& prominenceDeg);
+/// `--engage` and `--disengage` of the clutch (auto, PCT or ANGLEdeg), their defaults shown.
+void addClutchEventOptions(CLI::App& app, std::string& engage, std::string& disengage);
+/// `--speed` (walking speed [m/s] > 0, for cost per distance).
+void addSpeedOption(CLI::App& app, double& speed);
 /// --metabolics, --compensation and --pf-share (§12), for sweep and design.
 void addMetabolicOptions(CLI::App& app, std::string& metabolics, std::string& compensation,
                          double& pfShare);

@@ -247,11 +247,8 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
         ->check(wholeNumber(1, 100000));
     cli->add_option("--threads", o->threads, "threads for the map (default: all cores)")
         ->check(wholeNumber(1, 256));
-    cli->add_option("--prominence", o->prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
-    cli->add_option("--speed", o->speed, "walking speed [m/s], for cost per distance")
-        ->check(positiveNumber());
+    addProminenceOption(*cli, o->prominenceDeg);
+    addSpeedOption(*cli, o->speed);
     cli->add_option("--out", o->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, o->passiveExcess);

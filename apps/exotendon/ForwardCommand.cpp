@@ -136,9 +136,7 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     cli->add_option("--mode", fo->mode, "prescribed (theta from the data) or free (foot rotates)")
         ->capture_default_str()
         ->check(CLI::IsMember({"prescribed", "free"}));
-    cli->add_option("--stiffness", fo->stiffness,
-                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
-        ->capture_default_str();
+    addStiffnessOption(*cli, fo->stiffness);
     auto* fromK = cli->add_option("--activation-from-k", fo->activationFromK,
                                   "activation of the inverse replay at this K/K_SEE, or 'same' "
                                   "(the simulated stiffness; reproduces the inverse)")
@@ -162,15 +160,9 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     cli->add_option("--tau-deact", fo->tauDeact, "deactivation time constant [s]")
         ->capture_default_str()
         ->check(positiveNumber());
-    cli->add_option("--prominence", fo->prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
-    cli->add_option("--speed", fo->speed, "walking speed [m/s], for cost per distance")
-        ->check(positiveNumber());
-    cli->add_option("--engage", fo->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--disengage", fo->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
-        ->capture_default_str();
+    addProminenceOption(*cli, fo->prominenceDeg);
+    addSpeedOption(*cli, fo->speed);
+    addClutchEventOptions(*cli, fo->engage, fo->disengage);
     addPassiveExcessOption(*cli, fo->passiveExcess);
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();

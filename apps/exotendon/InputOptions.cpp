@@ -53,6 +53,30 @@ void addPassiveExcessOption(CLI::App& app, std::string& policy) {
         ->check(CLI::IsMember({"deviate", "compensate"}));
 }
 
+void addStiffnessOption(CLI::App& app, std::string& grid) {
+    app.add_option("--stiffness", grid,
+                   "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
+        ->capture_default_str();
+}
+
+void addProminenceOption(CLI::App& app, double& prominenceDeg) {
+    app.add_option("--prominence", prominenceDeg, "minimum turning-point prominence [deg]")
+        ->capture_default_str()
+        ->check(nonNegativeNumber());
+}
+
+void addClutchEventOptions(CLI::App& app, std::string& engage, std::string& disengage) {
+    app.add_option("--engage", engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
+        ->capture_default_str();
+    app.add_option("--disengage", disengage, "clutch disengage: auto, PCT or ANGLEdeg")
+        ->capture_default_str();
+}
+
+void addSpeedOption(CLI::App& app, double& speed) {
+    app.add_option("--speed", speed, "walking speed [m/s], for cost per distance")
+        ->check(positiveNumber());
+}
+
 void addMetabolicOptions(CLI::App& app, std::string& metabolics, std::string& compensation,
                          double& pfShare) {
     app.add_option("--metabolics", metabolics,

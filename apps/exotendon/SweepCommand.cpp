@@ -104,23 +104,15 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         "sweep",
         "inverse replay over a stiffness sweep with per-stride energetics (docs/model.md §5-§7)");
     so->in.addTo(*cli);
-    cli->add_option("--stiffness", so->stiffness,
-                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
-        ->capture_default_str();
+    addStiffnessOption(*cli, so->stiffness);
     cli->add_option("--stiffness-rot", so->stiffnessRot,
                     "K_EXO in device units, K_EXO r^2 [N m/rad] (r the mean moment arm over the "
                     "strides): start:step:stop or a comma list; replaces --stiffness")
         ->excludes("--stiffness");
     addMetabolicOptions(*cli, so->metabolics, so->compensation, so->pfShare);
-    cli->add_option("--prominence", so->prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
-    cli->add_option("--engage", so->engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--disengage", so->disengage, "clutch disengage: auto, PCT or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--speed", so->speed, "walking speed [m/s], for cost per distance")
-        ->check(positiveNumber());
+    addProminenceOption(*cli, so->prominenceDeg);
+    addClutchEventOptions(*cli, so->engage, so->disengage);
+    addSpeedOption(*cli, so->speed);
     cli->add_option("--out", so->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     addPassiveExcessOption(*cli, so->passiveExcess);

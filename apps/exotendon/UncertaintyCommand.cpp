@@ -191,18 +191,10 @@ Command addUncertaintyCommand(CLI::App& app, const Context& context) {
     SweepCliOptions& s = uo->sweep;
     s.out = "results/uncertainty";
     s.in.addTo(*cli);
-    cli->add_option("--stiffness", s.stiffness,
-                    "K_EXO as fractions of K_SEE: start:step:stop or a comma list")
-        ->capture_default_str();
-    cli->add_option("--prominence", s.prominenceDeg, "minimum turning-point prominence [deg]")
-        ->capture_default_str()
-        ->check(nonNegativeNumber());
-    cli->add_option("--engage", s.engage, "clutch engage: auto, PCT (stride %) or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--disengage", s.disengage, "clutch disengage: auto, PCT or ANGLEdeg")
-        ->capture_default_str();
-    cli->add_option("--speed", s.speed, "walking speed [m/s], for cost per distance")
-        ->check(positiveNumber());
+    addStiffnessOption(*cli, s.stiffness);
+    addProminenceOption(*cli, s.prominenceDeg);
+    addClutchEventOptions(*cli, s.engage, s.disengage);
+    addSpeedOption(*cli, s.speed);
     addPassiveExcessOption(*cli, s.passiveExcess);
     cli->add_option("--jobs", uo->jobs, "sweeps run at once (threads)")
         ->capture_default_str()
