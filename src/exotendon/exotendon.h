@@ -77,6 +77,7 @@
 #include "exotendon/io/Resources.h"
 #include "exotendon/io/SignalCleanup.h"
 #include "exotendon/io/StorageFile.h"
+#include "exotendon/io/StrictJson.h"
 #include "exotendon/io/Table.h"
 
 // gait/: trials, heel strikes, strides

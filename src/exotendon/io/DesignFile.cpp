@@ -4,11 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/StrictJson.h"
 
 namespace exotendon {
 
@@ -19,50 +19,6 @@ std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t");
     if (b == std::string::npos) return "";
     return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
-// Parses strictly: a key given twice in one object is refused, a syntax error names line and
-// column.
-Json parseStrict(const std::string& text, const std::string& file) {
-    struct Frame {
-        std::string path;
-        std::set<std::string> keys;
-        std::string lastKey;
-    };
-    std::vector<Frame> stack;
-    const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-        using E = Json::parse_event_t;
-        if (event == E::object_start) {
-            std::string path;
-            if (!stack.empty())
-                path = stack.back().path.empty() ? stack.back().lastKey
-                                                 : stack.back().path + "." + stack.back().lastKey;
-            stack.push_back({path, {}, {}});
-        } else if (event == E::object_end) {
-            stack.pop_back();
-        } else if (event == E::key && !stack.empty()) {
-            Frame& f = stack.back();
-            f.lastKey = parsed.get<std::string>();
-            if (!f.keys.insert(f.lastKey).second)
-                throw InputError(file, 0, "",
-                                 "field '" +
-                                     (f.path.empty() ? f.lastKey : f.path + "." + f.lastKey) +
-                                     "' is given twice");
-        }
-        return true;
-    };
-    try {
-        return Json::parse(text, callback);
-    } catch (const Json::parse_error& e) {
-        const std::size_t pos = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        const std::size_t line = 1 + std::count(text.begin(), text.begin() + pos, '\n');
-        const std::size_t lineStart = pos == 0 ? std::string::npos : text.rfind('\n', pos - 1);
-        const std::size_t column = pos - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
-        std::string message = e.what();
-        const std::size_t colon = message.find(": ");
-        if (colon != std::string::npos) message = message.substr(colon + 2);
-        throw InputError(file, line, std::to_string(column), "JSON syntax error: " + message);
-    }
 }
 
 class Reader {
@@ -188,7 +144,12 @@ void parseTableKnots(const std::string& text, const std::string& what, std::vect
 
 DesignSpec parseDesignJson(const std::string& text, const std::string& source,
                            const DesignSpec& defaults) {
-    const Json root = parseStrict(text, source);
+    const Json root = parseStrictJson(
+        text, source,
+        [&](const std::string& path) {
+            throw InputError(source, 0, "", "field '" + path + "' is given twice");
+        },
+        JsonKeyPath::Objects);
     const Reader r(source);
     r.onlyKeys(root, "",
                {"family", "law", "design", "table", "map", "constraints", "optimise", "optimiser",

@@ -6,12 +6,12 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <vector>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/io/StrictJson.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -294,46 +294,11 @@ void checkRelations(const ModelParams& p, const std::string& file) {
 
 /// Parses JSON, refusing keys given twice in one object (nlohmann keeps the last silently).
 Json parseStrict(const std::string& text, const std::string& file) {
-    struct Frame {
-        std::string path;
-        std::set<std::string> keys;
-        std::string lastKey;
-    };
-    std::vector<Frame> stack;
-    const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-        using E = Json::parse_event_t;
-        if (event == E::object_start || event == E::array_start) {
-            std::string path;
-            if (!stack.empty()) {
-                const Frame& parent = stack.back();
-                path = parent.path.empty() ? parent.lastKey : parent.path + "." + parent.lastKey;
-            }
-            stack.push_back({path, {}, ""});
-        } else if (event == E::object_end || event == E::array_end) {
-            stack.pop_back();
-        } else if (event == E::key && !stack.empty()) {
-            Frame& frame = stack.back();
-            frame.lastKey = parsed.get<std::string>();
-            if (!frame.keys.insert(frame.lastKey).second) {
-                throw ModelParameterError(
-                    frame.path.empty() ? frame.lastKey : frame.path + "." + frame.lastKey,
-                    "given twice", file);
-            }
-        }
-        return true;
-    };
     try {
-        return Json::parse(text, callback);
-    } catch (const Json::parse_error& e) {
-        const std::size_t pos = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        const std::size_t line = 1 + std::count(text.begin(), text.begin() + pos, '\n');
-        const std::size_t lineStart = text.rfind('\n', pos == 0 ? 0 : pos - 1);
-        const std::size_t column =
-            pos == 0 ? 1 : pos - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
-        std::string message = e.what();
-        const std::size_t colon = message.find(": ");
-        if (colon != std::string::npos) message = message.substr(colon + 2);
-        throw InputError(file, line, std::to_string(column), "JSON syntax error: " + message);
+        return parseStrictJson(
+            text, file,
+            [&](const std::string& path) { throw ModelParameterError(path, "given twice", file); },
+            JsonKeyPath::ObjectsArrays);
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, "", std::string("invalid JSON: ") + e.what());
     }
