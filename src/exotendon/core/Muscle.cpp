@@ -6,11 +6,25 @@
 
 namespace exotendon {
 
+namespace {
+// ln(flResidual), remembered per thread for the last residual asked for: a model's constant, so
+// the logarithm is taken once instead of at every evaluation (the same value bit for bit).
+double logResidual(double residual) {
+    thread_local double lastResidual = std::numeric_limits<double>::quiet_NaN();
+    thread_local double lastLog = std::numeric_limits<double>::quiet_NaN();
+    if (!(residual == lastResidual)) {  // NaN never matches: ln(NaN) every time, as before
+        lastLog = std::log(residual);
+        lastResidual = residual;
+    }
+    return lastLog;
+}
+}  // namespace
+
 double activeForceLength(const MuscleParams& p, double fascicleLength) {
     const double x =
         (fascicleLength - p.optimalFascicleLength) / (p.curves.flWidth * p.optimalFascicleLength);
     const double ax = std::abs(x);
-    return std::exp(std::log(p.curves.flResidual) * ax * ax * ax);
+    return std::exp(logResidual(p.curves.flResidual) * ax * ax * ax);
 }
 
 double forceVelocity(const MuscleParams& p, double v) {
