@@ -3,6 +3,7 @@
 // and sweeps. Runs the real program (EXOTENDON_APP) with a modest evaluation budget.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "exotendon/calibrate/Calibration.h"
@@ -63,6 +64,12 @@ void checkOutput(const test::TempDir& dir, const std::string& inputArgs) {
 TEST(CalibrateApp, DefaultCycle) {
     const test::TempDir dir("exotendon-calibrate-default");
     checkOutput(dir, "");
+    // `exotendon plot` redraws a calibration folder with its own figures (and names no report,
+    // which a calibration does not have)
+    const test::AppRun plot = test::runApp("plot " + test::quote(dir / "cal"));
+    ASSERT_EQ(plot.exitCode, 0) << plot.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "cal/figures/moment_fit.svg")) << plot.output;
+    EXPECT_EQ(plot.output.find("report.html"), std::string::npos) << plot.output;
 }
 
 TEST(CalibrateApp, Subject01Stride) {

@@ -77,8 +77,10 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     if (outcome.exitCode == 0) {
         outcome.ok = true;
         const std::filesystem::path dir(outDir);
-        outcome.message = "figures: " + (dir / "figures").string() +
-                          ", report: " + (dir / "report.html").string();
+        outcome.message = "figures: " + (dir / "figures").string();
+        std::error_code ec;  // a sweep's or a design's script writes a report; the others do not
+        if (std::filesystem::is_regular_file(dir / "report.html", ec))
+            outcome.message += ", report: " + (dir / "report.html").string();
     } else if (outcome.exitCode == kPlotMissingDependencyExit) {
         outcome.message = missingMatplotlibMessage(interpreter);
     } else if (WIFSIGNALED(status)) {
