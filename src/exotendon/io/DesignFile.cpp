@@ -144,12 +144,9 @@ void parseTableKnots(const std::string& text, const std::string& what, std::vect
 
 DesignSpec parseDesignJson(const std::string& text, const std::string& source,
                            const DesignSpec& defaults) {
-    const Json root = parseStrictJson(
-        text, source,
-        [&](const std::string& path) {
-            throw InputError(source, 0, "", "field '" + path + "' is given twice");
-        },
-        JsonKeyPath::Objects);
+    const Json root = parseStrictJson(text, source, [&](const std::string& path) {
+        throw InputError(source, 0, "", "field '" + path + "' is given twice");
+    });
     const Reader r(source);
     r.onlyKeys(root, "",
                {"family", "law", "design", "table", "map", "constraints", "optimise", "optimiser",

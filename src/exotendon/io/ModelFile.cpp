@@ -295,10 +295,9 @@ void checkRelations(const ModelParams& p, const std::string& file) {
 /// Parses JSON, refusing keys given twice in one object (nlohmann keeps the last silently).
 Json parseStrict(const std::string& text, const std::string& file) {
     try {
-        return parseStrictJson(
-            text, file,
-            [&](const std::string& path) { throw ModelParameterError(path, "given twice", file); },
-            JsonKeyPath::ObjectsArrays);
+        return parseStrictJson(text, file, [&](const std::string& path) {
+            throw ModelParameterError(path, "given twice", file);
+        });
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, "", std::string("invalid JSON: ") + e.what());
     }
