@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "exotendon/core/MuscleCurves.inl"
+
 namespace exotendon {
 
 namespace {
@@ -21,19 +23,11 @@ double logResidual(double residual) {
 }  // namespace
 
 double activeForceLength(const MuscleParams& p, double fascicleLength) {
-    const double x =
-        (fascicleLength - p.optimalFascicleLength) / (p.curves.flWidth * p.optimalFascicleLength);
-    const double ax = std::abs(x);
-    return std::exp(logResidual(p.curves.flResidual) * ax * ax * ax);
+    return curves::forceLength(p, logResidual(p.curves.flResidual),
+                               p.curves.flWidth * p.optimalFascicleLength, fascicleLength);
 }
 
-double forceVelocity(const MuscleParams& p, double v) {
-    const double vmax = p.maxShorteningVelocity;
-    const double k = p.curves.fvShapeK;
-    if (v < 0) return (vmax + v) / (vmax - k * v);  // denominator > vmax > 0
-    const double n = p.curves.fvEccentricN;
-    return n + (n - 1) * (v - vmax) / (p.curves.fvEccentricSlope * k * v + vmax);
-}
+double forceVelocity(const MuscleParams& p, double v) { return curves::forceVelocity(p, v); }
 
 double forceVelocityPlateau(const MuscleParams& p) {
     const double n = p.curves.fvEccentricN;
@@ -41,28 +35,15 @@ double forceVelocityPlateau(const MuscleParams& p) {
 }
 
 double inverseForceVelocity(const MuscleParams& p, double fv) {
-    const double vmax = p.maxShorteningVelocity;
-    const double k = p.curves.fvShapeK;
-    const double inf = std::numeric_limits<double>::infinity();
-    if (fv < 1) {
-        const double den = 1 + k * fv;
-        return den > 0 ? vmax * (fv - 1) / den : -inf;
-    }
-    const double n = p.curves.fvEccentricN;
-    const double den = (n - 1) + p.curves.fvEccentricSlope * k * (n - fv);
-    return den > 0 ? vmax * (fv - 1) / den : inf;
+    return curves::inverseForceVelocity(p, fv);
 }
 
 double parallelElasticForce(const MuscleParams& p, double fascicleLength) {
-    if (fascicleLength <= p.optimalFascicleLength) return 0;
-    const double x =
-        (fascicleLength - p.optimalFascicleLength) / (p.curves.flWidth * p.optimalFascicleLength);
-    return p.maxIsometricForce * x * x;
+    return curves::passiveForce(p, p.curves.flWidth * p.optimalFascicleLength, fascicleLength);
 }
 
 double tendonForce(const MuscleParams& p, double tendonLength) {
-    const double stretch = tendonLength - p.tendonSlackLength;
-    return stretch > 0 ? p.tendonStiffness * stretch : 0;
+    return curves::tendonForce(p, tendonLength);
 }
 
 double tendonLengthAtForce(const MuscleParams& p, double force) {
@@ -77,7 +58,7 @@ double contractileForce(const MuscleParams& p, double activation, double fascicl
 }
 
 double activeFiberForce(const MuscleParams& p, double activation, double fl, double fv) {
-    return activation * p.maxIsometricForce * fl * std::max(fv, 0.0);
+    return curves::activeFiberForce(p, activation, fl, fv);
 }
 
 ActivationSolution solveActivation(const MuscleParams& p, double force, double passiveForce,
@@ -89,14 +70,10 @@ ActivationSolution solveActivation(const MuscleParams& p, double force, double p
     return {activeDemand / capacity, 0.0, 0.0, true};  // capacity > activeDemand > 0
 }
 
-double metabolicRateFactor(double v) {
-    if (v >= 0) return 0.23 - 0.16 * std::exp(-8 * v);
-    return 0.01 - 0.11 * v + 0.06 * std::exp(23 * v);
-}
+double metabolicRateFactor(double v) { return curves::metabolicRateFactor(v); }
 
 double metabolicPower(const MuscleParams& p, double activation, double fascicleVelocity) {
-    const double vmax = p.maxShorteningVelocity;
-    return activation * p.maxIsometricForce * vmax * metabolicRateFactor(-fascicleVelocity / vmax);
+    return curves::metabolicPower(p, activation, fascicleVelocity);
 }
 
 }  // namespace exotendon

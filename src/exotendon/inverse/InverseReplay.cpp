@@ -9,6 +9,7 @@
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Metabolics.h"
 #include "exotendon/core/Muscle.h"
+#include "exotendon/core/MuscleCurves.inl"
 
 namespace exotendon {
 
@@ -19,8 +20,9 @@ namespace {
 // quantity of the default run by more than 1.2e-8 relative).
 constexpr int kFullyActiveSubsteps = 4;
 
-// The curves of core/Muscle.h with their per-model constants computed once (ln flResidual,
-// w·L_CE0, fvHigh): the same operations in the same order, so the same values bit for bit.
+// The curves of core/Muscle.h (core/MuscleCurves.inl) with their per-model constants computed
+// once (ln flResidual, w·L_CE0, fvHigh): the same operations in the same order, so the same values
+// bit for bit.
 struct Curves {
     explicit Curves(const MuscleParams& muscle)
         : p(muscle),
@@ -28,50 +30,12 @@ struct Curves {
           width(muscle.curves.flWidth * muscle.optimalFascicleLength),
           fvLow(ContractionOptions{}.fvLow),
           fvHigh(calcForceVelocityHigh(muscle, ContractionOptions{})) {}
-    /// activeForceLength: f_L = exp(ln(flResidual)·|x|³), x = (L_CE − L_CE0)/(w·L_CE0)
-    double forceLength(double lce) const {
-        const double ax = std::abs((lce - p.optimalFascicleLength) / width);
-        return std::exp(logResidual * ax * ax * ax);
-    }
-    /// parallelElasticForce: F_PE = F_max·x² for L_CE > L_CE0, else 0
-    double passiveForce(double lce) const {
-        if (lce <= p.optimalFascicleLength) return 0;
-        const double x = (lce - p.optimalFascicleLength) / width;
-        return p.maxIsometricForce * x * x;
-    }
-    /// tendonForce: F_SEE = K_SEE·(L_SEE − L_SEE0) for L_SEE > L_SEE0, else 0
-    double tendonForce(double tendonLength) const {
-        const double stretch = tendonLength - p.tendonSlackLength;
-        return stretch > 0 ? p.tendonStiffness * stretch : 0;
-    }
-    /// forceVelocity: (V_max + V)/(V_max − K·V) shortening, N + (N − 1)(V − V_max)/(s·K·V +
-    /// V_max) lengthening
-    double forceVelocity(double v) const {
-        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
-        if (v < 0) return (vmax + v) / (vmax - k * v);  // denominator > vmax > 0
-        const double n = p.curves.fvEccentricN;
-        return n + (n - 1) * (v - vmax) / (p.curves.fvEccentricSlope * k * v + vmax);
-    }
-    /// inverseForceVelocity (±infinity outside the curve's range)
-    double inverseForceVelocity(double fv) const {
-        const double vmax = p.maxShorteningVelocity, k = p.curves.fvShapeK;
-        const double inf = std::numeric_limits<double>::infinity();
-        if (fv < 1) {
-            const double den = 1 + k * fv;
-            return den > 0 ? vmax * (fv - 1) / den : -inf;
-        }
-        const double n = p.curves.fvEccentricN;
-        const double den = (n - 1) + p.curves.fvEccentricSlope * k * (n - fv);
-        return den > 0 ? vmax * (fv - 1) / den : inf;
-    }
-    /// metabolicPower: a·F_max·V_max·f_met(−V_CE/V_max)
-    double metabolicPower(double a, double v) const {
-        const double vmax = p.maxShorteningVelocity;
-        const double x = -v / vmax;  // metabolicRateFactor
-        const double f =
-            x >= 0 ? 0.23 - 0.16 * std::exp(-8 * x) : 0.01 - 0.11 * x + 0.06 * std::exp(23 * x);
-        return a * p.maxIsometricForce * vmax * f;
-    }
+    double forceLength(double lce) const { return curves::forceLength(p, logResidual, width, lce); }
+    double passiveForce(double lce) const { return curves::passiveForce(p, width, lce); }
+    double tendonForce(double tendonLength) const { return curves::tendonForce(p, tendonLength); }
+    double forceVelocity(double v) const { return curves::forceVelocity(p, v); }
+    double inverseForceVelocity(double fv) const { return curves::inverseForceVelocity(p, fv); }
+    double metabolicPower(double a, double v) const { return curves::metabolicPower(p, a, v); }
     // dL_CE/dt of the fully active muscle (a = 1) at fascicle length `lce` [m] and MTU length
     // `mtu` [m]: the series equilibrium solved for V_CE (core/ContractionDynamics.h, active
     // branch, the clamp as there).
@@ -689,16 +653,10 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched, std::size_t
                                  std::size_t hi) const {
     const MuscleParams& p = muscle_;
     const Curves curves(p);
-    const double optimal = p.optimalFascicleLength;
-    const double width = p.curves.flWidth * optimal;
     for (std::size_t i = lo; i < hi; ++i) {
         if (onlyTouched && !w.touched[i]) continue;
         const double length = w.fascicle[i], velocity = w.fascicleVelocity[i];
-        double passiveForce = 0;  // parallelElasticForce(p, length)
-        if (length > optimal) {
-            const double x = (length - optimal) / width;
-            passiveForce = p.maxIsometricForce * x * x;
-        }
+        const double passiveForce = curves.passiveForce(length);
         w.passiveForce[i] = passiveForce;
         const double force = w.force[i];
         if (w.fullyActive[i]) {
@@ -731,7 +689,7 @@ void InverseReplay::solveScratch(ReplayScratch& w, bool onlyTouched, std::size_t
             a = activeDemand / capacity;
         w.activation[i] = a;
         w.deficit[i] = deficit;
-        w.activeForce[i] = a * p.maxIsometricForce * fl * std::max(fv, 0.0);  // activeFiberForce
+        w.activeForce[i] = curves::activeFiberForce(p, a, fl, fv);
         w.metabolic[i] = curves.metabolicPower(a, velocity);
         w.forceLength[i] = fl;
     }
