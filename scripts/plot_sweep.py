@@ -1,10 +1,11 @@
 #!/usr/bin/python3
-"""Figures and an HTML report of one `exotendon sweep` output folder (§10); the report's page is
-written by scripts/sweep_report.py.
+"""Figures and an HTML report of one `exotendon sweep` or `exotendon forward` output folder (§10);
+the report's page is written by scripts/sweep_report.py.
 
 Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--] OUTDIR
 
-Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<I>_<K>.csv and writes
+Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<I>_<K>.csv (a forward
+run's series/stride<S>_k<I>_<K>_n<R>.csv, R the stride in a row: R = 1 is shown) and writes
   OUTDIR/figures/<stem>.svg and <stem>.png for the stems
       moments, peak_forces, fascicle_strain, powers, positive_work, activation_cost
   and, when the sweep priced the compensation by the modelled dorsiflexor
@@ -79,7 +80,7 @@ def need_columns(table, names, where):
 
 
 # series/stride<S>_k<I>_<K>.csv: stride number, grid index (the row of summary.csv), value
-SERIES_NAME = re.compile(r"^stride(\d+)_k(\d+)_(-?[0-9.]+)\.csv$")
+SERIES_NAME = re.compile(r"^stride(\d+)_k(\d+)_(-?[0-9.]+)(?:_n(\d+))?\.csv$")
 
 SERIES_COLUMNS = ("time", "pf_moment_total_Nm", "exo_moment_Nm", "pf_moment_mtu_Nm",
                   "df_moment_mtu_Nm", "moment_arm_m", "fascicle_length_m", "mtu_force_N",
@@ -112,6 +113,10 @@ class Sweep:
                 self.info = json.load(f)
         except ValueError as e:
             raise NotASweep(f"{os.path.join(outdir, 'summary.json')}: not valid JSON ({e})")
+        # a forward simulation's folder (exotendon forward) has the sweep's tables and series
+        self.forward = self.info.get("program") == "exotendon forward"
+        options = self.info.get("options") or {}
+        self.strides_in_a_row = int(options.get("strides_in_a_row", 1)) if self.forward else 1
         for key in ("strides", "model", "sweet_spot"):
             if key not in self.info:
                 raise NotASweep(f"summary.json lacks '{key}'")
@@ -147,13 +152,14 @@ class Sweep:
         found = {}
         for name in sorted(os.listdir(series_dir)):
             m = SERIES_NAME.match(name)
-            if m and int(m.group(1)) == self.stride_no:
+            if m and int(m.group(1)) == self.stride_no and int(m.group(4) or 1) == 1:
                 found[int(m.group(2))] = (m.group(3), os.path.join(series_dir, name))
         self.series_files = []
         for i, k in enumerate(self.k):
             if i not in found:
                 raise NotASweep(f"series/ lacks the series of stride {self.stride_no} at grid "
-                                f"point {i} (k = {k:g}): stride{self.stride_no}_k{i:02d}_*.csv")
+                                f"point {i} (k = {k:g}): stride{self.stride_no}_k{i:02d}_*"
+                                f"{'_n1' if self.forward else ''}.csv")
             text, path = found[i]
             decimals = len(text.split(".")[1]) if "." in text else 0
             if abs(float(text) - k) > 0.51 * 10.0 ** -decimals:
@@ -190,8 +196,9 @@ class Sweep:
         return np.asarray(self.k, dtype=float) * 100.0
 
     def clutch_pcts(self):
-        """Engage and disengage of the shown stride as stride % (None where absent)."""
-        clutch = self.stride_info.get("clutch") or {}
+        """Engage and disengage of the shown stride as stride % (None where absent); of a forward
+        run, those of the data's stride (where a prescribed clutch acts)."""
+        clutch = self.stride_info.get("clutch") or self.stride_info.get("clutch_data") or {}
         out = []
         for key in ("engage", "disengage"):
             event = clutch.get(key)
@@ -254,10 +261,15 @@ def clutch_caption(sweep):
         parts.append(f"disengages at {disengage:.1f} %")
     else:
         parts.append("stays engaged to the end of the stride")
-    return "Dotted vertical lines: the clutch " + " and ".join(parts) + " of the stride."
+    whose = "the data's clutch (a free ankle's may differ, events.csv)" if sweep.forward \
+        else "the clutch"
+    return f"Dotted vertical lines: {whose} " + " and ".join(parts) + " of the stride."
 
 
 def stride_caption(sweep):
+    if sweep.strides_in_a_row > 1:
+        return (f"Time series of stride {sweep.stride_no}, the first of the "
+                f"{sweep.strides_in_a_row} simulated in a row.")
     if sweep.n_strides > 1:
         return (f"Time series of stride {sweep.stride_no} (of {sweep.n_strides} strides "
                 f"analysed).")

@@ -64,8 +64,9 @@ def report_html(sweep, figures):
     """The page as text; `figures` lists (stem, title, caption) in figure order."""
     info = sweep.info
     inputs = info.get("inputs", {})
+    title = "exotendon forward report" if sweep.forward else "exotendon sweep report"
     out = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
-           "<title>exotendon sweep report</title>",
+           f"<title>{title}</title>",
            "<style>body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:70em;"
            "margin:1.5em auto;padding:0 1em;color:#222;line-height:1.4}"
            "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.9em}"
@@ -74,10 +75,13 @@ def report_html(sweep, figures):
            "figure{margin:1.5em 0}figure img{max-width:100%;border:1px solid #eee}"
            "figcaption{font-size:0.9em;color:#333}.warn{color:#a03000}"
            "code{background:#f6f6f6;padding:0 0.2em}</style></head><body>",
-           "<h1>exotendon sweep report</h1>"]
+           f"<h1>{title}</h1>"]
     out.append("<p>Outputs: <a href=\"summary.csv\">summary.csv</a> (one row per stiffness, "
                "mean over strides), <a href=\"strides.csv\">strides.csv</a> (per stride), "
-               "<a href=\"summary.json\">summary.json</a>, <a href=\"series/\">series/</a> "
+               "<a href=\"summary.json\">summary.json</a>, "
+               + ("<a href=\"events.csv\">events.csv</a> (the simulation's events), "
+                  if sweep.forward else "")
+               + "<a href=\"series/\">series/</a> "
                "(time series per stride and stiffness, CSV and OpenSim .sto), "
                "<a href=\"figures/\">figures/</a>.</p>")
 
@@ -97,7 +101,7 @@ def report_html(sweep, figures):
     out.append("<h2>Strides and clutch times</h2>")
     rows = []
     for st in info.get("strides", []):
-        clutch = st.get("clutch") or {}
+        clutch = st.get("clutch") or st.get("clutch_data") or {}  # forward: the data's
         rows.append((st.get("stride"), fmt(st.get("start_time_s"), 6), fmt(st.get("duration_s"), 5),
                      st.get("samples"), fmt(st.get("periodic")), event_text(clutch.get("engage")),
                      event_text(clutch.get("disengage")) if clutch.get("disengage")

@@ -121,6 +121,28 @@ TEST(CoreClutch, UserPlacedEventsByPercentAndAngle) {
     EXPECT_GT(t.disengageIndex, t.engageIndex);
 }
 
+TEST(CoreClutch, DisengagePercentBeforeTheEngagementIsWarnedOf) {
+    const std::size_t n = 1000;
+    std::vector<double> pct(n), time(n);
+    for (std::size_t i = 0; i < n; ++i) pct[i] = 100.0 * i / n, time[i] = 1.0 * i / n;
+    const std::vector<double> angle = strideAngle(pct);
+    ClutchOptions options;
+    options.prominenceThreshold = 1 * kDeg;
+    options.engage = {ClutchEventSpec::Kind::Angle, 5 * kDeg};
+    options.disengage = {ClutchEventSpec::Kind::Percent, 60};
+    ClutchTiming t = calcClutchTiming(time, angle, true, 1.0, options, "stride 2");
+    ASSERT_LT(t.engageIndex, 600u);  // the angle is reached before 60 %: no warning
+    EXPECT_EQ(t.disengageIndex, 600u);
+    EXPECT_TRUE(t.warnings.empty());
+    options.disengage = {ClutchEventSpec::Kind::Percent, 0.5 * pct[t.engageIndex]};
+    t = calcClutchTiming(time, angle, true, 1.0, options, "stride 2");
+    EXPECT_EQ(t.disengageIndex, t.engageIndex + 1);  // engaged at one sample: no stretch, no force
+    ASSERT_EQ(t.warnings.size(), 1u);
+    EXPECT_NE(t.warnings[0].find("stride 2: the disengage point"), std::string::npos)
+        << t.warnings[0];
+    EXPECT_NE(t.warnings[0].find("comes at or before the engagement"), std::string::npos);
+}
+
 TEST(CoreClutch, SpringIsSlackBelowSlackLengthAndOffWhenDisengaged) {
     EXPECT_EQ(exoSpringForce(1000, 0.30, 0.31, true), 0.0);
     EXPECT_NEAR(exoSpringForce(1000, 0.32, 0.31, true), 10.0, 1e-12);

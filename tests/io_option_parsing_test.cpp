@@ -72,6 +72,30 @@ TEST(IoOptionParsing, ClutchEvents) {
         EXPECT_THROW(parseClutchEvent(bad, "--engage"), InputError) << bad;
 }
 
+TEST(IoOptionParsing, ClutchEventsInOrder) {
+    ClutchOptions clutch;
+    parseClutchEvents("5", "10%", clutch);
+    EXPECT_EQ(clutch.engage.kind, ClutchEventSpec::Kind::Percent);
+    EXPECT_DOUBLE_EQ(clutch.engage.value, 5);
+    EXPECT_DOUBLE_EQ(clutch.disengage.value, 10);
+    parseClutchEvents("auto", "3", clutch);  // an automatic engagement is checked per stride
+    EXPECT_EQ(clutch.engage.kind, ClutchEventSpec::Kind::Automatic);
+    parseClutchEvents("40", "-2deg", clutch);  // an angle: the first crossing after engagement
+    EXPECT_EQ(clutch.disengage.kind, ClutchEventSpec::Kind::Angle);
+    for (const auto& [on, off] : {std::pair<std::string, std::string>{"10", "5"}, {"10", "10%"}}) {
+        ClutchOptions untouched;
+        try {
+            parseClutchEvents(on, off, untouched);
+            ADD_FAILURE() << on << " / " << off << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("comes at or before --engage"), std::string::npos)
+                << e.what();
+        }
+        EXPECT_EQ(untouched.engage.kind, ClutchEventSpec::Kind::Automatic);
+    }
+    EXPECT_THROW(parseClutchEvents("10", "abc", clutch), InputError);
+}
+
 TEST(IoOptionParsing, NumberLists) {
     EXPECT_EQ(parseNumberList("0.6182,1.8522", "--heel-strikes"),
               (std::vector<double>{0.6182, 1.8522}));

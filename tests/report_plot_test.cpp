@@ -302,6 +302,30 @@ TEST(ReportPlot, SeveralStridesShowErrorBars) {
     EXPECT_FALSE(info.at("warnings").empty());  // checkReport found each of them in the page
 }
 
+// A forward simulation's folder has the sweep's tables and series (named ..._n<R>.csv, R the
+// stride in a row): `exotendon plot` draws the same figures from its first stride in a row.
+TEST(ReportPlot, ForwardFolderGivesTheSweepFiguresOfItsFirstStrideInARow) {
+    TempDir tmp("exotendon_report_plot_forward");
+    const fs::path out = tmp.path() / "forward out";
+    const test::AppRun run =
+        runApp("forward --stiffness 0,0.5 --strides 2 --out " + quote(out.string()));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("exotendon plot " + out.string()), std::string::npos) << run.output;
+    ASSERT_TRUE(fs::is_regular_file(out / "series" / "stride1_k01_0.500_n2.csv"));
+    EXPECT_FALSE(fs::exists(out / "figures"));  // forward makes none itself
+    const test::AppRun plot = runApp("plot " + quote(out.string()));
+    ASSERT_EQ(plot.exitCode, 0) << plot.output;
+    const auto svgs = checkFigureFiles(out);
+    checkSeriesCounts(svgs, {2, 2, true, true});  // ± SD over the strides simulated in a row
+    checkReport(out);
+    const std::string html = readText((out / "report.html").string());
+    EXPECT_NE(html.find("<title>exotendon forward report</title>"), std::string::npos);
+    EXPECT_NE(html.find("href=\"events.csv\""), std::string::npos);
+    EXPECT_NE(html.find("the first of the 2 simulated in a row"), std::string::npos);
+    EXPECT_NE(html.find("the data&#x27;s clutch"), std::string::npos);
+    EXPECT_EQ(leftovers(out), std::vector<std::string>{"events.csv"});  // the forward's own file
+}
+
 TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
     TempDir tmp("exotendon_report_plot_nopython");
     const fs::path out = tmp.path() / "sweep";

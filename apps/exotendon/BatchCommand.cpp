@@ -160,8 +160,8 @@ int runBatch(BatchCliOptions bo, const Context& context) {
                                          env("SLURM_ARRAY_TASK_MIN"));
     // options are checked before anything is written
     parseStiffnessGrid(bo.sweep.stiffness, "--stiffness");
-    parseClutchEvent(bo.sweep.engage, "--engage");
-    parseClutchEvent(bo.sweep.disengage, "--disengage");
+    ClutchOptions clutch;
+    parseClutchEvents(bo.sweep.engage, bo.sweep.disengage, clutch);
     if (!bo.sweep.in.maxMemory.empty()) MemoryBudget::parse(bo.sweep.in.maxMemory, "--max-memory");
     std::vector<std::string> inputs = {manifestPath};
     for (const ManifestRow& r : manifest.rows)

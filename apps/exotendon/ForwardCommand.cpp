@@ -54,8 +54,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     options.integrator.absoluteTolerance = fo.atol;
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
     options.clutch.prominenceThreshold = units::fromDegrees(fo.prominenceDeg);
-    options.clutch.engage = parseClutchEvent(fo.engage, "--engage");
-    options.clutch.disengage = parseClutchEvent(fo.disengage, "--disengage");
+    parseClutchEvents(fo.engage, fo.disengage, options.clutch);
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;
@@ -114,7 +113,9 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     printWarnings(result.warnings);
     printWarnings(writeWarnings);
     std::cout << describeForward(result, params) << "results: " << fo.out
-              << "/ (summary.csv, strides.csv, events.csv, summary.json, series/)\n";
+              << "/ (summary.csv, strides.csv, events.csv, summary.json, series/); figures and "
+                 "report.html: exotendon plot "
+              << fo.out << "\n";
     return 0;
 }
 }  // namespace

@@ -59,8 +59,7 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
     options.compensation = parseCompensation(so.compensation);
     options.pfShare = so.pfShare;
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
-    options.clutch.engage = parseClutchEvent(so.engage, "--engage");
-    options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
+    parseClutchEvents(so.engage, so.disengage, options.clutch);
     options.speed = so.speed;
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
     const std::size_t stiffnesses =

@@ -115,8 +115,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     SweepOptions options;
     options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
-    options.clutch.engage = parseClutchEvent(so.engage, "--engage");
-    options.clutch.disengage = parseClutchEvent(so.disengage, "--disengage");
+    parseClutchEvents(so.engage, so.disengage, options.clutch);
     options.speed = so.speed;
     options.passiveExcess = toPassiveExcessPolicy(so.passiveExcess);
     options.keepSeries = false;

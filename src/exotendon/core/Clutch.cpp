@@ -131,10 +131,18 @@ ClutchTiming calcClutchTiming(const std::vector<double>& time, const std::vector
             if (it != timing.accepted.end()) timing.disengageIndex = it->index;
             break;
         }
-        case Kind::Percent:
-            timing.disengageIndex =
-                std::max(firstAtPercent(options.disengage.value), timing.engageIndex + 1);
+        case Kind::Percent: {
+            const std::size_t at = firstAtPercent(options.disengage.value);
+            timing.disengageIndex = std::max(at, timing.engageIndex + 1);
+            if (at <= timing.engageIndex && at < n)
+                timing.warnings.push_back(
+                    strideLabel + ": the disengage point (" +
+                    formatValue("%g", options.disengage.value) +
+                    " % of the stride) comes at or before the engagement (" +
+                    formatValue("%.1f", percentOf(timing.engageIndex)) +
+                    " %); the clutch holds for one sample only and carries no force");
             break;
+        }
         case Kind::Angle: {
             std::size_t i = timing.engageIndex + 1;
             while (i < n &&

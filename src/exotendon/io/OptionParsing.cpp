@@ -84,6 +84,20 @@ ClutchEventSpec parseClutchEvent(const std::string& raw, const std::string& opti
     return {ClutchEventSpec::Kind::Percent, pct};
 }
 
+void parseClutchEvents(const std::string& engage, const std::string& disengage,
+                       ClutchOptions& clutch) {
+    const ClutchEventSpec on = parseClutchEvent(engage, "--engage");
+    const ClutchEventSpec off = parseClutchEvent(disengage, "--disengage");
+    using Kind = ClutchEventSpec::Kind;
+    if (on.kind == Kind::Percent && off.kind == Kind::Percent && !(off.value > on.value))
+        throw InputError("--disengage " + formatValue("%g", off.value) +
+                         " % comes at or before --engage " + formatValue("%g", on.value) +
+                         " %: the clutch would hold for no part of the stride (give a later "
+                         "--disengage, or auto)");
+    clutch.engage = on;
+    clutch.disengage = off;
+}
+
 std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
     std::vector<double> values;
     for (const std::string& part : splitAt(text, ','))
