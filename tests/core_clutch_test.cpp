@@ -28,6 +28,15 @@ std::vector<double> strideAngle(const std::vector<double>& pct) {
     return a;
 }
 
+/// A stride of `n` samples over `duration` [s]: its percentages, times and strideAngle.
+struct UniformStride {
+    explicit UniformStride(double duration, std::size_t n = 1000) : pct(n), time(n) {
+        for (std::size_t i = 0; i < n; ++i) pct[i] = 100.0 * i / n, time[i] = duration * i / n;
+        angle = strideAngle(pct);
+    }
+    std::vector<double> pct, time, angle;
+};
+
 TEST(CoreClutch, ProminenceMatchesScipyDefinition) {
     // −θ peaks: θ = [0, -3, -1, -2, 0, -4, 0]; minima at 1 (prominence 3 − 0 ... walk left to
     // index 0 (−θ = 0), right until θ < −3 at index 5 → bases min(0) and min(1, 2, 0) = 0 → 3).
@@ -60,10 +69,9 @@ TEST(CoreClutch, FlatMinimumTakesItsMiddle) {
 }
 
 TEST(CoreClutch, NoisyAngleIgnoresSubThresholdWiggles) {
-    const std::size_t n = 1000;
-    std::vector<double> pct(n), time(n);
-    for (std::size_t i = 0; i < n; ++i) pct[i] = 100.0 * i / n, time[i] = 1.1 * i / n;
-    std::vector<double> angle = strideAngle(pct);
+    UniformStride stride(1.1);
+    const std::vector<double>&pct = stride.pct, &time = stride.time;
+    std::vector<double>& angle = stride.angle;
     std::mt19937 rng(42);
     std::normal_distribution<double> noise(0, 0.05 * kDeg);
     for (double& a : angle) a += noise(rng);
@@ -100,10 +108,8 @@ TEST(CoreClutch, WithoutEarlyStanceMinimumEngagesAtHeelStrikeWithWarning) {
 }
 
 TEST(CoreClutch, UserPlacedEventsByPercentAndAngle) {
-    const std::size_t n = 1000;
-    std::vector<double> pct(n), time(n);
-    for (std::size_t i = 0; i < n; ++i) pct[i] = 100.0 * i / n, time[i] = 1.0 * i / n;
-    const std::vector<double> angle = strideAngle(pct);
+    const UniformStride stride(1.0);
+    const std::vector<double>&time = stride.time, &angle = stride.angle;
     ClutchOptions options;
     options.prominenceThreshold = 1 * kDeg;
     options.engage = {ClutchEventSpec::Kind::Percent, 20};
@@ -122,10 +128,8 @@ TEST(CoreClutch, UserPlacedEventsByPercentAndAngle) {
 }
 
 TEST(CoreClutch, DisengagePercentBeforeTheEngagementIsWarnedOf) {
-    const std::size_t n = 1000;
-    std::vector<double> pct(n), time(n);
-    for (std::size_t i = 0; i < n; ++i) pct[i] = 100.0 * i / n, time[i] = 1.0 * i / n;
-    const std::vector<double> angle = strideAngle(pct);
+    const UniformStride stride(1.0);
+    const std::vector<double>&pct = stride.pct, &time = stride.time, &angle = stride.angle;
     ClutchOptions options;
     options.prominenceThreshold = 1 * kDeg;
     options.engage = {ClutchEventSpec::Kind::Angle, 5 * kDeg};
