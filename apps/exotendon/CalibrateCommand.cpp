@@ -12,6 +12,7 @@
 #include "exotendon/io/FascicleFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
+#include "exotendon/io/Table.h"
 #include "exotendon/output/CalibrationOutput.h"
 #include "exotendon/report/Plot.h"
 
@@ -62,8 +63,19 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
     inputFiles.push_back(co.fascicle);
     const std::string out = checkOutputFolder(co.out, "calibrate", inputFiles);
-    if (co.fascicleColumn.empty() != co.fascicle.empty())
-        throw InputError("--fascicle and --fascicle-column go together");
+    if (co.fascicle.empty() && !co.fascicleColumn.empty())
+        throw InputError("--fascicle-column " + co.fascicleColumn +
+                         " needs --fascicle FILE (the measured fascicle lengths)");
+    if (!co.fascicle.empty() && co.fascicleColumn.empty()) {
+        const Table table = readTable(co.fascicle);  // its own errors name the file
+        std::string columns;
+        for (std::size_t c = 1; c < table.labels.size(); ++c)
+            columns += (columns.empty() ? "" : ", ") + table.labels[c];
+        throw InputError(co.fascicle, 0, "",
+                         "give --fascicle-column, the column of the fascicle lengths; the "
+                         "columns after time are: " +
+                             (columns.empty() ? std::string("(none)") : columns));
+    }
     FascicleSeries fascicle;
     if (!co.fascicle.empty())
         fascicle = loadFascicleSeries(co.fascicle, co.fascicleColumn, co.fascicleNormalized);
