@@ -149,7 +149,11 @@ void compare(ForwardMode mode, double kFrac, double duration) {
                     vCv, vRk, peakVelocity);
         EXPECT_LE(aCv, 1e-5);
         EXPECT_LE(aRk, 1e-5);
-        EXPECT_LE(vCv, 1e-5);
+        // At 1e-7 θ̇ differs by the integration error of the two BDF runs, whose size depends on
+        // the last bits of the right-hand sides: 5.8e-6 to 1.8e-5 of the peak for variants of the
+        // spline evaluation that agree to rounding (docs/performance.md, Sensitivity), hence the
+        // bound; the equations themselves are compared at 1e-9 below (to 1e-6 of the peak).
+        EXPECT_LE(vCv, 5e-5);
         // θ̇ of the explicit RKM at accuracy 1e-7 differs from BDF's by ≈ 2.5e-5 of its peak
         // (integration error of the two methods, not a difference of the equations): both
         // converge to each other as the tolerances shrink, to 2e-6 at 1e-9.
@@ -157,8 +161,21 @@ void compare(ForwardMode mode, double kFrac, double duration) {
         const Trajectory fastFine = runFast(s, times, 1e-9);
         const Trajectory rkFine = runSimbodyRkm(sb, times, s.fascicle0, 1e-9);
         const double vFine = maxRelative(fastFine.velocity, rkFine.velocity, peakVelocity);
-        std::printf("  theta-dot at tolerance 1e-9: fast vs RKM %.2e\n", vFine);
+        // Both engines with CVODE at 1e-9: the integration error far below the bound, so this
+        // compares the equations (at 1e-7 above, the bound is of the size of the error of the
+        // integration, whose realisation depends on rounding: docs/performance.md, Sensitivity).
+        const Trajectory cvFine = runSimbodyCvode(sb, times, s.fascicle0, 1e-9);
+        const double vFineCv = maxRelative(fastFine.velocity, cvFine.velocity, peakVelocity);
+        const double aFineCv = maxRelative(fastFine.angle, cvFine.angle, 1.0);
+        const double eFineCv = maxRelative(fastFine.fascicle, cvFine.fascicle, L0);
+        std::printf(
+            "  at tolerance 1e-9: theta-dot fast vs RKM %.2e, vs Simbody+CVODE %.2e; "
+            "theta %.2e, L_CE %.2e\n",
+            vFine, vFineCv, aFineCv, eFineCv);
         EXPECT_LE(vFine, 1e-5);
+        EXPECT_LE(vFineCv, 1e-6);
+        EXPECT_LE(aFineCv, 1e-7);
+        EXPECT_LE(eFineCv, 1e-7);
     }
     // The clutch events (Simbody triggers vs the fast model's roots) happen at the same times.
     std::vector<double> fastClutch, cvClutch;
