@@ -233,7 +233,7 @@ StrideFit simulateCalibrationStride(const ModelParams& params, const Stride& str
     using namespace calibration;
     const ForwardOptions f = prescribed(forward);
     const PathEntry path = makePath(params);
-    const StrideSeries s = runStride(params.muscle, path, stride, clutchOf(stride, f), pattern, f);
+    const MuscleTrack s = runStride(params.muscle, path, stride, clutchOf(stride, f), pattern, f);
     return makeFit(stride, s, params.muscle);
 }
 

@@ -57,20 +57,17 @@ ForwardOptions prescribed(ForwardOptions f) {
 
 // One forward stride of the calibration: activation input, K_EXO = 0, L_CE(t0) from the data's
 // force at heel strike.
-StrideSeries runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
-                       const ClutchTiming& clutch, const ActivationPattern& pattern,
-                       const ForwardOptions& forward,
-                       std::shared_ptr<const StrideSignals> signals) {
+MuscleTrack runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
+                      const ClutchTiming& clutch, const ActivationPattern& pattern,
+                      const ForwardOptions& forward, std::shared_ptr<const StrideSignals> signals) {
     const PathTable::Value v = path.path->calcPath(stride.angle.front());
     const double force = std::max(0.0, stride.pfMoment.front()) / v.momentArm;
     const double lce =
         std::max(0.2 * muscle.optimalFascicleLength,
                  v.length - muscle.tendonSlackLength - force / muscle.tendonStiffness);
     const NeuralSignal neural = pattern.toSignal(stride);
-    ForwardRun run =
-        simulateStrides(muscle, path.path, stride, clutch, path.footInertia, neural, 0.0, lce,
-                        neural.getValue(stride.time.front()), forward, std::move(signals));
-    return std::move(run.strides.at(0));
+    return simulateMuscleTrack(muscle, path.path, stride, clutch, path.footInertia, neural, lce,
+                               neural.getValue(stride.time.front()), forward, std::move(signals));
 }
 
 ClutchTiming clutchOf(const Stride& stride, const ForwardOptions& forward) {
@@ -78,7 +75,7 @@ ClutchTiming clutchOf(const Stride& stride, const ForwardOptions& forward) {
                             forward.clutch, "stride " + std::to_string(stride.index));
 }
 
-StrideFit makeFit(const Stride& stride, const StrideSeries& s, const MuscleParams& muscle) {
+StrideFit makeFit(const Stride& stride, const MuscleTrack& s, const MuscleParams& muscle) {
     StrideFit fit;
     fit.stride = stride;
     for (std::size_t i = 0; i < stride.size(); ++i) {
@@ -190,7 +187,7 @@ CalibrationTerms Problem::evaluate(const std::vector<double>& z, std::vector<Str
                 sums.baseline += baselinePenaltySum(
                     params.muscle, replayNoExo(params.muscle, path, d.stride, d.clutch),
                     d.stanceEnd, options_.baselineMargin);
-            const StrideSeries s =
+            const MuscleTrack s =
                 runStride(params.muscle, path, d.stride, d.clutch, pattern, forward_, d.signals);
             accumulateResiduals(d, s, params.muscle, normalized_, lengthRef_,
                                 options_.ascendingMargin, sums);
@@ -219,7 +216,7 @@ double Problem::priorPenalty(const std::vector<double>& z) const {
     return fittedIndex_.empty() ? 0.0 : prior / static_cast<double>(fittedIndex_.size());
 }
 
-void accumulateResiduals(const StrideData& d, const StrideSeries& s, const MuscleParams& m,
+void accumulateResiduals(const StrideData& d, const MuscleTrack& s, const MuscleParams& m,
                          bool normalizedFascicle, double lengthRef, double ascendingMargin,
                          ResidualSums& sums) {
     for (std::size_t i = 0; i < d.stride.size(); ++i) {

@@ -31,16 +31,17 @@ ForwardOptions prescribed(ForwardOptions forward);
 /// One forward stride of the calibration: activation input `pattern`, K_EXO = 0, L_CE(t0) from
 /// the data's force at heel strike, L_CE = L_MTU − L_SEE0 − max(0, m_PF)/(r·K_SEE).
 /// `signals`: the stride's splines when the caller holds them (built from `stride` when null).
-StrideSeries runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
-                       const ClutchTiming& clutch, const ActivationPattern& pattern,
-                       const ForwardOptions& forward,
-                       std::shared_ptr<const StrideSignals> signals = nullptr);
+/// The muscle's track only (forward/ForwardSimulation.h simulateMuscleTrack).
+MuscleTrack runStride(const MuscleParams& muscle, const PathEntry& path, const Stride& stride,
+                      const ClutchTiming& clutch, const ActivationPattern& pattern,
+                      const ForwardOptions& forward,
+                      std::shared_ptr<const StrideSignals> signals = nullptr);
 
 /// The clutch timing of `stride` with the forward options' clutch rule.
 ClutchTiming clutchOf(const Stride& stride, const ForwardOptions& forward);
 
 /// The StrideFit report of a simulated stride.
-StrideFit makeFit(const Stride& stride, const StrideSeries& s, const MuscleParams& muscle);
+StrideFit makeFit(const Stride& stride, const MuscleTrack& s, const MuscleParams& muscle);
 
 /// One stride of the data as the objective uses it.
 struct StrideData {
@@ -132,8 +133,8 @@ struct ResidualSums {
 };
 
 /// Adds one stride's residuals: the moment error, the fascicle error (samples with data), the
-/// ascending-limb and isometric penalties (loaded samples) of its simulated series `s`.
-void accumulateResiduals(const StrideData& d, const StrideSeries& s, const MuscleParams& m,
+/// ascending-limb and isometric penalties (loaded samples) of its simulated track `s`.
+void accumulateResiduals(const StrideData& d, const MuscleTrack& s, const MuscleParams& m,
                          bool normalizedFascicle, double lengthRef, double ascendingMargin,
                          ResidualSums& sums);
 

@@ -53,6 +53,10 @@ ForwardSample ForwardModel::calcSample(double t, const double* y) const {
     return evaluate(t, y, false);
 }
 
+ForwardSample ForwardModel::calcMuscleSample(double t, const double* y) const {
+    return evaluate(t, y, true);
+}
+
 ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly) const {
     const MuscleParams& p = config_.muscle;
     ForwardSample s{};

@@ -96,6 +96,10 @@ class ForwardModel : public OdeSystem {
 
     /// All quantities at (t, y) in the current discrete state.
     ForwardSample calcSample(double t, const double* y) const;
+    /// The muscle's quantities of calcSample under prescribed kinematics, the same values: time,
+    /// θ, θ̇, the path, excitation, activation and the contraction's fields (the exo and the
+    /// ankle moments are left 0).
+    ForwardSample calcMuscleSample(double t, const double* y) const;
 
     ContractionBranch getBranch() const { return branch_; }
     const ClutchEventState& getClutchState() const { return clutch_; }

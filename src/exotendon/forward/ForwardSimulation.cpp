@@ -241,6 +241,39 @@ ForwardRun simulateSimbody(const ModelParams& params, const ForwardModelConfig& 
 }
 }  // namespace
 
+MuscleTrack simulateMuscleTrack(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                                const Stride& stride, const ClutchTiming& clutch,
+                                double footInertia, const NeuralSignal& neural,
+                                double initialFascicleLength, double initialActivation,
+                                const ForwardOptions& options,
+                                std::shared_ptr<const StrideSignals> signals) {
+    ForwardOptions o = options;
+    o.mode = ForwardMode::Prescribed;
+    o.strideCount = 1;
+    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModel model(makeConfig(muscle, stride, clutch, footInertia, neural, 0.0, o), path,
+                       signals);
+    CvodeIntegrator integrator(model, integratorOptionsFor(o));
+    const double t0 = stride.time.front();
+    integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
+    // the times and the end of collectStrides for one stride: the same integration
+    const double tEnd = stride.periodic ? t0 + stride.period : stride.time.back();
+    const std::size_t n = stride.size();
+    MuscleTrack track;
+    for (auto* v : {&track.time, &track.activation, &track.fascicleLength, &track.fascicleVelocity,
+                    &track.pfMomentMtu})
+        v->resize(n);
+    integrator.integrate(stride.time, tEnd, [&](std::size_t i, double t, const double* y) {
+        const ForwardSample x = model.calcMuscleSample(t, y);
+        track.time[i] = x.time;
+        track.activation[i] = x.activation;
+        track.fascicleLength[i] = x.fascicleLength;
+        track.fascicleVelocity[i] = x.fascicleVelocity;
+        track.pfMomentMtu[i] = x.momentArm * x.tendonForce;  // as makeStrideSeries
+    });
+    return track;
+}
+
 ForwardRun simulateStridesWithDevice(const MuscleParams& muscle,
                                      std::shared_ptr<const PathTable> path, const Stride& stride,
                                      const ClutchTiming& clutch, double footInertia,

@@ -84,6 +84,27 @@ ForwardRun simulateStrides(const MuscleParams& muscle, std::shared_ptr<const Pat
                            const ForwardOptions& options,
                            std::shared_ptr<const StrideSignals> signals = nullptr);
 
+/// What a fit of the muscle to walking reads of a forward stride (§9), per output sample.
+struct MuscleTrack {
+    std::vector<double> time;              ///< t [s], the stride's sample times
+    std::vector<double> activation;        ///< a [-]
+    std::vector<double> fascicleLength;    ///< L_CE [m]
+    std::vector<double> fascicleVelocity;  ///< V_CE [m/s], lengthening positive
+    std::vector<double> pfMomentMtu;       ///< r·F_SEE [N·m]
+};
+
+/// One stride of simulateStrides() at K_EXO = 0 under prescribed kinematics
+/// (options.mode and options.strideCount are taken as Prescribed and 1) recorded as the muscle's
+/// track only: the same integration and the same values as that run's StrideSeries, without
+/// computing the exo, the ankle moments and the other series at the outputs (the calibration's
+/// evaluations, calibrate/CalibrationProblem.h).
+MuscleTrack simulateMuscleTrack(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                                const Stride& stride, const ClutchTiming& clutch,
+                                double footInertia, const NeuralSignal& neural,
+                                double initialFascicleLength, double initialActivation,
+                                const ForwardOptions& options,
+                                std::shared_ptr<const StrideSignals> signals = nullptr);
+
 /// The same with any device of §11 (core/ExoDevice.h) instead of the linear spring, on the fast
 /// engine: a ratchet spring takes the clutch events of `clutch` and options.clutch (turning
 /// points, or events placed by stride percentage or ankle angle: core/ClutchEvents.h), the powered
