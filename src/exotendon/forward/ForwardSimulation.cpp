@@ -144,6 +144,39 @@ CvodeOptions integratorOptionsFor(const ForwardOptions& options) {
     return o;
 }
 
+// The output times of `count` strides of `stride` in a row (the k-th shifted by k·T) and the end
+// of the run: a periodic run ends at the next heel strike.
+struct RunTimes {
+    std::vector<double> outputs;
+    double end = 0;
+};
+RunTimes runTimesOf(const Stride& stride, std::size_t count) {
+    const std::size_t n = stride.size();
+    RunTimes r;
+    r.outputs.resize(n * count);
+    for (std::size_t k = 0; k < count; ++k)
+        for (std::size_t i = 0; i < n; ++i)
+            r.outputs[k * n + i] = stride.time[i] + static_cast<double>(k) * stride.period;
+    r.end = stride.periodic ? stride.time.front() + static_cast<double>(count) * stride.period
+                            : r.outputs.back();
+    return r;
+}
+
+// The fast model of a run and its integrator, initialised at the stride's start, handed to
+// `use(model, integrator)`; `signals` are built from `stride` when null.
+template <typename Use>
+auto withFastModel(ForwardModelConfig config, std::shared_ptr<const PathTable> path,
+                   const Stride& stride, std::shared_ptr<const StrideSignals> signals,
+                   const ForwardOptions& options, double initialFascicleLength,
+                   double initialActivation, const Use& use) {
+    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
+    ForwardModel model(std::move(config), std::move(path), std::move(signals));
+    CvodeIntegrator integrator(model, integratorOptionsFor(options));
+    const double t0 = stride.time.front();
+    integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
+    return use(model, integrator);
+}
+
 // The strides of one run: `integrator` taken through the stride's samples (shifted by k·T for
 // the k-th stride in a row) in one integrate() call, `sampleAt(t, y)` giving every quantity at a
 // sample; a periodic run ends at the next heel strike (the first sample of the stride after).
@@ -153,17 +186,10 @@ ForwardRun collectStrides(CvodeIntegrator& integrator, const SampleAt& sampleAt,
                           const ForwardOptions& options) {
     ForwardRun run;
     const std::size_t n = stride.size();
-    const std::size_t count = static_cast<std::size_t>(options.strideCount);
-    std::vector<double> times(n * count);
-    for (std::size_t k = 0; k < count; ++k)
-        for (std::size_t i = 0; i < n; ++i)
-            times[k * n + i] = stride.time[i] + static_cast<double>(k) * stride.period;
-    const double tEnd = stride.periodic
-                            ? stride.time.front() + static_cast<double>(count) * stride.period
-                            : times.back();
+    const RunTimes times = runTimesOf(stride, static_cast<std::size_t>(options.strideCount));
     std::vector<ForwardSample> samples(n);
     double maxDev = 0, maxDevTime = 0, sumSq = 0;
-    integrator.integrate(times, tEnd, [&](std::size_t j, double t, const double* y) {
+    integrator.integrate(times.outputs, times.end, [&](std::size_t j, double t, const double* y) {
         const std::size_t i = j % n;
         if (i == 0) maxDev = 0, maxDevTime = t, sumSq = 0;
         samples[i] = sampleAt(t, y);
@@ -192,20 +218,20 @@ ForwardRun simulateFast(const MuscleParams& muscle, std::shared_ptr<const PathTa
                         const ForwardOptions& options,
                         std::shared_ptr<const StrideSignals> signals) {
     checkStrideCount(stride, options);
-    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
     ForwardModelConfig config =
         makeConfig(muscle, stride, clutch, footInertia, neural, exoStiffness, options);
     if (device) {
         config.useDevice = true;
         config.device = *device;
     }
-    ForwardModel model(std::move(config), path, signals);
-    CvodeIntegrator integrator(model, integratorOptionsFor(options));
-    const double t0 = stride.time.front();
-    integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
-    return collectStrides(
-        integrator, [&](double t, const double* v) { return model.calcSample(t, v); }, muscle,
-        stride, exoStiffness, options);
+    return withFastModel(std::move(config), std::move(path), stride, std::move(signals), options,
+                         initialFascicleLength, initialActivation,
+                         [&](const ForwardModel& model, CvodeIntegrator& integrator) {
+                             return collectStrides(
+                                 integrator,
+                                 [&](double t, const double* v) { return model.calcSample(t, v); },
+                                 muscle, stride, exoStiffness, options);
+                         });
 }
 }  // namespace
 
@@ -250,27 +276,26 @@ MuscleTrack simulateMuscleTrack(const MuscleParams& muscle, std::shared_ptr<cons
     ForwardOptions o = options;
     o.mode = ForwardMode::Prescribed;
     o.strideCount = 1;
-    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
-    ForwardModel model(makeConfig(muscle, stride, clutch, footInertia, neural, 0.0, o), path,
-                       signals);
-    CvodeIntegrator integrator(model, integratorOptionsFor(o));
-    const double t0 = stride.time.front();
-    integrator.initialize(t0, model.initialize(t0, initialFascicleLength, initialActivation));
-    // the times and the end of collectStrides for one stride: the same integration
-    const double tEnd = stride.periodic ? t0 + stride.period : stride.time.back();
     const std::size_t n = stride.size();
     MuscleTrack track;
     for (auto* v : {&track.time, &track.activation, &track.fascicleLength, &track.fascicleVelocity,
                     &track.pfMomentMtu})
         v->resize(n);
-    integrator.integrate(stride.time, tEnd, [&](std::size_t i, double t, const double* y) {
-        const ForwardSample x = model.calcMuscleSample(t, y);
-        track.time[i] = x.time;
-        track.activation[i] = x.activation;
-        track.fascicleLength[i] = x.fascicleLength;
-        track.fascicleVelocity[i] = x.fascicleVelocity;
-        track.pfMomentMtu[i] = x.momentArm * x.tendonForce;  // as makeStrideSeries
-    });
+    withFastModel(makeConfig(muscle, stride, clutch, footInertia, neural, 0.0, o), std::move(path),
+                  stride, std::move(signals), o, initialFascicleLength, initialActivation,
+                  [&](const ForwardModel& model, CvodeIntegrator& integrator) {
+                      const RunTimes times = runTimesOf(stride, 1);  // as collectStrides
+                      integrator.integrate(
+                          times.outputs, times.end, [&](std::size_t i, double t, const double* y) {
+                              const ForwardSample x = model.calcMuscleSample(t, y);
+                              track.time[i] = x.time;
+                              track.activation[i] = x.activation;
+                              track.fascicleLength[i] = x.fascicleLength;
+                              track.fascicleVelocity[i] = x.fascicleVelocity;
+                              track.pfMomentMtu[i] =
+                                  x.momentArm * x.tendonForce;  // as makeStrideSeries
+                          });
+                  });
     return track;
 }
 
