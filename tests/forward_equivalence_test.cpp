@@ -150,10 +150,9 @@ void compare(ForwardMode mode, double kFrac, double duration) {
         EXPECT_LE(aCv, 1e-5);
         EXPECT_LE(aRk, 1e-5);
         // At 1e-7 θ̇ differs by the integration error of the two BDF runs, whose size depends on
-        // the last bits of the right-hand sides: 5.8e-6 to 1.8e-5 of the peak for variants of the
-        // spline evaluation that agree to rounding (docs/performance.md, Sensitivity), hence the
-        // bound; the equations themselves are compared at 1e-9 below (to 1e-6 of the peak).
-        EXPECT_LE(vCv, 5e-5);
+        // the last bits of the right-hand sides (docs/performance.md, Sensitivity); the equations
+        // themselves are compared at 1e-9 below, to 1e-6 of the peak.
+        EXPECT_LE(vCv, 1e-5);
         // θ̇ of the explicit RKM at accuracy 1e-7 differs from BDF's by ≈ 2.5e-5 of its peak
         // (integration error of the two methods, not a difference of the equations): both
         // converge to each other as the tolerances shrink, to 2e-6 at 1e-9.
