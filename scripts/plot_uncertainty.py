@@ -12,7 +12,8 @@ Reads OUTDIR/uncertainty.json, OUTDIR/draws.csv (Monte Carlo draws, if any) and 
                               parameter, with their bootstrap confidence intervals
 (each only when its data exist). Drawn into a temporary folder and swapped in when complete.
 SVG ids: hist_* bars, median_*, interval_* markers, first_* and total_* index bars, ci_* their
-error bars. Byte-identical reruns (the plotting set-up of plot_sweep.py).
+error bars, undefined_* the note on an output that does not vary (its indices undefined: empty
+cells in sobol.csv). Byte-identical reruns (the plotting set-up of plot_sweep.py).
 
 Exit codes: 0 ok; 2 bad usage or not an uncertainty output; 3 matplotlib/numpy missing; 1 other.
 """
@@ -82,8 +83,16 @@ def fig_sensitivity(header, rows):
     width = 0.38
     for ax, letter, (name, label, title) in zip(axes, "ABC", OUTPUTS):
         sel = {r[col["parameter"]]: r for r in rows if r and r[col["output"]] == name}
+        if any(sel[p][col["first"]] == "" for p in params):
+            # an output that does not vary over the design: its indices are undefined
+            ax.text(0.5, 0.5, "does not vary over the design:\nSobol' indices undefined",
+                    transform=ax.transAxes, ha="center", va="center", fontsize=8,
+                    gid=f"undefined_{name}")
+            sel = None
         for k, (kind, colour, dx) in enumerate((("first", "tab:blue", -width / 2),
                                                  ("total", "tab:red", width / 2))):
+            if sel is None:
+                break
             y = [float(sel[p][col[kind]]) for p in params]
             lo = [float(sel[p][col[kind + "_low"]]) for p in params]
             hi = [float(sel[p][col[kind + "_high"]]) for p in params]
@@ -101,7 +110,10 @@ def fig_sensitivity(header, rows):
         ax.set_title(f"{letter}  {title}", loc="left")
         if letter == "A":
             ax.set_ylabel("Sobol' index")
+    for ax in axes:  # the legend on the first panel with bars
+        if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper left")
+            break
     return fig
 
 

@@ -113,11 +113,31 @@ TEST(Sampling, IshigamiIndicesRecoveredWithinTheirConfidenceIntervals) {
     EXPECT_NE(other.a[0], design.a[0]);
 }
 
-TEST(Sampling, ConstantOutputGivesZeroIndices) {
-    const std::vector<double> f(10 * 4, 3.0);
-    const SobolIndices s = sobolJansen(f, 10, 2, 20, 0.9, 1);
-    EXPECT_EQ(s.variance, 0);
-    EXPECT_EQ(s.first, (std::vector<double>{0, 0}));
+// An output that does not vary over the design has no variance to apportion: its indices are
+// undefined (NaN, `varies` false), not 0 or 1. Rounding noise counts as not varying (an output
+// that a parameter does not enter moves by ~1e-14 relative); a small but real effect does not.
+TEST(Sampling, OutputThatDoesNotVaryHasUndefinedIndices) {
+    const std::size_t n = 64, d = 2;
+    const SaltelliDesign design = saltelliDesign(n, d, 7);
+    std::vector<double> constant, noise, small;
+    for (const auto& row : design.rows()) {
+        constant.push_back(3.0);
+        noise.push_back(3.0 + 3e-15 * (row[0] - 0.5));  // the last bits move
+        small.push_back(3.0 * (1 + 1e-6 * row[0]));     // x1 explains all of it
+    }
+    for (const auto* f : {&constant, &noise}) {
+        const SobolIndices s = sobolJansen(*f, n, d, 20, 0.9, 1);
+        EXPECT_FALSE(s.varies);
+        for (std::size_t i = 0; i < d; ++i) {
+            EXPECT_TRUE(std::isnan(s.first[i]) && std::isnan(s.total[i])) << i;
+            EXPECT_TRUE(std::isnan(s.firstLow[i]) && std::isnan(s.totalHigh[i])) << i;
+        }
+    }
+    EXPECT_GT(sobolJansen(noise, n, d, 20, 0.9, 1).variance, 0);  // noise, not an exact 0
+    const SobolIndices s = sobolJansen(small, n, d, 20, 0.9, 1);
+    EXPECT_TRUE(s.varies);
+    EXPECT_NEAR(s.first[0], 1, 0.05);
+    EXPECT_NEAR(s.total[1], 0, 1e-12);
     EXPECT_THROW(sobolJansen(std::vector<double>(7), 10, 2, 20, 0.9, 1), std::invalid_argument);
 }
 

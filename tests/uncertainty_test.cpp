@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/gait/Strides.h"
@@ -220,6 +221,37 @@ TEST(AppUncertainty, SameSeedSameBytesWhateverTheThreadsAndShards) {
         runApp("uncertainty " + quote(tmp / "nothere.json") + " --out " + quote(tmp / "c"));
     EXPECT_EQ(bad.exitCode, 2) << bad.output;
     EXPECT_FALSE(std::filesystem::exists(tmp / "c"));
+}
+
+// A parameter that cannot change the sweet spot (the dorsiflexor's strength under the default
+// constant compensation, docs/model.md §12): the outputs vary at rounding level only, and their
+// Sobol' indices are reported undefined (empty cells, null, a line on screen), not S = 1.
+TEST(AppUncertainty, AnOutputThatDoesNotVaryHasUndefinedIndices) {
+    TempDir tmp("exotendon-uncertainty");
+    {
+        std::ofstream f(tmp / "u.json");
+        f << R"({"format": "exotendon-uncertainty-1", "seed": 7, "draws": 4,
+                 "sobol": {"base_samples": 6, "bootstrap": 20},
+                 "parameters": {"dorsiflexor.max_isometric_force_N":
+                     {"distribution": "uniform", "min": 1000, "max": 3000}}})";
+    }
+    const auto run = runApp("uncertainty " + quote(tmp / "u.json") + " --stiffness 0:0.2:1 --out " +
+                            quote(tmp / "out"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("sweet_spot_percent_k_see: does not vary over the Saltelli design"),
+              std::string::npos)
+        << run.output;
+    EXPECT_EQ(run.output.find("S = "), std::string::npos) << run.output;
+    const std::string csv = test::readText(tmp / "out/sobol.csv");
+    EXPECT_NE(csv.find("sweet_spot_percent_k_see,dorsiflexor.max_isometric_force_N,,,,,,\n"),
+              std::string::npos)
+        << csv;
+    const auto j = nlohmann::json::parse(test::readText(tmp / "out/uncertainty.json"));
+    const auto& idx = j["sobol"]["indices"]["sweet_spot_percent_k_see"];
+    EXPECT_EQ(idx["varies"], false);
+    EXPECT_TRUE(idx["dorsiflexor.max_isometric_force_N"]["first"].is_null());
+    EXPECT_TRUE(test::readText(tmp / "out/figures/sensitivity.svg").find("undefined_") !=
+                std::string::npos);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // parameters (batch/Uncertainty.h).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -95,11 +96,19 @@ void printSummary(const UncertaintyResult& result, const std::vector<std::string
                   << formatValue("%.4g", x[static_cast<std::size_t>(0.975 * (x.size() - 1))])
                   << "\n";
     }
-    for (std::size_t o = 0; o < result.sobol.size(); ++o)
+    for (std::size_t o = 0; o < result.sobol.size(); ++o) {
+        if (!result.sobol[o].varies) {
+            std::cout << "  " << names[o] << ": does not vary over the Saltelli design (sd "
+                      << formatValue("%.3g", std::sqrt(result.sobol[o].variance))
+                      << ", rounding level): its Sobol' indices are undefined; no parameter of the "
+                         "uncertainty file changes it under these options\n";
+            continue;
+        }
         for (std::size_t i = 0; i < keys.size(); ++i)
             std::cout << "  " << names[o] << " <- " << keys[i]
                       << ": S = " << formatValue("%.3f", result.sobol[o].first[i])
                       << ", S_T = " << formatValue("%.3f", result.sobol[o].total[i]) << "\n";
+    }
     std::cout << "results: " << shown << "/ (draws.csv, sobol.csv, uncertainty.json)\n";
 }
 

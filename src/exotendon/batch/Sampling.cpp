@@ -106,8 +106,9 @@ std::vector<std::vector<double>> SaltelliDesign::rows() const {
 
 namespace {
 /// S_i and ST_i from the rows `idx` (indices into 0 … N−1, repeats allowed)
-void estimate(const std::vector<double>& f, std::size_t n, std::size_t d,
-              const std::vector<std::size_t>& idx, std::vector<double>& first,
+/// (false, NaN indices when the rows do not vary beyond rounding: `noise` bounds √V)
+bool estimate(const std::vector<double>& f, std::size_t n, std::size_t d,
+              const std::vector<std::size_t>& idx, double noise, std::vector<double>& first,
               std::vector<double>& total, double& variance) {
     const double m = static_cast<double>(idx.size());
     double sum = 0;
@@ -117,9 +118,9 @@ void estimate(const std::vector<double>& f, std::size_t n, std::size_t d,
     for (std::size_t j : idx)
         ss += (f[j] - mean) * (f[j] - mean) + (f[n + j] - mean) * (f[n + j] - mean);
     variance = 2 * m > 1 ? ss / (2 * m - 1) : 0;
-    first.assign(d, 0);
-    total.assign(d, 0);
-    if (!(variance > 0)) return;
+    first.assign(d, std::numeric_limits<double>::quiet_NaN());
+    total.assign(d, std::numeric_limits<double>::quiet_NaN());
+    if (!(variance > 0) || std::sqrt(variance) <= noise) return false;
     for (std::size_t i = 0; i < d; ++i) {
         const std::size_t off = (2 + i) * n;
         double sb = 0, sa = 0;
@@ -131,6 +132,7 @@ void estimate(const std::vector<double>& f, std::size_t n, std::size_t d,
         first[i] = (variance - sb / (2 * m)) / variance;
         total[i] = sa / (2 * m) / variance;
     }
+    return true;
 }
 }  // namespace
 
@@ -141,7 +143,10 @@ SobolIndices sobolJansen(const std::vector<double>& f, std::size_t n, std::size_
     SobolIndices s;
     std::vector<std::size_t> all(n);
     for (std::size_t j = 0; j < n; ++j) all[j] = j;
-    estimate(f, n, d, all, s.first, s.total, s.variance);
+    double largest = 0;
+    for (double v : f) largest = std::max(largest, std::abs(v));
+    const double noise = kSobolNoiseFraction * largest;
+    s.varies = estimate(f, n, d, all, noise, s.first, s.total, s.variance);
     std::vector<std::vector<double>> bf(d), bt(d);
     UniformStream stream(seed + 1);
     std::vector<std::size_t> idx(n);
@@ -150,12 +155,12 @@ SobolIndices sobolJansen(const std::vector<double>& f, std::size_t n, std::size_
             j = std::min(n - 1, static_cast<std::size_t>(stream.next() * static_cast<double>(n)));
         std::vector<double> first, total;
         double v = 0;
-        estimate(f, n, d, idx, first, total, v);
+        if (!s.varies || !estimate(f, n, d, idx, noise, first, total, v)) continue;
         for (std::size_t i = 0; i < d; ++i) bf[i].push_back(first[i]), bt[i].push_back(total[i]);
     }
     const double lo = (1 - confidence) / 2, hi = (1 + confidence) / 2;
     for (std::size_t i = 0; i < d; ++i) {
-        if (resamples == 0) {
+        if (bf[i].empty()) {  // no resamples, or an output that does not vary
             s.firstLow.push_back(s.first[i]), s.firstHigh.push_back(s.first[i]);
             s.totalLow.push_back(s.total[i]), s.totalHigh.push_back(s.total[i]);
             continue;

@@ -73,14 +73,24 @@ SaltelliDesign saltelliDesign(std::size_t n, std::size_t d, std::uint64_t seed);
 
 /// Sobol' indices of one output with their bootstrap confidence intervals.
 struct SobolIndices {
-    std::vector<double> first, total;         ///< S_i, ST_i per parameter
+    std::vector<double> first, total;         ///< S_i, ST_i per parameter (NaN: undefined)
     std::vector<double> firstLow, firstHigh;  ///< confidence interval of S_i
     std::vector<double> totalLow, totalHigh;  ///< of ST_i
-    double variance = 0;                      ///< V
+    double variance = 0;                      ///< V, in the output's unit squared
+    /// false when the output does not vary over the design (V at or below rounding, see
+    /// sobolJansen): the indices are then undefined (NaN), not 0 or 1
+    bool varies = true;
 };
+/// Largest spread of an output that counts as rounding noise, relative to its largest magnitude
+/// over the design: an output whose standard deviation √V is at most this fraction of max |f|
+/// does not vary (a sweet spot computed from sums of ~1000 samples moves by ~1e-14 relative
+/// when an input that does not enter it changes; a real effect is orders larger).
+constexpr double kSobolNoiseFraction = 1e-9;
 /// The indices from the outputs `f` of SaltelliDesign::rows() (N(d + 2) values), with
 /// `resamples` bootstrap resamples (seed + 1) at confidence `confidence` (e.g. 0.95). Throws
-/// std::invalid_argument for a wrong count; a constant output (V = 0) gives zero indices.
+/// std::invalid_argument for a wrong count. An output that does not vary (√V ≤
+/// kSobolNoiseFraction · max |f|) has undefined indices: NaN, `varies` false. A bootstrap
+/// resample that does not vary is left out of the confidence intervals.
 SobolIndices sobolJansen(const std::vector<double>& f, std::size_t n, std::size_t d,
                          std::size_t resamples, double confidence, std::uint64_t seed);
 

@@ -363,15 +363,25 @@ Warnings writeUncertainty(const std::string& outDir, const UncertaintyResult& r,
             const SobolIndices& s = r.sobol[o];
             nlohmann::ordered_json per = nlohmann::ordered_json::object();
             per["variance"] = s.variance;
+            per["varies"] = s.varies;
+            if (!s.varies)
+                per["note"] =
+                    "the output does not vary over the design (its standard deviation is at "
+                    "rounding level): its Sobol' indices are undefined (null; empty in sobol.csv)";
+            // undefined indices: null in the JSON, an empty cell in the CSV
+            const auto value = [](double v) {
+                return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+            };
             for (std::size_t i = 0; i < d; ++i) {
-                per[spec.parameters[i].first] = {{"first", s.first[i]},
-                                                 {"first_ci", {s.firstLow[i], s.firstHigh[i]}},
-                                                 {"total", s.total[i]},
-                                                 {"total_ci", {s.totalLow[i], s.totalHigh[i]}}};
+                per[spec.parameters[i].first] = {
+                    {"first", value(s.first[i])},
+                    {"first_ci", {value(s.firstLow[i]), value(s.firstHigh[i])}},
+                    {"total", value(s.total[i])},
+                    {"total_ci", {value(s.totalLow[i]), value(s.totalHigh[i])}}};
                 sobolCsv += names[o] + "," + spec.parameters[i].first;
                 for (double v : {s.first[i], s.firstLow[i], s.firstHigh[i], s.total[i],
                                  s.totalLow[i], s.totalHigh[i]})
-                    sobolCsv += "," + formatNumber(v);
+                    sobolCsv += "," + (std::isfinite(v) ? formatNumber(v) : std::string());
                 sobolCsv += "\n";
             }
             idx[names[o]] = per;
