@@ -242,6 +242,35 @@ TEST(AppSweep, DorsiflexorMetabolicModelsAndDeviceUnitsOnAnOpenSimTrial) {
     }
 }
 
+// The command line recorded in summary.json and the folder's manifest is one a shell reads back
+// as the same words: a path with a space and a quote in it is quoted, and the recorded command,
+// run again (the program's own path in place of `exotendon`), writes the same summary.
+TEST(AppSweep, RecordedCommandRunsAgainFromAShell) {
+    TempDir tmp("exotendon-command");
+    const std::filesystem::path dir = tmp / "my trials";
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(test::sourceFile("data/default_stride.csv"), dir / "it's.csv");
+    const std::string stride = (dir / "it's.csv").string();
+    const AppRun run = runApp("sweep --stride " + quote(stride) +
+                              " --stiffness 0:0.5:1 --no-plots --out " + quote(tmp / "a"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto summary = nlohmann::json::parse(test::readText(tmp / "a/summary.json"));
+    const std::string command = summary["inputs"]["command"];
+    EXPECT_NE(command.find("'\\''s.csv'"), std::string::npos) << command;
+    const auto manifest = nlohmann::json::parse(test::readText(tmp / "a/.exotendon-manifest.json"));
+    EXPECT_EQ(manifest["command"], command);
+    const std::string prefix = "exotendon ";
+    ASSERT_EQ(command.rfind(prefix, 0), 0u) << command;
+    const std::size_t out = command.rfind(" --out ");  // the last option given
+    ASSERT_NE(out, std::string::npos) << command;
+    const std::string again = quote(EXOTENDON_APP) + " " +
+                              command.substr(prefix.size(), out - prefix.size()) + " --out " +
+                              quote(tmp / "b") + " 2>&1";
+    const AppRun rerun = test::runShell(again);
+    ASSERT_EQ(rerun.exitCode, 0) << again << "\n" << rerun.output;
+    EXPECT_EQ(test::readText(tmp / "a/summary.csv"), test::readText(tmp / "b/summary.csv"));
+}
+
 TEST(AppSweep, BadInputsGiveClearErrorsAndNoOutput) {
     TempDir tmp("exotendon-sweep");
     struct Case {

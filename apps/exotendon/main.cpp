@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "Commands.h"
+#include "exotendon/batch/Manifest.h"
 #include "exotendon/io/SignalCleanup.h"
 
 int main(int argc, char** argv) {
@@ -17,7 +18,8 @@ int main(int argc, char** argv) {
     app::Context context;
     context.argv0 = argc > 0 ? argv[0] : "";
     context.command = "exotendon";
-    for (int i = 1; i < argc; ++i) context.command += std::string(" ") + argv[i];
+    // as a shell would read it back: words with spaces or quotes are quoted (shellWord)
+    for (int i = 1; i < argc; ++i) context.command += " " + shellWord(argv[i]);
     for (int i = 1; i < argc; ++i) context.args.emplace_back(argv[i]);
 
     const std::vector<app::Command> commands = {
