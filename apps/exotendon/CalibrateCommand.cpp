@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "Commands.h"
 #include "exotendon/calibrate/Calibration.h"
@@ -63,6 +64,18 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
     inputFiles.push_back(co.fascicle);
     const std::string out = checkOutputFolder(co.out, "calibrate", inputFiles);
+    // a calibration holds, per stride, its data's splines, the fit's series and the K_EXO = 0
+    // replay, and per thread one forward stride and one replay: a few series per stride and thread
+    {
+        std::uint64_t samples = 0;
+        for (const Stride& st : loaded.strides) samples += st.size();
+        const std::uint64_t series = 3 + 2 * std::max(1u, std::thread::hardware_concurrency());
+        memoryBudgetOf(co.in).check(MemoryBudget::seriesBytes(samples, series),
+                                    "the calibration (" + std::to_string(loaded.strides.size()) +
+                                        " stride(s), " + std::to_string(samples) + " samples)",
+                                    "a few time series of every stride are held",
+                                    "Use fewer strides or samples ({resample})");
+    }
     if (co.fascicle.empty() && !co.fascicleColumn.empty())
         throw InputError("--fascicle-column " + co.fascicleColumn +
                          " needs --fascicle FILE (the measured fascicle lengths)");

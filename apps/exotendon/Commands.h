@@ -13,6 +13,7 @@
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/energetics/StrideSummary.h"
+#include "exotendon/io/MemoryBudget.h"
 #include "exotendon/output/SweepOutput.h"
 
 namespace exotendon::app {
@@ -155,6 +156,8 @@ inline constexpr unsigned long long kMaxResample = 1000000;
 /// physical memory): `samples` summed over the strides, at `conditions` stiffnesses × repeats.
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what);
+/// The budget of `in` (--max-memory, or half the physical memory).
+MemoryBudget memoryBudgetOf(const InputOptions& in);
 
 /// This program's option for a library parameter named in a ParameterError or a warning
 /// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.

@@ -152,6 +152,30 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
     return spec;
 }
 
+/// Refuses a map that would not fit the memory budget (--max-memory): every design's row
+/// (DesignRow, its margins, its Design) and its line of designs.csv are held until written —
+/// the text counted three times over at 16 bytes a cell (the stream's growth and the copy that
+/// is written), measured ≈ 2.6 kB a design on the default map, estimated ≈ 3.9 kB — besides the
+/// series of the optimum and the best linear spring on every stride (checkSeriesMemory's).
+void checkDesignMemory(const InputOptions& in, const DesignSpec& spec, std::uint64_t designs,
+                       const std::vector<Stride>& strides) {
+    const std::uint64_t cells = designQuantityColumns(spec).size() + kDesignParamCount + 2;
+    const std::uint64_t perDesign = sizeof(DesignRow) + sizeof(Design) +
+                                    8 * constraintNames(spec.constraints).size() + 3 * 16 * cells;
+    std::uint64_t samples = 0;
+    for (const Stride& st : strides) samples += st.size();
+    const std::uint64_t series = MemoryBudget::seriesBytes(samples, 4);
+    const std::uint64_t rows =
+        designs > (UINT64_MAX - series) / perDesign ? UINT64_MAX - series : designs * perDesign;
+    memoryBudgetOf(in).check(rows + series,
+                             "the design map (" + std::to_string(designs) + " designs on " +
+                                 std::to_string(strides.size()) + " stride(s))",
+                             "every design's row and its line of designs.csv are held until "
+                             "written, ≈ " +
+                                 MemoryBudget::format(perDesign) + " a design",
+                             "Map fewer designs (coarser --map grids, fewer dimensions)");
+}
+
 int runDesignCommand(const DesignCliOptions& o, const Context& context) {
     const DesignSpec spec = buildSpec(o);
     const std::string modelPath = o.in.modelPath(context);
@@ -160,10 +184,12 @@ int runDesignCommand(const DesignCliOptions& o, const Context& context) {
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     if (!o.designFile.empty()) inputs.push_back(o.designFile);
     const std::string out = checkOutputFolder(o.out, "design", inputs);
+    const std::uint64_t designCount = countDesigns(spec);
+    checkDesignMemory(o.in, spec, designCount, loaded.strides);
     const AnkleModel model(params);
-    std::cout << "mapping " << mapDesigns(spec).size() << " " << toString(spec.family)
-              << " design(s) on " << loaded.strides.size() << " stride(s)"
-              << (spec.optimise ? ", then optimising" : "") << "\n"
+    std::cout << "mapping " << designCount << " " << toString(spec.family) << " design(s) on "
+              << loaded.strides.size() << " stride(s)" << (spec.optimise ? ", then optimising" : "")
+              << "\n"
               << std::flush;
     setStage("mapping the designs");
     DesignMapOptions mapOptions;

@@ -110,10 +110,14 @@ CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {
         range, "WHOLE");
 }
 
+MemoryBudget memoryBudgetOf(const InputOptions& in) {
+    return in.maxMemory.empty() ? MemoryBudget()
+                                : MemoryBudget::parse(in.maxMemory, "--max-memory");
+}
+
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what) {
-    const MemoryBudget budget =
-        in.maxMemory.empty() ? MemoryBudget() : MemoryBudget::parse(in.maxMemory, "--max-memory");
+    const MemoryBudget budget = memoryBudgetOf(in);
     std::uint64_t samples = 0;
     for (const Stride& s : strides) samples += s.size();
     budget.check(MemoryBudget::seriesBytes(samples, conditions),

@@ -138,6 +138,22 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
                             ? parseShard(uo.shard, "--shard")
                             : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),
                                          env("SLURM_ARRAY_TASK_MIN"));
+    {
+        // held until written: each sweep's parameter row and outputs, and its line of draws.csv
+        // (three times over at 16 bytes a cell); each thread replays one sweep's summaries
+        std::uint64_t samples = 0;
+        for (const Stride& st : loaded.strides) samples += st.size();
+        const std::uint64_t count = spec.draws + spec.sobolSamples * (d + 2);
+        const std::uint64_t perSweep = 64 + 8 * (d + 3) + 3 * 16 * (d + 4);
+        memoryBudgetOf(so.in).check(
+            count * perSweep +
+                MemoryBudget::seriesBytes(samples, 2 * std::max<std::size_t>(uo.jobs, 1)),
+            "the uncertainty run (" + std::to_string(count) + " sweeps of " +
+                std::to_string(loaded.strides.size()) + " stride(s))",
+            "every sweep's parameters and outputs are held until written, ≈ " +
+                MemoryBudget::format(perSweep) + " a sweep, besides a sweep's series per thread",
+            "Use fewer draws or base samples");
+    }
     const std::vector<std::vector<double>> rows = uncertaintySweeps(spec);
     std::vector<std::size_t> which;
     for (std::size_t i = 0; i < rows.size(); ++i)

@@ -313,6 +313,15 @@ void validate(const DesignSpec& spec, const std::string& where) {
         }
 }
 
+std::uint64_t countDesigns(const DesignSpec& spec) {
+    std::uint64_t n = 1;
+    for (const MapDimension& d : spec.dimensions) {
+        const std::uint64_t m = d.values.size();
+        n = m != 0 && n > UINT64_MAX / m ? UINT64_MAX : n * m;
+    }
+    return n;
+}
+
 std::vector<Design> mapDesigns(const DesignSpec& spec) {
     Design base = spec.base;
     for (const MapDimension& d : spec.dimensions) {

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -152,5 +153,8 @@ std::string checkDesign(const DesignSpec& spec, const Design& d);
 /// Every design of the map (the cartesian product of the dimensions over `spec.base`, the last
 /// dimension varying fastest); one design (the base) when nothing is mapped.
 std::vector<Design> mapDesigns(const DesignSpec& spec);
+/// How many designs mapDesigns(spec) gives (the product of the dimensions' sizes; saturates at
+/// the largest std::uint64_t), without making them.
+std::uint64_t countDesigns(const DesignSpec& spec);
 
 }  // namespace exotendon

@@ -83,15 +83,14 @@ MemoryBudget MemoryBudget::parse(const std::string& raw, const std::string& opti
     return MemoryBudget(static_cast<std::uint64_t>(bytes), option + " " + text);
 }
 
-void MemoryBudget::check(std::uint64_t estimate, const std::string& what) const {
+void MemoryBudget::check(std::uint64_t estimate, const std::string& what, const std::string& held,
+                         const std::string& advice) const {
     if (estimate <= bytes_) return;
     throw ParameterError("", "",
                          what + " would need about " + format(estimate) +
-                             " of memory (estimated before starting: every time series is held "
-                             "until written), above the budget of " +
-                             format(bytes_) + " (" + origin_ +
-                             "). Use a coarser stiffness grid, fewer strides or samples "
-                             "({resample}), or set {memoryBudget}");
+                             " of memory (estimated before starting: " + held +
+                             "), above the budget of " + format(bytes_) + " (" + origin_ + "). " +
+                             advice + ", or set {memoryBudget}");
 }
 
 }  // namespace exotendon

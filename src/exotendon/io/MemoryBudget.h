@@ -41,8 +41,13 @@ class MemoryBudget {
     /// where the budget comes from, e.g. "half of the 23.4 GB of physical memory"
     const std::string& origin() const { return origin_; }
 
-    /// Throws InputError unless `estimate` fits: "<what> would need about X of memory (...) ...".
-    void check(std::uint64_t estimate, const std::string& what) const;
+    /// Throws ParameterError unless `estimate` [bytes] fits: "<what> would need about X of memory
+    /// (estimated before starting: <held>), above the budget … <advice>, or set {memoryBudget}".
+    /// The defaults are those of a sweep or forward run, which hold every time series.
+    void check(std::uint64_t estimate, const std::string& what,
+               const std::string& held = "every time series is held until written",
+               const std::string& advice =
+                   "Use a coarser stiffness grid, fewer strides or samples ({resample})") const;
 
   private:
     std::uint64_t bytes_;
