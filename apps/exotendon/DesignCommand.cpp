@@ -103,21 +103,52 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
                 "--table: the table spring law needs its knots, e.g. --table "
                 "0:0,5:100,10:600 (stretch mm:force N)");
         }
+        // what --set, --engage and --disengage give is the base of every design: a parameter of
+        // the family, given once, and not mapped (the map, given or the family's default, would
+        // override it)
+        const std::vector<DesignParam> used = paramsOf(spec.family, spec.angleLaw);
+        const std::vector<std::string> maps = o.maps.empty() ? defaultMap(spec.family) : o.maps;
+        std::vector<DesignParam> given;
+        const auto checkGiven = [&](DesignParam p, const std::string& option) {
+            if (std::find(used.begin(), used.end(), p) == used.end()) {
+                std::string list;
+                for (DesignParam q : used)
+                    list += std::string(list.empty() ? "" : ", ") + paramName(q);
+                throw InputError(option + ": the " + std::string(toString(spec.family)) +
+                                 " family has no parameter " + paramName(p) + "; it has " + list);
+            }
+            if (std::find(given.begin(), given.end(), p) != given.end())
+                throw InputError(option + ": " + paramName(p) + " is given twice");
+            given.push_back(p);
+            for (const std::string& m : maps)
+                if (parseMapDimension(m, "--map").param == p)
+                    throw InputError(option + ": " + paramName(p) + " is also mapped (" +
+                                     (o.maps.empty() ? "the " + std::string(toString(spec.family)) +
+                                                           " family's default map " + m +
+                                                           "; give --map without it to set it"
+                                                     : "--map " + m + "; give one or the other") +
+                                     ")");
+        };
         for (const std::string& s : o.sets) {
             const auto eq = s.find('=');
             if (eq == std::string::npos)
                 throw InputError("--set: '" + s + "': expected name=value, e.g. knee=8");
             const DesignParam p = parseDesignParam(s.substr(0, eq), "--set");
+            checkGiven(p, "--set " + s.substr(0, eq));
             if (p == DesignParam::Engage || p == DesignParam::Disengage)
                 setEventValue(spec.base, p, s.substr(eq + 1), "--set " + s.substr(0, eq));
             else
                 spec.base[p] = parseNumberList(s.substr(eq + 1), "--set " + s.substr(0, eq)).at(0);
         }
-        if (!o.engage.empty()) setEventValue(spec.base, DesignParam::Engage, o.engage, "--engage");
-        if (!o.disengage.empty())
+        if (!o.engage.empty()) {
+            checkGiven(DesignParam::Engage, "--engage");
+            setEventValue(spec.base, DesignParam::Engage, o.engage, "--engage");
+        }
+        if (!o.disengage.empty()) {
+            checkGiven(DesignParam::Disengage, "--disengage");
             setEventValue(spec.base, DesignParam::Disengage, o.disengage, "--disengage");
-        for (const std::string& m : o.maps.empty() ? defaultMap(spec.family) : o.maps)
-            spec.dimensions.push_back(parseMapDimension(m, "--map"));
+        }
+        for (const std::string& m : maps) spec.dimensions.push_back(parseMapDimension(m, "--map"));
         spec.constraints.maxExoTorque = o.maxExoTorque;
         spec.constraints.maxFascicleStrain = o.maxStrain;
         spec.constraints.maxPassiveExcessMoment = o.maxPassiveExcess;
