@@ -178,6 +178,72 @@ TEST(GaitStrides, RepeatedLastSampleIsDroppedWithWarning) {
     EXPECT_NE(w[0].find("repeats the first"), std::string::npos);
 }
 
+// Time stamps written with six decimals (a spreadsheet's export) are uniform but for their
+// rounding: taken as the uniform grid of the period, said so; a grid off by more than its
+// rounding, or stamps too coarse for the step, is still refused.
+TEST(GaitStrides, RoundedTimeStampsAreTakenAsTheUniformGrid) {
+    Warnings w0;
+    const Stride exact = loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w0);
+    std::vector<double> t;
+    for (double x : exact.time) t.push_back(std::round(x * 1e6) / 1e6);
+    Warnings w;
+    const Stride s = periodicStride(t, exact.angle, exact.pfMoment, "six.csv", w);
+    ASSERT_EQ(s.size(), exact.size());
+    EXPECT_NEAR(s.period, exact.period, 2e-6);
+    const double dt = s.period / static_cast<double>(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_EQ(s.time[i], s.time[0] + static_cast<double>(i) * dt) << i;
+        EXPECT_NEAR(s.time[i], exact.time[i], 2e-6) << i;
+        EXPECT_EQ(s.angle[i], exact.angle[i]) << i;
+    }
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(
+        w[0].find("six.csv: the time stamps are rounded to 1e-06 s; taken as the uniform grid"),
+        std::string::npos)
+        << w[0];
+    // full-precision stamps 2e-6 s off the grid are not rounding: refused as before
+    std::vector<double> jittered = exact.time;
+    jittered[400] += 2e-6;
+    EXPECT_THROW(periodicStride(jittered, exact.angle, exact.pfMoment, "j.csv", w), InputError);
+    // stamps rounded to 1 ms, as coarse as the step: refused, saying so
+    for (double& x : t) x = std::round(x * 1e3) / 1e3;
+    try {
+        periodicStride(t, exact.angle, exact.pfMoment, "ms.csv", w);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("rounded to 0.001 s, too coarse for the step"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// Periodic data must close the cycle: part of a stride taken as a whole one is refused (its last
+// sample jumps back to the first), the whole stride at any sampling is not.
+TEST(GaitStrides, PeriodicDataMustCloseTheCycle) {
+    Warnings w;
+    const Stride full = loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);
+    const auto part = [&](std::size_t from, std::size_t to, std::size_t every) {
+        std::vector<double> t, a, m;
+        for (std::size_t i = from; i < to; i += every)
+            t.push_back(full.time[i]), a.push_back(full.angle[i]), m.push_back(full.pfMoment[i]);
+        return periodicStride(t, a, m, "part.csv", w);
+    };
+    for (std::size_t every : {1, 10, 25}) EXPECT_NO_THROW(part(0, 1000, every)) << every;
+    for (std::size_t every : {1, 10}) {
+        EXPECT_THROW(part(0, 600, every), InputError) << every;     // 60 % of a stride
+        EXPECT_THROW(part(100, 1000, every), InputError) << every;  // from 10 %
+    }
+    EXPECT_THROW(part(0, 950, 1), InputError);
+    try {
+        part(0, 600, 1);
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--periodic: the data do not close the cycle: the "
+                                             "plantarflexion moment jumps by 34.43 N·m"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(GaitStrides, AverageOfIdenticalStridesHasZeroSpread) {
     Warnings w;
     const Stride s = loadStrideCsv(test::sourceFile("data/default_stride.csv"), true, w);

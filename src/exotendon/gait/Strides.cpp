@@ -8,6 +8,7 @@
 
 #include "exotendon/core/CubicSpline.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -128,6 +129,66 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
     return strides;
 }
 
+namespace {
+/// The decimal rounding of time stamps: the largest 10⁻ᵈ (d = 0 … 9) of which every value is a
+/// multiple (to 1e-6 of it), 0 if none (full precision).
+double timeQuantum(const std::vector<double>& time) {
+    for (int d = 0; d <= 9; ++d) {
+        const double scale = std::pow(10.0, d);
+        bool all = true;
+        for (double t : time) {
+            const double x = t * scale;
+            if (std::abs(x) > 1e15 || std::abs(x - std::round(x)) > 1e-6) {
+                all = false;
+                break;
+            }
+        }
+        if (all) return 1 / scale;
+    }
+    return 0;
+}
+
+/// Refuses periodic data that do not close the cycle: the step from the last sample back to the
+/// first (which a periodic stride's splines and differences take as one more step) both larger
+/// than kWrapJumpFactor × every step among the kWrapNeighbours at either end and larger than
+/// kWrapRangeFraction of the signal's range, in angle or moment — the data of part of a stride,
+/// or of more than one, taken as one whole stride. Measured on the default stride: the wrap is
+/// 0.12–0.82 × its neighbours at 40–1000 samples a stride, 0.03–0.05 % of the range; the first
+/// 60 % of it taken as a stride, 3.1–25 × and 25 % (moment); its first 95 %, 100 × and 4.3 %
+/// (angle, a jump of 1.4°: a spike of θ̇ of ≈ 1300 °/s in the differences).
+constexpr double kWrapJumpFactor = 3, kWrapRangeFraction = 0.01;
+constexpr std::size_t kWrapNeighbours = 3;
+void checkClosesTheCycle(const std::string& file, const std::vector<double>& time,
+                         const std::vector<double>& angle, const std::vector<double>& moment,
+                         std::size_t lastLine) {
+    const auto check = [&](const std::vector<double>& x, const char* what, double toUnit,
+                           const char* unit) {
+        const std::size_t n = x.size();
+        if (n < 2 * kWrapNeighbours + 2) return;
+        double local = 0;
+        for (std::size_t i = 1; i <= kWrapNeighbours; ++i)
+            local = std::max({local, std::abs(x[i] - x[i - 1]), std::abs(x[n - i] - x[n - i - 1])});
+        const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+        const double wrap = std::abs(x.front() - x.back());
+        if (wrap > kWrapJumpFactor * local && wrap > kWrapRangeFraction * (*hi - *lo))
+            throw InputError(
+                file, lastLine, "",
+                std::string("--periodic: the data do not close the cycle: the ") + what +
+                    " jumps by " + formatValue("%.4g", wrap * toUnit) + " " + unit +
+                    " from the last sample (t = " + formatValue("%.6g", time.back()) +
+                    " s) back to the first (t = " + formatValue("%.6g", time.front()) + " s), " +
+                    formatValue("%.3g", 100 * wrap / (*hi - *lo)) + " % of its range and " +
+                    (local > 0 ? formatValue("%.3g", wrap / local) + " ×"
+                               : std::string("more than")) +
+                    " the steps beside it; a periodic stride runs from one heel strike to the "
+                    "sample before the next. Trim the data to one whole stride, or give heel "
+                    "strikes instead of --periodic");
+    };
+    check(angle, "ankle angle", units::toDegrees(1.0), "deg");
+    check(moment, "plantarflexion moment", 1, "N·m");
+}
+}  // namespace
+
 Stride periodicStride(std::vector<double> time, std::vector<double> angle,
                       std::vector<double> pfMoment, const std::string& source, Warnings& warnings,
                       const std::vector<std::size_t>& lines, const std::string& fileName) {
@@ -159,19 +220,38 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
     checkStrideSize(file, "the periodic stride", period, time.size(), lastLine);
     const double dt = period / static_cast<double>(time.size());
     // Relative check: 1e-6 of the step, plus the rounding of the time values themselves (a time
-    // base offset by 1e9 s holds steps only to ~1e-7 s).
+    // base offset by 1e9 s holds steps only to ~1e-7 s), plus the rounding of time stamps written
+    // with few decimals (timeQuantum: each off by up to half of it, a step by up to all of it)
+    // where that is at most 1 % of the step.
     const double magnitude = std::max(std::abs(time.front()), std::abs(time.back()));
-    const double tolerance = 1e-6 * dt + 8 * std::numeric_limits<double>::epsilon() * magnitude;
+    const double exact = 1e-6 * dt + 8 * std::numeric_limits<double>::epsilon() * magnitude;
+    const double quantum = timeQuantum(time);
+    const double tolerance = exact + (quantum <= 0.01 * dt ? quantum : 0.0);
+    bool rounded = false;
     for (std::size_t i = 1; i < time.size(); ++i) {
         const double step = time[i] - time[i - 1];
+        rounded = rounded || std::abs(step - dt) > exact;
         if (std::abs(step - dt) > tolerance)
-            throw InputError(file, lineOf(i), "time",
-                             "a periodic stride needs a uniform time grid: the step to sample " +
-                                 std::to_string(i + 1) + " is " + formatValue("%.9g", step) +
-                                 " s, " + formatValue("%.3g", 100 * std::abs(step - dt) / dt) +
-                                 " % off the mean step " + formatValue("%.9g", dt) +
-                                 " s; resample it first");
+            throw InputError(
+                file, lineOf(i), "time",
+                "a periodic stride needs a uniform time grid: the step to sample " +
+                    std::to_string(i + 1) + " is " + formatValue("%.9g", step) + " s, " +
+                    formatValue("%.3g", 100 * std::abs(step - dt) / dt) + " % off the mean step " +
+                    formatValue("%.9g", dt) + " s" +
+                    (quantum > 0.01 * dt
+                         ? " (the time stamps are rounded to " + formatValue("%.3g", quantum) +
+                               " s, too coarse for the step: write them with more decimals)"
+                         : std::string("; resample it first")));
     }
+    if (rounded) {
+        // uniform but for the rounding of the stamps: the grid the samples were taken on
+        for (std::size_t i = 1; i < time.size(); ++i)
+            time[i] = time.front() + static_cast<double>(i) * dt;
+        warnings.push_back(
+            source + ": the time stamps are rounded to " + formatValue("%.3g", quantum) +
+            " s; taken as the uniform grid of the period (step " + formatValue("%.9g", dt) + " s)");
+    }
+    checkClosesTheCycle(file, time, angle, pfMoment, lastLine);
     s.time = std::move(time), s.angle = std::move(angle), s.pfMoment = std::move(pfMoment);
     s.period = period;
     checkStrideSize(file, "the periodic stride", s.period, s.size(), lastLine);

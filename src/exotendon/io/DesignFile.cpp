@@ -207,10 +207,6 @@ DesignSpec parseDesignJson(const std::string& text, const std::string& source,
         for (const auto& item : m.items()) {
             MapDimension d;
             d.param = parseDesignParam(item.key(), "map." + item.key());
-            if (root.contains("design") && root["design"].contains(item.key()))
-                r.fail("design." + item.key(),
-                       "is also mapped (map." + item.key() +
-                           "); a mapped parameter takes the map's values: give one or the other");
             d.values = gridOf(r, item.value(), "map." + item.key(), d.param, d.eventKind);
             spec.dimensions.push_back(d);
         }
