@@ -82,9 +82,11 @@ TEST(BatchManifest, RowFaultsNameLineAndColumnAndLeaveOtherRows) {
         "per,,,,,maybe,\n"
         "\n"
         "cal,,,,,,calibrate\n"
-        "heavy,,2000,,,,\n";
+        "heavy,,2000,,,,\n"
+        "GOOD,s.csv,,,,,\n"
+        "good.done.json,s.csv,,,,,\n";
     const Manifest m = parseManifestText(text, "m.csv", tmp.path().string());
-    ASSERT_EQ(m.rows.size(), 11u);
+    ASSERT_EQ(m.rows.size(), 13u);
     EXPECT_EQ(m.rows[0].error, "");
     EXPECT_EQ(m.rows[0].line, 3u);
     EXPECT_EQ(m.rows[0].spec.stride, (tmp.path() / "s.csv").string());
@@ -106,6 +108,9 @@ TEST(BatchManifest, RowFaultsNameLineAndColumnAndLeaveOtherRows) {
     EXPECT_EQ(m.rows[9].line, 13u);
     EXPECT_TRUE(m.rows[9].spec.calibrate);
     expectError(10, "m.csv:14, column mass", "not plausible");
+    // ids that name one folder on a case-insensitive file system, or a trial's record
+    expectError(11, "m.csv:15, column id", "'GOOD' and 'good' (line 3) differ only in case");
+    expectError(12, "m.csv:16, column id", "ends in '.done.json', the name of a trial's record");
 }
 
 TEST(BatchManifest, TrialInputCombinationsAreChecked) {

@@ -1,6 +1,7 @@
 #include "exotendon/batch/Manifest.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -92,6 +93,22 @@ void checkId(const std::string& id) {
             throw CellError{"id", "'" + id +
                                       "' may hold only letters, digits, '.', '_' and '-' (it "
                                       "names the trial's folder)"};
+    // trials/<id>.done.json is a trial's record beside its folder trials/<id>/
+    std::string lower = id;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string record = ".done.json";
+    if (lower.size() >= record.size() &&
+        lower.compare(lower.size() - record.size(), record.size(), record) == 0)
+        throw CellError{"id", "'" + id +
+                                  "' ends in '.done.json', the name of a trial's record "
+                                  "(trials/<id>.done.json); choose another id"};
+}
+
+/// `id` in lower case: two ids that differ only in case name one folder on a case-insensitive
+/// file system (macOS, Windows).
+std::string foldedId(std::string id) {
+    for (char& c : id) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return id;
 }
 
 TrialSpec readSpec(const std::map<std::string, std::string>& cells, const fs::path& base) {
@@ -290,7 +307,7 @@ Manifest parseManifestText(const std::string& text, const std::string& source,
         throw InputError(source, header + 1, "id",
                          "missing: the header needs an id column (each trial's folder name)");
     const fs::path base(baseDir);
-    std::map<std::string, std::size_t> ids;
+    std::map<std::string, std::pair<std::string, std::size_t>> ids;  // folded id → (id, line)
     for (std::size_t i = header + 1; i < lines.size(); ++i) {
         const std::string t = detail::trim(lines[i]);
         if (t.empty() || t.front() == '#') continue;
@@ -312,11 +329,17 @@ Manifest parseManifestText(const std::string& text, const std::string& source,
                                         " cells, the header only " +
                                         std::to_string(m.columns.size())};
             row.spec = readSpec(byName, base);
-            const auto dup = ids.find(row.spec.id);
+            const auto dup = ids.find(foldedId(row.spec.id));
             if (dup != ids.end())
-                throw CellError{"id", "'" + row.spec.id + "' is already the id of line " +
-                                          std::to_string(dup->second)};
-            ids[row.spec.id] = row.line;
+                throw CellError{"id", dup->second.first == row.spec.id
+                                          ? "'" + row.spec.id + "' is already the id of line " +
+                                                std::to_string(dup->second.second)
+                                          : "'" + row.spec.id + "' and '" + dup->second.first +
+                                                "' (line " + std::to_string(dup->second.second) +
+                                                ") differ only in case: on a case-insensitive "
+                                                "file system (macOS, Windows) they name one "
+                                                "folder; choose ids that differ otherwise"};
+            ids[foldedId(row.spec.id)] = {row.spec.id, row.line};
         } catch (const CellError& e) {
             row.error = InputError(source, row.line, e.column, e.message).what();
         } catch (const InputError& e) {

@@ -6,7 +6,8 @@
 /// | column | meaning |
 /// |---|---|
 /// | `id` (required) | the trial's name: its folder `trials/<id>/`; letters, digits, `.`, `_`, `-`,
-/// at most 64 characters, not starting with `.`, unique | | `stride` | one stride as CSV
+/// at most 64 characters, not starting with `.` nor ending in `.done.json`, unique when case is
+/// ignored | | `stride` | one stride as CSV
 /// (`--stride`); empty with no `kinematics`: the embedded default stride | | `kinematics`,
 /// `moments` | inverse kinematics and dynamics files (`--kinematics`, `--moments`) | | `grf`,
 /// `heel_strikes`, `periodic` | exactly one with `kinematics` (`--grf`, `--heel-strikes` as
