@@ -261,6 +261,15 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
 
 Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings) {
     const Table t = readTable(path);
+    if (t.labels.front() != "time") {
+        const auto at = std::find(t.labels.begin(), t.labels.end(), "time");
+        throw InputError(path, 0, t.labels.front(),
+                         "the first column of a stride CSV must be 'time' [s]" +
+                             (at == t.labels.end() ? std::string()
+                                                   : " ('time' is column " +
+                                                         std::to_string(at - t.labels.begin() + 1) +
+                                                         "): put it first"));
+    }
     checkTimeSteps(t);
     warnings.insert(warnings.end(), t.warnings.begin(), t.warnings.end());
     const bool hasRad = t.hasColumn("ankle_angle"), hasDeg = t.hasColumn("ankle_angle_deg");
@@ -268,9 +277,6 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
         throw InputError(path, 0, "ankle_angle",
                          "both ankle_angle and ankle_angle_deg are present; keep one");
     std::vector<double> angle = angleInRadians(t, hasDeg ? "ankle_angle_deg" : "ankle_angle");
-    if (t.labels.front() != "time")
-        throw InputError(path, 0, t.labels.front(),
-                         "the first column of a stride CSV must be 'time' [s]");
     const std::vector<double>& moment = t.column("pf_moment");
     if (periodic) {
         Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings, t.rowLines);

@@ -371,10 +371,21 @@ void parseRows(Table& t, const std::vector<std::string>& lines, std::size_t firs
     for (std::size_t i = 1; i < time.size(); ++i) {
         if (time[i] > time[i - 1]) continue;
         const std::string what = time[i] == time[i - 1] ? "duplicate time " : "time decreases: ";
+        // the first column is the time; where another column is labelled so, say that instead
+        std::string hint;
+        for (std::size_t j = 1; j < t.labels.size(); ++j) {
+            std::string lower = t.labels[j];
+            for (char& c : lower)
+                c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (lower == "time" && t.labels.front() != t.labels[j])
+                hint = " (the first column is taken as the time; '" + t.labels[j] + "' is column " +
+                       std::to_string(j + 1) + ": put it first)";
+        }
         throw InputError(t.source, rowLines[i], t.labels.front(),
                          what + formatNumber(time[i]) + " on line " + std::to_string(rowLines[i]) +
                              " after " + formatNumber(time[i - 1]) + " on line " +
-                             std::to_string(rowLines[i - 1]) + "; time must increase strictly");
+                             std::to_string(rowLines[i - 1]) + "; time must increase strictly" +
+                             hint);
     }
 }
 
