@@ -117,5 +117,25 @@ TEST(ForwardApp, ExcitationFileAndBadInputs) {
     EXPECT_EQ(bad.exitCode, 2) << bad.output;
 }
 
+// --tau-act and --tau-deact shape an excitation's activation dynamics; with an activation input
+// (the inverse replay's, by default) they change nothing, and the run says so.
+TEST(ForwardApp, ActivationTimeConstantsWithoutAnExcitationAreWarnedOf) {
+    test::TempDir tmp("exotendon-forward");
+    const test::AppRun inverse =
+        test::runApp("forward --stiffness 0 --tau-act 0.02 --out " + test::quote(tmp / "a"));
+    ASSERT_EQ(inverse.exitCode, 0) << inverse.output;
+    EXPECT_NE(inverse.output.find("warning: --tau-act and --tau-deact have no effect: the neural "
+                                  "input is an activation (inverse replay at k = 0 K_SEE)"),
+              std::string::npos)
+        << inverse.output;
+    EXPECT_NE(
+        test::readText(tmp / "a/summary.json").find("--tau-act and --tau-deact have no effect"),
+        std::string::npos);
+    const test::AppRun plain =
+        test::runApp("forward --stiffness 0 --out " + test::quote(tmp / "b"));
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("--tau-act"), std::string::npos) << plain.output;
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -99,6 +99,16 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     ForwardResult result =
         runForward(model, params, loaded.strides, grid, source, options, fo.speed, progress);
     result.warnings.insert(result.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    const bool excitation =
+        source.kind == ActivationSource::Kind::Signal && source.signal.isExcitation();
+    const ForwardOptions defaults;
+    if (!excitation && (fo.tauAct != defaults.activationTimeConstants.activation ||
+                        fo.tauDeact != defaults.activationTimeConstants.deactivation))
+        result.warnings.push_back(
+            "--tau-act and --tau-deact have no effect: the neural input is an activation (" +
+            activationText +
+            "), used as given; they are the time constants of the activation dynamics that an "
+            "excitation (--activation FILE with an 'excitation' column) goes through");
     ForwardInputs inputs;
     inputs.common = fo.in.describeInputs(loaded, modelPath, params, context);
     if (!fo.activationFile.empty()) inputs.common.files.push_back(fo.activationFile);
