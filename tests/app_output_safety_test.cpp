@@ -230,6 +230,172 @@ TEST(AppOutputSafety, ConcurrentWritersNeverExitTwoNorLeaveAStrayFolder) {
     std::cout << replaced << " of 40 runs found the folder replaced by the other\n";
 }
 
+/// Waits (up to 120 s) until the file `log` contains `text`.
+bool waitForLog(const std::string& log, const std::string& text) {
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+        if (test::readText(log).find(text) != std::string::npos) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+}
+
+// Why: a file of the user's in a result's figures/ (poster_final.svg, figures/mine/keep.txt) was
+// deleted without a word by `exotendon plot`, by a re-run of the sweep and by a batch resume:
+// the manifest listed figures/ as a whole. Now only the figures the plot step recorded are the
+// program's; anything else there is refused (exit 2, naming it) as a foreign file at the top is.
+TEST(AppOutputSafety, AFileOfTheUsersInFiguresIsNeverDeleted) {
+    TempDir tmp("exotendon-safety-figures");
+    const fs::path out = tmp.path() / "t_q";
+    const std::string sweep = "sweep --stiffness 0,0.5 --out " + quote(out.string());
+    const AppRun first = runApp(sweep);
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    ASSERT_EQ(first.output.find("matplotlib is not available"), std::string::npos)
+        << "the figures need Debian's python3-matplotlib (scripts/quickstart.sh installs it)";
+    ASSERT_TRUE(fs::is_directory(out / "figures"));
+    const auto figures = folderContents(out / "figures");
+    ASSERT_FALSE(figures.empty());
+    // the plot step recorded every figure it wrote, and the report
+    const std::string record = test::readText((out / ".exotendon-additions.json").string());
+    for (const auto& [name, bytes] : figures)
+        EXPECT_NE(record.find("\"figures/" + name + "\""), std::string::npos) << name;
+    EXPECT_NE(record.find("\"report.html\""), std::string::npos) << record;
+
+    const std::vector<std::pair<std::string, std::string>> mine = {
+        {"figures/poster_final.svg", "figures/poster_final.svg"},
+        {"figures/mine/keep.txt", "figures/mine"}};  // the file, the entry named
+    for (const auto& [file, named] : mine) {
+        SCOPED_TRACE(file);
+        fs::create_directories((out / file).parent_path());
+        writeText(out / file, "mine");
+        const auto before = folderContents(out, test::Folders::Listed);
+        for (const std::string& args :
+             {"plot " + quote(out.string()),
+              "sweep --no-plots --stiffness 0,0.5 --out " + quote(out.string())}) {
+            const AppRun run = runApp(args);
+            SCOPED_TRACE(args + "\n" + run.output);
+            EXPECT_EQ(run.exitCode, 2);
+            EXPECT_NE(run.output.find("'" + named + "' is not one of the files exotendon wrote"),
+                      std::string::npos);
+            EXPECT_NE(run.output.find("Nothing was changed"), std::string::npos);
+            EXPECT_EQ(test::readText((out / file).string()), "mine");
+            EXPECT_TRUE(folderContents(out, test::Folders::Listed) == before);
+        }
+        fs::remove_all(out / named);
+    }
+    // without the user's files the figures are the program's again: redrawn, then replaced
+    const AppRun plot = runApp("plot " + quote(out.string()));
+    EXPECT_EQ(plot.exitCode, 0) << plot.output;
+    EXPECT_TRUE(folderContents(out / "figures") == figures);
+    const AppRun again = runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(out.string()));
+    EXPECT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_FALSE(fs::exists(out / "figures"));
+    EXPECT_FALSE(fs::exists(out / ".exotendon-additions.json"));
+
+    // a batch folder: a file of the user's in its figures/ stops a resume, and stays
+    writeText(tmp.path() / "m.csv", "id,resample\na,200\nb,150\n");
+    const std::string batch =
+        "batch " + quote(tmp / "m.csv") + " --stiffness 0,0.5,1 --out " + quote(tmp / "ob");
+    const AppRun made = runApp(batch);
+    ASSERT_EQ(made.exitCode, 0) << made.output;
+    ASSERT_TRUE(fs::is_directory(tmp.path() / "ob" / "figures")) << made.output;
+    writeText(tmp.path() / "ob" / "figures" / "poster_final.svg", "mine");
+    const auto batchBefore = folderContents(tmp.path() / "ob", test::Folders::Listed);
+    for (const std::string& args : {batch, batch + " --no-plots"}) {
+        const AppRun run = runApp(args);
+        SCOPED_TRACE(args + "\n" + run.output);
+        EXPECT_EQ(run.exitCode, 2);
+        EXPECT_NE(run.output.find("'figures/poster_final.svg' is not one of the files"),
+                  std::string::npos);
+        EXPECT_TRUE(folderContents(tmp.path() / "ob", test::Folders::Listed) == batchBefore);
+    }
+}
+
+// Why: a batch resumed with other options and interrupted (Ctrl-C) left the earlier run's
+// population.csv, population_curves.csv, failures.csv and figures beside trials of mixed grids
+// and a manifest of the new command; `exotendon plot` drew the stale population (exit 0), and a
+// --no-plots resume kept the old figures beside the new population. Now a run removes the
+// earlier population and figures first: until it finishes the folder shows an unfinished batch.
+TEST(AppOutputSafety, AnInterruptedBatchResumeLeavesNoStalePopulation) {
+    TempDir tmp("exotendon-safety-resume");
+    writeText(tmp.path() / "m.csv", "id,resample,mass\na,200,\nb,200,80\nc,200,62\nd,200,70\n");
+    const fs::path out = tmp.path() / "ob";
+    const std::string manifest = tmp / "m.csv";
+    const AppRun first =
+        runApp("batch " + quote(manifest) + " --stiffness 0,0.5,1 --out " + quote(out.string()));
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    ASSERT_EQ(first.output.find("matplotlib is not available"), std::string::npos)
+        << "the figures need Debian's python3-matplotlib (scripts/quickstart.sh installs it)";
+    const std::vector<std::string> population = {"population.csv", "population_curves.csv",
+                                                 "failures.csv"};
+    for (const std::string& f : population) ASSERT_TRUE(fs::is_regular_file(out / f)) << f;
+    ASSERT_TRUE(fs::is_directory(out / "figures"));
+    const std::string oldCurves = test::readText((out / "population_curves.csv").string());
+
+    // a resume with another grid, interrupted once its first trial is done
+    const std::string log = tmp / "log.txt";
+    const pid_t pid = spawnApp(
+        {"batch", manifest, "--out", out.string(), "--no-plots", "--stiffness", "0:0.002:1"}, log);
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(waitForLog(log, "trials run (")) << test::readText(log);
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const std::string output = test::readText(log);
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    ASSERT_EQ(WEXITSTATUS(status), 130) << output;
+    EXPECT_NE(test::readText((out / kManifest).string()).find("0:0.002:1"), std::string::npos);
+    for (const std::string& f : population) EXPECT_FALSE(fs::exists(out / f)) << f << output;
+    EXPECT_FALSE(fs::exists(out / "figures")) << output;
+    const AppRun plot = runApp("plot " + quote(out.string()));
+    EXPECT_EQ(plot.exitCode, 2) << plot.output;
+    EXPECT_NE(plot.output.find("the batch in this folder has not finished (it has no "
+                               "population.csv"),
+              std::string::npos)
+        << plot.output;
+    EXPECT_FALSE(fs::exists(out / "figures"));
+
+    // the resume finished: the population of the new grid, and no figures under --no-plots
+    const AppRun finished = runApp("batch " + quote(manifest) + " --stiffness 0,0.25,0.5,1 " +
+                                   "--no-plots --out " + quote(out.string()));
+    ASSERT_EQ(finished.exitCode, 0) << finished.output;
+    for (const std::string& f : population) EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+    const std::string curves = test::readText((out / "population_curves.csv").string());
+    EXPECT_NE(curves, oldCurves);
+    EXPECT_NE(curves.find("\n0.25,"), std::string::npos) << curves;
+    EXPECT_FALSE(fs::exists(out / "figures"));
+    EXPECT_EQ(runApp("plot " + quote(out.string())).exitCode, 0);
+    EXPECT_TRUE(fs::is_regular_file(out / "figures" / "population_curves.svg"));
+}
+
+// Why: `exotendon uncertainty` wrote its default folder results/uncertainty inside the sweep's
+// default result results/, after which a plain `exotendon sweep` was refused ("'uncertainty' is
+// not one of the files ..."). Every default --out is now a sibling of the others.
+TEST(AppOutputSafety, DefaultOutputFoldersDoNotNestInEachOther) {
+    TempDir tmp("exotendon-safety-defaults");
+    writeText(tmp.path() / "u.json",
+              R"({"format": "exotendon-uncertainty-1", "seed": 7, "draws": 3, "parameters": )"
+              R"({"muscle.max_isometric_force_N": {"distribution": "normal", "mean": 6000, )"
+              R"("sd": 600, "min": 4500, "max": 7500}}})");
+    const std::string cd = "cd " + quote(tmp.path().string()) + " && " + quote(EXOTENDON_APP);
+    const std::vector<std::string> runs = {
+        "sweep --no-plots --stiffness 0,0.5",
+        "uncertainty u.json --no-plots --stiffness 0,0.5,1",
+        "forward --stiffness 0",
+        "sweep --no-plots --stiffness 0,0.5",  // the sweep's folder is still its own
+        "uncertainty u.json --no-plots --stiffness 0,0.5,1",
+    };
+    for (const std::string& args : runs) {
+        const AppRun run = test::runShell(cd + " " + args + " 2>&1");
+        EXPECT_EQ(run.exitCode, 0) << args << "\n" << run.output;
+    }
+    EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"results", "results-forward",
+                                                             "results-uncertainty", "u.json"}));
+    EXPECT_FALSE(fs::exists(tmp.path() / "results" / "uncertainty"));
+    EXPECT_TRUE(fs::is_regular_file(tmp.path() / "results-uncertainty" / "uncertainty.json"));
+    EXPECT_TRUE(fs::is_regular_file(tmp.path() / "results" / "summary.json"));
+}
+
 // Why: /dev/zero, /dev/urandom or a FIFO as an input (or as --model) read forever or hung.
 TEST(AppInputFiles, DevicesAndFifosAreRefusedAtOnce) {
     TempDir tmp("exotendon-safety-fifo");

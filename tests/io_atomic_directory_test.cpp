@@ -159,10 +159,34 @@ TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
     const fs::path base = freshDir();
     const fs::path target = base / "out";
     makeResult(target, {"summary.csv", "series/a.csv"}, {"sweep", "", {}, {"figures"}, false});
-    // what a later step adds is owned: figures/ and the plot script's temporary names
-    fs::create_directories(target / "figures");
+    // what a later step adds and records is owned, and so are the plot script's temporary names
+    fs::create_directories(target / "figures" / "deep");
     writeText(target / "figures" / "a.png", "png");
+    writeText(target / "figures" / "deep" / "b.svg", "svg");
+    AtomicDirectory::recordAdditions(target, {"figures"});
     fs::create_directories(target / ".figures.tmp-12");
+    EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
+    EXPECT_EQ(AtomicDirectory::firstUnrecordedAddition(target, {"figures"}), "");
+    // a file of the user's inside figures/ is foreign (Why: it was deleted with the figures), as
+    // is a folder of the user's there or one only named like the later step's temporary folders
+    for (const fs::path& mine : {fs::path("figures/poster.svg"), fs::path("figures/mine/keep.txt"),
+                                 fs::path("figures.backup/old.png")}) {
+        fs::create_directories((target / mine).parent_path());
+        writeText(target / mine, "mine");
+        const std::string named =
+            mine.parent_path() == "figures" ? mine.generic_string() : mine.parent_path().string();
+        try {
+            AtomicDirectory out(target);
+            FAIL() << mine << " of the user's was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("'" + named + "'"), std::string::npos) << e.what();
+        }
+        if (named.rfind("figures/", 0) == 0) {
+            EXPECT_EQ(AtomicDirectory::firstUnrecordedAddition(target, {"figures"}), named);
+        }
+        EXPECT_EQ(readText(target / mine), "mine");
+        fs::remove_all(target / named);
+    }
     EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
     writeText(target / "series" / "notes.txt", "mine");
     try {
@@ -173,6 +197,36 @@ TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
     }
     EXPECT_EQ(readText(target / "series" / "notes.txt"), "mine");
     EXPECT_EQ(entries(base), std::vector<std::string>{"out"});
+    fs::remove_all(base);
+}
+
+// Written file by file (a mount point), the old result's recorded figures and their record go
+// with it; its figures folder goes only once empty.
+TEST(IoAtomicDirectory, InPlaceCommitRemovesTheRecordedFiguresOnly) {
+    const fs::path base = freshDir();
+    const fs::path target = base / "out";
+    makeResult(target, {"summary.csv"}, {"sweep", "", {}, {"figures", "report.html"}, false});
+    fs::create_directories(target / "figures");
+    writeText(target / "figures" / "a.svg", "svg");
+    writeText(target / "report.html", "html");
+    AtomicDirectory::recordAdditions(target, {"figures", "report.html"});
+    AtomicDirectory::Spec spec;
+    spec.inPlace = true;
+    {
+        AtomicDirectory out(target, spec);
+        writeText(out.file("summary.csv"), "new");
+        out.commit();
+    }
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+    // the record removes only what it lists: a file added after it stays, with its folder
+    fs::create_directories(target / "figures");
+    writeText(target / "figures" / "a.svg", "svg");
+    AtomicDirectory::recordAdditions(target, {"figures"});
+    writeText(target / "figures" / "late.txt", "mine");
+    AtomicDirectory::removeAdditions(target, {"figures"});
+    EXPECT_EQ(entries(target / "figures"), std::vector<std::string>{"late.txt"});
+    EXPECT_FALSE(fs::exists(target / AtomicDirectory::kAdditions));
     fs::remove_all(base);
 }
 
@@ -187,6 +241,16 @@ TEST(IoAtomicDirectory, ALegacyResultWithoutManifestIsReplaced) {
     writeText(target / "summary.csv", "old");
     writeText(target / "series" / "stride1_k0.000.csv", "old");
     writeText(target / "figures" / "a.png", "old");
+    // its figures cannot be told from files of the user's (no record of the figures written):
+    // they are refused too, until moved away
+    try {
+        AtomicDirectory::check(target, {});
+        FAIL() << "an unrecorded figure was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("holds 'figures/a.png'"), std::string::npos)
+            << e.what();
+    }
+    fs::remove(target / "figures" / "a.png");
     EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
     writeText(target / "notes.txt", "mine");
     EXPECT_THROW(AtomicDirectory::check(target, {}), InputError);

@@ -232,7 +232,8 @@ void checkReport(const fs::path& outDir) {
     EXPECT_EQ(html.find("https://"), std::string::npos) << "the report must work offline";
 }
 
-/// Names in `dir` that are neither the sweep outputs nor figures/ and report.html.
+/// Names in `dir` that are neither the sweep outputs nor figures/ and report.html (nor the
+/// manifest and the record of the figures written).
 std::vector<std::string> leftovers(const fs::path& dir) {
     const std::set<std::string> known = {"summary.csv",
                                          "strides.csv",
@@ -240,7 +241,8 @@ std::vector<std::string> leftovers(const fs::path& dir) {
                                          "series",
                                          "figures",
                                          "report.html",
-                                         ".exotendon-manifest.json"};
+                                         ".exotendon-manifest.json",
+                                         ".exotendon-additions.json"};
     std::vector<std::string> extra;
     for (const auto& entry : fs::directory_iterator(dir))
         if (!known.count(entry.path().filename().string()))

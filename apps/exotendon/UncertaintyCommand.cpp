@@ -188,7 +188,7 @@ Command addUncertaintyCommand(CLI::App& app, const Context& context) {
     cli->add_option("params", uo->spec, "the uncertainty file (JSON: distributions per parameter)")
         ->required();
     SweepCliOptions& s = uo->sweep;
-    s.out = "results/uncertainty";
+    s.out = "results-uncertainty";
     s.in.addTo(*cli);
     addStiffnessOption(*cli, s.stiffness);
     addProminenceOption(*cli, s.prominenceDeg);

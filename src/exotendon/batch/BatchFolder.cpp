@@ -270,6 +270,7 @@ fs::path BatchFolder::check(const fs::path& out, const std::vector<std::string>&
     for (const auto& e : fs::directory_iterator(target)) {
         const std::string name = e.path().filename().string();
         if (name == AtomicDirectory::kManifest || isTemporary(name)) continue;
+        if (name == AtomicDirectory::kAdditions && e.is_regular_file() && !e.is_symlink()) continue;
         if (std::find(kTopFiles.begin(), kTopFiles.end(), name) != kTopFiles.end() &&
             e.is_regular_file())
             continue;
@@ -285,6 +286,9 @@ fs::path BatchFolder::check(const fs::path& out, const std::vector<std::string>&
             if (e.is_directory() && !e.is_symlink() && hasExotendonManifest(e.path())) continue;
             foreign.push_back("trials/" + name);
         }
+    // figures/ holds only the figures the plot step recorded
+    const std::string figure = AtomicDirectory::firstUnrecordedAddition(target, {"figures"});
+    if (!figure.empty()) foreign.push_back(figure);
     if (!foreign.empty()) {
         std::sort(foreign.begin(), foreign.end());
         refuse(target, "'" + foreign.front() + "' is not one of the files exotendon writes there");
@@ -337,11 +341,14 @@ BatchFolder::BatchFolder(const fs::path& out, BatchInfo info,
     std::error_code ec;
     fs::create_directories(out_ / "trials", ec);
     if (ec) throw InputError(out_.string(), 0, "", "cannot create the folder: " + ec.message());
-    // keep what an earlier run listed owned until finish() replaces it
-    std::vector<std::string> kept;
+    // The population files and figures of an earlier run would no longer describe the trials
+    // once this run changes them: removed now (check() found them the program's), written again
+    // by finish(). Until then the folder has no population.csv: readers and `exotendon plot`
+    // see an unfinished batch.
     for (const std::string& f : kTopFiles)
-        if (fs::is_regular_file(out_ / f, ec)) kept.push_back(f);
-    writeManifest(kept);
+        if (fs::is_regular_file(fs::symlink_status(out_ / f, ec))) fs::remove(out_ / f, ec);
+    AtomicDirectory::removeAdditions(out_, {"figures"});
+    writeManifest({});
 }
 
 void BatchFolder::writeManifest(const std::vector<std::string>& files) const {

@@ -7,7 +7,8 @@
 ///                                    options that change results; not --jobs, --shard, --out),
 ///                                    the shard, the files below
 ///     OUT/population.csv, population_curves.csv, failures.csv   (written last, each atomically)
-///     OUT/figures/                   plot_population.py (added later)
+///     OUT/figures/                   plot_population.py (added later; the files it wrote are
+///                                    recorded in OUT/.exotendon-additions.json)
 ///     OUT/trials/<id>/               each trial's sweep folder, written atomically by writeSweep
 ///     OUT/trials/<id>.done.json      the trial's record: its command and the size and digest
 ///                                    (fnv1a64Lanes) of its folder's manifest and of every file
@@ -17,8 +18,10 @@
 /// (isFinished); a re-run skips finished trials and redoes the others (a changed or missing
 /// file; figures added later by `exotendon plot` are not part of the record). OUT may be new,
 /// empty, or a batch folder holding only the names above (and the temporary names of its own
-/// writers); anything else is refused naming the first foreign entry, and nothing the program did
-/// not write is ever removed.
+/// writers; in figures/ only the recorded figures); anything else is refused naming the first
+/// foreign entry, and nothing the program did not write is ever removed. A run (or resume) first
+/// removes the earlier run's population files and figures, so that until its finish() writes
+/// them again the folder has no population.csv and cannot pass for a finished batch.
 
 #include <cstdint>
 #include <filesystem>
@@ -85,8 +88,8 @@ class BatchFolder {
     /// failures.csv of a batch folder (empty if it has none).
     static std::vector<Failure> readFailures(const std::filesystem::path& dir);
 
-    /// Checks `out`, creates it if needed and writes its manifest (keeping the files an earlier
-    /// run listed, until finish() replaces them).
+    /// Checks `out`, creates it if needed, removes the population files and recorded figures of
+    /// an earlier run (see the file comment) and writes its manifest.
     BatchFolder(const std::filesystem::path& out, BatchInfo info,
                 const std::vector<std::string>& inputs);
 

@@ -54,13 +54,45 @@ std::string readFileOrEmpty(const fs::path& p) {
     return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// What an old result's manifest says it owns.
+/// What an old result's manifest (and its record of additions) says it owns.
 struct Owned {
-    bool manifest = false;           ///< a manifest file is there
-    std::set<std::string> files;     ///< relative paths of the files written
-    std::set<std::string> folders;   ///< their ancestor folders
-    std::vector<std::string> later;  ///< top-level names added by a later step
+    bool manifest = false;               ///< a manifest file is there
+    std::set<std::string> files;         ///< relative paths of the files written
+    std::set<std::string> folders;       ///< their ancestor folders
+    std::vector<std::string> later;      ///< top-level names added by a later step
+    std::set<std::string> added;         ///< files the later step recorded (below `later`)
+    std::set<std::string> addedFolders;  ///< their ancestor folders
 };
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+    return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// A relative path that stays inside its folder: not empty, not absolute, no `..`.
+bool isInsidePath(const std::string& rel) {
+    if (rel.empty() || rel.front() == '/') return false;
+    for (const auto& part : fs::path(rel))
+        if (part == ".." || part == ".") return false;
+    return true;
+}
+
+/// The files `dir`'s record of additions lists below the entries `later` (others ignored).
+void readAdditions(const fs::path& dir, Owned& o) {
+    const nlohmann::json j =
+        nlohmann::json::parse(readFileOrEmpty(dir / AtomicDirectory::kAdditions), nullptr, false);
+    if (!j.is_object() || j.value("program", "") != "exotendon" || !j.contains("files") ||
+        !j["files"].is_array())
+        return;
+    for (const auto& f : j["files"]) {
+        if (!f.is_string() || !isInsidePath(f.get<std::string>())) continue;
+        const std::string rel = fs::path(f.get<std::string>()).lexically_normal().generic_string();
+        const std::string top = rel.substr(0, rel.find('/'));
+        if (std::find(o.later.begin(), o.later.end(), top) == o.later.end()) continue;
+        o.added.insert(rel);
+        for (fs::path p = fs::path(rel).parent_path(); !p.empty(); p = p.parent_path())
+            o.addedFolders.insert(p.generic_string());
+    }
+}
 
 Owned parseManifest(const std::string& text, bool present) {
     Owned o;
@@ -78,6 +110,13 @@ Owned parseManifest(const std::string& text, bool present) {
     for (const std::string& f : o.files)
         for (fs::path p = fs::path(f).parent_path(); !p.empty(); p = p.parent_path())
             o.folders.insert(p.generic_string());
+    return o;
+}
+
+/// What the result in `dir` owns: its manifest's files, and those its record of additions lists.
+Owned parseManifestIn(const fs::path& dir, const std::string& text, bool present) {
+    Owned o = parseManifest(text, present);
+    if (o.manifest) readAdditions(dir, o);
     return o;
 }
 
@@ -107,40 +146,67 @@ Owned legacyResult(const fs::path& dir) {
             o.files.insert("series/" + name);
     }
     if (fs::is_directory(dir / "series", ec)) o.folders.insert("series");
+    readAdditions(dir, o);
     return o;
 }
 
-bool startsWith(const std::string& s, const std::string& prefix) {
-    return s.compare(0, prefix.size(), prefix) == 0;
-}
-
-/// A top-level name a later step owns: `figures`, `figures/...`, and its temporary names
-/// (`.figures.tmp-1`, `figures.tmp-1`, `.report.html.tmp-1`).
-bool isLaterEntry(std::string top, const std::vector<std::string>& later) {
+/// A temporary name of a later step's writer, whose content is its own: `.figures.tmp-1`,
+/// `figures.tmp-1`, `.figures.old-1`, `.figures.tmp-old-1`, `.report.html.tmp-1`.
+bool isLaterTemporary(std::string top, const std::vector<std::string>& later) {
     if (!top.empty() && top.front() == '.') top.erase(0, 1);
     for (const std::string& l : later)
-        if (top == l || startsWith(top, l + ".")) return true;
+        if (startsWith(top, l + ".tmp-") || startsWith(top, l + ".old-")) return true;
     return false;
+}
+
+bool isLaterName(const std::string& top, const std::vector<std::string>& later) {
+    return std::find(later.begin(), later.end(), top) != later.end();
+}
+
+/// An entry below a later step's names (`figures/...`, `report.html`) is owned only if that
+/// step recorded it (or it is a folder of such a file); a later folder itself is owned.
+bool isOwnedAddition(const std::string& rel, const std::string& top, bool folder,
+                     const Owned& owned) {
+    if (rel == top && folder) return true;
+    return owned.added.count(rel) > 0 || (folder && owned.addedFolders.count(rel) > 0);
 }
 
 /// The first entry below `dir` (sorted, relative) that `owned` does not cover, or "".
 std::string firstForeign(const fs::path& dir, const Owned& owned) {
-    std::vector<std::string> entries;
+    std::vector<std::pair<std::string, bool>> entries;  // relative path, is a folder
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
-         it.increment(ec))
-        entries.push_back(fs::relative(it->path(), dir).generic_string());
+         it.increment(ec)) {
+        std::error_code e2;
+        const bool folder = it->is_directory(e2) && !it->is_symlink(e2);
+        entries.emplace_back(fs::relative(it->path(), dir).generic_string(), folder);
+    }
     if (ec) throw InputError(dir.string(), 0, "", "cannot list the folder: " + ec.message());
     std::sort(entries.begin(), entries.end());
-    for (const std::string& rel : entries) {
+    for (const auto& [rel, folder] : entries) {
         const std::string top = rel.substr(0, rel.find('/'));
         if (owned.manifest && rel == AtomicDirectory::kManifest) continue;
+        if ((owned.manifest || !owned.later.empty()) && rel == AtomicDirectory::kAdditions &&
+            !folder)
+            continue;
         if (owned.manifest && startsWith(top, kInsidePrefix)) continue;
-        if (isLaterEntry(top, owned.later)) continue;
+        if (isLaterTemporary(top, owned.later)) continue;
+        if (isLaterName(top, owned.later)) {
+            if (isOwnedAddition(rel, top, folder, owned)) continue;
+            return rel;
+        }
         if (owned.files.count(rel) || owned.folders.count(rel)) continue;
         return rel;
     }
     return "";
+}
+
+std::string foreignMessage(const std::string& foreign, bool manifest) {
+    return manifest ? "'" + foreign + "' is not one of the files exotendon wrote there (neither " +
+                          AtomicDirectory::kManifest + " nor " + AtomicDirectory::kAdditions +
+                          " lists it)"
+                    : "it is not an exotendon result (no " +
+                          std::string(AtomicDirectory::kManifest) + ") and holds '" + foreign + "'";
 }
 
 /// A folder at or below `dir` whose entries cannot be removed, or "".
@@ -228,19 +294,13 @@ Inspection inspect(const fs::path& target, const AtomicDirectory::Spec& spec) {
     const bool present = fs::is_regular_file(manifest, ec);
     in.manifestText = present ? readFileOrEmpty(manifest) : "";
     in.manifestId = fileId(manifest);
-    const std::string foreign =
-        firstForeign(target, present ? parseManifest(in.manifestText, true) : legacyResult(target));
-    if (!foreign.empty()) {
-        const std::string why =
-            present ? "'" + foreign + "' is not one of the files exotendon wrote there (" +
-                          AtomicDirectory::kManifest + " does not list it)"
-                    : "it is not an exotendon result (no " +
-                          std::string(AtomicDirectory::kManifest) + ") and holds '" + foreign + "'";
+    const std::string foreign = firstForeign(
+        target, present ? parseManifestIn(target, in.manifestText, true) : legacyResult(target));
+    if (!foreign.empty())
         throw InputError(target.string(), 0, "",
-                         "refusing to replace this folder: " + why +
+                         "refusing to replace this folder: " + foreignMessage(foreign, present) +
                              ". Nothing was changed; give a new or empty output folder, or move "
                              "the file away");
-    }
     const std::string locked = firstUnwritable(target);
     if (!locked.empty())
         throw InputError(target.string(), 0, "",
@@ -309,6 +369,102 @@ std::vector<std::string> filesBelow(const fs::path& dir) {
 }
 
 }  // namespace
+
+AtomicDirectory::Recorded AtomicDirectory::recorded(const fs::path& dir) {
+    Recorded r;
+    const nlohmann::json j =
+        nlohmann::json::parse(readFileOrEmpty(dir / kManifest), nullptr, false);
+    if (!j.is_object() || j.value("program", "") != "exotendon") {
+        r.addedLater = {"figures", "report.html"};
+        return r;
+    }
+    r.manifest = true;
+    if (j.contains("kind") && j["kind"].is_string()) r.kind = j["kind"].get<std::string>();
+    const Owned o = parseManifest(j.dump(), true);
+    r.addedLater = o.later;
+    return r;
+}
+
+std::string AtomicDirectory::firstUnrecordedAddition(const fs::path& dir,
+                                                     const std::vector<std::string>& names) {
+    Owned owned;
+    owned.later = names;
+    readAdditions(dir, owned);
+    std::vector<std::pair<std::string, bool>> entries;  // relative path, is a folder
+    std::error_code ec;
+    for (const std::string& name : names) {
+        const fs::path top = dir / name;
+        const fs::file_status st = fs::symlink_status(top, ec);
+        if (!fs::exists(st)) continue;
+        entries.emplace_back(name, fs::is_directory(st));
+        if (!fs::is_directory(st)) continue;
+        for (auto it = fs::recursive_directory_iterator(top, ec); !ec && it != fs::end(it);
+             it.increment(ec)) {
+            std::error_code e2;
+            const bool folder = it->is_directory(e2) && !it->is_symlink(e2);
+            entries.emplace_back(fs::relative(it->path(), dir).generic_string(), folder);
+        }
+        if (ec) throw InputError(top.string(), 0, "", "cannot list the folder: " + ec.message());
+    }
+    std::sort(entries.begin(), entries.end());
+    for (const auto& [rel, folder] : entries)
+        if (!isOwnedAddition(rel, rel.substr(0, rel.find('/')), folder, owned)) return rel;
+    return "";
+}
+
+void AtomicDirectory::recordAdditions(const fs::path& dir, const std::vector<std::string>& names) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const std::string& name : names) {
+        const fs::path top = dir / name;
+        const fs::file_status st = fs::symlink_status(top, ec);
+        if (fs::is_regular_file(st)) files.push_back(name);
+        if (!fs::is_directory(st)) continue;
+        for (const std::string& rel : filesBelow(top)) files.push_back(name + "/" + rel);
+    }
+    std::sort(files.begin(), files.end());
+    nlohmann::ordered_json j;
+    j["format"] = "exotendon-additions-1";
+    j["program"] = "exotendon";
+    j["version"] = EXOTENDON_VERSION;
+    j["note"] =
+        "the files a later step of exotendon (its figures) wrote into this folder; a new run "
+        "replaces them, and refuses to touch the folder while it holds files not listed here or "
+        "in " +
+        std::string(kManifest) + ".";
+    j["files"] = files;
+    const fs::path record = dir / kAdditions;
+    const fs::path temp = dir / (std::string(kAdditions) + ".tmp-" + uniqueTag());
+    SignalCleanup::add(temp);
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << j.dump(2) << '\n';
+        out.close();
+        if (!out || ::rename(temp.c_str(), record.c_str()) != 0) {
+            const std::string why = out ? std::strerror(errno) : "write failed (disk full?)";
+            fs::remove(temp, ec);
+            SignalCleanup::remove(temp);
+            throw InputError(record.string(), 0, "", "cannot record the figures written: " + why);
+        }
+    }
+    SignalCleanup::remove(temp);
+}
+
+void AtomicDirectory::removeAdditions(const fs::path& dir, const std::vector<std::string>& names) {
+    Owned owned;
+    owned.later = names;
+    readAdditions(dir, owned);
+    std::error_code ec;
+    for (const std::string& f : owned.added)
+        if (!fs::is_directory(fs::symlink_status(dir / f, ec))) fs::remove(dir / f, ec);
+    std::vector<std::string> folders(owned.addedFolders.begin(), owned.addedFolders.end());
+    for (const std::string& name : names)
+        if (fs::is_directory(fs::symlink_status(dir / name, ec))) folders.push_back(name);
+    std::sort(folders.begin(), folders.end(),
+              [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+    for (const std::string& d : folders) fs::remove(dir / d, ec);  // if empty
+    fs::remove(dir / kAdditions, ec);
+}
 
 fs::path AtomicDirectory::check(const fs::path& target, const Spec& spec) {
     const fs::path resolved = resolveTarget(target);
@@ -509,10 +665,15 @@ void AtomicDirectory::commitInPlace() {
     const std::string nowText = present ? readFileOrEmpty(manifest) : "";
     if (nowText != oldManifest_ || fileId(manifest) != oldManifestId_) concurrent(target_);
     // 1. the old result's files (a result from before manifests: its known names)
-    const Owned old = present ? parseManifest(oldManifest_, true) : legacyResult(target_);
+    const Owned old =
+        present ? parseManifestIn(target_, oldManifest_, true) : legacyResult(target_);
     for (const std::string& f : old.files) fs::remove(target_ / f, ec);
-    for (const std::string& l : old.later) fs::remove_all(target_ / l, ec);
+    for (const std::string& f : old.added) fs::remove(target_ / f, ec);
+    if (old.manifest || !old.later.empty()) fs::remove(target_ / kAdditions, ec);
     std::vector<std::string> folders(old.folders.begin(), old.folders.end());
+    folders.insert(folders.end(), old.addedFolders.begin(), old.addedFolders.end());
+    for (const std::string& l : old.later)  // a later folder once empty (files of the user's stay)
+        if (fs::is_directory(fs::symlink_status(target_ / l, ec))) folders.push_back(l);
     std::sort(folders.begin(), folders.end(),
               [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
     for (const std::string& d : folders) fs::remove(target_ / d, ec);  // if empty

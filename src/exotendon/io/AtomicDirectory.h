@@ -4,10 +4,14 @@
 ///
 /// Ownership: every result folder carries a manifest, `.exotendon-manifest.json` (program,
 /// version, kind, command line and the files written). An existing `target` is replaced only if it
-/// is empty or carries a manifest and holds nothing the manifest does not list (the entries
-/// named in Spec::addedLater, e.g. `figures/`, count as listed); anything else is refused
-/// (InputError naming the folder and the first foreign file), as is a target that contains one of
-/// the input files. A symlink as `target` stands for the folder it points to.
+/// is empty or carries a manifest and holds nothing the manifest does not list; anything else is
+/// refused (InputError naming the folder and the first foreign file), as is a target that
+/// contains one of the input files. A symlink as `target` stands for the folder it points to.
+/// The names in Spec::addedLater (`figures/`, `report.html`) are written by a later step (the
+/// plot scripts): that step records the files it wrote in `.exotendon-additions.json`
+/// (recordAdditions), and only those count as listed; a file of the user's in `figures/` is
+/// foreign like any other. The temporary names of a later step's writers (`.figures.tmp-…`,
+/// `.figures.old-…`) are owned.
 ///
 /// Atomicity: files are written into a temporary sibling `<target>.tmp-<pid>-<n>`; commit()
 /// swaps it with `<target>` in one step (renameat2 RENAME_EXCHANGE; where unsupported, the old
@@ -35,6 +39,8 @@ class AtomicDirectory {
   public:
     /// The manifest's file name in every result folder.
     static constexpr const char* kManifest = ".exotendon-manifest.json";
+    /// The record of the files a later step (the figures) added to a result folder.
+    static constexpr const char* kAdditions = ".exotendon-additions.json";
 
     /// What the folder is, for the manifest and the checks.
     struct Spec {
@@ -59,6 +65,32 @@ class AtomicDirectory {
     /// same checks as the constructor). For a run that computes long before it writes. Returns
     /// the resolved target (absolute, a symlink replaced by the folder it points to).
     static std::filesystem::path check(const std::filesystem::path& target, const Spec& spec);
+
+    /// What a folder's manifest says of it.
+    struct Recorded {
+        bool manifest = false;                ///< it has a readable manifest of exotendon
+        std::string kind;                     ///< its kind ("" without a manifest)
+        std::vector<std::string> addedLater;  ///< its later-step names (without a manifest:
+                                              ///< figures, report.html)
+    };
+    /// Reads `dir`'s manifest (never throws).
+    static Recorded recorded(const std::filesystem::path& dir);
+
+    /// The first entry of `dir` at or below the later-step names `names` (e.g. "figures",
+    /// "report.html"; relative, sorted) that its record of additions does not list, or "" when
+    /// every one is listed or none exists. A listed folder is one holding a listed file; a
+    /// later folder itself is listed. Throws InputError if a folder cannot be read.
+    static std::string firstUnrecordedAddition(const std::filesystem::path& dir,
+                                               const std::vector<std::string>& names);
+    /// Records every regular file now at or below `names` in `dir` as written by the program
+    /// (replaces the record atomically). Call after a later step wrote them into a folder that
+    /// firstUnrecordedAddition found clean. Throws InputError if it cannot be written.
+    static void recordAdditions(const std::filesystem::path& dir,
+                                const std::vector<std::string>& names);
+    /// Removes the recorded files at or below `names` in `dir`, the folders they leave empty
+    /// and the record; anything not recorded stays.
+    static void removeAdditions(const std::filesystem::path& dir,
+                                const std::vector<std::string>& names);
 
     /// the temporary folder to write files into (absolute)
     const std::filesystem::path& path() const { return temp_; }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/Resources.h"
 
 extern char** environ;
@@ -28,6 +29,41 @@ std::string plotPython(const std::string& python) {
     return python.empty() ? kDefaultPython : python;
 }
 
+namespace {
+
+/// The names the plot scripts write that `outDir`'s manifest lists as added later.
+std::vector<std::string> plotNames(const AtomicDirectory::Recorded& recorded) {
+    std::vector<std::string> names;
+    for (const std::string& n : recorded.addedLater)
+        if (n == "figures" || n == "report.html") names.push_back(n);
+    return names;
+}
+
+/// "" if the plot script may replace the figures of `outDir`, else why not (exit code 2).
+std::string refusal(const std::string& outDir, const AtomicDirectory::Recorded& recorded) {
+    std::error_code ec;
+    if (recorded.kind == "batch" &&
+        !std::filesystem::is_regular_file(std::filesystem::path(outDir) / "population.csv", ec))
+        return "exotendon plot: " + outDir +
+               ": the batch in this folder has not finished (it has no population.csv: a run was "
+               "interrupted, or one is still going); run the same exotendon batch command with "
+               "--out " +
+               outDir + " again to finish it, then plot";
+    std::string foreign;
+    try {
+        foreign = AtomicDirectory::firstUnrecordedAddition(outDir, plotNames(recorded));
+    } catch (const std::exception& e) {
+        return std::string("exotendon plot: ") + e.what();
+    }
+    if (foreign.empty()) return "";
+    return "exotendon plot: " + outDir + ": refusing to replace the figures: '" + foreign +
+           "' is not one of the files exotendon wrote there (" + AtomicDirectory::kAdditions +
+           " does not list it). Nothing was changed; move it out of " + outDir +
+           " (or delete it) and run again";
+}
+
+}  // namespace
+
 PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
                       const std::string& python) {
     const std::string interpreter = plotPython(python);
@@ -35,6 +71,12 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     std::error_code ec;
     if (!std::filesystem::is_regular_file(scriptPath, ec)) {
         outcome.message = "exotendon plot: plot script not found: " + scriptPath;
+        return outcome;
+    }
+    const AtomicDirectory::Recorded recorded = AtomicDirectory::recorded(outDir);
+    outcome.message = refusal(outDir, recorded);
+    if (!outcome.message.empty()) {
+        outcome.exitCode = 2;
         return outcome;
     }
 
@@ -81,6 +123,12 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
         std::error_code ec;  // a sweep's or a design's script writes a report; the others do not
         if (std::filesystem::is_regular_file(dir / "report.html", ec))
             outcome.message += ", report: " + (dir / "report.html").string();
+        try {  // the figures are the program's: a later run may replace them
+            AtomicDirectory::recordAdditions(dir, plotNames(recorded));
+        } catch (const std::exception& e) {  // InputError, or a folder that cannot be listed
+            outcome.message += std::string(" (warning: ") + e.what() +
+                               "; a later run will refuse to replace these figures)";
+        }
     } else if (outcome.exitCode == kPlotMissingDependencyExit) {
         outcome.message = missingMatplotlibMessage(interpreter);
     } else if (WIFSIGNALED(status)) {

@@ -40,6 +40,13 @@ std::string plotPython(const std::string& python = kDefaultPython);
 ///   any other failure          ok = false, the script's exit code (2: not a sweep folder; its
 ///                              own message is already on stderr), message says figures were
 ///                              not made.
+/// Before the script runs, the folder is checked (exitCode 2, the script not started, nothing
+/// changed, message naming the folder and what to do): `figures/` (and `report.html`, where the
+/// folder's manifest lists it as added later) may hold only files the program recorded in
+/// `.exotendon-additions.json` (a file of the user's there is refused, as a foreign file at the
+/// top of a result folder is), and a batch folder must have its population.csv (an interrupted
+/// or running batch has none). After a successful run the files written are recorded
+/// (AtomicDirectory::recordAdditions).
 /// Never throws for these conditions (std::bad_alloc aside).
 PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
                       const std::string& python = kDefaultPython);
