@@ -195,6 +195,39 @@ TEST(AppOutputSafety, SignalDuringALargeWriteLeavesThePreviousResultAndNoTempora
     }
 }
 
+// Why: the old result was checked when the run started, but a file the user added to it while
+// the run computed was removed with the old content after the swap. Now the old content is
+// checked again after the swap and kept whole (a warning names where) when it holds such a file.
+TEST(AppOutputSafety, AFileAddedWhileTheRunComputesIsKept) {
+    TempDir tmp("exotendon-safety-late");
+    const fs::path out = tmp.path() / "out";
+    ASSERT_EQ(runApp("sweep --no-plots --stiffness 0,0.5 --out " + quote(out.string())).exitCode,
+              0);
+    const std::string log = tmp / "log.txt";
+    const pid_t pid =
+        spawnApp({"sweep", "--no-plots", "--stiffness", "0:0.002:1", "--out", out.string()}, log);
+    ASSERT_GT(pid, 0);
+    // once the new result is being written (its temporary folder is there) the check is past
+    const auto start = std::chrono::steady_clock::now();
+    while (strays(tmp.path(), "out").empty() &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_FALSE(strays(tmp.path(), "out").empty()) << test::readText(log);
+    writeText(out / "notes.txt", "mine");
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const std::string output = test::readText(log);
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+    EXPECT_NE(output.find("the old result was kept at "), std::string::npos) << output;
+    EXPECT_NE(output.find("it holds 'notes.txt'"), std::string::npos) << output;
+    const std::vector<std::string> kept = strays(tmp.path(), "out");
+    ASSERT_EQ(kept.size(), 1u) << output;
+    EXPECT_EQ(test::readText(tmp / (kept.front() + "/notes.txt")), "mine");
+    EXPECT_FALSE(fs::exists(out / "notes.txt"));
+    EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
+}
+
 // Why: two runs on one --out made the loser exit 2 ("bad input") in ~2 % of races and rarely
 // left an .old-PID folder. Now: each exits 0 or 1 ("another run replaced ..."), one result is
 // there whole, nothing beside it.

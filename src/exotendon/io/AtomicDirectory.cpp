@@ -562,6 +562,29 @@ void AtomicDirectory::commit() {
             commitSwap();
         }
         leftover = temp_;  // the old content (swap) or the emptied staging folder (in place)
+        if (existed_ && !inPlace_) {
+            // A file added to the old result while this run computed (after the check) is not
+            // the program's: the old content is then kept whole, beside the new result.
+            std::string foreign;
+            try {
+                std::error_code e;
+                const bool present = fs::is_regular_file(leftover / kManifest, e);
+                foreign = firstForeign(
+                    leftover,
+                    present ? parseManifestIn(leftover, readFileOrEmpty(leftover / kManifest), true)
+                            : legacyResult(leftover));
+            } catch (const InputError& e) {
+                foreign = std::string("(") + e.what() + ")";
+            }
+            if (!foreign.empty()) {
+                SignalCleanup::remove(leftover);
+                warnings_.push_back("the old result was kept at " + leftover.string() +
+                                    ": it holds '" + foreign +
+                                    "', which exotendon did not write (added while this run was "
+                                    "computing); move what you need out of it, then delete it");
+                return;
+            }
+        }
     }
     // The old content is removed after the swap; a signal meanwhile removes it too.
     std::error_code ec;

@@ -15,8 +15,9 @@
 ///
 /// Atomicity: files are written into a temporary sibling `<target>.tmp-<pid>-<n>`; commit()
 /// swaps it with `<target>` in one step (renameat2 RENAME_EXCHANGE; where unsupported, the old
-/// folder is moved to `<target>.old-<pid>-<n>` first) and removes the old content. Where the
-/// parent cannot take a sibling (a mount point, a read-only parent) the files are written into
+/// folder is moved to `<target>.old-<pid>-<n>` first) and removes the old content (unless it
+/// then holds a foreign file, added after the check: it is kept, and warnings() says where). Where
+/// the parent cannot take a sibling (a mount point, a read-only parent) the files are written into
 /// `<target>/.exotendon-tmp-<pid>-<n>/` and moved into place file by file on commit, after the old
 /// result's files are removed. Without commit() (an exception unwinds) the destructor removes
 /// the temporary folder, so a failed run leaves the old result untouched. The temporary folder is
