@@ -37,7 +37,7 @@ else
 fi
 if [ "$status" -eq 0 ]; then
     ./scripts/quickstart.sh > main-job.log 2>&1 || { cat main-job.log; status=1; }
-    [ -f results/default/summary.json ] || { echo "the main job wrote no results" >&2; status=1; }
+    [ -f results-default/summary.json ] || { echo "the main job wrote no results" >&2; status=1; }
 fi
 if [ "$status" -ne 0 ]; then
     echo "bare copy: FAILED (a failure, or skips other than tests/unlicensed_tests.txt)" >&2

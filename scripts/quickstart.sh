@@ -27,7 +27,7 @@ cmake --build build -j "$jobs" >> build.log 2>&1 || { tail -n 60 build.log; exit
 echo "built: build/exotendon"
 
 if [ "$mode" = main ]; then
-    exec build/exotendon sweep --out results/default
+    exec build/exotendon sweep --out results-default
 fi
 ctest --test-dir build --output-on-failure -j "$jobs" --output-junit ctest-results.xml
 # Tests on unlicensed data, which the project does not distribute, skip where it is absent: say

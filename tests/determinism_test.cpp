@@ -55,7 +55,7 @@ std::map<std::string, std::string> runTwice(const std::string& args, const std::
 
 TEST(Determinism, ReadmeMainCommandTwiceIsBitwiseIdentical) {
     TempDir tmp("exotendon-determinism");
-    // README / scripts/quickstart.sh: exotendon sweep --out results/default
+    // README / scripts/quickstart.sh: exotendon sweep --out results-default
     const auto a = runTwice("sweep", tmp / "default");
     EXPECT_EQ(a.count("series/stride1_k10_1.000.sto"), 1u);
 

@@ -37,7 +37,7 @@ struct DesignCliOptions {
     unsigned threads = 0;
     double prominenceDeg = 1.0;
     double speed = 0;
-    std::string out = "design";
+    std::string out = "results-design";
     bool noPlots = false;
     bool forward = false;
     std::string forwardCheck;           // "", prescribed or free

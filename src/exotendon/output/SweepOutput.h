@@ -44,7 +44,7 @@ struct SweepInputs {
 /// SweepInputs inputs;
 /// inputs.description = "default stride";
 /// inputs.modelFile = "models/baseline.json";
-/// const Warnings written = writeSweep("results/default", result, params, inputs);
+/// const Warnings written = writeSweep("results-default", result, params, inputs);
 /// std::cout << describeSweep(result, params);  // clutch times, sweet spot, deviations
 /// @endcode
 Warnings writeSweep(const std::string& outDir, const SweepResult& result, const ModelParams& params,
