@@ -9,6 +9,7 @@
 #include "exotendon/gait/HeelStrikes.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/gait/Trial.h"
+#include "exotendon/io/CsvFile.h"
 #include "exotendon/io/Table.h"
 #include "support/Paths.h"
 
@@ -265,6 +266,113 @@ TEST(GaitHeelStrikes, ShortContactsAndDipsDoNotMakeStrides) {
     ASSERT_EQ(r.size(), 2u);
     EXPECT_NEAR(r[0], 0.3, 0.001);
     EXPECT_NEAR(r[1], 1.5, 0.001);
+}
+
+// The text of `path` with every line that starts with `from` starting with `to` instead.
+std::string replacedLines(const std::string& path, const std::string& from, const std::string& to) {
+    std::ifstream in(path);
+    std::string text, line;
+    while (std::getline(in, line)) {
+        if (line.rfind(from, 0) == 0) line = to + line.substr(from.size());
+        text += line + '\n';
+    }
+    return text;
+}
+
+TEST(GaitTrial, RadiansLabelledAsDegreesAreRefused) {
+    // §1 and the mirror of the > 90° check: an angle claimed in degrees whose whole range is
+    // below 2° is radians labelled as degrees, refused naming the file, the column and the range.
+    const fs::path dir = freshDir();
+    {
+        std::ofstream(dir / "coordinates_deg.sto")
+            << replacedLines(rajagopal("coordinates.sto"), "inDegrees=no", "inDegrees=yes");
+    }
+    try {
+        loadTrial((dir / "coordinates_deg.sto").string(), rajagopal("id_walk.sto"), {});
+        ADD_FAILURE() << "radians labelled as degrees accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), (dir / "coordinates_deg.sto").string());
+        EXPECT_EQ(e.column(), "/jointset/ankle_r/ankle_angle_r/value");
+        const std::string what = e.what();
+        EXPECT_NE(what.find("spans only 0.57 deg"), std::string::npos) << what;
+        EXPECT_NE(what.find("(-0.2868 to 0.2837 deg)"), std::string::npos) << what;
+        EXPECT_NE(what.find("inDegrees=yes"), std::string::npos) << what;
+        EXPECT_NE(what.find("radians labelled as degrees"), std::string::npos) << what;
+    }
+    // The same values in a stride CSV's ankle_angle_deg column; and in degrees they pass.
+    const Table src = readCsv(test::sourceFile("data/default_stride.csv"));
+    const std::vector<double>& rad = src.column("ankle_angle");
+    std::vector<double> deg = rad;
+    for (double& a : deg) a /= kDeg;
+    writeCsv((dir / "rad.csv").string(), {"time", "ankle_angle_deg", "pf_moment"},
+             {&src.time(), &rad, &src.column("pf_moment")});
+    writeCsv((dir / "deg.csv").string(), {"time", "ankle_angle_deg", "pf_moment"},
+             {&src.time(), &deg, &src.column("pf_moment")});
+    Warnings w;
+    try {
+        loadStrideCsv((dir / "rad.csv").string(), true, w);
+        ADD_FAILURE() << "radians in ankle_angle_deg accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.column(), "ankle_angle_deg");
+        EXPECT_NE(std::string(e.what()).find("radians labelled as degrees"), std::string::npos);
+    }
+    const Stride s = loadStrideCsv((dir / "deg.csv").string(), true, w);
+    for (std::size_t i = 0; i < s.size(); i += 97) EXPECT_NEAR(s.angle[i], rad[i], 1e-12) << i;
+    // A range of exactly 2° passes: the bound is a strict "less than".
+    std::vector<double> time, twoDeg;
+    for (int i = 0; i < 12; ++i) time.push_back(0.1 * i), twoDeg.push_back(i % 2 ? 2.0 : 0.0);
+    writeStorage(dir / "two.mot", "yes", "ankle_angle_r", time, twoDeg);
+    const Table two = readTable((dir / "two.mot").string());
+    EXPECT_NEAR(angleInRadians(two, "ankle_angle_r")[1], 2 * kDeg, 1e-15);
+    std::vector<double> below = twoDeg;
+    for (double& v : below) v = v == 2.0 ? 1.999 : v;
+    writeStorage(dir / "below.mot", "yes", "ankle_angle_r", time, below);
+    EXPECT_THROW(angleInRadians(readTable((dir / "below.mot").string()), "ankle_angle_r"),
+                 InputError);
+    fs::remove_all(dir);
+}
+
+TEST(GaitTrial, FlippedMomentSignIsRefused) {
+    // §1: a moment whose largest magnitude is dorsiflexing has its sign flipped; refused naming
+    // the file and column, for OpenSim's ID moment (m_PF = −value) and a stride CSV's pf_moment.
+    const fs::path dir = freshDir();
+    const Table id = readTable(rajagopal("id_walk.sto"));
+    std::vector<double> flipped = id.column("ankle_angle_r_moment");
+    for (double& m : flipped) m = -m;
+    writeStorage(dir / "id_flipped.sto", "no", "ankle_angle_r_moment", id.time(), flipped);
+    try {
+        loadTrial(rajagopal("coordinates.sto"), (dir / "id_flipped.sto").string(), {});
+        ADD_FAILURE() << "flipped moment accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), (dir / "id_flipped.sto").string());
+        EXPECT_EQ(e.column(), "ankle_angle_r_moment");
+        const std::string what = e.what();
+        EXPECT_NE(what.find("largest at +144.5 N m"), std::string::npos) << what;
+        EXPECT_NE(what.find("sign looks flipped"), std::string::npos) << what;
+    }
+    // the file as recorded passes, its m_PF peak positive
+    const Trial ok = loadTrial(rajagopal("coordinates.sto"), rajagopal("id_walk.sto"), {});
+    EXPECT_GT(*std::max_element(ok.pfMoment.begin(), ok.pfMoment.end()), 140.0);
+    // a stride CSV with pf_moment negated
+    const Table src = readCsv(test::sourceFile("data/default_stride.csv"));
+    std::vector<double> negated = src.column("pf_moment");
+    for (double& m : negated) m = -m;
+    writeCsv((dir / "flipped.csv").string(), {"time", "ankle_angle", "pf_moment"},
+             {&src.time(), &src.column("ankle_angle"), &negated});
+    Warnings w;
+    try {
+        loadStrideCsv((dir / "flipped.csv").string(), true, w);
+        ADD_FAILURE() << "flipped pf_moment accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.column(), "pf_moment");
+        EXPECT_NE(std::string(e.what()).find("sign looks flipped"), std::string::npos);
+    }
+    // the check itself: the largest magnitude decides, a small dorsiflexion dip is no fault
+    EXPECT_NO_THROW(checkPlantarflexionSign({0, 1, 2}, {-10, 5, 100}, "f.csv", "pf_moment", false));
+    EXPECT_THROW(checkPlantarflexionSign({0, 1, 2}, {10, -5, -100}, "f.csv", "pf_moment", false),
+                 InputError);
+    EXPECT_NO_THROW(checkPlantarflexionSign({0, 1}, {0, 0}, "f.csv", "pf_moment", false));
+    fs::remove_all(dir);
 }
 
 }  // namespace

@@ -304,6 +304,58 @@ TEST(IoModelFile, GeometryRelationsAndTheTendonSlackLengthBound) {
     EXPECT_EQ(parameterError(j).key(), "body.shank_length_m");
 }
 
+TEST(IoModelFile, ImplausibleValuesNameTheUnitSlip) {
+    // Unit slips pass the sign and fraction rules but not the plausible ranges (plausibleRanges):
+    // each is refused naming the dotted key, the value, the range and the likely slip.
+    struct Slip {
+        const char* pointer;
+        double value;
+        const char* fragment;
+    };
+    const std::vector<Slip> slips = {
+        {"/body/mass_kg", 70000,
+         "70000 kg is outside the plausible range 20 to 300 kg (is it a mass in grams?)"},
+        {"/body/mass_kg", 0.07,
+         "0.07 kg is outside the plausible range 20 to 300 kg (is it a mass in tonnes?)"},
+        {"/body/height_m", 170,
+         "170 m is outside the plausible range 1 to 2.5 m (is it a height in cm or mm?)"},
+        {"/body/shank_length_m", 40, "40 m is outside the plausible range 0.2 to 0.7 m"},
+        {"/body/shank_mass_fraction", 0.9, "0.9 is outside the plausible range 0.02 to 0.1"},
+        {"/body/foot_mass_fraction", 0.5, "0.5 is outside the plausible range 0.005 to 0.05"},
+        {"/muscle/max_isometric_force_N", 6,
+         "6 N is outside the plausible range 100 to 50000 N (is it a force in kN?)"},
+        {"/muscle/tendon_stiffness_N_per_m", 315.4,
+         "315.4 N/m is outside the plausible range 10000 to 1e+07 N/m (is it a stiffness in N/mm "
+         "or kN/m?)"},
+        {"/dorsiflexor/max_isometric_force_N", 2.1168, "(is it a force in kN?)"},
+        {"/dorsiflexor/tendon_stiffness_N_per_m", 151.984, "(is it a stiffness in N/mm or kN/m?)"},
+    };
+    for (const Slip& slip : slips) {
+        SCOPED_TRACE(slip.pointer);
+        json j = baselineJson();
+        j[json::json_pointer(slip.pointer)] = slip.value;
+        const ModelParameterError e = parameterError(j);
+        EXPECT_EQ(e.key(), dotted(slip.pointer));
+        EXPECT_TRUE(contains(e.what(), "test.json")) << e.what();
+        EXPECT_TRUE(contains(e.what(), slip.fragment)) << e.what();
+        // validateModel (uncertainty draws, code-built models) applies the same ranges
+        ModelParams p = loadModelFile(kBaseline);
+        modelNumber(p, dotted(slip.pointer)) = slip.value;
+        EXPECT_THROW(validateModel(p, "drawn"), ModelParameterError);
+    }
+    // the bounds themselves are plausible values
+    json j = baselineJson();
+    j["body"]["mass_kg"] = 20.0;
+    j["body"]["height_m"] = 2.5;
+    j["muscle"]["max_isometric_force_N"] = 50000.0;
+    j["muscle"]["tendon_stiffness_N_per_m"] = 1e4;
+    EXPECT_NO_THROW(parseModelJson(j.dump(), "bounds.json"));
+    // every model file of the project loads
+    for (const char* name : {"baseline.json", "default_stride_calibrated.json"})
+        EXPECT_NO_THROW(loadModelFile(std::string(EXOTENDON_SOURCE_DIR) + "/models/" + name))
+            << name;
+}
+
 TEST(IoModelFile, SyntaxErrorsGiveLineAndColumn) {
     const std::string text = "{\n  \"format\": \"exotendon-model-1\",\n  \"name\": ,\n}\n";
     try {

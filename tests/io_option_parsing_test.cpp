@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/NumberText.h"
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/sweep/Sweep.h"
 
@@ -52,6 +53,25 @@ TEST(IoOptionParsing, BadGridsAreRefusedWithReason) {
             EXPECT_NE(std::string(e.what()).find("--stiffness"), std::string::npos) << e.what();
         }
     }
+}
+
+TEST(IoOptionParsing, HexadecimalNumbersAreRefused) {
+    // std::strtod reads "0x10" as 16; no option means hexadecimal, so it is refused by name.
+    for (const std::string hex : {"0x10", "0X1p-2", "0:0x1:1", "0.5,0x2"}) {
+        try {
+            parseStiffnessGrid(hex, "--stiffness");
+            ADD_FAILURE() << "accepted '" << hex << "'";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("--stiffness: '"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("is not a decimal number"), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_THROW(parseNumberList("0.45,0x1", "--heel-strikes"), InputError);
+    EXPECT_EQ(parseNumberList("0.45,1e0", "--heel-strikes"), (std::vector<double>{0.45, 1.0}));
+    EXPECT_FALSE(finiteNumber("0x10").has_value());
+    EXPECT_EQ(finiteNumber("16"), 16.0);
+    EXPECT_EQ(finiteNumber("-1.5E+1"), -15.0);
 }
 
 TEST(IoOptionParsing, SweepGridGetsZeroSortedUnique) {

@@ -202,12 +202,13 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
                     "w_s of the activation-node smoothness term")
         ->capture_default_str()
         ->check(nonNegativeNumber());
-    cli->add_option("--rtol", co->rtol, "CVODE relative tolerance")
+    cli->add_option("--rtol", co->rtol, "CVODE relative tolerance (1e-14 to 1e-3)")
         ->capture_default_str()
-        ->check(positiveNumber());
-    cli->add_option("--atol", co->atol, "CVODE absolute tolerance (normalised states)")
+        ->check(relativeTolerance());
+    cli->add_option("--atol", co->atol,
+                    "CVODE absolute tolerance (normalised states; at most 1e-2)")
         ->capture_default_str()
-        ->check(positiveNumber());
+        ->check(absoluteTolerance());
     addProminenceOption(*cli, co->prominenceDeg);
     cli->add_option("--out", co->out, "output folder (replaced whole when complete)")
         ->capture_default_str();

@@ -37,9 +37,6 @@ struct Context {
 std::string canonicalCommand(const Context& context, const std::vector<std::string>& dropped,
                              const std::vector<std::string>& droppedFlags);
 
-/// The subject masses --scale-to-mass accepts [kg].
-inline constexpr double kMinBodyMass = 1, kMaxBodyMass = 1000;
-
 /// Options that choose the model and the strides, shared by the subcommands.
 struct InputOptions {
     std::string model;
@@ -147,6 +144,18 @@ CLI::Validator positiveNumber();
 CLI::Validator nonNegativeNumber();
 /// a whole number in [min, max], digits only (no sign)
 CLI::Validator wholeNumber(unsigned long long min, unsigned long long max);
+
+/// CVODE's relative tolerance (--rtol): CVODE's user guide advises no rtol above 1e-3 (larger
+/// gives a rough solution; docs/forward.md measures 0.9 % summary error at 1e-4 already) and none
+/// close to the unit roundoff, about 1e-15 (it cannot be met).
+inline constexpr double kMinRelativeTolerance = 1e-14, kMaxRelativeTolerance = 1e-3;
+/// CVODE's absolute tolerance (--atol) on the normalised states (L_CE/L_CE0, a, θ [rad], θ̇
+/// [rad/s], all of order 1): above 1e-2 it allows errors of a per cent of a state's scale.
+inline constexpr double kMaxAbsoluteTolerance = 1e-2;
+/// a finite number > 0 and <= kMaxAbsoluteTolerance (--atol)
+CLI::Validator absoluteTolerance();
+/// a finite number in [kMinRelativeTolerance, kMaxRelativeTolerance] (--rtol)
+CLI::Validator relativeTolerance();
 
 /// The largest --resample accepted (points per stride).
 inline constexpr unsigned long long kMaxResample = 1000000;

@@ -149,12 +149,13 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     cli->add_option("--strides", fo->strides, "strides in a row (periodic input)")
         ->capture_default_str()
         ->check(wholeNumber(1, 1000000));
-    cli->add_option("--rtol", fo->rtol, "CVODE relative tolerance")
+    cli->add_option("--rtol", fo->rtol, "CVODE relative tolerance (1e-14 to 1e-3)")
         ->capture_default_str()
-        ->check(positiveNumber());
-    cli->add_option("--atol", fo->atol, "CVODE absolute tolerance (normalised states)")
+        ->check(relativeTolerance());
+    cli->add_option("--atol", fo->atol,
+                    "CVODE absolute tolerance (normalised states; at most 1e-2)")
         ->capture_default_str()
-        ->check(positiveNumber());
+        ->check(absoluteTolerance());
     cli->add_option("--tau-act", fo->tauAct, "activation time constant [s]")
         ->capture_default_str()
         ->check(positiveNumber());

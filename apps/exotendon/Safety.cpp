@@ -8,6 +8,7 @@
 #include "Commands.h"
 #include "exotendon/batch/Manifest.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/NumberText.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/Table.h"
@@ -69,6 +70,8 @@ std::string finiteNumber(const std::string& raw, double& value) {
     if (std::isnan(value)) return "'" + raw + "' is not a number (NaN is refused)";
     if (errno == ERANGE && std::abs(value) > 1) return "'" + raw + "' is too large (overflow)";
     if (!std::isfinite(value)) return "'" + raw + "' is infinite; a finite number is needed";
+    if (!isDecimalNumber(text))
+        return "'" + raw + "' is not a decimal number (hexadecimal is refused)";
     return "";
 }
 }  // namespace
@@ -93,6 +96,37 @@ CLI::Validator nonNegativeNumber() {
             return v >= 0 ? std::string() : "'" + text + "' must be >= 0";
         },
         ">= 0", "NONNEGATIVE");
+}
+
+CLI::Validator relativeTolerance() {
+    return CLI::Validator(
+        [](std::string& text) {
+            double v = 0;
+            const std::string why = finiteNumber(text, v);
+            if (!why.empty()) return why;
+            if (v >= kMinRelativeTolerance && v <= kMaxRelativeTolerance) return std::string();
+            return "'" + text + "' is outside " + formatValue("%g", kMinRelativeTolerance) +
+                   " to " + formatValue("%g", kMaxRelativeTolerance) +
+                   (v > kMaxRelativeTolerance
+                        ? " (CVODE's user guide advises no relative tolerance above 1e-3: larger "
+                          "gives a rough solution; the default is 1e-6)"
+                        : " (a relative tolerance near the unit roundoff, 1e-15, cannot be met)");
+        },
+        "RTOL", "RTOL");
+}
+
+CLI::Validator absoluteTolerance() {
+    return CLI::Validator(
+        [](std::string& text) {
+            double v = 0;
+            const std::string why = finiteNumber(text, v);
+            if (!why.empty()) return why;
+            if (v > 0 && v <= kMaxAbsoluteTolerance) return std::string();
+            return "'" + text + "' is outside (0, " + formatValue("%g", kMaxAbsoluteTolerance) +
+                   "] (the absolute tolerance applies to states of order 1: L_CE/L_CE0, a, "
+                   "theta [rad]; the default is 1e-8)";
+        },
+        "ATOL", "ATOL");
 }
 
 CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {

@@ -10,6 +10,8 @@
 
 #include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
+#include "exotendon/core/ModelParams.h"
+#include "exotendon/core/NumberText.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -19,8 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxIdLength = 64;
-constexpr double kMinMass = 1, kMaxMass = 1000;             // [kg], as --scale-to-mass
-constexpr unsigned long long kMaxResamplePoints = 1000000;  // as --resample
+constexpr double kMinMass = kMinBodyMass, kMaxMass = kMaxBodyMass;  // [kg], as --scale-to-mass
+constexpr unsigned long long kMaxResamplePoints = 1000000;          // as --resample
 
 /// A fault of one cell: thrown while the row is read, recorded as the row's error.
 struct CellError {
@@ -40,6 +42,8 @@ double number(const std::string& column, const std::string& cell) {
     const double v = std::strtod(begin, &end);
     if (cell.empty() || end != begin + cell.size())
         throw CellError{column, "'" + cell + "' is not a number"};
+    if (!isDecimalNumber(cell))
+        throw CellError{column, "'" + cell + "' is not a decimal number (hexadecimal is refused)"};
     if (!std::isfinite(v) || errno == ERANGE)
         throw CellError{column, "'" + cell + "' is not a finite number"};
     return v;

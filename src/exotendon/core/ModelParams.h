@@ -60,6 +60,30 @@ enum class ParameterRule {
 void checkParameter(const std::string& key, double value, ParameterRule rule,
                     const std::string& file = "");
 
+/// The plausible body masses [kg] of a model file's `body.mass_kg`, `--scale-to-mass` and a batch
+/// manifest's `mass`: wide, to catch unit slips (grams, a mass of 0.07 t) rather than to judge
+/// anyone (a child of 6 weighs ≈ 20 kg).
+inline constexpr double kMinBodyMass = 20, kMaxBodyMass = 300;
+
+/// A plausible range of a model-file number: wide, meant to catch a unit slip (kN for N, N/mm
+/// for N/m, cm for m), not to judge a subject or a muscle.
+struct PlausibleRange {
+    const char* key;       ///< dotted model-file key, e.g. "body.mass_kg"
+    double min, max;       ///< bounds, inclusive, in the key's unit
+    const char* unit;      ///< the key's unit, e.g. "kg"
+    const char* tooSmall;  ///< the likely slip of a value below min, e.g. "a force in kN"
+    const char* tooLarge;  ///< the likely slip of a value above max, e.g. "a mass in grams"
+};
+
+/// The plausible ranges of the model file's numbers that have one (body mass and height, shank
+/// length, segment mass fractions, F_max and K_SEE of both muscles); see ModelParams.cpp for the
+/// sources of the bounds.
+const std::vector<PlausibleRange>& plausibleRanges();
+
+/// Throws ModelParameterError naming `key`, the value, the range and the likely unit slip if
+/// `key` has a plausible range (plausibleRanges()) and `value` lies outside it.
+void checkPlausible(const std::string& key, double value, const std::string& file = "");
+
 /// The Hill curve sets the project has (§4): {"geyer2010"}.
 const std::vector<std::string>& supportedCurveSets();
 

@@ -8,8 +8,13 @@
 
 namespace exotendon {
 
+bool isDecimalNumber(const std::string& s) {
+    // strtod's only notation besides decimal, inf and nan: hexadecimal, always with an x
+    return s.find_first_of("xX") == std::string::npos;
+}
+
 std::optional<double> finiteNumber(const std::string& s) {
-    if (s.empty()) return std::nullopt;
+    if (s.empty() || !isDecimalNumber(s)) return std::nullopt;
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(s.c_str(), &end);

@@ -13,8 +13,12 @@
 
 namespace exotendon {
 
-/// The whole of `s` (no surrounding space) as a finite double read by std::strtod, or nothing
-/// when `s` is empty, has anything else or is out of range.
+/// true if `s` is written in decimal: std::strtod also reads hexadecimal ("0x10" = 16, "0x1p4"),
+/// which no option or field of the program means.
+bool isDecimalNumber(const std::string& s);
+
+/// The whole of `s` (no surrounding space) as a finite decimal double read by std::strtod, or
+/// nothing when `s` is empty, has anything else, is hexadecimal or is out of range.
 std::optional<double> finiteNumber(const std::string& s);
 
 /// The parts of `s` between the separators `sep` (n separators give n + 1 parts; empty ones

@@ -192,6 +192,7 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
         throw InputError(path, 0, t.labels.front(),
                          "the first column of a stride CSV must be 'time' [s]");
     const std::vector<double>& moment = t.column("pf_moment");
+    checkPlantarflexionSign(t.time(), moment, path, "pf_moment", false);
     if (periodic) {
         Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings, t.rowLines);
         return s;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/Table.h"
 
@@ -25,6 +26,26 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
     const std::string& label = table.labels[j];
     const bool degrees = table.inDegrees.has_value() ? *table.inDegrees : endsWith(label, "_deg");
     if (degrees) {
+        // The mirror of the check below: an ankle in walking moves through about 20-30 deg over
+        // a stride (Winter 2009: about 30 deg; even slow or impaired gait keeps well above
+        // 10 deg), while radians read as degrees span a few tenths of a "degree" (a 0.5 rad
+        // swing shows as 0.5 deg). A whole file spanning less than kMinAnkleRangeDeg = 2 deg
+        // lies a factor of 4 above such a mislabelled swing and 10 below walking's.
+        const auto [lo, hi] = std::minmax_element(angle.begin(), angle.end());
+        if (*hi - *lo < kMinAnkleRangeDeg) {
+            const std::string claim = table.inDegrees.has_value() ? "the header says inDegrees=yes"
+                                                                  : "the column name ends in _deg";
+            throw InputError(table.source, 0, label,
+                             "the ankle angle spans only " + formatValue("%.3g", *hi - *lo) +
+                                 " deg over the whole file (" + formatValue("%.4g", *lo) + " to " +
+                                 formatValue("%.4g", *hi) + " deg); " + claim +
+                                 ", but a walking ankle moves through 20-30 deg: the values look "
+                                 "like radians labelled as degrees. " +
+                                 (table.inDegrees.has_value() ? "Fix the header (inDegrees=no)"
+                                                              : "Drop the _deg suffix") +
+                                 " (at least " + formatValue("%g", kMinAnkleRangeDeg) +
+                                 " deg of range is needed)");
+        }
         for (double& a : angle) a = units::fromDegrees(a);
         return angle;
     }
@@ -49,6 +70,28 @@ std::vector<double> angleInRadians(const Table& table, const std::string& name) 
                              "(inDegrees=yes) or name the column with a _deg suffix");
     }
     return angle;
+}
+
+void checkPlantarflexionSign(const std::vector<double>& time, const std::vector<double>& pfMoment,
+                             const std::string& file, const std::string& column, bool openSimSign) {
+    if (pfMoment.empty()) return;
+    const auto extreme = std::max_element(pfMoment.begin(), pfMoment.end(), [](double a, double b) {
+        return std::abs(a) < std::abs(b);
+    });
+    if (!(*extreme < 0)) return;
+    const std::size_t i = static_cast<std::size_t>(extreme - pfMoment.begin());
+    const double fileValue = openSimSign ? -*extreme : *extreme;
+    const std::string at = " at t = " + formatValue("%.6g", time.at(i)) + " s";
+    throw InputError(
+        file, 0, column,
+        (openSimSign ? "the moment is largest at " + formatValue("%+.4g", fileValue) + " N m" + at +
+                           ", which in OpenSim's sign (positive in dorsiflexion, m_PF = -value) "
+                           "is a dorsiflexion moment"
+                     : "the plantarflexion moment is largest at " +
+                           formatValue("%+.4g", fileValue) + " N m" + at +
+                           ", a dorsiflexion moment (pf_moment is positive in plantarflexion)") +
+            ", while walking's ankle moment peaks in plantarflexion at push-off: the sign looks "
+            "flipped (docs/model.md §1; signs are never guessed). Negate the column");
 }
 
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
@@ -108,6 +151,8 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
     if (trial.time.size() < 4)
         throw InputError(kinematicsPath, 0, "time",
                          "fewer than 4 samples where kinematics and moments overlap");
+    checkPlantarflexionSign(trial.time, trial.pfMoment, momentsPath,
+                            id.labels[id.columnIndex(momentName)], true);
     trial.timeFile = kinematicsPath;
     trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
                    momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";

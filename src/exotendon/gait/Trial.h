@@ -7,7 +7,8 @@
 /// column from degrees (never a moment, force or translation: a moment file that carries the flag
 /// is read as written, with a warning); a CSV angle column is in radians unless its name ends in
 /// `_deg`. An angle column whose magnitude exceeds 90° when read as radians is refused (it is
-/// almost surely in degrees). Moments from OpenSim inverse dynamics are
+/// almost surely in degrees), and so is one claimed in degrees whose whole range is below 2°
+/// (almost surely radians). Moments from OpenSim inverse dynamics are
 /// dorsiflexion-positive; m_PF = −(file value).
 
 #include <string>
@@ -38,15 +39,30 @@ struct TrialColumns {
     std::string momentColumn;  ///< overrides the moment column name
 };
 
+/// The smallest range [deg] an ankle angle column claimed in degrees may span over a whole file:
+/// less is radians labelled as degrees (a walking ankle moves through 20–30°; Trial.cpp).
+inline constexpr double kMinAnkleRangeDeg = 2.0;
+
 /// Angle column `name` of `table` in radians (§1: converted only where the file says
 /// degrees). Throws InputError naming the file and column when radians are claimed but the
-/// values exceed 90°.
+/// values exceed 90°, or degrees are claimed but the whole column spans less than
+/// kMinAnkleRangeDeg (radians labelled as degrees).
 std::vector<double> angleInRadians(const Table& table, const std::string& name);
+
+/// Throws InputError naming `file` and `column` if the plantarflexion moment m_PF [N·m] (`time`
+/// [s] beside it) is dorsiflexing where it is largest in magnitude: walking's ankle moment peaks
+/// in plantarflexion at push-off (≈ 1.5 N·m/kg), its dorsiflexion moment after heel strike is a
+/// fraction of that, so a negative peak is a flipped sign (§1; signs are never guessed).
+/// `openSimSign`: the file holds OpenSim's dorsiflexion-positive moment (m_PF = −value), else
+/// m_PF as written (a stride CSV's pf_moment).
+void checkPlantarflexionSign(const std::vector<double>& time, const std::vector<double>& pfMoment,
+                             const std::string& file, const std::string& column, bool openSimSign);
 
 /// Reads kinematics (IK .mot/.sto or CSV) and moments (ID .sto, OpenSim sign) and puts them on the
 /// kinematics time base over the window both cover (cubic interpolation of the moment when the
 /// time bases differ, with a note in `warnings`). Both files' time steps are checked
-/// (checkTimeSteps: no duplicated or jittered frame).
+/// (checkTimeSteps: no duplicated or jittered frame), and the moment's sign over the window
+/// (checkPlantarflexionSign).
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
                 const TrialColumns& columns);
 

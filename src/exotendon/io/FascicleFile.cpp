@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/io/Table.h"
 
 namespace exotendon {
@@ -29,12 +30,24 @@ FascicleSeries loadFascicleSeries(const std::string& path, const std::string& co
                                  " is not a fascicle length in metres (2-10 cm); if the values "
                                  "are L_CE/L_CE0 give {fascicleNormalized}",
                              path);
-    if (normalized && median < 0.3)
-        throw ParameterError("", "",
-                             "column " + column + ": median " + std::to_string(median) +
-                                 " is not a normalised fascicle length L_CE/L_CE0 (about 1); if "
-                                 "the values are metres leave out {fascicleNormalized}",
-                             path);
+    // A normalised fascicle works between about 0.5 and 1.5 L_CE0 (the active force-length
+    // curve's width, §4); kMinNormalizedFascicle to kMaxNormalizedFascicle leaves room on both
+    // sides, while metres (0.02-0.1) fall below and millimetres (20-100) far above it.
+    if (normalized && !(median >= kMinNormalizedFascicle && median <= kMaxNormalizedFascicle)) {
+        const auto [lo, hi] = std::minmax_element(f.value.begin(), f.value.end());
+        throw ParameterError(
+            "", "",
+            "column " + column + ": median " + formatValue("%.4g", median) + " (values " +
+                formatValue("%.4g", *lo) + " to " + formatValue("%.4g", *hi) +
+                ") is not a normalised fascicle length L_CE/L_CE0, which lies within " +
+                formatValue("%g", kMinNormalizedFascicle) + " to " +
+                formatValue("%g", kMaxNormalizedFascicle) +
+                (median < kMinNormalizedFascicle
+                     ? "; if the values are metres leave out {fascicleNormalized}"
+                     : "; the values look like lengths (millimetres?), not L_CE/L_CE0: convert "
+                       "them to metres and leave out {fascicleNormalized}"),
+            path);
+    }
     return f;
 }
 

@@ -205,6 +205,7 @@ void checkNumber(const std::string& key, Rule rule, double v, const std::string&
                    : rule == Rule::AboveOne ? ParameterRule::AboveOne
                                             : ParameterRule::Positive,
                    file);
+    checkPlausible(key, v, file);  // a unit slip (kN for N, N/mm for N/m, cm for m)
 }
 
 std::string describe(const Json& value) {

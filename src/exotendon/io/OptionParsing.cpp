@@ -18,6 +18,10 @@ double number(const std::string& raw, const std::string& option, const std::stri
     const std::string s = detail::trim(raw);
     if (s.empty()) throw InputError(option + ": empty value; expected " + expected);
     if (const std::optional<double> v = finiteNumber(s)) return *v;
+    if (!isDecimalNumber(s))
+        throw InputError(option + ": '" + s +
+                         "' is not a decimal number (hexadecimal is refused); expected " +
+                         expected);
     throw InputError(option + ": '" + s + "' is not a finite number; expected " + expected);
 }
 
