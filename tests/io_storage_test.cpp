@@ -169,24 +169,54 @@ TEST(IoStorage, ColumnLookupByShortAndFullNames) {
     EXPECT_EQ(t.column("ankle_angle_r").front(), 1.0);
     EXPECT_EQ(t.columnIndex("/jointset/ankle_r/ankle_angle_r/speed"), 1u);
     EXPECT_EQ(t.columnIndex("ankle_angle_r/speed"), 1u);
-    EXPECT_EQ(t.columnIndex("knee_angle_r"), 3u);  // only a speed: that one
-    EXPECT_EQ(t.columnIndex("soleus_r"), 4u);      // a path ending in the name beats its children
+    // only a speed: not the coordinate (a speed is not an angle), refused naming what there is
+    try {
+        t.columnIndex("knee_angle_r");
+        ADD_FAILURE() << "a speed taken for the coordinate";
+    } catch (const InputError& e) {
+        EXPECT_TRUE(contains(e.what(), "no column 'knee_angle_r'")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "matches only /jointset/knee_r/knee_angle_r/speed"))
+            << e.what();
+    }
+    EXPECT_EQ(t.columnIndex("/jointset/knee_r/knee_angle_r/speed"), 3u);  // asked for by name
+    EXPECT_EQ(t.columnIndex("soleus_r"), 4u);  // a path ending in the name beats its children
     EXPECT_EQ(t.columnIndex("time"), 0u);
     EXPECT_TRUE(t.hasColumn("ankle_angle_r"));
     EXPECT_FALSE(t.hasColumn("Ankle_angle_r"));  // case-sensitive
-    EXPECT_FALSE(t.hasColumn("hip_flexion_r"));  // ambiguous
+    EXPECT_FALSE(t.hasColumn("hip_flexion_r"));  // a speed and an acceleration, no value
     try {
         t.columnIndex("hip_flexion_r");
-        FAIL() << "ambiguous name accepted";
+        FAIL() << "a coordinate without a value column accepted";
     } catch (const InputError& e) {
         EXPECT_EQ(e.column(), "hip_flexion_r");
-        EXPECT_TRUE(contains(e.what(), "ambiguous"));
+        EXPECT_TRUE(contains(e.what(), "not the coordinate's value"));
         EXPECT_TRUE(contains(e.what(), "/jointset/hip_r/hip_flexion_r/speed"));
         EXPECT_TRUE(contains(e.what(), "/jointset/hip_r/hip_flexion_r/accel"));
     }
     EXOTENDON_REQUIRE_UNLICENSED(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     const Table ik = readStorage(shared("osim-models-gait10dof18musc/subject01_walk_IK.mot"));
     EXPECT_EQ(ik.columnIndex("ankle_angle_r"), 6u);
+}
+
+TEST(IoStorage, ShortAndPathLabelOfOneCoordinateAreAmbiguous) {
+    // A file with both `ankle_angle_r` and `/jointset/ankle_r/ankle_angle_r/value` is refused
+    // for the short name rather than one of them picked; the full path label still selects.
+    const Table t = parseStorageText(
+        "both\ninDegrees=no\nendheader\ntime\tankle_angle_r\t/jointset/ankle_r/ankle_angle_r/"
+        "value\n0\t0.1\t0.2\n1\t0.3\t0.4\n",
+        "both.sto");
+    EXPECT_FALSE(t.hasColumn("ankle_angle_r"));
+    try {
+        t.columnIndex("ankle_angle_r");
+        ADD_FAILURE() << "ambiguous short name accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "both.sto");
+        EXPECT_EQ(e.column(), "ankle_angle_r");
+        EXPECT_TRUE(contains(e.what(), "is ambiguous")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "/jointset/ankle_r/ankle_angle_r/value")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "a short label and a full-path label")) << e.what();
+    }
+    EXPECT_EQ(t.columnIndex("/jointset/ankle_r/ankle_angle_r/value"), 2u);
 }
 
 TEST(IoStorage, MissingColumnListsTheColumns) {

@@ -56,21 +56,31 @@ std::string coordinateSegment(const std::string& label) {
     return label.substr(prev + 1, last - prev - 1);
 }
 
-/// Column indices matching userName, from the most specific rule that matches anything.
+/// Column indices matching userName, from the most specific rule that matches anything: the
+/// exact label; else OpenSim 4 path labels ending in `/userName`; else the coordinate's
+/// `.../userName/value` (never its `/speed` or `/accel`: a speed is not the coordinate). An exact
+/// short label beside a path label of the same name (`ankle_angle_r` and
+/// `/jointset/ankle_r/ankle_angle_r/value`) gives both: ambiguous, refused by columnIndex.
 std::vector<std::size_t> findColumns(const std::vector<std::string>& labels,
                                      const std::string& userName) {
-    std::vector<std::size_t> exact, suffix, value, coordinate;
+    std::vector<std::size_t> exact, suffix, value;
     for (std::size_t j = 0; j < labels.size(); ++j) {
         const std::string& label = labels[j];
         if (label == userName) exact.push_back(j);
-        if (userName.empty() || label.empty() || label.front() != '/') continue;
+        if (userName.empty() || label.empty() || label.front() != '/' || label == userName)
+            continue;
         if (endsWith(label, "/" + userName)) suffix.push_back(j);
-        if (coordinateSegment(label) == userName) {
-            coordinate.push_back(j);
-            if (endsWith(label, "/value")) value.push_back(j);
-        }
+        if (coordinateSegment(label) == userName && endsWith(label, "/value")) value.push_back(j);
     }
-    for (auto* tier : {&exact, &suffix, &value, &coordinate})
+    if (!exact.empty()) {
+        // a short label and a path label of the same coordinate or force: both, ambiguous
+        std::vector<std::size_t> all = exact;
+        for (const std::vector<std::size_t>* tier : {&suffix, &value})
+            for (std::size_t j : *tier)
+                if (std::find(all.begin(), all.end(), j) == all.end()) all.push_back(j);
+        return all;
+    }
+    for (auto* tier : {&suffix, &value})
         if (!tier->empty()) return *tier;
     return {};
 }
@@ -90,14 +100,30 @@ std::size_t Table::columnIndex(const std::string& userName) const {
     const std::vector<std::size_t> found = findColumns(labels, userName);
     if (found.size() == 1) return found.front();
     if (found.empty()) {
-        throw InputError(source, 0, userName,
-                         "no column '" + userName + "'; the columns are: " + listColumns(labels));
+        // a coordinate's state variables other than its value are not the coordinate
+        std::vector<std::string> others;
+        for (const std::string& label : labels)
+            if (!userName.empty() && !label.empty() && label.front() == '/' &&
+                coordinateSegment(label) == userName)
+                others.push_back(label);
+        const std::string hint = others.empty()
+                                     ? ""
+                                     : " ('" + userName + "' matches only " + listColumns(others) +
+                                           ", not the coordinate's value: a '.../" + userName +
+                                           "/value' column is needed, or give the full label)";
+        throw InputError(
+            source, 0, userName,
+            "no column '" + userName + "'" + hint + "; the columns are: " + listColumns(labels));
     }
     std::vector<std::string> candidates;
     for (std::size_t j : found) candidates.push_back(labels[j]);
+    const bool shortAndPath = labels[found.front()] == userName;
     throw InputError(source, 0, userName,
-                     "column name '" + userName + "' is ambiguous; it matches: " +
-                         listColumns(candidates) + " (type the full label)");
+                     "column name '" + userName +
+                         "' is ambiguous; it matches: " + listColumns(candidates) +
+                         (shortAndPath ? " (a short label and a full-path label of the same "
+                                         "name: keep one column, or type the full path label)"
+                                       : " (type the full label)"));
 }
 
 bool Table::hasColumn(const std::string& userName) const {

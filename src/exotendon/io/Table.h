@@ -37,10 +37,12 @@ struct Table {
     std::size_t columnCount() const { return labels.size(); }
 
     /// Index of the column a user means by `userName`: the exact label if there is one;
-    /// otherwise an OpenSim 4 path label that ends in `/userName`, or whose coordinate segment
-    /// (the one before the state variable) is `userName`, preferring `.../userName/value`.
-    /// Case-sensitive. Throws InputError listing the existing columns (no match) or the
-    /// candidates (ambiguous).
+    /// otherwise an OpenSim 4 path label that ends in `/userName`, or else the coordinate's
+    /// `.../userName/value` (never its `/speed` or `/accel`: those only by a label that names
+    /// them). Case-sensitive. Throws InputError listing the existing columns (no match; naming a
+    /// coordinate's other state variables if there are), or the candidates (ambiguous: also an
+    /// exact short label beside a path label of the same name, e.g. `ankle_angle_r` and
+    /// `/jointset/ankle_r/ankle_angle_r/value`).
     std::size_t columnIndex(const std::string& userName) const;
     /// true if columnIndex(userName) would find exactly one column
     bool hasColumn(const std::string& userName) const;
