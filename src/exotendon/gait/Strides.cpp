@@ -278,6 +278,7 @@ Stride loadStrideCsv(const std::string& path, bool periodic, Warnings& warnings)
                          "both ankle_angle and ankle_angle_deg are present; keep one");
     std::vector<double> angle = angleInRadians(t, hasDeg ? "ankle_angle_deg" : "ankle_angle");
     const std::vector<double>& moment = t.column("pf_moment");
+    checkPlantarflexionSign(t.time(), moment, path, "pf_moment", false);
     if (periodic) {
         Stride s = periodicStride(t.time(), std::move(angle), moment, path, warnings, t.rowLines);
         return s;
