@@ -200,6 +200,20 @@ TEST(IoAtomicDirectory, RefusesAResultWithAFileAddedByTheUser) {
     fs::remove_all(base);
 }
 
+// Writes a new summary.csv into `target` in place (file by file, as where no sibling can be
+// made) and expects the result to hold it and the manifest only.
+void commitSummaryInPlace(const fs::path& target) {
+    AtomicDirectory::Spec spec;
+    spec.inPlace = true;
+    {
+        AtomicDirectory out(target, spec);
+        writeText(out.file("summary.csv"), "new");
+        out.commit();
+    }
+    EXPECT_EQ(entries(target),
+              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+}
+
 // Written file by file (a mount point), the old result's recorded figures and their record go
 // with it; its figures folder goes only once empty.
 TEST(IoAtomicDirectory, InPlaceCommitRemovesTheRecordedFiguresOnly) {
@@ -210,15 +224,7 @@ TEST(IoAtomicDirectory, InPlaceCommitRemovesTheRecordedFiguresOnly) {
     writeText(target / "figures" / "a.svg", "svg");
     writeText(target / "report.html", "html");
     AtomicDirectory::recordAdditions(target, {"figures", "report.html"});
-    AtomicDirectory::Spec spec;
-    spec.inPlace = true;
-    {
-        AtomicDirectory out(target, spec);
-        writeText(out.file("summary.csv"), "new");
-        out.commit();
-    }
-    EXPECT_EQ(entries(target),
-              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+    commitSummaryInPlace(target);
     // the record removes only what it lists: a file added after it stays, with its folder
     fs::create_directories(target / "figures");
     writeText(target / "figures" / "a.svg", "svg");
@@ -249,6 +255,10 @@ TEST(IoAtomicDirectory, ALegacyResultWithoutManifestIsReplaced) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("holds 'figures/a.png'"), std::string::npos)
             << e.what();
+        EXPECT_NE(std::string(e.what()).find("If this is a result of an earlier exotendon, which "
+                                             "did not record the figures it wrote"),
+                  std::string::npos)
+            << e.what();
     }
     fs::remove(target / "figures" / "a.png");
     EXPECT_NO_THROW(AtomicDirectory::check(target, {}));
@@ -256,15 +266,7 @@ TEST(IoAtomicDirectory, ALegacyResultWithoutManifestIsReplaced) {
     EXPECT_THROW(AtomicDirectory::check(target, {}), InputError);
     fs::remove(target / "notes.txt");
     // in place too (the known names removed, nothing else)
-    AtomicDirectory::Spec spec;
-    spec.inPlace = true;
-    {
-        AtomicDirectory out(target, spec);
-        writeText(out.file("summary.csv"), "new");
-        out.commit();
-    }
-    EXPECT_EQ(entries(target),
-              (std::vector<std::string>{AtomicDirectory::kManifest, "summary.csv"}));
+    commitSummaryInPlace(target);
     // another program's summary.json is not ours
     fs::create_directories(base / "other");
     writeText(base / "other" / "summary.json", "{\"program\": \"somebody else\"}");

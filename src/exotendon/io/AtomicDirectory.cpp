@@ -300,7 +300,8 @@ Inspection inspect(const fs::path& target, const AtomicDirectory::Spec& spec) {
         throw InputError(target.string(), 0, "",
                          "refusing to replace this folder: " + foreignMessage(foreign, present) +
                              ". Nothing was changed; give a new or empty output folder, or move "
-                             "the file away");
+                             "the file away." +
+                             AtomicDirectory::unrecordedAdditionsNote(target, foreign));
     const std::string locked = firstUnwritable(target);
     if (!locked.empty())
         throw InputError(target.string(), 0, "",
@@ -369,6 +370,16 @@ std::vector<std::string> filesBelow(const fs::path& dir) {
 }
 
 }  // namespace
+
+std::string AtomicDirectory::unrecordedAdditionsNote(const fs::path& dir,
+                                                     const std::string& foreign) {
+    const std::string top = foreign.substr(0, foreign.find('/'));
+    std::error_code ec;
+    if ((top != "figures" && top != "report.html") || fs::exists(dir / kAdditions, ec)) return "";
+    return " If this is a result of an earlier exotendon, which did not record the figures it "
+           "wrote, move or delete its figures/ (and report.html) once: they cannot be told from "
+           "files of yours";
+}
 
 AtomicDirectory::Recorded AtomicDirectory::recorded(const fs::path& dir) {
     Recorded r;

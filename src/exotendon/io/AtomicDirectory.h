@@ -83,6 +83,12 @@ class AtomicDirectory {
     /// later folder itself is listed. Throws InputError if a folder cannot be read.
     static std::string firstUnrecordedAddition(const std::filesystem::path& dir,
                                                const std::vector<std::string>& names);
+    /// What to add to a refusal of `foreign` (firstUnrecordedAddition's or check's) where `dir`
+    /// has no record of additions at all and `foreign` lies in `figures/` or is `report.html`:
+    /// the folder may be a result of an exotendon from before the figures were recorded, whose
+    /// figures cannot be told from files of the user's ("" otherwise).
+    static std::string unrecordedAdditionsNote(const std::filesystem::path& dir,
+                                               const std::string& foreign);
     /// Records every regular file now at or below `names` in `dir` as written by the program
     /// (replaces the record atomically). Call after a later step wrote them into a folder that
     /// firstUnrecordedAddition found clean. Throws InputError if it cannot be written.

@@ -59,7 +59,8 @@ std::string refusal(const std::string& outDir, const AtomicDirectory::Recorded& 
     return "exotendon plot: " + outDir + ": refusing to replace the figures: '" + foreign +
            "' is not one of the files exotendon wrote there (" + AtomicDirectory::kAdditions +
            " does not list it). Nothing was changed; move it out of " + outDir +
-           " (or delete it) and run again";
+           " (or delete it) and run again." +
+           AtomicDirectory::unrecordedAdditionsNote(outDir, foreign);
 }
 
 }  // namespace
