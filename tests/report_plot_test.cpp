@@ -384,6 +384,37 @@ TEST(ReportPlot, PythonWithoutMatplotlibLeavesTheNumbersIntact) {
     EXPECT_TRUE(leftovers(out).empty());
 }
 
+// The program's exit code says why figures were not made: 5 only for a missing dependency, 1 for
+// a script that failed otherwise (a full disk: here an interpreter that fails at once).
+TEST(ReportPlot, ExitCodeSaysWhyFiguresWereNotMade) {
+    TempDir tmp("exotendon_report_plot_exit");
+    const fs::path out = tmp.path() / "sweep";
+    runSweep("", out);
+    const std::string failing = tmp / "failing-python";
+    {
+        std::ofstream script(failing);
+        script << "#!/bin/sh\necho 'No space left on device' >&2\nexit 1\n";
+    }
+    fs::permissions(failing, fs::perms::owner_all);
+    {
+        ScopedEnv env("EXOTENDON_PYTHON", failing);
+        const PlotOutcome outcome = makePlots(out.string(), plotScript());
+        EXPECT_EQ(outcome.exitCode, 1);
+        EXPECT_EQ(plotExitCode(outcome), 1);
+        EXPECT_EQ(runApp("plot " + quote(out.string())).exitCode, 1);
+    }
+    {
+        ScopedEnv env("EXOTENDON_PYTHON", tmp / "no such python");
+        EXPECT_EQ(plotExitCode(makePlots(out.string(), plotScript())), 5);
+        EXPECT_EQ(runApp("plot " + quote(out.string())).exitCode, 5);
+    }
+    EXPECT_EQ(plotExitCode(makePlots(tmp / "nothing here", plotScript())), 2);
+    PlotOutcome killed;
+    killed.exitCode = 128 + 9;
+    EXPECT_EQ(plotExitCode(killed), 137);
+    EXPECT_EQ(plotExitCode(makePlots(out.string(), plotScript())), 0);
+}
+
 TEST(ReportPlot, ScriptReportsMissingMatplotlibOnStderrWithExitCode3) {
     TempDir tmp("exotendon_report_plot_stderr");
     const std::string pyenv = pythonWithoutMatplotlib(tmp);

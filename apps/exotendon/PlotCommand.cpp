@@ -32,8 +32,7 @@ Command addPlotCommand(CLI::App& app, const Context& context) {
                 const PlotOutcome outcome =
                     makePlots(*dir, findResource(plotScriptOf(*dir), context.argv0));
                 (outcome.ok ? std::cout : std::cerr) << outcome.message << "\n";
-                if (outcome.ok) return 0;
-                return outcome.exitCode == 2 ? 2 : 5;
+                return plotExitCode(outcome);
             }};
 }
 

@@ -142,6 +142,16 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     return outcome;
 }
 
+int plotExitCode(const PlotOutcome& outcome) {
+    if (outcome.ok) return 0;
+    if (outcome.exitCode == 2) return 2;
+    if (outcome.exitCode == -1 || outcome.exitCode == 127 ||
+        outcome.exitCode == kPlotMissingDependencyExit)
+        return 5;
+    if (outcome.exitCode > 128) return outcome.exitCode;
+    return 1;
+}
+
 std::string plotScriptOf(const std::string& outDir) {
     namespace fs = std::filesystem;
     auto has = [&](const char* name) {
