@@ -85,6 +85,13 @@ std::string file(const std::string& column, const std::string& cell, const fs::p
     return resolved;
 }
 
+/// `id` in lower case: two ids that differ only in case name one folder on a case-insensitive
+/// file system (macOS, Windows).
+std::string foldedId(std::string id) {
+    for (char& c : id) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return id;
+}
+
 void checkId(const std::string& id) {
     if (id.empty()) throw CellError{"id", "empty; every trial needs an id (its folder name)"};
     if (id.size() > kMaxIdLength)
@@ -98,21 +105,13 @@ void checkId(const std::string& id) {
                                       "' may hold only letters, digits, '.', '_' and '-' (it "
                                       "names the trial's folder)"};
     // trials/<id>.done.json is a trial's record beside its folder trials/<id>/
-    std::string lower = id;
-    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string lower = foldedId(id);
     const std::string record = ".done.json";
     if (lower.size() >= record.size() &&
         lower.compare(lower.size() - record.size(), record.size(), record) == 0)
         throw CellError{"id", "'" + id +
                                   "' ends in '.done.json', the name of a trial's record "
                                   "(trials/<id>.done.json); choose another id"};
-}
-
-/// `id` in lower case: two ids that differ only in case name one folder on a case-insensitive
-/// file system (macOS, Windows).
-std::string foldedId(std::string id) {
-    for (char& c : id) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return id;
 }
 
 TrialSpec readSpec(const std::map<std::string, std::string>& cells, const fs::path& base) {
