@@ -67,8 +67,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     // a calibration holds, per stride, its data's splines, the fit's series and the K_EXO = 0
     // replay, and per thread one forward stride and one replay: a few series per stride and thread
     {
-        std::uint64_t samples = 0;
-        for (const Stride& st : loaded.strides) samples += st.size();
+        const std::uint64_t samples = sampleCount(loaded.strides);
         const std::uint64_t series = 3 + 2 * std::max(1u, std::thread::hardware_concurrency());
         memoryBudgetOf(co.in).check(MemoryBudget::seriesBytes(samples, series),
                                     "the calibration (" + std::to_string(loaded.strides.size()) +

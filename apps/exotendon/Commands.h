@@ -2,6 +2,7 @@
 // The subcommands of the exotendon program. Each registers its options on the CLI11 app and a
 // function that runs it; main() parses, runs the chosen one and maps exceptions to exit codes.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <ostream>
 #include <string>
@@ -165,6 +166,8 @@ inline constexpr unsigned long long kMaxResample = 1000000;
 /// physical memory): `samples` summed over the strides, at `conditions` stiffnesses × repeats.
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what);
+/// The samples of `strides`, summed (what the memory estimates count).
+std::uint64_t sampleCount(const std::vector<Stride>& strides);
 /// The budget of `in` (--max-memory, or half the physical memory).
 MemoryBudget memoryBudgetOf(const InputOptions& in);
 

@@ -193,8 +193,7 @@ void checkDesignMemory(const InputOptions& in, const DesignSpec& spec, std::uint
     const std::uint64_t cells = designQuantityColumns(spec).size() + kDesignParamCount + 2;
     const std::uint64_t perDesign = sizeof(DesignRow) + sizeof(Design) +
                                     8 * constraintNames(spec.constraints).size() + 3 * 16 * cells;
-    std::uint64_t samples = 0;
-    for (const Stride& st : strides) samples += st.size();
+    const std::uint64_t samples = sampleCount(strides);
     const std::uint64_t series = MemoryBudget::seriesBytes(samples, 4);
     const std::uint64_t rows =
         designs > (UINT64_MAX - series) / perDesign ? UINT64_MAX - series : designs * perDesign;

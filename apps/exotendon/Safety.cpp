@@ -144,6 +144,12 @@ CLI::Validator wholeNumber(unsigned long long min, unsigned long long max) {
         range, "WHOLE");
 }
 
+std::uint64_t sampleCount(const std::vector<Stride>& strides) {
+    std::uint64_t samples = 0;
+    for (const Stride& s : strides) samples += s.size();
+    return samples;
+}
+
 MemoryBudget memoryBudgetOf(const InputOptions& in) {
     return in.maxMemory.empty() ? MemoryBudget()
                                 : MemoryBudget::parse(in.maxMemory, "--max-memory");
@@ -152,8 +158,7 @@ MemoryBudget memoryBudgetOf(const InputOptions& in) {
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
                        std::size_t conditions, const std::string& what) {
     const MemoryBudget budget = memoryBudgetOf(in);
-    std::uint64_t samples = 0;
-    for (const Stride& s : strides) samples += s.size();
+    const std::uint64_t samples = sampleCount(strides);
     budget.check(MemoryBudget::seriesBytes(samples, conditions),
                  what + " (" + std::to_string(strides.size()) + " stride(s), " +
                      std::to_string(samples) + " samples, " + std::to_string(conditions) +

@@ -141,8 +141,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     {
         // held until written: each sweep's parameter row and outputs, and its line of draws.csv
         // (three times over at 16 bytes a cell); each thread replays one sweep's summaries
-        std::uint64_t samples = 0;
-        for (const Stride& st : loaded.strides) samples += st.size();
+        const std::uint64_t samples = sampleCount(loaded.strides);
         const std::uint64_t count = spec.draws + spec.sobolSamples * (d + 2);
         const std::uint64_t perSweep = 64 + 8 * (d + 3) + 3 * 16 * (d + 4);
         memoryBudgetOf(so.in).check(
