@@ -171,17 +171,24 @@ bool isOwnedAddition(const std::string& rel, const std::string& top, bool folder
     return owned.added.count(rel) > 0 || (folder && owned.addedFolders.count(rel) > 0);
 }
 
-/// The first entry below `dir` (sorted, relative) that `owned` does not cover, or "".
-std::string firstForeign(const fs::path& dir, const Owned& owned) {
-    std::vector<std::pair<std::string, bool>> entries;  // relative path, is a folder
+/// Appends every entry below `root` as (its path relative to `base`, is a folder not a symlink).
+/// Throws InputError naming `root` if it cannot be listed.
+void appendEntries(const fs::path& root, const fs::path& base,
+                   std::vector<std::pair<std::string, bool>>& entries) {
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::end(it);
          it.increment(ec)) {
         std::error_code e2;
         const bool folder = it->is_directory(e2) && !it->is_symlink(e2);
-        entries.emplace_back(fs::relative(it->path(), dir).generic_string(), folder);
+        entries.emplace_back(fs::relative(it->path(), base).generic_string(), folder);
     }
-    if (ec) throw InputError(dir.string(), 0, "", "cannot list the folder: " + ec.message());
+    if (ec) throw InputError(root.string(), 0, "", "cannot list the folder: " + ec.message());
+}
+
+/// The first entry below `dir` (sorted, relative) that `owned` does not cover, or "".
+std::string firstForeign(const fs::path& dir, const Owned& owned) {
+    std::vector<std::pair<std::string, bool>> entries;  // relative path, is a folder
+    appendEntries(dir, dir, entries);
     std::sort(entries.begin(), entries.end());
     for (const auto& [rel, folder] : entries) {
         const std::string top = rel.substr(0, rel.find('/'));
@@ -408,14 +415,7 @@ std::string AtomicDirectory::firstUnrecordedAddition(const fs::path& dir,
         const fs::file_status st = fs::symlink_status(top, ec);
         if (!fs::exists(st)) continue;
         entries.emplace_back(name, fs::is_directory(st));
-        if (!fs::is_directory(st)) continue;
-        for (auto it = fs::recursive_directory_iterator(top, ec); !ec && it != fs::end(it);
-             it.increment(ec)) {
-            std::error_code e2;
-            const bool folder = it->is_directory(e2) && !it->is_symlink(e2);
-            entries.emplace_back(fs::relative(it->path(), dir).generic_string(), folder);
-        }
-        if (ec) throw InputError(top.string(), 0, "", "cannot list the folder: " + ec.message());
+        if (fs::is_directory(st)) appendEntries(top, dir, entries);
     }
     std::sort(entries.begin(), entries.end());
     for (const auto& [rel, folder] : entries)
