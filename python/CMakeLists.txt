@@ -6,7 +6,8 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
 # NO_EXTRAS: no link-time optimisation of the whole static library (minutes on two cores).
-pybind11_add_module(exotendon_python MODULE NO_EXTRAS src/module.cpp src/Convert.cpp)
+pybind11_add_module(exotendon_python MODULE NO_EXTRAS src/module.cpp src/Convert.cpp
+                    src/Inputs.cpp src/Runs.cpp)
 set_target_properties(exotendon_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/python/exotendon")
 target_link_libraries(exotendon_python PRIVATE exotendon exotendon_warnings)

@@ -48,6 +48,22 @@ PyObject* newClass(py::module_& module, const char* name, PyObject* base, const 
     module.attr(name) = py::reinterpret_borrow<py::object>(cls);
     return cls;
 }
+/// A library parameter's name as the Python keyword that sets it: camelCase to snake_case
+/// (heelStrikes → heel_strikes), and the few keywords named otherwise.
+std::string pythonName(const std::string& name) {
+    if (name == "stiffnessRotational") return "stiffness_rot";
+    if (name == "stiffnessGrid" || name == "stiffness") return "stiffness";
+    std::string out;
+    for (char c : name) {
+        if (c >= 'A' && c <= 'Z') {
+            out += '_';
+            out += static_cast<char>(c - 'A' + 'a');
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
 }  // namespace
 
 void registerExceptions(py::module_& module) {
@@ -55,13 +71,16 @@ void registerExceptions(py::module_& module) {
                           "Every error of exotendon (the C++ library's exceptions).");
     inputErrorClass = newClass(module, "InputError", errorClass,
                                "A bad input: file, array, option value (names what and where).");
-    parameterErrorClass = newClass(module, "ParameterError", errorClass,
-                                   "A model parameter out of its range (names the key).");
+    parameterErrorClass =
+        newClass(module, "ParameterError", errorClass,
+                 "A bad parameter: a model file's key, or a keyword of the call (names it).");
     numericalErrorClass = newClass(module, "NumericalError", errorClass,
                                    "A numerical failure (names the time and the cause).");
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
+        } catch (const ParameterError& e) {  // a library parameter: the Python keyword named
+            PyErr_SetString(parameterErrorClass, e.render(pythonName).c_str());
         } catch (const InputError& e) {
             PyErr_SetString(inputErrorClass, e.what());
         } catch (const ModelParameterError& e) {

@@ -92,17 +92,17 @@ def test_series_are_arrays_of_the_stride(default_sweep):
 def test_bad_arrays_raise_the_mapped_exception_with_the_librarys_message():
     s = exotendon.default_stride()
     t, a, m = np.array(s.time), np.array(s.angle), np.array(s.moment)
-    with pytest.raises(exotendon.InputError, match="same length"):
+    with pytest.raises(exotendon.InputError, match="column angle: has 999 values, time has 1000"):
         exotendon.Stride.from_arrays(t, a[:-1], m)
     t_nan = t.copy()
     t_nan[5] = np.nan
-    with pytest.raises(exotendon.InputError):
+    with pytest.raises(exotendon.InputError, match="column time: sample 6 is nan"):
         exotendon.Stride.from_arrays(t_nan, a, m)
     with pytest.raises(exotendon.InputError, match="look like degrees"):
         exotendon.Stride.from_arrays(t, np.degrees(a), m, angle_unit="rad")
     with pytest.raises(exotendon.InputError, match="one-dimensional"):
         exotendon.Stride.from_arrays(np.vstack([t, t]), a, m)
-    with pytest.raises(exotendon.InputError, match="angle_unit must be"):
+    with pytest.raises(exotendon.ParameterError, match="angle_unit = degrees: expected 'rad'"):
         exotendon.Stride.from_arrays(t, a, m, angle_unit="degrees")
     assert issubclass(exotendon.InputError, exotendon.Error)
     assert issubclass(exotendon.ParameterError, exotendon.Error)
@@ -136,3 +136,129 @@ def test_two_threads_sweep_at_once_with_the_same_numbers(default_sweep):
     assert not errors
     for r in results:
         assert np.array_equal(r.rows, default_sweep.rows, equal_nan=True)
+
+
+TRIAL = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "data", "rajagopal2016")
+
+
+def number(cell):
+    try:
+        return float(cell) if cell else math.nan
+    except ValueError:  # a text cell (e.g. designs.csv's feasible)
+        return cell
+
+
+def program_csv(args, tmp_path, name):
+    """Runs the program with `args` and reads `name` of its output folder: labels, rows."""
+    out = tmp_path / "out"
+    subprocess.run([APP, *args, "--out", str(out)], check=True, capture_output=True)
+    with open(out / name, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], [[number(x) for x in r] for r in rows[1:]]
+
+
+def test_the_default_grid_is_the_programs():
+    assert exotendon.DEFAULT_STIFFNESS == tuple(round(0.1 * i, 12) for i in range(11))
+    assert exotendon.DEFAULTS["metabolics"] == "minetti-alexander"
+
+
+def test_opensim_files_sweep_as_the_program_does_bit_for_bit(tmp_path):
+    files = dict(kinematics=os.path.join(TRIAL, "coordinates.sto"),
+                 moments=os.path.join(TRIAL, "id_walk.sto"))
+    strides = exotendon.load_strides(**files, heel_strikes=[0.45, 1.4112], resample=1000,
+                                     model=exotendon.Model.from_file(
+                                         exotendon.data_dir() / "models" / "baseline.json"))
+    assert len(strides) == 1 and len(strides[0]) == 1000
+    assert list(strides.heel_strikes) == [0.45, 1.4112]
+    mine = exotendon.sweep(exotendon.Model.from_file(exotendon.data_dir() / "models" /
+                                                     "baseline.json"), strides, [0, 0.5, 1])
+    labels, rows = program_csv(["sweep", "--kinematics", files["kinematics"], "--moments",
+                                files["moments"], "--heel-strikes", "0.45,1.4112", "--resample",
+                                "1000", "--stiffness", "0,0.5,1", "--no-plots"],
+                               tmp_path, "summary.csv")
+    assert mine.labels == labels
+    for i, row in enumerate(rows):
+        for j, value in enumerate(row):
+            assert same(float(mine.rows[i, j]), value), (labels[j], i)
+
+
+def test_arrays_with_opensims_sign_and_heel_strikes_cut_as_files_are():
+    s = exotendon.default_stride()
+    n = len(s)  # two strides in a row, uniform steps
+    t = s.time[0] + (s.time[1] - s.time[0]) * np.arange(2 * n)
+    a, m = np.tile(s.angle, 2), np.tile(s.moment, 2)
+    strikes = [t[0], t[n], t[-1]]
+    pf = exotendon.strides_from_arrays(t, a, m, heel_strikes=strikes)
+    opensim = exotendon.strides_from_arrays(t, a, -m, moment_sign="opensim", heel_strikes=strikes)
+    assert len(pf) == 2 and len(opensim) == 2
+    for x, y in zip(pf, opensim):
+        assert np.array_equal(x.moment, y.moment)
+    with pytest.raises(exotendon.InputError, match="sign"):
+        exotendon.strides_from_arrays(t, a, m, moment_sign="opensim", heel_strikes=strikes)
+
+
+def test_a_parameter_error_names_the_python_keyword():
+    s = exotendon.default_stride()
+    with pytest.raises(exotendon.ParameterError) as e:
+        exotendon.strides_from_arrays(s.time, s.angle, s.moment)  # neither cut given
+    text = str(e.value)
+    assert "heel_strikes" in text and "periodic" in text
+    assert "{" not in text and "--" not in text and "heelStrikes" not in text
+    with pytest.raises(exotendon.Error, match="stiffness"):
+        exotendon.sweep(stiffness=[-0.5])
+
+
+def test_warnings_are_records():
+    s = exotendon.default_stride()
+    sparse = exotendon.Stride.from_arrays(s.time[::20], s.angle[::20], s.moment[::20],
+                                          periodic=True)
+    result = exotendon.sweep(strides=sparse, stiffness=[0, 0.5], keep_series=False)
+    assert result.warnings, "a stride of few samples is warned of"
+    for w in result.warnings:
+        assert isinstance(w, exotendon.Warning) and w.code and w.text
+        assert "{" not in w.text and "--" not in w.text
+
+
+def test_forward_of_one_condition_is_the_programs_bit_for_bit(tmp_path):
+    labels, rows = program_csv(["forward", "--stiffness", "0.5"], tmp_path,
+                               "strides.csv")
+    k = labels.index("k_frac")
+    row = next(r for r in rows if r[k] == 0.5)
+    mine = exotendon.forward(0.5)
+    assert mine.k_frac == 0.5 and mine.rows.shape == (1, len(mine.labels))
+    assert labels[2:2 + len(mine.labels)] == mine.labels
+    for j, label in enumerate(mine.labels):
+        assert same(float(mine.rows[0, j]), row[2 + j]), label
+    assert mine.integrator["steps"] > 0
+    series = mine.series(0)
+    assert len(np.asarray(series["time"])) == len(exotendon.default_stride())
+    with pytest.raises(exotendon.ParameterError, match="activation"):
+        exotendon.forward(0.5, activation="own")
+
+
+def test_design_map_is_the_programs(tmp_path):
+    labels, rows = program_csv(["design", "--map", "k=0:0.5:1", "--threads", "1", "--no-plots"],
+                               tmp_path, "designs.csv")
+    mine = exotendon.design({"family": "linear", "map": {"k": "0:0.5:1"}})
+    assert len(mine.rows) == len(rows) == 3
+    w = labels.index("w_total_J")
+    assert [r["w_total_J"] for r in mine.rows] == [r[w] for r in rows]
+    assert mine.optimum["feasible"] in (True, False)
+    with pytest.raises(exotendon.InputError, match="spec"):
+        exotendon.design({"family": "linear", "map": {"stiffness": "0:0.5:1"}})
+    with pytest.raises(exotendon.InputError, match="missing.json"):
+        exotendon.design(tmp_path / "missing.json")
+
+
+def test_calibrate_fits_as_the_program_does(tmp_path):
+    out = tmp_path / "cal"
+    subprocess.run([APP, "calibrate", "--max-evaluations", "4", "--no-plots", "--out", str(out)],
+                   check=True, capture_output=True)
+    with open(out / "calibration.json") as f:
+        record = json.load(f)
+    mine = exotendon.calibrate(max_evaluations=4)
+    assert isinstance(mine.model, exotendon.Model)
+    assert mine.evaluations == record["evaluations"] and mine.status == record["status"]
+    assert [(p["name"], p["start"], p["value"], p["fitted"]) for p in mine.parameters] == \
+        [(p["name"], p["start"], p["value"], p["fitted"]) for p in record["parameters"]]
+    assert mine.model.parameters["muscle"] == record["fitted_model"]["model"]["muscle"]

@@ -43,6 +43,7 @@ SweepRun sweep(const Model& model, const std::vector<Stride>& strides,
                const std::vector<double>& grid, const SweepSettings& settings) {
     SweepOptions options;
     options.stiffnessFractions = grid;
+    options.stiffnessRotational = settings.stiffnessRotational;
     options.metabolics = settings.metabolics;
     options.compensation = settings.compensation;
     options.pfShare = settings.pfShare;

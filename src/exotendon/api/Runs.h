@@ -34,6 +34,9 @@ struct SweepSettings {
     double speed = 0;        ///< walking speed [m/s]; ≤ 0 = unknown
     bool keepSeries = true;  ///< keep every time series
     PassiveExcessPolicy passiveExcess = kDefaults.passiveExcess;
+    /// a grid in device units, K_EXO·r̄² [N·m/rad], each ≥ 0; when not empty it replaces the
+    /// grid argument (SweepOptions::stiffnessRotational, `exotendon sweep --stiffness-rot`)
+    std::vector<double> stiffnessRotational;
 
     static ClutchOptions defaultClutch();
 };
