@@ -180,6 +180,9 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
         "fit K_SEE, L_CE0/L_MTU0, L_SEE0 (and L_MTU0) and an activation pattern to a trial's "
         "plantarflexion moment under the baseline conditions (docs/model.md §9)");
     co->in.addTo(*cli);
+    // the start of the fit is M_bio on every input (InputOptions::modelPath, calibrationStart)
+    cli->get_option("--model")->description(
+        "start model file (JSON); default: models/baseline.json (M_bio)");
     cli->add_option("--fascicle", co->fascicle,
                     "measured fascicle lengths (CSV/.sto/.mot, time in the first column, on the "
                     "trial's time base)");
