@@ -75,6 +75,8 @@ struct InputOptions {
         std::string description;          ///< what the input was
         std::vector<std::string> files;   ///< input files read
         Warnings warnings;
+        std::vector<Stride> knees;  ///< each stride's knee (api/Inputs.h LoadedStrides::knees)
+        std::string kneeMissing;    ///< why `knees` is empty
         /// files plus `modelPath`: what an output folder may not contain
         std::vector<std::string> inputFiles(const std::string& modelPath) const {
             std::vector<std::string> all = files;
@@ -101,6 +103,9 @@ struct SweepModelChoices {
     double pfShare = kDefaults.pfShare;            ///< --pf-share (§12)
     std::string passiveExcess = "deviate";         ///< --passive-excess (§6.4)
     double deviceMass = 0;                         ///< --device-mass [kg per leg] (§13.4)
+    std::string triceps = "lumped";                ///< --triceps lumped|split (§13.2)
+    std::string kneeCompensation = "none";         ///< --knee-compensation (§13.3)
+    std::string tricepsFile;  ///< --triceps-file; empty: models/triceps_rajagopal2016.json
 };
 
 /// The options of `exotendon sweep` (also what `exotendon batch` runs for each trial).
@@ -143,6 +148,15 @@ void addSpeedOption(CLI::App& app, double& speed);
 void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices);
 /// Sets the sweep's model choices of `options` from `choices` (addSweepModelOptions).
 void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& options);
+/// `--triceps split` (§13.2): the triceps file (--triceps-file, else the installed
+/// models/triceps_rajagopal2016.json) read for `params`, and the knee of every stride of
+/// `loaded` into options.triceps; refuses (ParameterError of `triceps`) strides without a knee,
+/// naming the file and the missing column. Nothing with the lumped unit.
+void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
+                        const ModelParams& params, const Context& context, SweepOptions& options);
+/// Refuses `--triceps split` (and a knee compensation) on a command whose pipeline does not
+/// replay the two units yet (design, uncertainty), naming the option and `command`.
+void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& command);
 /// The options that give `choices`, those that differ from the defaults only, each " --opt VALUE"
 /// (what a batch records of the sweep its trials run).
 std::string sweepModelArguments(const SweepModelChoices& choices);

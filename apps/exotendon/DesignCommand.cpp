@@ -182,6 +182,7 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
     spec.speed = o.speed;
     SweepOptions choices;  // the model choices as a sweep takes them
     applySweepModelOptions(o.model, choices);
+    refuseTricepsSplit(o.model, "design");
     spec.passiveExcess = choices.passiveExcess;
     spec.metabolics = choices.metabolics;
     spec.compensation = choices.compensation;

@@ -5,6 +5,7 @@
 
 #include "Commands.h"
 #include "exotendon/api/Inputs.h"
+#include "exotendon/batch/Manifest.h"
 #include "exotendon/core/Compensation.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Metabolics.h"
@@ -15,6 +16,7 @@
 #include "exotendon/io/OptionParsing.h"
 #include "exotendon/io/Resources.h"
 #include "exotendon/io/Table.h"
+#include "exotendon/io/TricepsFile.h"
 #include "exotendon/sweep/Sweep.h"
 
 namespace exotendon::app {
@@ -45,6 +47,9 @@ std::string optionName(const std::string& parameter) {
         {"metabolics", "--metabolics"},
         {"pfShare", "--pf-share"},
         {"deviceMass", "--device-mass"},
+        {"triceps", "--triceps"},
+        {"kneeCompensation", "--knee-compensation"},
+        {"knee-compensation", "--knee-compensation"},
         {"memoryBudget", "--max-memory"},
         {"calibrate", "--calibrate (or exotendon calibrate, then --model)"}};
     const auto it = options.find(parameter);
@@ -121,6 +126,21 @@ void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices) {
         ->check(CLI::Range(0.0, 1.0));
     addPassiveExcessOption(app, choices.passiveExcess);
     addDeviceMassOption(app, choices.deviceMass);
+    app.add_option("--triceps", choices.triceps,
+                   "the triceps surae: lumped (one uniarticular plantarflexor, the paper) or split "
+                   "(soleus + gastrocnemius of Rajagopal et al. 2016, sharing the demand by equal "
+                   "stress; needs the knee angle and moment, docs/model.md §13.2)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"lumped", "split"}));
+    app.add_option("--knee-compensation", choices.kneeCompensation,
+                   "price of the knee muscles' extra demand when the gastrocnemius's knee moment "
+                   "changes, in W_total (needs --triceps split): none (the paper), constant (C of "
+                   "§7) or muscle (docs/model.md §13.3)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"none", "constant", "muscle"}));
+    app.add_option("--triceps-file", choices.tricepsFile,
+                   "the soleus and gastrocnemius parameters for --triceps split (default "
+                   "models/triceps_rajagopal2016.json)");
 }
 
 void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& options) {
@@ -129,6 +149,41 @@ void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& opti
     options.pfShare = choices.pfShare;
     options.passiveExcess = toPassiveExcessPolicy(choices.passiveExcess);
     options.deviceMass = choices.deviceMass;
+    options.triceps.split = parseTricepsSplit(choices.triceps);
+    options.triceps.knee = parseKneeCompensation(choices.kneeCompensation);
+    if (!options.triceps.split && options.triceps.knee != KneeCompensation::None)
+        throw ParameterError("kneeCompensation", choices.kneeCompensation,
+                             "prices the gastrocnemius's knee moment, which needs {triceps} split "
+                             "(the lumped unit crosses the ankle only)");
+    if (!options.triceps.split && !choices.tricepsFile.empty())
+        throw ParameterError("", "", "--triceps-file needs {triceps} split");
+}
+
+void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
+                        const ModelParams& params, const Context& context, SweepOptions& options) {
+    if (!options.triceps.split) return;
+    if (loaded.knees.size() != loaded.strides.size())
+        throw ParameterError(
+            "triceps", "split",
+            "needs the knee angle and moment of every stride: " + loaded.kneeMissing);
+    options.triceps.params = loadTricepsFile(choices.tricepsFile.empty()
+                                                 ? findResource(kDefaultTricepsFile, context.argv0)
+                                                 : choices.tricepsFile,
+                                             params);
+    options.triceps.kneeAngle.clear();
+    options.triceps.kneeMoment.clear();
+    for (const Stride& k : loaded.knees) {
+        options.triceps.kneeAngle.push_back(k.angle);
+        options.triceps.kneeMoment.push_back(k.pfMoment);
+    }
+}
+
+void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& command) {
+    if (choices.triceps != "lumped")
+        throw ParameterError("triceps", choices.triceps,
+                             "is not built for exotendon " + command +
+                                 " yet (its pipeline replays the lumped unit only); use it with "
+                                 "sweep or batch");
 }
 
 std::string sweepModelArguments(const SweepModelChoices& choices) {
@@ -142,6 +197,10 @@ std::string sweepModelArguments(const SweepModelChoices& choices) {
         o += " --passive-excess " + choices.passiveExcess;
     if (choices.deviceMass != defaults.deviceMass)
         o += " --device-mass " + formatNumber(choices.deviceMass);
+    if (choices.triceps != defaults.triceps) o += " --triceps " + choices.triceps;
+    if (choices.kneeCompensation != defaults.kneeCompensation)
+        o += " --knee-compensation " + choices.kneeCompensation;
+    if (!choices.tricepsFile.empty()) o += " --triceps-file " + shellWord(choices.tricepsFile);
     return o;
 }
 
@@ -232,8 +291,9 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
     files.cutting.scaleToMass = scaleToMass;
     files.argv0 = context.argv0;
     LoadedStrides in = exotendon::loadStrides(params, files);
-    return {std::move(in.strides), std::move(in.heelStrikes), std::move(in.description),
-            std::move(in.files), std::move(in.warningTexts)};
+    return {std::move(in.strides),    std::move(in.heelStrikes),  std::move(in.description),
+            std::move(in.files),      std::move(in.warningTexts), std::move(in.knees),
+            std::move(in.kneeMissing)};
 }
 
 }  // namespace exotendon::app

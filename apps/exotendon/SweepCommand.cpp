@@ -51,6 +51,7 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
         options.stiffnessRotational =
             parseRotationalStiffnessGrid(so.stiffnessRot, "--stiffness-rot");
     applySweepModelOptions(so.model, options);
+    applyTricepsInputs(so.model, loaded, params, context, options);
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     parseClutchEvents(so.engage, so.disengage, options.clutch);
     options.speed = so.speed;

@@ -122,6 +122,7 @@ SweepOptions uncertaintySweepOptions(const SweepCliOptions& so) {
     parseClutchEvents(so.engage, so.disengage, options.clutch);
     options.speed = so.speed;
     applySweepModelOptions(so.model, options);
+    refuseTricepsSplit(so.model, "uncertainty");
     options.keepSeries = false;
     return options;
 }

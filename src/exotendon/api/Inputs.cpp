@@ -6,6 +6,7 @@
 
 #include "exotendon/core/Format.h"
 #include "exotendon/gait/HeelStrikes.h"
+#include "exotendon/gait/StrideKnee.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Resources.h"
@@ -53,12 +54,35 @@ void heelStrikesFromGrf(const StrideFiles& f, LoadedStrides& out) {
 }
 
 /// `trial` as one periodic stride or cut at out.heelStrikes
+std::vector<Stride> cutTrialStrides(const Trial& trial, const StrideCutting& cutting,
+                                    const std::vector<double>& heelStrikes, Warnings& warnings) {
+    if (!cutting.periodic) return cutStrides(trial, heelStrikes, cutting.resample, warnings);
+    return {periodicStride(trial.time, trial.angle, trial.pfMoment, trial.source, warnings,
+                           trial.lines, trial.timeFile)};
+}
+
+/// `trial` cut into out.strides, and its knee (Trial::kneeAngle) the same way into out.knees
 void cutTrial(const Trial& trial, const StrideCutting& cutting, LoadedStrides& out) {
-    if (cutting.periodic)
-        out.strides.push_back(periodicStride(trial.time, trial.angle, trial.pfMoment, trial.source,
-                                             out.warningTexts, trial.lines, trial.timeFile));
-    else
-        out.strides = cutStrides(trial, out.heelStrikes, cutting.resample, out.warningTexts);
+    out.strides = cutTrialStrides(trial, cutting, out.heelStrikes, out.warningTexts);
+    out.kneeMissing = trial.kneeMissing;
+    if (trial.kneeAngle.empty()) return;
+    Trial knee = trial;  // the knee's series in the places of the ankle's
+    knee.angle = trial.kneeAngle;
+    knee.pfMoment = trial.kneeMoment;
+    Warnings repeated;  // the strides' own warnings say it
+    out.knees = cutTrialStrides(knee, cutting, out.heelStrikes, repeated);
+    for (std::size_t i = 0; i < out.knees.size(); ++i) {
+        Stride& k = out.knees[i];
+        // a periodic trial's last sample dropped as a repeat of the first by the ankle only
+        if (k.size() == out.strides[i].size() + 1) {
+            k.time.pop_back(), k.angle.pop_back(), k.pfMoment.pop_back();
+            k.period = out.strides[i].period;
+        }
+        if (k.size() != out.strides[i].size())
+            throw InputError(trial.timeFile, 0, "knee_angle",
+                             "the knee's last sample repeats its first where the ankle's does "
+                             "not; cut the trial at heel strikes");
+    }
 }
 
 /// The strides of files.kinematics and files.moments: the whole input periodic, or cut at heel
@@ -94,6 +118,19 @@ void loadStrideFile(const StrideFiles& f, LoadedStrides& out) {
     const std::string path =
         useDefault ? findResource("data/default_stride.csv", f.argv0) : f.stride;
     out.strides.push_back(loadStrideCsv(path, useDefault || f.cutting.periodic, out.warningTexts));
+    try {  // a fault of the knee columns matters to --triceps split only, which names it
+        if (const std::optional<StrideKnee> knee = loadStrideKnee(path, out.strides.back())) {
+            Stride k = out.strides.back();  // the knee's series in the places of the ankle's
+            k.angle = knee->angle;
+            k.pfMoment = knee->moment;
+            out.knees.push_back(std::move(k));
+        } else {
+            out.kneeMissing =
+                path + " has no columns knee_angle (or knee_angle_deg) and knee_moment";
+        }
+    } catch (const InputError& e) {
+        out.kneeMissing = e.what();
+    }
     out.files = {path};
     out.description = useDefault ? "default stride (data/default_stride.csv: Rajagopal et al. "
                                    "2016 trial, 1.25 m/s, scaled to 70 kg)"
@@ -109,6 +146,8 @@ void scaleMoments(double scaleToMass, const ModelParams& params, LoadedStrides& 
                                  formatValue("%g", kMinBodyMass) + " to " +
                                  formatValue("%g", kMaxBodyMass) + " kg");
     const double factor = params.body.mass / scaleToMass;
+    for (Stride& k : out.knees)
+        for (double& m : k.pfMoment) m *= factor;
     for (Stride& s : out.strides)
         for (std::size_t i = 0; i < s.pfMoment.size(); ++i) {
             s.pfMoment[i] *= factor;
@@ -124,8 +163,10 @@ void scaleMoments(double scaleToMass, const ModelParams& params, LoadedStrides& 
 void finishStrides(const StrideCutting& cutting, bool cutAtHeelStrikes, const ModelParams& params,
                    const std::string& momentFile, const std::string& momentColumn,
                    LoadedStrides& out) {
-    if (cutting.resample > 0 && !cutAtHeelStrikes)
+    if (cutting.resample > 0 && !cutAtHeelStrikes) {
         for (Stride& s : out.strides) s = resampleStride(s, cutting.resample);
+        for (Stride& k : out.knees) k = resampleStride(k, cutting.resample);
+    }
     if (cutting.scaleToMass > 0) scaleMoments(cutting.scaleToMass, params, out);
     for (const Stride& s : out.strides)
         checkMomentPerBodyMass(s.time, s.pfMoment, params.body.mass,

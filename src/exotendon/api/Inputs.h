@@ -56,6 +56,11 @@ struct LoadedStrides {
     std::string description;          ///< what the input was
     std::vector<std::string> files;   ///< input files read
     Warnings warningTexts;            ///< the warnings as the layers give them (`{name}` kept)
+    /// §13.2: the knee of each stride, held as a Stride on the same samples (angle: knee flexion
+    /// θ_K [rad], pfMoment: the net knee moment m_K [N·m], both flexion positive), cut, resampled
+    /// and scaled as the strides; empty when the input has no knee angle and moment
+    std::vector<Stride> knees;
+    std::string kneeMissing;  ///< why `knees` is empty: the file and the column it lacks
     /// the warnings as records
     std::vector<Warning> warnings() const { return toWarnings(warningTexts); }
 };

@@ -69,35 +69,73 @@ const std::vector<std::pair<const char*, double S::*>> kDeviceFields = {
     {"w_device_J", &S::wDevice},
 };
 
-std::vector<SummaryField> makeSummaryFields() {
+// (§13.2, §13.3) a `--triceps split` run only, after the device: the two units and the knee;
+// each unit's W_met per model after its block
+const std::vector<std::pair<const char*, double S::*>> kTricepsFields = {
+    {"lumped_w_met_J", &S::lumpedWMet},
+    {"sol_peak_force_N", &S::solPeakForce},
+    {"gas_peak_force_N", &S::gasPeakForce},
+    {"sol_max_ce_strain", &S::solMaxStrain},
+    {"gas_max_ce_strain", &S::gasMaxStrain},
+    {"sol_max_ce_shortening_m_per_s", &S::solMaxShortening},
+    {"gas_max_ce_shortening_m_per_s", &S::gasMaxShortening},
+    {"sol_int_activation", &S::solIntActivation},
+    {"gas_int_activation", &S::gasIntActivation},
+    {"sol_peak_activation", &S::solPeakActivation},
+    {"gas_peak_activation", &S::gasPeakActivation},
+    {"sol_w_pos_ce_J", &S::solWPosCe},
+    {"gas_w_pos_ce_J", &S::gasWPosCe},
+    {"sol_w_neg_ce_J", &S::solWNegCe},
+    {"gas_w_neg_ce_J", &S::gasWNegCe},
+    {"sol_n_infeasible", &S::solNInfeasible},
+    {"gas_n_infeasible", &S::gasNInfeasible},
+    {"sol_w_met_J", &S::solWMet},
+    {"gas_w_met_J", &S::gasWMet},
+    {"int_gas_knee_moment_Nms", &S::intGasKneeMoment},
+    {"w_comp_knee_J", &S::wCompKnee},
+    {"w_comp_knee_constant_J", &S::wCompKneeConstant},
+};
+
+std::vector<SummaryField> makeSummaryFields(bool triceps) {
     std::vector<SummaryField> fields;
     const auto add = [&](const std::vector<std::pair<const char*, double S::*>>& rows, bool s12) {
         for (const auto& [name, member] : rows) fields.push_back({name, member, nullptr, 0, s12});
     };
-    const auto perModel = [&](const char* prefix, std::array<double, kMaxMetabolicModels> S::*m) {
+    const auto perModel = [&](const char* prefix, std::array<double, kMaxMetabolicModels> S::*m,
+                              bool s12) {
         for (MetabolicModel model : metabolicModels())
             fields.push_back(
-                {prefix + metabolicModelColumn(model) + "_J", nullptr, m, model.index(), true});
+                {prefix + metabolicModelColumn(model) + "_J", nullptr, m, model.index(), s12});
     };
     add(kLeadingFields, false);
-    perModel("w_met_", &S::wMetModel);
+    perModel("w_met_", &S::wMetModel, true);
     add(kCompensationFields, true);
-    perModel("df_w_met_", &S::dfWMetModel);
+    perModel("df_w_met_", &S::dfWMetModel, true);
     add(kDorsiflexorFields, true);
     add(kDeviceFields, false);
+    if (!triceps) return fields;
+    const std::size_t first = fields.size();
+    add(kTricepsFields, false);
+    perModel("sol_w_met_", &S::solWMetModel, false);
+    perModel("gas_w_met_", &S::gasWMetModel, false);
+    for (std::size_t i = first; i < fields.size(); ++i) fields[i].triceps = true;
     return fields;
 }
 }  // namespace
 
-const std::vector<SummaryField>& strideSummaryFields() {
+const std::vector<SummaryField>& strideSummaryFields() { return strideSummaryFields(false); }
+
+const std::vector<SummaryField>& strideSummaryFields(bool triceps) {
     // made again when a metabolic model was registered since (registration precedes any run)
-    static std::vector<SummaryField> fields = makeSummaryFields();
+    static std::vector<SummaryField> fields[2] = {makeSummaryFields(false),
+                                                  makeSummaryFields(true)};
     static std::size_t models = metabolicModelTable().size();
     if (models != metabolicModelTable().size()) {
-        fields = makeSummaryFields();
+        fields[0] = makeSummaryFields(false);
+        fields[1] = makeSummaryFields(true);
         models = metabolicModelTable().size();
     }
-    return fields;
+    return fields[triceps ? 1 : 0];
 }
 
 void clearSection12(StrideSummary& r) {
@@ -162,7 +200,7 @@ void setTotals(StrideSummary& r, double bodyMass, double speed) {
 }
 }  // namespace
 
-double totalWithoutDevice(const StrideSummary& r) { return r.wMet + r.wComp; }
+double totalWithoutDevice(const StrideSummary& r) { return r.wMet + r.wComp + r.wCompKnee; }
 
 void setDeviceCost(StrideSummary& r, double wDevice, double bodyMass, double speed) {
     r.wDevice = wDevice;

@@ -72,6 +72,23 @@ struct StrideSummary {
     double wholeBodyChange = 0;  ///< PF share × (W_total/W_total(0) − 1), whole-body estimate [-]
     // --- §13.4: wearing the device
     double wDevice = 0;  ///< W_dev, the device mass's cost (deviceMassWork), in W_total [J]
+    // --- §13.2, §13.3: soleus + gastrocnemius (`--triceps split` only; 0 otherwise). With the
+    // split, W_met is W_met,SOL + W_met,GAS and W_comp,knee is part of W_total.
+    double lumpedWMet = 0;                      ///< the lumped unit's W_met, the chosen model [J]
+    double solPeakForce = 0, gasPeakForce = 0;  ///< max F_MTU of each unit [N]
+    double solMaxStrain = 0, gasMaxStrain = 0;  ///< max L_CE/L_CE0 [-]
+    double solMaxShortening = 0, gasMaxShortening = 0;    ///< max −v_CE [m/s]
+    double solIntActivation = 0, gasIntActivation = 0;    ///< ∫a dt [s]
+    double solPeakActivation = 0, gasPeakActivation = 0;  ///< max a [-]
+    double solWPosCe = 0, gasWPosCe = 0;                  ///< positive fascicle work [J]
+    double solWNegCe = 0, gasWNegCe = 0;                  ///< negative fascicle work (≤ 0) [J]
+    double solWMet = 0, gasWMet = 0;                      ///< each unit's W_met, chosen model [J]
+    /// each unit's W_met by each metabolic model, at its MetabolicModel::index() [J]
+    std::array<double, kMaxMetabolicModels> solWMetModel{}, gasWMetModel{};
+    double solNInfeasible = 0, gasNInfeasible = 0;  ///< samples with a force deficit
+    double intGasKneeMoment = 0;   ///< ∫m_K,GAS dt, the gastrocnemius's knee flexion [N·m·s]
+    double wCompKnee = 0;          ///< W_comp,knee of the chosen pricing, in W_total [J]
+    double wCompKneeConstant = 0;  ///< W_comp,knee priced constant, whatever the choice [J]
 };
 
 /// One column of strides.csv and summary.csv: a member of StrideSummary, or one model's entry
@@ -85,6 +102,9 @@ struct SummaryField {
     /// whole-body estimate): the summaries-only sweep (SweepOptions::section12 false) leaves
     /// them 0.
     bool section12 = false;
+    /// §13.2's columns (soleus, gastrocnemius, the knee): written only by a `--triceps split`
+    /// run (strideSummaryFields(true))
+    bool triceps = false;
 
     double& operator()(StrideSummary& s) const { return member ? s.*member : (s.*perModel)[model]; }
     double operator()(const StrideSummary& s) const {
@@ -96,6 +116,9 @@ struct SummaryField {
 /// others; the per-model columns (w_met_<stem>_J, df_w_met_<stem>_J) one per row of
 /// metabolicModelTable(), so that a registered model has its columns in every output.
 const std::vector<SummaryField>& strideSummaryFields();
+/// The same, followed with `triceps` by §13.2's block (SummaryField::triceps: sol_…, gas_…,
+/// the knee's columns): the columns of a `--triceps split` run.
+const std::vector<SummaryField>& strideSummaryFields(bool triceps);
 
 /// Sets every §12 column (SummaryField::section12) of `r` to 0.
 void clearSection12(StrideSummary& r);
@@ -147,8 +170,8 @@ double metabolicWorkOf(const StrideSummary& r, MetabolicModel model, bool dorsif
 /// Copies the dorsiflexor's columns (those addDorsiflexor fills) from `from` to `r`.
 void copyDorsiflexor(StrideSummary& r, const StrideSummary& from);
 
-/// W_met + W_comp: W_total without the device mass's cost W_dev [J] (W_total(0) of the
-/// whole-body estimate: normal walking, neither exo nor device).
+/// W_met + W_comp + W_comp,knee: W_total without the device mass's cost W_dev [J] (W_total(0) of
+/// the whole-body estimate: normal walking, neither exo nor device).
 double totalWithoutDevice(const StrideSummary& r);
 
 /// Sets r.wDevice = `wDevice` [J] and W_total = W_met + W_comp + W_dev with the mean powers and

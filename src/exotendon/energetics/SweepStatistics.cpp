@@ -13,7 +13,7 @@ SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride) 
     SummaryStatistics stats;
     stats.strideCount = static_cast<int>(perStride.size());
     const double n = static_cast<double>(perStride.size());
-    for (const SummaryField& field : strideSummaryFields()) {
+    for (const SummaryField& field : strideSummaryFields(true)) {
         double sum = 0;
         for (const StrideSummary& s : perStride) sum += field(s);
         const double mean = sum / n;
@@ -35,9 +35,11 @@ StrideSummary normalizeTo(const StrideSummary& value, const StrideSummary& noExo
         {&S::wComp, &S::wTotal},
         {&S::wCompConstant, &S::wTotal},
         {&S::wCompMuscle, &S::wTotal},
+        {&S::wCompKnee, &S::wTotal},
+        {&S::wCompKneeConstant, &S::wTotal},
         {&S::intDfMomentMtu, &S::intPfMomentMtu}};
     StrideSummary out = value;
-    for (const SummaryField& field : strideSummaryFields()) {
+    for (const SummaryField& field : strideSummaryFields(true)) {
         const double S::*member = field.member;
         if (member == &S::kFraction || member == &S::kExo || member == &S::kRotational ||
             member == &S::wholeBodyChange)

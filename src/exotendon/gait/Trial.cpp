@@ -116,6 +116,46 @@ void checkMomentPerBodyMass(const std::vector<double>& time, const std::vector<d
                          formatValue("%g", kMaxPeakMomentPerKg) + " N m/kg): " + slip);
 }
 
+namespace {
+// A walking knee flexes 60-70 deg in swing: a knee angle whose largest magnitude is a flexion
+// of more than this below zero has flexion negative (the program's threshold, not a published
+// value).
+constexpr double kMinKneeFlexionDeg = 20.0;
+
+// The knee's series of `trial` (its samples: the kinematics rows `use`), or why not;
+// `sameBase`: the moment file's samples are the kinematics' (else interpolated, cubic).
+void loadTrialKnee(const Table& kin, const Table& id, const std::string& side,
+                   const std::vector<bool>& use, bool sameBase, Trial& trial) {
+    const std::string angleName = "knee_angle_" + side, momentName = angleName + "_moment";
+    if (!kin.hasColumn(angleName) || !id.hasColumn(momentName)) {
+        const bool angle = kin.hasColumn(angleName);
+        trial.kneeMissing =
+            (angle ? id.source : kin.source) + " has no column " + (angle ? momentName : angleName);
+        return;
+    }
+    const std::vector<double> angle = angleInRadians(kin, angleName);
+    const std::vector<double>& moment = id.column(momentName);
+    std::optional<CubicSpline> spline;
+    if (!sameBase) spline.emplace(id.time(), moment);
+    double extreme = 0;
+    for (std::size_t i = 0; i < use.size(); ++i) {
+        if (!use[i]) continue;
+        trial.kneeAngle.push_back(angle[i]);
+        trial.kneeMoment.push_back(sameBase ? moment[i] : (*spline)(kin.time()[i]));
+        if (std::abs(angle[i]) > std::abs(extreme)) extreme = angle[i];
+    }
+    if (units::toDegrees(extreme) < -kMinKneeFlexionDeg) {  // refused by --triceps split only
+        trial.kneeMissing = kin.source + ", column " + kin.labels[kin.columnIndex(angleName)] +
+                            ": the knee angle reaches " +
+                            formatValue("%.1f", units::toDegrees(extreme)) +
+                            " deg, flexion negative (gait2392's convention); the knee is read "
+                            "flexion positive (Rajagopal2016's knee_angle_r)";
+        trial.kneeAngle.clear();
+        trial.kneeMoment.clear();
+    }
+}
+}  // namespace
+
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
                 const TrialColumns& columns) {
     if (columns.side != 'r' && columns.side != 'l')
@@ -163,8 +203,10 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
                                  ") are sampled differently from the kinematics; interpolated "
                                  "(cubic) onto the kinematics time base");
     }
+    std::vector<bool> used(tk.size(), false);
     for (std::size_t i = 0; i < tk.size(); ++i) {
         if (tk[i] < start || tk[i] > end) continue;
+        used[i] = true;
         trial.time.push_back(tk[i]);
         if (i < kin.rowLines.size()) trial.lines.push_back(kin.rowLines[i]);
         trial.angle.push_back(angle[i]);
@@ -175,6 +217,7 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
                          "fewer than 4 samples where kinematics and moments overlap");
     checkPlantarflexionSign(trial.time, trial.pfMoment, momentsPath,
                             id.labels[id.columnIndex(momentName)], true);
+    loadTrialKnee(kin, id, side, used, sameBase, trial);
     trial.timeFile = kinematicsPath;
     trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
                    momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";

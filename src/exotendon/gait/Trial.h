@@ -28,6 +28,13 @@ struct Trial {
     std::string timeFile;            ///< the file whose time base the trial has (kinematics)
     std::vector<std::size_t> lines;  ///< line of each sample in timeFile (1-based; may be empty)
     Warnings warnings;
+    /// §13.2: the knee flexion θ_K [rad] (`knee_angle_<side>`, OpenSim's Rajagopal2016 sign:
+    /// flexion positive; degrees converted by the file's inDegrees) and the net knee moment m_K
+    /// [N·m] (`knee_angle_<side>_moment`, the generalized force in the coordinate's direction:
+    /// flexion positive), one per sample; empty when either file lacks its column
+    std::vector<double> kneeAngle, kneeMoment;
+    /// why the knee series are empty: the file and the column it lacks (empty when present)
+    std::string kneeMissing;
 };
 
 /// Which columns to take. Empty names mean the defaults for `side`: `ankle_angle_<side>` and
@@ -80,7 +87,9 @@ void checkMomentPerBodyMass(const std::vector<double>& time, const std::vector<d
 /// kinematics time base over the window both cover (cubic interpolation of the moment when the
 /// time bases differ, with a note in `warnings`). Both files' time steps are checked
 /// (checkTimeSteps: no duplicated or jittered frame), and the moment's sign over the window
-/// (checkPlantarflexionSign).
+/// (checkPlantarflexionSign). The knee's series when both files have them (Trial::kneeAngle):
+/// a knee angle that reaches its largest magnitude below −20° is refused (flexion negative, as
+/// gait2392's `knee_angle_r`; this program reads Rajagopal2016's flexion-positive one).
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,
                 const TrialColumns& columns);
 

@@ -28,14 +28,14 @@ const std::vector<std::string>& summaryKeyFields() {
 }
 
 const SummaryField& summaryField(const std::string& label) {
-    for (const SummaryField& f : strideSummaryFields())
+    for (const SummaryField& f : strideSummaryFields(true))
         if (label == f.name) return f;
     throw std::logic_error("unknown summary field " + label);
 }
 
-std::vector<std::string> strideSummaryLabels() {
+std::vector<std::string> strideSummaryLabels(bool triceps) {
     std::vector<std::string> labels;
-    for (const SummaryField& f : strideSummaryFields()) labels.push_back(f.name);
+    for (const SummaryField& f : strideSummaryFields(triceps)) labels.push_back(f.name);
     return labels;
 }
 
@@ -68,15 +68,16 @@ std::vector<std::string> unknownableSummaryColumns() {
     return labels;
 }
 
-std::vector<double> strideSummaryValues(const StrideSummary& summary, bool speedKnown) {
+std::vector<double> strideSummaryValues(const StrideSummary& summary, bool speedKnown,
+                                        bool triceps) {
     std::vector<double> values;
-    for (const SummaryField& f : strideSummaryFields())
+    for (const SummaryField& f : strideSummaryFields(triceps))
         values.push_back(summaryValue(f, summary, speedKnown));
     return values;
 }
 
-std::vector<std::string> summaryTableLabels() {
-    std::vector<std::string> labels = strideSummaryLabels();
+std::vector<std::string> summaryTableLabels(bool triceps) {
+    std::vector<std::string> labels = strideSummaryLabels(triceps);
     labels.push_back("n_strides");
     for (const std::string& k : summaryKeyFields()) labels.push_back(k + "_sd");
     for (const std::string& k : summaryKeyFields()) labels.push_back(k + "_rel");
@@ -84,8 +85,9 @@ std::vector<std::string> summaryTableLabels() {
 }
 
 std::vector<double> summaryTableRow(const SummaryStatistics& statistics,
-                                    const StrideSummary& normalized, bool speedKnown) {
-    std::vector<double> row = strideSummaryValues(statistics.mean, speedKnown);
+                                    const StrideSummary& normalized, bool speedKnown,
+                                    bool triceps) {
+    std::vector<double> row = strideSummaryValues(statistics.mean, speedKnown, triceps);
     row.push_back(statistics.strideCount);
     for (const std::string& k : summaryKeyFields())
         row.push_back(summaryValue(summaryField(k), statistics.sd, speedKnown));

@@ -22,8 +22,9 @@ const std::vector<std::string>& summaryKeyFields();
 /// for an unknown label.
 const SummaryField& summaryField(const std::string& label);
 
+/// (`triceps`: with §13.2's block, strideSummaryFields(true), as a `--triceps split` run writes)
 /// summary.csv's labels: every field, n_strides, the key fields' _sd, then their _rel.
-std::vector<std::string> summaryTableLabels();
+std::vector<std::string> summaryTableLabels(bool triceps = false);
 
 /// true for the fields known only with the walking speed: the cost per distance
 /// (met_cost_J_per_kg_m, StrideSummary::costOfTransport, which is 0 without a speed). Without
@@ -43,13 +44,15 @@ std::vector<std::string> unknownableSummaryColumns();
 /// summary.csv's row of one stiffness, in summaryTableLabels order (summaryValue: unknown
 /// fields are kUnknownCell).
 std::vector<double> summaryTableRow(const SummaryStatistics& statistics,
-                                    const StrideSummary& normalized, bool speedKnown);
+                                    const StrideSummary& normalized, bool speedKnown,
+                                    bool triceps = false);
 
 /// The labels of every StrideSummary field, in output order (strides.csv after its first
 /// columns).
-std::vector<std::string> strideSummaryLabels();
+std::vector<std::string> strideSummaryLabels(bool triceps = false);
 
 /// Every field of `summary` in strideSummaryLabels order (summaryValue).
-std::vector<double> strideSummaryValues(const StrideSummary& summary, bool speedKnown);
+std::vector<double> strideSummaryValues(const StrideSummary& summary, bool speedKnown,
+                                        bool triceps = false);
 
 }  // namespace exotendon

@@ -110,23 +110,38 @@ namespace {
 void writeSummaryCsv(AtomicDirectory& dir, const SweepResult& r, bool speedKnown) {
     std::vector<std::vector<double>> rows;
     for (std::size_t j = 0; j < r.kFractions.size(); ++j)
-        rows.push_back(summaryTableRow(r.statistics[j], r.normalized[j], speedKnown));
-    writeNumberTable(dir.file("summary.csv"), summaryTableLabels(), rows,
+        rows.push_back(
+            summaryTableRow(r.statistics[j], r.normalized[j], speedKnown, r.tricepsSplit));
+    writeNumberTable(dir.file("summary.csv"), summaryTableLabels(r.tricepsSplit), rows,
                      unknownableSummaryColumns());
 }
 
 /// strides.csv: one row per stride and stiffness
 void writeStridesCsv(AtomicDirectory& dir, const SweepResult& r, bool speedKnown) {
     std::vector<std::string> strideLabels = {"stride"};
-    for (const std::string& label : strideSummaryLabels()) strideLabels.push_back(label);
+    for (const std::string& label : strideSummaryLabels(r.tricepsSplit))
+        strideLabels.push_back(label);
     std::vector<std::vector<double>> rows;
     for (const StrideSweep& s : r.strides)
         for (const StrideSummary& sum : s.summaries) {
             std::vector<double> row = {static_cast<double>(s.stride.index)};
-            for (double v : strideSummaryValues(sum, speedKnown)) row.push_back(v);
+            for (double v : strideSummaryValues(sum, speedKnown, r.tricepsSplit)) row.push_back(v);
             rows.push_back(std::move(row));
         }
     writeNumberTable(dir.file("strides.csv"), strideLabels, rows, unknownableSummaryColumns());
+}
+
+/// `--triceps split`: the soleus's and the gastrocnemius's series beside the lumped one's
+void writeTricepsSeries(AtomicDirectory& dir, const std::string& stem, const StrideSweep& s,
+                        const TricepsSeries& units, double kFraction) {
+    const std::pair<const char*, const StrideSeries*> files[] = {
+        {"_soleus", &units.soleus}, {"_gastrocnemius", &units.gastrocnemius}};
+    for (const auto& [suffix, series] : files)
+        writeSeriesFiles(dir, "series/" + stem + suffix, "exotendon_" + stem + suffix, *series,
+                         {{"k_frac", formatNumber(kFraction)},
+                          {"stride", std::to_string(s.stride.index)},
+                          {"periodic", s.stride.periodic ? "yes" : "no"},
+                          {"unit", suffix + 1}});
 }
 
 /// series/: the time series of every stride and stiffness
@@ -145,20 +160,26 @@ void writeSweepSeries(AtomicDirectory& dir, const SweepResult& r) {
                               {"k_exo_N_per_m", formatNumber(s.series[j].exoStiffness)},
                               {"stride", std::to_string(s.stride.index)},
                               {"periodic", s.stride.periodic ? "yes" : "no"}});
+            if (j < s.triceps.size())
+                writeTricepsSeries(dir, stem, s, s.triceps[j], r.kFractions[j]);
         }
 }
 
 /// summary.json's "inputs": the run record and the model options of the sweep
 nlohmann::json sweepInputsJson(const SweepResult& r, const ModelParams& params,
                                const SweepInputs& inputs) {
-    return runInputsJson(inputs, RunKind::Sweep,
-                         {{"model_name", params.name},
-                          {"model_calibrated_here", !inputs.fittedModelJson.empty()},
-                          {"passive_excess_policy", toString(r.passiveExcess)},
-                          {"metabolics", metabolicModelName(r.metabolics)},
-                          {"compensation", toString(r.compensation)},
-                          {"pf_share", r.pfShare},
-                          {"device_mass_kg_per_leg", r.deviceMass}});
+    nlohmann::ordered_json model = {{"model_name", params.name},
+                                    {"model_calibrated_here", !inputs.fittedModelJson.empty()},
+                                    {"passive_excess_policy", toString(r.passiveExcess)},
+                                    {"metabolics", metabolicModelName(r.metabolics)},
+                                    {"compensation", toString(r.compensation)},
+                                    {"pf_share", r.pfShare},
+                                    {"device_mass_kg_per_leg", r.deviceMass}};
+    if (r.tricepsSplit) {  // §13.2 (the lumped default's record is the paper's, unchanged)
+        model["triceps"] = "split";
+        model["knee_compensation"] = toString(r.kneeCompensation);
+    }
+    return runInputsJson(inputs, RunKind::Sweep, model);
 }
 
 /// summary.json's record of one stride

@@ -33,7 +33,7 @@ std::vector<double> fractionsOf(const std::vector<double>& rotational, double me
 // are kept, else by its totals sink (only where the spring acts, inverse/StrideSummarizer.h).
 StrideSweep sweepStride(const PreparedStride& p, const ModelParams& params,
                         const SummarizerOptions& options, const std::vector<double>& kFractions,
-                        bool keepSeries) {
+                        bool keepSeries, const TricepsChoice& triceps, std::size_t strideIndex) {
     const InverseReplay& replay = p.replay;
     const StrideSummarizer summarizer(replay, params.hasDorsiflexor ? &params.dorsiflexor : nullptr,
                                       p.dfLength, p.dfMomentArm, options);
@@ -64,6 +64,10 @@ StrideSweep sweepStride(const PreparedStride& p, const ModelParams& params,
         out.summaries.push_back(
             summarizer.summarizeSeries(out.series[j], kFractions[j], dfScratch));
     }
+    if (triceps.split)
+        out.triceps = sweepTriceps(p, params, triceps, strideIndex, options, kFractions, out.series,
+                                   out.compensationCost, out.summaries, keepSeries)
+                          .series;
     return out;
 }
 }  // namespace
@@ -88,6 +92,9 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
         throw ParameterError("pfShare", formatNumber(options.pfShare),
                              "the plantarflexors' share of whole-body cost must lie in [0, 1]");
     checkDeviceMass(options.deviceMass, options.pfShare);
+    std::vector<const Stride*> strideList;
+    for (const StrideGeometry& g : strides) strideList.push_back(&g.stride);
+    checkTricepsChoice(options.triceps, strideList);
     for (const StrideGeometry& g : strides)
         if (params.hasDorsiflexor && g.dfLength.size() != g.stride.size())
             throw InputError("stride " + std::to_string(g.stride.index) +
@@ -102,6 +109,8 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
     result.hasDorsiflexor = params.hasDorsiflexor;
     result.pfShare = options.pfShare;
     result.deviceMass = options.deviceMass;
+    result.tricepsSplit = options.triceps.split;
+    result.kneeCompensation = options.triceps.knee;
 
     // Every replay set up first: a grid in N·m/rad needs the mean moment arm over strides.
     std::vector<PreparedStride> prepared;
@@ -121,7 +130,8 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
         params.body.mass,      options.speed,      options.section12,    options.deviceMass};
     for (std::size_t si = 0; si < strides.size(); ++si)
         result.strides.push_back(sweepStride(prepared[si], params, summarizerOptions,
-                                             result.kFractions, options.keepSeries));
+                                             result.kFractions, options.keepSeries, options.triceps,
+                                             si));
 
     std::vector<double> momentArms;
     for (const StrideSweep& strideSweep : result.strides)

@@ -15,6 +15,7 @@
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/sweep/TricepsSweep.h"
 
 namespace exotendon {
 
@@ -41,6 +42,9 @@ struct SweepOptions {
     /// §13.4: the device's mass per leg [kg] (0 ≤ it ≤ kMaxDeviceMassPerLeg), its cost W_dev in
     /// W_total and the whole-body estimate; 0 = not worn (the paper)
     double deviceMass = 0;
+    /// §13.2, §13.3: the lumped unit (the paper) or soleus + gastrocnemius with the knee's
+    /// compensation (TricepsChoice, checkTricepsChoice)
+    TricepsChoice triceps;
 };
 
 /// One stride's results at every stiffness of the (sorted, K_EXO = 0-first) grid.
@@ -54,6 +58,8 @@ struct StrideSweep {
     std::vector<StrideSeries> series;      ///< per stiffness (empty if !keepSeries)
     std::vector<StrideSummary> summaries;  ///< per stiffness
     BaselineConditions baseline;           ///< §9's conditions at K_EXO = 0 on this stride
+    /// `--triceps split`: both units' replays per stiffness (empty if !keepSeries or lumped)
+    std::vector<TricepsSeries> triceps;
 };
 
 struct SweepResult {
@@ -64,7 +70,9 @@ struct SweepResult {
     bool hasDorsiflexor = false;       ///< the dorsiflexor was replayed (the model has one)
     double pfShare = kDefaultPfShare;  ///< [-]
     double deviceMass = 0;             ///< per leg [kg] (§13.4)
-    double tendonStiffness = 0;        ///< K_SEE [N/m]
+    bool tricepsSplit = false;         ///< soleus + gastrocnemius (§13.2)
+    KneeCompensation kneeCompensation = KneeCompensation::None;  ///< §13.3
+    double tendonStiffness = 0;                                  ///< K_SEE [N/m]
     std::vector<StrideSweep> strides;
     std::vector<SummaryStatistics> statistics;  ///< per stiffness, over strides
     std::vector<StrideSummary> normalized;      ///< mean values / mean at K_EXO = 0, per stiffness

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// `--triceps split` in a sweep (§13.2, §13.3): at every stiffness of a stride the lumped
+/// replay's demand is shared between the soleus and the gastrocnemius and each unit replayed
+/// (replayTriceps), then priced with the knee (summarizeTriceps, K_EXO = 0 the reference). The
+/// split's W_met = W_met,SOL + W_met,GAS replaces the lumped unit's in W_total, W_comp,knee
+/// joins it, and W_dev and the whole-body estimate follow from the split W_total(0). The lumped
+/// run (the default) is untouched.
+
+#include <string>
+#include <vector>
+
+#include "exotendon/core/Triceps.h"
+#include "exotendon/inverse/StridePreparation.h"
+#include "exotendon/inverse/StrideSummarizer.h"
+#include "exotendon/inverse/TricepsReplay.h"
+
+namespace exotendon {
+
+/// The triceps choice of a sweep.
+struct TricepsChoice {
+    bool split = false;                              ///< false: the lumped unit (the paper)
+    KneeCompensation knee = KneeCompensation::None;  ///< prices W_comp,knee (split only)
+    TricepsParams params;                            ///< both units (split only)
+    /// per stride of the sweep, one value per sample (split only): knee flexion θ_K [rad] and
+    /// the net knee moment m_K [N·m], both flexion positive
+    std::vector<std::vector<double>> kneeAngle, kneeMoment;
+    /// where the knee series come from (for messages), per stride
+    std::vector<std::string> kneeSource;
+};
+
+/// "lumped" or "split"; otherwise a ParameterError of `triceps`.
+bool parseTricepsSplit(const std::string& name);
+
+/// Refuses a choice that cannot work (ParameterError naming the option): knee compensation
+/// other than none with the lumped unit; split without one knee series per stride, or with a
+/// series of another length than its stride.
+void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides);
+
+/// Both units' replays of one stride at every stiffness.
+struct StrideTriceps {
+    std::vector<TricepsSeries> series;  ///< per stiffness (kept only with the series)
+};
+
+/// The split of one stride over its grid `kFractions`: replays both units on the lumped
+/// replays `pf` (one per stiffness; an empty vector: replayed here from `prepared`), fills the
+/// §13.2 columns of `summaries` (one per stiffness, K_EXO = 0 first) and reprices W_total,
+/// W_dev and the whole-body estimate. `compensationCost` C of the stride. Returns the units'
+/// series when `keepSeries`.
+StrideTriceps sweepTriceps(const PreparedStride& prepared, const ModelParams& params,
+                           const TricepsChoice& choice, std::size_t strideIndex,
+                           const SummarizerOptions& options, const std::vector<double>& kFractions,
+                           const std::vector<StrideSeries>& pf, double compensationCost,
+                           std::vector<StrideSummary>& summaries, bool keepSeries);
+
+}  // namespace exotendon

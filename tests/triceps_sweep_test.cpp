@@ -1,0 +1,184 @@
+// §13.2–§13.3 in the sweep and the program (issue 29 items 1, 2, 4): --triceps split and
+// --knee-compensation parsed, refused where they cannot work, the units' W_met and the knee's
+// compensation in W_total, the default run unchanged, and the knee of an OpenSim trial.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "exotendon/api/Inputs.h"
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Units.h"
+#include "exotendon/gait/StrideKnee.h"
+#include "exotendon/gait/Trial.h"
+#include "exotendon/io/CsvFile.h"
+#include "exotendon/io/ModelFile.h"
+#include "exotendon/io/Table.h"
+#include "exotendon/io/TricepsFile.h"
+#include "exotendon/model/AnkleModel.h"
+#include "exotendon/output/SummaryTables.h"
+#include "exotendon/sweep/Sweep.h"
+#include "support/Paths.h"
+#include "support/RunApp.h"
+#include "support/TestStrides.h"
+
+namespace exotendon {
+namespace {
+
+using test::AppRun;
+using test::quote;
+using test::runApp;
+using test::TempDir;
+
+ModelParams calibratedModel() {
+    return loadModelFile(test::sourceFile("models/default_stride_calibrated.json"));
+}
+
+/// The split sweep of the default stride (its knee columns) with knee pricing `knee`.
+SweepResult splitSweep(KneeCompensation knee, const std::vector<double>& grid = {0, 0.3, 0.6}) {
+    const ModelParams p = calibratedModel();
+    const AnkleModel model(p);
+    const Stride stride = test::defaultStride();
+    const StrideKnee k = *loadStrideKnee(test::sourceFile("data/default_stride.csv"), stride);
+    SweepOptions o;
+    o.stiffnessFractions = grid;
+    o.triceps.split = true;
+    o.triceps.knee = knee;
+    o.triceps.params = loadTricepsFile(test::sourceFile("models/triceps_rajagopal2016.json"), p);
+    o.triceps.kneeAngle = {k.angle};
+    o.triceps.kneeMoment = {k.moment};
+    return runSweep(model, p, {stride}, o);
+}
+
+TEST(TricepsSweep, TheUnitsWMetAndTheKneeEnterTheTotal) {
+    const SweepResult r = splitSweep(KneeCompensation::Constant);
+    ASSERT_TRUE(r.tricepsSplit);
+    for (const StrideSummary& s : r.strides[0].summaries) {
+        EXPECT_GT(s.solWMet, 0.0);
+        EXPECT_GT(s.gasWMet, 0.0);
+        EXPECT_EQ(s.wMet, s.solWMet + s.gasWMet);  // the chosen model's split W_met
+        EXPECT_NE(s.wMet, s.lumpedWMet);
+        EXPECT_EQ(s.wCompKnee, s.wCompKneeConstant);
+        // by hand from the summary's fields (no device worn: W_dev 0)
+        EXPECT_DOUBLE_EQ(s.wTotal, s.solWMet + s.gasWMet + s.wComp + s.wCompKnee);
+        EXPECT_GT(s.solPeakForce, s.gasPeakForce);  // the soleus is the larger unit
+    }
+    const std::vector<StrideSummary>& s = r.strides[0].summaries;
+    EXPECT_NE(s[2].wCompKnee, 0.0);  // the exo changes the gastrocnemius's knee moment
+    EXPECT_DOUBLE_EQ(s[2].wholeBodyChange, kDefaultPfShare * (s[2].wTotal / s[0].wTotal - 1));
+}
+
+TEST(TricepsSweep, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
+    for (KneeCompensation k : {KneeCompensation::None, KneeCompensation::Constant}) {
+        const SweepResult r = splitSweep(k);
+        EXPECT_EQ(r.strides[0].summaries[0].wCompKnee, 0.0) << toString(k);
+        EXPECT_EQ(r.strides[0].summaries[0].wCompKneeConstant, 0.0) << toString(k);
+        if (k == KneeCompensation::None)
+            for (const StrideSummary& s : r.strides[0].summaries) EXPECT_EQ(s.wCompKnee, 0.0);
+    }
+    // muscle: refused by the library's pricing until it is built (its message)
+    EXPECT_THROW(splitSweep(KneeCompensation::Muscle), ParameterError);
+}
+
+TEST(TricepsSweep, TheKneesConstantPriceMovesTheSweetSpot) {
+    std::vector<double> grid;
+    for (int i = 0; i <= 20; ++i) grid.push_back(0.05 * i);
+    const SweepResult none = splitSweep(KneeCompensation::None, grid);
+    const SweepResult constant = splitSweep(KneeCompensation::Constant, grid);
+    EXPECT_NE(none.sweetSpot.refinedKFraction, constant.sweetSpot.refinedKFraction);
+}
+
+TEST(TricepsSweep, RefusedWithoutAKneeOrWithTheLumpedUnit) {
+    const ModelParams p = calibratedModel();
+    const AnkleModel model(p);
+    SweepOptions o;
+    o.stiffnessFractions = {0, 0.5};
+    o.triceps.knee = KneeCompensation::Constant;  // lumped
+    try {
+        runSweep(model, p, {test::defaultStride()}, o);
+        ADD_FAILURE() << "knee compensation with the lumped unit accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(e.parameter(), "kneeCompensation");
+    }
+    o.triceps.knee = KneeCompensation::None;
+    o.triceps.split = true;  // no knee series
+    try {
+        runSweep(model, p, {test::defaultStride()}, o);
+        ADD_FAILURE() << "split without a knee accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(e.parameter(), "triceps");
+    }
+}
+
+TEST(TricepsSweep, TheDefaultRunIsUnchangedAndHasNoUnitColumns) {
+    TempDir tmp("exotendon-triceps");
+    const std::string grid = " --no-plots --stiffness 0:0.25:1 --out ";
+    const AppRun plain = runApp("sweep" + grid + quote(tmp / "plain"));
+    const AppRun lumped =
+        runApp("sweep --triceps lumped --knee-compensation none" + grid + quote(tmp / "lumped"));
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    ASSERT_EQ(lumped.exitCode, 0) << lumped.output;
+    std::vector<std::string> files = {"/summary.csv", "/strides.csv"};
+    for (const auto& e : std::filesystem::directory_iterator(tmp / "plain/series"))
+        files.push_back("/series/" + e.path().filename().string());
+    ASSERT_EQ(files.size(), 2 + 2 * 5u);  // a .sto and a .csv a stiffness, no unit's series
+    for (const std::string& file : files)
+        EXPECT_EQ(test::readText(tmp / "plain" + file), test::readText(tmp / "lumped" + file))
+            << file;
+    const std::string header = test::readText(tmp / "plain/summary.csv");
+    EXPECT_EQ(header.find("sol_w_met_J"), std::string::npos);
+    EXPECT_EQ(header.find("w_comp_knee_J"), std::string::npos);
+    EXPECT_EQ(test::readText(tmp / "plain/summary.json").find("\"triceps\""), std::string::npos);
+}
+
+TEST(TricepsSweep, TheProgramWritesTheUnitsColumnsAndSeries) {
+    TempDir tmp("exotendon-triceps");
+    const AppRun run = runApp(
+        "sweep --triceps split --knee-compensation constant --no-plots --stiffness 0:0.5:1 --out " +
+        quote(tmp / "split"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const Table t = readCsv(tmp / "split/summary.csv", unknownableSummaryColumns());
+    for (const char* c : {"sol_w_met_J", "gas_w_met_J", "w_comp_knee_J", "int_gas_knee_moment_Nms",
+                          "sol_peak_force_N", "gas_w_met_umberger2010_J"})
+        EXPECT_TRUE(t.hasColumn(c)) << c;
+    const std::vector<double>& total = t.column("w_total_J");
+    for (std::size_t j = 0; j < total.size(); ++j)
+        EXPECT_NEAR(total[j],
+                    t.column("sol_w_met_J")[j] + t.column("gas_w_met_J")[j] +
+                        t.column("w_comp_J")[j] + t.column("w_comp_knee_J")[j],
+                    1e-9 * total[j]);
+    EXPECT_NE(test::readText(tmp / "split/summary.json").find("\"knee_compensation\""),
+              std::string::npos);
+    std::size_t units = 0;  // a soleus's and a gastrocnemius's .sto and .csv a stiffness
+    for (const auto& e : std::filesystem::directory_iterator(tmp / "split/series")) {
+        const std::string name = e.path().filename().string();
+        units += name.find("_soleus.") != std::string::npos ||
+                 name.find("_gastrocnemius.") != std::string::npos;
+    }
+    EXPECT_EQ(units, 4 * 3u);
+}
+
+TEST(TricepsSweep, TheOpenSimTrialsKneeInRadiansFlexionPositive) {
+    // the Apache-2.0 Rajagopal2016 trial in the repository: coordinates.sto in radians
+    // (inDegrees=no), id_walk.sto's knee_angle_r_moment the generalized force along the
+    // flexion-positive knee_angle_r
+    TrialColumns c;
+    const Trial trial =
+        loadTrial(test::rajagopal("coordinates.sto"), test::rajagopal("id_walk.sto"), c);
+    ASSERT_TRUE(trial.kneeMissing.empty()) << trial.kneeMissing;
+    ASSERT_EQ(trial.kneeAngle.size(), trial.time.size());
+    const Table kin = readTable(test::rajagopal("coordinates.sto"));
+    const Table id = readTable(test::rajagopal("id_walk.sto"));
+    const std::size_t i = 600;  // a sample by hand: the files' own values, same time base
+    ASSERT_NEAR(trial.time[i], kin.time()[i], 1e-12);
+    EXPECT_EQ(trial.kneeAngle[i], kin.column("knee_angle_r")[i]);
+    EXPECT_EQ(trial.kneeMoment[i], id.column("knee_angle_r_moment")[i]);
+    double peak = 0;
+    for (double a : trial.kneeAngle) peak = std::max(peak, a);
+    EXPECT_GT(units::toDegrees(peak), 50.0);  // swing flexion, positive
+}
+
+}  // namespace
+}  // namespace exotendon
