@@ -37,6 +37,7 @@ import re
 import sys
 
 import plot_common
+import plot_triceps
 from sweep_report import report_html
 
 # matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
@@ -653,6 +654,8 @@ FIGURES = {
     "positive_work": ("Positive work versus stiffness", fig_positive_work),
     "activation_cost": ("Activation and metabolic cost", fig_activation_cost),
     "dorsiflexor": ("The modelled dorsiflexor versus stiffness", fig_dorsiflexor),
+    "triceps": ("Soleus, gastrocnemius and the knee versus stiffness",
+                lambda sweep: plot_triceps.fig_triceps(plt, sweep)),
 }
 
 
@@ -665,7 +668,8 @@ SLOW_FIGURES = ("activation_cost", "dorsiflexor", "moments")
 def figure_stems(sweep):
     """The figures of this folder: the dorsiflexor's too when it priced the compensation."""
     muscle = sweep.info.get("inputs", {}).get("compensation") == "muscle"
-    return FIGURE_STEMS + (("dorsiflexor",) if muscle else ())
+    split = plot_triceps.has_columns(sweep)  # --triceps split (§13.2)
+    return FIGURE_STEMS + (("dorsiflexor",) if muscle else ()) + (("triceps",) if split else ())
 
 
 # ----------------------------------------------------------------------------------------------

@@ -5,7 +5,9 @@
 # refined sweet spot (N·m/rad and % K_SEE), the ankle's cost there relative to no exoskeleton,
 # the saving, and the whole-body estimate (PF share 0.27); then the same with a worn device of
 # DEVICE_MASS kg a leg (§13.4, default 0.5, illustrative) for both compensations with
-# minetti-alexander. The table "What the modelling choices do to the sweet spot" of
+# minetti-alexander; then the triceps as soleus + gastrocnemius (§13.2, --triceps split) with the
+# knee's compensation none and constant (§13.3) for both compensations with minetti-alexander.
+# The table "What the modelling choices do to the sweet spot" of
 # docs/robustness.md is this output.
 #   ./scripts/sweet_spot_table.sh [PROGRAM]     (PROGRAM defaults to build/exotendon)
 # Environment: GRID (default 0:0.05:1.5, fractions of K_SEE), DEVICE_MASS (kg a leg, default 0.5),
@@ -31,6 +33,11 @@ for compensation in constant muscle; do
     done
     "$program" sweep --no-plots --stiffness "$grid" --compensation "$compensation" \
         --device-mass "$device_mass" --out "$work/$compensation-minetti-alexander-device" >/dev/null
+    for knee in none constant; do
+        "$program" sweep --no-plots --stiffness "$grid" --compensation "$compensation" \
+            --triceps split --knee-compensation "$knee" \
+            --out "$work/$compensation-minetti-alexander-split-$knee" >/dev/null
+    done
 done
 "$python" - "$work" "$grid" "$device_mass" <<'PY'
 import csv
@@ -68,4 +75,8 @@ for compensation in ("constant", "muscle"):
 for compensation in ("constant", "muscle"):
     row(f"{compensation}-minetti-alexander-device",
         f"{compensation}, device {device_mass} kg a leg", "minetti-alexander")
+for compensation in ("constant", "muscle"):
+    for knee in ("none", "constant"):
+        row(f"{compensation}-minetti-alexander-split-{knee}",
+            f"{compensation}, triceps split, knee {knee}", "minetti-alexander")
 PY
