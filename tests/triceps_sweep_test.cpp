@@ -75,8 +75,9 @@ TEST(TricepsSweep, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
         const SweepResult r = splitSweep(k);
         EXPECT_EQ(r.strides[0].summaries[0].wCompKnee, 0.0) << toString(k);
         EXPECT_EQ(r.strides[0].summaries[0].wCompKneeConstant, 0.0) << toString(k);
-        if (k == KneeCompensation::None)
+        if (k == KneeCompensation::None) {
             for (const StrideSummary& s : r.strides[0].summaries) EXPECT_EQ(s.wCompKnee, 0.0);
+        }
     }
     // muscle: refused by the library's pricing until it is built (its message)
     EXPECT_THROW(splitSweep(KneeCompensation::Muscle), ParameterError);

@@ -148,6 +148,12 @@ void addSpeedOption(CLI::App& app, double& speed);
 void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices);
 /// Sets the sweep's model choices of `options` from `choices` (addSweepModelOptions).
 void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& options);
+/// `--triceps`, `--knee-compensation` and `--triceps-file` (§13.2, §13.3) alone, for a command
+/// with model choices of its own (validate); part of addSweepModelOptions.
+void addTricepsOptions(CLI::App& app, SweepModelChoices& choices);
+/// Sets options.triceps.split and .knee from `choices`; refuses (ParameterError) a knee
+/// compensation or a triceps file without `--triceps split`. Part of applySweepModelOptions.
+void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options);
 /// `--triceps split` (§13.2): the triceps file (--triceps-file, else the installed
 /// models/triceps_rajagopal2016.json) read for `params`, and the knee of every stride of
 /// `loaded` into options.triceps; refuses (ParameterError of `triceps`) strides without a knee,

@@ -105,6 +105,24 @@ void addDeviceMassOption(CLI::App& app, double& mass) {
         ->check(deviceMassValidator());
 }
 
+void addTricepsOptions(CLI::App& app, SweepModelChoices& choices) {
+    app.add_option("--triceps", choices.triceps,
+                   "the triceps surae: lumped (one uniarticular plantarflexor, the paper) or split "
+                   "(soleus + gastrocnemius of Rajagopal et al. 2016, sharing the demand by equal "
+                   "stress; needs the knee angle and moment, docs/model.md §13.2)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"lumped", "split"}));
+    app.add_option("--knee-compensation", choices.kneeCompensation,
+                   "price of the knee muscles' extra demand when the gastrocnemius's knee moment "
+                   "changes, in W_total (needs --triceps split): none (the paper), constant (C of "
+                   "§7) or muscle (docs/model.md §13.3)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"none", "constant", "muscle"}));
+    app.add_option("--triceps-file", choices.tricepsFile,
+                   "the soleus and gastrocnemius parameters for --triceps split (default "
+                   "models/triceps_rajagopal2016.json)");
+}
+
 void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices) {
     // (the choices and their help from the table of metabolic models, core/Metabolics.h)
     std::vector<std::string> models;
@@ -126,21 +144,7 @@ void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices) {
         ->check(CLI::Range(0.0, 1.0));
     addPassiveExcessOption(app, choices.passiveExcess);
     addDeviceMassOption(app, choices.deviceMass);
-    app.add_option("--triceps", choices.triceps,
-                   "the triceps surae: lumped (one uniarticular plantarflexor, the paper) or split "
-                   "(soleus + gastrocnemius of Rajagopal et al. 2016, sharing the demand by equal "
-                   "stress; needs the knee angle and moment, docs/model.md §13.2)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"lumped", "split"}));
-    app.add_option("--knee-compensation", choices.kneeCompensation,
-                   "price of the knee muscles' extra demand when the gastrocnemius's knee moment "
-                   "changes, in W_total (needs --triceps split): none (the paper), constant (C of "
-                   "§7) or muscle (docs/model.md §13.3)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"none", "constant", "muscle"}));
-    app.add_option("--triceps-file", choices.tricepsFile,
-                   "the soleus and gastrocnemius parameters for --triceps split (default "
-                   "models/triceps_rajagopal2016.json)");
+    addTricepsOptions(app, choices);
 }
 
 void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& options) {
@@ -149,6 +153,10 @@ void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& opti
     options.pfShare = choices.pfShare;
     options.passiveExcess = toPassiveExcessPolicy(choices.passiveExcess);
     options.deviceMass = choices.deviceMass;
+    applyTricepsOptions(choices, options);
+}
+
+void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options) {
     options.triceps.split = parseTricepsSplit(choices.triceps);
     options.triceps.knee = parseKneeCompensation(choices.kneeCompensation);
     if (!options.triceps.split && options.triceps.knee != KneeCompensation::None)

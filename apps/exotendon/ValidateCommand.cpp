@@ -26,6 +26,7 @@ struct ValidateCliOptions {
     std::string engage = "auto", disengage = "auto";
     std::string passiveExcess = "deviate";
     std::string deviceMass = "0";  // KG per leg, or from-study (§13.4)
+    SweepModelChoices triceps;     // --triceps, --knee-compensation, --triceps-file (§13.2)
     std::string out = "results-validate";
     bool noPlots = false;
 };
@@ -52,6 +53,8 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     options.sweep.deviceMass = vo.deviceMass == "from-study"
                                    ? statedDeviceMass(experiments, "--device-mass")
                                    : std::stod(vo.deviceMass);  // checked by its validator
+    applyTricepsOptions(vo.triceps, options.sweep);
+    applyTricepsInputs(vo.triceps, loaded, params, context, options.sweep);
     const std::size_t grid = studyStiffnesses(experiments).size() + options.curveGrid.size();
     checkSeriesMemory(vo.in, loaded.strides, grid, "the validation's sweeps");
     std::cout << "validating against " << experiments.size() << " stud"
@@ -114,6 +117,7 @@ Command addValidateCommand(CLI::App& app, const Context& context) {
                 return text == "from-study" ? std::string() : deviceMassValidator()(text);
             },
             "from-study or KG"));
+    addTricepsOptions(*cli, vo->triceps);
     cli->add_option("--out", vo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", vo->noPlots, "do not make the figures and report.html");
