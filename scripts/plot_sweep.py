@@ -11,6 +11,8 @@ run's series/stride<S>_k<I>_<K>_n<R>.csv, R the stride in a row: R = 1 is shown)
   and, when the sweep priced the compensation by the modelled dorsiflexor
   (--compensation muscle, §12), also
       dorsiflexor
+  and, when summary.csv has the soleus's and gastrocnemius's columns (--triceps split, §13.2),
+      triceps  (scripts/plot_triceps.py)
   OUTDIR/report.html  (one offline page: inputs, model, clutch times, sweet spot, warnings,
                        flags, every figure, links to the numerical outputs)
 The figures are drawn into a temporary folder beside figures/ and swapped in only when all of

@@ -181,5 +181,26 @@ TEST(TricepsSweep, TheOpenSimTrialsKneeInRadiansFlexionPositive) {
     EXPECT_GT(units::toDegrees(peak), 50.0);  // swing flexion, positive
 }
 
+TEST(TricepsSweep, TheKneeIsResampledAndScaledAsTheStride) {
+    const ModelParams p = calibratedModel();
+    StrideFiles files;  // the default stride, resampled to 500 points, scaled from 80 kg
+    files.stride = test::sourceFile("data/default_stride.csv");
+    files.cutting.periodic = true;
+    const LoadedStrides plain = loadStrides(p, files);
+    files.cutting.resample = 500;
+    files.cutting.scaleToMass = 80;
+    const LoadedStrides scaled = loadStrides(p, files);
+    ASSERT_EQ(plain.knees.size(), 1u);
+    ASSERT_EQ(scaled.knees.size(), 1u);
+    ASSERT_EQ(scaled.knees[0].size(), 500u);
+    EXPECT_EQ(scaled.knees[0].time, scaled.strides[0].time);
+    // sample 0 of a periodic grid is the file's first sample: the angle as read, the moment
+    // scaled by model mass / subject mass as the ankle's
+    EXPECT_NEAR(scaled.knees[0].angle[0], plain.knees[0].angle[0], 1e-12);
+    EXPECT_NEAR(scaled.knees[0].pfMoment[0], plain.knees[0].pfMoment[0] * p.body.mass / 80, 1e-9);
+    EXPECT_NEAR(scaled.strides[0].pfMoment[0], plain.strides[0].pfMoment[0] * p.body.mass / 80,
+                1e-9);
+}
+
 }  // namespace
 }  // namespace exotendon

@@ -129,6 +129,7 @@
 
 // sweep/: the stiffness sweep over strides
 #include "exotendon/sweep/Sweep.h"
+#include "exotendon/sweep/TricepsSweep.h"
 
 // validate/: the published stiffness studies as data and their comparison with the model (§13)
 #include "exotendon/validate/Evidence.h"
