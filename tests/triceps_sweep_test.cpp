@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -200,6 +201,32 @@ TEST(TricepsSweep, TheKneeIsResampledAndScaledAsTheStride) {
     EXPECT_NEAR(scaled.knees[0].pfMoment[0], plain.knees[0].pfMoment[0] * p.body.mass / 80, 1e-9);
     EXPECT_NEAR(scaled.strides[0].pfMoment[0], plain.strides[0].pfMoment[0] * p.body.mass / 80,
                 1e-9);
+}
+
+TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsOrRefusesSplit) {
+    TempDir tmp("exotendon-triceps");
+    std::ofstream(tmp / "m.csv") << "id,kinematics,moments,heel_strikes,resample,mass,speed\n"
+                                    "d70,,,,200,,1.25\n";
+    std::ofstream(tmp / "u.json") << R"({"format": "exotendon-uncertainty-1", "seed": 7,
+        "draws": 2, "parameters": {"muscle.tendon_stiffness_N_per_m": {"distribution":
+        "lognormal", "median": 270000, "gsd": 1.3, "min": 190000, "max": 800000}}})";
+    const std::string split = " --triceps split --knee-compensation constant --no-plots --out ";
+    const AppRun batch = runApp("batch " + quote(tmp / "m.csv") + " --stiffness 0:0.5:1" + split +
+                                quote(tmp / "batch"));
+    ASSERT_EQ(batch.exitCode, 0) << batch.output;
+    const Table trial = readCsv(tmp / "batch/trials/d70/summary.csv", unknownableSummaryColumns());
+    EXPECT_TRUE(trial.hasColumn("w_comp_knee_J"));
+    const AppRun validate =
+        runApp("validate --experiment collins2015" + split + quote(tmp / "validate"));
+    EXPECT_EQ(validate.exitCode, 0) << validate.output;
+    for (const std::string& command :
+         {std::string("design"), "uncertainty " + quote(tmp / "u.json")}) {
+        const AppRun refused = runApp(command + split + quote(tmp / "refused"));
+        EXPECT_EQ(refused.exitCode, 2) << refused.output;
+        EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon"),
+                  std::string::npos)
+            << refused.output;
+    }
 }
 
 }  // namespace
