@@ -11,6 +11,8 @@ run's series/stride<S>_k<I>_<K>_n<R>.csv, R the stride in a row: R = 1 is shown)
   and, when the sweep priced the compensation by the modelled dorsiflexor
   (--compensation muscle, §12), also
       dorsiflexor
+  and, when summary.csv has the soleus's and gastrocnemius's columns (--triceps split, §13.2),
+      triceps  (scripts/plot_triceps.py)
   OUTDIR/report.html  (one offline page: inputs, model, clutch times, sweet spot, warnings,
                        flags, every figure, links to the numerical outputs)
 The figures are drawn into a temporary folder beside figures/ and swapped in only when all of
@@ -37,6 +39,7 @@ import re
 import sys
 
 import plot_common
+import plot_triceps
 from sweep_report import report_html
 
 # matplotlib, pyplot and numpy, bound by plot_common.starter() once imported
@@ -653,6 +656,8 @@ FIGURES = {
     "positive_work": ("Positive work versus stiffness", fig_positive_work),
     "activation_cost": ("Activation and metabolic cost", fig_activation_cost),
     "dorsiflexor": ("The modelled dorsiflexor versus stiffness", fig_dorsiflexor),
+    "triceps": ("Soleus, gastrocnemius and the knee versus stiffness",
+                lambda sweep: plot_triceps.fig_triceps(plt, sweep)),
 }
 
 
@@ -665,7 +670,8 @@ SLOW_FIGURES = ("activation_cost", "dorsiflexor", "moments")
 def figure_stems(sweep):
     """The figures of this folder: the dorsiflexor's too when it priced the compensation."""
     muscle = sweep.info.get("inputs", {}).get("compensation") == "muscle"
-    return FIGURE_STEMS + (("dorsiflexor",) if muscle else ())
+    split = plot_triceps.has_columns(sweep)  # --triceps split (§13.2)
+    return FIGURE_STEMS + (("dorsiflexor",) if muscle else ()) + (("triceps",) if split else ())
 
 
 # ----------------------------------------------------------------------------------------------
