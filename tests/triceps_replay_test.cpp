@@ -18,6 +18,7 @@
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
 #include "support/Paths.h"
+#include "support/TestParams.h"
 #include "support/TestStrides.h"
 
 namespace exotendon {
@@ -138,13 +139,24 @@ TEST(TricepsReplay, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
     const TricepsPaths paths = calcTricepsPaths(s.model, t, s.stride, s.knee);
     const TricepsSeries none = replayTriceps(t, s.stride, s.replayLumped(0), paths, s.clutch);
     const double C = 0.05;  // J/(N·m·s), any positive value
-    for (KneeCompensation k : {KneeCompensation::None, KneeCompensation::Constant}) {
-        const TricepsSummary r =
-            summarizeTriceps(t, none, none, netKnee, k, C, 70, MetabolicModel::MinettiAlexander);
-        EXPECT_EQ(r.wCompKnee, 0.0) << toString(k);
-        EXPECT_EQ(r.wCompKneeConstant, 0.0) << toString(k);
+    for (KneeCompensation k :
+         {KneeCompensation::None, KneeCompensation::Constant, KneeCompensation::Muscle}) {
+        for (MetabolicModel m : metabolicModels()) {
+            const TricepsSummary r = summarizeTriceps(t, none, none, netKnee, k, C, 70, m);
+            EXPECT_EQ(r.wCompKnee, 0.0) << toString(k) << " " << metabolicModelName(m);
+            EXPECT_EQ(r.wCompKneeConstant, 0.0) << toString(k);
+            EXPECT_EQ(r.wCompKneeMuscle, 0.0) << toString(k);
+        }
     }
-    EXPECT_THROW(summarizeTriceps(t, none, none, netKnee, KneeCompensation::Muscle, C, 70,
+    // `muscle` needs the knee muscles and the knee angle
+    TricepsParams noKnee = t;
+    noKnee.hasKneeMuscles = false;
+    EXPECT_THROW(summarizeTriceps(noKnee, none, none, netKnee, KneeCompensation::Muscle, C, 70,
+                                  MetabolicModel::MinettiAlexander),
+                 ParameterError);
+    TricepsSeries noAngle = none;
+    noAngle.kneeFlexion.clear();
+    EXPECT_THROW(summarizeTriceps(t, noAngle, noAngle, netKnee, KneeCompensation::Muscle, C, 70,
                                   MetabolicModel::MinettiAlexander),
                  ParameterError);
     // with the exo: the gastrocnemius flexes the knee less, the price is reported under `none`
@@ -164,6 +176,87 @@ TEST(TricepsReplay, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
         EXPECT_EQ(on.wMetModel[m.index()],
                   on.soleus.wMetModel[m.index()] + on.gastrocnemius.wMetModel[m.index()]);
     EXPECT_EQ(on.wMet, on.wMetModel[MetabolicModel::Umberger2010.index()]);
+    // `muscle` on the default stride: both knee units replayed (the extensor carries the
+    // stride's extension moments), the price is W_met,knee(K) − W_met,knee(0) of the chosen model
+    const TricepsSummary muscle = summarizeTriceps(t, half, none, netKnee, KneeCompensation::Muscle,
+                                                   C, 70, MetabolicModel::Umberger2010);
+    EXPECT_GT(muscle.wMetKneeNoExo, 1.0);
+    EXPECT_GT(muscle.kneeExtensor.wMet, 1.0);
+    EXPECT_NE(muscle.wCompKneeMuscle, 0.0);
+    EXPECT_EQ(muscle.wCompKnee, muscle.wCompKneeMuscle);
+    EXPECT_EQ(muscle.wCompKneeMuscle,
+              muscle.kneeFlexor.wMet + muscle.kneeExtensor.wMet - muscle.wMetKneeNoExo);
+    EXPECT_EQ(muscle.wCompKneeConstant, on.wCompKneeConstant);
+}
+
+// A hand-made stride for the knee muscles of §13.3: 4 samples over a 1 s periodic cycle, the knee
+// held at 0.5 rad (isometric: every velocity 0), both knee units the same round Hill unit
+// (F_max 1000 N, V_max 1 m/s, L_CE0 = L_SEE0 = 0.1 m, K_SEE 1e5 N/m, r = 0.02 m) with their paths
+// 0.205 m long at that angle. A demand of 10 N·m is F = 500 N, L_SEE = 0.105 m, L_CE = L_CE0:
+// f_L = f_V = 1, a = 0.5, P_met = a·F_max·V_max·(0.23 − 0.16) = 35 W (§7), 35 J per stride.
+// 5 N·m: F = 250 N, L_CE = 0.1025 m, f_L = exp(ln 0.05·(0.0025/0.056)³) = 0.99973350,
+// F_PE = 1000·(0.0025/0.056)² = 1.99298 N, a = (250 − F_PE)/(1000·f_L) = 0.24807313,
+// P_met = 17.365119 W. No demand: the fascicle (0.105 m unloaded) is on its passive branch, a = 0.
+struct HandKnee {
+    TricepsParams triceps = [] {
+        TricepsParams t;
+        KneeMuscleParams unit;
+        unit.muscle = test::baselineParams().muscle;  // the lumped unit's curves (§4)
+        unit.muscle.maxIsometricForce = 1000, unit.muscle.maxShorteningVelocity = 1;
+        unit.muscle.optimalFascicleLength = 0.1, unit.muscle.tendonSlackLength = 0.1;
+        unit.muscle.tendonStiffness = 1e5, unit.momentArm = 0.02;
+        t.kneeFlexor = t.kneeExtensor = unit;
+        t.kneeFlexor.lengthAtExtension = 0.215;    // 0.215 − 0.02·0.5 = 0.205 m
+        t.kneeExtensor.lengthAtExtension = 0.195;  // 0.195 + 0.02·0.5 = 0.205 m
+        t.hasKneeMuscles = true;
+        return t;
+    }();
+    /// a triceps replay whose gastrocnemius has knee moment `gastrocnemiusKnee` [N·m]
+    TricepsSeries series(double gastrocnemiusKnee) const {
+        Stride stride;
+        stride.time = {0, 0.25, 0.5, 0.75}, stride.angle.assign(4, 0);
+        stride.pfMoment.assign(4, 0), stride.periodic = true, stride.period = 1;
+        const MuscleParams& m = triceps.kneeFlexor.muscle;
+        TricepsSeries s;
+        s.soleus = InverseReplay(m, stride, std::vector<double>(4, 0.2),
+                                 std::vector<double>(4, 0.04), ClutchTiming{})
+                       .run(0.0);
+        s.gastrocnemius = s.soleus;
+        s.gastrocnemiusKneeMoment.assign(4, gastrocnemiusKnee);
+        s.kneeFlexion.assign(4, 0.5);
+        return s;
+    }
+    TricepsSummary price(double netKnee, double gasNoExo, double gasWithExo) const {
+        return summarizeTriceps(triceps, series(gasWithExo), series(gasNoExo),
+                                std::vector<double>(4, netKnee), KneeCompensation::Muscle, 0.05, 70,
+                                MetabolicModel::MinettiAlexander);
+    }
+};
+
+TEST(KneeCompensation, MusclePricingHandWorkedOnAFlexingPhase) {
+    // m_K = 20 N·m; the gastrocnemius's knee moment falls 15 → 10 N·m with the exo, so the other
+    // flexors' demand rises 5 → 10 N·m: W_met,knee 17.365119 → 35 J, W_comp,knee = +17.634881 J.
+    const TricepsSummary r = HandKnee().price(20, 15, 10);
+    EXPECT_NEAR(r.wMetKneeNoExo, 17.365119, 1e-5);
+    EXPECT_NEAR(r.kneeFlexor.wMet, 35.0, 1e-9);
+    EXPECT_EQ(r.kneeExtensor.wMet, 0.0);  // no extensor demand: a = 0
+    EXPECT_NEAR(r.wCompKnee, 35.0 - 17.365119, 1e-5);
+    EXPECT_GT(r.wCompKnee, 0);  // the sign of the decomposition: more flexor demand
+    EXPECT_GT(r.wCompKneeConstant, 0);
+}
+
+TEST(KneeCompensation, MusclePricingSignFollowsTheDecompositionOnAnExtendingPhase) {
+    // m_K = −5 N·m; the gastrocnemius's knee moment falls 5 → 0 N·m with the exo: the extensors
+    // work against less flexion, their demand falls 10 → 5 N·m: W_comp,knee = −17.634881 J.
+    const TricepsSummary r = HandKnee().price(-5, 5, 0);
+    EXPECT_NEAR(r.wMetKneeNoExo, 35.0, 1e-9);
+    EXPECT_NEAR(r.kneeExtensor.wMet, 17.365119, 1e-5);
+    EXPECT_EQ(r.kneeFlexor.wMet, 0.0);
+    EXPECT_NEAR(r.wCompKnee, 17.365119 - 35.0, 1e-5);
+    EXPECT_LT(r.wCompKneeConstant, 0);
+    // no change of the gastrocnemius: 0, same bits
+    EXPECT_EQ(HandKnee().price(-5, 5, 5).wCompKnee, 0.0);
+    EXPECT_EQ(HandKnee().price(20, 15, 15).wCompKnee, 0.0);
 }
 
 }  // namespace

@@ -169,6 +169,29 @@ TEST(TricepsFile, ReadsTheRajagopalValues) {
                 0.1);
     EXPECT_NEAR(t.soleus.tendonStiffness,
                 t.soleus.maxIsometricForce / (0.049 * t.soleus.tendonSlackLength), 0.1);
+    // §13.3's knee muscles: biceps femoris short head, and the three vasti lumped
+    ASSERT_TRUE(t.hasKneeMuscles);
+    EXPECT_EQ(t.kneeFlexor.muscle.maxIsometricForce, 557.115);
+    EXPECT_EQ(t.kneeExtensor.muscle.maxIsometricForce, 9593.95);
+    EXPECT_EQ(t.kneeExtensor.momentArm, 0.057125);
+    EXPECT_EQ(t.kneeFlexor.muscle.curves.curveSet, "geyer2010");
+    for (const KneeMuscleParams* k : {&t.kneeFlexor, &t.kneeExtensor}) {
+        const MuscleParams& m = k->muscle;
+        EXPECT_NEAR(m.tendonStiffness, m.maxIsometricForce / (0.049 * m.tendonSlackLength), 0.1);
+        EXPECT_NEAR(m.maxShorteningVelocity, 10 * m.optimalFascicleLength, 1e-12);
+    }
+}
+
+TEST(KneeMuscle, ConstantMomentArmPaths) {
+    KneeMuscleParams k;
+    k.momentArm = 0.02, k.lengthAtExtension = 0.3;
+    const std::vector<double> flexion = {0.0, 0.5, 1.0};
+    const std::vector<double> flexor = kneeMuscleLength(k, true, flexion);
+    const std::vector<double> extensor = kneeMuscleLength(k, false, flexion);
+    EXPECT_DOUBLE_EQ(flexor[1], 0.29);  // flexion shortens the flexor
+    EXPECT_DOUBLE_EQ(flexor[2], 0.28);
+    EXPECT_DOUBLE_EQ(extensor[1], 0.31);  // and lengthens the extensor
+    EXPECT_EQ(extensor[0], 0.3);
 }
 
 std::string tricepsText() { return detail::readText(test::sourceFile(kDefaultTricepsFile)); }
@@ -202,6 +225,22 @@ TEST(TricepsFile, RefusesBadKeysNamingThem) {
     expectRefused(
         replaced(t, "\"tendon_slack_length_m\": 0.391112", "\"tendon_slack_length_m\": 0.2"),
         "gastrocnemius.tendon_slack_length_m");
+    expectRefused(replaced(t, "\"knee_moment_arm_m\": 0.057125", "\"knee_moment_arm_m\": -0.05"),
+                  "knee_extensor.knee_moment_arm_m");
+    expectRefused(
+        replaced(t, "\"tendon_slack_length_m\": 0.105817", "\"tendon_slack_length_m\": 0.2"),
+        "knee_flexor.tendon_slack_length_m");
+    expectRefused(replaced(t, "\"mtu_length_at_extension_m\": 0.23783", "\"lever_m\": 0.23783"),
+                  "knee_flexor.lever_m");
+    // the knee blocks come both or neither: one alone is refused naming the other's first key
+    const std::size_t extensor = t.find(",\n  \"knee_extensor\"");
+    ASSERT_NE(extensor, std::string::npos);
+    expectRefused(t.substr(0, extensor) + "\n}\n", "knee_extensor.max_isometric_force_N");
+    const std::size_t flexor = t.find(",\n  \"knee_flexor\"");
+    ASSERT_NE(flexor, std::string::npos);
+    const TricepsParams neither =
+        parseTricepsJson(t.substr(0, flexor) + "\n}\n", "t.json", test::baselineParams());
+    EXPECT_FALSE(neither.hasKneeMuscles);
 }
 
 TEST(EqualStress, MomentsSumToTheDemandAtEqualStress) {

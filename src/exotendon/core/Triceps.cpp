@@ -113,6 +113,15 @@ TricepsShare shareByEqualStress(double demandMoment, double soleusMaxForce, doub
     return {stress, stress * soleusMaxForce, stress * gastrocnemiusMaxForce};
 }
 
+std::vector<double> kneeMuscleLength(const KneeMuscleParams& unit, bool flexor,
+                                     const std::vector<double>& kneeFlexion) {
+    const double slope = flexor ? -unit.momentArm : unit.momentArm;
+    std::vector<double> length(kneeFlexion.size());
+    for (std::size_t i = 0; i < kneeFlexion.size(); ++i)
+        length[i] = unit.lengthAtExtension + slope * kneeFlexion[i];
+    return length;
+}
+
 KneeDemand decomposeKneeMoment(double netKneeMoment, double gastrocnemiusKneeMoment) {
     return {std::max(0.0, netKneeMoment - gastrocnemiusKneeMoment),
             std::max(0.0, gastrocnemiusKneeMoment - netKneeMoment)};

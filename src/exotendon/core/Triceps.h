@@ -49,7 +49,18 @@ struct GastrocnemiusPath {
     double insertionPosterior;  ///< d: the calcaneal insertion posterior of the ankle [m]
 };
 
-/// Both units of §13.2, each a lumped Hill unit of §4 (curves: the lumped unit's).
+/// A lumped uniarticular knee muscle of §13.3 (the knee flexor or the knee extensor): a Hill unit
+/// of §4 on a knee-only path of constant moment arm r, L(θ_K) = L_ext − r·θ_K for the flexor
+/// (flexion shortens it) and L_ext + r·θ_K for the extensor (kneeMuscleLength).
+struct KneeMuscleParams {
+    MuscleParams muscle;
+    double momentArm = 0;          ///< r > 0, in the unit's own sense (flexion or extension) [m]
+    double lengthAtExtension = 0;  ///< L_ext, the path's length at θ_K = 0 [m]
+    double pennation = 0;          ///< at L_CE0, as the source states it [rad]; not modelled
+};
+
+/// Both units of §13.2, each a lumped Hill unit of §4 (curves: the lumped unit's), and the knee
+/// muscles of §13.3 where the file gives them.
 struct TricepsParams {
     MuscleParams soleus;
     GeometryParams soleusPath;  ///< rest length L_SOL0 at θ_A = 0, insertion d
@@ -57,6 +68,9 @@ struct TricepsParams {
     GastrocnemiusPath gastrocnemiusPath;
     double soleusPennation;         ///< at L_CE0, as the source states it [rad]; not modelled
     double gastrocnemiusPennation;  ///< at L_CE0, as the source states it [rad]; not modelled
+    bool hasKneeMuscles = false;    ///< the file gives `knee_flexor` and `knee_extensor`
+    KneeMuscleParams kneeFlexor;    ///< §13.3's lumped uniarticular knee flexor
+    KneeMuscleParams kneeExtensor;  ///< §13.3's lumped knee extensor
     std::string name;               ///< e.g. "Rajagopal2016 triceps surae"
     std::string source;             ///< where the values come from (free text)
 };
@@ -106,8 +120,14 @@ struct KneeDemand {
 };
 KneeDemand decomposeKneeMoment(double netKneeMoment, double gastrocnemiusKneeMoment);
 
+/// A knee muscle's path length at each knee flexion θ_K [rad]: L_ext − r·θ_K for the flexor
+/// (`flexor` true), L_ext + r·θ_K for the extensor [m].
+std::vector<double> kneeMuscleLength(const KneeMuscleParams& unit, bool flexor,
+                                     const std::vector<double>& kneeFlexion);
+
 /// `--knee-compensation`: none (the paper), constant (C of §7 per N·m·s of the knee muscles'
-/// extra demand), muscle (a lumped knee flexor and extensor; not built yet).
+/// extra demand), muscle (the lumped knee flexor and extensor replayed on their demands, §13.3;
+/// inverse/TricepsReplay.h).
 enum class KneeCompensation { None, Constant, Muscle };
 /// "none", "constant", "muscle"
 const char* toString(KneeCompensation k);

@@ -26,6 +26,7 @@ struct TricepsPaths {
     Geometry soleus;         ///< L_SOL, r_SOL per sample (calcSoleusGeometry)
     Geometry gastrocnemius;  ///< L_GAS and its ankle moment arm r_A per sample
     std::vector<double> gastrocnemiusKneeMomentArm;  ///< r_K per sample [m]
+    std::vector<double> kneeFlexion;                 ///< θ_K per sample [rad], flexion positive
 };
 
 /// The soleus's and the gastrocnemius's paths over `stride` (ankle angles) and `kneeFlexion`
@@ -39,6 +40,7 @@ struct TricepsSeries {
     StrideSeries gastrocnemius;
     /// the gastrocnemius's knee-flexion moment F_GAS·r_K, what it delivers [N·m]
     std::vector<double> gastrocnemiusKneeMoment;
+    std::vector<double> kneeFlexion;  ///< θ_K per sample [rad] (the paths'), for the knee muscles
 };
 
 /// The equal-stress shares of the demand of the lumped replay `pf` of `stride`
@@ -59,13 +61,38 @@ struct TricepsSummary {
     double intGastrocnemiusKneeMoment = 0;  ///< ∫m_K,GAS dt [N·m·s]
     double wCompKnee = 0;          ///< W_comp,knee of the chosen pricing [J] (0 under `none`)
     double wCompKneeConstant = 0;  ///< the constant price, whatever the choice [J]
+    /// Under `muscle` only (else default): the lumped knee flexor's and extensor's replays on
+    /// their demands at this stiffness, summarised (their W_met by every model, ∫a, deficits)
+    StrideSummary kneeFlexor, kneeExtensor;
+    double wMetKneeNoExo = 0;    ///< `muscle`: W_met,knee(0), flexor + extensor, chosen model [J]
+    double wCompKneeMuscle = 0;  ///< `muscle`: W_met,knee(K) − W_met,knee(0) [J]
 };
+
+/// The knee muscles' demands of §13.3 at one stiffness: decomposeKneeMoment of the net knee
+/// moment and the gastrocnemius's knee moment `series.gastrocnemiusKneeMoment`, per sample.
+struct KneeDemandSeries {
+    std::vector<double> flexors;    ///< max(0, m_K − m_K,GAS) [N·m]
+    std::vector<double> extensors;  ///< max(0, m_K,GAS − m_K) [N·m]
+};
+KneeDemandSeries kneeDemands(const std::vector<double>& netKneeMoment, const TricepsSeries& series);
+
+/// The knee flexor's (`flexor` true) or extensor's replay on `demand` (one value per sample of
+/// `like`, the stride's time base): its path of constant moment arm at `kneeFlexion`
+/// (kneeMuscleLength), the one §6 kernel (InverseReplay, no exo, `deviate`). Throws
+/// ParameterError (`knee_flexor`/`knee_extensor`) if `triceps` has no knee muscles.
+StrideSeries replayKneeMuscle(const TricepsParams& triceps, bool flexor,
+                              const std::vector<double>& demand, const StrideSeries& like,
+                              const std::vector<double>& kneeFlexion);
 
 /// Prices the replays `withExo` and `noExo` (K_EXO = 0) of one stride: each unit by
 /// summarizeStride (`metabolics` picks W_met), the knee by `pricing` with the net knee moment
 /// `netKneeMoment` [N·m, flexion positive, one per sample] and C = `compensationCost`
-/// [J/(N·m·s)] (kneeCompensationConstant). Throws ParameterError for `pricing` = muscle (the
-/// lumped knee flexor and extensor are not built) and for a knee moment of another size.
+/// [J/(N·m·s)] (kneeCompensationConstant). Under `pricing` = muscle the lumped knee flexor and
+/// extensor (`triceps.kneeFlexor`, `kneeExtensor`) are replayed on their demands at K and at
+/// K_EXO = 0 (kneeDemands, replayKneeMuscle) and W_comp,knee = W_met,knee(K) − W_met,knee(0) by
+/// `metabolics` (0 at K_EXO = 0, same bits). Throws ParameterError for a knee moment of another
+/// size, and under `muscle` for a triceps file without knee muscles or series without the knee
+/// angle.
 TricepsSummary summarizeTriceps(const TricepsParams& triceps, const TricepsSeries& withExo,
                                 const TricepsSeries& noExo,
                                 const std::vector<double>& netKneeMoment, KneeCompensation pricing,

@@ -18,42 +18,54 @@ using Json = nlohmann::ordered_json;
 
 enum class Rule { Positive, Fraction, Finite, Pennation };
 
-/// One numeric key of the file and where its value goes.
+/// One numeric key of the file and where its value goes; `knee` keys belong to the optional
+/// `knee_flexor` and `knee_extensor` blocks (both or neither).
 struct Key {
     std::string name;
     Rule rule;
     std::function<double&(TricepsParams&)> value;
+    bool knee = false;
 };
 
-/// The keys of one unit's muscle (`unit` = "soleus" or "gastrocnemius").
-void addMuscleKeys(std::vector<Key>& keys, const std::string& unit,
-                   MuscleParams TricepsParams::*muscle, double TricepsParams::*pennation) {
+using MuscleOf = std::function<MuscleParams&(TricepsParams&)>;
+using ValueOf = std::function<double&(TricepsParams&)>;
+
+/// The keys of one unit's muscle (`unit` = "soleus", "gastrocnemius", "knee_flexor", ...).
+void addMuscleKeys(std::vector<Key>& keys, const std::string& unit, const MuscleOf& muscle,
+                   const ValueOf& pennation, bool knee) {
     using T = TricepsParams;
-    auto m = [muscle](auto member) {
-        return [muscle, member](T& t) -> double& { return (t.*muscle).*member; };
+    auto m = [muscle](double MuscleParams::*member) {
+        return [muscle, member](T& t) -> double& { return muscle(t).*member; };
     };
-    auto meta = [muscle](auto member) {
-        return [muscle, member](T& t) -> double& { return (t.*muscle).metabolics.*member; };
+    auto meta = [muscle](double MetabolicParams::*member) {
+        return [muscle, member](T& t) -> double& { return muscle(t).metabolics.*member; };
     };
-    auto name = [&unit](const char* leaf) { return unit + "." + leaf; };
-    keys.push_back(
-        {name("max_isometric_force_N"), Rule::Positive, m(&MuscleParams::maxIsometricForce)});
-    keys.push_back({name("max_shortening_velocity_m_per_s"), Rule::Positive,
-                    m(&MuscleParams::maxShorteningVelocity)});
-    keys.push_back({name("optimal_fascicle_length_m"), Rule::Positive,
-                    m(&MuscleParams::optimalFascicleLength)});
-    keys.push_back(
-        {name("tendon_slack_length_m"), Rule::Positive, m(&MuscleParams::tendonSlackLength)});
-    keys.push_back(
-        {name("tendon_stiffness_N_per_m"), Rule::Positive, m(&MuscleParams::tendonStiffness)});
-    keys.push_back({name("pennation_at_optimal_rad"), Rule::Pennation,
-                    [pennation](T& t) -> double& { return t.*pennation; }});
-    keys.push_back({name("metabolics.specific_tension_Pa"), Rule::Positive,
-                    meta(&MetabolicParams::specificTension)});
-    keys.push_back(
-        {name("metabolics.density_kg_per_m3"), Rule::Positive, meta(&MetabolicParams::density)});
-    keys.push_back({name("metabolics.slow_twitch_fraction"), Rule::Fraction,
-                    meta(&MetabolicParams::slowTwitchFraction)});
+    auto add = [&](const char* leaf, Rule rule, ValueOf value) {
+        keys.push_back({unit + "." + leaf, rule, std::move(value), knee});
+    };
+    add("max_isometric_force_N", Rule::Positive, m(&MuscleParams::maxIsometricForce));
+    add("max_shortening_velocity_m_per_s", Rule::Positive, m(&MuscleParams::maxShorteningVelocity));
+    add("optimal_fascicle_length_m", Rule::Positive, m(&MuscleParams::optimalFascicleLength));
+    add("tendon_slack_length_m", Rule::Positive, m(&MuscleParams::tendonSlackLength));
+    add("tendon_stiffness_N_per_m", Rule::Positive, m(&MuscleParams::tendonStiffness));
+    add("pennation_at_optimal_rad", Rule::Pennation, pennation);
+    add("metabolics.specific_tension_Pa", Rule::Positive, meta(&MetabolicParams::specificTension));
+    add("metabolics.density_kg_per_m3", Rule::Positive, meta(&MetabolicParams::density));
+    add("metabolics.slow_twitch_fraction", Rule::Fraction,
+        meta(&MetabolicParams::slowTwitchFraction));
+}
+
+/// The keys of a knee muscle of §13.3 (`unit` = "knee_flexor" or "knee_extensor").
+void addKneeKeys(std::vector<Key>& keys, const std::string& unit,
+                 KneeMuscleParams TricepsParams::*knee) {
+    using T = TricepsParams;
+    addMuscleKeys(
+        keys, unit, [knee](T& t) -> MuscleParams& { return (t.*knee).muscle; },
+        [knee](T& t) -> double& { return (t.*knee).pennation; }, true);
+    keys.push_back({unit + ".knee_moment_arm_m", Rule::Positive,
+                    [knee](T& t) -> double& { return (t.*knee).momentArm; }, true});
+    keys.push_back({unit + ".mtu_length_at_extension_m", Rule::Positive,
+                    [knee](T& t) -> double& { return (t.*knee).lengthAtExtension; }, true});
 }
 
 /// Every numeric key, in file order.
@@ -61,10 +73,14 @@ const std::vector<Key>& keys() {
     using T = TricepsParams;
     static const std::vector<Key> all = [] {
         std::vector<Key> k;
-        addMuscleKeys(k, "soleus", &T::soleus, &T::soleusPennation);
+        addMuscleKeys(
+            k, "soleus", [](T& t) -> MuscleParams& { return t.soleus; },
+            [](T& t) -> double& { return t.soleusPennation; }, false);
         k.push_back({"soleus.mtu_rest_length_m", Rule::Positive,
                      [](T& t) -> double& { return t.soleusPath.mtuRestLength; }});
-        addMuscleKeys(k, "gastrocnemius", &T::gastrocnemius, &T::gastrocnemiusPennation);
+        addMuscleKeys(
+            k, "gastrocnemius", [](T& t) -> MuscleParams& { return t.gastrocnemius; },
+            [](T& t) -> double& { return t.gastrocnemiusPennation; }, false);
         k.push_back({"gastrocnemius.origin_anterior_of_knee_m", Rule::Finite,
                      [](T& t) -> double& { return t.gastrocnemiusPath.origin.x; }});
         k.push_back({"gastrocnemius.origin_above_knee_m", Rule::Finite,
@@ -75,6 +91,8 @@ const std::vector<Key>& keys() {
                      [](T& t) -> double& { return t.gastrocnemiusPath.wrapCentre.y; }});
         k.push_back({"gastrocnemius.condyle_radius_m", Rule::Positive,
                      [](T& t) -> double& { return t.gastrocnemiusPath.wrapRadius; }});
+        addKneeKeys(k, "knee_flexor", &T::kneeFlexor);
+        addKneeKeys(k, "knee_extensor", &T::kneeExtensor);
         return k;
     }();
     return all;
@@ -152,7 +170,9 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
     TricepsParams t{};
     t.name = root["name"].get<std::string>();
     t.source = root["source"].get<std::string>();
+    t.hasKneeMuscles = root.contains("knee_flexor") || root.contains("knee_extensor");
     for (const Key& key : keys()) {
+        if (key.knee && !t.hasKneeMuscles) continue;
         std::string pointer = "/" + key.name;
         for (char& c : pointer)
             if (c == '.') c = '/';
@@ -179,6 +199,13 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
     const double gasNeutral = gastrocnemiusGeometry(t.gastrocnemiusPath, 0, 0).length;
     checkUnloadedFascicle("gastrocnemius.tendon_slack_length_m", t.gastrocnemius, gasNeutral,
                           sourceName);
+    if (t.hasKneeMuscles) {
+        t.kneeFlexor.muscle.curves = t.kneeExtensor.muscle.curves = model.muscle.curves;
+        checkUnloadedFascicle("knee_flexor.tendon_slack_length_m", t.kneeFlexor.muscle,
+                              t.kneeFlexor.lengthAtExtension, sourceName);
+        checkUnloadedFascicle("knee_extensor.tendon_slack_length_m", t.kneeExtensor.muscle,
+                              t.kneeExtensor.lengthAtExtension, sourceName);
+    }
     return t;
 }
 
