@@ -182,6 +182,9 @@ TEST(TricepsReplay, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
                                                    C, 70, MetabolicModel::Umberger2010);
     EXPECT_GT(muscle.wMetKneeNoExo, 1.0);
     EXPECT_GT(muscle.kneeExtensor.wMet, 1.0);
+    // the flexor (biceps femoris short head, F_max·r ≈ 9 N·m) cannot supply the stride's late-swing
+    // flexion moments (up to 31 N·m): infeasible there, as docs/model.md §13.3 says
+    EXPECT_GT(muscle.kneeFlexor.nInfeasible, 0);
     EXPECT_NE(muscle.wCompKneeMuscle, 0.0);
     EXPECT_EQ(muscle.wCompKnee, muscle.wCompKneeMuscle);
     EXPECT_EQ(muscle.wCompKneeMuscle,

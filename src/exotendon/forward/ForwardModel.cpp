@@ -31,6 +31,16 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
     activationIndex_ = config_.neural.isExcitation() ? base + 1 : -1;
     stateCount_ = static_cast<std::size_t>(base + (config_.neural.isExcitation() ? 2 : 1));
     neuralOnStrideKnots_ = config_.neural.getSpline().sameKnots(signals_->angleSpline());
+    if (config_.unitPath && config_.mode != ForwardMode::Prescribed)
+        throw std::invalid_argument("ForwardModel: a unit's path needs prescribed kinematics");
+    if (config_.unitPath && !config_.unitPath->kneeSpline().sameKnots(signals_->angleSpline()))
+        throw std::invalid_argument("ForwardModel: the knee spline must share the stride's knots");
+}
+
+double ForwardModel::mtuLengthAt(const CubicSpline::Point& p, double angle,
+                                 double angularVelocity) const {
+    return config_.unitPath ? config_.unitPath->calcPath(p, angle, angularVelocity).length
+                            : path_->calcPath(angle).length;
 }
 
 std::string ForwardModel::getStateName(std::size_t i) const {
@@ -74,9 +84,13 @@ ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly)
     } else {
         s.angle = data.angle, s.angularVelocity = data.angularVelocity;
     }
+    if (config_.unitPath) {
+        const UnitPath::Value u = config_.unitPath->calcPath(point, s.angle, s.angularVelocity);
+        s.mtuLength = u.length, s.momentArm = u.momentArm, s.mtuVelocity = u.velocity;
+    }
     PathTable::Value path{};
     try {
-        path = path_->calcPath(s.angle);
+        if (!config_.unitPath) path = path_->calcPath(s.angle);
     } catch (const NumericalError& e) {  // say when, and in what state
         throw NumericalError(std::string(e.what()) + " at t = " + formatValue("%.6f", t) +
                              " s (ankle velocity " + formatValue("%.4g", s.angularVelocity) +
@@ -84,8 +98,10 @@ ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly)
                              (config_.mode == ForwardMode::Free ? "free" : "prescribed") +
                              " mode)");
     }
-    s.mtuLength = path.length, s.momentArm = path.momentArm;
-    s.mtuVelocity = path.momentArm * s.angularVelocity;
+    if (!config_.unitPath) {
+        s.mtuLength = path.length, s.momentArm = path.momentArm;
+        s.mtuVelocity = path.momentArm * s.angularVelocity;
+    }
     s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
     const double input = neuralAt(t, point);
     s.excitation = config_.neural.isExcitation() ? input : 0.0;
@@ -144,7 +160,7 @@ void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
     const double activation = activationIndex_ >= 0 ? y[activationIndex_] : neuralAt(t, p);
     const auto w = calcContractionWitnesses(
         config_.muscle, config_.contraction, branch_, activation,
-        y[fascicleIndex_] * config_.muscle.optimalFascicleLength, path_->calcPath(angle).length);
+        y[fascicleIndex_] * config_.muscle.optimalFascicleLength, mtuLengthAt(p, angle, velocity));
     for (int k = 0; k < kContractionWitnessCount; ++k) g[1 + k] = w[k];
     int k = 1 + kContractionWitnessCount;
     for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage})
@@ -255,7 +271,8 @@ std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, d
     if (activationIndex_ >= 0) y[activationIndex_] = activation;
     clutch_ = ClutchEventState{};
     const double angle = config_.mode == ForwardMode::Free ? y[0] : signals_->getAngle(t0);
-    const double mtuLength = path_->calcPath(angle).length;
+    const CubicSpline::Point p0 = signals_->locate(t0);
+    const double mtuLength = mtuLengthAt(p0, angle, signals_->angularVelocityAt(p0));
     applyHeelStrike(config_.clutch, clutch_, t0, angle, mtuLength);
     const double a = activationIndex_ >= 0 ? activation : neuralAt(t0, signals_->locate(t0));
     branch_ =

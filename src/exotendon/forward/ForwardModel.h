@@ -29,6 +29,7 @@
 #include "exotendon/forward/OdeSystem.h"
 #include "exotendon/forward/PathTable.h"
 #include "exotendon/forward/StrideSignals.h"
+#include "exotendon/forward/UnitPath.h"
 
 namespace exotendon {
 
@@ -50,6 +51,10 @@ struct ForwardModelConfig {
     ExoDevice device;
     double footInertia = 0;  ///< I_foot about the ankle [kg·m²] (free mode)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8 (free mode)
+    /// the split triceps's gastrocnemius (§13.2): its path over the prescribed ankle and knee
+    /// angles in place of the PathTable (prescribed mode only); null: the PathTable's (the lumped
+    /// unit, the soleus)
+    std::shared_ptr<const UnitPath> unitPath;
 };
 
 /// Every quantity of the model at one instant (SI; signs as in StrideSeries).
@@ -122,6 +127,8 @@ class ForwardModel : public OdeSystem {
     bool neuralOnStrideKnots_;  // the neural signal shares the stride's located point
     // the neural input at t, located at `stridePoint` on the stride's knots
     double neuralAt(double t, const CubicSpline::Point& stridePoint) const;
+    // L_MTU at the located point `p` and ankle angle θ [rad], rate θ̇ [rad/s]
+    double mtuLengthAt(const CubicSpline::Point& p, double angle, double angularVelocity) const;
     ContractionBranch branch_ = ContractionBranch::Passive;
     ClutchEventState clutch_;
 };

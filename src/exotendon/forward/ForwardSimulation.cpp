@@ -8,6 +8,7 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Muscle.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
+#include "exotendon/forward/UnitPath.h"
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/model/AnkleModel.h"
@@ -340,17 +341,76 @@ ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& strid
                                             initialFascicleLength, initialActivation, options);
 }
 
+std::shared_ptr<const PathTable> makeSoleusPathTable(const ModelParams& params,
+                                                     const TricepsParams& triceps) {
+    ModelParams soleus = params;
+    soleus.geometry = triceps.soleusPath;
+    soleus.muscle = triceps.soleus;
+    return std::make_shared<const PathTable>(AnkleModel(soleus));
+}
+
+namespace {
+/// One unit of the split triceps driven by its inverse `inverse` on `path` (or `unitPath`)
+ForwardRun simulateUnit(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                        std::shared_ptr<const UnitPath> unitPath, const Stride& stride,
+                        const ClutchTiming& clutch, const StrideSeries& inverse,
+                        const ForwardOptions& options) {
+    Stride unit = stride;
+    unit.pfMoment = inverse.pfMomentTotal;  // its share of the demand
+    const NeuralSignal neural(NeuralSignalKind::Activation, stride.time, inverse.activation,
+                              stride.periodic, stride.period);
+    ForwardModelConfig config =
+        makeConfig(muscle, unit, clutch, 0.0, neural, ExoDevice::linearSpring(0.0), options);
+    config.unitPath = std::move(unitPath);
+    return withFastModel(std::move(config), std::move(path), unit, nullptr, options,
+                         inverse.fascicleLength.front(), neural.getValue(stride.time.front()),
+                         [&](const ForwardModel& model, CvodeIntegrator& integrator) {
+                             return collectStrides(
+                                 integrator,
+                                 [&](double t, const double* v) { return model.calcSample(t, v); },
+                                 muscle, unit, 0.0, options);
+                         });
+}
+}  // namespace
+
+TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
+                                  std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
+                                  const std::vector<double>& kneeFlexion,
+                                  const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                  const ForwardOptions& options) {
+    if (options.mode != ForwardMode::Prescribed)
+        throw ParameterError("triceps", "split",
+                             "the split triceps is simulated under prescribed kinematics only");
+    checkStrideCount(stride, options);
+    const auto gastrocnemiusPath =
+        std::make_shared<const UnitPath>(triceps.gastrocnemiusPath, stride, kneeFlexion);
+    TricepsForwardRun run;
+    run.soleus =
+        simulateUnit(triceps.soleus, soleusPath, nullptr, stride, clutch, inverse.soleus, options);
+    run.gastrocnemius = simulateUnit(triceps.gastrocnemius, soleusPath, gastrocnemiusPath, stride,
+                                     clutch, inverse.gastrocnemius, options);
+    return run;
+}
+
 namespace {
 /// The neural input of a condition at K_EXO = `kExo`: the given signal, or the activation of the
 /// inverse replay (`inverse`, at the same stiffness, or the source's)
+/// The inverse replay whose activation drives the condition at K_EXO = `kExo` (`inverse`, the
+/// replay at that stiffness, or the source's)
+StrideSeries driveOf(const ActivationSource& source, const InverseReplay& replay,
+                     const StrideSeries& inverse, double kExo, const ModelParams& params,
+                     const ForwardOptions& options) {
+    const double kInv = source.kind == ActivationSource::Kind::InverseSameK
+                            ? kExo
+                            : source.inverseKFraction * params.muscle.tendonStiffness;
+    return kInv == kExo ? inverse : replay.run(kInv, options.passiveExcess);
+}
+
 NeuralSignal neuralInputOf(const ActivationSource& source, const InverseReplay& replay,
                            const StrideSeries& inverse, double kExo, const Stride& stride,
                            const ModelParams& params, const ForwardOptions& options) {
     if (source.kind == ActivationSource::Kind::Signal) return source.signal;
-    const double kInv = source.kind == ActivationSource::Kind::InverseSameK
-                            ? kExo
-                            : source.inverseKFraction * params.muscle.tendonStiffness;
-    const StrideSeries drive = kInv == kExo ? inverse : replay.run(kInv, options.passiveExcess);
+    const StrideSeries drive = driveOf(source, replay, inverse, kExo, params, options);
     return NeuralSignal(NeuralSignalKind::Activation, stride.time, drive.activation,
                         stride.periodic, stride.period);
 }
@@ -394,6 +454,45 @@ void summarizeCondition(ForwardCondition& c, std::size_t j, ForwardStrideResult&
     }
 }
 
+/// Refuses a split triceps that runForward cannot simulate (ParameterError `triceps`)
+void checkTricepsForward(const ForwardOptions& options, const ActivationSource& source,
+                         std::size_t strideCount) {
+    if (options.mode != ForwardMode::Prescribed || options.engine != ForwardEngine::Fast)
+        throw ParameterError("triceps", "split",
+                             "the split triceps is simulated under prescribed kinematics on the "
+                             "fast engine only");
+    if (source.kind == ActivationSource::Kind::Signal)
+        throw ParameterError("triceps", "split",
+                             "each unit is driven by the split inverse replay's activation; a "
+                             "given neural signal drives the lumped unit only");
+    if (options.triceps.kneeAngle.size() != strideCount)
+        throw ParameterError("triceps", "split",
+                             "needs one knee-angle series per stride (" +
+                                 std::to_string(strideCount) + "), got " +
+                                 std::to_string(options.triceps.kneeAngle.size()));
+}
+
+/// The split triceps of condition `c`: both units replayed on the demand of `drive` (the lumped
+/// drive's replay), simulated, and summarised per simulated stride
+void addTricepsCondition(ForwardCondition& c, const ForwardOptions& options,
+                         std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
+                         const std::vector<double>& kneeAngle, const TricepsPaths& paths,
+                         const ClutchTiming& clutch, const StrideSeries& drive,
+                         const ModelParams& params) {
+    const TricepsParams& t = options.triceps.params;
+    const TricepsSeries inverse =
+        replayTriceps(t, stride, drive, paths, clutch, options.passiveExcess);
+    c.triceps =
+        simulateTriceps(t, std::move(soleusPath), stride, kneeAngle, clutch, inverse, options);
+    const auto summarize = [&](const StrideSeries& s, const MuscleParams& m) {
+        return summarizeStride(s, m, c.kFraction, 0, 0, params.body.mass, 0);
+    };
+    for (const StrideSeries& s : c.triceps.soleus.strides)
+        c.soleusSummaries.push_back(summarize(s, t.soleus));
+    for (const StrideSeries& s : c.triceps.gastrocnemius.strides)
+        c.gastrocnemiusSummaries.push_back(summarize(s, t.gastrocnemius));
+}
+
 /// The statistics over strides per grid point and the sweet spot
 void summarizeGrid(ForwardResult& result) {
     const std::size_t nk = result.kFractions.size();
@@ -427,8 +526,12 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     const double footInertia = model.getFootInertiaAboutAnkle();
     const std::size_t total = strides.size() * nk;
     std::size_t done = 0;
+    const bool split = options.triceps.split;
+    if (split) checkTricepsForward(options, source, strides.size());
+    const auto soleusPath = split ? makeSoleusPathTable(params, options.triceps.params) : nullptr;
 
-    for (const Stride& stride : strides) {
+    for (std::size_t si = 0; si < strides.size(); ++si) {
+        const Stride& stride = strides[si];
         const PreparedStride prepared =
             prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
         const InverseReplay& replay = prepared.replay;
@@ -437,6 +540,10 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
         fs.stride = stride;
         fs.clutch = prepared.clutch();
         fs.meanMomentArm = replay.meanMomentArm();
+        const TricepsPaths tricepsPaths =
+            split ? calcTricepsPaths(params, options.triceps.params, stride,
+                                     options.triceps.kneeAngle[si])
+                  : TricepsPaths{};
         for (std::size_t j = 0; j < nk; ++j) {
             const double kFrac = result.kFractions[j];
             const double kExo = kFrac * params.muscle.tendonStiffness;
@@ -453,6 +560,10 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                     : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
                                       kExo, inverse.fascicleLength.front(), a0, options, signals);
             summarizeCondition(c, j, fs, model, params, speed);
+            if (split)
+                addTricepsCondition(
+                    c, options, soleusPath, stride, options.triceps.kneeAngle[si], tricepsPaths,
+                    fs.clutch, driveOf(source, replay, inverse, kExo, params, options), params);
             ++done;
             if (progress)
                 progress(done, total,

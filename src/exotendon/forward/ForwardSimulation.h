@@ -32,12 +32,14 @@
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/StrideSeries.h"
+#include "exotendon/core/Triceps.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/forward/CvodeIntegrator.h"
 #include "exotendon/forward/ForwardModel.h"
 #include "exotendon/forward/PathTable.h"
+#include "exotendon/inverse/TricepsReplay.h"
 
 namespace exotendon {
 
@@ -50,6 +52,15 @@ enum class ForwardEngine {
              ///< realized in every right-hand side (slower; the same equations)
 };
 
+/// The triceps surae of a forward run (§13.2): the lumped unit (the default), or also the soleus
+/// and the gastrocnemius simulated beside it (simulateTriceps).
+struct ForwardTriceps {
+    bool split = false;    ///< `--triceps split`
+    TricepsParams params{};  ///< both units (split only; io/TricepsFile.h)
+    /// per stride of runForward, knee flexion θ_K [rad] per sample (split only)
+    std::vector<std::vector<double>> kneeAngle;
+};
+
 struct ForwardOptions {
     ForwardMode mode = ForwardMode::Prescribed;
     ForwardEngine engine = ForwardEngine::Fast;
@@ -59,6 +70,7 @@ struct ForwardOptions {
     ClutchOptions clutch;  ///< §5 (prominence 1°, 30 %: ClutchOptions' defaults)
     int strideCount = 1;   ///< strides in a row (> 1 needs a periodic stride)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8
+    ForwardTriceps triceps{};  ///< §13.2 (split: prescribed kinematics, fast engine)
 };
 
 /// One forward run of one input stride at one stiffness.
@@ -139,6 +151,32 @@ StrideSeries makeStrideSeries(const std::vector<ForwardSample>& samples, const M
                               bool periodic, double period, double exoStiffness,
                               PassiveExcessPolicy policy);
 
+/// Both units of the split triceps at one stiffness, each a ForwardRun of its own.
+struct TricepsForwardRun {
+    ForwardRun soleus;
+    ForwardRun gastrocnemius;
+};
+
+/// The soleus and the gastrocnemius of `triceps` (§13.2) simulated under prescribed kinematics
+/// (options.mode must be Prescribed), each driven by its own activation from the split inverse
+/// replay `inverse` (replayTriceps of `stride` at a stiffness) and integrating its own
+/// contraction dynamics (§8): the soleus on `soleusPath` (its Simbody path tabulated, as the
+/// lumped unit's), the gastrocnemius on its path over the ankle angle and the knee flexion
+/// `kneeFlexion` [rad] (UnitPath). A unit's demand is its equal-stress share of the inverse
+/// (pfMomentTotal of its series: the exo acts on the lumped unit's line, §13.2, and does not
+/// enter a unit's prescribed contraction); each starts at its inverse's first fascicle length.
+/// Throws ParameterError (`triceps`) in free mode.
+TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
+                                  std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
+                                  const std::vector<double>& kneeFlexion,
+                                  const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                  const ForwardOptions& options);
+
+/// The soleus's path of `triceps` tabulated from the Simbody skeleton of `params` (its rest
+/// length and muscle in place of the lumped unit's, as calcSoleusGeometry).
+std::shared_ptr<const PathTable> makeSoleusPathTable(const ModelParams& params,
+                                                     const TricepsParams& triceps);
+
 /// Where the neural input comes from.
 struct ActivationSource {
     enum class Kind {
@@ -156,6 +194,10 @@ struct ForwardCondition {
     double kFraction = 0;
     ForwardRun run;
     std::vector<StrideSummary> summaries;  ///< per simulated stride
+    /// options.triceps.split only: both units' runs, and their summaries per simulated stride
+    /// (summarizeStride of each unit's series with its muscle, as summarizeTriceps)
+    TricepsForwardRun triceps;
+    std::vector<StrideSummary> soleusSummaries, gastrocnemiusSummaries;
 };
 
 struct ForwardStrideResult {
@@ -182,7 +224,11 @@ struct ForwardResult {
 /// Called after every condition: (strides done, strides total, a line of text).
 using ForwardProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
-/// Forward simulations of every stride at every stiffness fraction of `kFractions`.
+/// Forward simulations of every stride at every stiffness fraction of `kFractions`. With
+/// options.triceps.split, also the split triceps at every condition (simulateTriceps, driven by
+/// the split replay of the lumped drive's demand); it needs prescribed kinematics, the fast
+/// engine, an inverse activation source and one knee series per stride (ParameterError
+/// `triceps` otherwise).
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,
                          const ActivationSource& source, const ForwardOptions& options,

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The gastrocnemius's path under prescribed kinematics (§13.2, §8): the forward model's path
+/// when the split triceps is simulated. The ankle's PathTable gives a path of θ alone; the
+/// gastrocnemius crosses the knee, so its length L_GAS(θ_A, θ_K) and its moment arms come from
+/// core/Triceps.h (gastrocnemiusGeometry, the inverse replay's path, §13.2) at the ankle angle
+/// and the knee flexion θ_K(t), a cubic spline through the stride's knee samples on the
+/// stride's own knots (periodic when the stride is). The MTU velocity is the path's, exact for
+/// a path of two coordinates: V = r_A·θ̇_A − r_K·θ̇_K (r_K = −∂L/∂θ_K).
+
+#include <vector>
+
+#include "exotendon/core/CubicSpline.h"
+#include "exotendon/core/Stride.h"
+#include "exotendon/core/Triceps.h"
+
+namespace exotendon {
+
+class UnitPath {
+  public:
+    /// The path `path` over `stride`'s times with knee flexion `kneeFlexion` [rad], one per
+    /// sample; throws ParameterError (`kneeAngle`) on another count.
+    UnitPath(const GastrocnemiusPath& path, const Stride& stride,
+             const std::vector<double>& kneeFlexion);
+
+    struct Value {
+        double length;     ///< L_GAS [m]
+        double momentArm;  ///< its plantarflexion moment arm r_A [m]
+        double velocity;   ///< V_MTU = r_A·θ̇_A − r_K·θ̇_K [m/s], lengthening positive
+    };
+    /// At the stride's located point `p` (the knee spline shares the stride's knots), ankle angle
+    /// θ_A [rad] and its rate θ̇_A [rad/s].
+    Value calcPath(const CubicSpline::Point& p, double angle, double angularVelocity) const;
+
+    const CubicSpline& kneeSpline() const { return knee_; }  ///< θ_K(t)
+
+  private:
+    GastrocnemiusPath path_;
+    CubicSpline knee_;
+};
+
+}  // namespace exotendon
