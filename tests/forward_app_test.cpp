@@ -39,6 +39,36 @@ TEST(ForwardApp, PrescribedAndFreeRunsWriteTheirOutputs) {
     }
 }
 
+// --triceps split (§13.2): per-unit columns in strides.csv and per-unit series, only when split;
+// driven at each stiffness by its own split replay, each unit's W_met falls with the exo; the
+// units' columns are absent under lumped.
+TEST(ForwardApp, TricepsSplitWritesPerUnitColumnsAndSeries) {
+    test::TempDir tmp("exotendon-forward");
+    const std::string split = tmp / "split", lumped = tmp / "lumped";
+    test::AppRun r =
+        test::runApp("forward --triceps split --activation-from-k same --stiffness 0,0.5 --out " +
+                     test::quote(split));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string strides = test::readText(split + "/strides.csv");
+    for (const char* unit : {"soleus", "gastrocnemius"}) {
+        const std::vector<std::string> wMet =
+            test::csvColumnCells(strides, std::string(unit) + "_w_met_J");
+        ASSERT_EQ(wMet.size(), 2u) << unit;
+        EXPECT_LT(std::stod(wMet[1]), std::stod(wMet[0])) << unit;
+        EXPECT_TRUE(
+            std::filesystem::exists(split + "/series/stride1_k01_0.500_n1_" + unit + ".sto"))
+            << unit;
+    }
+    r = test::runApp("forward --stiffness 0,0.5 --out " + test::quote(lumped));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(test::readText(lumped + "/strides.csv").find("soleus_"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(lumped + "/series/stride1_k01_0.500_n1_soleus.sto"));
+    r = test::runApp("forward --triceps split --mode free --stiffness 0 --out " +
+                     test::quote(tmp / "free"));
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("prescribed kinematics"), std::string::npos) << r.output;
+}
+
 // --engage/--disengage place the clutch events as in the sweep (stride % or ankle angle), for
 // both modes and both engines' options; the data's clutch and the simulated events agree.
 TEST(ForwardApp, PlacedClutchEventsByPercentAndAngle) {

@@ -8,12 +8,15 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/forward/ForwardSimulation.h"
+#include "exotendon/gait/StrideKnee.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/NeuralSignalFile.h"
 #include "exotendon/io/OptionParsing.h"
+#include "exotendon/io/Resources.h"
 #include "exotendon/io/StorageFile.h"
 #include "exotendon/io/Table.h"
+#include "exotendon/io/TricepsFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/output/ForwardOutput.h"
 #include "exotendon/sweep/Sweep.h"
@@ -40,6 +43,7 @@ struct ForwardCliOptions {
     std::string passiveExcess = "deviate";
     std::string engine = "fast";
     std::string engage = "auto", disengage = "auto";
+    std::string triceps = "lumped";  ///< --triceps: forward's own (§13.2)
 };
 
 ForwardOptions forwardOptions(const ForwardCliOptions& fo) {
@@ -104,6 +108,29 @@ void warnUnusedTimeConstants(const ForwardCliOptions& fo, const ActivationSource
             "excitation (--activation FILE with an 'excitation' column) goes through");
 }
 
+/// --triceps split: both units' parameters and the knee angle of the one stride of a stride CSV
+/// (the default stride or --stride; its `knee_angle` column, gait/StrideKnee.h)
+void applyForwardTriceps(const ForwardCliOptions& fo, const InputOptions::Loaded& loaded,
+                         const ModelParams& params, const Context& context,
+                         ForwardOptions& options) {
+    options.triceps.split = fo.triceps == "split";
+    if (!options.triceps.split) return;
+    if (!fo.in.kinematics.empty() || loaded.strides.size() != 1 || fo.in.resample != 0)
+        throw ParameterError("triceps", "split",
+                             "the forward simulation of the split triceps reads the knee angle "
+                             "of one stride CSV (the default stride or --stride, not resampled)");
+    const std::string csv = fo.in.usesDefaultStride()
+                                ? findResource("data/default_stride.csv", context.argv0)
+                                : fo.in.stride;
+    const std::optional<StrideKnee> knee = loadStrideKnee(csv, loaded.strides[0]);
+    if (!knee)
+        throw ParameterError("triceps", "split",
+                             "needs the knee angle: " + csv + " has no knee_angle column");
+    options.triceps.kneeAngle = {knee->angle};
+    options.triceps.params =
+        loadTricepsFile(findResource(kDefaultTricepsFile, context.argv0), params);
+}
+
 /// The progress of the simulation on stderr, for runs that take more than a second
 ForwardProgress forwardProgressPrinter() {
     const auto start = std::chrono::steady_clock::now();
@@ -136,8 +163,9 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     const std::string modelPath = fo.in.modelPath(context);
     const ModelParams params = loadModelFile(modelPath);
     const AnkleModel model(params);
-    const ForwardOptions options = forwardOptions(fo);
+    ForwardOptions options = forwardOptions(fo);
     const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
+    applyForwardTriceps(fo, loaded, params, context, options);
     std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
     inputFiles.push_back(fo.activationFile);
     const std::string out = checkOutputFolder(fo.out, "forward", inputFiles);
@@ -216,6 +244,14 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
     addSpeedOption(*cli, fo->speed);
     addClutchEventOptions(*cli, fo->engage, fo->disengage);
     addPassiveExcessOption(*cli, fo->passiveExcess);
+    cli->add_option("--triceps", fo->triceps,
+                    "lumped: the one plantarflexor (the paper); split: also the soleus and the "
+                    "gastrocnemius of Rajagopal et al. 2016 (models/triceps_rajagopal2016.json), "
+                    "each driven by the split inverse replay's activation, the knee angle "
+                    "prescribed from the stride CSV; prescribed mode, fast engine; per-unit "
+                    "columns in strides.csv and series (docs/model.md §13.2)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"lumped", "split"}));
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     return {cli, [fo, &context] { return runForwardCommand(*fo, context); }};

@@ -192,6 +192,43 @@ void writeForwardSummaryCsv(AtomicDirectory& dir, const ForwardResult& r, bool s
     writeCellTable(path, head, rows);
 }
 
+/// The §7 quantities given per unit of the split triceps (§13.2), each column prefixed by the
+/// unit ("soleus_", "gastrocnemius_") in strides.csv
+const std::vector<SummaryField>& unitFields() {
+    static const std::vector<SummaryField> fields = [] {
+        const char* const names[] = {"peak_total_force_N",
+                                     "peak_ce_active_force_N",
+                                     "peak_ce_passive_force_N",
+                                     "max_ce_strain",
+                                     "int_activation",
+                                     "w_pos_mtu_J",
+                                     "w_pos_ce_J",
+                                     "w_neg_ce_J",
+                                     "w_met_J",
+                                     "w_met_minetti_alexander_J",
+                                     "w_met_umberger2010_J",
+                                     "w_met_bhargava2004_J",
+                                     "n_infeasible",
+                                     "n_passive_excess"};
+        std::vector<SummaryField> out;
+        for (const char* name : names)
+            for (const SummaryField& f : strideSummaryFields())
+                if (f.name == name) out.push_back(f);
+        return out;
+    }();
+    return fields;
+}
+
+const char* const kUnitNames[] = {"soleus", "gastrocnemius"};
+
+/// the split triceps's cells of repeat `s` of condition `c` (strides.csv, after the lumped ones)
+void appendUnitCells(std::vector<std::string>& row, const ForwardCondition& c, std::size_t s,
+                     const std::string& path) {
+    for (const std::vector<StrideSummary>* unit : {&c.soleusSummaries, &c.gastrocnemiusSummaries})
+        for (const SummaryField& f : unitFields())
+            row.push_back(numberCell(f(unit->at(s)), path, f.name));
+}
+
 /// strides.csv's row of repeat `s` of condition `c` of stride `stride`
 std::vector<std::string> forwardStrideRow(int stride, const ForwardCondition& c, std::size_t s,
                                           bool free, bool speedKnown,
@@ -207,6 +244,7 @@ std::vector<std::string> forwardStrideRow(int stride, const ForwardCondition& c,
     for (int v = 0; v < 3; ++v)
         row.push_back(
             numberCell(values3[v], path, head[head.size() - 3 + static_cast<std::size_t>(v)]));
+    if (!c.soleusSummaries.empty()) appendUnitCells(row, c, s, path);
     return row;
 }
 
@@ -219,6 +257,12 @@ void writeForwardStridesAndEvents(AtomicDirectory& dir, const ForwardResult& r, 
     head.push_back("max_angle_deviation_deg");
     head.push_back("rms_angle_deviation_deg");
     head.push_back("max_angle_deviation_time_s");
+    const bool split = !r.strides.empty() && !r.strides[0].conditions.empty() &&
+                       !r.strides[0].conditions[0].soleusSummaries.empty();
+    if (split)  // per-unit columns only with the split triceps
+        for (const char* unit : kUnitNames)
+            for (const SummaryField& f : unitFields())
+                head.push_back(std::string(unit) + "_" + f.name);
     std::vector<std::vector<std::string>> rows, events;
     for (const ForwardStrideResult& fs : r.strides)
         for (const ForwardCondition& c : fs.conditions) {
@@ -244,12 +288,23 @@ void writeForwardSeries(AtomicDirectory& dir, const ForwardResult& r) {
                 const StrideSeries& series = c.run.strides[s];
                 const std::string stem =
                     seriesStem(fs.stride.index, kLabels.at(j)) + "_n" + std::to_string(s + 1);
+                const std::vector<std::pair<std::string, std::string>> header = {
+                    {"k_frac", formatNumber(c.kFraction)},
+                    {"k_exo_N_per_m", formatNumber(series.exoStiffness)},
+                    {"stride", std::to_string(fs.stride.index)},
+                    {"repeat", std::to_string(s + 1)},
+                    {"mode", free ? "free" : "prescribed"}};
                 writeSeriesFiles(dir, "series/" + stem, "exotendon_forward_" + stem, series,
-                                 {{"k_frac", formatNumber(c.kFraction)},
-                                  {"k_exo_N_per_m", formatNumber(series.exoStiffness)},
-                                  {"stride", std::to_string(fs.stride.index)},
-                                  {"repeat", std::to_string(s + 1)},
-                                  {"mode", free ? "free" : "prescribed"}});
+                                 header);
+                if (c.triceps.soleus.strides.empty()) continue;
+                // the split triceps: each unit's series beside the lumped unit's
+                const StrideSeries* units[] = {&c.triceps.soleus.strides.at(s),
+                                               &c.triceps.gastrocnemius.strides.at(s)};
+                for (int u = 0; u < 2; ++u) {
+                    const std::string unitStem = stem + "_" + kUnitNames[u];
+                    writeSeriesFiles(dir, "series/" + unitStem, "exotendon_forward_" + unitStem,
+                                     *units[u], header);
+                }
             }
 }
 
