@@ -116,6 +116,7 @@
 #include "exotendon/forward/ShortVectorOps.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
+#include "exotendon/forward/UnitPath.h"
 
 // design/: the design map of §11, its optimiser and the optimum's forward check
 #include "exotendon/design/DesignEvaluator.h"
