@@ -99,6 +99,7 @@
 #include "exotendon/model/ClutchSpringForce.h"
 #include "exotendon/model/Geometry.h"
 #include "exotendon/model/MuscleForce.h"
+#include "exotendon/model/TricepsSkeleton.h"
 
 // inverse/: the inverse replay of one stride
 #include "exotendon/inverse/DorsiflexorDemand.h"

@@ -56,23 +56,27 @@ WrappedPath wrapCounterClockwise(Point2 p, Point2 q, Point2 centre, double radiu
 
 GastrocnemiusGeometry gastrocnemiusGeometry(const GastrocnemiusPath& path, double ankleAngle,
                                             double kneeFlexion) {
-    if (!(path.wrapRadius > 0))
-        throw ParameterError("gastrocnemius.path", formatNumber(path.wrapRadius),
-                             "the condyle circle's radius must be > 0 m");
     const Point2 knee{0, path.kneeHeight};
     const Point2 origin = plus(knee, rotate(path.origin, kneeFlexion));
     const Point2 centre = plus(knee, rotate(path.wrapCentre, kneeFlexion));
     const Point2 insertion{-path.insertionPosterior * std::cos(ankleAngle),
                            -path.insertionPosterior * std::sin(ankleAngle)};
-    if (norm(minus(origin, centre)) <= path.wrapRadius ||
-        norm(minus(insertion, centre)) <= path.wrapRadius)
+    return gastrocnemiusPathThrough(origin, centre, path.wrapRadius, insertion, knee);
+}
+
+GastrocnemiusGeometry gastrocnemiusPathThrough(Point2 origin, Point2 centre, double radius,
+                                               Point2 insertion, Point2 knee) {
+    if (!(radius > 0))
+        throw ParameterError("gastrocnemius.path", formatNumber(radius),
+                             "the condyle circle's radius must be > 0 m");
+    if (norm(minus(origin, centre)) <= radius || norm(minus(insertion, centre)) <= radius)
         throw ParameterError("gastrocnemius.path", "",
                              "the origin and the insertion must lie outside the condyle circle");
     GastrocnemiusGeometry g{};
     Point2 direction{};  // ê at the insertion, pointing into it
-    g.wrapped = segmentCutsCircle(origin, insertion, centre, path.wrapRadius);
+    g.wrapped = segmentCutsCircle(origin, insertion, centre, radius);
     if (g.wrapped) {
-        const WrappedPath w = wrapCounterClockwise(origin, insertion, centre, path.wrapRadius);
+        const WrappedPath w = wrapCounterClockwise(origin, insertion, centre, radius);
         g.length = w.length;
         direction = unit(minus(insertion, w.lastTangentPoint));
     } else {

@@ -88,6 +88,13 @@ struct GastrocnemiusGeometry {
 GastrocnemiusGeometry gastrocnemiusGeometry(const GastrocnemiusPath& path, double ankleAngle,
                                             double kneeFlexion);
 
+/// The same path through given points of the shank's frame (the ankle centre at the origin):
+/// the origin P and the condyle circle's centre C (radius `radius`) where the thigh puts them,
+/// the insertion Q where the foot puts it, the knee centre K (e.g. from the Simbody skeleton's
+/// stations, model/TricepsSkeleton.h). gastrocnemiusGeometry() is this at its own points.
+GastrocnemiusGeometry gastrocnemiusPathThrough(Point2 origin, Point2 centre, double radius,
+                                               Point2 insertion, Point2 knee);
+
 /// The gastrocnemius's path over a stride: one posture per sample.
 struct GastrocnemiusSeries {
     std::vector<double> length;          ///< L_GAS [m]
