@@ -59,6 +59,8 @@ TEST(ForwardApp, TricepsSplitWritesPerUnitColumnsAndSeries) {
             std::filesystem::exists(split + "/series/stride1_k01_0.500_n1_" + unit + ".sto"))
             << unit;
     }
+    EXPECT_EQ(nlohmann::json::parse(test::readText(split + "/summary.json"))["options"]["triceps"],
+              "split");
     r = test::runApp("forward --stiffness 0,0.5 --out " + test::quote(lumped));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_EQ(test::readText(lumped + "/strides.csv").find("soleus_"), std::string::npos);

@@ -330,7 +330,8 @@ nlohmann::json forwardOptionsJson(const ForwardResult& r, const ModelParams& par
             {"max_lengthening_factor", o.contraction.maxLengtheningFactor},
             {"prominence_threshold_deg", o.clutch.prominenceThreshold / kDeg},
             {"engage", in.engage},
-            {"disengage", in.disengage}};
+            {"disengage", in.disengage},
+            {"triceps", o.triceps.split ? "split" : "lumped"}};
 }
 
 /// summary.json's record of the runs of one condition
