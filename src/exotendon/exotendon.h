@@ -99,6 +99,7 @@
 #include "exotendon/model/ClutchSpringForce.h"
 #include "exotendon/model/Geometry.h"
 #include "exotendon/model/MuscleForce.h"
+#include "exotendon/model/TricepsSkeleton.h"
 
 // inverse/: the inverse replay of one stride
 #include "exotendon/inverse/DorsiflexorDemand.h"
@@ -116,6 +117,7 @@
 #include "exotendon/forward/ShortVectorOps.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
+#include "exotendon/forward/UnitPath.h"
 
 // design/: the design map of §11, its optimiser and the optimum's forward check
 #include "exotendon/design/DesignEvaluator.h"
