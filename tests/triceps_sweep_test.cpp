@@ -72,16 +72,17 @@ TEST(TricepsSweep, TheUnitsWMetAndTheKneeEnterTheTotal) {
 }
 
 TEST(TricepsSweep, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
-    for (KneeCompensation k : {KneeCompensation::None, KneeCompensation::Constant}) {
+    for (KneeCompensation k :
+         {KneeCompensation::None, KneeCompensation::Constant, KneeCompensation::Muscle}) {
         const SweepResult r = splitSweep(k);
         EXPECT_EQ(r.strides[0].summaries[0].wCompKnee, 0.0) << toString(k);
         EXPECT_EQ(r.strides[0].summaries[0].wCompKneeConstant, 0.0) << toString(k);
         if (k == KneeCompensation::None) {
             for (const StrideSummary& s : r.strides[0].summaries) EXPECT_EQ(s.wCompKnee, 0.0);
+        } else {  // the exo changes the knee muscles' demands, so their price
+            EXPECT_NE(r.strides[0].summaries[2].wCompKnee, 0.0) << toString(k);
         }
     }
-    // muscle: refused by the library's pricing until it is built (its message)
-    EXPECT_THROW(splitSweep(KneeCompensation::Muscle), ParameterError);
 }
 
 TEST(TricepsSweep, TheKneesConstantPriceMovesTheSweetSpot) {
