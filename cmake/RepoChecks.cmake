@@ -3,6 +3,8 @@
 #     "§N"/"§N.M" cited exists in docs/model.md (scripts/check_docs.py);
 #   Docs.LayersIncludeWhatTheArchitectureAllows — every #include "exotendon/<layer>/..." of a
 #     layer is one the table of docs/architecture.md allows (scripts/check_layers.py);
+#   Errors.LibraryThrowsItsOwnErrors — no `throw std::` in src/ but the std::logic_error of an
+#     internal invariant that scripts/check_throws.py allows (issue 30);
 #   Data.UnlicensedTestsSkipWithoutTheData — every test of tests/unlicensed_tests.txt exists and,
 #     without the unlicensed data, skips naming the missing file (scripts/check_unlicensed_skips.py).
 #   Docs.CliReferenceIsCurrent — docs/cli.md is what the program's --help prints
@@ -24,6 +26,10 @@ add_test(NAME Docs.LayersIncludeWhatTheArchitectureAllows
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_layers.py"
                  "${PROJECT_SOURCE_DIR}")
 set_tests_properties(Docs.LayersIncludeWhatTheArchitectureAllows PROPERTIES LABELS "docs" TIMEOUT 60)
+add_test(NAME Errors.LibraryThrowsItsOwnErrors
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_throws.py"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Errors.LibraryThrowsItsOwnErrors PROPERTIES LABELS "docs" TIMEOUT 60)
 add_test(NAME Docs.CliReferenceIsCurrent
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_cli_doc.py"
                  "$<TARGET_FILE:exotendon_app>" --check)

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     } catch (const exotendon::InputError& e) {
         std::cerr << "input error: " << e.what() << "\n";
         return 2;
-    } catch (const exotendon::ModelParameterError& e) {
+    } catch (const exotendon::ParameterError& e) {
         std::cerr << "model parameter error: " << e.what() << "\n";
         return 3;
     } catch (const exotendon::NumericalError& e) {

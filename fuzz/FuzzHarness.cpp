@@ -93,7 +93,7 @@ void fuzzModel(const std::uint8_t* data, std::size_t size) {
         p = parseModelJson(text, "fuzz.json");
     } catch (const InputError&) {
         return;
-    } catch (const ModelParameterError&) {
+    } catch (const ParameterError&) {
         return;
     }
     // An accepted model writes out as JSON that loads again to the same values.

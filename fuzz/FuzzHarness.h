@@ -2,7 +2,7 @@
 /// @file
 /// The fuzz entry points, one per parser. Each takes arbitrary bytes, feeds them to the parser
 /// and checks what it returns. A parser may refuse its input only with the project's own errors
-/// (InputError, ModelParameterError); any other exception, a crash, or a result that breaks a
+/// (InputError, ParameterError); any other exception, a crash, or a result that breaks a
 /// documented invariant is a bug. Invariant violations throw FuzzFailure.
 ///
 /// The libFuzzer targets (fuzz/fuzz_<name>.cpp, cmake/Fuzz.cmake, clang only) call these, and so

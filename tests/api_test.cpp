@@ -122,7 +122,7 @@ TEST(Api, AStiffnessIsLookedUpByValueNotByPosition) {
     try {
         run.at(0.3);
         FAIL() << "0.3 is not in the grid";
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         EXPECT_EQ(e.parameter(), "stiffness");
         EXPECT_NE(std::string(e.what()).find("0, 0.5, 1"), std::string::npos) << e.what();
     }

@@ -17,7 +17,7 @@ namespace {
 std::string keyOf(const MuscleParams& m) {
     try {
         validate(m);
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         return e.key();
     }
     return "";
@@ -52,10 +52,10 @@ TEST(CoreModelParams, ConstructorsAndCalibrationCheckTheParameters) {
     const Stride stride = test::flatFourSampleStride();
     EXPECT_THROW(InverseReplay(bad, stride, {0.366, 0.366, 0.366, 0.366}, {0.04, 0.04, 0.04, 0.04},
                                ClutchTiming{}),
-                 ModelParameterError);
+                 ParameterError);
     // A calibration's morphology that breaks a rule is refused, not returned.
     const ModelParams start = test::baselineParams();
-    EXPECT_THROW(applyMorphology(start, -1.0, 0.108, 0.366, 1.0), ModelParameterError);
+    EXPECT_THROW(applyMorphology(start, -1.0, 0.108, 0.366, 1.0), ParameterError);
     EXPECT_NO_THROW(applyMorphology(start, 315400, 0.108, 0.366, 1.0));
 }
 

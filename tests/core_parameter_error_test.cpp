@@ -1,4 +1,4 @@
-// Library errors name parameters, not a program's options (core/Errors.h ParameterError): what()
+// Library errors name parameters, not a program's options (core/Errors.h SettingError): what()
 // writes the plain names, a program its own options with render().
 #include <gtest/gtest.h>
 
@@ -16,13 +16,13 @@ std::string flag(const std::string& name) {
 }
 
 TEST(CoreParameterError, WhatNamesParametersAndRenderNamesOptions) {
-    const ParameterError e("resample", "2", "needs at least 4 points; or give {periodic}", "f.sto");
+    const SettingError e("resample", "2", "needs at least 4 points; or give {periodic}", "f.sto");
     EXPECT_EQ(std::string(e.what()),
               "f.sto: resample = 2: needs at least 4 points; or give periodic");
     EXPECT_EQ(e.render(flag), "f.sto: --resample 2: needs at least 4 points; or give --periodic");
     EXPECT_EQ(e.parameter(), "resample");
     EXPECT_EQ(e.value(), "2");
-    const ParameterError noValue("periodic", "", "a {resample} text");
+    const SettingError noValue("periodic", "", "a {resample} text");
     EXPECT_EQ(std::string(noValue.what()), "periodic: a resample text");
     EXPECT_EQ(plainParameterNames("use {a} or {b}, not {"), "use a or b, not {");
 }
@@ -39,7 +39,7 @@ TEST(CoreParameterError, CuttingNamesTheResampleParameter) {
     try {
         cutStrides(trial, {0.1, 0.9}, 2, w);
         FAIL() << "resample = 2 accepted";
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         EXPECT_EQ(e.parameter(), "resample");
         EXPECT_EQ(e.render(flag).rfind("--resample 2: needs at least", 0), 0u) << e.render(flag);
         EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();

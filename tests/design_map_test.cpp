@@ -177,7 +177,7 @@ TEST(DesignMap, Section12ChoicesPriceTheMapAndTheComparisonAlike) {
     ModelParams noDorsiflexor = params;
     noDorsiflexor.hasDorsiflexor = false;
     Warnings w;
-    EXPECT_THROW(DesignEvaluator(model, noDorsiflexor, {stride}, spec, w), ParameterError);
+    EXPECT_THROW(DesignEvaluator(model, noDorsiflexor, {stride}, spec, w), SettingError);
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST(DeviceMass, RefusedOutsideItsRangeNamingTheOption) {
         try {
             sweepWithMass(bad);
             ADD_FAILURE() << bad << " accepted";
-        } catch (const ParameterError& e) {
+        } catch (const SettingError& e) {
             EXPECT_EQ(e.parameter(), "deviceMass") << e.what();
         }
     }

@@ -81,7 +81,7 @@ TEST(DorsiflexorGeometry, AModelWithoutOneRefusesNamingTheBlock) {
     try {
         calcDorsiflexorGeometry(model, {0.0});
         FAIL() << "no error";
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         EXPECT_EQ(e.key(), "dorsiflexor");
     }
     // and a sweep priced by the muscle says which model lacks it
@@ -305,7 +305,7 @@ TEST(Section12Columns, TheSummariesOnlySweepGivesTheSameSection7Rows) {
                 EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), std::abs(y))) << name << " " << j;
         }
     fast.metabolics = MetabolicModel::Bhargava2004;
-    EXPECT_THROW(runSweep(model, p, {test::defaultStride()}, fast), ParameterError);
+    EXPECT_THROW(runSweep(model, p, {test::defaultStride()}, fast), SettingError);
 }
 }  // namespace
 }  // namespace exotendon

@@ -100,8 +100,8 @@ TEST(IoCsv, WriterRefusesNonFiniteValuesAndBadLabels) {
         EXPECT_TRUE(contains(e.what(), "column 'force_N', row 2"));
     }
     EXPECT_FALSE(fs::exists(path));
-    EXPECT_THROW(writeCsv(path, {"time", "a,b"}, {&time, &time}), std::invalid_argument);
-    EXPECT_THROW(writeCsv(path, {"time"}, {&time}, {"two\nlines"}), std::invalid_argument);
+    EXPECT_THROW(writeCsv(path, {"time", "a,b"}, {&time, &time}), SettingError);
+    EXPECT_THROW(writeCsv(path, {"time"}, {&time}, {"two\nlines"}), SettingError);
     EXPECT_THROW(writeCsv((dir / "missing" / "x.csv").string(), {"time"}, {&time}), InputError);
     fs::remove_all(dir);
 }

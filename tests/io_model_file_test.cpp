@@ -45,15 +45,15 @@ std::string dotted(const std::string& pointer) {
     return key;
 }
 
-/// The ModelParameterError that parsing `j` must raise.
-ModelParameterError parameterError(const json& j) {
+/// The ParameterError that parsing `j` must raise.
+ParameterError parameterError(const json& j) {
     try {
         parseModelJson(j.dump(2), "test.json");
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         return e;
     }
     ADD_FAILURE() << "accepted:\n" << j.dump(2);
-    return ModelParameterError("none", "");
+    return ParameterError("none", "");
 }
 
 void expectSame(const ModelParams& a, const ModelParams& b) {
@@ -191,7 +191,7 @@ TEST(IoModelFile, EveryNumericKeyRejectsInvalidValuesByName) {
             SCOPED_TRACE(key + " = " + value.dump());
             json j = base;
             j[json::json_pointer(item.key())] = value;
-            const ModelParameterError e = parameterError(j);
+            const ParameterError e = parameterError(j);
             EXPECT_EQ(e.key(), key) << e.what();
             EXPECT_TRUE(contains(e.what(), "test.json")) << e.what();
         }
@@ -216,7 +216,7 @@ TEST(IoModelFile, MissingKeysAreNamed) {
             continue;
         }
         SCOPED_TRACE(key);
-        const ModelParameterError e = parameterError(j);
+        const ParameterError e = parameterError(j);
         EXPECT_EQ(e.key(), key);
         EXPECT_TRUE(contains(e.what(), "missing")) << e.what();
     }
@@ -231,7 +231,7 @@ TEST(IoModelFile, MissingKeysAreNamed) {
 TEST(IoModelFile, UnknownAndDuplicateKeysAreNamed) {
     json j = baselineJson();
     j["body"]["mas_kg"] = 70.0;  // a typo
-    ModelParameterError e = parameterError(j);
+    ParameterError e = parameterError(j);
     EXPECT_EQ(e.key(), "body.mas_kg");
     EXPECT_TRUE(contains(e.what(), "unknown key")) << e.what();
     EXPECT_TRUE(contains(e.what(), "mass_kg,")) << e.what();  // says what is expected
@@ -248,7 +248,7 @@ TEST(IoModelFile, UnknownAndDuplicateKeysAreNamed) {
     try {
         parseModelJson(twice, "twice.json");
         FAIL() << "duplicate key accepted";
-    } catch (const ModelParameterError& err) {
+    } catch (const ParameterError& err) {
         EXPECT_EQ(err.key(), "body.mass_kg");
         EXPECT_TRUE(contains(err.what(), "given twice"));
     }
@@ -262,7 +262,7 @@ TEST(IoModelFile, FormatAndCurveSet) {
     EXPECT_EQ(parameterError(j).key(), "format");
     j = baselineJson();
     j["muscle"]["curves"]["set"] = "hill1938";
-    const ModelParameterError e = parameterError(j);
+    const ParameterError e = parameterError(j);
     EXPECT_EQ(e.key(), "muscle.curves.set");
     EXPECT_TRUE(contains(e.what(), "geyer2010")) << e.what();
     j["muscle"]["curves"]["set"] = 1;
@@ -283,7 +283,7 @@ TEST(IoModelFile, GeometryRelationsAndTheTendonSlackLengthBound) {
     j["muscle"]["tendon_slack_length_m"] = 0.346235;  // just inside the upper bound
     EXPECT_NO_THROW(parseModelJson(j.dump(), "ok.json"));
     j["muscle"]["tendon_slack_length_m"] = 0.3067;  // unloaded fascicle 1.5002 L_CE0
-    ModelParameterError e = parameterError(j);
+    ParameterError e = parameterError(j);
     EXPECT_EQ(e.key(), "muscle.tendon_slack_length_m");
     EXPECT_TRUE(contains(e.what(), "outside [0.5, 1.5] L_CE0")) << e.what();
     EXPECT_TRUE(contains(e.what(), "[0.306708, 0.346236] m")) << e.what();
@@ -334,14 +334,14 @@ TEST(IoModelFile, ImplausibleValuesNameTheUnitSlip) {
         SCOPED_TRACE(slip.pointer);
         json j = baselineJson();
         j[json::json_pointer(slip.pointer)] = slip.value;
-        const ModelParameterError e = parameterError(j);
+        const ParameterError e = parameterError(j);
         EXPECT_EQ(e.key(), dotted(slip.pointer));
         EXPECT_TRUE(contains(e.what(), "test.json")) << e.what();
         EXPECT_TRUE(contains(e.what(), slip.fragment)) << e.what();
         // validateModel (uncertainty draws, code-built models) applies the same ranges
         ModelParams p = loadModelFile(kBaseline);
         modelNumber(p, dotted(slip.pointer)) = slip.value;
-        EXPECT_THROW(validateModel(p, "drawn"), ModelParameterError);
+        EXPECT_THROW(validateModel(p, "drawn"), ParameterError);
     }
     // the bounds themselves are plausible values
     json j = baselineJson();
@@ -381,12 +381,12 @@ TEST(IoModelFile, FileErrors) {
     try {
         saveModelFile((dir / "nan.json").string(), p);
         FAIL() << "NaN saved";
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         EXPECT_EQ(e.key(), "muscle.tendon_stiffness_N_per_m");
     }
     p = test::baselineParams();
     p.body.mass = -70.0;
-    EXPECT_THROW(saveModelFile((dir / "neg.json").string(), p), ModelParameterError);
+    EXPECT_THROW(saveModelFile((dir / "neg.json").string(), p), ParameterError);
     EXPECT_FALSE(fs::exists(dir / "nan.json"));
     EXPECT_FALSE(fs::exists(dir / "neg.json"));
     fs::remove_all(dir);
@@ -462,7 +462,7 @@ TEST(IoModelFile, DorsiflexorAndMetabolicKeysAreCheckedByName) {
     EXPECT_EQ(parameterError(j).key(), "dorsiflexor.insertion_anterior_m");
     j = baselineJson();
     j["dorsiflexor"]["tendon_slack_length_m"] = 0.2;  // unloaded fascicle 0.166 m > 1.5 L_CE0
-    const ModelParameterError e = parameterError(j);
+    const ParameterError e = parameterError(j);
     EXPECT_EQ(e.key(), "dorsiflexor.tendon_slack_length_m");
     EXPECT_TRUE(contains(e.what(), "L_CE0")) << e.what();
     j = baselineJson();

@@ -305,10 +305,10 @@ TEST(IoStorage, WriterRefusesNonFiniteValuesAndWritesNothing) {
     EXPECT_FALSE(fs::exists(path));
     const std::vector<double> inf = {0, std::numeric_limits<double>::infinity(), 2};
     EXPECT_THROW(writeStorage(path, "x", {"time", "a"}, {&time, &inf}), NumericalError);
-    EXPECT_THROW(writeStorage(path, "x", {"time", "a"}, {&time}), std::invalid_argument);
-    EXPECT_THROW(writeStorage(path, "x", {"time", "a b"}, {&time, &a}), std::invalid_argument);
+    EXPECT_THROW(writeStorage(path, "x", {"time", "a"}, {&time}), SettingError);
+    EXPECT_THROW(writeStorage(path, "x", {"time", "a b"}, {&time, &a}), SettingError);
     EXPECT_THROW(writeStorage(path, "x", {"time", "a"}, {&time, &a}, false, {{"nRows", "3"}}),
-                 std::invalid_argument);
+                 SettingError);
     EXPECT_THROW(
         writeStorage((dir / "no" / "such" / "dir.sto").string(), "x", {"time", "a"}, {&time, &a}),
         InputError);

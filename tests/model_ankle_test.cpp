@@ -31,12 +31,12 @@ std::vector<double> anglesMinus30To30() {  // every 0.5°
     return angle;
 }
 
-/// Expects constructing an AnkleModel to throw a ModelParameterError naming `key`.
+/// Expects constructing an AnkleModel to throw a ParameterError naming `key`.
 void expectRejected(const ModelParams& params, const std::string& key) {
     try {
         AnkleModel model(params);
-        ADD_FAILURE() << "no ModelParameterError for " << key;
-    } catch (const ModelParameterError& e) {
+        ADD_FAILURE() << "no ParameterError for " << key;
+    } catch (const ParameterError& e) {
         EXPECT_EQ(e.key(), key) << e.what();
         EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }

@@ -354,7 +354,7 @@ TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
     EXPECT_EQ(outcome.exitCode, -1);
     EXPECT_EQ(outcome.message.rfind(missingMatplotlibMessage(missing), 0), 0u) << outcome.message;
     EXPECT_EQ(missingMatplotlibMessage("/usr/bin/python3"),
-              "exotendon plot: matplotlib is not available for /usr/bin/python3 "
+              "matplotlib is not available for /usr/bin/python3 "
               "(install python3-matplotlib)");
 
     EXPECT_TRUE(folderContents(out) == before);

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "exotendon/core/Errors.h"
+
 namespace exotendon {
 namespace {
 
@@ -138,7 +140,7 @@ TEST(Sampling, OutputThatDoesNotVaryHasUndefinedIndices) {
     EXPECT_TRUE(s.varies);
     EXPECT_NEAR(s.first[0], 1, 0.05);
     EXPECT_NEAR(s.total[1], 0, 1e-12);
-    EXPECT_THROW(sobolJansen(std::vector<double>(7), 10, 2, 20, 0.9, 1), std::invalid_argument);
+    EXPECT_THROW(sobolJansen(std::vector<double>(7), 10, 2, 20, 0.9, 1), SettingError);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ namespace {
 std::string refusal(const SpringLawRow& row) {
     try {
         registerSpringLaw(row);
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         return e.what();
     }
     return "";

@@ -108,7 +108,7 @@ TEST(StrideSummarizer, PoweredDeviceAndRefusals) {
     ExoAssistance shorter = exo;
     shorter.power.pop_back();
     EXPECT_THROW(s.summarize(shorter, 0.0, scratch), InputError);
-    EXPECT_THROW(StrideSummarizer(p.replay, nullptr, {}, {}, o), ParameterError);
+    EXPECT_THROW(StrideSummarizer(p.replay, nullptr, {}, {}, o), SettingError);
     EXPECT_THROW(
         StrideSummarizer(p.replay, &p.params.dorsiflexor, {0.3}, {0.04}, SummarizerOptions{}),
         InputError);

@@ -146,7 +146,7 @@ TEST(TricepsReplay, KneeCompensationIsZeroWithoutExoUnderEveryPricing) {
     }
     EXPECT_THROW(summarizeTriceps(t, none, none, netKnee, KneeCompensation::Muscle, C, 70,
                                   MetabolicModel::MinettiAlexander),
-                 ParameterError);
+                 SettingError);
     // with the exo: the gastrocnemius flexes the knee less, the price is reported under `none`
     // too but enters only under `constant`, and the units' W_met add up per model
     const TricepsSeries half = replayTriceps(t, s.stride, s.replayLumped(0.5), paths, s.clutch);

@@ -177,7 +177,7 @@ void expectRefused(const std::string& text, const std::string& key) {
     try {
         parseTricepsJson(text, "t.json", test::baselineParams());
         ADD_FAILURE() << "accepted; expected a refusal naming " << key;
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         EXPECT_EQ(e.key(), key) << e.what();
         EXPECT_NE(std::string(e.what()).find("t.json"), std::string::npos) << e.what();
     }
@@ -211,7 +211,7 @@ TEST(EqualStress, MomentsSumToTheDemandAtEqualStress) {
         EXPECT_DOUBLE_EQ(s.soleusForce / 6194.84, s.gastrocnemiusForce / 4690.57);
         EXPECT_DOUBLE_EQ(s.stress, demand / (6194.84 * 0.041 + 4690.57 * 0.043));
     }
-    EXPECT_THROW(shareByEqualStress(10, 6000, 0, 4000, 0), ParameterError);
+    EXPECT_THROW(shareByEqualStress(10, 6000, 0, 4000, 0), SettingError);
 }
 
 TEST(KneeCompensation, DecompositionIntoOtherFlexorsAndExtensors) {
@@ -237,14 +237,14 @@ TEST(KneeCompensation, ConstantPricingIsZeroWithoutChangeAndFollowsTheDecomposit
     // half and half (a stride that flexes, then extends): the two cancel
     const std::vector<double> mixed = {20, 20, -10, -10};
     EXPECT_NEAR(kneeCompensationConstant(t, mixed, before, after, true, 1.0, C), 0, 1e-12);
-    EXPECT_THROW(kneeCompensationConstant(t, {1, 2}, before, after, true, 1.0, C), ParameterError);
+    EXPECT_THROW(kneeCompensationConstant(t, {1, 2}, before, after, true, 1.0, C), SettingError);
 }
 
 TEST(KneeCompensation, ChoicesByName) {
     for (KneeCompensation k :
          {KneeCompensation::None, KneeCompensation::Constant, KneeCompensation::Muscle})
         EXPECT_EQ(parseKneeCompensation(toString(k)), k);
-    EXPECT_THROW(parseKneeCompensation("linear"), ParameterError);
+    EXPECT_THROW(parseKneeCompensation("linear"), SettingError);
 }
 
 TEST(StrideKnee, TheDefaultStrideCarriesBothColumns) {

@@ -134,7 +134,7 @@ void populationPlots(const std::string& out, bool noPlots, const Context& contex
     if (outcome.ok)
         std::cout << "figures: " << out << "/figures/ (population_sweet_spot, population_curves)\n";
     else if (!outcome.message.empty())
-        std::cerr << outcome.message << "\n";
+        std::cerr << plotMessage(outcome) << "\n";
 }
 
 void report(const std::vector<Failure>& failures, std::size_t finished, const std::string& out) {
@@ -159,7 +159,7 @@ Shard batchShard(const BatchCliOptions& bo) {
 void checkTrialOptions(const BatchCliOptions& bo) {
     parseStiffnessGrid(bo.sweep.stiffness, "--stiffness");
     ClutchOptions clutch;
-    parseClutchEvents(bo.sweep.engage, bo.sweep.disengage, clutch);
+    parseClutchEvents(bo.sweep.engage, bo.sweep.disengage, clutch, "--engage", "--disengage");
     if (!bo.sweep.in.maxMemory.empty()) MemoryBudget::parse(bo.sweep.in.maxMemory, "--max-memory");
 }
 
@@ -270,7 +270,7 @@ std::string runTrial(const BatchJob& job, const BatchCliOptions& bo, const Batch
         } catch (const std::bad_alloc&) {
             throw std::runtime_error("out of memory while " + stage());
         }
-    } catch (const ParameterError& e) {  // library parameters named as options
+    } catch (const SettingError& e) {  // library parameters named as options
         error = trialError(*job.row, manifestPath, e.render(optionName));
     } catch (const std::exception& e) {
         error = trialError(*job.row, manifestPath, e.what());

@@ -17,6 +17,7 @@
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/output/SweepOutput.h"
+#include "exotendon/report/Plot.h"
 
 namespace exotendon {
 struct SweepOptions;
@@ -203,7 +204,7 @@ std::uint64_t sampleCount(const std::vector<Stride>& strides);
 /// The budget of `in` (--max-memory, or half the physical memory).
 MemoryBudget memoryBudgetOf(const InputOptions& in);
 
-/// This program's option for a library parameter named in a ParameterError or a warning
+/// This program's option for a library parameter named in a SettingError or a warning
 /// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.
 std::string optionName(const std::string& parameter);
 
@@ -215,6 +216,10 @@ void printWarnings(const Warnings& warnings, std::ostream& out);
 /// sweep, forward, design, calibrate, ...); a missing plotting dependency is reported on stderr
 /// and is not an error (the numerical outputs stand). Returns true if made.
 bool reportPlots(const std::string& outDir, const Context& context);
+
+/// A plot outcome's message for this program's user: its parameters as options, a failure
+/// prefixed "exotendon plot: " (report/Plot.h).
+std::string plotMessage(const PlotOutcome& outcome);
 
 Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);

@@ -58,7 +58,7 @@ ForwardOptions forwardOptions(const ForwardCliOptions& fo) {
     options.integrator.absoluteTolerance = fo.atol;
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
     options.clutch.prominenceThreshold = units::fromDegrees(fo.prominenceDeg);
-    parseClutchEvents(fo.engage, fo.disengage, options.clutch);
+    parseClutchEvents(fo.engage, fo.disengage, options.clutch, "--engage", "--disengage");
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;

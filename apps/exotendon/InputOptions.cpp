@@ -20,7 +20,7 @@
 namespace exotendon::app {
 
 std::string optionName(const std::string& parameter) {
-    // the library's parameter names (core/Errors.h ParameterError) and this program's options
+    // the library's parameter names (core/Errors.h SettingError) and this program's options
     static const std::map<std::string, std::string> options = {
         {"resample", "--resample"},
         {"heelStrikes", "--heel-strikes"},
@@ -46,7 +46,8 @@ std::string optionName(const std::string& parameter) {
         {"pfShare", "--pf-share"},
         {"deviceMass", "--device-mass"},
         {"memoryBudget", "--max-memory"},
-        {"calibrate", "--calibrate (or exotendon calibrate, then --model)"}};
+        {"calibrate", "--calibrate (or exotendon calibrate, then --model)"},
+        {"out", "--out"}};
     const auto it = options.find(parameter);
     return it == options.end() ? parameter : it->second;
 }

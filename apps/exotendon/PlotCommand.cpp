@@ -8,16 +8,22 @@
 
 namespace exotendon::app {
 
+std::string plotMessage(const PlotOutcome& outcome) {
+    const std::string text = renderParameterNames(outcome.message, optionName);
+    return outcome.ok ? text : "exotendon plot: " + text;
+}
+
 bool reportPlots(const std::string& outDir, const Context& context) {
     std::cout << "making figures (matplotlib) ...\n" << std::flush;
     PlotOutcome outcome;
+    std::string message;
     try {
         outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0));
+        message = plotMessage(outcome);
     } catch (const InputError& e) {  // the plot script is not installed
-        outcome.message = e.what();
+        message = e.what();
     }
-    (outcome.ok ? std::cout : std::cerr)
-        << (outcome.ok ? "" : "warning: ") << outcome.message << "\n";
+    (outcome.ok ? std::cout : std::cerr) << (outcome.ok ? "" : "warning: ") << message << "\n";
     return outcome.ok;
 }
 
@@ -31,7 +37,7 @@ Command addPlotCommand(CLI::App& app, const Context& context) {
     return {cli, [dir, &context] {
                 const PlotOutcome outcome =
                     makePlots(*dir, findResource(plotScriptOf(*dir), context.argv0));
-                (outcome.ok ? std::cout : std::cerr) << outcome.message << "\n";
+                (outcome.ok ? std::cout : std::cerr) << plotMessage(outcome) << "\n";
                 return plotExitCode(outcome);
             }};
 }

@@ -52,7 +52,7 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
             parseRotationalStiffnessGrid(so.stiffnessRot, "--stiffness-rot");
     applySweepModelOptions(so.model, options);
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
-    parseClutchEvents(so.engage, so.disengage, options.clutch);
+    parseClutchEvents(so.engage, so.disengage, options.clutch, "--engage", "--disengage");
     options.speed = so.speed;
     const std::size_t stiffnesses =
         normalizeStiffnessGrid(so.stiffnessRot.empty() ? options.stiffnessFractions

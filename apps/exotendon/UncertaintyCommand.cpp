@@ -77,7 +77,7 @@ void uncertaintyPlots(const std::string& out, const std::string& shown, const Co
             std::cout << "figures: " << shown << "/figures/ (uncertainty_histograms, "
                       << "sensitivity)\n";
         else if (!p.message.empty())
-            std::cerr << p.message << "\n";
+            std::cerr << plotMessage(p) << "\n";
     } catch (const InputError& e) {
         std::cerr << "warning: no figures: " << e.what() << "\n";
     }
@@ -119,7 +119,7 @@ SweepOptions uncertaintySweepOptions(const SweepCliOptions& so) {
     SweepOptions options;
     options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
-    parseClutchEvents(so.engage, so.disengage, options.clutch);
+    parseClutchEvents(so.engage, so.disengage, options.clutch, "--engage", "--disengage");
     options.speed = so.speed;
     applySweepModelOptions(so.model, options);
     options.keepSeries = false;

@@ -45,13 +45,13 @@ int main(int argc, char** argv) {
     try {
         for (const app::Command& c : commands)
             if (c.cli->parsed()) return c.run();
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         std::cerr << "error: " << e.render(app::optionName) << "\n";
         return 2;
     } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return 2;
-    } catch (const ModelParameterError& e) {
+    } catch (const ParameterError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return 3;
     } catch (const NumericalError& e) {

@@ -14,8 +14,11 @@
 /// double wTotal = run.at(0.5).statistics->mean.wTotal;  // J, at K_EXO = 0.5 K_SEE
 /// @endcode
 ///
-/// Errors: InputError (file, line, column; ParameterError for a bad setting),
-/// ModelParameterError (model key), NumericalError (core/Errors.h).
+/// Errors: every one is an exotendon::Error (core/Errors.h): InputError (file, line, column, or
+/// the array and sample; SettingError, an InputError, for a bad setting, naming it),
+/// ParameterError (a model parameter, naming its key), NumericalError (time and state).
+/// Thread safety: stated per call (api/Inputs.h, api/Runs.h); every call may run in several
+/// threads at once.
 
 #include "exotendon/api/Defaults.h"
 #include "exotendon/api/Inputs.h"

@@ -10,8 +10,8 @@
 ///
 /// Everything is in namespace exotendon; SI units throughout (angles in rad, moments in N·m,
 /// plantarflexion moment positive, dorsiflexion angle positive). Bad input throws the types of
-/// core/Errors.h: InputError (file, line, column), ModelParameterError (model-file key),
-/// ParameterError (a library parameter, named as in the code), NumericalError. There is no global
+/// core/Errors.h: InputError (file, line, column), ParameterError (model-file key),
+/// SettingError (a library parameter, named as in the code), NumericalError. There is no global
 /// state (beyond the program's signal-cleanup registry, which is guarded by a mutex).
 ///
 /// This header includes model/AnkleModelSimbody.h (and others) and therefore Simbody.h (about

@@ -43,13 +43,13 @@ void heelStrikesFromGrf(const StrideFiles& f, LoadedStrides& out) {
     out.files.push_back(f.grf);
     out.description += ", heel strikes from " + f.grf + " [" + column + "]";
     if (out.heelStrikes.size() < 2)
-        throw ParameterError("", "",
-                             f.grf + ", column " + column + ": found " +
-                                 std::to_string(out.heelStrikes.size()) +
-                                 " heel strike(s) (vertical force rising through " +
-                                 formatValue("%g", f.grfThreshold) +
-                                 " N); a stride needs two. Check {side}, {grfColumn} or "
-                                 "{grfThreshold}, or use {heelStrikes}");
+        throw SettingError("", "",
+                           f.grf + ", column " + column + ": found " +
+                               std::to_string(out.heelStrikes.size()) +
+                               " heel strike(s) (vertical force rising through " +
+                               formatValue("%g", f.grfThreshold) +
+                               " N); a stride needs two. Check {side}, {grfColumn} or "
+                               "{grfThreshold}, or use {heelStrikes}");
 }
 
 /// `trial` as one periodic stride or cut at out.heelStrikes
@@ -65,12 +65,12 @@ void cutTrial(const Trial& trial, const StrideCutting& cutting, LoadedStrides& o
 /// strikes
 void loadTrialStrides(const StrideFiles& f, LoadedStrides& out) {
     if (f.kinematics.empty() || f.moments.empty())
-        throw ParameterError("", "", "{kinematics} and {moments} go together");
+        throw SettingError("", "", "{kinematics} and {moments} go together");
     const int eventSources = !f.grf.empty() + !f.cutting.heelStrikes.empty() + f.cutting.periodic;
     if (eventSources != 1)
-        throw ParameterError("", "",
-                             "with {kinematics}/{moments} give exactly one of {grf}, "
-                             "{heelStrikes} or {periodic}");
+        throw SettingError("", "",
+                           "with {kinematics}/{moments} give exactly one of {grf}, "
+                           "{heelStrikes} or {periodic}");
     TrialColumns columns;
     columns.side = f.side;
     columns.angleColumn = f.angleColumn;
@@ -104,19 +104,19 @@ void loadStrideFile(const StrideFiles& f, LoadedStrides& out) {
 void scaleMoments(double scaleToMass, const ModelParams& params, LoadedStrides& out) {
     const std::string value = formatValue("%g", scaleToMass);
     if (scaleToMass < kMinBodyMass || scaleToMass > kMaxBodyMass)
-        throw ParameterError("scaleToMass", value,
-                             "a subject mass of " + value + " kg is not plausible; expected " +
-                                 formatValue("%g", kMinBodyMass) + " to " +
-                                 formatValue("%g", kMaxBodyMass) + " kg");
+        throw SettingError("scaleToMass", value,
+                           "a subject mass of " + value + " kg is not plausible; expected " +
+                               formatValue("%g", kMinBodyMass) + " to " +
+                               formatValue("%g", kMaxBodyMass) + " kg");
     const double factor = params.body.mass / scaleToMass;
     for (Stride& s : out.strides)
         for (std::size_t i = 0; i < s.pfMoment.size(); ++i) {
             s.pfMoment[i] *= factor;
             if (!std::isfinite(s.pfMoment[i]))
-                throw ParameterError("scaleToMass", value,
-                                     "scaling the moments by " + formatValue("%g", factor) +
-                                         " overflows at sample " + std::to_string(i + 1) + " of " +
-                                         s.source);
+                throw SettingError("scaleToMass", value,
+                                   "scaling the moments by " + formatValue("%g", factor) +
+                                       " overflows at sample " + std::to_string(i + 1) + " of " +
+                                       s.source);
         }
 }
 
@@ -146,9 +146,9 @@ LoadedStrides loadStrides(const ModelParams& params, const StrideFiles& files) {
     LoadedStrides out;
     const bool trialInput = !files.kinematics.empty() || !files.moments.empty();
     if (trialInput && !files.stride.empty())
-        throw ParameterError("", "", "give either {stride} or {kinematics}/{moments}, not both");
+        throw SettingError("", "", "give either {stride} or {kinematics}/{moments}, not both");
     if (!trialInput && (!files.grf.empty() || !files.cutting.heelStrikes.empty()))
-        throw ParameterError("", "", "{grf} and {heelStrikes} need {kinematics} and {moments}");
+        throw SettingError("", "", "{grf} and {heelStrikes} need {kinematics} and {moments}");
     if (trialInput)
         loadTrialStrides(files, out);
     else
@@ -245,8 +245,8 @@ LoadedStrides stridesFromArrays(const Model& model, const ArrayTrial& arrays,
     out.description = arrays.name;
     if (!cutting.periodic) out.heelStrikes = cutting.heelStrikes;
     if (!cutting.periodic && cutting.heelStrikes.size() < 2)
-        throw ParameterError("heelStrikes", std::to_string(cutting.heelStrikes.size()) + " times",
-                             "a stride needs two heel strikes; give two or more, or {periodic}");
+        throw SettingError("heelStrikes", std::to_string(cutting.heelStrikes.size()) + " times",
+                           "a stride needs two heel strikes; give two or more, or {periodic}");
     cutTrial(trial, cutting, out);
     finishStrides(cutting, !cutting.periodic, model.parameters(), arrays.name, "moment", out);
     return out;

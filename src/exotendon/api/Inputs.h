@@ -28,12 +28,12 @@ class AnkleModel;
 class Model {
   public:
     /// Reads and validates a model file (io/ModelFile.h); throws InputError or
-    /// ModelParameterError naming the file and key.
+    /// ParameterError naming the file and key.
     static Model fromFile(const std::string& path);
     /// The installed model `name` ("baseline" or "default_stride_calibrated"), found as the
     /// program finds it (io/Resources.h).
     static Model installed(const std::string& name);
-    /// Validates `params` (ModelParameterError naming the key) and builds the model.
+    /// Validates `params` (ParameterError naming the key) and builds the model.
     static Model fromParameters(const ModelParams& params);
 
     const ModelParams& parameters() const { return *params_; }
@@ -91,7 +91,7 @@ struct StrideFiles {
 };
 
 /// The strides of `files`, checked against the model's body mass (checkMomentPerBodyMass), as
-/// the program reads them. Throws InputError (a ParameterError for a bad setting) naming the
+/// the program reads them. Throws InputError (a SettingError for a bad setting) naming the
 /// file, line and column, or the parameter.
 LoadedStrides loadStrides(const Model& model, const StrideFiles& files);
 /// The same with the model's parameters only (what the checks need).

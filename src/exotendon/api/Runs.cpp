@@ -20,14 +20,14 @@ std::vector<double> defaultStiffnessGrid() {
 
 namespace {
 
-/// The index of `kFraction` in `grid` (to 1e-12), or a ParameterError naming the grid.
+/// The index of `kFraction` in `grid` (to 1e-12), or a SettingError naming the grid.
 std::size_t gridIndex(const std::vector<double>& grid, double kFraction) {
     for (std::size_t j = 0; j < grid.size(); ++j)
         if (std::abs(grid[j] - kFraction) <= 1e-12) return j;
     std::string values;
     for (double k : grid) values += (values.empty() ? "" : ", ") + formatNumber(k);
-    throw ParameterError("stiffness", formatNumber(kFraction),
-                         "not a stiffness of this result; its grid is " + values);
+    throw SettingError("stiffness", formatNumber(kFraction),
+                       "not a stiffness of this result; its grid is " + values);
 }
 
 }  // namespace
@@ -61,8 +61,16 @@ ForwardOutcome forward(const Model& model, const Stride& stride, double kFractio
     ForwardStrideResult& s = r.strides.front();
     const std::size_t j = gridIndex(r.kFractions, kFraction);
     ForwardCondition& c = s.conditions[j];
-    return {r.kFractions[j],     std::move(c.run), std::move(c.summaries),
-            std::move(s.clutch), s.meanMomentArm,  toWarnings(r.warnings)};
+    return {r.kFractions[j], std::move(c.run),       std::move(c.summaries), std::move(s.clutch),
+            s.meanMomentArm, toWarnings(r.warnings), r.simulations};
+}
+
+ForwardSeries forwardSeries(const Model& model, const Stride& stride, double kFraction,
+                            const ActivationSource& activation, const ForwardOptions& options) {
+    ForwardConditionRun r = runForwardCondition(model.ankle(), model.parameters(), stride,
+                                                kFraction, activation, options);
+    return {r.kFraction, std::move(r.run), std::move(r.clutch), r.meanMomentArm,
+            toWarnings(r.warnings)};
 }
 
 DesignSpec defaultDesignSpec() {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "exotendon/batch/Population.h"
+#include "exotendon/core/Errors.h"
 
 namespace exotendon {
 
@@ -139,7 +140,9 @@ bool estimate(const std::vector<double>& f, std::size_t n, std::size_t d,
 SobolIndices sobolJansen(const std::vector<double>& f, std::size_t n, std::size_t d,
                          std::size_t resamples, double confidence, std::uint64_t seed) {
     if (n < 2 || f.size() != n * (d + 2))
-        throw std::invalid_argument("sobolJansen: expected N(d + 2) outputs with N >= 2");
+        throw SettingError("f", std::to_string(f.size()) + " outputs",
+                           "sobolJansen: expected {n}({d} + 2) = " + std::to_string(n * (d + 2)) +
+                               " outputs with {n} >= 2 (n = " + std::to_string(n) + ")");
     SobolIndices s;
     std::vector<std::size_t> all(n);
     for (std::size_t j = 0; j < n; ++j) all[j] = j;

@@ -141,7 +141,7 @@ UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string&
             modelNumber(p, item.key()) = end;
             try {
                 validateModel(p, source);
-            } catch (const ModelParameterError& e) {
+            } catch (const ParameterError& e) {
                 bad(source, "parameters." + item.key(),
                     "the range reaches " + formatNumber(end) + ", which the model refuses (" +
                         e.what() + "); give min and max within the parameter's valid range");
@@ -313,6 +313,7 @@ UncertaintyResult assembleUncertainty(const UncertaintySpec& spec,
                                       const std::vector<SweetSpotOutput>& outputs) {
     const std::size_t d = spec.parameters.size();
     const std::size_t total = spec.draws + spec.sobolSamples * (d + 2);
+    // an internal invariant: the caller ran one sweep per row it drew from `spec`
     if (rows.size() != total || outputs.size() != total)
         throw std::logic_error("assembleUncertainty: " + std::to_string(outputs.size()) +
                                " outputs for " + std::to_string(total) + " sweeps");

@@ -58,7 +58,7 @@ struct UncertaintySpec {
 };
 
 /// Parses an uncertainty file's text (InputError naming `source` and the key at fault) and
-/// checks its ranges against `base` (ModelParameterError naming the key).
+/// checks its ranges against `base` (ParameterError naming the key).
 UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string& source,
                                      const ModelParams& base);
 /// reads and parses the file `path`

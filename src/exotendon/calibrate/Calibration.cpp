@@ -256,8 +256,8 @@ CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>&
                             const FascicleSeries* fascicle, const CalibrationOptions& options,
                             const CalibrationProgressFn& progress) {
     if (options.maxEvaluations < 1)
-        throw ParameterError("maxEvaluations", std::to_string(options.maxEvaluations),
-                             "must be at least 1");
+        throw SettingError("maxEvaluations", std::to_string(options.maxEvaluations),
+                           "must be at least 1");
     CalibrationResult result;
     result.start = start;
     Problem problem(start, strides, fascicle, options, result.warnings);

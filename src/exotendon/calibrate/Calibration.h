@@ -204,7 +204,7 @@ struct CalibrationResult {
 
 /// Fits `start`'s morphological parameters and an activation pattern to `strides` (and
 /// `fascicle`, may be null). Throws InputError for unusable input (no stride, a start outside
-/// the bounds, fascicle data that overlap no stride), ModelParameterError for a start model the
+/// the bounds, fascicle data that overlap no stride), ParameterError for a start model the
 /// skeleton rejects.
 CalibrationResult calibrate(const ModelParams& start, const std::vector<Stride>& strides,
                             const FascicleSeries* fascicle, const CalibrationOptions& options,

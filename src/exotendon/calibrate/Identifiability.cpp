@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/core/Parallel.h"
 
 namespace exotendon {
@@ -131,7 +132,10 @@ IdentifiabilityReport analyzeIdentifiability(const ScaledObjective& objective,
                                              const std::vector<ParameterSpec>& specs,
                                              const IdentifiabilityOptions& options) {
     const std::size_t n = z.size();
-    if (specs.size() != n) throw std::invalid_argument("analyzeIdentifiability: sizes differ");
+    if (specs.size() != n)
+        throw SettingError("specs", std::to_string(specs.size()) + " parameters",
+                           "analyzeIdentifiability: expected one per coordinate of {z} (" +
+                               std::to_string(n) + ")");
     IdentifiabilityReport report;
     report.objective = value;
     report.objectiveTolerance = std::max(options.relativeObjectiveTolerance * std::abs(value),

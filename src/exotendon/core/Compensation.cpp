@@ -12,7 +12,7 @@ const char* toString(Compensation c) { return c == Compensation::Muscle ? "muscl
 Compensation parseCompensation(const std::string& name) {
     if (name == "constant") return Compensation::Constant;
     if (name == "muscle") return Compensation::Muscle;
-    throw ParameterError("compensation", name, "unknown choice; known: constant, muscle");
+    throw SettingError("compensation", name, "unknown choice; known: constant, muscle");
 }
 
 double deviceMassWork(double massPerLeg, double wTotalNoDevice, double pfShare) {
@@ -23,15 +23,15 @@ double deviceMassWork(double massPerLeg, double wTotalNoDevice, double pfShare) 
 
 void checkDeviceMass(double massPerLeg, double pfShare) {
     if (!(std::isfinite(massPerLeg) && massPerLeg >= 0 && massPerLeg <= kMaxDeviceMassPerLeg))
-        throw ParameterError("deviceMass", formatNumber(massPerLeg),
-                             "the device's mass per leg must lie in [0, " +
-                                 formatNumber(kMaxDeviceMassPerLeg) +
-                                 "] kg (the largest foot load of the added-mass coefficient's "
-                                 "source, docs/model.md §13.4; 500 would be grams)");
+        throw SettingError("deviceMass", formatNumber(massPerLeg),
+                           "the device's mass per leg must lie in [0, " +
+                               formatNumber(kMaxDeviceMassPerLeg) +
+                               "] kg (the largest foot load of the added-mass coefficient's "
+                               "source, docs/model.md §13.4; 500 would be grams)");
     if (massPerLeg > 0 && !(pfShare > 0))
-        throw ParameterError("deviceMass", formatNumber(massPerLeg),
-                             "a device mass is priced through the whole-body estimate and needs a "
-                             "plantarflexor share {pfShare} > 0");
+        throw SettingError("deviceMass", formatNumber(massPerLeg),
+                           "a device mass is priced through the whole-body estimate and needs a "
+                           "plantarflexor share {pfShare} > 0");
 }
 
 }  // namespace exotendon

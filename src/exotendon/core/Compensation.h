@@ -12,7 +12,7 @@ namespace exotendon {
 enum class Compensation { Constant, Muscle };
 /// "constant", "muscle"
 const char* toString(Compensation c);
-/// "constant" or "muscle"; otherwise a ParameterError of the parameter `compensation`.
+/// "constant" or "muscle"; otherwise a SettingError of the parameter `compensation`.
 Compensation parseCompensation(const std::string& name);
 
 /// The plantarflexors' share of whole-body metabolic cost the paper uses (Umberger's estimate,
@@ -39,7 +39,7 @@ inline constexpr double kMaxDeviceMassPerLeg = 4.0;
 /// `pfShare` of it). The whole-body estimate then rises by kDeviceMassCostPerKg × 2·massPerLeg.
 /// 0 when massPerLeg or pfShare is 0.
 double deviceMassWork(double massPerLeg, double wTotalNoDevice, double pfShare);
-/// Throws a ParameterError of `deviceMass` unless 0 ≤ `massPerLeg` ≤ kMaxDeviceMassPerLeg (finite)
+/// Throws a SettingError of `deviceMass` unless 0 ≤ `massPerLeg` ≤ kMaxDeviceMassPerLeg (finite)
 /// and, for a mass > 0, `pfShare` > 0 (the cost is priced through the whole-body estimate).
 void checkDeviceMass(double massPerLeg, double pfShare);
 

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
+
 namespace exotendon {
 
 namespace {
@@ -69,13 +72,24 @@ double CubicSpline::wrap(double d, double period) {
 
 CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, bool periodic, double period)
     : x_(std::move(x)), y_(std::move(y)), periodic_(periodic), period_(period) {
-    if (x_.size() != y_.size()) throw std::invalid_argument("CubicSpline: size mismatch");
-    if (x_.size() < 4) throw std::invalid_argument("CubicSpline: needs at least 4 points");
+    if (x_.size() != y_.size())
+        throw SettingError(
+            "y", std::to_string(y_.size()) + " values",
+            "CubicSpline: expected one per knot of {x} (" + std::to_string(x_.size()) + ")");
+    if (x_.size() < 4)
+        throw SettingError("x", std::to_string(x_.size()) + " knots",
+                           "CubicSpline: needs at least 4 knots");
     for (std::size_t i = 1; i < x_.size(); ++i)
-        if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("CubicSpline: x not increasing");
+        if (!(x_[i] > x_[i - 1]))
+            throw SettingError("x", "",
+                               "CubicSpline: knots must increase strictly (knot " +
+                                   std::to_string(i + 1) + " is " + formatNumber(x_[i]) +
+                                   " after " + formatNumber(x_[i - 1]) + ")");
     if (periodic_) {
         if (!(period_ > x_.back() - x_.front()))
-            throw std::invalid_argument("CubicSpline: period must exceed the sampled span");
+            throw SettingError("period", formatNumber(period_),
+                               "CubicSpline: must exceed the span of {x} (" +
+                                   formatNumber(x_.back() - x_.front()) + ")");
         x_.push_back(x_.front() + period_);
         y_.push_back(y_.front());
     }

@@ -4,13 +4,20 @@
 #include <cassert>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
+
 namespace exotendon {
 
 DifferenceOperator::DifferenceOperator(const std::vector<double>& t, bool periodic, double period) {
     const std::size_t n = t.size();
-    if (n < 3) throw std::invalid_argument("DifferenceOperator needs at least 3 samples");
+    if (n < 3)
+        throw SettingError("t", std::to_string(n) + " samples",
+                           "DifferenceOperator: needs at least 3 samples");
     if (periodic && !(period > t.back() - t.front()))
-        throw std::invalid_argument("DifferenceOperator: period must exceed the sampled span");
+        throw SettingError("period", formatNumber(period),
+                           "DifferenceOperator: must exceed the span of {t} (" +
+                               formatNumber(t.back() - t.front()) + ")");
     w0_.resize(n), w1_.resize(n), w2_.resize(n), j0_.resize(n), j1_.resize(n), j2_.resize(n);
     auto central = [&](std::size_t i, std::size_t im, std::size_t ip, double h1, double h2) {
         assert(h1 > 0 && h2 > 0);
@@ -38,7 +45,11 @@ DifferenceOperator::DifferenceOperator(const std::vector<double>& t, bool period
 }
 
 void DifferenceOperator::apply(const std::vector<double>& y, std::vector<double>& out) const {
-    if (y.size() != w0_.size()) throw std::invalid_argument("DifferenceOperator: size mismatch");
+    if (y.size() != w0_.size())
+        throw SettingError("y", std::to_string(y.size()) + " samples",
+                           "DifferenceOperator::apply: expected one per sample of the operator's "
+                           "times (" +
+                               std::to_string(w0_.size()) + ")");
     out.resize(y.size());
     for (std::size_t i = 0; i < y.size(); ++i)
         out[i] = w0_[i] * y[j0_[i]] + w1_[i] * y[j1_[i]] + w2_[i] * y[j2_[i]];
@@ -73,7 +84,10 @@ namespace {
 template <class F>
 double trapezoid(const std::vector<double>& t, const std::vector<double>& y, bool periodic,
                  double period, F f) {
-    if (t.size() != y.size()) throw std::invalid_argument("integrateTrapezoid: size mismatch");
+    if (t.size() != y.size())
+        throw SettingError(
+            "y", std::to_string(y.size()) + " samples",
+            "integrateTrapezoid: expected one per time of {t} (" + std::to_string(t.size()) + ")");
     if (t.empty()) return 0;
     double sum = 0;
     for (std::size_t i = 1; i < t.size(); ++i)

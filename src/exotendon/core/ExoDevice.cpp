@@ -209,7 +209,7 @@ const std::deque<SpringLawRow>& springLawTable() { return lawTable(); }
 SpringLawKind registerSpringLaw(SpringLawRow row) {
     std::deque<SpringLawRow>& rows = lawTable();
     const auto fail = [&](const std::string& why) {
-        throw ParameterError("spring_law", row.name, why);
+        throw SettingError("spring_law", row.name, why);
     };
     if (row.name.empty()) fail("a spring law needs a name");
     if (!row.set || !row.force || !row.energy || !row.validate)

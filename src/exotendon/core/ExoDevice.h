@@ -95,7 +95,7 @@ struct SpringLawRow {
 /// registered. Register at start-up, before any design runs: the table is not guarded against a
 /// registration during a run. References to rows stay valid when more are registered.
 const std::deque<SpringLawRow>& springLawTable();
-/// Adds `row` to the table and returns its law. Throws ParameterError (parameter `spring_law`)
+/// Adds `row` to the table and returns its law. Throws SettingError (parameter `spring_law`)
 /// for an empty or taken name, a name taken by another device family ("angle", "powered"), or a
 /// missing set, force, energy or validate function.
 SpringLawKind registerSpringLaw(SpringLawRow row);

@@ -140,7 +140,7 @@ const std::vector<MetabolicModelRow>& metabolicModelTable() { return table(); }
 MetabolicModel registerMetabolicModel(MetabolicModelRow row) {
     std::vector<MetabolicModelRow>& rows = table();
     const auto fail = [&](const std::string& why) {
-        throw ParameterError("metabolics", row.name, why);
+        throw SettingError("metabolics", row.name, why);
     };
     if (row.name.empty() || row.columnStem.empty()) fail("a model needs a name and a column stem");
     if (!row.power) fail("a model needs a power function");
@@ -177,8 +177,8 @@ std::string metabolicModelNames() {
 MetabolicModel parseMetabolicModel(const std::string& name) {
     for (MetabolicModel m : metabolicModels())
         if (name == metabolicModelName(m)) return m;
-    throw ParameterError("metabolics", name,
-                         "unknown metabolic model; known: " + metabolicModelNames());
+    throw SettingError("metabolics", name,
+                       "unknown metabolic model; known: " + metabolicModelNames());
 }
 
 double metabolicPowerOf(MetabolicModel model, const MuscleParams& muscle,

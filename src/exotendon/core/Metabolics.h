@@ -64,7 +64,7 @@ struct MetabolicModelRow {
 /// bhargava2004), then those registered. Register before any sweep runs: the table is not
 /// guarded against a registration during a run.
 const std::vector<MetabolicModelRow>& metabolicModelTable();
-/// Adds `row` to the table and returns its model. Throws ParameterError (parameter
+/// Adds `row` to the table and returns its model. Throws SettingError (parameter
 /// `metabolics`) for an empty or taken name or column stem, no power function, or a full table
 /// (kMaxMetabolicModels).
 MetabolicModel registerMetabolicModel(MetabolicModelRow row);
@@ -78,7 +78,7 @@ const std::string& metabolicModelColumn(MetabolicModel model);
 /// The names of every model, comma separated ("minetti-alexander, umberger2010, …"): for help
 /// texts and messages.
 std::string metabolicModelNames();
-/// The model called `name` (as metabolicModelName gives it); otherwise a ParameterError of the
+/// The model called `name` (as metabolicModelName gives it); otherwise a SettingError of the
 /// parameter `metabolics` listing the names known.
 MetabolicModel parseMetabolicModel(const std::string& name);
 

@@ -11,13 +11,13 @@ namespace exotendon {
 void checkParameter(const std::string& key, double value, ParameterRule rule,
                     const std::string& file) {
     const std::string got = ", got " + formatNumber(value);
-    if (!std::isfinite(value)) throw ModelParameterError(key, "must be finite" + got, file);
+    if (!std::isfinite(value)) throw ParameterError(key, "must be finite" + got, file);
     if (rule == ParameterRule::Positive && !(value > 0))
-        throw ModelParameterError(key, "must be > 0" + got, file);
+        throw ParameterError(key, "must be > 0" + got, file);
     if (rule == ParameterRule::Fraction && !(value > 0 && value < 1))
-        throw ModelParameterError(key, "must be a fraction in (0, 1)" + got, file);
+        throw ParameterError(key, "must be a fraction in (0, 1)" + got, file);
     if (rule == ParameterRule::AboveOne && !(value > 1))
-        throw ModelParameterError(key, "must be > 1" + got, file);
+        throw ParameterError(key, "must be > 1" + got, file);
 }
 
 const std::vector<PlausibleRange>& plausibleRanges() {
@@ -49,11 +49,11 @@ void checkPlausible(const std::string& key, double value, const std::string& fil
     for (const PlausibleRange& r : plausibleRanges()) {
         if (key != r.key || (value >= r.min && value <= r.max)) continue;
         const std::string unit = *r.unit ? std::string(" ") + r.unit : std::string();
-        throw ModelParameterError(key,
-                                  formatNumber(value) + unit + " is outside the plausible range " +
-                                      formatNumber(r.min) + " to " + formatNumber(r.max) + unit +
-                                      " (is it " + (value < r.min ? r.tooSmall : r.tooLarge) + "?)",
-                                  file);
+        throw ParameterError(key,
+                             formatNumber(value) + unit + " is outside the plausible range " +
+                                 formatNumber(r.min) + " to " + formatNumber(r.max) + unit +
+                                 " (is it " + (value < r.min ? r.tooSmall : r.tooLarge) + "?)",
+                             file);
     }
 }
 
@@ -67,8 +67,8 @@ void checkCurveSet(const std::string& curveSet, const std::string& file) {
     if (std::find(sets.begin(), sets.end(), curveSet) != sets.end()) return;
     std::string list;
     for (const std::string& s : sets) list += (list.empty() ? "" : ", ") + s;
-    throw ModelParameterError("muscle.curves.set",
-                              "unknown curve set '" + curveSet + "'; supported: " + list, file);
+    throw ParameterError("muscle.curves.set",
+                         "unknown curve set '" + curveSet + "'; supported: " + list, file);
 }
 
 namespace {

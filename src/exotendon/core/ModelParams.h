@@ -44,7 +44,7 @@ struct MuscleParams {
 /// Checks the muscle parameters (§2, §4) wherever they come from — a model file, a calibration,
 /// code: every value finite; F_max, V_max, L_CE0, L_SEE0, K_SEE, w, K and the eccentric slope
 /// > 0; the f_L residual in (0, 1); N > 1; the curve set one the project has ("geyer2010").
-/// Throws ModelParameterError naming the model-file key of the first fault (e.g.
+/// Throws ParameterError naming the model-file key of the first fault (e.g.
 /// "muscle.tendon_stiffness_N_per_m"). Called by every constructor that takes them.
 void validate(const MuscleParams& muscle);
 
@@ -55,7 +55,7 @@ enum class ParameterRule {
     AboveOne   ///< > 1
 };
 
-/// Throws ModelParameterError naming `key` (and `file` when given) if `value` is not finite or
+/// Throws ParameterError naming `key` (and `file` when given) if `value` is not finite or
 /// breaks `rule`; the one numeric check of validate() and of the model-file reader.
 void checkParameter(const std::string& key, double value, ParameterRule rule,
                     const std::string& file = "");
@@ -80,14 +80,14 @@ struct PlausibleRange {
 /// sources of the bounds.
 const std::vector<PlausibleRange>& plausibleRanges();
 
-/// Throws ModelParameterError naming `key`, the value, the range and the likely unit slip if
+/// Throws ParameterError naming `key`, the value, the range and the likely unit slip if
 /// `key` has a plausible range (plausibleRanges()) and `value` lies outside it.
 void checkPlausible(const std::string& key, double value, const std::string& file = "");
 
 /// The Hill curve sets the project has (§4): {"geyer2010"}.
 const std::vector<std::string>& supportedCurveSets();
 
-/// Throws ModelParameterError for "muscle.curves.set" if `curveSet` is not supported.
+/// Throws ParameterError for "muscle.curves.set" if `curveSet` is not supported.
 void checkCurveSet(const std::string& curveSet, const std::string& file = "");
 
 /// Skeleton and MTU path (§3). The origin height follows from the rest length:

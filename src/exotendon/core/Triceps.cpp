@@ -57,8 +57,8 @@ WrappedPath wrapCounterClockwise(Point2 p, Point2 q, Point2 centre, double radiu
 GastrocnemiusGeometry gastrocnemiusGeometry(const GastrocnemiusPath& path, double ankleAngle,
                                             double kneeFlexion) {
     if (!(path.wrapRadius > 0))
-        throw ParameterError("gastrocnemius.path", formatNumber(path.wrapRadius),
-                             "the condyle circle's radius must be > 0 m");
+        throw SettingError("gastrocnemius.path", formatNumber(path.wrapRadius),
+                           "the condyle circle's radius must be > 0 m");
     const Point2 knee{0, path.kneeHeight};
     const Point2 origin = plus(knee, rotate(path.origin, kneeFlexion));
     const Point2 centre = plus(knee, rotate(path.wrapCentre, kneeFlexion));
@@ -66,8 +66,8 @@ GastrocnemiusGeometry gastrocnemiusGeometry(const GastrocnemiusPath& path, doubl
                            -path.insertionPosterior * std::sin(ankleAngle)};
     if (norm(minus(origin, centre)) <= path.wrapRadius ||
         norm(minus(insertion, centre)) <= path.wrapRadius)
-        throw ParameterError("gastrocnemius.path", "",
-                             "the origin and the insertion must lie outside the condyle circle");
+        throw SettingError("gastrocnemius.path", "",
+                           "the origin and the insertion must lie outside the condyle circle");
     GastrocnemiusGeometry g{};
     Point2 direction{};  // ê at the insertion, pointing into it
     g.wrapped = segmentCutsCircle(origin, insertion, centre, path.wrapRadius);
@@ -88,10 +88,10 @@ GastrocnemiusSeries gastrocnemiusSeries(const GastrocnemiusPath& path,
                                         const std::vector<double>& ankleAngle,
                                         const std::vector<double>& kneeFlexion) {
     if (ankleAngle.size() != kneeFlexion.size())
-        throw ParameterError("kneeAngle", "",
-                             "needs one knee angle per ankle angle (" +
-                                 std::to_string(ankleAngle.size()) + "), got " +
-                                 std::to_string(kneeFlexion.size()));
+        throw SettingError("kneeAngle", "",
+                           "needs one knee angle per ankle angle (" +
+                               std::to_string(ankleAngle.size()) + "), got " +
+                               std::to_string(kneeFlexion.size()));
     GastrocnemiusSeries s;
     for (std::size_t i = 0; i < ankleAngle.size(); ++i) {
         const GastrocnemiusGeometry g = gastrocnemiusGeometry(path, ankleAngle[i], kneeFlexion[i]);
@@ -107,8 +107,8 @@ TricepsShare shareByEqualStress(double demandMoment, double soleusMaxForce, doub
     const double capacity =
         soleusMaxForce * soleusMomentArm + gastrocnemiusMaxForce * gastrocnemiusMomentArm;
     if (!(capacity > 0))
-        throw ParameterError("momentArm", formatNumber(capacity),
-                             "F_max·r summed over soleus and gastrocnemius must be > 0 N·m");
+        throw SettingError("momentArm", formatNumber(capacity),
+                           "F_max·r summed over soleus and gastrocnemius must be > 0 N·m");
     const double stress = demandMoment / capacity;
     return {stress, stress * soleusMaxForce, stress * gastrocnemiusMaxForce};
 }
@@ -133,8 +133,7 @@ KneeCompensation parseKneeCompensation(const std::string& name) {
     if (name == "none") return KneeCompensation::None;
     if (name == "constant") return KneeCompensation::Constant;
     if (name == "muscle") return KneeCompensation::Muscle;
-    throw ParameterError("knee-compensation", name,
-                         "unknown choice; known: none, constant, muscle");
+    throw SettingError("knee-compensation", name, "unknown choice; known: none, constant, muscle");
 }
 
 double kneeCompensationConstant(const std::vector<double>& time,
@@ -144,8 +143,8 @@ double kneeCompensationConstant(const std::vector<double>& time,
                                 double costPerMomentTime) {
     const std::size_t n = time.size();
     if (netKneeMoment.size() != n || withoutExo.size() != n || withExo.size() != n)
-        throw ParameterError("kneeMoment", "",
-                             "the net and gastrocnemius knee moments need one value per sample");
+        throw SettingError("kneeMoment", "",
+                           "the net and gastrocnemius knee moments need one value per sample");
     std::vector<double> extra(n);
     for (std::size_t i = 0; i < n; ++i) {
         const KneeDemand before = decomposeKneeMoment(netKneeMoment[i], withoutExo[i]);

@@ -69,7 +69,7 @@ struct GastrocnemiusGeometry {
     bool wrapped;           ///< the path touches the condyle circle
 };
 
-/// L_GAS, r_A, r_K at ankle angle θ_A and knee flexion θ_K [rad]. Throws ParameterError
+/// L_GAS, r_A, r_K at ankle angle θ_A and knee flexion θ_K [rad]. Throws SettingError
 /// (`gastrocnemius.path`) if R ≤ 0 or an end point lies inside the circle.
 GastrocnemiusGeometry gastrocnemiusGeometry(const GastrocnemiusPath& path, double ankleAngle,
                                             double kneeFlexion);
@@ -81,14 +81,14 @@ struct GastrocnemiusSeries {
     std::vector<double> kneeMomentArm;   ///< r_K [m]
 };
 /// gastrocnemiusGeometry() at every sample (ankle angle, knee flexion [rad]); throws
-/// ParameterError (`kneeAngle`) if the two series differ in length.
+/// SettingError (`kneeAngle`) if the two series differ in length.
 GastrocnemiusSeries gastrocnemiusSeries(const GastrocnemiusPath& path,
                                         const std::vector<double>& ankleAngle,
                                         const std::vector<double>& kneeFlexion);
 
 /// Equal stress (§13.2): each unit's tendon force is s·F_max,i, the common factor fixed by the
 /// plantarflexion demand m ≥ 0 in closed form, s = m/(F_max,SOL·r_SOL + F_max,GAS·r_A) [-]; so
-/// F_SOL·r_SOL + F_GAS·r_A = m. Throws ParameterError if the denominator is not positive.
+/// F_SOL·r_SOL + F_GAS·r_A = m. Throws SettingError if the denominator is not positive.
 struct TricepsShare {
     double stress;              ///< s = F_i/F_max,i [-]
     double soleusForce;         ///< F_SOL [N]
@@ -111,7 +111,7 @@ KneeDemand decomposeKneeMoment(double netKneeMoment, double gastrocnemiusKneeMom
 enum class KneeCompensation { None, Constant, Muscle };
 /// "none", "constant", "muscle"
 const char* toString(KneeCompensation k);
-/// "none", "constant" or "muscle"; otherwise a ParameterError of `knee-compensation`.
+/// "none", "constant" or "muscle"; otherwise a SettingError of `knee-compensation`.
 KneeCompensation parseKneeCompensation(const std::string& name);
 
 /// Constant pricing of §13.3 on a sampled stride (one value per sample of `time` [s], trapezoid
@@ -120,7 +120,7 @@ KneeCompensation parseKneeCompensation(const std::string& name);
 /// stiffness K (the gastrocnemius's knee moment `withExo`) and at K_EXO = 0 (`withoutExo`), C of
 /// §7 [J/(N·m·s)]. Its sign is the knee muscles': positive where they must supply more (the
 /// gastrocnemius flexes less in a flexing phase), negative where they are spared (it flexes less
-/// against the extensors). Throws ParameterError (`kneeMoment`) if the series lengths differ.
+/// against the extensors). Throws SettingError (`kneeMoment`) if the series lengths differ.
 double kneeCompensationConstant(const std::vector<double>& time,
                                 const std::vector<double>& netKneeMoment,
                                 const std::vector<double>& withoutExo,

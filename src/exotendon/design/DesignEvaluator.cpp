@@ -35,9 +35,9 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
         strides_.push_back(prepareStride(model, params.muscle, s, clutch, warnings));
     timings_.resize(strides_.size());
     if (spec_.compensation == Compensation::Muscle && !params.hasDorsiflexor)
-        throw ParameterError("compensation", "muscle",
-                             "needs a dorsiflexor, and model '" + params.name +
-                                 "' has no dorsiflexor block (docs/model.md §12)");
+        throw SettingError("compensation", "muscle",
+                           "needs a dorsiflexor, and model '" + params.name +
+                               "' has no dorsiflexor block (docs/model.md §12)");
     SummarizerOptions options{spec_.passiveExcess, spec_.metabolics, spec_.compensation,
                               spec_.pfShare,       params.body.mass, spec_.speed};
     options.deviceMass = spec_.deviceMass;

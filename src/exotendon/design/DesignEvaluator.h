@@ -59,7 +59,7 @@ class DesignEvaluator {
     /// Prepares every stride (prepareStride with the automatic clutch and the spec's prominence
     /// threshold; warnings appended to `warnings`; the dorsiflexor's path when the model has one),
     /// replays it without exo (StrideSummarizer) and keeps the model for L_MTU(θ_on). Throws
-    /// InputError for no strides or an invalid spec, ParameterError for `compensation = muscle`
+    /// InputError for no strides or an invalid spec, SettingError for `compensation = muscle`
     /// with a model that has no dorsiflexor.
     DesignEvaluator(const AnkleModel& model, const ModelParams& params,
                     const std::vector<Stride>& strides, const DesignSpec& spec, Warnings& warnings);

@@ -9,7 +9,8 @@
 namespace exotendon {
 
 SummaryStatistics summarizeStrides(const std::vector<StrideSummary>& perStride) {
-    if (perStride.empty()) throw std::invalid_argument("summarizeStrides: no strides");
+    if (perStride.empty())
+        throw SettingError("perStride", "0 strides", "summarizeStrides: expected one or more");
     SummaryStatistics stats;
     stats.strideCount = static_cast<int>(perStride.size());
     const double n = static_cast<double>(perStride.size());
@@ -62,7 +63,10 @@ double relativeCost(double cost, double costNoExo) {
 
 SweetSpot findSweetSpot(const std::vector<double>& k, const std::vector<double>& c,
                         double costNoExo) {
-    if (k.empty() || k.size() != c.size()) throw std::invalid_argument("findSweetSpot: bad grid");
+    if (k.empty() || k.size() != c.size())
+        throw SettingError("c", std::to_string(c.size()) + " costs",
+                           "findSweetSpot: expected one per stiffness of a non-empty {k} (" +
+                               std::to_string(k.size()) + ")");
     SweetSpot s;
     s.gridIndex = static_cast<std::size_t>(std::min_element(c.begin(), c.end()) - c.begin());
     const std::size_t i = s.gridIndex;
@@ -107,7 +111,10 @@ StiffnessSummary summarizeStiffnessGrid(const std::vector<double>& kFractions,
                                         const std::vector<std::vector<StrideSummary>>& perStiffness,
                                         const std::vector<double>& meanMomentArms) {
     if (kFractions.empty() || perStiffness.size() != kFractions.size())
-        throw std::invalid_argument("summarizeStiffnessGrid: grid and summaries differ");
+        throw SettingError("perStiffness", std::to_string(perStiffness.size()) + " stiffnesses",
+                           "summarizeStiffnessGrid: expected one per value of a non-empty "
+                           "{kFractions} (" +
+                               std::to_string(kFractions.size()) + ")");
     StiffnessSummary out;
     std::vector<double> meanCost;
     for (const std::vector<StrideSummary>& atK : perStiffness) {

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/forward/ShortVectorOps.h"
 
 namespace exotendon {
@@ -89,7 +90,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
     m.n = system.getStateCount();
     m.nw = system.getWitnessCount();
     m.rootsFound.assign(m.nw, 0);
-    if (m.n == 0) throw std::invalid_argument("CvodeIntegrator: the system has no states");
+    if (m.n == 0) throw SettingError("system", "0 states", "CvodeIntegrator: needs a state");
     if (!(options.relativeTolerance > 0) || !(options.absoluteTolerance > 0))
         throw InputError("integrator tolerances must be > 0 (rtol " +
                          std::to_string(options.relativeTolerance) + ", atol " +
@@ -139,7 +140,10 @@ void CvodeIntegrator::fail(int flag, const char* call) const {
 
 void CvodeIntegrator::initialize(double t0, const std::vector<double>& y0) {
     Impl& m = *impl_;
-    if (y0.size() != m.n) throw std::invalid_argument("CvodeIntegrator: wrong state size");
+    if (y0.size() != m.n)
+        throw SettingError("y0", std::to_string(y0.size()) + " values",
+                           "CvodeIntegrator::initialize: expected one per state of the system (" +
+                               std::to_string(m.n) + ")");
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y));
     int flag = 0;
     if (!initialized_) {
@@ -246,6 +250,7 @@ IntegratorStats CvodeIntegrator::getStats() const {
 }
 
 void CvodeIntegrator::advanceTo(double tout, std::vector<double>& y) {
+    // a call out of order by the integrator's owner, the library's own code: an internal invariant
     if (!initialized_) throw std::logic_error("CvodeIntegrator: advanceTo before initialize");
     y.resize(impl_->n);
     if (!(tout > time_)) {  // nothing to integrate: the current state
@@ -258,13 +263,18 @@ void CvodeIntegrator::advanceTo(double tout, std::vector<double>& y) {
 
 void CvodeIntegrator::integrate(const std::vector<double>& times, double tEnd,
                                 const Output& output) {
+    // a call out of order by the integrator's owner, the library's own code: an internal invariant
     if (!initialized_) throw std::logic_error("CvodeIntegrator: integrate before initialize");
     if (!(tEnd >= time_))
-        throw std::invalid_argument("CvodeIntegrator: integrate to a time before the current one");
+        throw SettingError(
+            "tEnd", formatNumber(tEnd),
+            "CvodeIntegrator::integrate: before the current time " + formatNumber(time_));
     for (std::size_t i = 0; i < times.size(); ++i)
         if (!(times[i] >= (i == 0 ? time_ : times[i - 1])) || !(times[i] <= tEnd))
-            throw std::invalid_argument(
-                "CvodeIntegrator: output times must be non-decreasing within [now, tEnd]");
+            throw SettingError("times", formatNumber(times[i]),
+                               "CvodeIntegrator::integrate: output times must be non-decreasing "
+                               "within [now, {tEnd}] (time " +
+                                   std::to_string(i + 1) + ")");
     if (options_.outputMode == CvodeOutputMode::Normal)
         integrateNormal(times, tEnd, output);
     else

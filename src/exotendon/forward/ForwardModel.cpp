@@ -23,9 +23,11 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
                            std::shared_ptr<const StrideSignals> signals)
     : config_(std::move(config)), path_(std::move(path)), signals_(std::move(signals)) {
     validate(config_.muscle);
-    if (config_.neural.empty()) throw std::invalid_argument("ForwardModel: no neural input");
+    if (config_.neural.empty())
+        throw SettingError("neural", "empty", "ForwardModel: needs a neural input");
     if (config_.mode == ForwardMode::Free && !(config_.footInertia > 0))
-        throw std::invalid_argument("ForwardModel: free mode needs the foot inertia");
+        throw SettingError("footInertia", formatNumber(config_.footInertia),
+                           "ForwardModel: the free mode needs the foot's inertia > 0");
     const int base = config_.mode == ForwardMode::Free ? 2 : 0;
     fascicleIndex_ = base;
     activationIndex_ = config_.neural.isExcitation() ? base + 1 : -1;

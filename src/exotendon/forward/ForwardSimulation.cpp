@@ -115,13 +115,13 @@ namespace {
 
 void checkStrideCount(const Stride& stride, const ForwardOptions& options) {
     if (options.strideCount < 1)
-        throw ParameterError("strideCount", std::to_string(options.strideCount),
-                             "the number of strides in a row must be at least 1");
+        throw SettingError("strideCount", std::to_string(options.strideCount),
+                           "the number of strides in a row must be at least 1");
     if (options.strideCount > 1 && !stride.periodic)
-        throw ParameterError("strideCount", std::to_string(options.strideCount),
-                             "several strides in a row need a periodic stride ({periodic} or the "
-                             "default stride); this one was cut from a trial",
-                             stride.source);
+        throw SettingError("strideCount", std::to_string(options.strideCount),
+                           "several strides in a row need a periodic stride ({periodic} or the "
+                           "default stride); this one was cut from a trial",
+                           stride.source);
 }
 
 ForwardModelConfig makeConfig(const MuscleParams& muscle, const Stride& stride,
@@ -394,6 +394,28 @@ void summarizeCondition(ForwardCondition& c, std::size_t j, ForwardStrideResult&
     }
 }
 
+/// The forward run of `stride` at K_EXO = `kFrac`·K_SEE (one simulation), as every condition of
+/// runForward runs: from the inverse replay's fascicle length at that stiffness, driven by
+/// `source` (the replay's activation at the source's stiffness, or the given signal).
+ForwardRun simulateCondition(const ModelParams& params, const PreparedStride& prepared,
+                             const ClutchTiming& clutch, std::shared_ptr<const PathTable> path,
+                             double footInertia, std::shared_ptr<const StrideSignals> signals,
+                             const Stride& stride, double kFrac, const ActivationSource& source,
+                             const ForwardOptions& options) {
+    const InverseReplay& replay = prepared.replay;
+    const double kExo = kFrac * params.muscle.tendonStiffness;
+    const StrideSeries inverse = replay.run(kExo, options.passiveExcess);
+    const NeuralSignal neural =
+        neuralInputOf(source, replay, inverse, kExo, stride, params, options);
+    const double a0 = neural.getValue(stride.time.front());
+    return options.engine == ForwardEngine::Simbody
+               ? simulateStridesSimbody(params, stride, clutch, neural, kExo,
+                                        inverse.fascicleLength.front(), a0, options)
+               : simulateStrides(params.muscle, std::move(path), stride, clutch, footInertia,
+                                 neural, kExo, inverse.fascicleLength.front(), a0, options,
+                                 std::move(signals));
+}
+
 /// The statistics over strides per grid point and the sweet spot
 void summarizeGrid(ForwardResult& result) {
     const std::size_t nk = result.kFractions.size();
@@ -431,27 +453,18 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     for (const Stride& stride : strides) {
         const PreparedStride prepared =
             prepareStride(model, params.muscle, stride, options.clutch, result.warnings);
-        const InverseReplay& replay = prepared.replay;
         const auto signals = std::make_shared<const StrideSignals>(stride);  // every stiffness
         ForwardStrideResult fs;
         fs.stride = stride;
         fs.clutch = prepared.clutch();
-        fs.meanMomentArm = replay.meanMomentArm();
+        fs.meanMomentArm = prepared.replay.meanMomentArm();
         for (std::size_t j = 0; j < nk; ++j) {
             const double kFrac = result.kFractions[j];
-            const double kExo = kFrac * params.muscle.tendonStiffness;
-            const StrideSeries inverse = replay.run(kExo, options.passiveExcess);
-            const NeuralSignal neural =
-                neuralInputOf(source, replay, inverse, kExo, stride, params, options);
-            const double a0 = neural.getValue(stride.time.front());
             ForwardCondition c;
             c.kFraction = kFrac;
-            c.run =
-                options.engine == ForwardEngine::Simbody
-                    ? simulateStridesSimbody(params, stride, fs.clutch, neural, kExo,
-                                             inverse.fascicleLength.front(), a0, options)
-                    : simulateStrides(params.muscle, path, stride, fs.clutch, footInertia, neural,
-                                      kExo, inverse.fascicleLength.front(), a0, options, signals);
+            c.run = simulateCondition(params, prepared, fs.clutch, path, footInertia, signals,
+                                      stride, kFrac, source, options);
+            ++result.simulations;
             summarizeCondition(c, j, fs, model, params, speed);
             ++done;
             if (progress)
@@ -465,6 +478,25 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     }
     summarizeGrid(result);
     return result;
+}
+
+ForwardConditionRun runForwardCondition(const AnkleModel& model, const ModelParams& params,
+                                        const Stride& stride, double kFraction,
+                                        const ActivationSource& source,
+                                        const ForwardOptions& options) {
+    if (!(kFraction >= 0) || !std::isfinite(kFraction))
+        throw SettingError("kFraction", formatNumber(kFraction), "must be finite and >= 0");
+    ForwardConditionRun out;
+    out.kFraction = kFraction;
+    const PreparedStride prepared =
+        prepareStride(model, params.muscle, stride, options.clutch, out.warnings);
+    out.clutch = prepared.clutch();
+    out.meanMomentArm = prepared.replay.meanMomentArm();
+    out.run = simulateCondition(
+        params, prepared, out.clutch, std::make_shared<const PathTable>(model),
+        model.getFootInertiaAboutAnkle(), std::make_shared<const StrideSignals>(stride), stride,
+        kFraction, source, options);
+    return out;
 }
 
 }  // namespace exotendon

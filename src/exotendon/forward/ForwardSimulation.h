@@ -177,6 +177,8 @@ struct ForwardResult {
     SweetSpot sweetSpot;
     double meanMomentArm = 0;
     Warnings warnings;
+    /// forward simulations run: one per stride and stiffness (K_EXO = 0 included)
+    std::size_t simulations = 0;
 };
 
 /// Called after every condition: (strides done, strides total, a line of text).
@@ -187,5 +189,23 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,
                          const ActivationSource& source, const ForwardOptions& options,
                          double speed, const ForwardProgress& progress = {});
+
+/// One condition's forward run, without the summaries (runForward's summaries price every
+/// condition against the simulated K_EXO = 0; this runs one simulation only).
+struct ForwardConditionRun {
+    double kFraction = 0;      ///< K_EXO / K_SEE [-]
+    ForwardRun run;            ///< the time series and integrator statistics
+    ClutchTiming clutch;       ///< of the data (calcClutchTiming)
+    double meanMomentArm = 0;  ///< r̄ [m]
+    Warnings warnings;         ///< of preparing the stride
+};
+
+/// `stride` simulated forward at K_EXO = kFraction·K_SEE (kFraction finite, ≥ 0) driven by
+/// `source`: one simulation, whose run is runForward's at that stiffness, bit for bit (the
+/// activation of an inverse source comes from the inverse replay, never from a forward run).
+ForwardConditionRun runForwardCondition(const AnkleModel& model, const ModelParams& params,
+                                        const Stride& stride, double kFraction,
+                                        const ActivationSource& source,
+                                        const ForwardOptions& options);
 
 }  // namespace exotendon

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/Geometry.h"
@@ -13,7 +14,10 @@ namespace exotendon {
 
 namespace {
 std::vector<double> angleGrid(double lo, double hi, double step) {
-    if (!(hi > lo) || !(step > 0)) throw std::invalid_argument("PathTable: bad angle grid");
+    if (!(hi > lo) || !(step > 0))
+        throw SettingError("step", formatNumber(step),
+                           "PathTable: the angle grid needs a step > 0 and an upper angle " +
+                               formatNumber(hi) + " above the lower " + formatNumber(lo));
     const auto n = static_cast<std::size_t>(std::ceil((hi - lo) / step)) + 1;
     std::vector<double> grid(std::max<std::size_t>(n, 4));
     for (std::size_t i = 0; i < grid.size(); ++i)

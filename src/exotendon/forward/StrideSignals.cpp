@@ -24,7 +24,9 @@ StrideSignals::StrideSignals(const Stride& stride)
       start_(stride.time.front()),
       period_(stride.period),
       periodic_(stride.periodic) {
-    if (!angle_.sameKnots(moment_))  // evaluate() shares one interval search
+    // an internal invariant: both splines are built on the stride's own times, and evaluate()
+    // shares one interval search between them
+    if (!angle_.sameKnots(moment_))
         throw std::logic_error("StrideSignals: the splines must share their knots");
 }
 

@@ -12,7 +12,10 @@ namespace exotendon {
 
 std::vector<double> detectHeelStrikes(const std::vector<double>& t, const std::vector<double>& f,
                                       const HeelStrikeOptions& o) {
-    if (t.size() != f.size()) throw std::invalid_argument("detectHeelStrikes: size mismatch");
+    if (t.size() != f.size())
+        throw SettingError("f", std::to_string(f.size()) + " samples",
+                           "detectHeelStrikes: expected one force per time of {t} (" +
+                               std::to_string(t.size()) + ")");
     auto crossing = [&](std::size_t i) {  // threshold between samples i−1 and i
         return t[i - 1] + (o.threshold - f[i - 1]) / (f[i] - f[i - 1]) * (t[i] - t[i - 1]);
     };

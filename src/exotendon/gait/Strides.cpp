@@ -54,7 +54,7 @@ void checkStrideSize(const std::string& source, const std::string& what, double 
 
 static void checkResample(std::size_t n) {
     if (n < kMinStrideSamples)
-        throw ParameterError(
+        throw SettingError(
             "resample", std::to_string(n),
             "needs at least " + std::to_string(kMinStrideSamples) + " points per stride");
 }
@@ -73,7 +73,7 @@ std::vector<Stride> cutStrides(const Trial& trial, const std::vector<double>& he
     }
     std::sort(hs.begin(), hs.end());
     if (hs.size() < 2)
-        throw ParameterError(
+        throw SettingError(
             "", "",
             "need at least two heel strikes inside the trial to cut a stride (found " +
                 std::to_string(hs.size()) +
@@ -192,10 +192,10 @@ void checkClosesTheCycle(const std::string& file, const std::vector<double>& tim
         const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
         const double wrap = std::abs(x.front() - x.back());
         if (wrap > kWrapJumpFactor * local && wrap > kWrapRangeFraction * (*hi - *lo))
-            throw InputError(
-                file, lastLine, "",
-                std::string("--periodic: the data do not close the cycle: the ") + what +
-                    " jumps by " + formatValue("%.4g", wrap * toUnit) + " " + unit +
+            throw SettingError(
+                "periodic", "",
+                std::string("the data do not close the cycle: the ") + what + " jumps by " +
+                    formatValue("%.4g", wrap * toUnit) + " " + unit +
                     " from the last sample (t = " + formatValue("%.6g", time.back()) +
                     " s) back to the first (t = " + formatValue("%.6g", time.front()) + " s), " +
                     formatValue("%.3g", 100 * wrap / (*hi - *lo)) + " % of its range and " +
@@ -203,7 +203,8 @@ void checkClosesTheCycle(const std::string& file, const std::vector<double>& tim
                                : std::string("more than")) +
                     " the steps beside it; a periodic stride runs from one heel strike to the "
                     "sample before the next. Trim the data to one whole stride, or give heel "
-                    "strikes instead of --periodic");
+                    "strikes instead of {periodic}",
+                file, lastLine);
     };
     check(angle, "ankle angle", units::toDegrees(1.0), "deg");
     check(moment, "plantarflexion moment", 1, "N·m");
@@ -254,8 +255,8 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
         const double step = time[i] - time[i - 1];
         rounded = rounded || std::abs(step - dt) > exact;
         if (std::abs(step - dt) > tolerance)
-            throw InputError(
-                file, lineOf(i), "time",
+            throw SettingError(
+                "", "",
                 "a periodic stride needs a uniform time grid: the step to sample " +
                     std::to_string(i + 1) + " is " + formatValue("%.9g", step) + " s, " +
                     formatValue("%.3g", 100 * std::abs(step - dt) / dt) + " % off the mean step " +
@@ -263,9 +264,10 @@ Stride periodicStride(std::vector<double> time, std::vector<double> angle,
                     (quantum > 0.01 * dt
                          ? " (the time stamps are rounded to " + formatValue("%.3g", quantum) +
                                " s, too coarse for the step: write them with more decimals)"
-                         : std::string("; resample the data onto a uniform grid first (--resample "
+                         : std::string("; resample the data onto a uniform grid first ({resample} "
                                        "resamples a periodic stride only once its grid is "
-                                       "uniform)")));
+                                       "uniform)")),
+                file, lineOf(i), "time");
     }
     if (rounded) {
         // uniform but for the rounding of the stamps: the grid the samples were taken on

@@ -105,15 +105,16 @@ void checkMomentPerBodyMass(const std::vector<double>& time, const std::vector<d
                   formatValue("%.4g", *peak * bodyMass) + " N m)"
             : "the values look " + formatValue("%.2g", perKg / kTypicalPeakMomentPerKg) +
                   " times too large (a unit slip such as N cm or N mm, a scale factor, or the "
-                  "moment of a heavier subject: --scale-to-mass)";
-    throw InputError(file, 0, column,
-                     "the plantarflexion moment peaks at " + formatValue("%.4g", *peak) +
-                         " N m at t = " + formatValue("%.6g", time.at(i)) + " s, " +
-                         formatValue("%.3g", perKg) + " N m/kg for " + massSource + " of " +
-                         formatValue("%g", bodyMass) + " kg, while walking's peaks near " +
-                         formatValue("%g", kTypicalPeakMomentPerKg) + " N m/kg (expected " +
-                         formatValue("%g", kMinPeakMomentPerKg) + " to " +
-                         formatValue("%g", kMaxPeakMomentPerKg) + " N m/kg): " + slip);
+                  "moment of a heavier subject: {scaleToMass})";
+    throw SettingError("", "",
+                       "the plantarflexion moment peaks at " + formatValue("%.4g", *peak) +
+                           " N m at t = " + formatValue("%.6g", time.at(i)) + " s, " +
+                           formatValue("%.3g", perKg) + " N m/kg for " + massSource + " of " +
+                           formatValue("%g", bodyMass) + " kg, while walking's peaks near " +
+                           formatValue("%g", kTypicalPeakMomentPerKg) + " N m/kg (expected " +
+                           formatValue("%g", kMinPeakMomentPerKg) + " to " +
+                           formatValue("%g", kMaxPeakMomentPerKg) + " N m/kg): " + slip,
+                       file, 0, column);
 }
 
 Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPath,

@@ -18,13 +18,13 @@ StrideSummarizer::StrideSummarizer(const InverseReplay& replay,
     const std::size_t n = replay_.stride().size();
     if (!options_.section12 && (options_.metabolics != MetabolicModel::MinettiAlexander ||
                                 options_.compensation != Compensation::Constant))
-        throw ParameterError("section12", "false",
-                             "summaries without §12's columns have minetti-alexander and the "
-                             "constant compensation only");
+        throw SettingError("section12", "false",
+                           "summaries without §12's columns have minetti-alexander and the "
+                           "constant compensation only");
     checkDeviceMass(options_.deviceMass, options_.pfShare);
     if (dorsiflexor && options_.section12) dorsiflexor_ = *dorsiflexor;
     if (options_.compensation == Compensation::Muscle && !dorsiflexor_)
-        throw ParameterError("compensation", "muscle", "needs a dorsiflexor (§12)");
+        throw SettingError("compensation", "muscle", "needs a dorsiflexor (§12)");
     if (dorsiflexor_ && (dfLength_.size() != n || dfMomentArm_.size() != n))
         throw InputError(replay_.stride().source, 0, "",
                          "the dorsiflexor's path has another sample count than the stride");

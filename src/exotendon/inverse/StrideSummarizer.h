@@ -64,7 +64,7 @@ class StrideSummarizer {
     /// `replay` (the plantarflexors' replay of the stride) must outlive the summarizer.
     /// `dorsiflexor` (nullptr: none; copied) with its path per sample of the stride, `dfLength`
     /// L_DF [m] and `dfMomentArm` r_DF > 0 [m] (calcDorsiflexorGeometry). Throws InputError for a
-    /// path of another size, ParameterError for `compensation = muscle` without a dorsiflexor.
+    /// path of another size, SettingError for `compensation = muscle` without a dorsiflexor.
     StrideSummarizer(const InverseReplay& replay, const DorsiflexorParams* dorsiflexor,
                      std::vector<double> dfLength, std::vector<double> dfMomentArm,
                      const SummarizerOptions& options);

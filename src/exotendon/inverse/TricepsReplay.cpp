@@ -56,9 +56,9 @@ TricepsSummary summarizeTriceps(const TricepsParams& triceps, const TricepsSerie
                                 double compensationCost, double bodyMass,
                                 MetabolicModel metabolics) {
     if (pricing == KneeCompensation::Muscle)
-        throw ParameterError("knee-compensation", "muscle",
-                             "the lumped knee flexor and extensor are not built yet; choose none "
-                             "or constant");
+        throw SettingError("knee-compensation", "muscle",
+                           "the lumped knee flexor and extensor are not built yet; choose none "
+                           "or constant");
     const StrideSeries& gas = withExo.gastrocnemius;
     const auto summary = [&](const StrideSeries& s, const MuscleParams& m) {
         return summarizeStride(s, m, 0, 0, 0, bodyMass, 0, metabolics);

@@ -64,7 +64,7 @@ struct TricepsSummary {
 /// Prices the replays `withExo` and `noExo` (K_EXO = 0) of one stride: each unit by
 /// summarizeStride (`metabolics` picks W_met), the knee by `pricing` with the net knee moment
 /// `netKneeMoment` [N·m, flexion positive, one per sample] and C = `compensationCost`
-/// [J/(N·m·s)] (kneeCompensationConstant). Throws ParameterError for `pricing` = muscle (the
+/// [J/(N·m·s)] (kneeCompensationConstant). Throws SettingError for `pricing` = muscle (the
 /// lumped knee flexor and extensor are not built) and for a knee moment of another size.
 TricepsSummary summarizeTriceps(const TricepsParams& triceps, const TricepsSeries& withExo,
                                 const TricepsSeries& noExo,

@@ -559,6 +559,7 @@ void AtomicDirectory::writeManifest(const fs::path& file) const {
 }
 
 void AtomicDirectory::commit() {
+    // a call out of order by the directory's owner, the program's own code: an internal invariant
     if (committed_) throw std::logic_error("AtomicDirectory::commit() called twice");
     writeManifest(temp_ / kManifest);
     fs::path leftover;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/core/Text.h"
 
 namespace exotendon {
@@ -104,7 +105,8 @@ void writeCsv(const std::string& path, const std::vector<std::string>& labels,
     const std::size_t rows = detail::checkWritable(path, labels, columns, ",\"\r\n");
     for (const std::string& comment : comments) {
         if (comment.find_first_of("\r\n") != std::string::npos)
-            throw std::invalid_argument("writing " + path + ": comment with a line break");
+            throw SettingError("comments", "'" + comment + "'",
+                               "cannot be written: a comment is one line", path);
     }
     std::ofstream out = detail::openForWriting(path);
     for (const std::string& comment : comments) out << "# " << comment << '\n';

@@ -30,19 +30,19 @@ FascicleSeries loadFascicleSeries(const std::string& path, const std::string& co
         "the values look like millimetres (fascicles are 20-100 mm: divide by 1000) or a percent "
         "of L_CE0 (50-150 %: divide by 100 and give {fascicleNormalized})";
     if (!normalized && median > 0.3)
-        throw ParameterError("", "",
-                             "column " + column + ": median " + formatValue("%.4g", median) +
-                                 " is not a fascicle length in metres (2-10 cm); " +
-                                 (median <= kMaxNormalizedFascicle
-                                      ? "if the values are L_CE/L_CE0 give {fascicleNormalized}"
-                                      : largeValues),
-                             path);
+        throw SettingError("", "",
+                           "column " + column + ": median " + formatValue("%.4g", median) +
+                               " is not a fascicle length in metres (2-10 cm); " +
+                               (median <= kMaxNormalizedFascicle
+                                    ? "if the values are L_CE/L_CE0 give {fascicleNormalized}"
+                                    : largeValues),
+                           path);
     // A normalised fascicle works between about 0.5 and 1.5 L_CE0 (the active force-length
     // curve's width, §4); kMinNormalizedFascicle to kMaxNormalizedFascicle leaves room on both
     // sides, while metres (0.02-0.1) fall below and millimetres (20-100) far above it.
     if (normalized && !(median >= kMinNormalizedFascicle && median <= kMaxNormalizedFascicle)) {
         const auto [lo, hi] = std::minmax_element(f.value.begin(), f.value.end());
-        throw ParameterError(
+        throw SettingError(
             "", "",
             "column " + column + ": median " + formatValue("%.4g", median) + " (values " +
                 formatValue("%.4g", *lo) + " to " + formatValue("%.4g", *hi) +

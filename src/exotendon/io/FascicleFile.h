@@ -13,7 +13,7 @@ namespace exotendon {
 inline constexpr double kMinNormalizedFascicle = 0.3, kMaxNormalizedFascicle = 2.0;
 
 /// Reads `column` of a CSV/.sto/.mot file (time in the first column). Throws InputError for a
-/// missing column or values ≤ 0, ParameterError (naming `fascicleNormalized`) for values that
+/// missing column or values ≤ 0, SettingError (naming `fascicleNormalized`) for values that
 /// contradict `normalized` (a median above 0.3 read as metres, or outside
 /// [kMinNormalizedFascicle, kMaxNormalizedFascicle] read as L_CE/L_CE0: fascicles are 2–10 cm,
 /// normalised ones ≈ 1), naming the file, the column, the median and the range of the values.

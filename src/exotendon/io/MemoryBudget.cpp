@@ -87,11 +87,11 @@ MemoryBudget MemoryBudget::parse(const std::string& raw, const std::string& opti
 void MemoryBudget::check(std::uint64_t estimate, const std::string& what, const std::string& held,
                          const std::string& advice) const {
     if (estimate <= bytes_) return;
-    throw ParameterError("", "",
-                         what + " would need about " + format(estimate) +
-                             " of memory (estimated before starting: " + held +
-                             "), above the budget of " + format(bytes_) + " (" + origin_ + "). " +
-                             advice + ", or set {memoryBudget}");
+    throw SettingError("", "",
+                       what + " would need about " + format(estimate) +
+                           " of memory (estimated before starting: " + held +
+                           "), above the budget of " + format(bytes_) + " (" + origin_ + "). " +
+                           advice + ", or set {memoryBudget}");
 }
 
 }  // namespace exotendon

@@ -42,7 +42,7 @@ class MemoryBudget {
     /// where the budget comes from, e.g. "half of the 23.4 GB of physical memory"
     const std::string& origin() const { return origin_; }
 
-    /// Throws ParameterError unless `estimate` [bytes] fits: "<what> would need about X of memory
+    /// Throws SettingError unless `estimate` [bytes] fits: "<what> would need about X of memory
     /// (estimated before starting: <held>), above the budget … <advice>, or set {memoryBudget}".
     /// The defaults are those of a sweep or forward run, which hold every time series.
     void check(std::uint64_t estimate, const std::string& what,

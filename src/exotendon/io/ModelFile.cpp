@@ -198,9 +198,8 @@ const Json* lookup(const Json& root, const std::string& dotted, const std::strin
         const std::size_t dot = dotted.find('.', begin);
         const std::string name = dotted.substr(begin, dot - begin);
         if (!node->is_object()) {
-            throw ModelParameterError(dotted.substr(0, begin - 1),
-                                      std::string("expected an object, got ") + node->type_name(),
-                                      file);
+            throw ParameterError(dotted.substr(0, begin - 1),
+                                 std::string("expected an object, got ") + node->type_name(), file);
         }
         const auto it = node->find(name);
         if (it == node->end()) return nullptr;
@@ -238,26 +237,25 @@ void checkDorsiflexor(const ModelParams& p, const std::string& file) {
     const double rest = df.mtuRestLength;
     const std::string vsRest = " must be < dorsiflexor.mtu_rest_length_m = " + formatNumber(rest);
     if (!(df.insertionAnterior < rest))
-        throw ModelParameterError("dorsiflexor.insertion_anterior_m",
-                                  formatNumber(df.insertionAnterior) + vsRest, file);
+        throw ParameterError("dorsiflexor.insertion_anterior_m",
+                             formatNumber(df.insertionAnterior) + vsRest, file);
     if (!(df.muscle.optimalFascicleLength < rest))
-        throw ModelParameterError("dorsiflexor.optimal_fascicle_length_m",
-                                  formatNumber(df.muscle.optimalFascicleLength) + vsRest, file);
+        throw ParameterError("dorsiflexor.optimal_fascicle_length_m",
+                             formatNumber(df.muscle.optimalFascicleLength) + vsRest, file);
     if (!(df.muscle.tendonSlackLength < rest))
-        throw ModelParameterError("dorsiflexor.tendon_slack_length_m",
-                                  formatNumber(df.muscle.tendonSlackLength) + vsRest, file);
+        throw ParameterError("dorsiflexor.tendon_slack_length_m",
+                             formatNumber(df.muscle.tendonSlackLength) + vsRest, file);
     if (!(df.originHeight() <= p.body.shankLength))
-        throw ModelParameterError(
-            "dorsiflexor.mtu_rest_length_m",
-            "puts the dorsiflexor's origin at h = sqrt(L_DF0^2 - d_DF^2) = " +
-                formatNumber(df.originHeight()) +
-                " m above the ankle, beyond the knee (body.shank_length_m = " +
-                formatNumber(p.body.shankLength) + ")",
-            file);
+        throw ParameterError("dorsiflexor.mtu_rest_length_m",
+                             "puts the dorsiflexor's origin at h = sqrt(L_DF0^2 - d_DF^2) = " +
+                                 formatNumber(df.originHeight()) +
+                                 " m above the ankle, beyond the knee (body.shank_length_m = " +
+                                 formatNumber(p.body.shankLength) + ")",
+                             file);
     const double unloaded = rest - df.muscle.tendonSlackLength;
     const double lce0 = df.muscle.optimalFascicleLength;
     if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0))
-        throw ModelParameterError(
+        throw ParameterError(
             "dorsiflexor.tendon_slack_length_m",
             "leaves an unloaded fascicle length at theta = 0 of L_DF0 - L_SEE0 = " +
                 formatNumber(unloaded) + " m, outside [0.5, 1.5] L_CE0 = [" +
@@ -272,29 +270,29 @@ void checkRelations(const ModelParams& p, const std::string& file) {
     const std::string vsMtu = " must be < geometry.mtu_rest_length_m = " + formatNumber(mtu);
     checkCurveSet(p.muscle.curves.curveSet, file);
     if (!(p.body.shankLength < p.body.height)) {
-        throw ModelParameterError("body.shank_length_m",
-                                  formatNumber(p.body.shankLength) +
-                                      " must be < body.height_m = " + formatNumber(p.body.height),
-                                  file);
+        throw ParameterError("body.shank_length_m",
+                             formatNumber(p.body.shankLength) +
+                                 " must be < body.height_m = " + formatNumber(p.body.height),
+                             file);
     }
     if (!(p.geometry.insertionPosterior < mtu)) {
-        throw ModelParameterError("geometry.insertion_posterior_m",
-                                  formatNumber(p.geometry.insertionPosterior) + vsMtu, file);
+        throw ParameterError("geometry.insertion_posterior_m",
+                             formatNumber(p.geometry.insertionPosterior) + vsMtu, file);
     }
     if (!(p.muscle.optimalFascicleLength < mtu)) {
-        throw ModelParameterError("muscle.optimal_fascicle_length_m",
-                                  formatNumber(p.muscle.optimalFascicleLength) + vsMtu, file);
+        throw ParameterError("muscle.optimal_fascicle_length_m",
+                             formatNumber(p.muscle.optimalFascicleLength) + vsMtu, file);
     }
     if (!(p.muscle.tendonSlackLength < mtu)) {
-        throw ModelParameterError("muscle.tendon_slack_length_m",
-                                  formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
+        throw ParameterError("muscle.tendon_slack_length_m",
+                             formatNumber(p.muscle.tendonSlackLength) + vsMtu, file);
     }
     // §2: L_SEE0 is a parameter of its own, but the unloaded fascicle length at θ = 0 it
     // implies, L_MTU0 − L_SEE0, must lie within [0.5, 1.5]·L_CE0.
     const double unloaded = mtu - p.muscle.tendonSlackLength;
     const double lce0 = p.muscle.optimalFascicleLength;
     if (!(unloaded >= 0.5 * lce0 && unloaded <= 1.5 * lce0)) {
-        throw ModelParameterError(
+        throw ParameterError(
             "muscle.tendon_slack_length_m",
             "L_SEE0 = " + formatNumber(p.muscle.tendonSlackLength) +
                 " m leaves an unloaded fascicle length at theta = 0 of L_MTU0 - L_SEE0 = " +
@@ -309,7 +307,7 @@ void checkRelations(const ModelParams& p, const std::string& file) {
 Json parseStrict(const std::string& text, const std::string& file) {
     try {
         return parseStrictJson(text, file, [&](const std::string& path) {
-            throw ModelParameterError(path, "given twice", file);
+            throw ParameterError(path, "given twice", file);
         });
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, "", std::string("invalid JSON: ") + e.what());
@@ -323,9 +321,9 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
     if (!root.is_object())
         throw InputError(sourceName, 0, "", "a model file must hold a JSON object { ... }");
     const Json* format = lookup(root, "format", sourceName);
-    if (!format) throw ModelParameterError("format", "missing (required)", sourceName);
+    if (!format) throw ParameterError("format", "missing (required)", sourceName);
     if (!format->is_string() || format->get<std::string>() != kModelFormat) {
-        throw ModelParameterError(
+        throw ParameterError(
             "format",
             "unsupported format " + describe(*format) + "; expected \"" + kModelFormat + "\"",
             sourceName);
@@ -335,11 +333,11 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
     if (!unknown.empty()) {
         const std::size_t dot = unknown.front().rfind('.');
         const std::string parent = dot == std::string::npos ? "" : unknown.front().substr(0, dot);
-        throw ModelParameterError(unknown.front(),
-                                  "unknown key(s): " + join(unknown) + "; the keys of " +
-                                      (parent.empty() ? "the top level" : "'" + parent + "'") +
-                                      " are: " + join(expectedKeys(parent)),
-                                  sourceName);
+        throw ParameterError(unknown.front(),
+                             "unknown key(s): " + join(unknown) + "; the keys of " +
+                                 (parent.empty() ? "the top level" : "'" + parent + "'") +
+                                 " are: " + join(expectedKeys(parent)),
+                             sourceName);
     }
 
     ModelParams p{};
@@ -349,24 +347,24 @@ ModelParams parseModelJson(const std::string& text, const std::string& sourceNam
         const Json* value = lookup(root, leaf.key, sourceName);
         if (!value) {
             if (leaf.rule == Rule::OptionalText) continue;
-            throw ModelParameterError(leaf.key, "missing (required)", sourceName);
+            throw ParameterError(leaf.key, "missing (required)", sourceName);
         }
         if (leaf.number) {
             if (!value->is_number()) {
-                throw ModelParameterError(leaf.key, "expected a number, got " + describe(*value),
-                                          sourceName);
+                throw ParameterError(leaf.key, "expected a number, got " + describe(*value),
+                                     sourceName);
             }
             const double v = value->get<double>();
             checkNumber(leaf.key, leaf.rule, v, sourceName);
             leaf.number(p) = v;
         } else {
             if (!value->is_string()) {
-                throw ModelParameterError(leaf.key, "expected a string, got " + describe(*value),
-                                          sourceName);
+                throw ParameterError(leaf.key, "expected a string, got " + describe(*value),
+                                     sourceName);
             }
             leaf.text(p) = value->get<std::string>();
             if (leaf.rule == Rule::Text && leaf.text(p).empty())
-                throw ModelParameterError(leaf.key, "must not be empty", sourceName);
+                throw ParameterError(leaf.key, "must not be empty", sourceName);
         }
     }
     p.hasDorsiflexor = lookup(root, "dorsiflexor", sourceName) != nullptr;
@@ -414,7 +412,7 @@ double& modelNumber(ModelParams& params, const std::string& key) {
         if (key == leaf.key) return leaf.number(params);
         numeric += (numeric.empty() ? "" : ", ") + std::string(leaf.key);
     }
-    throw ModelParameterError(key, "not a numeric parameter of the model file; one of " + numeric);
+    throw ParameterError(key, "not a numeric parameter of the model file; one of " + numeric);
 }
 
 void saveModelFile(const std::string& path, const ModelParams& params) {
@@ -422,8 +420,8 @@ void saveModelFile(const std::string& path, const ModelParams& params) {
     for (const Leaf& leaf : leaves()) {
         if (!p.hasDorsiflexor && std::string(leaf.key).rfind("dorsiflexor.", 0) == 0) continue;
         if (leaf.number && !std::isfinite(leaf.number(p))) {
-            throw ModelParameterError(
-                leaf.key, "is " + formatNumber(leaf.number(p)) + "; refusing to save", path);
+            throw ParameterError(leaf.key,
+                                 "is " + formatNumber(leaf.number(p)) + "; refusing to save", path);
         }
     }
     const std::string text = modelToJson(params);

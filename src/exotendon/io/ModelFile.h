@@ -4,7 +4,7 @@
 /// under a fixed key whose name carries its unit (SI), e.g. `muscle.tendon_stiffness_N_per_m`.
 /// See models/baseline.json for the layout and §2 for the baseline values.
 ///
-/// Validation on load (each failure a ModelParameterError naming the dotted key and the file):
+/// Validation on load (each failure a ParameterError naming the dotted key and the file):
 /// missing or unknown keys, keys given twice, wrong JSON types, non-finite numbers; lengths,
 /// masses, forces, velocities, stiffnesses, `force_length_width`, `force_velocity_K` and
 /// `force_velocity_eccentric_slope` > 0; mass, length, centre-of-mass and gyration fractions
@@ -26,7 +26,7 @@ namespace exotendon {
 inline constexpr const char* kModelFormat = "exotendon-model-1";
 
 /// Reads and validates a model file. Throws InputError if it cannot be read or is not JSON,
-/// ModelParameterError for an invalid parameter.
+/// ParameterError for an invalid parameter.
 ///
 /// Example:
 /// @code
@@ -46,15 +46,15 @@ std::string modelToJson(const ModelParams& params);
 
 /// Checks `params` as parseModelJson does — every number by its key's rule, the relations
 /// between them — without JSON (for many models, e.g. Monte Carlo draws); throws
-/// ModelParameterError naming the key and `source`.
+/// ParameterError naming the key and `source`.
 void validateModel(const ModelParams& params, const std::string& source);
 
 /// The number of `params` at the model file's dotted key (e.g.
-/// "muscle.tendon_stiffness_N_per_m" [N/m]), to read or set; throws ModelParameterError if the
+/// "muscle.tendon_stiffness_N_per_m" [N/m]), to read or set; throws ParameterError if the
 /// key is not a numeric parameter (the message lists them).
 double& modelNumber(ModelParams& params, const std::string& key);
 
-/// Validates `params` as loadModelFile would (ModelParameterError naming the key; nothing is
+/// Validates `params` as loadModelFile would (ParameterError naming the key; nothing is
 /// written then) and writes modelToJson(params) to `path` (InputError if it cannot be
 /// written). loadModelFile(path) then returns the same values, field by field.
 void saveModelFile(const std::string& path, const ModelParams& params);

@@ -90,15 +90,17 @@ ClutchEventSpec parseClutchEvent(const std::string& raw, const std::string& opti
 }
 
 void parseClutchEvents(const std::string& engage, const std::string& disengage,
-                       ClutchOptions& clutch) {
-    const ClutchEventSpec on = parseClutchEvent(engage, "--engage");
-    const ClutchEventSpec off = parseClutchEvent(disengage, "--disengage");
+                       ClutchOptions& clutch, const std::string& engageOption,
+                       const std::string& disengageOption) {
+    const ClutchEventSpec on = parseClutchEvent(engage, engageOption);
+    const ClutchEventSpec off = parseClutchEvent(disengage, disengageOption);
     using Kind = ClutchEventSpec::Kind;
     if (on.kind == Kind::Percent && off.kind == Kind::Percent && !(off.value > on.value))
-        throw InputError("--disengage " + formatValue("%g", off.value) +
-                         " % comes at or before --engage " + formatValue("%g", on.value) +
-                         " %: the clutch would hold for no part of the stride (give a later "
-                         "--disengage, or auto)");
+        throw InputError(disengageOption + " " + formatValue("%g", off.value) +
+                         " % comes at or before " + engageOption + " " +
+                         formatValue("%g", on.value) +
+                         " %: the clutch would hold for no part of the stride (give a later " +
+                         disengageOption + ", or auto)");
     clutch.engage = on;
     clutch.disengage = off;
 }

@@ -37,11 +37,13 @@ std::vector<double> parseRotationalStiffnessGrid(
 /// errors (e.g. "--engage").
 ClutchEventSpec parseClutchEvent(const std::string& text, const std::string& option);
 
-/// `--engage` and `--disengage` parsed by parseClutchEvent into `clutch`. Two stride percentages
-/// must come in order (disengage after engage): otherwise the clutch would hold for no part of the
-/// stride, and the error says so.
+/// `engage` and `disengage` parsed by parseClutchEvent into `clutch`, named in errors as
+/// `engageOption` and `disengageOption` (the program passes "--engage" and "--disengage"). Two
+/// stride percentages must come in order (disengage after engage): otherwise the clutch would hold
+/// for no part of the stride, and the error says so.
 void parseClutchEvents(const std::string& engage, const std::string& disengage,
-                       ClutchOptions& clutch);
+                       ClutchOptions& clutch, const std::string& engageOption = "engage",
+                       const std::string& disengageOption = "disengage");
 
 /// Comma-separated finite numbers (e.g. heel-strike times [s]); `option` names it in errors.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/core/Text.h"
 
 namespace exotendon {
@@ -145,14 +146,17 @@ void writeStorage(const std::string& path, const std::string& name,
                   const std::vector<std::pair<std::string, std::string>>& extraHeader) {
     const std::size_t rows = detail::checkWritable(path, labels, columns, " \t\r\n");
     if (name.find_first_of("=\r\n") != std::string::npos || trim(name) == "endheader")
-        throw std::invalid_argument("writing " + path + ": unusable Storage name '" + name + "'");
+        throw SettingError("name", "'" + name + "'",
+                           "cannot name a Storage file (no '=', line break or 'endheader')", path);
     for (const auto& [key, value] : extraHeader) {
         const bool reserved =
             key == "version" || key == "nRows" || key == "nColumns" || key == "inDegrees";
         if (reserved || key.empty() || key.find_first_of("=\r\n") != std::string::npos ||
             value.find_first_of("\r\n") != std::string::npos) {
-            throw std::invalid_argument("writing " + path + ": unusable header line '" + key + "=" +
-                                        value + "'");
+            throw SettingError("extraHeader", "'" + key + "=" + value + "'",
+                               "cannot be a header line (a reserved or empty key, '=' in the key "
+                               "or a line break)",
+                               path);
         }
     }
 

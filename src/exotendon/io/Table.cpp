@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "exotendon/core/Errors.h"
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Text.h"
 #include "exotendon/io/CsvFile.h"
@@ -416,17 +417,21 @@ std::size_t checkWritable(const std::string& path, const std::vector<std::string
                           const std::vector<const std::vector<double>*>& columns,
                           const std::string& forbidden) {
     if (labels.size() != columns.size() || labels.empty()) {
-        throw std::invalid_argument("writing " + path + ": " + std::to_string(labels.size()) +
-                                    " labels for " + std::to_string(columns.size()) + " columns");
+        throw SettingError("labels", std::to_string(labels.size()) + " labels",
+                           "expected one per column of {columns} (" +
+                               std::to_string(columns.size()) + "), at least one",
+                           path);
     }
     for (std::size_t j = 0; j < columns.size(); ++j) {
         if (labels[j].empty() || labels[j].find_first_of(forbidden) != std::string::npos) {
-            throw std::invalid_argument("writing " + path + ": column label '" + labels[j] +
-                                        "' is empty or has a character the format cannot hold");
+            throw SettingError("labels", "'" + labels[j] + "'",
+                               "a column label must be non-empty, without a character the format "
+                               "cannot hold",
+                               path);
         }
         if (!columns[j] || columns[j]->size() != columns.front()->size()) {
-            throw std::invalid_argument("writing " + path + ": column '" + labels[j] +
-                                        "' is missing or has a different length");
+            throw SettingError("columns", labels[j],
+                               "the column is missing or has another length than the first", path);
         }
     }
     const std::size_t rows = columns.front()->size();

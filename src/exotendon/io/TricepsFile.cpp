@@ -84,13 +84,13 @@ const char* const kTextKeys[] = {"format", "name", "source"};
 
 void checkRule(const Key& key, double v, const std::string& file) {
     const std::string text = formatNumber(v);
-    if (!std::isfinite(v)) throw ModelParameterError(key.name, "must be finite", file);
+    if (!std::isfinite(v)) throw ParameterError(key.name, "must be finite", file);
     if (key.rule == Rule::Positive && !(v > 0))
-        throw ModelParameterError(key.name, "is " + text + "; expected > 0", file);
+        throw ParameterError(key.name, "is " + text + "; expected > 0", file);
     if (key.rule == Rule::Fraction && !(v > 0 && v < 1))
-        throw ModelParameterError(key.name, "is " + text + "; expected in (0, 1)", file);
+        throw ParameterError(key.name, "is " + text + "; expected in (0, 1)", file);
     if (key.rule == Rule::Pennation && !(v >= 0 && v < M_PI / 2))
-        throw ModelParameterError(key.name, "is " + text + "; expected in [0, pi/2) rad", file);
+        throw ParameterError(key.name, "is " + text + "; expected in [0, pi/2) rad", file);
 }
 
 /// Dotted names of every leaf under `node`.
@@ -114,21 +114,19 @@ bool isKnownKey(const std::string& dotted) {
 
 Json parseRoot(const std::string& text, const std::string& file) {
     Json root = parseStrictJson(text, file, [&](const std::string& path) {
-        throw ModelParameterError(path, "given twice", file);
+        throw ParameterError(path, "given twice", file);
     });
-    if (!root.is_object())
-        throw ModelParameterError("format", "the file is not a JSON object", file);
+    if (!root.is_object()) throw ParameterError("format", "the file is not a JSON object", file);
     std::vector<std::string> leaves;
     collectLeaves(root, "", leaves);
     for (const std::string& leaf : leaves)
-        if (!isKnownKey(leaf)) throw ModelParameterError(leaf, "unknown key", file);
+        if (!isKnownKey(leaf)) throw ParameterError(leaf, "unknown key", file);
     for (const char* key : kTextKeys) {
         if (!root.contains(key) || !root[key].is_string() || root[key].get<std::string>().empty())
-            throw ModelParameterError(key, "missing or not a non-empty string", file);
+            throw ParameterError(key, "missing or not a non-empty string", file);
     }
     if (root["format"] != kTricepsFormat)
-        throw ModelParameterError("format", std::string("expected \"") + kTricepsFormat + "\"",
-                                  file);
+        throw ParameterError("format", std::string("expected \"") + kTricepsFormat + "\"", file);
     return root;
 }
 
@@ -137,11 +135,11 @@ void checkUnloadedFascicle(const char* key, const MuscleParams& m, double neutra
                            const std::string& file) {
     const double ratio = (neutralLength - m.tendonSlackLength) / m.optimalFascicleLength;
     if (!(ratio >= 0.5 && ratio <= 1.5))
-        throw ModelParameterError(key,
-                                  "the unloaded fascicle at the neutral posture is " +
-                                      formatValue("%.3g", ratio) +
-                                      " L_CE0; expected in [0.5, 1.5] L_CE0",
-                                  file);
+        throw ParameterError(key,
+                             "the unloaded fascicle at the neutral posture is " +
+                                 formatValue("%.3g", ratio) +
+                                 " L_CE0; expected in [0.5, 1.5] L_CE0",
+                             file);
 }
 
 }  // namespace
@@ -157,10 +155,9 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
         for (char& c : pointer)
             if (c == '.') c = '/';
         const Json::json_pointer where(pointer);
-        if (!root.contains(where))
-            throw ModelParameterError(key.name, "missing (required)", sourceName);
+        if (!root.contains(where)) throw ParameterError(key.name, "missing (required)", sourceName);
         if (!root[where].is_number())
-            throw ModelParameterError(key.name, "expected a number", sourceName);
+            throw ParameterError(key.name, "expected a number", sourceName);
         const double v = root[where].get<double>();
         checkRule(key, v, sourceName);
         key.value(t) = v;
@@ -170,10 +167,10 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
     t.gastrocnemiusPath.insertionPosterior = model.geometry.insertionPosterior;
     t.gastrocnemiusPath.kneeHeight = model.body.shankLength;
     if (!(t.soleusPath.mtuRestLength > t.soleusPath.insertionPosterior))
-        throw ModelParameterError("soleus.mtu_rest_length_m",
-                                  "must exceed the insertion's distance from the ankle, " +
-                                      formatNumber(t.soleusPath.insertionPosterior) + " m",
-                                  sourceName);
+        throw ParameterError("soleus.mtu_rest_length_m",
+                             "must exceed the insertion's distance from the ankle, " +
+                                 formatNumber(t.soleusPath.insertionPosterior) + " m",
+                             sourceName);
     checkUnloadedFascicle("soleus.tendon_slack_length_m", t.soleus, t.soleusPath.mtuRestLength,
                           sourceName);
     const double gasNeutral = gastrocnemiusGeometry(t.gastrocnemiusPath, 0, 0).length;

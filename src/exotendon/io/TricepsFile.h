@@ -6,7 +6,7 @@
 /// length above the ankle (§2) and the common insertion is the lumped unit's (§3), so a triceps
 /// file is read against the model it joins.
 ///
-/// Validation on load (ModelParameterError naming the dotted key and the file): missing,
+/// Validation on load (ParameterError naming the dotted key and the file): missing,
 /// unknown or repeated keys, wrong types; forces, lengths, velocities, stiffnesses, the condyle
 /// radius > 0; slow-twitch fractions in (0, 1); pennation in [0, π/2) (stated, not modelled:
 /// §13.2 ignores it as §2 does); the coordinates of the origin and the condyle circle finite;
@@ -32,7 +32,7 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
                                const ModelParams& model);
 
 /// Reads and validates a triceps file for `model`; InputError if it cannot be read or is not
-/// JSON, ModelParameterError for a bad parameter.
+/// JSON, ParameterError for a bad parameter.
 TricepsParams loadTricepsFile(const std::string& path, const ModelParams& model);
 
 }  // namespace exotendon

@@ -20,7 +20,7 @@ std::string str(double value) {
 
 void requirePositive(double value, const std::string& key) {
     if (!std::isfinite(value) || value <= 0.0)
-        throw ModelParameterError(key, "must be a finite number > 0, got " + str(value));
+        throw ParameterError(key, "must be a finite number > 0, got " + str(value));
 }
 
 /// lo < value < hi (open) or lo <= value <= hi (closed)
@@ -30,7 +30,7 @@ void requireInRange(double value, double lo, double hi, bool open, const std::st
     if (!ok) {
         const std::string range =
             (open ? "(" : "[") + str(lo) + ", " + str(hi) + (open ? ")" : "]");
-        throw ModelParameterError(key, "must lie in " + range + ", got " + str(value));
+        throw ParameterError(key, "must lie in " + range + ", got " + str(value));
     }
 }
 
@@ -51,14 +51,14 @@ const ModelParams& validated(const ModelParams& params) {
     requirePositive(g.mtuRestLength, "geometry.mtu_rest_length_m");
     requirePositive(g.insertionPosterior, "geometry.insertion_posterior_m");
     if (g.insertionPosterior >= g.mtuRestLength)
-        throw ModelParameterError("geometry.insertion_posterior_m",
-                                  "the insertion's distance from the ankle centre (" +
-                                      str(g.insertionPosterior) +
-                                      " m) must be less than the MTU rest length "
-                                      "geometry.mtu_rest_length_m (" +
-                                      str(g.mtuRestLength) + " m)");
+        throw ParameterError("geometry.insertion_posterior_m",
+                             "the insertion's distance from the ankle centre (" +
+                                 str(g.insertionPosterior) +
+                                 " m) must be less than the MTU rest length "
+                                 "geometry.mtu_rest_length_m (" +
+                                 str(g.mtuRestLength) + " m)");
     if (g.originHeight() > b.shankLength)
-        throw ModelParameterError(
+        throw ParameterError(
             "geometry.mtu_rest_length_m",
             "puts the MTU origin at h = sqrt(L_MTU0² − d²) = " + str(g.originHeight()) +
                 " m above the ankle, beyond the knee (body.shank_length_m = " + str(b.shankLength) +
@@ -154,8 +154,8 @@ PathGeometry AnkleModelSimbody::calcPathGeometry(const SimTK::State& state) cons
 
 PathGeometry AnkleModelSimbody::calcDorsiflexorPathGeometry(const SimTK::State& state) const {
     if (!params_.hasDorsiflexor)
-        throw ModelParameterError("dorsiflexor",
-                                  "the model has no dorsiflexor block (docs/model.md §12)");
+        throw ParameterError("dorsiflexor",
+                             "the model has no dorsiflexor block (docs/model.md §12)");
     const PathGeometry g = calcStraightPath(state, dfOriginInShank_, dfInsertionInFoot_);
     return {g.length, -g.momentArm};  // dorsiflexion shortens it: r_DF = −dL_DF/dθ
 }

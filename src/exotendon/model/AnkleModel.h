@@ -65,7 +65,7 @@ struct PathKinematics {
 class AnkleModel {
   public:
     /// Builds and topology-realizes the Simbody system. Validates the body and geometry
-    /// parameters it uses; throws ModelParameterError naming the model-file key (e.g.
+    /// parameters it uses; throws ParameterError naming the model-file key (e.g.
     /// "geometry.insertion_posterior_m") if one is non-finite or non-physical.
     explicit AnkleModel(const ModelParams& params);
     ~AnkleModel();

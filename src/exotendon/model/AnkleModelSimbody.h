@@ -37,7 +37,7 @@ struct PathGeometry {
 
 class AnkleModelSimbody {
   public:
-    /// Validates the parameters (ModelParameterError naming the key) and builds the system.
+    /// Validates the parameters (ParameterError naming the key) and builds the system.
     explicit AnkleModelSimbody(const ModelParams& params);
     AnkleModelSimbody(const AnkleModelSimbody&) = delete;
     AnkleModelSimbody& operator=(const AnkleModelSimbody&) = delete;
@@ -78,7 +78,7 @@ class AnkleModelSimbody {
     /// (Simbody's getHCol) and p_B the foot's origin.
     PathGeometry calcPathGeometry(const SimTK::State& state) const;
     /// The dorsiflexor's path (§12), as calcPathGeometry() for its stations: L_DF and
-    /// r_DF = −dL_DF/dθ (> 0: its tension dorsiflexes). Throws ModelParameterError
+    /// r_DF = −dL_DF/dθ (> 0: its tension dorsiflexes). Throws ParameterError
     /// ("dorsiflexor") if the model has none.
     PathGeometry calcDorsiflexorPathGeometry(const SimTK::State& state) const;
     /// dorsiflexor origin on the shank axis, (0, h_DF, 0) [m] (zero without a dorsiflexor)

@@ -35,7 +35,7 @@ struct Geometry {
 Geometry calcGeometry(const AnkleModel& model, const std::vector<double>& angle);
 
 /// The dorsiflexor's path (§12) at every angle θ [rad], as calcGeometry(): `length` L_DF [m],
-/// `momentArm` r_DF = −dL_DF/dθ [m] (> 0: its tension dorsiflexes). Throws ModelParameterError
+/// `momentArm` r_DF = −dL_DF/dθ [m] (> 0: its tension dorsiflexes). Throws ParameterError
 /// if the model has no dorsiflexor.
 Geometry calcDorsiflexorGeometry(const AnkleModel& model, const std::vector<double>& angle);
 

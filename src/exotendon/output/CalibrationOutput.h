@@ -26,7 +26,7 @@
 namespace exotendon {
 
 /// Writes the folder `outDir` (replacing an existing one when complete). Returns warnings that
-/// did not stop the commit. Throws ModelParameterError if the fitted model does not validate,
+/// did not stop the commit. Throws ParameterError if the fitted model does not validate,
 /// InputError if a file cannot be written.
 Warnings writeCalibration(const std::string& outDir, const CalibrationResult& result,
                           const CalibrationOptions& options, const RunInputs& inputs);

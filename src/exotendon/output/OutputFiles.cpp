@@ -32,8 +32,8 @@ std::string csvLine(const std::vector<std::string>& cells, const std::string& pa
     std::string line;
     for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].find_first_of(",\"\n\r") != std::string::npos)
-            throw std::invalid_argument("writing " + path + ": cell '" + cells[i] +
-                                        "' holds a comma, quote or line break");
+            throw SettingError("cells", "'" + cells[i] + "'",
+                               "cannot be written: it holds a comma, quote or line break", path);
         line += (i ? "," : "") + cells[i];
     }
     return line + "\n";
@@ -100,9 +100,9 @@ void writeCellTable(const std::string& path, const std::vector<std::string>& lab
     std::string text = csvLine(labels, path);
     for (const auto& row : rows) {
         if (row.size() != labels.size())
-            throw std::invalid_argument("writing " + path + ": a row of " +
-                                        std::to_string(row.size()) + " cells for " +
-                                        std::to_string(labels.size()) + " labels");
+            throw SettingError(
+                "rows", std::to_string(row.size()) + " cells",
+                "a row must have one cell per label (" + std::to_string(labels.size()) + ")", path);
         text += csvLine(row, path);
     }
     writeTextFile(path, text);
@@ -118,9 +118,10 @@ void writeNumberTable(const std::string& path, const std::vector<std::string>& l
     std::vector<std::vector<std::string>> cells;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].size() != labels.size())
-            throw std::invalid_argument("writing " + path + ": row " + std::to_string(i + 1) +
-                                        " has " + std::to_string(rows[i].size()) + " values for " +
-                                        std::to_string(labels.size()) + " labels");
+            throw SettingError("rows", std::to_string(rows[i].size()) + " values",
+                               "row " + std::to_string(i + 1) + " must have one value per label (" +
+                                   std::to_string(labels.size()) + ")",
+                               path);
         std::vector<std::string> row;
         for (std::size_t j = 0; j < labels.size(); ++j) {
             row.push_back(tableCell(rows[i][j], mayBeUnknown[j], path, labels[j], i + 1));

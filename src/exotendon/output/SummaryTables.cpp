@@ -30,6 +30,7 @@ const std::vector<std::string>& summaryKeyFields() {
 const SummaryField& summaryField(const std::string& label) {
     for (const SummaryField& f : strideSummaryFields())
         if (label == f.name) return f;
+    // an internal invariant: the labels asked for are the program's own, from the field table
     throw std::logic_error("unknown summary field " + label);
 }
 

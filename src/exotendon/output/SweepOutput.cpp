@@ -95,7 +95,8 @@ std::vector<std::string> stiffnessLabels(const std::vector<double>& k) {
         std::string index = std::to_string(j);
         index.insert(0, width > index.size() ? width - index.size() : 0, '0');
         labels.push_back("k" + index + "_" + values[j]);
-        if (!unique.insert(labels.back()).second)
+        if (!unique.insert(labels.back()).second)  // the index makes every label unique:
+            // an internal invariant (not a failure of input, parameters or numerics)
             throw std::logic_error("two stiffnesses named " + labels.back());
     }
     return labels;
@@ -136,6 +137,7 @@ void writeSweepSeries(AtomicDirectory& dir, const SweepResult& r) {
     std::set<int> strideIndices;
     for (const StrideSweep& s : r.strides)
         if (!strideIndices.insert(s.stride.index).second)
+            // an internal invariant: the sweep numbers the strides it cut, each once
             throw std::logic_error("two strides numbered " + std::to_string(s.stride.index));
     for (const StrideSweep& s : r.strides)
         for (std::size_t j = 0; j < s.series.size(); ++j) {

@@ -19,8 +19,7 @@ extern char** environ;
 namespace exotendon {
 
 std::string missingMatplotlibMessage(const std::string& python) {
-    return "exotendon plot: matplotlib is not available for " + python +
-           " (install python3-matplotlib)";
+    return "matplotlib is not available for " + python + " (install python3-matplotlib)";
 }
 
 std::string plotPython(const std::string& python) {
@@ -44,19 +43,19 @@ std::string refusal(const std::string& outDir, const AtomicDirectory::Recorded& 
     std::error_code ec;
     if (recorded.kind == "batch" &&
         !std::filesystem::is_regular_file(std::filesystem::path(outDir) / "population.csv", ec))
-        return "exotendon plot: " + outDir +
+        return "" + outDir +
                ": the batch in this folder has not finished (it has no population.csv: a run was "
                "interrupted, or one is still going); run the same exotendon batch command with "
-               "--out " +
+               "{out} " +
                outDir + " again to finish it, then plot";
     std::string foreign;
     try {
         foreign = AtomicDirectory::firstUnrecordedAddition(outDir, plotNames(recorded));
     } catch (const std::exception& e) {
-        return std::string("exotendon plot: ") + e.what();
+        return std::string("") + e.what();
     }
     if (foreign.empty()) return "";
-    return "exotendon plot: " + outDir + ": refusing to replace the figures: '" + foreign +
+    return "" + outDir + ": refusing to replace the figures: '" + foreign +
            "' is not one of the files exotendon wrote there (" + AtomicDirectory::kAdditions +
            " does not list it). Nothing was changed; move it out of " + outDir +
            " (or delete it) and run again." +
@@ -71,7 +70,7 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     PlotOutcome outcome;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(scriptPath, ec)) {
-        outcome.message = "exotendon plot: plot script not found: " + scriptPath;
+        outcome.message = "plot script not found: " + scriptPath;
         return outcome;
     }
     const AtomicDirectory::Recorded recorded = AtomicDirectory::recorded(outDir);
@@ -101,8 +100,7 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
         waited = ::waitpid(pid, &status, 0);
     } while (waited == -1 && errno == EINTR);
     if (waited == -1) {
-        outcome.message =
-            std::string("exotendon plot: cannot wait for the plot script: ") + std::strerror(errno);
+        outcome.message = std::string("cannot wait for the plot script: ") + std::strerror(errno);
         return outcome;
     }
 
@@ -133,10 +131,10 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
     } else if (outcome.exitCode == kPlotMissingDependencyExit) {
         outcome.message = missingMatplotlibMessage(interpreter);
     } else if (WIFSIGNALED(status)) {
-        outcome.message = "exotendon plot: the plot script was killed by signal " +
+        outcome.message = "the plot script was killed by signal " +
                           std::to_string(WTERMSIG(status)) + "; figures not made";
     } else {
-        outcome.message = "exotendon plot: figures not made (" + scriptPath + " exited with code " +
+        outcome.message = "figures not made (" + scriptPath + " exited with code " +
                           std::to_string(outcome.exitCode) + ")";
     }
     return outcome;

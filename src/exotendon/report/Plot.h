@@ -18,9 +18,11 @@ inline constexpr int kPlotMissingDependencyExit = 3;
 
 /// What became of one plotting run.
 struct PlotOutcome {
-    bool ok = false;      ///< figures and report written
-    int exitCode = -1;    ///< the script's exit code; -1 if it was not started; 128 + signal
-    std::string message;  ///< one line for the user (what was written, or what went wrong)
+    bool ok = false;    ///< figures and report written
+    int exitCode = -1;  ///< the script's exit code; -1 if it was not started; 128 + signal
+    /// one line for the user: what was written, or what went wrong (without a program's name;
+    /// parameters as `{name}` placeholders: core/Errors.h renderParameterNames)
+    std::string message;
 };
 
 /// The program's exit code for a failed `outcome` (docs/robustness.md, *Exit codes*): 2 a folder
@@ -29,7 +31,7 @@ struct PlotOutcome {
 /// 128 + N the script was killed by signal N, 1 the script failed otherwise (a full disk, a bug).
 int plotExitCode(const PlotOutcome& outcome);
 
-/// "exotendon plot: matplotlib is not available for <python> (install python3-matplotlib)"
+/// "matplotlib is not available for <python> (install python3-matplotlib)"
 std::string missingMatplotlibMessage(const std::string& python);
 
 /// The interpreter actually used: $EXOTENDON_PYTHON when set and not empty, else `python`.

@@ -15,14 +15,14 @@ namespace {
 std::vector<double> fractionsOf(const std::vector<double>& rotational, double meanMomentArm,
                                 double tendonStiffness) {
     if (rotational.empty())
-        throw ParameterError("stiffnessRotational", "", "the rotational stiffness grid is empty");
+        throw SettingError("stiffnessRotational", "", "the rotational stiffness grid is empty");
     const double perFraction = tendonStiffness * meanMomentArm * meanMomentArm;  // N·m/rad
     if (!(perFraction > 0)) throw InputError("the mean moment arm is 0: no rotational stiffness");
     std::vector<double> k;
     for (double v : rotational) {
         if (!std::isfinite(v) || v < 0)
-            throw ParameterError("stiffnessRotational", formatNumber(v),
-                                 "rotational stiffnesses must be finite and >= 0 N m/rad");
+            throw SettingError("stiffnessRotational", formatNumber(v),
+                               "rotational stiffnesses must be finite and >= 0 N m/rad");
         k.push_back(v / perFraction);
     }
     return k;
@@ -81,12 +81,12 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
                      const SweepOptions& options, const Warnings& warnings) {
     if (strides.empty()) throw InputError("no stride to sweep");
     if (options.compensation == Compensation::Muscle && !params.hasDorsiflexor)
-        throw ParameterError("compensation", "muscle",
-                             "needs a dorsiflexor, and model '" + params.name +
-                                 "' has no dorsiflexor block (docs/model.md §12)");
+        throw SettingError("compensation", "muscle",
+                           "needs a dorsiflexor, and model '" + params.name +
+                               "' has no dorsiflexor block (docs/model.md §12)");
     if (!(options.pfShare >= 0 && options.pfShare <= 1))
-        throw ParameterError("pfShare", formatNumber(options.pfShare),
-                             "the plantarflexors' share of whole-body cost must lie in [0, 1]");
+        throw SettingError("pfShare", formatNumber(options.pfShare),
+                           "the plantarflexors' share of whole-body cost must lie in [0, 1]");
     checkDeviceMass(options.deviceMass, options.pfShare);
     for (const StrideGeometry& g : strides)
         if (params.hasDorsiflexor && g.dfLength.size() != g.stride.size())

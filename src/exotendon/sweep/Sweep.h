@@ -82,7 +82,7 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
 /// Runs the sweep on `strides` with the skeleton of `model`. With a dorsiflexor in the model
 /// (§12), at every stiffness each stride's dorsiflexor demand m_DF_total = max(0, −m_PF) +
 /// m_DF_mtu is replayed too (an InverseReplay of the dorsiflexor unit on its own path, at
-/// K_EXO = 0), giving its activation and W_met,DF. Throws a ParameterError for
+/// K_EXO = 0), giving its activation and W_met,DF. Throws a SettingError for
 /// `compensation = muscle` without a dorsiflexor.
 ///
 /// Example:

@@ -25,8 +25,8 @@ std::vector<ModelChoice> selectModelChoices(bool hasDorsiflexor, const std::stri
     if (compensation != "all") parseCompensation(compensation);  // throws for an unknown name
     if (metabolics != "all") parseMetabolicModel(metabolics);
     if (compensation == "muscle" && !hasDorsiflexor)
-        throw ParameterError("compensation", compensation,
-                             "the model has no dorsiflexor (its `dorsiflexor` block)");
+        throw SettingError("compensation", compensation,
+                           "the model has no dorsiflexor (its `dorsiflexor` block)");
     std::vector<ModelChoice> chosen;
     for (const ModelChoice& c : modelChoices(hasDorsiflexor))
         if ((compensation == "all" || toString(c.compensation) == compensation) &&
@@ -43,6 +43,7 @@ std::vector<double> defaultCurveGrid() {
 
 std::size_t gridIndexOf(const std::vector<double>& grid, double stiffness) {
     const auto it = std::find(grid.begin(), grid.end(), stiffness);
+    // an internal invariant: the stiffnesses asked for are those of the validation grid itself
     if (it == grid.end()) throw std::logic_error("stiffness not in the validation grid");
     return static_cast<std::size_t>(it - grid.begin());
 }
@@ -50,6 +51,7 @@ std::size_t gridIndexOf(const std::vector<double>& grid, double stiffness) {
 double predictionAt(const ChoiceCurve& curve, const std::string& quantity, std::size_t index) {
     if (quantity == kWholeBodyChange) return curve.wholeBodyChange.at(index);
     if (quantity == kPlantarflexorChange) return curve.plantarflexorChange.at(index);
+    // an internal invariant: callers ask only for quantities isPredicted() accepts
     throw std::logic_error("the model does not predict " + quantity);
 }
 
@@ -60,7 +62,7 @@ bool predicts(const std::string& quantity) {
 
 ChoiceCurve curveOf(const SweepResult& r, const ModelChoice& choice,
                     const std::vector<double>& grid) {
-    if (r.kFractions.size() != grid.size())
+    if (r.kFractions.size() != grid.size())  // an internal invariant: the sweep ran on `grid`
         throw std::logic_error("the sweep's grid does not match the validation grid");
     ChoiceCurve c;
     c.choice = choice;

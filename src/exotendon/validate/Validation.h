@@ -76,7 +76,7 @@ struct ValidationResult {
 };
 
 /// The choices of modelChoices(hasDorsiflexor) with compensation `compensation` and metabolic
-/// model `metabolics` ("all": any); throws ParameterError naming the option
+/// model `metabolics` ("all": any); throws SettingError naming the option
 /// ("compensation", "metabolics") for an unknown name or "muscle" without a dorsiflexor.
 std::vector<ModelChoice> selectModelChoices(bool hasDorsiflexor, const std::string& compensation,
                                             const std::string& metabolics);
