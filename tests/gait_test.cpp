@@ -238,11 +238,17 @@ TEST(GaitStrides, PeriodicDataMustCloseTheCycle) {
     EXPECT_THROW(part(0, 950, 1), InputError);
     try {
         part(0, 600, 1);
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("--periodic: the data do not close the cycle: the "
+    } catch (const SettingError& e) {
+        // the library names its parameter; a program renders its option from it
+        EXPECT_NE(std::string(e.what()).find("periodic: the data do not close the cycle: the "
                                              "plantarflexion moment jumps by 34.43 N·m"),
                   std::string::npos)
             << e.what();
+        EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+        const std::string shown = e.render([](const std::string& n) { return "--" + n; });
+        EXPECT_NE(shown.find("--periodic: the data do not close the cycle"), std::string::npos)
+            << shown;
+        EXPECT_NE(shown.find("instead of --periodic"), std::string::npos) << shown;
     }
 }
 

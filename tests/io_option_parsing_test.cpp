@@ -104,8 +104,16 @@ TEST(IoOptionParsing, ClutchEventsInOrder) {
     EXPECT_EQ(clutch.disengage.kind, ClutchEventSpec::Kind::Angle);
     for (const auto& [on, off] : {std::pair<std::string, std::string>{"10", "5"}, {"10", "10%"}}) {
         ClutchOptions untouched;
-        try {
+        try {  // the library's parameter names
             parseClutchEvents(on, off, untouched);
+            ADD_FAILURE() << on << " / " << off << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("comes at or before engage"), std::string::npos)
+                << e.what();
+            EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+        }
+        try {  // the names a program gives (its options)
+            parseClutchEvents(on, off, untouched, "--engage", "--disengage");
             ADD_FAILURE() << on << " / " << off << " accepted";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("comes at or before --engage"), std::string::npos)
