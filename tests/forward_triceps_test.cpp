@@ -159,16 +159,15 @@ TEST(ForwardTriceps, RefusesWhatItCannotSimulate) {
     source.kind = ActivationSource::Kind::InverseSameK;
     ForwardOptions free = s.options();
     free.mode = ForwardMode::Free;
-    EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, free, 0.0),
-                 ParameterError);
+    EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, free, 0.0), SettingError);
     ForwardOptions noKnee = s.options();
     noKnee.triceps.kneeAngle.clear();
     EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, noKnee, 0.0),
-                 ParameterError);
+                 SettingError);
     ForwardOptions shortKnee = s.options();
     shortKnee.triceps.kneeAngle[0].pop_back();
     EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, shortKnee, 0.0),
-                 ParameterError);
+                 SettingError);
 }
 
 }  // namespace

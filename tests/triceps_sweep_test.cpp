@@ -102,7 +102,7 @@ TEST(TricepsSweep, RefusedWithoutAKneeOrWithTheLumpedUnit) {
     try {
         runSweep(model, p, {test::defaultStride()}, o);
         ADD_FAILURE() << "knee compensation with the lumped unit accepted";
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         EXPECT_EQ(e.parameter(), "kneeCompensation");
     }
     o.triceps.knee = KneeCompensation::None;
@@ -110,7 +110,7 @@ TEST(TricepsSweep, RefusedWithoutAKneeOrWithTheLumpedUnit) {
     try {
         runSweep(model, p, {test::defaultStride()}, o);
         ADD_FAILURE() << "split without a knee accepted";
-    } catch (const ParameterError& e) {
+    } catch (const SettingError& e) {
         EXPECT_EQ(e.parameter(), "triceps");
     }
 }

@@ -17,6 +17,7 @@
 #include "exotendon/energetics/StrideSummary.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/output/SweepOutput.h"
+#include "exotendon/report/Plot.h"
 
 namespace exotendon {
 struct SweepOptions;
@@ -151,12 +152,12 @@ void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& opti
 /// `--triceps`, `--knee-compensation` and `--triceps-file` (§13.2, §13.3) alone, for a command
 /// with model choices of its own (validate); part of addSweepModelOptions.
 void addTricepsOptions(CLI::App& app, SweepModelChoices& choices);
-/// Sets options.triceps.split and .knee from `choices`; refuses (ParameterError) a knee
+/// Sets options.triceps.split and .knee from `choices`; refuses (SettingError) a knee
 /// compensation or a triceps file without `--triceps split`. Part of applySweepModelOptions.
 void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options);
 /// `--triceps split` (§13.2): the triceps file (--triceps-file, else the installed
 /// models/triceps_rajagopal2016.json) read for `params`, and the knee of every stride of
-/// `loaded` into options.triceps; refuses (ParameterError of `triceps`) strides without a knee,
+/// `loaded` into options.triceps; refuses (SettingError of `triceps`) strides without a knee,
 /// naming the file and the missing column. Nothing with the lumped unit.
 void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
                         const ModelParams& params, const Context& context, SweepOptions& options);
@@ -223,7 +224,7 @@ std::uint64_t sampleCount(const std::vector<Stride>& strides);
 /// The budget of `in` (--max-memory, or half the physical memory).
 MemoryBudget memoryBudgetOf(const InputOptions& in);
 
-/// This program's option for a library parameter named in a ParameterError or a warning
+/// This program's option for a library parameter named in a SettingError or a warning
 /// (core/Errors.h), e.g. "resample" → "--resample"; an unknown name is returned as it is.
 std::string optionName(const std::string& parameter);
 
@@ -235,6 +236,10 @@ void printWarnings(const Warnings& warnings, std::ostream& out);
 /// sweep, forward, design, calibrate, ...); a missing plotting dependency is reported on stderr
 /// and is not an error (the numerical outputs stand). Returns true if made.
 bool reportPlots(const std::string& outDir, const Context& context);
+
+/// A plot outcome's message for this program's user: its parameters as options, a failure
+/// prefixed "exotendon plot: " (report/Plot.h).
+std::string plotMessage(const PlotOutcome& outcome);
 
 Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);

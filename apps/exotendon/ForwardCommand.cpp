@@ -62,7 +62,7 @@ ForwardOptions forwardOptions(const ForwardCliOptions& fo) {
     options.integrator.absoluteTolerance = fo.atol;
     options.activationTimeConstants = {fo.tauAct, fo.tauDeact};
     options.clutch.prominenceThreshold = units::fromDegrees(fo.prominenceDeg);
-    parseClutchEvents(fo.engage, fo.disengage, options.clutch);
+    parseClutchEvents(fo.engage, fo.disengage, options.clutch, "--engage", "--disengage");
     options.strideCount = fo.strides;
     options.passiveExcess = toPassiveExcessPolicy(fo.passiveExcess);
     options.engine = fo.engine == "simbody" ? ForwardEngine::Simbody : ForwardEngine::Fast;
@@ -116,16 +116,16 @@ void applyForwardTriceps(const ForwardCliOptions& fo, const InputOptions::Loaded
     options.triceps.split = fo.triceps == "split";
     if (!options.triceps.split) return;
     if (!fo.in.kinematics.empty() || loaded.strides.size() != 1 || fo.in.resample != 0)
-        throw ParameterError("triceps", "split",
-                             "the forward simulation of the split triceps reads the knee angle "
-                             "of one stride CSV (the default stride or --stride, not resampled)");
+        throw SettingError("triceps", "split",
+                           "the forward simulation of the split triceps reads the knee angle "
+                           "of one stride CSV (the default stride or --stride, not resampled)");
     const std::string csv = fo.in.usesDefaultStride()
                                 ? findResource("data/default_stride.csv", context.argv0)
                                 : fo.in.stride;
     const std::optional<StrideKnee> knee = loadStrideKnee(csv, loaded.strides[0]);
     if (!knee)
-        throw ParameterError("triceps", "split",
-                             "needs the knee angle: " + csv + " has no knee_angle column");
+        throw SettingError("triceps", "split",
+                           "needs the knee angle: " + csv + " has no knee_angle column");
     options.triceps.kneeAngle = {knee->angle};
     options.triceps.params =
         loadTricepsFile(findResource(kDefaultTricepsFile, context.argv0), params);

@@ -22,7 +22,7 @@
 namespace exotendon::app {
 
 std::string optionName(const std::string& parameter) {
-    // the library's parameter names (core/Errors.h ParameterError) and this program's options
+    // the library's parameter names (core/Errors.h SettingError) and this program's options
     static const std::map<std::string, std::string> options = {
         {"resample", "--resample"},
         {"heelStrikes", "--heel-strikes"},
@@ -51,7 +51,8 @@ std::string optionName(const std::string& parameter) {
         {"kneeCompensation", "--knee-compensation"},
         {"knee-compensation", "--knee-compensation"},
         {"memoryBudget", "--max-memory"},
-        {"calibrate", "--calibrate (or exotendon calibrate, then --model)"}};
+        {"calibrate", "--calibrate (or exotendon calibrate, then --model)"},
+        {"out", "--out"}};
     const auto it = options.find(parameter);
     return it == options.end() ? parameter : it->second;
 }
@@ -160,18 +161,18 @@ void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options
     options.triceps.split = parseTricepsSplit(choices.triceps);
     options.triceps.knee = parseKneeCompensation(choices.kneeCompensation);
     if (!options.triceps.split && options.triceps.knee != KneeCompensation::None)
-        throw ParameterError("kneeCompensation", choices.kneeCompensation,
-                             "prices the gastrocnemius's knee moment, which needs {triceps} split "
-                             "(the lumped unit crosses the ankle only)");
+        throw SettingError("kneeCompensation", choices.kneeCompensation,
+                           "prices the gastrocnemius's knee moment, which needs {triceps} split "
+                           "(the lumped unit crosses the ankle only)");
     if (!options.triceps.split && !choices.tricepsFile.empty())
-        throw ParameterError("", "", "--triceps-file needs {triceps} split");
+        throw SettingError("", "", "--triceps-file needs {triceps} split");
 }
 
 void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
                         const ModelParams& params, const Context& context, SweepOptions& options) {
     if (!options.triceps.split) return;
     if (loaded.knees.size() != loaded.strides.size())
-        throw ParameterError(
+        throw SettingError(
             "triceps", "split",
             "needs the knee angle and moment of every stride: " + loaded.kneeMissing);
     options.triceps.params = loadTricepsFile(choices.tricepsFile.empty()
@@ -188,10 +189,10 @@ void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Lo
 
 void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& command) {
     if (choices.triceps != "lumped")
-        throw ParameterError("triceps", choices.triceps,
-                             "is not built for exotendon " + command +
-                                 " yet (its pipeline replays the lumped unit only); use it with "
-                                 "sweep or batch");
+        throw SettingError("triceps", choices.triceps,
+                           "is not built for exotendon " + command +
+                               " yet (its pipeline replays the lumped unit only); use it with "
+                               "sweep or batch");
 }
 
 std::string sweepModelArguments(const SweepModelChoices& choices) {

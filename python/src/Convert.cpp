@@ -79,14 +79,16 @@ void registerExceptions(py::module_& module) {
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
-        } catch (const ParameterError& e) {  // a library parameter: the Python keyword named
+        } catch (const SettingError& e) {  // a setting of the call: its Python keyword named
             PyErr_SetString(parameterErrorClass, e.render(pythonName).c_str());
         } catch (const InputError& e) {
             PyErr_SetString(inputErrorClass, e.what());
-        } catch (const ModelParameterError& e) {
+        } catch (const ParameterError& e) {  // a model file's key
             PyErr_SetString(parameterErrorClass, e.what());
         } catch (const NumericalError& e) {
             PyErr_SetString(numericalErrorClass, e.what());
+        } catch (const Error& e) {  // another of the library's (e.g. ConcurrentWriteError)
+            PyErr_SetString(errorClass, e.what());
         }
     });
 }

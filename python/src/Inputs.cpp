@@ -28,15 +28,15 @@ StrideCutting cuttingOf(bool periodic, const std::optional<std::vector<double>>&
 AngleUnit angleUnitOf(const std::string& unit) {
     if (unit == "rad") return AngleUnit::Radians;
     if (unit == "deg") return AngleUnit::Degrees;
-    throw ParameterError("angleUnit", unit, "expected 'rad' or 'deg' (the unit is never guessed)");
+    throw SettingError("angleUnit", unit, "expected 'rad' or 'deg' (the unit is never guessed)");
 }
 
 MomentSign momentSignOf(const std::string& sign) {
     if (sign == "plantarflexion") return MomentSign::Plantarflexion;
     if (sign == "opensim") return MomentSign::OpenSim;
-    throw ParameterError("momentSign", sign,
-                         "expected 'plantarflexion' (plantarflexion positive) or 'opensim' "
-                         "(OpenSim's inverse dynamics: dorsiflexion positive)");
+    throw SettingError("momentSign", sign,
+                       "expected 'plantarflexion' (plantarflexion positive) or 'opensim' "
+                       "(OpenSim's inverse dynamics: dorsiflexion positive)");
 }
 
 LoadedStrides fromArrays(const Model& model, const py::handle& time, const py::handle& angle,

@@ -34,7 +34,7 @@ struct RunChoices {
 PassiveExcessPolicy passiveExcessOf(const std::string& name) {
     if (name == "deviate") return PassiveExcessPolicy::Deviate;
     if (name == "compensate") return PassiveExcessPolicy::Compensate;
-    throw ParameterError("passiveExcess", name, "expected 'deviate' or 'compensate'");
+    throw SettingError("passiveExcess", name, "expected 'deviate' or 'compensate'");
 }
 
 PySweep runSweep(const Model& model, const std::vector<Stride>& strides,
@@ -86,12 +86,12 @@ py::array_t<double> summaryRows(const PySweep& p) {
 py::dict sweepSeries(const PySweep& p, double kFraction, std::size_t stride) {
     const SweepResult& r = p.run.detail();
     if (stride >= r.strides.size())
-        throw ParameterError("stride", std::to_string(stride),
-                             "no such stride (the sweep has " + std::to_string(r.strides.size()) +
-                                 ", numbered from 0)");
+        throw SettingError("stride", std::to_string(stride),
+                           "no such stride (the sweep has " + std::to_string(r.strides.size()) +
+                               ", numbered from 0)");
     const StrideSweep& s = r.strides[stride];
     if (s.series.empty())
-        throw ParameterError("keepSeries", "false", "the sweep kept no time series");
+        throw SettingError("keepSeries", "false", "the sweep kept no time series");
     const std::vector<double>& grid = p.run.stiffnesses();
     p.run.at(kFraction);  // a ParameterError naming the grid for another value
     std::size_t j = 0;
@@ -142,9 +142,9 @@ ActivationSource activationOf(const ForwardChoices& c) {
         source.kind = ActivationSource::Kind::Inverse;
         source.inverseKFraction = c.activationK;
     } else {
-        throw ParameterError("activation", c.activation,
-                             "expected 'inverse' (the inverse replay's activation at "
-                             "{activationK}) or 'same-k' (at the simulated stiffness)");
+        throw SettingError("activation", c.activation,
+                           "expected 'inverse' (the inverse replay's activation at "
+                           "{activationK}) or 'same-k' (at the simulated stiffness)");
     }
     return source;
 }
@@ -153,7 +153,7 @@ ForwardOutcome runForward(const Model& model, const Stride& stride, double kFrac
                           const ForwardChoices& c) {
     ForwardOptions options;
     if (c.mode != "prescribed" && c.mode != "free")
-        throw ParameterError("mode", c.mode, "expected 'prescribed' or 'free'");
+        throw SettingError("mode", c.mode, "expected 'prescribed' or 'free'");
     options.mode = c.mode == "free" ? ForwardMode::Free : ForwardMode::Prescribed;
     options.strideCount = c.strideCount;
     if (c.passiveExcess) options.passiveExcess = passiveExcessOf(*c.passiveExcess);
@@ -208,8 +208,8 @@ void bindForward(py::module_& m) {
             "series",
             [](const PyForward& f, std::size_t stride) {
                 if (stride >= f.outcome.run.strides.size())
-                    throw ParameterError("stride", std::to_string(stride),
-                                         "no such simulated stride (numbered from 0)");
+                    throw SettingError("stride", std::to_string(stride),
+                                       "no such simulated stride (numbered from 0)");
                 return seriesDict(f.outcome.run.strides[stride]);
             },
             py::arg("stride"))

@@ -165,7 +165,7 @@ struct TricepsForwardRun {
 /// `kneeFlexion` [rad] (UnitPath). A unit's demand is its equal-stress share of the inverse
 /// (pfMomentTotal of its series: the exo acts on the lumped unit's line, §13.2, and does not
 /// enter a unit's prescribed contraction); each starts at its inverse's first fascicle length.
-/// Throws ParameterError (`triceps`) in free mode.
+/// Throws SettingError (`triceps`) in free mode.
 TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
                                   std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
                                   const std::vector<double>& kneeFlexion,
@@ -219,6 +219,8 @@ struct ForwardResult {
     SweetSpot sweetSpot;
     double meanMomentArm = 0;
     Warnings warnings;
+    /// forward simulations run: one per stride and stiffness (K_EXO = 0 included)
+    std::size_t simulations = 0;
 };
 
 /// Called after every condition: (strides done, strides total, a line of text).
@@ -227,11 +229,29 @@ using ForwardProgress = std::function<void(std::size_t, std::size_t, const std::
 /// Forward simulations of every stride at every stiffness fraction of `kFractions`. With
 /// options.triceps.split, also the split triceps at every condition (simulateTriceps, driven by
 /// the split replay of the lumped drive's demand); it needs prescribed kinematics, the fast
-/// engine, an inverse activation source and one knee series per stride (ParameterError
+/// engine, an inverse activation source and one knee series per stride (SettingError
 /// `triceps` otherwise).
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,
                          const ActivationSource& source, const ForwardOptions& options,
                          double speed, const ForwardProgress& progress = {});
+
+/// One condition's forward run, without the summaries (runForward's summaries price every
+/// condition against the simulated K_EXO = 0; this runs one simulation only).
+struct ForwardConditionRun {
+    double kFraction = 0;      ///< K_EXO / K_SEE [-]
+    ForwardRun run;            ///< the time series and integrator statistics
+    ClutchTiming clutch;       ///< of the data (calcClutchTiming)
+    double meanMomentArm = 0;  ///< r̄ [m]
+    Warnings warnings;         ///< of preparing the stride
+};
+
+/// `stride` simulated forward at K_EXO = kFraction·K_SEE (kFraction finite, ≥ 0) driven by
+/// `source`: one simulation, whose run is runForward's at that stiffness, bit for bit (the
+/// activation of an inverse source comes from the inverse replay, never from a forward run).
+ForwardConditionRun runForwardCondition(const AnkleModel& model, const ModelParams& params,
+                                        const Stride& stride, double kFraction,
+                                        const ActivationSource& source,
+                                        const ForwardOptions& options);
 
 }  // namespace exotendon

@@ -9,10 +9,10 @@ namespace exotendon {
 namespace {
 const std::vector<double>& checkedKnee(const Stride& stride, const std::vector<double>& knee) {
     if (knee.size() != stride.size())
-        throw ParameterError("kneeAngle", "",
-                             "needs one knee angle per sample of the stride (" +
-                                 std::to_string(stride.size()) + "), got " +
-                                 std::to_string(knee.size()));
+        throw SettingError("kneeAngle", "",
+                           "needs one knee angle per sample of the stride (" +
+                               std::to_string(stride.size()) + "), got " +
+                               std::to_string(knee.size()));
     return knee;
 }
 }  // namespace

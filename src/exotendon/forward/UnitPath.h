@@ -19,7 +19,7 @@ namespace exotendon {
 class UnitPath {
   public:
     /// The path `path` over `stride`'s times with knee flexion `kneeFlexion` [rad], one per
-    /// sample; throws ParameterError (`kneeAngle`) on another count.
+    /// sample; throws SettingError (`kneeAngle`) on another count.
     UnitPath(const GastrocnemiusPath& path, const Stride& stride,
              const std::vector<double>& kneeFlexion);
 

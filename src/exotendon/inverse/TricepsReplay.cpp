@@ -56,9 +56,9 @@ KneeDemandSeries kneeDemands(const std::vector<double>& netKneeMoment,
                              const TricepsSeries& series) {
     const std::size_t n = series.gastrocnemiusKneeMoment.size();
     if (netKneeMoment.size() != n)
-        throw ParameterError("kneeMoment", "",
-                             "needs one net knee moment per sample (" + std::to_string(n) +
-                                 "), got " + std::to_string(netKneeMoment.size()));
+        throw SettingError("kneeMoment", "",
+                           "needs one net knee moment per sample (" + std::to_string(n) +
+                               "), got " + std::to_string(netKneeMoment.size()));
     KneeDemandSeries d{std::vector<double>(n), std::vector<double>(n)};
     for (std::size_t i = 0; i < n; ++i) {
         const KneeDemand k =
@@ -73,12 +73,12 @@ StrideSeries replayKneeMuscle(const TricepsParams& triceps, bool flexor,
                               const std::vector<double>& kneeFlexion) {
     const char* name = flexor ? "knee_flexor" : "knee_extensor";
     if (!triceps.hasKneeMuscles)
-        throw ParameterError(name, "", "the triceps file gives no knee muscles (§13.3)");
+        throw SettingError(name, "", "the triceps file gives no knee muscles (§13.3)");
     const std::size_t n = like.time.size();
     if (demand.size() != n || kneeFlexion.size() != n)
-        throw ParameterError("kneeAngle", "",
-                             "the knee muscles need one knee angle and demand per sample (" +
-                                 std::to_string(n) + ")");
+        throw SettingError("kneeAngle", "",
+                           "the knee muscles need one knee angle and demand per sample (" +
+                               std::to_string(n) + ")");
     const KneeMuscleParams& unit = flexor ? triceps.kneeFlexor : triceps.kneeExtensor;
     Stride stride;
     stride.time = like.time, stride.angle = kneeFlexion, stride.pfMoment = demand;

@@ -79,7 +79,7 @@ KneeDemandSeries kneeDemands(const std::vector<double>& netKneeMoment, const Tri
 /// The knee flexor's (`flexor` true) or extensor's replay on `demand` (one value per sample of
 /// `like`, the stride's time base): its path of constant moment arm at `kneeFlexion`
 /// (kneeMuscleLength), the one §6 kernel (InverseReplay, no exo, `deviate`). Throws
-/// ParameterError (`knee_flexor`/`knee_extensor`) if `triceps` has no knee muscles.
+/// SettingError (`knee_flexor`/`knee_extensor`) if `triceps` has no knee muscles.
 StrideSeries replayKneeMuscle(const TricepsParams& triceps, bool flexor,
                               const std::vector<double>& demand, const StrideSeries& like,
                               const std::vector<double>& kneeFlexion);
@@ -90,7 +90,7 @@ StrideSeries replayKneeMuscle(const TricepsParams& triceps, bool flexor,
 /// [J/(N·m·s)] (kneeCompensationConstant). Under `pricing` = muscle the lumped knee flexor and
 /// extensor (`triceps.kneeFlexor`, `kneeExtensor`) are replayed on their demands at K and at
 /// K_EXO = 0 (kneeDemands, replayKneeMuscle) and W_comp,knee = W_met,knee(K) − W_met,knee(0) by
-/// `metabolics` (0 at K_EXO = 0, same bits). Throws ParameterError for a knee moment of another
+/// `metabolics` (0 at K_EXO = 0, same bits). Throws SettingError for a knee moment of another
 /// size, and under `muscle` for a triceps file without knee muscles or series without the knee
 /// angle.
 TricepsSummary summarizeTriceps(const TricepsParams& triceps, const TricepsSeries& withExo,

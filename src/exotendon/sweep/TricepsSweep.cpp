@@ -11,25 +11,25 @@ namespace exotendon {
 bool parseTricepsSplit(const std::string& name) {
     if (name == "lumped") return false;
     if (name == "split") return true;
-    throw ParameterError("triceps", name, "expected lumped or split");
+    throw SettingError("triceps", name, "expected lumped or split");
 }
 
 void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides) {
     if (!choice.split) {
         if (choice.knee != KneeCompensation::None)
-            throw ParameterError("kneeCompensation", toString(choice.knee),
-                                 "prices the gastrocnemius's knee moment, which needs {triceps} "
-                                 "split (the lumped unit crosses the ankle only)");
+            throw SettingError("kneeCompensation", toString(choice.knee),
+                               "prices the gastrocnemius's knee moment, which needs {triceps} "
+                               "split (the lumped unit crosses the ankle only)");
         return;
     }
     if (choice.kneeAngle.size() != strides.size() || choice.kneeMoment.size() != strides.size())
-        throw ParameterError("triceps", "split", "needs the knee angle and moment of every stride");
+        throw SettingError("triceps", "split", "needs the knee angle and moment of every stride");
     for (std::size_t i = 0; i < strides.size(); ++i)
         if (choice.kneeAngle[i].size() != strides[i]->size() ||
             choice.kneeMoment[i].size() != strides[i]->size())
-            throw ParameterError("triceps", "split",
-                                 "the knee series of stride " + std::to_string(strides[i]->index) +
-                                     " have another length than the stride");
+            throw SettingError("triceps", "split",
+                               "the knee series of stride " + std::to_string(strides[i]->index) +
+                                   " have another length than the stride");
 }
 
 namespace {

@@ -29,10 +29,10 @@ struct TricepsChoice {
     std::vector<std::string> kneeSource;
 };
 
-/// "lumped" or "split"; otherwise a ParameterError of `triceps`.
+/// "lumped" or "split"; otherwise a SettingError of `triceps`.
 bool parseTricepsSplit(const std::string& name);
 
-/// Refuses a choice that cannot work (ParameterError naming the option): knee compensation
+/// Refuses a choice that cannot work (SettingError naming the option): knee compensation
 /// other than none with the lumped unit; split without one knee series per stride, or with a
 /// series of another length than its stride.
 void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides);
