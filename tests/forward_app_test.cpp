@@ -71,6 +71,27 @@ TEST(ForwardApp, TricepsSplitWritesPerUnitColumnsAndSeries) {
     EXPECT_NE(r.output.find("prescribed kinematics"), std::string::npos) << r.output;
 }
 
+// --triceps split on an OpenSim trial: the knee of its IK file, cut at the heel strikes and
+// resampled as the stride is (the forward reads the input's knee, not only a stride CSV's).
+TEST(ForwardApp, TricepsSplitOnAnOpenSimTrial) {
+    test::TempDir tmp("exotendon-forward");
+    const std::string raj = test::sourceFile("tests/data/rajagopal2016/");
+    const test::AppRun r = test::runApp(
+        "forward --triceps split --activation-from-k same --stiffness 0.5 --kinematics " +
+        test::quote(raj + "coordinates.sto") + " --moments " + test::quote(raj + "id_walk.sto") +
+        " --heel-strikes 0.45,1.4112 --resample 500 --model " +
+        test::quote(test::sourceFile("models/baseline.json")) + " --out " +
+        test::quote(tmp / "trial"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string strides = test::readText(tmp / "trial" + "/strides.csv");
+    for (const char* unit : {"soleus", "gastrocnemius"}) {
+        const std::vector<std::string> wMet =
+            test::csvColumnCells(strides, std::string(unit) + "_w_met_J");
+        ASSERT_EQ(wMet.size(), 2u) << unit;  // K_EXO = 0 and 0.5
+        EXPECT_GT(std::stod(wMet[0]), 0.0) << unit;
+    }
+}
+
 // --engage/--disengage place the clutch events as in the sweep (stride % or ankle angle), for
 // both modes and both engines' options; the data's clutch and the simulated events agree.
 TEST(ForwardApp, PlacedClutchEventsByPercentAndAngle) {

@@ -8,7 +8,6 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/forward/ForwardSimulation.h"
-#include "exotendon/gait/StrideKnee.h"
 #include "exotendon/io/CsvFile.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/NeuralSignalFile.h"
@@ -108,25 +107,18 @@ void warnUnusedTimeConstants(const ForwardCliOptions& fo, const ActivationSource
             "excitation (--activation FILE with an 'excitation' column) goes through");
 }
 
-/// --triceps split: both units' parameters and the knee angle of the one stride of a stride CSV
-/// (the default stride or --stride; its `knee_angle` column, gait/StrideKnee.h)
+/// --triceps split: both units' parameters and each stride's knee angle (the input's knee,
+/// cut, resampled and scaled as its strides: InputOptions::Loaded::knees)
 void applyForwardTriceps(const ForwardCliOptions& fo, const InputOptions::Loaded& loaded,
                          const ModelParams& params, const Context& context,
                          ForwardOptions& options) {
     options.triceps.split = fo.triceps == "split";
     if (!options.triceps.split) return;
-    if (!fo.in.kinematics.empty() || loaded.strides.size() != 1 || fo.in.resample != 0)
+    if (loaded.knees.size() != loaded.strides.size())
         throw SettingError("triceps", "split",
-                           "the forward simulation of the split triceps reads the knee angle "
-                           "of one stride CSV (the default stride or --stride, not resampled)");
-    const std::string csv = fo.in.usesDefaultStride()
-                                ? findResource("data/default_stride.csv", context.argv0)
-                                : fo.in.stride;
-    const std::optional<StrideKnee> knee = loadStrideKnee(csv, loaded.strides[0]);
-    if (!knee)
-        throw SettingError("triceps", "split",
-                           "needs the knee angle: " + csv + " has no knee_angle column");
-    options.triceps.kneeAngle = {knee->angle};
+                           "needs the knee angle of every stride: " + loaded.kneeMissing);
+    options.triceps.kneeAngle.clear();
+    for (const Stride& knee : loaded.knees) options.triceps.kneeAngle.push_back(knee.angle);
     options.triceps.params =
         loadTricepsFile(findResource(kDefaultTricepsFile, context.argv0), params);
 }

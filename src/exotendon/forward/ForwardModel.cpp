@@ -34,9 +34,11 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
     stateCount_ = static_cast<std::size_t>(base + (config_.neural.isExcitation() ? 2 : 1));
     neuralOnStrideKnots_ = config_.neural.getSpline().sameKnots(signals_->angleSpline());
     if (config_.unitPath && config_.mode != ForwardMode::Prescribed)
-        throw std::invalid_argument("ForwardModel: a unit's path needs prescribed kinematics");
+        throw SettingError("mode", "free",
+                           "ForwardModel: a unit's path needs prescribed kinematics");
     if (config_.unitPath && !config_.unitPath->kneeSpline().sameKnots(signals_->angleSpline()))
-        throw std::invalid_argument("ForwardModel: the knee spline must share the stride's knots");
+        throw SettingError("unitPath", "",
+                           "ForwardModel: the knee spline must share the stride's knots");
 }
 
 double ForwardModel::mtuLengthAt(const CubicSpline::Point& p, double angle,
