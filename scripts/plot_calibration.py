@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Figures and an HTML report of one `exotendon calibrate` output folder (docs/calibration.md).
 
-Usage:  /usr/bin/python3 scripts/plot_calibration.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_calibration.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
-Reads OUTDIR/fit.csv and OUTDIR/calibration.json and writes OUTDIR/figures/<stem>.svg and .png
-for the stems
+Reads OUTDIR/fit.csv and OUTDIR/calibration.json and writes OUTDIR/figures/<stem>.png (and
+<stem>.svg with --svg) for the stems
     moment_fit       measured (max(0, m_PF)) and model plantarflexion moment over the stride,
                      with the fitted activation on a second axis
     fascicle_strain  model fascicle strain L_CE/L_CE0 over the stride (and the measured one when
@@ -55,7 +55,9 @@ def by_stride(cols):
 
 
 def save(fig, folder, stem):
-    fig.savefig(os.path.join(folder, stem + ".svg"), metadata={"Date": None})
+    """FOLDER/STEM.png (and .svg when --svg asked for it), without dates or software stamps."""
+    if plot_common.Request.svg:
+        fig.savefig(os.path.join(folder, stem + ".svg"), metadata={"Date": None})
     fig.savefig(os.path.join(folder, stem + ".png"), dpi=120, metadata={"Software": None})
 
 
@@ -212,7 +214,8 @@ def make_all(outdir, plt):
         return report_html(cal, CAPTIONS)
 
     plot_common.replace_figures(outdir, draw)
-    print(f"{PROG}: wrote {os.path.join(outdir, 'figures')}/ ({', '.join(STEMS)}; svg and png) "
+    print(f"{PROG}: wrote {os.path.join(outdir, 'figures')}/ ({', '.join(STEMS)}; "
+          f"{'svg and png' if plot_common.Request.svg else 'png'}) "
           f"and {os.path.join(outdir, 'report.html')}")
 
 

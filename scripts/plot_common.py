@@ -1,15 +1,22 @@
 """Shared by exotendon's plotting scripts (plot_sweep.py, plot_calibration.py, plot_design.py,
-plot_population.py, plot_uncertainty.py): the command line `SCRIPT [--quiet-missing-deps] [--]
-OUTDIR`, the matplotlib import with its documented exit code 3, the house style, saving a figure
-deterministically (SVG and PNG, no dates or software stamps), swapping a complete figures folder
-(and report page) into place, reading their CSV inputs, the scripts' main(), and error exits.
-Imported from the scripts' own folder."""
+plot_population.py, plot_uncertainty.py): the command line `SCRIPT [--quiet-missing-deps] [--svg]
+[--] OUTDIR`, the matplotlib import with its documented exit code 3, the house style, saving a
+figure deterministically (PNG, and SVG when --svg asks for it; no dates or software stamps),
+swapping a complete figures folder (and report page) into place, reading their CSV inputs, the
+scripts' main(), and error exits. Imported from the scripts' own folder."""
 import csv
 import os
 import shutil
 import sys
 
 MISSING_MATPLOTLIB_EXIT = 3
+OPTIONS = ("--quiet-missing-deps", "--svg")
+
+
+class Request:
+    """What the command line asked for: SVGs besides the PNGs (--svg; set by parse_command_line(),
+    read by save_figure() and report_page.figure())."""
+    svg = False
 
 
 def fail(prog, message, code):
@@ -19,7 +26,8 @@ def fail(prog, message, code):
 
 
 def parse_command_line(prog, script, argv):
-    """(OUTDIR, quiet_missing_deps) from argv; a usage error exits with code 2."""
+    """(OUTDIR, quiet_missing_deps) from argv, and Request.svg set when --svg is given; a usage
+    error exits with code 2."""
     options, args = [], []
     rest = argv[1:]
     while rest:
@@ -28,10 +36,11 @@ def parse_command_line(prog, script, argv):
             args += rest
             break
         (options if arg.startswith("-") and arg != "-" else args).append(arg)
-    unknown = [o for o in options if o != "--quiet-missing-deps"]
+    unknown = [o for o in options if o not in OPTIONS]
     if unknown or len(args) != 1:
-        fail(prog, f"usage: {script} [--quiet-missing-deps] [--] OUTDIR"
+        fail(prog, f"usage: {script} [--quiet-missing-deps] [--svg] [--] OUTDIR"
              + (f" (unknown option {unknown[0]})" if unknown else ""), 2)
+    Request.svg = "--svg" in options
     return args[0], "--quiet-missing-deps" in options
 
 
@@ -117,14 +126,34 @@ def read_columns(path, error, cell_value):
     return columns
 
 
+def lay_out(fig):
+    """Runs the figure's layout engine (constrained or tight) at the resolution of the PNG, then
+    turns it off: savefig() then draws the figure once at these positions, without the extra
+    pass over every artist it makes to lay out a figure that still has an engine."""
+    engine = fig.get_layout_engine()
+    if engine is None:
+        return
+    import matplotlib  # imported already (import_matplotlib)
+    screen_dpi = fig.dpi
+    saved_dpi = matplotlib.rcParams["savefig.dpi"]
+    fig.dpi = screen_dpi if saved_dpi == "figure" else saved_dpi
+    try:
+        engine.execute(fig)
+    finally:
+        fig.dpi = screen_dpi
+    fig.set_layout_engine("none")
+
+
 def save_figure(plt, fig, folder, stem):
-    """FOLDER/STEM.png and .svg of `fig` without dates or software stamps; closes it. The layout
-    (a figure's constrained or tight layout engine) is computed once, for the PNG, and the SVG
-    keeps it: both show the figure at the same positions, for the price of one layout."""
+    """FOLDER/STEM.png of `fig` (and .svg when Request.svg) without dates or software stamps;
+    closes it. The layout (a figure's constrained or tight layout engine) is computed once, for
+    the PNG, and the SVG keeps it: both show the figure at the same positions, for the price of
+    one layout."""
+    lay_out(fig)
     fig.savefig(os.path.join(folder, stem + ".png"), format="png",
                 metadata={"Software": None}, facecolor="white")
-    fig.set_layout_engine("none")
-    fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
+    if Request.svg:
+        fig.savefig(os.path.join(folder, stem + ".svg"), format="svg", metadata={"Date": None})
     plt.close(fig)
 
 

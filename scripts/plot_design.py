@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Figures and an HTML report of one `exotendon design` output folder (docs/design.md).
 
-Usage:  /usr/bin/python3 scripts/plot_design.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_design.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
 Reads OUTDIR/designs.csv, comparison.csv, optimum.json and series/{optimum,best_linear}_stride1.csv
-and writes OUTDIR/figures/<stem>.svg and <stem>.png for the stems
+and writes OUTDIR/figures/<stem>.png (<stem>.svg too with --svg) for the stems
     design_map        total metabolic cost relative to no exo over the first two mapped
                       dimensions (the lowest over any further dimension), infeasible cells
                       hatched, the best grid design and the optimiser's result marked; with one

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Figures and an HTML report of one `exotendon batch` (or `exotendon merge`) output folder.
 
-Usage:  /usr/bin/python3 scripts/plot_population.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_population.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
 Reads OUTDIR/population.csv and OUTDIR/population_curves.csv and writes
-  OUTDIR/figures/<stem>.svg and <stem>.png for the stems
+  OUTDIR/figures/<stem>.png (<stem>.svg too with --svg) for the stems
       population_sweet_spot   the sweet spot (% K_SEE, A; N·m/rad, B) and its cost saving (C)
                               of every trial, with the mean ± SD and the median across trials
       population_curves       total metabolic cost relative to no exo versus K_EXO of every

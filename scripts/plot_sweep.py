@@ -2,11 +2,11 @@
 """Figures and an HTML report of one `exotendon sweep` or `exotendon forward` output folder (§10);
 the report's page is written by scripts/sweep_report.py.
 
-Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_sweep.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
 Reads OUTDIR/summary.csv, strides.csv, summary.json and series/stride<S>_k<I>_<K>.csv (a forward
 run's series/stride<S>_k<I>_<K>_n<R>.csv, R the stride in a row: R = 1 is shown) and writes
-  OUTDIR/figures/<stem>.svg and <stem>.png for the stems
+  OUTDIR/figures/<stem>.png (<stem>.svg too with --svg) for the stems
       moments, peak_forces, fascicle_strain, powers, positive_work, activation_cost
   and, when the sweep priced the compensation by the modelled dorsiflexor
   (--compensation muscle, §12), also
@@ -18,8 +18,8 @@ them are complete, so a failed run leaves the previous set (or none) untouched.
 
 Time-series figures show the first stride of the sweep (its number is in the caption); the
 versus-stiffness figures show the mean over strides with ± 1 SD error bars when several
-strides were analysed. Every plotted artist carries an SVG id (gid) so that tests can count
-the series of a figure:  line_*  data lines,  fill_*  shaded areas,  errorbar_*  error bars,
+strides were analysed. Every plotted artist carries an SVG id (gid; --svg) so that tests can
+count the series of a figure:  line_*  data lines,  fill_*  shaded areas,  errorbar_*  error bars,
 clutch_*  clutch engage/disengage markers,  ref_*  reference lines,  sweetspot  the marker.
 
 Reruns give byte-identical files (fixed svg.hashsalt, no dates, no software stamps).
@@ -71,6 +71,21 @@ def read_table(path):
             raise NotASweep(f"{path}:{line}, column {name}: not a number: {cell!r}")
 
     return plot_common.read_columns(path, NotASweep, number)
+
+
+def read_series_table(path):
+    """A series file as {column: float array}, numpy converting a column at a time (the files
+    are large); a file it cannot convert so (a row of another length, an empty or bad cell) is
+    read again by read_table, whose values are the same and whose error names the cell."""
+    header, rows = plot_common.read_rows(path, NotASweep)
+    rows = [row for row in rows if row]
+    if all(len(row) == len(header) for row in rows):
+        try:
+            return {name: np.array(cells, dtype=float)
+                    for name, cells in zip(header, zip(*rows))}
+        except ValueError:
+            pass
+    return {name: np.asarray(values, dtype=float) for name, values in read_table(path).items()}
 
 
 def need_columns(table, names, where):
@@ -172,9 +187,8 @@ class Sweep:
         """Time series of the shown stride at grid index i, with the column 'pct' added."""
         if i not in self._series:
             path = self.series_files[i]
-            table = read_table(path)
-            need_columns(table, SERIES_COLUMNS, path)
-            s = {name: np.asarray(values, dtype=float) for name, values in table.items()}
+            s = read_series_table(path)
+            need_columns(s, SERIES_COLUMNS, path)
             t0 = float(self.stride_info.get("start_time_s", s["time"][0]))
             duration = float(self.stride_info.get("duration_s") or
                              (s["time"][-1] - s["time"][0]))
@@ -314,7 +328,7 @@ def panel_letters(fig, panels):
     (titles would sit at different heights when only some panels have a top axis). The layout
     leaves a band of 0.28 in at the top for them."""
     fig.get_layout_engine().set(rect=(0, 0, 1, 1 - 0.28 / fig.get_figheight()))
-    fig.canvas.draw()
+    fig.draw_without_rendering()  # the layout, to find the panels' edges (nothing rasterized)
     renderer = fig.canvas.get_renderer()
     to_fig = fig.transFigure.inverted()
     for ax, text in panels:
@@ -659,7 +673,7 @@ FIGURES = {
 # the report's headline figure
 HEADLINE_FIGURE = "activation_cost"
 # the figures that take longest to draw (panel letters need a draw of their own)
-SLOW_FIGURES = ("activation_cost", "dorsiflexor", "moments")
+SLOW_FIGURES = ("activation_cost", "dorsiflexor", "moments", "powers")
 
 
 def figure_stems(sweep):

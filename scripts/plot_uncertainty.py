@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Figures and an HTML report of one `exotendon uncertainty` output folder.
 
-Usage:  /usr/bin/python3 scripts/plot_uncertainty.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_uncertainty.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
 Reads OUTDIR/uncertainty.json, OUTDIR/draws.csv (Monte Carlo draws, if any) and OUTDIR/sobol.csv
-(if a Saltelli design was run) and writes OUTDIR/figures/<stem>.svg and <stem>.png for
+(if a Saltelli design was run) and writes OUTDIR/figures/<stem>.png (<stem>.svg too with --svg) for
       uncertainty_histograms  histograms over the draws of the sweet spot (% K_SEE, A; N·m/rad,
                               B) and of its cost saving (C), with the median and the central
                               95 % of the draws

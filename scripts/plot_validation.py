@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Figures and an HTML report of one `exotendon validate` output folder (docs/validation.md).
 
-Usage:  /usr/bin/python3 scripts/plot_validation.py [--quiet-missing-deps] [--] OUTDIR
+Usage:  /usr/bin/python3 scripts/plot_validation.py [--quiet-missing-deps] [--svg] [--] OUTDIR
 
-Reads OUTDIR/validation.json and writes OUTDIR/figures/<stem>.svg and <stem>.png for the stems
+Reads OUTDIR/validation.json and writes OUTDIR/figures/<stem>.png (<stem>.svg too with --svg) for the stems
     study_<STUDY>     per study: its measured change against stiffness (± its spread where the
                       study gives one) beside the model's curve for every model choice (whole-body
                       change, or the plantarflexors' metabolic change for a study that reports

@@ -3,7 +3,7 @@ uncertainty, validate), result first: the title, the headline (the answer in a s
 one line what deviates, if anything), the headline figure, a short table of the key quantities
 per condition; then the other figures and tables; the inputs, the model's parameters and the
 provenance last, each folded in a <details>. The page is self-contained (no script, no network:
-its images are the PNG files of figures/ beside it) and readable at a phone's width (viewport
+its images are the PNG files of figures/ beside it, linked to their SVGs when --svg wrote them) and readable at a phone's width (viewport
 meta, images and tables never wider than the screen). Standard library only.
 
 The browser test (scripts/browser_test.sh) finds the headline by id="headline" and the headline
@@ -11,6 +11,8 @@ figure by id="headline-figure"."""
 
 import html
 import math
+
+from plot_common import Request
 
 STYLE = ("body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:70em;"
          "margin:0.8em auto;padding:0 0.8em;color:#222;line-height:1.4}"
@@ -57,13 +59,16 @@ def table(header, rows, cls=None):
 
 
 def figure(number, stem, title, caption, headline=False):
-    """A figure of figures/: its PNG inline, linked to its SVG."""
+    """A figure of figures/: its PNG inline, linked to its SVG when the SVGs were asked for
+    (--svg, plot_common.Request), else to the PNG itself."""
     ident = "headline-figure" if headline else esc(stem)
-    return (f'<figure id="{ident}" data-stem="{esc(stem)}"><a href="figures/{esc(stem)}.svg">'
-            f'<img src="figures/{esc(stem)}.png" alt="{esc(title)}"></a>'
+    png, svg = f"figures/{esc(stem)}.png", f"figures/{esc(stem)}.svg"
+    files = (f'<a href="{svg}">SVG</a>, ' if Request.svg else "") + f'<a href="{png}">PNG</a>'
+    return (f'<figure id="{ident}" data-stem="{esc(stem)}">'
+            f'<a href="{svg if Request.svg else png}">'
+            f'<img src="{png}" alt="{esc(title)}"></a>'
             f"<figcaption><b>Figure {number}. {esc(title)}.</b> {esc(caption)} "
-            f'(<a href="figures/{esc(stem)}.svg">SVG</a>, '
-            f'<a href="figures/{esc(stem)}.png">PNG</a>)</figcaption></figure>')
+            f"({files})</figcaption></figure>")
 
 
 def folded(summary, body):

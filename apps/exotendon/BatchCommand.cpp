@@ -121,7 +121,7 @@ class Progress {
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-void populationPlots(const std::string& out, bool noPlots, const Context& context) {
+void populationPlots(const std::string& out, bool noPlots, bool svg, const Context& context) {
     if (noPlots) return;
     std::string script;
     try {
@@ -130,7 +130,7 @@ void populationPlots(const std::string& out, bool noPlots, const Context& contex
         std::cerr << "warning: no population figures: " << e.what() << "\n";
         return;
     }
-    const PlotOutcome outcome = makePlots(out, script);
+    const PlotOutcome outcome = makePlots(out, script, kDefaultPython, svg);
     if (outcome.ok)
         std::cout << "figures: " << out << "/figures/ (population_sweet_spot, population_curves)\n";
     else if (!outcome.message.empty())
@@ -317,7 +317,7 @@ int runBatch(BatchCliOptions bo, const Context& context) {
     folder.removeOtherTrials(rows.ids);
     const std::vector<Failure> failures = folder.finish(outcomes, bo.jobs);
     report(failures, outcomes.size() - failures.size(), folder.path().string());
-    populationPlots(folder.path().string(), bo.sweep.noPlots, context);
+    populationPlots(folder.path().string(), bo.sweep.noPlots, bo.sweep.svg, context);
     return failures.empty() ? 0 : kSomeTrialsFailed;
 }
 
@@ -325,6 +325,7 @@ struct MergeCliOptions {
     std::vector<std::string> dirs;
     std::string out;
     bool noPlots = false;
+    bool svg = false;  // --svg
 };
 
 /// Whether `dir` is a part of an uncertainty run (else a batch shard)
@@ -417,7 +418,7 @@ RowOutcome mergeRow(const ManifestRow& row, const BatchInfo& first, const BatchF
 
 int runMerge(const MergeCliOptions& mo, const Context& context) {
     if (isUncertaintyShard(mo.dirs.front()))
-        return mergeUncertainty(mo.dirs, mo.out, mo.noPlots, context);
+        return mergeUncertainty(mo.dirs, mo.out, mo.noPlots, mo.svg, context);
     std::vector<BatchInfo> infos;
     for (const std::string& d : mo.dirs) infos.push_back(BatchFolder::readInfo(d));
     const BatchInfo& first = infos.front();
@@ -449,7 +450,7 @@ int runMerge(const MergeCliOptions& mo, const Context& context) {
     folder.removeOtherTrials(ids);
     const std::vector<Failure> failures = folder.finish(outcomes);
     report(failures, outcomes.size() - failures.size(), folder.path().string());
-    populationPlots(folder.path().string(), mo.noPlots, context);
+    populationPlots(folder.path().string(), mo.noPlots, mo.svg, context);
     return failures.empty() ? 0 : kSomeTrialsFailed;
 }
 
@@ -481,6 +482,7 @@ Command addBatchCommand(CLI::App& app, const Context& context) {
     addSweepModelOptions(*cli, s.model);
     cli->add_option("--max-memory", s.in.maxMemory, "memory budget of each trial, e.g. 8G");
     cli->add_flag("--no-plots", s.noPlots, "do not make the population figures");
+    addSvgFlag(cli, s.svg);
     return {cli, [bo, &context] { return runBatch(*bo, context); }};
 }
 
@@ -492,6 +494,7 @@ Command addMergeCommand(CLI::App& app, const Context& context) {
         ->required();
     cli->add_option("--out", mo->out, "output folder")->required();
     cli->add_flag("--no-plots", mo->noPlots, "do not make the population figures");
+    addSvgFlag(cli, mo->svg);
     return {cli, [mo, &context] { return runMerge(*mo, context); }};
 }
 

@@ -42,6 +42,7 @@ struct CalibrateCliOptions {
            atol = kDefaults.forward.integrator.absoluteTolerance;
     double prominenceDeg = units::toDegrees(units::kDefaultProminence);
     bool noPlots = false;
+    bool svg = false;  // --svg
     std::string out = "results-calibration";
 };
 
@@ -168,7 +169,7 @@ int runCalibrateCommand(const CalibrateCliOptions& co, const Context& context) {
     printWarnings(writeWarnings);
     std::cout << describeCalibration(result) << "results: " << co.out
               << "/ (model.json, calibration.json, activation_pattern.csv, fit.csv)\n";
-    if (!co.noPlots) reportPlots(out, context);
+    if (!co.noPlots) reportPlots(out, context, co.svg);
     return 0;
 }
 }  // namespace
@@ -243,6 +244,7 @@ Command addCalibrateCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", co->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", co->noPlots, "do not make the figures");
+    addSvgFlag(cli, co->svg);
     return {cli, [co, &context] { return runCalibrateCommand(*co, context); }};
 }
 

@@ -115,6 +115,7 @@ struct SweepCliOptions {
     double speed = 0;
     std::string out = "results";
     bool noPlots = false;
+    bool svg = false;  // --svg: the figures as SVG too
     bool calibrate = false;
 };
 
@@ -213,8 +214,12 @@ void printWarnings(const Warnings& warnings, std::ostream& out);
 
 /// Makes the figures of the output folder `outDir` with the script of its kind (plotScriptOf:
 /// sweep, forward, design, calibrate, ...); a missing plotting dependency is reported on stderr
-/// and is not an error (the numerical outputs stand). Returns true if made.
-bool reportPlots(const std::string& outDir, const Context& context);
+/// and is not an error (the numerical outputs stand). Returns true if made. `svg`: SVGs besides
+/// the PNGs (--svg).
+bool reportPlots(const std::string& outDir, const Context& context, bool svg);
+
+/// The flag --svg of a command that draws figures (the default: PNG only).
+void addSvgFlag(CLI::App* cli, bool& svg);
 
 Command addInfoCommand(CLI::App& app, const Context& context);
 Command addSweepCommand(CLI::App& app, const Context& context);
@@ -226,7 +231,7 @@ Command addMergeCommand(CLI::App& app, const Context& context);
 Command addUncertaintyCommand(CLI::App& app, const Context& context);
 /// `exotendon merge` of the shard folders of an uncertainty run (`uncertainty --shard`).
 int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& out, bool noPlots,
-                     const Context& context);
+                     bool svg, const Context& context);
 Command addDesignCommand(CLI::App& app, const Context& context);
 Command addValidateCommand(CLI::App& app, const Context& context);
 

@@ -40,6 +40,7 @@ struct DesignCliOptions {
     double speed = 0;
     std::string out = "results-design";
     bool noPlots = false;
+    bool svg = false;  // --svg
     bool forward = false;
     std::string forwardCheck;           // "", prescribed or free
     std::vector<std::string> heatmaps;  // as given: names, each possibly "a,b,c"
@@ -291,7 +292,7 @@ int runDesignCommand(const DesignCliOptions& o, const Context& context) {
                                             : "")
               << describeEvidence(record.evidence) << "results: " << o.out
               << "/ (designs.csv, comparison.csv, optimum.json, series/)\n";
-    if (!o.noPlots) reportPlots(out, context);
+    if (!o.noPlots) reportPlots(out, context, o.svg);
     return 0;
 }
 }  // namespace
@@ -352,6 +353,7 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
                     "w_met_J,max_ce_strain) over the first two mapped dimensions")
         ->expected(1, 20);
     cli->add_flag("--no-plots", o->noPlots, "do not make the figures and report.html");
+    addSvgFlag(cli, o->svg);
     return {cli, [o, &context] { return runDesignCommand(*o, context); }};
 }
 

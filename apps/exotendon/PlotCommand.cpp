@@ -8,11 +8,12 @@
 
 namespace exotendon::app {
 
-bool reportPlots(const std::string& outDir, const Context& context) {
+bool reportPlots(const std::string& outDir, const Context& context, bool svg) {
     std::cout << "making figures (matplotlib) ...\n" << std::flush;
     PlotOutcome outcome;
     try {
-        outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0));
+        outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0),
+                            kDefaultPython, svg);
     } catch (const InputError& e) {  // the plot script is not installed
         outcome.message = e.what();
     }
@@ -21,16 +22,24 @@ bool reportPlots(const std::string& outDir, const Context& context) {
     return outcome.ok;
 }
 
+void addSvgFlag(CLI::App* cli, bool& svg) {
+    cli->add_flag("--svg", svg,
+                  "also write each figure as SVG (figures/<name>.svg, text as text, for editing); "
+                  "without it the figures are PNG only");
+}
+
 Command addPlotCommand(CLI::App& app, const Context& context) {
     auto dir = std::make_shared<std::string>();
+    auto svg = std::make_shared<bool>(false);
     CLI::App* cli = app.add_subcommand(
         "plot",
         "(re)make the figures of an output folder: sweep and forward (with report.html), design, "
         "calibrate, uncertainty, batch");
     cli->add_option("DIR", *dir, "output folder of an exotendon command")->required();
-    return {cli, [dir, &context] {
-                const PlotOutcome outcome =
-                    makePlots(*dir, findResource(plotScriptOf(*dir), context.argv0));
+    addSvgFlag(cli, *svg);
+    return {cli, [dir, svg, &context] {
+                const PlotOutcome outcome = makePlots(
+                    *dir, findResource(plotScriptOf(*dir), context.argv0), kDefaultPython, *svg);
                 (outcome.ok ? std::cout : std::cerr) << outcome.message << "\n";
                 return plotExitCode(outcome);
             }};

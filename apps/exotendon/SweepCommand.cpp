@@ -81,7 +81,7 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
 
 int runSweepCommand(const SweepCliOptions& so, const Context& context) {
     const std::string out = sweepJob(so, context, context.command, std::cout, std::cerr);
-    if (!so.noPlots) reportPlots(out, context);
+    if (!so.noPlots) reportPlots(out, context, so.svg);
     return 0;
 }
 }  // namespace
@@ -113,6 +113,7 @@ Command addSweepCommand(CLI::App& app, const Context& context) {
         "fit the model to the input strides first (docs/model.md §9), write it as model.json "
         "beside the results and sweep with it");
     cli->add_flag("--no-plots", so->noPlots, "do not make the figures and report.html");
+    addSvgFlag(cli, so->svg);
     return {cli, [so, &context] { return runSweepCommand(*so, context); }};
 }
 

@@ -69,10 +69,11 @@ std::function<void(std::size_t, std::size_t)> progressPrinter() {
     };
 }
 
-void uncertaintyPlots(const std::string& out, const std::string& shown, const Context& context) {
+void uncertaintyPlots(const std::string& out, const std::string& shown, bool svg,
+                      const Context& context) {
     try {
         const std::string script = findResource("scripts/plot_uncertainty.py", context.argv0);
-        const PlotOutcome p = makePlots(out, script);
+        const PlotOutcome p = makePlots(out, script, kDefaultPython, svg);
         if (p.ok)
             std::cout << "figures: " << shown << "/figures/ (uncertainty_histograms, "
                       << "sensitivity)\n";
@@ -176,7 +177,7 @@ RunInputs uncertaintyRecord(const UncertaintyCliOptions& uo, const InputOptions:
     ui.files = loaded.files;
     ui.modelFile = modelPath;
     ui.specFile = uo.spec;
-    ui.command = canonicalCommand(context, {"--out", "--jobs", "--shard"}, {"--no-plots"});
+    ui.command = canonicalCommand(context, {"--out", "--jobs", "--shard"}, {"--no-plots", "--svg"});
     ui.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
     return ui;
 }
@@ -234,7 +235,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     const UncertaintyResult result = assembleUncertainty(spec, rows, outputs);
     printWarnings(writeUncertainty(out, result, spec, ui));
     printSummary(result, keys, so.out);
-    if (!so.noPlots) uncertaintyPlots(out, so.out, context);
+    if (!so.noPlots) uncertaintyPlots(out, so.out, so.svg, context);
     return 0;
 }
 
@@ -266,11 +267,12 @@ Command addUncertaintyCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", s.out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", s.noPlots, "do not make the figures");
+    addSvgFlag(cli, s.svg);
     return {cli, [uo, &context] { return runUncertaintyCommand(*uo, context); }};
 }
 
 int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& outDir, bool noPlots,
-                     const Context& context) {
+                     bool svg, const Context& context) {
     std::vector<UncertaintyShard> parts;
     for (const std::string& d : dirs) parts.push_back(readUncertaintyShard(d));
     const UncertaintyShard& first = parts.front();
@@ -330,7 +332,7 @@ int mergeUncertainty(const std::vector<std::string>& dirs, const std::string& ou
     std::vector<std::string> keys;
     for (const auto& p : spec.parameters) keys.push_back(p.first);
     printSummary(result, keys, outDir);
-    if (!noPlots) uncertaintyPlots(out, outDir, context);
+    if (!noPlots) uncertaintyPlots(out, outDir, svg, context);
     return 0;
 }
 

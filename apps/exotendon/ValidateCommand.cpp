@@ -28,6 +28,7 @@ struct ValidateCliOptions {
     std::string deviceMass = "0";  // KG per leg, or from-study (§13.4)
     std::string out = "results-validate";
     bool noPlots = false;
+    bool svg = false;  // --svg
 };
 
 int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
@@ -73,7 +74,7 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     std::cout << calibrationStatement(described, vo.in.usesDefaultStride()) << "\n"
               << describeValidation(result) << "results: " << vo.out
               << "/ (validation.csv, validation.json)\n";
-    if (!vo.noPlots) reportPlots(out, context);
+    if (!vo.noPlots) reportPlots(out, context, vo.svg);
     return 0;
 }
 }  // namespace
@@ -117,6 +118,7 @@ Command addValidateCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", vo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", vo->noPlots, "do not make the figures and report.html");
+    addSvgFlag(cli, vo->svg);
     return {cli, [vo, &context] { return runValidateCommand(*vo, context); }};
 }
 

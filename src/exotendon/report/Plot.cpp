@@ -66,7 +66,7 @@ std::string refusal(const std::string& outDir, const AtomicDirectory::Recorded& 
 }  // namespace
 
 PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
-                      const std::string& python) {
+                      const std::string& python, bool svg) {
     const std::string interpreter = plotPython(python);
     PlotOutcome outcome;
     std::error_code ec;
@@ -81,7 +81,9 @@ PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
         return outcome;
     }
 
-    std::vector<std::string> args = {interpreter, scriptPath, "--quiet-missing-deps", "--", outDir};
+    std::vector<std::string> args = {interpreter, scriptPath, "--quiet-missing-deps"};
+    if (svg) args.push_back("--svg");
+    args.insert(args.end(), {"--", outDir});
     std::vector<char*> argv;
     for (std::string& arg : args) argv.push_back(arg.data());
     argv.push_back(nullptr);

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Figures and report of a sweep output folder (§10): runs scripts/plot_sweep.py with a
-/// Python interpreter that has matplotlib. The script writes `<outDir>/figures/*.svg|png` (all
-/// or none) and `<outDir>/report.html`; the numerical outputs are never touched, so a missing
-/// interpreter or matplotlib is reported (ok = false) and is not an error of the sweep.
+/// Python interpreter that has matplotlib. The script writes `<outDir>/figures/*.png` (and *.svg
+/// when asked for; all or none) and `<outDir>/report.html`; the numerical outputs are never
+/// touched, so a missing interpreter or matplotlib is reported (ok = false) and is not an error of
+/// the sweep.
 
 #include <string>
 
@@ -35,9 +36,10 @@ std::string missingMatplotlibMessage(const std::string& python);
 /// The interpreter actually used: $EXOTENDON_PYTHON when set and not empty, else `python`.
 std::string plotPython(const std::string& python = kDefaultPython);
 
-/// Runs `<interpreter> <scriptPath> --quiet-missing-deps -- <outDir>` (posix_spawnp, no shell:
-/// any characters in the paths are fine; a name without '/' is looked up in PATH), waits for
-/// it and lets its stdout/stderr through. The interpreter is plotPython(python).
+/// Runs `<interpreter> <scriptPath> --quiet-missing-deps [--svg] -- <outDir>` (posix_spawnp, no
+/// shell: any characters in the paths are fine; a name without '/' is looked up in PATH), waits
+/// for it and lets its stdout/stderr through. The interpreter is plotPython(python); `svg` adds
+/// --svg (each figure as SVG too; without it PNG only).
 ///   ok = true                  exit code 0;
 ///   missing interpreter        ok = false, exitCode -1, message = missingMatplotlibMessage(...)
 ///                              followed by why it could not be started;
@@ -55,7 +57,7 @@ std::string plotPython(const std::string& python = kDefaultPython);
 /// (AtomicDirectory::recordAdditions).
 /// Never throws for these conditions (std::bad_alloc aside).
 PlotOutcome makePlots(const std::string& outDir, const std::string& scriptPath,
-                      const std::string& python = kDefaultPython);
+                      const std::string& python = kDefaultPython, bool svg = false);
 
 /// The plotting script of an output folder of the program, chosen by what the folder holds
 /// (relative to the installation, for findResource):
