@@ -4,9 +4,10 @@ results-default): times the README's main command with its figures, the same wit
 and the plotting script alone (scripts/plot_sweep.py on the finished folder), each REPEAT times,
 and prints the median and the fastest wall time and the CPU time of the children.
 
-  bench/figures_bench.py [--build BUILD] [--repeat N] [--script PATH]
+  bench/figures_bench.py [--build BUILD] [--repeat N] [--script PATH] [--svg]
 
---script times another plot_sweep.py (an older checkout's, say) on the same folder. A benchmark,
+--script times another plot_sweep.py (an older checkout's, say) on the same folder; --svg times
+the figures with their SVGs (the program's and the script's --svg; the default is PNG only). A benchmark,
 not a test: the times depend on the machine and on what else it runs (the target is 2 s on two
 cores for the figure step)."""
 
@@ -48,10 +49,13 @@ def main(argv):
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--script", default=os.path.join(ROOT, "scripts", "plot_sweep.py"))
+    parser.add_argument("--svg", action="store_true", help="the figures as SVG too")
     args = parser.parse_args(argv[1:])
+    svg = ["--svg"] if args.svg else []
     exotendon = os.path.join(args.build, "exotendon")
     python = os.environ.get("EXOTENDON_PYTHON") or "/usr/bin/python3"
-    print(f"figures benchmark: {exotendon}, {python}, {os.cpu_count()} CPUs, load "
+    print(f"figures benchmark{' with SVG' if args.svg else ''}: {exotendon}, {python}, "
+          f"{os.cpu_count()} CPUs, load "
           + " ".join(f"{x:.2f}" for x in os.getloadavg()))
     with tempfile.TemporaryDirectory(prefix="exotendon-figures-bench-") as work:
         out = os.path.join(work, "results-default")
@@ -59,11 +63,11 @@ def main(argv):
                  "figure step (plot script alone)": []}
         for _ in range(args.repeat):
             shutil.rmtree(out, ignore_errors=True)
-            steps["sweep with figures (main job)"].append(timed([exotendon, "sweep", "--out", out]))
+            steps["sweep with figures (main job)"].append(timed([exotendon, "sweep", *svg, "--out", out]))
             shutil.rmtree(out, ignore_errors=True)
             steps["sweep --no-plots"].append(timed([exotendon, "sweep", "--no-plots", "--out", out]))
             steps["figure step (plot script alone)"].append(
-                timed([python, args.script, "--", out]))
+                timed([python, args.script, *svg, "--", out]))
         for name, runs in steps.items():
             report(name, runs)
     return 0

@@ -328,7 +328,7 @@ def panel_letters(fig, panels):
     (titles would sit at different heights when only some panels have a top axis). The layout
     leaves a band of 0.28 in at the top for them."""
     fig.get_layout_engine().set(rect=(0, 0, 1, 1 - 0.28 / fig.get_figheight()))
-    fig.draw_without_rendering()  # the layout, to find the panels' edges (nothing rasterized)
+    fig.get_layout_engine().execute(fig)  # the layout alone, to find the panels' edges
     renderer = fig.canvas.get_renderer()
     to_fig = fig.transFigure.inverted()
     for ax, text in panels:
@@ -672,7 +672,7 @@ FIGURES = {
 
 # the report's headline figure
 HEADLINE_FIGURE = "activation_cost"
-# the figures that take longest to draw (panel letters need a draw of their own)
+# the figures that take longest to draw, slowest first (panel letters need a layout of their own)
 SLOW_FIGURES = ("activation_cost", "dorsiflexor", "moments", "powers")
 
 
@@ -690,7 +690,8 @@ def make_all(outdir):
 
     def draw(folder):
         # the slowest figures first, so that the workers finish at about the same time
-        order = sorted(figure_stems(sweep), key=lambda stem: stem not in SLOW_FIGURES)
+        order = sorted(figure_stems(sweep), key=lambda stem: SLOW_FIGURES.index(stem)
+                       if stem in SLOW_FIGURES else len(SLOW_FIGURES))
         captions = plot_common.draw_figures(plt, folder, order,
                                             lambda stem: FIGURES[stem][1](sweep))
         # the headline figure (the sweet spot on the cost curve) first

@@ -301,7 +301,7 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
     TempDir tmp("exotendon-design");
     const AppRun run = runApp(
         "design --map k=0:0.2:1 engage=10:2:16% --max-exo-torque 45 --optimise "
-        "--max-evaluations 20 --out " +
+        "--max-evaluations 20 --svg --out " +
         quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     ASSERT_EQ(run.output.find("matplotlib is not available"), std::string::npos)
@@ -322,7 +322,7 @@ TEST(AppDesign, FiguresOfTheMapAndTheOptimum) {
     EXPECT_TRUE(std::filesystem::exists(tmp / "out/report.html"));
     const std::string before = readText(tmp / "out/figures/cost_breakdown.svg");
     // `exotendon plot DIR` redraws a design folder with the design figures, the same bytes
-    const AppRun again = runApp("plot " + quote(tmp / "out"));
+    const AppRun again = runApp("plot --svg " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_EQ(readText(tmp / "out/figures/cost_breakdown.svg"), before);
     EXPECT_EQ(readText(tmp / "out/figures/design_map.svg"), map);
@@ -413,7 +413,7 @@ TEST(AppDesign, HeatMapsOfChosenQuantities) {
     TempDir tmp("exotendon-design");
     const AppRun run = runApp(
         "design --map k=0:0.2:1 engage=10:2:16% disengage=55:5:65% --max-exo-torque 45 "
-        "--heatmap w_met_J,exo_torque_margin_Nm --heatmap max_ce_strain --out " +
+        "--heatmap w_met_J,exo_torque_margin_Nm --heatmap max_ce_strain --svg --out " +
         quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     ASSERT_EQ(run.output.find("matplotlib is not available"), std::string::npos)
@@ -437,7 +437,7 @@ TEST(AppDesign, HeatMapsOfChosenQuantities) {
     EXPECT_NE(readText(tmp / "out/report.html").find("figures/heatmap_max_ce_strain.svg"),
               std::string::npos);
     // `exotendon plot DIR` redraws a design folder with the design figures, the same bytes
-    const AppRun again = runApp("plot " + quote(tmp / "out"));
+    const AppRun again = runApp("plot --svg " + quote(tmp / "out"));
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_EQ(readText(tmp / "out/figures/heatmap_w_met_J.svg"), map);
 
@@ -450,7 +450,7 @@ TEST(AppDesign, HeatMapsOfChosenQuantities) {
     ASSERT_EQ(file.exitCode, 0) << file.output;
     for (const char* q : {"w_pos_exo_J", "w_neg_exo_J"})
         EXPECT_TRUE(
-            std::filesystem::exists(tmp / ("out2/figures/heatmap_" + std::string(q) + ".svg")))
+            std::filesystem::exists(tmp / ("out2/figures/heatmap_" + std::string(q) + ".png")))
             << q;
     std::ofstream(tmp / "bad.json") << R"({"heatmaps": ["w_met_J", "colour"]})";
     const AppRun bad = runApp("design --design " + quote(tmp / "bad.json") + " --no-plots --out " +

@@ -398,7 +398,7 @@ TEST(AppOutputSafety, AnInterruptedBatchResumeLeavesNoStalePopulation) {
     EXPECT_NE(curves.find("\n0.25,"), std::string::npos) << curves;
     EXPECT_FALSE(fs::exists(out / "figures"));
     EXPECT_EQ(runApp("plot " + quote(out.string())).exitCode, 0);
-    EXPECT_TRUE(fs::is_regular_file(out / "figures" / "population_curves.svg"));
+    EXPECT_TRUE(fs::is_regular_file(out / "figures" / "population_curves.png"));
 }
 
 // Why: `exotendon uncertainty` wrote its default folder results/uncertainty inside the sweep's

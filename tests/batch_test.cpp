@@ -619,7 +619,7 @@ TEST(AppBatch, PopulationFiguresAreMadeAndReproducible) {
     TempDir tmp("exotendon-batch");
     write(tmp / "manifest.csv", "id,resample,mass\na,200,\nb,200,80\nc,200,62\n");
     const std::string m = "batch " + quote(tmp / "manifest.csv") +
-                          " --stiffness 0,0.25,0.5,0.75,1 --out " + quote(tmp / "out");
+                          " --stiffness 0,0.25,0.5,0.75,1 --svg --out " + quote(tmp / "out");
     const AppRun run = runApp(m);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("figures: "), std::string::npos) << run.output;

@@ -66,7 +66,7 @@ TEST(CalibrateApp, DefaultCycle) {
     checkOutput(dir, "");
     // `exotendon plot` redraws a calibration folder with its own figures and report, result
     // first (the fit's error in the headline)
-    const test::AppRun plot = test::runApp("plot " + test::quote(dir / "cal"));
+    const test::AppRun plot = test::runApp("plot --svg " + test::quote(dir / "cal"));
     ASSERT_EQ(plot.exitCode, 0) << plot.output;
     EXPECT_TRUE(std::filesystem::exists(dir / "cal/figures/moment_fit.svg")) << plot.output;
     EXPECT_NE(plot.output.find("report.html"), std::string::npos) << plot.output;

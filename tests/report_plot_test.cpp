@@ -208,12 +208,15 @@ std::string escapeHtml(const std::string& text) {
     return out;
 }
 
-void checkReport(const fs::path& outDir) {
+/// The report of a sweep folder; `svg`: the figures were drawn with --svg (each PNG linked to its
+/// SVG), else the page names no SVG.
+void checkReport(const fs::path& outDir, bool svg = true) {
     const std::string html = readText((outDir / "report.html").string());
     ASSERT_FALSE(html.empty());
     for (const std::string& stem : kStems) {
         EXPECT_NE(html.find("<img src=\"figures/" + stem + ".png\""), std::string::npos) << stem;
-        EXPECT_NE(html.find("href=\"figures/" + stem + ".svg\""), std::string::npos) << stem;
+        EXPECT_NE(html.find("href=\"figures/" + stem + ".png\""), std::string::npos) << stem;
+        EXPECT_EQ(html.find("href=\"figures/" + stem + ".svg\"") != std::string::npos, svg) << stem;
     }
     for (const char* link : {"summary.csv", "strides.csv", "summary.json", "series/"})
         EXPECT_NE(html.find("href=\"" + std::string(link) + "\""), std::string::npos) << link;
@@ -265,7 +268,7 @@ std::vector<std::string> leftovers(const fs::path& dir) {
 TEST(ReportPlot, DefaultSweepGivesEveryFigureWithOneSeriesPerStiffness) {
     TempDir tmp("exotendon_report_plot_default");
     const fs::path out = tmp.path() / "sweep out";  // a space: no shell may split the path
-    runSweep("", out);
+    runSweep("--svg", out);
     ensurePlots(out);
     const int stiffnesses = stiffnessCount(out);
     EXPECT_EQ(stiffnesses, 11);  // the default grid 0:0.1:1
@@ -285,10 +288,10 @@ TEST(ReportPlot, DefaultSweepGivesEveryFigureWithOneSeriesPerStiffness) {
 TEST(ReportPlot, RerunGivesIdenticalFiles) {
     TempDir tmp("exotendon_report_plot_rerun");
     const fs::path out = tmp.path() / "sweep";
-    runSweep("", out);
+    runSweep("--svg", out);
     ensurePlots(out);
     const auto first = folderContents(out);
-    const PlotOutcome again = makePlots(out.string(), plotScript());
+    const PlotOutcome again = makePlots(out.string(), plotScript(), kDefaultPython, true);
     ASSERT_TRUE(again.ok) << again.message;
     const auto second = folderContents(out);
     ASSERT_EQ(first.size(), second.size());
@@ -304,7 +307,7 @@ TEST(ReportPlot, SeveralStridesShowErrorBars) {
                                  test::sharedRaw(test::kSubject01 + "subject01_walk_ID.sto"));
     TempDir tmp("exotendon_report_plot_multi");
     const fs::path out = tmp.path() / "multi";
-    runSweep(multiStrideArguments(), out);
+    runSweep(multiStrideArguments() + " --svg", out);
     ensurePlots(out);
     const auto svgs = checkFigureFiles(out);
     // stride 1 of this trial has no disengaging turn: the clutch stays engaged to its end
@@ -327,7 +330,7 @@ TEST(ReportPlot, ForwardFolderGivesTheSweepFiguresOfItsFirstStrideInARow) {
     EXPECT_NE(run.output.find("exotendon plot " + out.string()), std::string::npos) << run.output;
     ASSERT_TRUE(fs::is_regular_file(out / "series" / "stride1_k01_0.500_n2.csv"));
     EXPECT_FALSE(fs::exists(out / "figures"));  // forward makes none itself
-    const test::AppRun plot = runApp("plot " + quote(out.string()));
+    const test::AppRun plot = runApp("plot --svg " + quote(out.string()));
     ASSERT_EQ(plot.exitCode, 0) << plot.output;
     const auto svgs = checkFigureFiles(out);
     checkSeriesCounts(svgs, {2, 2, true, true});  // ± SD over the strides simulated in a row
@@ -338,6 +341,43 @@ TEST(ReportPlot, ForwardFolderGivesTheSweepFiguresOfItsFirstStrideInARow) {
     EXPECT_NE(html.find("the first of the 2 simulated in a row"), std::string::npos);
     EXPECT_NE(html.find("the data&#x27;s clutch"), std::string::npos);
     EXPECT_EQ(leftovers(out), std::vector<std::string>{"events.csv"});  // the forward's own file
+}
+
+/// The names of the files in `dir` ending in `extension`.
+std::set<std::string> filesEndingIn(const fs::path& dir, const std::string& extension) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().extension() == extension) names.insert(entry.path().filename().string());
+    return names;
+}
+
+// The figures are PNG only unless --svg asks for SVGs too (sweep and plot alike); a plot without
+// --svg replaces the figures whole, SVGs included.
+TEST(ReportPlot, SvgOnlyWhenAskedFor) {
+    TempDir tmp("exotendon_report_plot_svg");
+    const fs::path out = tmp.path() / "sweep";
+    runSweep("", out);
+    const fs::path figures = out / "figures";
+    ASSERT_TRUE(fs::is_directory(figures));
+    std::set<std::string> pngs, svgs;
+    for (const std::string& stem : kStems) {
+        pngs.insert(stem + ".png");
+        svgs.insert(stem + ".svg");
+    }
+    EXPECT_EQ(filesEndingIn(figures, ".png"), pngs);
+    EXPECT_TRUE(filesEndingIn(figures, ".svg").empty());
+    checkReport(out, false);
+
+    const test::AppRun withSvg = runApp("plot --svg " + quote(out.string()));
+    ASSERT_EQ(withSvg.exitCode, 0) << withSvg.output;
+    EXPECT_EQ(filesEndingIn(figures, ".svg"), svgs);
+    EXPECT_EQ(filesEndingIn(figures, ".png"), pngs);
+    checkReport(out, true);
+
+    const test::AppRun without = runApp("plot " + quote(out.string()));
+    ASSERT_EQ(without.exitCode, 0) << without.output;
+    EXPECT_TRUE(filesEndingIn(figures, ".svg").empty());
+    checkReport(out, false);
 }
 
 TEST(ReportPlot, MissingInterpreterLeavesTheNumbersIntact) {
@@ -465,7 +505,7 @@ TEST(ReportPlot, FailedRunKeepsThePreviousFigures) {
     ensurePlots(out);
     const auto before = folderContents(out / "figures");
     const std::string report = readText((out / "report.html").string());
-    ASSERT_EQ(before.size(), 2 * kStems.size());
+    ASSERT_EQ(before.size(), kStems.size());  // PNG only (no --svg)
 
     // a series file goes missing: the script fails before anything is replaced
     ASSERT_TRUE(fs::remove(out / "series" / "stride1_k05_0.500.csv"));

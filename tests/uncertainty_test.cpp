@@ -295,8 +295,8 @@ TEST(AppUncertainty, AnOutputThatDoesNotVaryHasUndefinedIndices) {
                  "parameters": {"dorsiflexor.max_isometric_force_N":
                      {"distribution": "uniform", "min": 1000, "max": 3000}}})";
     }
-    const auto run = runApp("uncertainty " + quote(tmp / "u.json") + " --stiffness 0:0.2:1 --out " +
-                            quote(tmp / "out"));
+    const auto run = runApp("uncertainty " + quote(tmp / "u.json") +
+                            " --stiffness 0:0.2:1 --svg --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("sweet_spot_percent_k_see: does not vary over the Saltelli design"),
               std::string::npos)

@@ -215,7 +215,8 @@ TEST(AppValidate, FigureScriptWritesEveryFigureAndTheReport) {
     TempDir tmp("exotendon-validate");
     const AppRun run = runApp("validate --no-plots --out " + quote(tmp / "out"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
-    const PlotOutcome plot = makePlots(tmp / "out", sourceFile("scripts/plot_validation.py"));
+    const PlotOutcome plot =
+        makePlots(tmp / "out", sourceFile("scripts/plot_validation.py"), kDefaultPython, true);
     ASSERT_TRUE(plot.ok) << plot.message;
     const nlohmann::json j = nlohmann::json::parse(readText(tmp / "out/validation.json"));
     std::vector<std::string> figures = {"best_stiffness"};

@@ -24,8 +24,7 @@ bool reportPlots(const std::string& outDir, const Context& context, bool svg) {
 
 void addSvgFlag(CLI::App* cli, bool& svg) {
     cli->add_flag("--svg", svg,
-                  "also write each figure as SVG (figures/<name>.svg, text as text, for editing); "
-                  "without it the figures are PNG only");
+                  "also write the figures as SVG (figures/*.svg, for editing); default: PNG only");
 }
 
 Command addPlotCommand(CLI::App& app, const Context& context) {
