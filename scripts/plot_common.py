@@ -128,8 +128,8 @@ def read_columns(path, error, cell_value):
 
 def lay_out(fig):
     """Runs the figure's layout engine (constrained or tight) at the resolution of the PNG, then
-    turns it off: savefig() then draws the figure once at these positions, without the extra
-    pass over every artist it makes to lay out a figure that still has an engine."""
+    removes it: savefig() then draws the figure once at these positions, without the extra pass
+    over every artist it makes for a figure that has an engine (even a placeholder, 'none')."""
     engine = fig.get_layout_engine()
     if engine is None:
         return
@@ -141,7 +141,7 @@ def lay_out(fig):
         engine.execute(fig)
     finally:
         fig.dpi = screen_dpi
-    fig.set_layout_engine("none")
+    fig.set_layout_engine(None)  # no engine (the house style sets no automatic layout)
 
 
 def save_figure(plt, fig, folder, stem):
