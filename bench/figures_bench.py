@@ -2,7 +2,9 @@
 """Benchmark of the figure step of the main job (README "Quick start": exotendon sweep --out
 results-default): times the README's main command with its figures, the same with --no-plots,
 and the plotting script alone (scripts/plot_sweep.py on the finished folder), each REPEAT times,
-and prints the median and the fastest wall time and the CPU time of the children.
+and prints the median and the fastest wall time and the CPU time of the children; then the
+figure step's critical path (bench/figures_critical_path.py: the parent's CPU time plus the busier
+worker's, what the wall time is on two free cores), median of REPEAT runs.
 
   bench/figures_bench.py [--build BUILD] [--repeat N] [--script PATH] [--svg]
 
@@ -44,6 +46,16 @@ def report(name, runs):
           f" CPU median {statistics.median(cpus):6.2f} s  ({len(runs)} runs)")
 
 
+def critical_path(python, script, svg, out):
+    """Seconds of the figure step's critical path (bench/figures_critical_path.py) on `out`."""
+    done = subprocess.run([python, os.path.join(HERE, "figures_critical_path.py"), "--script-dir",
+                           os.path.dirname(os.path.abspath(script)), *svg, "--", out],
+                          capture_output=True, text=True, check=False)
+    if done.returncode != 0 or not done.stdout.startswith("critical path "):
+        sys.exit(f"figures_critical_path.py failed ({done.returncode}): {done.stderr[-500:]}")
+    return float(done.stdout.split()[2])
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -70,6 +82,10 @@ def main(argv):
                 timed([python, args.script, *svg, "--", out]))
         for name, runs in steps.items():
             report(name, runs)
+        paths = [critical_path(python, args.script, svg, out) for _ in range(args.repeat)]
+        print(f"{'figure step, critical path':<34} median {statistics.median(paths):6.2f} s, "
+              f"fastest {min(paths):6.2f} s  (parent's CPU + the busier worker's: the wall time "
+              f"on two free cores)")
     return 0
 
 
