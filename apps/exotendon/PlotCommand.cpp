@@ -13,12 +13,13 @@ std::string plotMessage(const PlotOutcome& outcome) {
     return outcome.ok ? text : "exotendon plot: " + text;
 }
 
-bool reportPlots(const std::string& outDir, const Context& context) {
+bool reportPlots(const std::string& outDir, const Context& context, bool svg) {
     std::cout << "making figures (matplotlib) ...\n" << std::flush;
     PlotOutcome outcome;
     std::string message;
     try {
-        outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0));
+        outcome = makePlots(outDir, findResource(plotScriptOf(outDir), context.argv0),
+                            kDefaultPython, svg);
         message = plotMessage(outcome);
     } catch (const InputError& e) {  // the plot script is not installed
         message = e.what();
@@ -27,16 +28,23 @@ bool reportPlots(const std::string& outDir, const Context& context) {
     return outcome.ok;
 }
 
+void addSvgFlag(CLI::App* cli, bool& svg) {
+    cli->add_flag("--svg", svg,
+                  "also write the figures as SVG (figures/*.svg, for editing); default: PNG only");
+}
+
 Command addPlotCommand(CLI::App& app, const Context& context) {
     auto dir = std::make_shared<std::string>();
+    auto svg = std::make_shared<bool>(false);
     CLI::App* cli = app.add_subcommand(
         "plot",
         "(re)make the figures of an output folder: sweep and forward (with report.html), design, "
         "calibrate, uncertainty, batch");
     cli->add_option("DIR", *dir, "output folder of an exotendon command")->required();
-    return {cli, [dir, &context] {
-                const PlotOutcome outcome =
-                    makePlots(*dir, findResource(plotScriptOf(*dir), context.argv0));
+    addSvgFlag(cli, *svg);
+    return {cli, [dir, svg, &context] {
+                const PlotOutcome outcome = makePlots(
+                    *dir, findResource(plotScriptOf(*dir), context.argv0), kDefaultPython, *svg);
                 (outcome.ok ? std::cout : std::cerr) << plotMessage(outcome) << "\n";
                 return plotExitCode(outcome);
             }};

@@ -29,6 +29,7 @@ struct ValidateCliOptions {
     SweepModelChoices triceps;     // --triceps, --knee-compensation, --triceps-file (§13.2)
     std::string out = "results-validate";
     bool noPlots = false;
+    bool svg = false;  // --svg
 };
 
 int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
@@ -76,7 +77,7 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     std::cout << calibrationStatement(described, vo.in.usesDefaultStride()) << "\n"
               << describeValidation(result) << "results: " << vo.out
               << "/ (validation.csv, validation.json)\n";
-    if (!vo.noPlots) reportPlots(out, context);
+    if (!vo.noPlots) reportPlots(out, context, vo.svg);
     return 0;
 }
 }  // namespace
@@ -121,6 +122,7 @@ Command addValidateCommand(CLI::App& app, const Context& context) {
     cli->add_option("--out", vo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     cli->add_flag("--no-plots", vo->noPlots, "do not make the figures and report.html");
+    addSvgFlag(cli, vo->svg);
     return {cli, [vo, &context] { return runValidateCommand(*vo, context); }};
 }
 
