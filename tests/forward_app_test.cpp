@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/CsvCells.h"
+#include "support/Paths.h"
 #include "support/RunApp.h"
 
 namespace exotendon {
