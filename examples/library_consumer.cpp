@@ -1,6 +1,7 @@
 // A pipeline on the façade <exotendon/api.h> alone (no Simbody, no JSON; C++17 or C++20; NDEBUG
 // kept): the installed model and default stride, a stiffness sweep looked up by value, one
-// forward condition, and a bad array refused with the library's message.
+// forward condition, a small design map, and a bad file and a bad array refused with the
+// library's message (every exotendon error is an exotendon::Error).
 #include <exotendon/api.h>
 
 #include <cstdio>
@@ -22,6 +23,16 @@ int main() {
         const exotendon::ForwardOutcome f =
             exotendon::forward(model, in.strides.front(), 0.5, exotendon::ActivationSource{});
         std::printf("forward W_total: %.3f J\n", f.summaries.front().wTotal);
+        exotendon::DesignSpec spec = exotendon::defaultDesignSpec();
+        spec.dimensions = {exotendon::parseMapDimension("k=0:0.5:1", "map")};
+        const exotendon::DesignResult map = exotendon::design(model, in.strides, spec);
+        std::printf("design map: %zu designs\n", map.rows.size());
+        try {
+            files.stride = share + "/data/no_such_trial.csv";
+            exotendon::loadStrides(model, files);
+        } catch (const exotendon::Error& e) {
+            std::cout << "refused: " << e.what() << "\n";
+        }
         exotendon::ArrayTrial bad{{0, 0.1}, {0, 0.1}, {1}};
         exotendon::stridesFromArrays(model, bad, {});
     } catch (const exotendon::InputError& e) {
