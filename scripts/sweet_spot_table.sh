@@ -33,7 +33,7 @@ for compensation in constant muscle; do
     done
     "$program" sweep --no-plots --stiffness "$grid" --compensation "$compensation" \
         --device-mass "$device_mass" --out "$work/$compensation-minetti-alexander-device" >/dev/null
-    for knee in none constant; do
+    for knee in none constant muscle; do
         "$program" sweep --no-plots --stiffness "$grid" --compensation "$compensation" \
             --triceps split --knee-compensation "$knee" \
             --out "$work/$compensation-minetti-alexander-split-$knee" >/dev/null
@@ -76,7 +76,7 @@ for compensation in ("constant", "muscle"):
     row(f"{compensation}-minetti-alexander-device",
         f"{compensation}, device {device_mass} kg a leg", "minetti-alexander")
 for compensation in ("constant", "muscle"):
-    for knee in ("none", "constant"):
+    for knee in ("none", "constant", "muscle"):
         row(f"{compensation}-minetti-alexander-split-{knee}",
             f"{compensation}, triceps split, knee {knee}", "minetti-alexander")
 PY
