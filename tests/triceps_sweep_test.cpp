@@ -204,7 +204,7 @@ TEST(TricepsSweep, TheKneeIsResampledAndScaledAsTheStride) {
                 1e-9);
 }
 
-TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsOrRefusesSplit) {
+TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsButDesignRefusesSplit) {
     TempDir tmp("exotendon-triceps");
     std::ofstream(tmp / "m.csv") << "id,kinematics,moments,heel_strikes,resample,mass,speed\n"
                                     "d70,,,,200,,1.25\n";
@@ -220,14 +220,14 @@ TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsOrRefusesSplit) {
     const AppRun validate =
         runApp("validate --experiment collins2015" + split + quote(tmp / "validate"));
     EXPECT_EQ(validate.exitCode, 0) << validate.output;
-    for (const std::string& command :
-         {std::string("design"), "uncertainty " + quote(tmp / "u.json")}) {
-        const AppRun refused = runApp(command + split + quote(tmp / "refused"));
-        EXPECT_EQ(refused.exitCode, 2) << refused.output;
-        EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon"),
-                  std::string::npos)
-            << refused.output;
-    }
+    const AppRun uncertainty = runApp("uncertainty " + quote(tmp / "u.json") +
+                                      " --stiffness 0:0.5:1" + split + quote(tmp / "uncertainty"));
+    EXPECT_EQ(uncertainty.exitCode, 0) << uncertainty.output;
+    const AppRun refused = runApp("design" + split + quote(tmp / "refused"));
+    EXPECT_EQ(refused.exitCode, 2) << refused.output;
+    EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon design"),
+              std::string::npos)
+        << refused.output;
 }
 
 }  // namespace

@@ -314,5 +314,61 @@ TEST(AppUncertainty, AnOutputThatDoesNotVaryHasUndefinedIndices) {
                 std::string::npos);
 }
 
+/// draws.csv's rows as numbers (the header left out)
+std::vector<std::vector<double>> drawRows(const std::filesystem::path& csv) {
+    std::istringstream lines(test::readText(csv));
+    std::string line;
+    std::getline(lines, line);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(lines, line)) {
+        std::istringstream cells(line);
+        std::string cell;
+        rows.emplace_back();
+        while (std::getline(cells, cell, ',')) rows.back().push_back(std::stod(cell));
+    }
+    return rows;
+}
+
+// `--triceps split` on uncertainty (issue 29): each draw's sweep shares the demand between the
+// soleus and the gastrocnemius and prices the knee, so each draw's sweet spot is what `exotendon
+// sweep --triceps split` gives on a model file with the draw's K_SEE, and not the lumped run's;
+// the run says on screen that the drawn muscle keys are the lumped unit's.
+TEST(AppUncertainty, SplitDrawsSweepBothUnitsAndTheKnee) {
+    TempDir tmp("exotendon-uncertainty");
+    std::ofstream(tmp / "u.json") << R"({"format": "exotendon-uncertainty-1", "seed": 7,
+        "draws": 3, "parameters": {"muscle.tendon_stiffness_N_per_m": {"distribution":
+        "lognormal", "median": 270000, "gsd": 1.3, "min": 190000, "max": 800000}}})";
+    const std::string grid = " --stiffness 0:0.1:1.5 --no-plots --out ";
+    const std::string split = " --triceps split --knee-compensation constant";
+    const auto lumped = runApp("uncertainty " + quote(tmp / "u.json") + grid + quote(tmp / "l"));
+    ASSERT_EQ(lumped.exitCode, 0) << lumped.output;
+    const auto run =
+        runApp("uncertainty " + quote(tmp / "u.json") + split + grid + quote(tmp / "s"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("warning: with --triceps split the drawn muscle parameters "
+                              "(muscle.tendon_stiffness_N_per_m) are the lumped unit's"),
+              std::string::npos)
+        << run.output;
+    EXPECT_EQ(lumped.output.find("the lumped unit's"), std::string::npos) << lumped.output;
+    const auto l = drawRows(tmp / "l/draws.csv"), s = drawRows(tmp / "s/draws.csv");
+    ASSERT_EQ(s.size(), 3u);
+    ASSERT_EQ(l.size(), 3u);
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        EXPECT_EQ(s[k][1], l[k][1]);                      // the same draws
+        EXPECT_NE(s[k][2], l[k][2]) << "draw " << k + 1;  // another sweet spot [% K_SEE]
+    }
+    // draw 2 as a sweep of its own
+    nlohmann::json model = nlohmann::json::parse(
+        test::readText(test::sourceFile("models/default_stride_calibrated.json")));
+    model["muscle"]["tendon_stiffness_N_per_m"] = s[1][1];
+    std::ofstream(tmp / "m.json") << model.dump(2);
+    const auto sweep =
+        runApp("sweep --model " + quote(tmp / "m.json") + split + grid + quote(tmp / "sweep"));
+    ASSERT_EQ(sweep.exitCode, 0) << sweep.output;
+    const auto summary = nlohmann::json::parse(test::readText(tmp / "sweep/summary.json"));
+    EXPECT_DOUBLE_EQ(summary["sweet_spot"]["refined"]["percent_k_see"].get<double>(), s[1][2]);
+    EXPECT_DOUBLE_EQ(summary["sweet_spot"]["refined"]["k_rot_Nm_per_rad"].get<double>(), s[1][3]);
+}
+
 }  // namespace
 }  // namespace exotendon

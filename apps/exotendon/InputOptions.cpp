@@ -192,7 +192,7 @@ void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& com
         throw SettingError("triceps", choices.triceps,
                            "is not built for exotendon " + command +
                                " yet (its pipeline replays the lumped unit only); use it with "
-                               "sweep or batch");
+                               "sweep, batch, validate or uncertainty");
 }
 
 std::string sweepModelArguments(const SweepModelChoices& choices) {

@@ -116,14 +116,16 @@ void printSummary(const UncertaintyResult& result, const std::vector<std::string
     std::cout << "results: " << shown << "/ (draws.csv, sobol.csv, uncertainty.json)\n";
 }
 
-SweepOptions uncertaintySweepOptions(const SweepCliOptions& so) {
+/// The sweeps' options; with `--triceps split` the triceps file and every stride's knee too.
+SweepOptions uncertaintySweepOptions(const SweepCliOptions& so, const InputOptions::Loaded& loaded,
+                                     const ModelParams& params, const Context& context) {
     SweepOptions options;
     options.stiffnessFractions = parseStiffnessGrid(so.stiffness, "--stiffness");
     options.clutch.prominenceThreshold = units::fromDegrees(so.prominenceDeg);
     parseClutchEvents(so.engage, so.disengage, options.clutch, "--engage", "--disengage");
     options.speed = so.speed;
     applySweepModelOptions(so.model, options);
-    refuseTricepsSplit(so.model, "uncertainty");
+    applyTricepsInputs(so.model, loaded, params, context, options);
     options.keepSeries = false;
     return options;
 }
@@ -209,12 +211,13 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     inputs.push_back(uo.spec);
     const std::string out = checkOutputFolder(so.out, "uncertainty", inputs);
-    const SweepOptions options = uncertaintySweepOptions(so);
+    const SweepOptions options = uncertaintySweepOptions(so, loaded, params, context);
     printWarnings(loaded.warnings);
     const AnkleModel model(params);
     std::vector<std::string> keys;
     for (const auto& p : spec.parameters) keys.push_back(p.first);
     const SweetSpotModel sweeps(model, params, loaded.strides, options, keys);
+    printWarnings(sweeps.drawNotes());
     const Shard shard = !uo.shard.empty()
                             ? parseShard(uo.shard, "--shard")
                             : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),

@@ -167,6 +167,25 @@ const std::vector<std::string>& sweetSpotOutputNames() {
     return names;
 }
 
+namespace {
+/// What the soleus and the gastrocnemius take from the model when the triceps file is read
+/// (io/TricepsFile.h): the curves, the insertion, the knee height. A drawn value would not reach
+/// them, so under `--triceps split` drawing one is refused.
+bool inheritedBySplitUnits(const std::string& key) {
+    return key.rfind("muscle.curves.", 0) == 0 || key == "geometry.insertion_posterior_m" ||
+           key == "body.shank_length_m";
+}
+void refuseInheritedKeys(const std::vector<std::string>& keys) {
+    for (const std::string& k : keys)
+        if (inheritedBySplitUnits(k))
+            throw SettingError("triceps", "split",
+                               "the uncertainty file draws " + k +
+                                   ", which the soleus and the gastrocnemius take from the model "
+                                   "once, when the triceps file is read; drawing it with split is "
+                                   "not built (docs/batch.md)");
+}
+}  // namespace
+
 SweetSpotModel::SweetSpotModel(const AnkleModel& model, const ModelParams& base,
                                const std::vector<Stride>& strides, const SweepOptions& options,
                                const std::vector<std::string>& keys)
@@ -177,8 +196,22 @@ SweetSpotModel::SweetSpotModel(const AnkleModel& model, const ModelParams& base,
     options_.section12 = !(options_.metabolics == MetabolicModel::MinettiAlexander &&
                            options_.compensation == Compensation::Constant);
     for (const std::string& k : keys_) muscleOnly_ = muscleOnly_ && k.rfind("muscle.", 0) == 0;
+    if (options_.triceps.split) refuseInheritedKeys(keys_);
     if (muscleOnly_)
         geometry_ = prepareStrideGeometry(model_, strides_, options_.clutch, warnings_);
+}
+
+Warnings SweetSpotModel::drawNotes() const {
+    std::string lumped;
+    for (const std::string& k : keys_)
+        if (k.rfind("muscle.", 0) == 0) lumped += (lumped.empty() ? "" : ", ") + k;
+    if (!options_.triceps.split || lumped.empty()) return {};
+    return {"with {triceps} split the drawn muscle parameters (" + lumped +
+            ") are the lumped unit's and leave the soleus's and the gastrocnemius's (the triceps "
+            "file's) as they are; they act through the lumped replay the split starts from: K_SEE "
+            "scales the grid (K_EXO = k_frac K_SEE) and the N m/rad, and C of section 7 (the "
+            "lumped W_met(0) per integral of m_PF,MTU) prices W_comp and the constant W_comp,knee "
+            "(docs/batch.md)"};
 }
 
 ModelParams SweetSpotModel::paramsFor(const std::vector<double>& values) const {

@@ -87,6 +87,11 @@ class SweetSpotModel {
     SweetSpotOutput operator()(const std::vector<double>& values) const;
     /// the model parameters used for `values` (validated)
     ModelParams paramsFor(const std::vector<double>& values) const;
+    /// With `--triceps split` (options.triceps.split): what the drawn `muscle.` keys do there (the
+    /// lumped unit's, not the soleus's or gastrocnemius's), one warning; else none. (The keys
+    /// the units inherit from the model, `muscle.curves.*`, `geometry.insertion_posterior_m`
+    /// and `body.shank_length_m`, are refused by the constructor with a SettingError.)
+    Warnings drawNotes() const;
 
   private:
     const AnkleModel& model_;
