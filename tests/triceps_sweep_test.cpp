@@ -1,8 +1,10 @@
 // §13.2–§13.3 in the sweep and the program (issue 29 items 1, 2, 4): --triceps split and
 // --knee-compensation parsed, refused where they cannot work, the units' W_met and the knee's
-// compensation in W_total, the default run unchanged, and the knee of an OpenSim trial.
+// compensation in W_total, the units' columns equal to hand sums of their series, the default
+// run unchanged, and the knee of an OpenSim trial.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -161,6 +163,80 @@ TEST(TricepsSweep, TheProgramWritesTheUnitsColumnsAndSeries) {
                  name.find("_gastrocnemius.") != std::string::npos;
     }
     EXPECT_EQ(units, 4 * 3u);
+}
+
+/// ∫f(y) dt by the trapezoid rule, closed around the cycle of duration `period` (§7), by hand
+double handTrapezoid(const std::vector<double>& t, const std::vector<double>& y, double period,
+                     double (*f)(double)) {
+    double sum = 0;
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        sum += 0.5 * (f(y[i]) + f(y[i + 1])) * (t[i + 1] - t[i]);
+    return sum + 0.5 * (f(y.back()) + f(y.front())) * (t.front() + period - t.back());
+}
+double itself(double v) { return v; }
+double positivePart(double v) { return std::max(v, 0.0); }
+double negativePart(double v) { return std::min(v, 0.0); }
+
+// Issue 29 item 1: every per-unit quantity in the outputs. The split run's columns of each unit
+// (mean activation, fascicle range, MTU work) and the gastrocnemius's knee columns equal sums
+// done by hand on the unit's written series; the lumped run has none of them.
+TEST(TricepsSweep, TheUnitsColumnsEqualHandSumsOfTheirSeries) {
+    TempDir tmp("exotendon-triceps");
+    const std::string grid = " --no-plots --stiffness 0:0.5:1 --out ";
+    const AppRun run =
+        runApp("sweep --triceps split --knee-compensation constant" + grid + quote(tmp / "split"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const AppRun lumped = runApp("sweep" + grid + quote(tmp / "lumped"));
+    ASSERT_EQ(lumped.exitCode, 0) << lumped.output;
+    const TricepsParams units =
+        loadTricepsFile(test::sourceFile("models/triceps_rajagopal2016.json"), calibratedModel());
+    // summary.csv: the means over the one stride, its values
+    const Table strides = readCsv(tmp / "split/summary.csv", unknownableSummaryColumns());
+    const Table plain = readCsv(tmp / "lumped/summary.csv", unknownableSummaryColumns());
+    const std::size_t row = 1;  // 0.5 K_SEE
+    const double period = strides.column("stride_duration_s")[row];
+    const auto cell = [&](const std::string& c) { return strides.column(c)[row]; };
+    const std::pair<const char*, double> unitsL0[] = {
+        {"sol", units.soleus.optimalFascicleLength},
+        {"gas", units.gastrocnemius.optimalFascicleLength}};
+    for (const auto& [unit, l0] : unitsL0) {
+        const std::string prefix = std::string(unit) + "_";
+        const Table s =
+            readCsv(tmp / ("split/series/stride1_k01_0.500_" +
+                           std::string(unit[0] == 's' ? "soleus" : "gastrocnemius") + ".csv"));
+        const std::vector<double>& t = s.column("time");
+        const std::vector<double>& power = s.column("mtu_power_W");
+        const std::vector<double>& l = s.column("fascicle_length_m");
+        EXPECT_NEAR(cell(prefix + "w_pos_mtu_J"), handTrapezoid(t, power, period, positivePart),
+                    1e-9);
+        EXPECT_NEAR(cell(prefix + "w_neg_mtu_J"), handTrapezoid(t, power, period, negativePart),
+                    1e-9);
+        EXPECT_LT(cell(prefix + "w_neg_mtu_J"), 0.0);
+        EXPECT_NEAR(cell(prefix + "mean_activation"),
+                    handTrapezoid(t, s.column("activation"), period, itself) / period, 1e-12);
+        EXPECT_DOUBLE_EQ(cell(prefix + "min_ce_strain"),
+                         *std::min_element(l.begin(), l.end()) / l0);
+        EXPECT_DOUBLE_EQ(cell(prefix + "max_ce_strain"),
+                         *std::max_element(l.begin(), l.end()) / l0);
+        EXPECT_LT(cell(prefix + "min_ce_strain"), cell(prefix + "max_ce_strain"));
+        for (const char* c : {"w_pos_mtu_J", "w_neg_mtu_J", "mean_activation", "min_ce_strain"})
+            EXPECT_FALSE(plain.hasColumn(prefix + c)) << c;
+    }
+    // the gastrocnemius's knee: m_K,GAS integrates to the column, the demands decompose m_K
+    const Table g = readCsv(tmp / "split/series/stride1_k01_0.500_gastrocnemius.csv");
+    const std::vector<double>& mK = g.column("knee_moment_Nm");
+    const std::vector<double>& mGas = g.column("gas_knee_moment_Nm");
+    EXPECT_NEAR(cell("int_gas_knee_moment_Nms"),
+                handTrapezoid(g.column("time"), mGas, period, itself), 1e-9);
+    double flexing = 0;
+    for (std::size_t i = 0; i < mK.size(); ++i) {
+        EXPECT_EQ(g.column("knee_flexor_demand_Nm")[i], std::max(0.0, mK[i] - mGas[i])) << i;
+        EXPECT_EQ(g.column("knee_extensor_demand_Nm")[i], std::max(0.0, mGas[i] - mK[i])) << i;
+        flexing = std::max(flexing, g.column("knee_flexion_rad")[i]);
+    }
+    EXPECT_GT(flexing, 0.5);  // swing flexion, in radians
+    EXPECT_FALSE(
+        readCsv(tmp / "split/series/stride1_k01_0.500_soleus.csv").hasColumn("gas_knee_moment_Nm"));
 }
 
 TEST(TricepsSweep, TheOpenSimTrialsKneeInRadiansFlexionPositive) {

@@ -41,6 +41,9 @@ struct TricepsSeries {
     /// the gastrocnemius's knee-flexion moment F_GAS·r_K, what it delivers [N·m]
     std::vector<double> gastrocnemiusKneeMoment;
     std::vector<double> kneeFlexion;  ///< θ_K per sample [rad] (the paths'), for the knee muscles
+    /// the net knee moment m_K [N·m, flexion positive] per sample, where a sweep keeps the series
+    /// for its outputs (sweepTriceps; empty otherwise): the knee muscles' demands (kneeDemands)
+    std::vector<double> netKneeMoment;
 };
 
 /// The equal-stress shares of the demand of the lumped replay `pf` of `stride`

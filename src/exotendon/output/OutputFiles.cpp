@@ -134,10 +134,18 @@ void writeNumberTable(const std::string& path, const std::vector<std::string>& l
 void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
                       const StrideSeries& series,
                       const std::vector<std::pair<std::string, std::string>>& header) {
+    writeSeriesFiles(dir, stem, storageName, series, header, {});
+}
+
+void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
+                      const StrideSeries& series,
+                      const std::vector<std::pair<std::string, std::string>>& header,
+                      const std::vector<SeriesColumn>& extra) {
     std::vector<std::string> labels;
     std::vector<const std::vector<double>*> values;
     for (const SeriesColumn& c : seriesColumns(series))
         labels.push_back(c.label), values.push_back(c.values);
+    for (const SeriesColumn& c : extra) labels.push_back(c.label), values.push_back(c.values);
     writeStorage(dir.file(stem + ".sto"), storageName, labels, values, false, header);
     writeCsv(dir.file(stem + ".csv"), labels, values);
 }

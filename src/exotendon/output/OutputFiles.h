@@ -51,5 +51,10 @@ void writeNumberTable(const std::string& path, const std::vector<std::string>& l
 void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
                       const StrideSeries& series,
                       const std::vector<std::pair<std::string, std::string>>& header);
+/// The same with the columns `extra` (one value per sample each) after those of `series`.
+void writeSeriesFiles(AtomicDirectory& dir, const std::string& stem, const std::string& storageName,
+                      const StrideSeries& series,
+                      const std::vector<std::pair<std::string, std::string>>& header,
+                      const std::vector<SeriesColumn>& extra);
 
 }  // namespace exotendon

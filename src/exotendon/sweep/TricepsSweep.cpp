@@ -36,15 +36,25 @@ namespace {
 double maxOf(const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
+double minOf(const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
 double maxShortening(const std::vector<double>& fascicleVelocity) {
     double m = 0;
     for (double v : fascicleVelocity) m = std::max(m, -v);
     return m;
 }
 
-// The §13.2 columns of `r` from the units' summaries and series.
-void setTricepsColumns(StrideSummary& r, const TricepsSummary& t, const TricepsSeries& s) {
+// The §13.2 columns of `r` from the units' summaries and series (`p` their parameters).
+void setTricepsColumns(StrideSummary& r, const TricepsSummary& t, const TricepsSeries& s,
+                       const TricepsParams& p) {
     r.lumpedWMet = r.wMet;
+    r.solMinStrain = minOf(s.soleus.fascicleLength) / p.soleus.optimalFascicleLength;
+    r.gasMinStrain = minOf(s.gastrocnemius.fascicleLength) / p.gastrocnemius.optimalFascicleLength;
+    r.solMeanActivation = t.soleus.intActivation / t.soleus.strideDuration;
+    r.gasMeanActivation = t.gastrocnemius.intActivation / t.gastrocnemius.strideDuration;
+    r.solWPosMtu = t.soleus.wPosMtu, r.gasWPosMtu = t.gastrocnemius.wPosMtu;
+    r.solWNegMtu = t.soleus.wNegMtu, r.gasWNegMtu = t.gastrocnemius.wNegMtu;
     r.solPeakForce = maxOf(s.soleus.mtuForce), r.gasPeakForce = maxOf(s.gastrocnemius.mtuForce);
     r.solMaxStrain = t.soleus.maxFascicleStrain, r.gasMaxStrain = t.gastrocnemius.maxFascicleStrain;
     r.solMaxShortening = maxShortening(s.soleus.fascicleVelocity);
@@ -86,7 +96,7 @@ StrideTriceps sweepTriceps(const PreparedStride& prepared, const ModelParams& pa
             summaries[j],
             summarizeTriceps(choice.params, units[j], units[0], choice.kneeMoment.at(strideIndex),
                              choice.knee, compensationCost, o.bodyMass, o.metabolics),
-            units[j]);
+            units[j], choice.params);
     // W_total(0) of the split prices the device and is the whole-body estimate's normal walking
     const double wTotalNoExo = totalWithoutDevice(summaries[0]);
     for (StrideSummary& r : summaries) {
@@ -94,7 +104,9 @@ StrideTriceps sweepTriceps(const PreparedStride& prepared, const ModelParams& pa
         if (o.section12) setWholeBodyChange(r, wTotalNoExo, o.pfShare);
     }
     StrideTriceps out;
-    if (keepSeries) out.series = std::move(units);
+    if (!keepSeries) return out;
+    for (TricepsSeries& u : units) u.netKneeMoment = choice.kneeMoment.at(strideIndex);
+    out.series = std::move(units);
     return out;
 }
 
