@@ -350,6 +350,12 @@ TEST(AppUncertainty, SplitDrawsSweepBothUnitsAndTheKnee) {
               std::string::npos)
         << run.output;
     EXPECT_EQ(lumped.output.find("the lumped unit's"), std::string::npos) << lumped.output;
+    // the estimate counts both units' series at every stiffness of a stride, per thread
+    const auto memory = [](const std::string& out) {
+        const std::size_t at = out.find("memory about ");
+        return at == std::string::npos ? 0.0 : std::stod(out.substr(at + 13));
+    };
+    EXPECT_GT(memory(run.output), memory(lumped.output)) << run.output << lumped.output;
     const auto l = drawRows(tmp / "l/draws.csv"), s = drawRows(tmp / "s/draws.csv");
     ASSERT_EQ(s.size(), 3u);
     ASSERT_EQ(l.size(), 3u);

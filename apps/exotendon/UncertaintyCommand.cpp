@@ -132,16 +132,20 @@ SweepOptions uncertaintySweepOptions(const SweepCliOptions& so, const InputOptio
 
 /// Refuses a run that would not fit the memory budget; returns its estimate. Held until written:
 /// each sweep's parameter row and outputs, and its line of draws.csv (three times over at 16
-/// bytes a cell); each thread replays one sweep's summaries.
+/// bytes a cell); each thread replays one sweep's summaries, and with `--triceps split` holds both
+/// units' series at every stiffness of a stride (sweepTriceps).
 std::uint64_t checkUncertaintyMemory(const UncertaintyCliOptions& uo, const UncertaintySpec& spec,
-                                     const InputOptions::Loaded& loaded) {
+                                     const InputOptions::Loaded& loaded,
+                                     const SweepOptions& options) {
     const std::size_t d = spec.parameters.size();
     const std::uint64_t samples = sampleCount(loaded.strides);
     const std::uint64_t count = spec.draws + spec.sobolSamples * (d + 2);
     const std::uint64_t perSweep = 64 + 8 * (d + 4) + 3 * 16 * (d + 5);
+    const std::uint64_t threads = std::max<std::size_t>(uo.jobs, 1);
+    const std::uint64_t units =
+        options.triceps.split ? 2 * (options.stiffnessFractions.size() + 1) * threads : 0;
     const std::uint64_t memory =
-        count * perSweep +
-        MemoryBudget::seriesBytes(samples, 2 * std::max<std::size_t>(uo.jobs, 1));
+        count * perSweep + MemoryBudget::seriesBytes(samples, 2 * threads + units);
     memoryBudgetOf(uo.sweep.in)
         .check(memory,
                "the uncertainty run (" + std::to_string(count) + " sweeps of " +
@@ -222,7 +226,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
                             ? parseShard(uo.shard, "--shard")
                             : slurmShard(env("SLURM_ARRAY_TASK_ID"), env("SLURM_ARRAY_TASK_COUNT"),
                                          env("SLURM_ARRAY_TASK_MIN"));
-    const std::uint64_t memory = checkUncertaintyMemory(uo, spec, loaded);
+    const std::uint64_t memory = checkUncertaintyMemory(uo, spec, loaded, options);
     const std::vector<std::vector<double>> rows = uncertaintySweeps(spec);
     std::vector<std::size_t> which;
     for (std::size_t i = 0; i < rows.size(); ++i)
