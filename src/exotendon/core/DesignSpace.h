@@ -158,7 +158,7 @@ struct DesignSpec {
     /// [rad], of the automatic clutch: the program's and the sweep's 1° (units::kDefaultProminence,
     /// which kDefaults.prominenceDeg also reads)
     double prominenceThreshold = units::kDefaultProminence;
-    double speed = 0;                ///< [m/s], 0 = unknown
+    double speed = 0;  ///< [m/s], 0 = unknown
     /// §12: the metabolic model that drives W_total (and the optimum), the price of the
     /// compensation (`muscle` needs the model's dorsiflexor), the plantarflexors' share of
     /// whole-body cost [-]

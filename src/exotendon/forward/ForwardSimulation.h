@@ -55,7 +55,7 @@ enum class ForwardEngine {
 /// The triceps surae of a forward run (§13.2): the lumped unit (the default), or also the soleus
 /// and the gastrocnemius simulated beside it (simulateTriceps).
 struct ForwardTriceps {
-    bool split = false;    ///< `--triceps split`
+    bool split = false;      ///< `--triceps split`
     TricepsParams params{};  ///< both units (split only; io/TricepsFile.h)
     /// per stride of runForward, knee flexion θ_K [rad] per sample (split only)
     std::vector<std::vector<double>> kneeAngle;

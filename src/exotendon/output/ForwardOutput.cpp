@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "exotendon/core/Format.h"
+#include "exotendon/core/Metabolics.h"
 #include "exotendon/core/Units.h"
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/CsvFile.h"
@@ -196,22 +197,20 @@ void writeForwardSummaryCsv(AtomicDirectory& dir, const ForwardResult& r, bool s
 /// unit ("soleus_", "gastrocnemius_") in strides.csv
 const std::vector<SummaryField>& unitFields() {
     static const std::vector<SummaryField> fields = [] {
-        const char* const names[] = {"peak_total_force_N",
-                                     "peak_ce_active_force_N",
-                                     "peak_ce_passive_force_N",
-                                     "max_ce_strain",
-                                     "int_activation",
-                                     "w_pos_mtu_J",
-                                     "w_pos_ce_J",
-                                     "w_neg_ce_J",
-                                     "w_met_J",
-                                     "w_met_minetti_alexander_J",
-                                     "w_met_umberger2010_J",
-                                     "w_met_bhargava2004_J",
-                                     "n_infeasible",
-                                     "n_passive_excess"};
+        std::vector<std::string> names = {"peak_total_force_N",
+                                          "peak_ce_active_force_N",
+                                          "peak_ce_passive_force_N",
+                                          "max_ce_strain",
+                                          "int_activation",
+                                          "w_pos_mtu_J",
+                                          "w_pos_ce_J",
+                                          "w_neg_ce_J",
+                                          "w_met_J"};
+        for (MetabolicModel m : metabolicModels())  // every model of the table (§12)
+            names.push_back("w_met_" + metabolicModelColumn(m) + "_J");
+        names.insert(names.end(), {"n_infeasible", "n_passive_excess"});
         std::vector<SummaryField> out;
-        for (const char* name : names)
+        for (const std::string& name : names)
             for (const SummaryField& f : strideSummaryFields())
                 if (f.name == name) out.push_back(f);
         return out;

@@ -81,8 +81,11 @@ SweepResult runSweep(const AnkleModel& model, const ModelParams& params,
     return runSweep(prepared, params, options, warnings);
 }
 
-SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
-                     const SweepOptions& options, const Warnings& warnings) {
+namespace {
+
+/// Refuses options and strides the sweep cannot run (SettingError, InputError)
+void checkSweepInputs(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                      const SweepOptions& options) {
     if (strides.empty()) throw InputError("no stride to sweep");
     if (options.compensation == Compensation::Muscle && !params.hasDorsiflexor)
         throw SettingError("compensation", "muscle",
@@ -100,6 +103,36 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
             throw InputError("stride " + std::to_string(g.stride.index) +
                              " was prepared without the dorsiflexor's path (prepare it with a "
                              "model that has the dorsiflexor block)");
+}
+
+/// The warnings of a finished sweep: broken baseline conditions per stride, a sweet spot at the
+/// grid's edge
+void addSweepWarnings(SweepResult& result, const ModelParams& params) {
+    const std::size_t nk = result.kFractions.size();
+    for (const StrideSweep& strideSweep : result.strides) {
+        const std::string broken = describeBrokenConditions(strideSweep.baseline);
+        if (broken.empty()) continue;
+        std::string text = "model '" + params.name +
+                           "' breaks the baseline conditions of §9 at "
+                           "K_EXO = 0 on stride " +
+                           std::to_string(strideSweep.stride.index) + ": ";
+        for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
+        result.warnings.push_back(text +
+                                  "its results at K_EXO > 0 rest on a baseline the paper's model "
+                                  "does not have; fit the model to this walking first with "
+                                  "{calibrate}");
+    }
+    if (result.sweetSpot.atGridEdge && nk > 1)
+        result.warnings.push_back(
+            "the minimum total metabolic cost lies at the edge of the stiffness grid (k_frac = " +
+            std::to_string(result.sweetSpot.kFraction) + "); widen the grid to bracket it");
+}
+
+}  // namespace
+
+SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelParams& params,
+                     const SweepOptions& options, const Warnings& warnings) {
+    checkSweepInputs(strides, params, options);
     SweepResult result;
     result.warnings = warnings;
     result.tendonStiffness = params.muscle.tendonStiffness;
@@ -145,23 +178,7 @@ SweepResult runSweep(const std::vector<StrideGeometry>& strides, const ModelPara
     result.statistics = std::move(summary.statistics);
     result.normalized = std::move(summary.normalized);
     result.sweetSpot = summary.sweetSpot;
-    for (const StrideSweep& strideSweep : result.strides) {
-        const std::string broken = describeBrokenConditions(strideSweep.baseline);
-        if (broken.empty()) continue;
-        std::string text = "model '" + params.name +
-                           "' breaks the baseline conditions of §9 at "
-                           "K_EXO = 0 on stride " +
-                           std::to_string(strideSweep.stride.index) + ": ";
-        for (char c : broken) text += c == '\n' ? std::string("; ") : std::string(1, c);
-        result.warnings.push_back(text +
-                                  "its results at K_EXO > 0 rest on a baseline the paper's model "
-                                  "does not have; fit the model to this walking first with "
-                                  "{calibrate}");
-    }
-    if (result.sweetSpot.atGridEdge && nk > 1)
-        result.warnings.push_back(
-            "the minimum total metabolic cost lies at the edge of the stiffness grid (k_frac = " +
-            std::to_string(result.sweetSpot.kFraction) + "); widen the grid to bracket it");
+    addSweepWarnings(result, params);
     return result;
 }
 
