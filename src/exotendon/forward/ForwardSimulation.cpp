@@ -341,35 +341,89 @@ ForwardRun simulateStridesSimbody(const ModelParams& params, const Stride& strid
                                             initialFascicleLength, initialActivation, options);
 }
 
+namespace {
+/// `params` with the soleus's path of `triceps` and `muscle` in place of the lumped unit's: the
+/// ankle model of a unit of the split triceps (the gastrocnemius's adds its thigh to it)
+ModelParams unitModelParams(const ModelParams& params, const TricepsParams& triceps,
+                            const MuscleParams& muscle) {
+    ModelParams unit = params;
+    unit.geometry = triceps.soleusPath;
+    unit.muscle = muscle;
+    return unit;
+}
+}  // namespace
+
 std::shared_ptr<const PathTable> makeSoleusPathTable(const ModelParams& params,
                                                      const TricepsParams& triceps) {
-    ModelParams soleus = params;
-    soleus.geometry = triceps.soleusPath;
-    soleus.muscle = triceps.soleus;
-    return std::make_shared<const PathTable>(AnkleModel(soleus));
+    return std::make_shared<const PathTable>(
+        AnkleModel(unitModelParams(params, triceps, triceps.soleus)));
 }
 
 namespace {
-/// One unit of the split triceps driven by its inverse `inverse` on `path` (or `unitPath`)
+/// What drives one unit of the split triceps from its inverse: its stride (the demand its share
+/// of the inverse), its activation and the configuration (the exo at K_EXO = 0: it acts on the
+/// lumped unit's line, §13.2), with `unitPath` (null: the straight path)
+struct UnitDrive {
+    Stride stride;
+    NeuralSignal neural;
+    ForwardModelConfig config;
+};
+UnitDrive unitDrive(const MuscleParams& muscle, std::shared_ptr<const UnitPath> unitPath,
+                    const Stride& stride, const ClutchTiming& clutch, const StrideSeries& inverse,
+                    const ForwardOptions& options) {
+    UnitDrive d{stride,
+                NeuralSignal(NeuralSignalKind::Activation, stride.time, inverse.activation,
+                             stride.periodic, stride.period),
+                {}};
+    d.stride.pfMoment = inverse.pfMomentTotal;  // its share of the demand
+    d.config =
+        makeConfig(muscle, d.stride, clutch, 0.0, d.neural, ExoDevice::linearSpring(0.0), options);
+    d.config.unitPath = std::move(unitPath);
+    return d;
+}
+
+/// One unit of the split triceps driven by its inverse `inverse` on `path` (or `unitPath`), on
+/// the fast engine
 ForwardRun simulateUnit(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
                         std::shared_ptr<const UnitPath> unitPath, const Stride& stride,
                         const ClutchTiming& clutch, const StrideSeries& inverse,
                         const ForwardOptions& options) {
-    Stride unit = stride;
-    unit.pfMoment = inverse.pfMomentTotal;  // its share of the demand
-    const NeuralSignal neural(NeuralSignalKind::Activation, stride.time, inverse.activation,
-                              stride.periodic, stride.period);
-    ForwardModelConfig config =
-        makeConfig(muscle, unit, clutch, 0.0, neural, ExoDevice::linearSpring(0.0), options);
-    config.unitPath = std::move(unitPath);
-    return withFastModel(std::move(config), std::move(path), unit, nullptr, options,
-                         inverse.fascicleLength.front(), neural.getValue(stride.time.front()),
+    UnitDrive d = unitDrive(muscle, std::move(unitPath), stride, clutch, inverse, options);
+    const double a0 = d.neural.getValue(stride.time.front());
+    return withFastModel(std::move(d.config), std::move(path), d.stride, nullptr, options,
+                         inverse.fascicleLength.front(), a0,
                          [&](const ForwardModel& model, CvodeIntegrator& integrator) {
                              return collectStrides(
                                  integrator,
                                  [&](double t, const double* v) { return model.calcSample(t, v); },
-                                 muscle, unit, 0.0, options);
+                                 muscle, d.stride, 0.0, options);
                          });
+}
+
+/// The same on the Simbody engine: the unit's own system (`unitParams`, unitModelParams) with
+/// its force elements on the straight path or on `unitPath` (its thigh's motion prescribed)
+ForwardRun simulateUnitSimbody(const ModelParams& unitParams,
+                               std::shared_ptr<const UnitPath> unitPath, const Stride& stride,
+                               const ClutchTiming& clutch, const StrideSeries& inverse,
+                               const ForwardOptions& options) {
+    const UnitDrive d =
+        unitDrive(unitParams.muscle, std::move(unitPath), stride, clutch, inverse, options);
+    return simulateSimbody(unitParams, d.config, std::make_shared<const StrideSignals>(d.stride),
+                           d.stride, 0.0, inverse.fascicleLength.front(),
+                           d.neural.getValue(stride.time.front()), options);
+}
+
+/// Refuses the split triceps in free mode (SettingError `triceps`)
+void checkPrescribedTriceps(const ForwardOptions& options) {
+    if (options.mode != ForwardMode::Prescribed)
+        throw SettingError("triceps", "split",
+                           "the split triceps is simulated under prescribed kinematics only");
+}
+
+/// Refuses what simulateTriceps cannot simulate (free mode; the stride count as every run)
+void checkTricepsRun(const Stride& stride, const ForwardOptions& options) {
+    checkPrescribedTriceps(options);
+    checkStrideCount(stride, options);
 }
 }  // namespace
 
@@ -378,10 +432,7 @@ TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
                                   const std::vector<double>& kneeFlexion,
                                   const ClutchTiming& clutch, const TricepsSeries& inverse,
                                   const ForwardOptions& options) {
-    if (options.mode != ForwardMode::Prescribed)
-        throw SettingError("triceps", "split",
-                           "the split triceps is simulated under prescribed kinematics only");
-    checkStrideCount(stride, options);
+    checkTricepsRun(stride, options);
     const auto gastrocnemiusPath =
         std::make_shared<const UnitPath>(triceps.gastrocnemiusPath, stride, kneeFlexion);
     TricepsForwardRun run;
@@ -389,6 +440,23 @@ TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
         simulateUnit(triceps.soleus, soleusPath, nullptr, stride, clutch, inverse.soleus, options);
     run.gastrocnemius = simulateUnit(triceps.gastrocnemius, soleusPath, gastrocnemiusPath, stride,
                                      clutch, inverse.gastrocnemius, options);
+    return run;
+}
+
+TricepsForwardRun simulateTricepsSimbody(const ModelParams& params, const TricepsParams& triceps,
+                                         const Stride& stride,
+                                         const std::vector<double>& kneeFlexion,
+                                         const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                         const ForwardOptions& options) {
+    checkTricepsRun(stride, options);
+    const auto gastrocnemiusPath =
+        std::make_shared<const UnitPath>(triceps.gastrocnemiusPath, stride, kneeFlexion);
+    TricepsForwardRun run;
+    run.soleus = simulateUnitSimbody(unitModelParams(params, triceps, triceps.soleus), nullptr,
+                                     stride, clutch, inverse.soleus, options);
+    run.gastrocnemius =
+        simulateUnitSimbody(unitModelParams(params, triceps, triceps.gastrocnemius),
+                            gastrocnemiusPath, stride, clutch, inverse.gastrocnemius, options);
     return run;
 }
 
@@ -479,10 +547,7 @@ ForwardRun simulateCondition(const ModelParams& params, const PreparedStride& pr
 /// Refuses a split triceps that runForward cannot simulate (SettingError `triceps`)
 void checkTricepsForward(const ForwardOptions& options, const ActivationSource& source,
                          std::size_t strideCount) {
-    if (options.mode != ForwardMode::Prescribed || options.engine != ForwardEngine::Fast)
-        throw SettingError("triceps", "split",
-                           "the split triceps is simulated under prescribed kinematics on the "
-                           "fast engine only");
+    checkPrescribedTriceps(options);
     if (source.kind == ActivationSource::Kind::Signal)
         throw SettingError("triceps", "split",
                            "each unit is driven by the split inverse replay's activation; a "
@@ -504,8 +569,10 @@ void addTricepsCondition(ForwardCondition& c, const ForwardOptions& options,
     const TricepsParams& t = options.triceps.params;
     const TricepsSeries inverse =
         replayTriceps(t, stride, drive, paths, clutch, options.passiveExcess);
-    c.triceps =
-        simulateTriceps(t, std::move(soleusPath), stride, kneeAngle, clutch, inverse, options);
+    c.triceps = options.engine == ForwardEngine::Simbody
+                    ? simulateTricepsSimbody(params, t, stride, kneeAngle, clutch, inverse, options)
+                    : simulateTriceps(t, std::move(soleusPath), stride, kneeAngle, clutch, inverse,
+                                      options);
     const auto summarize = [&](const StrideSeries& s, const MuscleParams& m) {
         return summarizeStride(s, m, c.kFraction, 0, 0, params.body.mass, 0);
     };
@@ -550,7 +617,9 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     std::size_t done = 0;
     const bool split = options.triceps.split;
     if (split) checkTricepsForward(options, source, strides.size());
-    const auto soleusPath = split ? makeSoleusPathTable(params, options.triceps.params) : nullptr;
+    const auto soleusPath = split && options.engine == ForwardEngine::Fast  // its engine's
+                                ? makeSoleusPathTable(params, options.triceps.params)
+                                : nullptr;
 
     for (std::size_t si = 0; si < strides.size(); ++si) {
         const Stride& stride = strides[si];

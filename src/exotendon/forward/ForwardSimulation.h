@@ -70,7 +70,7 @@ struct ForwardOptions {
     ClutchOptions clutch;  ///< §5 (prominence 1°, 30 %: ClutchOptions' defaults)
     int strideCount = 1;   ///< strides in a row (> 1 needs a periodic stride)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8
-    ForwardTriceps triceps{};  ///< §13.2 (split: prescribed kinematics, fast engine)
+    ForwardTriceps triceps{};  ///< §13.2 (split: prescribed kinematics, either engine)
 };
 
 /// One forward run of one input stride at one stiffness.
@@ -172,6 +172,21 @@ TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
                                   const ClutchTiming& clutch, const TricepsSeries& inverse,
                                   const ForwardOptions& options);
 
+/// The same on the Simbody engine (ForwardEngine::Simbody): each unit its own Simbody system of
+/// `params` (body, clutch) with the soleus's straight path in place of the lumped unit's
+/// (forward/SimbodyForwardModel.h), its MuscleForce and a ClutchSpringForce at K_EXO = 0 (as the
+/// fast engine's units carry it), θ_A prescribed by a Motion on the foot's pin; the
+/// gastrocnemius's system adds the thigh on its knee pin with θ_K prescribed by a Motion from the
+/// spline through `kneeFlexion` (the same spline as UnitPath's), both elements on its path through
+/// the thigh's and the foot's stations (model/TricepsSkeleton.h). CVODE integrates each unit's
+/// contraction state through SimbodyOdeSystem. The same equations as simulateTriceps; throws
+/// SettingError (`triceps`) in free mode.
+TricepsForwardRun simulateTricepsSimbody(const ModelParams& params, const TricepsParams& triceps,
+                                         const Stride& stride,
+                                         const std::vector<double>& kneeFlexion,
+                                         const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                         const ForwardOptions& options);
+
 /// The soleus's path of `triceps` tabulated from the Simbody skeleton of `params` (its rest
 /// length and muscle in place of the lumped unit's, as calcSoleusGeometry).
 std::shared_ptr<const PathTable> makeSoleusPathTable(const ModelParams& params,
@@ -227,10 +242,10 @@ struct ForwardResult {
 using ForwardProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
 /// Forward simulations of every stride at every stiffness fraction of `kFractions`. With
-/// options.triceps.split, also the split triceps at every condition (simulateTriceps, driven by
-/// the split replay of the lumped drive's demand); it needs prescribed kinematics, the fast
-/// engine, an inverse activation source and one knee series per stride (SettingError
-/// `triceps` otherwise).
+/// options.triceps.split, also the split triceps at every condition (simulateTriceps, or
+/// simulateTricepsSimbody on the Simbody engine, driven by the split replay of the lumped drive's
+/// demand); it needs prescribed kinematics, an inverse activation source and one knee series per
+/// stride (SettingError `triceps` otherwise).
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,
                          const ActivationSource& source, const ForwardOptions& options,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/model/TricepsSkeleton.h"
 
 namespace exotendon {
 
@@ -30,6 +31,29 @@ class AngleMotion : public SimTK::Motion::Custom::Implementation {
 
   private:
     std::shared_ptr<const StrideSignals> signals_;
+};
+
+/// θ_K(t) prescribed on the thigh's knee pin from the unit path's knee spline (the split
+/// triceps's gastrocnemius, §13.2; Motion at the position level).
+class KneeMotion : public SimTK::Motion::Custom::Implementation {
+  public:
+    explicit KneeMotion(std::shared_ptr<const UnitPath> unitPath) : path_(std::move(unitPath)) {}
+    SimTK::Motion::Level getLevel(const SimTK::State&) const override {
+        return SimTK::Motion::Position;
+    }
+    void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override {
+        q[0] = path_->kneeSpline()(s.getTime());
+    }
+    void calcPrescribedPositionDot(const SimTK::State& s, int, SimTK::Real* qdot) const override {
+        qdot[0] = path_->kneeSpline().derivative(s.getTime());
+    }
+    void calcPrescribedPositionDotDot(const SimTK::State& s, int,
+                                      SimTK::Real* qdotdot) const override {
+        qdotdot[0] = path_->kneeSpline().secondDerivative(s.getTime());
+    }
+
+  private:
+    std::shared_ptr<const UnitPath> path_;
 };
 
 /// M_DF + M_ext of the free ankle (forward/StrideSignals.h) as a mobility torque on the pin.
@@ -67,18 +91,33 @@ class AnkleMomentForce : public SimTK::Force::Custom::Implementation {
 
 }  // namespace
 
+std::shared_ptr<const MusclePath> SimbodyForwardModel::addPath() {
+    AnkleModelSimbody& sb = model_.updSimbody();
+    if (!config_.unitPath) return std::make_shared<const AnkleMusclePath>(sb);
+    if (!isPrescribed())
+        throw SettingError("mode", "free",
+                           "SimbodyForwardModel: a unit's path needs prescribed kinematics");
+    thighIndex_ =
+        addThigh(sb.updMatter().updMobilizedBody(sb.getShankIndex()), config_.unitPath->path());
+    SimTK::Motion::Custom(sb.updMatter().updMobilizedBody(thighIndex_),
+                          new KneeMotion(config_.unitPath));
+    return std::make_shared<const GastrocnemiusMusclePath>(sb.getMatter(), sb.getFootIndex(),
+                                                           thighIndex_, config_.unitPath->path());
+}
+
 SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,
                                          const ForwardModelConfig& config,
                                          std::shared_ptr<const StrideSignals> signals)
     : config_(config), signals_(std::move(signals)), model_(params) {
     AnkleModelSimbody& sb = model_.updSimbody();
+    path_ = addPath();
     MuscleForce::Config mc;
     mc.muscle = config_.muscle;
     mc.contraction = config_.contraction;
     mc.activationTimeConstants = config_.activationTimeConstants;
     mc.neural = config_.neural;
-    muscle_ = MuscleForce(sb.updForces(), sb, mc);
-    spring_ = ClutchSpringForce(sb.updForces(), sb, config_.device, config_.clutch);
+    muscle_ = MuscleForce(sb.updForces(), sb.getSystem(), path_, mc);
+    spring_ = ClutchSpringForce(sb.updForces(), sb, path_, config_.device, config_.clutch);
     const ClutchSpringForce::Handlers ch = spring_.addEventHandlers(
         sb.updSystem(), signals_->getStartTime(), signals_->getPeriod(), signals_->isPeriodic());
     triggers_.push_back(ch.turn);
@@ -116,7 +155,7 @@ SimTK::State SimbodyForwardModel::makeInitialState(double t0, double fascicleLen
     sb.getSystem().realize(state, SimTK::Stage::Position);
     muscle_.setBranch(state, initialContractionBranch(config_.muscle, config_.contraction,
                                                       muscle_.getActivation(state), fascicleLength,
-                                                      sb.calcPathGeometry(state).length));
+                                                      path_->calcGeometry(state).length));
     sb.getSystem().realize(state, SimTK::Stage::Velocity);
     return state;
 }
@@ -128,7 +167,7 @@ ForwardSample SimbodyForwardModel::calcSample(const SimTK::State& state) const {
     s.time = state.getTime();
     s.angle = sb.getFoot().getOneQ(state, 0);
     s.angularVelocity = sb.getFoot().getOneU(state, 0);
-    const PathKinematics path = sb.calcPathKinematics(state);
+    const PathKinematics path = path_->calcKinematics(state);
     s.mtuLength = path.length, s.momentArm = path.momentArm,
     s.mtuVelocity = path.lengtheningVelocity;
     s.fascicleLength = muscle_.getFascicleLength(state);

@@ -6,6 +6,11 @@
 ///   - the clutch spring element (model/ClutchSpringForce.h) with its θ̇ trigger and heel-strike
 ///     schedule,
 ///   - prescribed mode: a Motion::Custom on the pin, θ(t), θ̇(t), θ̈(t) from StrideSignals;
+///   - with a unit path (ForwardModelConfig::unitPath, the split triceps's gastrocnemius, §13.2;
+///     prescribed mode only): the thigh on its knee pin (model/TricepsSkeleton.h), a
+///     Motion::Custom prescribing θ_K(t) from the unit path's knee spline, and both elements on
+///     the gastrocnemius's path through the stations (GastrocnemiusMusclePath) in place of the
+///     straight path of model/AnkleModel.h;
 ///     free mode: a mobility-torque element applying M_DF + M_ext of forward/StrideSignals.h.
 /// It is integrated either by Simbody itself (TimeStepper + RungeKuttaMersonIntegrator, which
 /// honours the event handlers) or by CvodeIntegrator through SimbodyOdeSystem, which realizes
@@ -22,6 +27,7 @@
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/model/ClutchSpringForce.h"
 #include "exotendon/model/MuscleForce.h"
+#include "exotendon/model/MusclePath.h"
 
 namespace exotendon {
 
@@ -49,6 +55,8 @@ class SimbodyForwardModel {
     const AnkleModel& getModel() const { return model_; }
     const SimTK::MultibodySystem& getSystem() const { return model_.getSimbody().getSystem(); }
     const MuscleForce& getMuscle() const { return muscle_; }
+    /// the path both elements pull along (the MTU's straight path, or the unit path's)
+    const MusclePath& getPath() const { return *path_; }
     const ClutchSpringForce& getSpring() const { return spring_; }
     const ForwardModelConfig& getConfig() const { return config_; }
     const StrideSignals& getSignals() const { return *signals_; }
@@ -60,9 +68,15 @@ class SimbodyForwardModel {
     }
 
   private:
+    // the elements' path: the model's straight path, or, with a unit path, the thigh and its
+    // motion added to the system and the gastrocnemius's path through the stations
+    std::shared_ptr<const MusclePath> addPath();
+
     ForwardModelConfig config_;
     std::shared_ptr<const StrideSignals> signals_;
     AnkleModel model_;
+    SimTK::MobilizedBodyIndex thighIndex_;  // valid with a unit path only
+    std::shared_ptr<const MusclePath> path_;
     MuscleForce muscle_;
     ClutchSpringForce spring_;
     std::vector<const SimTK::TriggeredEventHandler*> triggers_;

@@ -6,7 +6,9 @@
 /// core/Triceps.h (gastrocnemiusGeometry, the inverse replay's path, §13.2) at the ankle angle
 /// and the knee flexion θ_K(t), a cubic spline through the stride's knee samples on the
 /// stride's own knots (periodic when the stride is). The MTU velocity is the path's, exact for
-/// a path of two coordinates: V = r_A·θ̇_A − r_K·θ̇_K (r_K = −∂L/∂θ_K).
+/// a path of two coordinates: V = r_A·θ̇_A − r_K·θ̇_K (r_K = −∂L/∂θ_K). The Simbody engine takes
+/// the same knee spline as the thigh's prescribed motion and the path through the skeleton's
+/// stations (forward/SimbodyForwardModel.h, model/TricepsSkeleton.h).
 
 #include <vector>
 
@@ -33,6 +35,7 @@ class UnitPath {
     Value calcPath(const CubicSpline::Point& p, double angle, double angularVelocity) const;
 
     const CubicSpline& kneeSpline() const { return knee_; }  ///< θ_K(t)
+    const GastrocnemiusPath& path() const { return path_; }  ///< the path's parameters
 
   private:
     GastrocnemiusPath path_;

@@ -2,14 +2,17 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 
 namespace exotendon {
 
 class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
   public:
     Impl(const SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
-         const ExoDevice& device, const ClutchEventRule& rule)
-        : forces_(forces), model_(model), rule_(rule), device_(device) {}
+         std::shared_ptr<const MusclePath> path, const ExoDevice& device,
+         const ClutchEventRule& rule)
+        : forces_(forces), model_(model), path_(std::move(path)), rule_(rule), device_(device) {}
 
     void realizeTopology(SimTK::State& state) const override {
         const ClutchEventState initial;
@@ -25,7 +28,7 @@ class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
     // The device's output (State realized to Velocity): V_MTU = r·θ̇, the stride percentage since
     // the last heel strike.
     ExoOutput calcOutput(const SimTK::State& state) const {
-        const PathGeometry path = model_.calcPathGeometry(state);
+        const PathGeometry path = path_->calcGeometry(state);
         const ClutchEventState clutch = getClutchState(state);
         const double angle = model_.getFoot().getOneQ(state, 0);
         const double omega = model_.getFoot().getOneU(state, 0);
@@ -40,8 +43,7 @@ class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
         const ClutchEventState clutch = getClutchState(state);
         return calcExoEnergy(device_, clutch.isEngaged(), clutch.slackLength,
-                             model_.getFoot().getOneQ(state, 0),
-                             model_.calcPathGeometry(state).length);
+                             model_.getFoot().getOneQ(state, 0), path_->calcGeometry(state).length);
     }
 
     static SimTK::Vec4 encode(const ClutchEventState& c) {
@@ -65,6 +67,7 @@ class ClutchSpringForce::Impl : public SimTK::Force::Custom::Implementation {
 
     const SimTK::GeneralForceSubsystem& forces_;
     const AnkleModelSimbody& model_;
+    std::shared_ptr<const MusclePath> path_;
     ClutchEventRule rule_;
     ExoDevice device_;
     mutable SimTK::DiscreteVariableIndex stateIndex_;
@@ -159,7 +162,14 @@ class HeelStrikeSchedule : public SimTK::ScheduledEventHandler {
 ClutchSpringForce::ClutchSpringForce(SimTK::GeneralForceSubsystem& forces,
                                      const AnkleModelSimbody& model, const ExoDevice& device,
                                      const ClutchEventRule& rule)
-    : SimTK::Force::Custom(forces, new Impl(forces, model, device, rule)) {}
+    : ClutchSpringForce(forces, model, std::make_shared<const AnkleMusclePath>(model), device,
+                        rule) {}
+
+ClutchSpringForce::ClutchSpringForce(SimTK::GeneralForceSubsystem& forces,
+                                     const AnkleModelSimbody& model,
+                                     std::shared_ptr<const MusclePath> path,
+                                     const ExoDevice& device, const ClutchEventRule& rule)
+    : SimTK::Force::Custom(forces, new Impl(forces, model, std::move(path), device, rule)) {}
 
 ExoOutput ClutchSpringForce::calcExoOutput(const SimTK::State& state) const {
     return getImpl().calcOutput(state);
@@ -191,7 +201,7 @@ ClutchTransition ClutchSpringForce::applyHeelStrike(SimTK::State& state) const {
     ClutchEventState c = getClutchState(state);
     const ClutchTransition tr = exotendon::applyHeelStrike(m.rule_, c, state.getTime(),
                                                            m.model_.getFoot().getOneQ(state, 0),
-                                                           m.model_.calcPathGeometry(state).length);
+                                                           m.path_->calcGeometry(state).length);
     setClutchState(state, c);
     return tr;
 }
@@ -202,7 +212,7 @@ ClutchTransition ClutchSpringForce::applyAngleTurn(SimTK::State& state, int dire
     ClutchEventState c = getClutchState(state);
     const ClutchTransition tr = exotendon::applyAngleTurn(m.rule_, c, state.getTime(), direction,
                                                           m.model_.getFoot().getOneQ(state, 0),
-                                                          m.model_.calcPathGeometry(state).length);
+                                                          m.path_->calcGeometry(state).length);
     setClutchState(state, c);
     return tr;
 }
@@ -213,7 +223,7 @@ ClutchTransition ClutchSpringForce::applyAngleCrossing(SimTK::State& state, Clut
     m.model_.getSystem().realize(state, SimTK::Stage::Position);
     ClutchEventState c = getClutchState(state);
     const ClutchTransition tr = exotendon::applyAngleCrossing(
-        m.rule_, c, state.getTime(), event, direction, m.model_.calcPathGeometry(state).length);
+        m.rule_, c, state.getTime(), event, direction, m.path_->calcGeometry(state).length);
     setClutchState(state, c);
     return tr;
 }
@@ -223,7 +233,7 @@ ClutchTransition ClutchSpringForce::applyClutchTime(SimTK::State& state) const {
     m.model_.getSystem().realize(state, SimTK::Stage::Position);
     ClutchEventState c = getClutchState(state);
     const ClutchTransition tr = exotendon::applyClutchTime(m.rule_, c, state.getTime(),
-                                                           m.model_.calcPathGeometry(state).length);
+                                                           m.path_->calcGeometry(state).length);
     setClutchState(state, c);
     return tr;
 }

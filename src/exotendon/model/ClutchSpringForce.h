@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// The exoskeleton spring behind its ratchet clutch as a Simbody force element (§5, §8): a
-/// SimTK::Force::Custom along the MTU's line of action (L_EXO = L_MTU, same moment arm r).
+/// SimTK::Force::Custom along the MTU's line of action (L_EXO = L_MTU, same moment arm r), the
+/// MTU's path a MusclePath (model/MusclePath.h: the straight path of model/AnkleModel.h unless
+/// another is given; its moment acts on the ankle's pin).
 ///
 /// Discrete state (Simbody discrete variables it allocates in realizeTopology, invalidating
 /// Stage::Dynamics): the clutch phase and L_EXO0, plus the bookkeeping of the event rule
@@ -22,11 +24,13 @@
 
 #include <Simbody.h>
 
+#include <memory>
 #include <vector>
 
 #include "exotendon/core/ClutchEvents.h"
 #include "exotendon/core/ExoDevice.h"
 #include "exotendon/model/AnkleModelSimbody.h"
+#include "exotendon/model/MusclePath.h"
 
 namespace exotendon {
 
@@ -40,6 +44,12 @@ class ClutchSpringForce : public SimTK::Force::Custom {
     /// act on them); `rule` from makeClutchEventRule().
     ClutchSpringForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
                       const ExoDevice& device, const ClutchEventRule& rule);
+    /// The same with L_MTU and r from `path` (a unit's of the split triceps, §13.2, which carries
+    /// the spring at K_EXO = 0: the exo acts on the lumped unit's line, so only the clutch's
+    /// state is kept, as the fast engine keeps it on the unit's path).
+    ClutchSpringForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
+                      std::shared_ptr<const MusclePath> path, const ExoDevice& device,
+                      const ClutchEventRule& rule);
     ClutchSpringForce() = default;
 
     const ExoDevice& getDevice() const;

@@ -1,14 +1,16 @@
 #include "exotendon/model/MuscleForce.h"
 
 #include <cmath>
+#include <memory>
+#include <utility>
 
 namespace exotendon {
 
 class MuscleForce::Impl : public SimTK::Force::Custom::Implementation {
   public:
-    Impl(const SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
-         const Config& config)
-        : forces_(forces), model_(model), config_(config) {}
+    Impl(const SimTK::GeneralForceSubsystem& forces, const SimTK::MultibodySystem& system,
+         std::shared_ptr<const MusclePath> path, const Config& config)
+        : forces_(forces), system_(system), path_(std::move(path)), config_(config) {}
 
     void realizeTopology(SimTK::State& state) const override {
         const int nz = config_.neural.isExcitation() ? 2 : 1;
@@ -32,16 +34,13 @@ class MuscleForce::Impl : public SimTK::Force::Custom::Implementation {
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
-        const PathGeometry path = model_.calcPathGeometry(state);
-        const ContractionResult c = calcContraction(state);
-        model_.getFoot().applyOneMobilityForce(state, 0, -path.momentArm * c.tendonForce,
-                                               mobilityForces);
+        path_->applyTension(state, calcContraction(state).tendonForce, mobilityForces);
     }
 
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
     ContractionResult calcContraction(const SimTK::State& state) const {
-        const PathKinematics path = model_.calcPathKinematics(state);
+        const PathKinematics path = path_->calcKinematics(state);
         return exotendon::calcContraction(config_.muscle, config_.contraction, getBranch(state),
                                           getActivation(state), getFascicleLength(state),
                                           path.length, path.lengtheningVelocity);
@@ -64,7 +63,8 @@ class MuscleForce::Impl : public SimTK::Force::Custom::Implementation {
     }
 
     const SimTK::GeneralForceSubsystem& forces_;
-    const AnkleModelSimbody& model_;
+    const SimTK::MultibodySystem& system_;
+    std::shared_ptr<const MusclePath> path_;
     Config config_;
     mutable SimTK::ZIndex zIndex_;
     mutable SimTK::DiscreteVariableIndex branchIndex_;
@@ -77,10 +77,10 @@ constexpr double kEventLocalizationWindow = 1e-6;
 /// One contraction witness as a Simbody event trigger.
 class BranchTrigger : public SimTK::TriggeredEventHandler {
   public:
-    BranchTrigger(const MuscleForce& muscle, const AnkleModelSimbody& model, int k)
+    BranchTrigger(const MuscleForce& muscle, const SimTK::MultibodySystem& system, int k)
         : SimTK::TriggeredEventHandler(SimTK::Stage::Velocity),
           muscle_(muscle),
-          model_(model),
+          system_(system),
           k_(k) {
         getTriggerInfo().setTriggerOnRisingSignTransition(true);
         getTriggerInfo().setTriggerOnFallingSignTransition(true);
@@ -90,7 +90,7 @@ class BranchTrigger : public SimTK::TriggeredEventHandler {
         return muscle_.calcWitnesses(state)[k_];
     }
     void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
-        model_.getSystem().realize(state, SimTK::Stage::Position);
+        system_.realize(state, SimTK::Stage::Position);
         const double w = muscle_.calcWitnesses(state)[k_];
         std::array<int, kContractionWitnessCount> crossing{};
         crossing[static_cast<std::size_t>(k_)] = w > 0 ? +1 : -1;
@@ -99,7 +99,7 @@ class BranchTrigger : public SimTK::TriggeredEventHandler {
 
   private:
     MuscleForce muscle_;  // a handle: refers to the element owned by the force subsystem
-    const AnkleModelSimbody& model_;
+    const SimTK::MultibodySystem& system_;
     int k_;
 };
 }  // namespace
@@ -113,7 +113,12 @@ const MuscleForce::Config& checked(const MuscleForce::Config& config) {
 
 MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
                          const Config& config)
-    : SimTK::Force::Custom(forces, new Impl(forces, model, checked(config))) {}
+    : MuscleForce(forces, model.getSystem(), std::make_shared<const AnkleMusclePath>(model),
+                  config) {}
+
+MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MultibodySystem& system,
+                         std::shared_ptr<const MusclePath> path, const Config& config)
+    : SimTK::Force::Custom(forces, new Impl(forces, system, std::move(path), checked(config))) {}
 
 const MuscleForce::Impl& MuscleForce::getImpl() const {
     return static_cast<const Impl&>(getImplementation());
@@ -151,17 +156,17 @@ std::array<double, kContractionWitnessCount> MuscleForce::calcWitnesses(
     const Impl& m = getImpl();
     return calcContractionWitnesses(m.config_.muscle, m.config_.contraction, getBranch(state),
                                     getActivation(state), getFascicleLength(state),
-                                    m.model_.calcPathGeometry(state).length);
+                                    m.path_->calcGeometry(state).length);
 }
 
 bool MuscleForce::applyWitnessCrossings(
     SimTK::State& state, const std::array<int, kContractionWitnessCount>& crossing) const {
     const Impl& m = getImpl();
-    m.model_.getSystem().realize(state, SimTK::Stage::Position);
+    m.system_.realize(state, SimTK::Stage::Position);
     const ContractionBranch current = getBranch(state);
     const ContractionBranch next = selectContractionBranch(
         m.config_.muscle, m.config_.contraction, current, getActivation(state),
-        getFascicleLength(state), m.model_.calcPathGeometry(state).length, crossing);
+        getFascicleLength(state), m.path_->calcGeometry(state).length, crossing);
     if (next == current) return false;
     setBranch(state, next);
     return true;
@@ -171,7 +176,7 @@ std::array<const SimTK::TriggeredEventHandler*, kContractionWitnessCount>
 MuscleForce::addEventHandlers(SimTK::MultibodySystem& system) const {
     std::array<const SimTK::TriggeredEventHandler*, kContractionWitnessCount> handlers{};
     for (int k = 0; k < kContractionWitnessCount; ++k) {
-        auto* h = new BranchTrigger(*this, getImpl().model_, k);
+        auto* h = new BranchTrigger(*this, getImpl().system_, k);
         system.addEventHandler(h);  // the system owns it
         handlers[static_cast<std::size_t>(k)] = h;
     }

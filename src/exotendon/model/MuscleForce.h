@@ -1,17 +1,19 @@
 #pragma once
 /// @file
-/// The lumped plantarflexor MTU as a Simbody force element (§4, §8): a
-/// SimTK::Force::Custom on the straight path of model/AnkleModel.h.
+/// A Hill MTU as a Simbody force element (§4, §8): a SimTK::Force::Custom on a path
+/// (model/MusclePath.h) — the lumped plantarflexor's straight path of model/AnkleModel.h, or a
+/// unit of the split triceps on its own (§13.2: the soleus's straight path, the gastrocnemius's
+/// over the ankle and the knee, model/TricepsSkeleton.h).
 ///
 /// State it allocates (realizeTopology):
 ///   - continuous Z: z₀ = L_CE/L_CE0 (fascicle length normalised by the optimal length), and,
 ///     with an excitation input, z₁ = a (activation);
 ///   - discrete: the contraction branch (core/ContractionDynamics.h), changed only by the
 ///     branch-switch event handlers this element provides (addEventHandlers()).
-/// Force: the tendon force F_SEE(L_MTU − L_CE) pulls along the path; as a generalized force on
-/// the pin that is the mobility torque −r·F_SEE (θ is dorsiflexion positive; the MTU
-/// plantarflexes). L_MTU, r and V_MTU come from Simbody's station kinematics
-/// (AnkleModelSimbody::calcPathKinematics).
+/// Force: the tendon force F_SEE(L_MTU − L_CE) pulls along the path (MusclePath::applyTension);
+/// on the ankle's pin that is the mobility torque −r·F_SEE (θ is dorsiflexion positive; the MTU
+/// plantarflexes). L_MTU, r and V_MTU come from the path at the State (for the straight path
+/// Simbody's station kinematics, AnkleModelSimbody::calcPathKinematics).
 /// Derivatives (realizeDynamics): dz₀/dt = V_CE/L_CE0 with V_CE from calcContraction() of the
 /// core, dz₁/dt = calcActivationRate() of the core — the same functions the fast right-hand side
 /// of forward/ForwardModel.h calls.
@@ -23,11 +25,13 @@
 #include <Simbody.h>
 
 #include <array>
+#include <memory>
 
 #include "exotendon/core/ActivationDynamics.h"
 #include "exotendon/core/ContractionDynamics.h"
 #include "exotendon/core/ModelParams.h"
 #include "exotendon/model/AnkleModelSimbody.h"
+#include "exotendon/model/MusclePath.h"
 
 namespace exotendon {
 
@@ -40,9 +44,13 @@ class MuscleForce : public SimTK::Force::Custom {
         NeuralSignal neural;  ///< activation (as given) or excitation (through the dynamics)
     };
 
-    /// Adds the element to `forces` (of `model`'s system). `model` must outlive the system's use.
+    /// Adds the element to `forces` (of `model`'s system) on the MTU's straight path of `model`
+    /// (AnkleMusclePath). `model` must outlive the system's use.
     MuscleForce(SimTK::GeneralForceSubsystem& forces, const AnkleModelSimbody& model,
                 const Config& config);
+    /// Adds the element to `forces` (of `system`) on `path`. `system` must outlive its use.
+    MuscleForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MultibodySystem& system,
+                std::shared_ptr<const MusclePath> path, const Config& config);
     MuscleForce() = default;
 
     const Config& getConfig() const;
