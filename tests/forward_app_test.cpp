@@ -1,6 +1,8 @@
 // End-to-end runs of `exotendon forward` (issue 4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -90,6 +92,52 @@ TEST(ForwardApp, TricepsSplitOnAnOpenSimTrial) {
             test::csvColumnCells(strides, std::string(unit) + "_w_met_J");
         ASSERT_EQ(wMet.size(), 2u) << unit;  // K_EXO = 0 and 0.5
         EXPECT_GT(std::stod(wMet[0]), 0.0) << unit;
+    }
+}
+
+// --triceps split --engine simbody (each unit its own Simbody system, the knee prescribed by a
+// Motion) on the default stride and on the OpenSim trial: every per-unit column of strides.csv
+// equals the fast engine's to 1e-5 of its scale (the larger of the cell and the column's cell at
+// K_EXO = 0) at rtol 1e-9, where both runs' integration errors lie below 1e-6 of it (measured:
+// 2e-7; ForwardTriceps.TheSimbodyEngineEqualsTheFastEngineUnitByUnit compares every §7 quantity).
+TEST(ForwardApp, TricepsSplitOnTheSimbodyEngineWritesTheFastEnginesUnits) {
+    test::TempDir tmp("exotendon-forward");
+    const std::string raj = test::sourceFile("tests/data/rajagopal2016/");
+    const std::string trial = " --kinematics " + test::quote(raj + "coordinates.sto") +
+                              " --moments " + test::quote(raj + "id_walk.sto") +
+                              " --heel-strikes 0.45,1.4112 --resample 500 --model " +
+                              test::quote(test::sourceFile("models/baseline.json"));
+    for (const std::string& input : {std::string(), trial}) {
+        std::vector<std::vector<std::string>> rows[2];
+        for (int e = 0; e < 2; ++e) {
+            const std::string out = tmp / (std::string(e ? "simbody" : "fast") +
+                                           (input.empty() ? "-default" : "-trial"));
+            const test::AppRun r = test::runApp(
+                std::string("forward --triceps split --engine ") + (e ? "simbody" : "fast") +
+                " --activation-from-k same --stiffness 0.5 --rtol 1e-9 --atol 1e-11" + input +
+                " --out " + test::quote(out));
+            ASSERT_EQ(r.exitCode, 0) << r.output;
+            rows[e] = test::csvRows(test::readText(out + "/strides.csv"));
+        }
+        const auto& fast = rows[0];
+        const auto& simbody = rows[1];
+        ASSERT_EQ(fast.size(), 3u);  // labels, K_EXO = 0 and 0.5
+        ASSERT_EQ(simbody.size(), fast.size());
+        ASSERT_EQ(simbody[0], fast[0]);
+        std::size_t compared = 0;
+        for (std::size_t j = 0; j < fast[0].size(); ++j) {
+            const std::string& name = fast[0][j];
+            if (name.rfind("soleus_", 0) != 0 && name.rfind("gastrocnemius_", 0) != 0) continue;
+            for (std::size_t i = 1; i < fast.size(); ++i) {
+                const double x = std::stod(fast[i][j]), y = std::stod(simbody[i][j]);
+                const double scale = std::max({std::abs(x), std::abs(std::stod(fast[1][j])), 1e-9});
+                EXPECT_LE(std::abs(x - y), 1e-5 * scale)
+                    << (input.empty() ? "default stride" : "trial") << ", row " << i << ", " << name
+                    << ": fast " << x << " simbody " << y;
+                ++compared;
+            }
+        }
+        EXPECT_GE(compared, 2u * 2u * 10u);  // both rows, both units, their columns
     }
 }
 

@@ -4,12 +4,15 @@
 // default stride (the model calibrated on it) with its knee angles. "Within 1 %" as
 // tests/forward_summary_roundtrip_test.cpp judges it: against the quantity's own scale, the
 // larger of its value at K_EXO and at K_EXO = 0, deviations (deficit, excess, their counts and
-// durations) against what they deviate from.
+// durations) against what they deviate from. The Simbody engine (each unit its own Simbody
+// system: the gastrocnemius on its thigh's knee pin, the knee prescribed by a Motion) integrates
+// the same equations as the fast one, unit by unit, and reproduces the inverse as it does.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/inverse/StridePreparation.h"
@@ -43,16 +46,17 @@ struct SplitForward {
     }
 };
 
-/// The units' inverse summaries at every stiffness of grid(), as runForward's split drives them
+/// The units' inverse summaries at every stiffness of `ks`, as runForward's split drives them
 struct InverseUnits {
     std::vector<StrideSummary> soleus, gastrocnemius;
 };
-InverseUnits inverseUnits(const SplitForward& s, const ClutchTiming& clutch) {
+InverseUnits inverseUnits(const SplitForward& s, const ClutchTiming& clutch,
+                          const std::vector<double>& ks) {
     Warnings w;
     const PreparedStride prepared = prepareStride(s.model, s.params.muscle, s.stride, {}, w);
     const TricepsPaths paths = calcTricepsPaths(s.params, s.triceps, s.stride, s.knee);
     InverseUnits u;
-    for (double k : grid()) {
+    for (double k : ks) {
         const StrideSeries pf = prepared.replay.run(k * s.params.muscle.tendonStiffness);
         const TricepsSeries t = replayTriceps(s.triceps, s.stride, pf, paths, clutch);
         u.soleus.push_back(
@@ -63,37 +67,53 @@ InverseUnits inverseUnits(const SplitForward& s, const ClutchTiming& clutch) {
     return u;
 }
 
-void expectUnitAgrees(const std::vector<StrideSummary>& inverse,
-                      const std::vector<StrideSummary>& forward, double period, std::size_t n,
-                      const std::string& unit) {
-    ASSERT_EQ(inverse.size(), forward.size());
-    const StrideSummary& zero = inverse[0];
+/// The scale a §7 quantity `member` of a unit is judged against: the larger of its value `a` and
+/// its value at K_EXO = 0 `zero`, deviations (deficit, excess, their counts and durations) against
+/// what they deviate from (`n` samples of a stride of `period` [s])
+double scaleOf(const SummaryField& member, const StrideSummary& a, const StrideSummary& zero,
+               double period, std::size_t n) {
     const std::map<std::string, double> deviationScale = {
         {"max_force_deficit_N", zero.peakTotalForce},
         {"max_passive_excess_N", zero.peakTotalForce},
+        {"max_passive_excess_moment_Nm", zero.peakTotalForce * 0.05},  // r ≈ 0.04–0.05 m
         {"int_passive_excess_moment_Nms", zero.intPfMomentMtu},
         {"n_infeasible", static_cast<double>(n)},
         {"n_passive_excess", static_cast<double>(n)},
         {"infeasible_duration_s", period},
         {"passive_excess_duration_s", period}};
+    double scale = std::max(std::abs(member(a)), std::abs(member(zero)));
+    const auto it = deviationScale.find(member.name);
+    return it != deviationScale.end() ? std::max(scale, it->second) : scale;
+}
+
+void expectUnitAgrees(const std::vector<StrideSummary>& inverse,
+                      const std::vector<StrideSummary>& forward, double period, std::size_t n,
+                      const std::string& unit, const std::vector<double>& ks = grid()) {
+    ASSERT_EQ(inverse.size(), forward.size());
     std::size_t compared = 0;
     for (std::size_t j = 0; j < inverse.size(); ++j) {
         const StrideSummary& a = inverse[j];
         const StrideSummary& b = forward[j];
         ASSERT_GT(a.wMet, 1) << unit;
         for (const SummaryField& member : strideSummaryFields()) {
-            double scale = std::max(std::abs(member(a)), std::abs(member(zero)));
-            const auto it = deviationScale.find(member.name);
-            if (it != deviationScale.end()) scale = std::max(scale, it->second);
-            if (member.name == "max_passive_excess_moment_Nm")
-                scale = std::max(scale, zero.peakTotalForce * 0.05);  // r ≈ 0.04–0.05 m
-            EXPECT_LE(std::abs(member(b) - member(a)), 0.01 * scale)
-                << unit << ", k = " << grid()[j] << ": " << member.name << " forward " << member(b)
+            EXPECT_LE(std::abs(member(b) - member(a)),
+                      0.01 * scaleOf(member, a, inverse[0], period, n))
+                << unit << ", k = " << ks[j] << ": " << member.name << " forward " << member(b)
                 << " inverse " << member(a);
             ++compared;
         }
     }
-    EXPECT_GT(compared, 100u);
+    EXPECT_GT(compared, 30 * inverse.size());
+}
+
+/// Each unit's forward summaries over the conditions of `r`'s one stride
+InverseUnits forwardUnits(const ForwardResult& r) {
+    InverseUnits u;
+    for (const ForwardCondition& c : r.strides.at(0).conditions) {
+        u.soleus.push_back(c.soleusSummaries.at(0));
+        u.gastrocnemius.push_back(c.gastrocnemiusSummaries.at(0));
+    }
+    return u;
 }
 
 TEST(ForwardTriceps, EachUnitReproducesItsSplitInverseReplayWithinOnePercent) {
@@ -103,14 +123,10 @@ TEST(ForwardTriceps, EachUnitReproducesItsSplitInverseReplayWithinOnePercent) {
     const ForwardResult fwd =
         runForward(s.model, s.params, {s.stride}, grid(), source, s.options(), 0.0);
     const ForwardStrideResult& fs = fwd.strides.at(0);
-    const InverseUnits inv = inverseUnits(s, fs.clutch);
-    std::vector<StrideSummary> soleus, gastrocnemius;
-    for (const ForwardCondition& c : fs.conditions) {
-        soleus.push_back(c.soleusSummaries.at(0));
-        gastrocnemius.push_back(c.gastrocnemiusSummaries.at(0));
-    }
-    expectUnitAgrees(inv.soleus, soleus, s.stride.period, s.stride.size(), "soleus");
-    expectUnitAgrees(inv.gastrocnemius, gastrocnemius, s.stride.period, s.stride.size(),
+    const InverseUnits inv = inverseUnits(s, fs.clutch, grid());
+    const InverseUnits units = forwardUnits(fwd);
+    expectUnitAgrees(inv.soleus, units.soleus, s.stride.period, s.stride.size(), "soleus");
+    expectUnitAgrees(inv.gastrocnemius, units.gastrocnemius, s.stride.period, s.stride.size(),
                      "gastrocnemius");
     // pointwise: each unit's force and fascicle length follow its inverse replay
     const TricepsPaths paths = calcTricepsPaths(s.params, s.triceps, s.stride, s.knee);
@@ -136,20 +152,97 @@ TEST(ForwardTriceps, EachUnitReproducesItsSplitInverseReplayWithinOnePercent) {
     EXPECT_LT(maxFascicleError, 0.01 * s.triceps.gastrocnemius.optimalFascicleLength);
 }
 
+// The Simbody engine's split: each unit's summaries equal the fast engine's on every §7 quantity
+// to 1e-5 of the quantity's scale (scaleOf) at rtol 1e-9. At rtol 1e-7, the tolerance of the
+// lumped engines' comparison (ForwardEngines.FastAndSimbodyAgree), the two BDF runs' integration
+// errors, whose realisation depends on the last bits of the right-hand sides, reach 4e-4 of the
+// soleus's positive tendon work; at 1e-9 they stay below 1e-6 of every scale (measured), so the
+// bound compares the equations with a margin of ten for that rounding. Pointwise the
+// gastrocnemius's path through the Simbody stations (the knee prescribed by a Motion) is the
+// fast engine's closed form to 1e-12 m, and each unit's L_CE agrees to 1e-6 of its L_CE0.
+TEST(ForwardTriceps, TheSimbodyEngineEqualsTheFastEngineUnitByUnit) {
+    const SplitForward s;
+    ActivationSource source;
+    source.kind = ActivationSource::Kind::InverseSameK;
+    ForwardOptions o = s.options();
+    o.integrator.relativeTolerance = 1e-9;
+    o.integrator.absoluteTolerance = 1e-11;
+    const std::vector<double> ks = {0.0, 0.5};
+    const ForwardResult fast = runForward(s.model, s.params, {s.stride}, ks, source, o, 0.0);
+    o.engine = ForwardEngine::Simbody;
+    const ForwardResult sb = runForward(s.model, s.params, {s.stride}, ks, source, o, 0.0);
+    const InverseUnits a = forwardUnits(fast), b = forwardUnits(sb);
+    const double T = s.stride.period;
+    const std::size_t n = s.stride.size();
+    for (const auto& [unit, fa, fb] :
+         {std::tuple{"soleus", &a.soleus, &b.soleus},
+          std::tuple{"gastrocnemius", &a.gastrocnemius, &b.gastrocnemius}})
+        for (std::size_t j = 0; j < ks.size(); ++j)
+            for (const SummaryField& member : strideSummaryFields()) {
+                const double x = member((*fa)[j]), y = member((*fb)[j]);
+                EXPECT_LE(std::abs(x - y), 1e-5 * scaleOf(member, (*fa)[j], (*fa)[0], T, n))
+                    << unit << ", k " << ks[j] << ": " << member.name << " fast " << x
+                    << " simbody " << y;
+            }
+    for (std::size_t j = 0; j < ks.size(); ++j) {
+        const TricepsForwardRun& f = fast.strides[0].conditions[j].triceps;
+        const TricepsForwardRun& g = sb.strides[0].conditions[j].triceps;
+        const StrideSeries &fg = f.gastrocnemius.strides.at(0), &gg = g.gastrocnemius.strides.at(0);
+        const StrideSeries &fs = f.soleus.strides.at(0), &gs = g.soleus.strides.at(0);
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_NEAR(gg.mtuLength[i], fg.mtuLength[i], 1e-12) << i;
+            ASSERT_NEAR(gg.momentArm[i], fg.momentArm[i], 1e-12) << i;
+            ASSERT_NEAR(gg.mtuVelocity[i], fg.mtuVelocity[i], 1e-9) << i;
+            EXPECT_NEAR(gg.fascicleLength[i], fg.fascicleLength[i],
+                        1e-6 * s.triceps.gastrocnemius.optimalFascicleLength)
+                << i;
+            EXPECT_NEAR(gs.fascicleLength[i], fs.fascicleLength[i],
+                        1e-6 * s.triceps.soleus.optimalFascicleLength)
+                << i;
+        }
+    }
+}
+
+// Each unit of the Simbody engine's split reproduces its split inverse replay within 1 % on every
+// §7 quantity (as EachUnitReproducesItsSplitInverseReplayWithinOnePercent on the fast engine), at
+// the forward command's default tolerances, at K_EXO = 0, 0.4 and 1 K_SEE.
+TEST(ForwardTriceps, OnTheSimbodyEngineEachUnitReproducesItsSplitInverseReplayWithinOnePercent) {
+    const SplitForward s;
+    ActivationSource source;
+    source.kind = ActivationSource::Kind::InverseSameK;
+    ForwardOptions o = s.options();
+    o.engine = ForwardEngine::Simbody;
+    const std::vector<double> ks = {0.0, 0.4, 1.0};
+    const ForwardResult fwd = runForward(s.model, s.params, {s.stride}, ks, source, o, 0.0);
+    const InverseUnits inv = inverseUnits(s, fwd.strides.at(0).clutch, ks);
+    const InverseUnits units = forwardUnits(fwd);
+    expectUnitAgrees(inv.soleus, units.soleus, s.stride.period, s.stride.size(), "soleus", ks);
+    expectUnitAgrees(inv.gastrocnemius, units.gastrocnemius, s.stride.period, s.stride.size(),
+                     "gastrocnemius", ks);
+}
+
+// The lumped run of either engine is the same, bit for bit, with the split simulated beside it.
 TEST(ForwardTriceps, TheLumpedRunIsTheSameWithTheSplitBesideIt) {
     const SplitForward s;
     ActivationSource source;
     source.kind = ActivationSource::Kind::InverseSameK;
     const std::vector<double> k = {0.0, 0.5};
-    const ForwardResult lumped = runForward(s.model, s.params, {s.stride}, k, source, {}, 0.0);
-    const ForwardResult split =
-        runForward(s.model, s.params, {s.stride}, k, source, s.options(), 0.0);
-    for (std::size_t j = 0; j < k.size(); ++j) {
-        const ForwardCondition& a = lumped.strides[0].conditions[j];
-        const ForwardCondition& b = split.strides[0].conditions[j];
-        EXPECT_TRUE(a.soleusSummaries.empty());
-        for (const SummaryField& member : strideSummaryFields())
-            EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0])) << member.name;
+    for (ForwardEngine engine : {ForwardEngine::Fast, ForwardEngine::Simbody}) {
+        ForwardOptions lumpedOptions, splitOptions = s.options();
+        lumpedOptions.engine = splitOptions.engine = engine;
+        const ForwardResult lumped =
+            runForward(s.model, s.params, {s.stride}, k, source, lumpedOptions, 0.0);
+        const ForwardResult split =
+            runForward(s.model, s.params, {s.stride}, k, source, splitOptions, 0.0);
+        for (std::size_t j = 0; j < k.size(); ++j) {
+            const ForwardCondition& a = lumped.strides[0].conditions[j];
+            const ForwardCondition& b = split.strides[0].conditions[j];
+            EXPECT_TRUE(a.soleusSummaries.empty());
+            EXPECT_FALSE(b.soleusSummaries.empty());
+            for (const SummaryField& member : strideSummaryFields())
+                EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0]))
+                    << member.name << (engine == ForwardEngine::Simbody ? " (Simbody)" : "");
+        }
     }
 }
 
@@ -159,6 +252,8 @@ TEST(ForwardTriceps, RefusesWhatItCannotSimulate) {
     source.kind = ActivationSource::Kind::InverseSameK;
     ForwardOptions free = s.options();
     free.mode = ForwardMode::Free;
+    EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, free, 0.0), SettingError);
+    free.engine = ForwardEngine::Simbody;  // free mode is refused on either engine
     EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, free, 0.0), SettingError);
     ForwardOptions noKnee = s.options();
     noKnee.triceps.kneeAngle.clear();
