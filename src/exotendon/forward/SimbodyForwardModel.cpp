@@ -97,12 +97,11 @@ std::shared_ptr<const MusclePath> SimbodyForwardModel::addPath() {
     if (!isPrescribed())
         throw SettingError("mode", "free",
                            "SimbodyForwardModel: a unit's path needs prescribed kinematics");
-    thighIndex_ =
+    const SimTK::MobilizedBodyIndex thigh =
         addThigh(sb.updMatter().updMobilizedBody(sb.getShankIndex()), config_.unitPath->path());
-    SimTK::Motion::Custom(sb.updMatter().updMobilizedBody(thighIndex_),
-                          new KneeMotion(config_.unitPath));
-    return std::make_shared<const GastrocnemiusMusclePath>(sb.getMatter(), sb.getFootIndex(),
-                                                           thighIndex_, config_.unitPath->path());
+    SimTK::Motion::Custom(sb.updMatter().updMobilizedBody(thigh), new KneeMotion(config_.unitPath));
+    return std::make_shared<const GastrocnemiusMusclePath>(sb.getMatter(), sb.getFootIndex(), thigh,
+                                                           config_.unitPath->path());
 }
 
 SimbodyForwardModel::SimbodyForwardModel(const ModelParams& params,

@@ -6,12 +6,12 @@
 ///   - the clutch spring element (model/ClutchSpringForce.h) with its θ̇ trigger and heel-strike
 ///     schedule,
 ///   - prescribed mode: a Motion::Custom on the pin, θ(t), θ̇(t), θ̈(t) from StrideSignals;
+///     free mode: a mobility-torque element applying M_DF + M_ext of forward/StrideSignals.h;
 ///   - with a unit path (ForwardModelConfig::unitPath, the split triceps's gastrocnemius, §13.2;
 ///     prescribed mode only): the thigh on its knee pin (model/TricepsSkeleton.h), a
 ///     Motion::Custom prescribing θ_K(t) from the unit path's knee spline, and both elements on
 ///     the gastrocnemius's path through the stations (GastrocnemiusMusclePath) in place of the
-///     straight path of model/AnkleModel.h;
-///     free mode: a mobility-torque element applying M_DF + M_ext of forward/StrideSignals.h.
+///     MTU's straight path of model/AnkleModel.h.
 /// It is integrated either by Simbody itself (TimeStepper + RungeKuttaMersonIntegrator, which
 /// honours the event handlers) or by CvodeIntegrator through SimbodyOdeSystem, which realizes
 /// the system in every right-hand side. Both are slow (1–9 µs per realize); they exist to show
@@ -75,7 +75,6 @@ class SimbodyForwardModel {
     ForwardModelConfig config_;
     std::shared_ptr<const StrideSignals> signals_;
     AnkleModel model_;
-    SimTK::MobilizedBodyIndex thighIndex_;  // valid with a unit path only
     std::shared_ptr<const MusclePath> path_;
     MuscleForce muscle_;
     ClutchSpringForce spring_;
