@@ -617,9 +617,7 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
     std::size_t done = 0;
     const bool split = options.triceps.split;
     if (split) checkTricepsForward(options, source, strides.size());
-    const auto soleusPath = split && options.engine == ForwardEngine::Fast  // its engine's
-                                ? makeSoleusPathTable(params, options.triceps.params)
-                                : nullptr;
+    const auto soleusPath = split ? makeSoleusPathTable(params, options.triceps.params) : nullptr;
 
     for (std::size_t si = 0; si < strides.size(); ++si) {
         const Stride& stride = strides[si];
