@@ -98,8 +98,8 @@
 #include "exotendon/model/AnkleModelSimbody.h"
 #include "exotendon/model/ClutchSpringForce.h"
 #include "exotendon/model/Geometry.h"
-#include "exotendon/model/MusclePath.h"
 #include "exotendon/model/MuscleForce.h"
+#include "exotendon/model/MusclePath.h"
 #include "exotendon/model/TricepsSkeleton.h"
 
 // inverse/: the inverse replay of one stride
