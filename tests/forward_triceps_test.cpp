@@ -7,10 +7,13 @@
 // durations) against what they deviate from.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
+#include "exotendon/core/Units.h"
 #include "exotendon/forward/ForwardSimulation.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/inverse/TricepsReplay.h"
@@ -24,6 +27,8 @@
 
 namespace exotendon {
 namespace {
+
+constexpr double kDeg = units::kRadiansPerDegree;
 
 std::vector<double> grid() { return {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}; }
 
@@ -65,13 +70,15 @@ InverseUnits inverseUnits(const SplitForward& s, const ClutchTiming& clutch) {
 
 void expectUnitAgrees(const std::vector<StrideSummary>& inverse,
                       const std::vector<StrideSummary>& forward, double period, std::size_t n,
-                      const std::string& unit) {
+                      const std::string& unit, std::size_t minCompared = 101) {
     ASSERT_EQ(inverse.size(), forward.size());
     const StrideSummary& zero = inverse[0];
     const std::map<std::string, double> deviationScale = {
         {"max_force_deficit_N", zero.peakTotalForce},
         {"max_passive_excess_N", zero.peakTotalForce},
         {"int_passive_excess_moment_Nms", zero.intPfMomentMtu},
+        // the dorsiflexors' moment: under `compensate` at K_EXO = 0, the passive excess's
+        {"int_df_moment_mtu_Nms", zero.intPfMomentMtu},
         {"n_infeasible", static_cast<double>(n)},
         {"n_passive_excess", static_cast<double>(n)},
         {"infeasible_duration_s", period},
@@ -93,7 +100,7 @@ void expectUnitAgrees(const std::vector<StrideSummary>& inverse,
             ++compared;
         }
     }
-    EXPECT_GT(compared, 100u);
+    EXPECT_GE(compared, minCompared);
 }
 
 TEST(ForwardTriceps, EachUnitReproducesItsSplitInverseReplayWithinOnePercent) {
@@ -153,13 +160,137 @@ TEST(ForwardTriceps, TheLumpedRunIsTheSameWithTheSplitBesideIt) {
     }
 }
 
+// Free mode (§8 b): the foot free under both units, the knee prescribed. At K_EXO = 0, driven by
+// the split inverse replay's activations, the units' moments sum to the demand (equal stress) and
+// M_ext is the lumped free mode's. With Rajagopal's soleus passively over-stretched in late stance
+// (its inverse's passive branch, §6.4), under `compensate` (the dorsiflexors hold each unit's
+// passive excess over its share) the foot follows the data within the lumped free mode's 0.5°
+// (ForwardFreeMode, ForwardEvents tests) and each unit reproduces its split inverse replay within
+// 1 % on every §7 quantity, as under prescribed kinematics; under `deviate` the foot answers to the
+// excess and departs, as the lumped M_bio's does.
+TEST(ForwardTriceps, FreeFootFollowsTheDataAtNoExoAndEachUnitItsInverse) {
+    const SplitForward s;
+    ForwardOptions o = s.options();
+    o.mode = ForwardMode::Free;
+    o.passiveExcess = PassiveExcessPolicy::Compensate;
+    ActivationSource source;  // the inverse replay at K_EXO = 0
+    const ForwardResult fwd = runForward(s.model, s.params, {s.stride}, {0.0}, source, o, 0.0);
+    const ForwardCondition& c = fwd.strides.at(0).conditions.at(0);
+    const ForwardRun& sol = c.triceps.soleus;
+    std::printf("split free, K = 0: max |dtheta| %.4f deg (lumped free %.4f deg), %ld steps\n",
+                sol.maxAngleDeviation.at(0) / kDeg, c.run.maxAngleDeviation.at(0) / kDeg,
+                sol.stats.steps);
+    EXPECT_LE(sol.maxAngleDeviation.at(0), 0.5 * kDeg);
+    EXPECT_EQ(sol.maxAngleDeviation, c.triceps.gastrocnemius.maxAngleDeviation);  // one foot
+    Warnings w;
+    const PreparedStride prepared = prepareStride(s.model, s.params.muscle, s.stride, {}, w);
+    const TricepsPaths paths = calcTricepsPaths(s.params, s.triceps, s.stride, s.knee);
+    const TricepsSeries inv =
+        replayTriceps(s.triceps, s.stride, prepared.replay.run(0.0, o.passiveExcess), paths,
+                      fwd.strides[0].clutch, o.passiveExcess);
+    const auto summary = [&](const StrideSeries& x, const MuscleParams& m) {
+        return summarizeStride(x, m, 0.0, 0, 0, s.params.body.mass, 0);
+    };
+    ASSERT_GT(*std::max_element(inv.soleus.passiveExcess.begin(), inv.soleus.passiveExcess.end()),
+              1.0);  // the soleus's passive branch is exercised [N]
+    expectUnitAgrees({summary(inv.soleus, s.triceps.soleus)}, c.soleusSummaries, s.stride.period,
+                     s.stride.size(), "soleus", 1);
+    expectUnitAgrees({summary(inv.gastrocnemius, s.triceps.gastrocnemius)},
+                     c.gastrocnemiusSummaries, s.stride.period, s.stride.size(), "gastrocnemius",
+                     1);
+    // pointwise: each unit's force, fascicle length and activation follow its inverse replay, and
+    // the foot's angle is the simulated one in both units' series
+    const StrideSeries* fwdUnits[] = {&sol.strides.at(0), &c.triceps.gastrocnemius.strides.at(0)};
+    const StrideSeries* invUnits[] = {&inv.soleus, &inv.gastrocnemius};
+    const MuscleParams* muscles[] = {&s.triceps.soleus, &s.triceps.gastrocnemius};
+    for (int u = 0; u < 2; ++u) {
+        const StrideSeries &f = *fwdUnits[u], &i = *invUnits[u];
+        const double maxForce = *std::max_element(i.mtuForce.begin(), i.mtuForce.end());
+        for (std::size_t k = 0; k < s.stride.size(); ++k) {
+            EXPECT_NEAR(f.mtuForce[k], i.mtuForce[k], 0.02 * maxForce) << u << " " << k;
+            EXPECT_NEAR(f.fascicleLength[k], i.fascicleLength[k],
+                        0.01 * muscles[u]->optimalFascicleLength)
+                << u << " " << k;
+            EXPECT_NEAR(f.activation[k], i.activation[k], 1e-9) << u << " " << k;
+            EXPECT_EQ(f.angle[k], fwdUnits[0]->angle[k]);
+        }
+    }
+    // under deviate nothing holds the soleus's excess: the foot departs (reported)
+    o.passiveExcess = PassiveExcessPolicy::Deviate;
+    const ForwardResult dev = runForward(s.model, s.params, {s.stride}, {0.0}, source, o, 0.0);
+    EXPECT_GT(dev.strides[0].conditions[0].triceps.soleus.maxAngleDeviation.at(0), 2.0 * kDeg);
+}
+
+// Free mode with the exo (§5, §8 b): the clutch engages, and the foot answers to the exo's moment
+// on the lumped unit's line — driven by the no-exo activation the exo plantarflexes the foot off
+// the data; driven by the activation at the simulated stiffness (the exo's moment taken off the
+// units' shares) it stays far closer to the data.
+TEST(ForwardTriceps, FreeFootAnswersToTheExo) {
+    const SplitForward s;
+    ForwardOptions o = s.options();
+    o.mode = ForwardMode::Free;
+    o.passiveExcess = PassiveExcessPolicy::Compensate;  // the soleus's excess held (see above)
+    ActivationSource noExo;                             // the inverse replay at K_EXO = 0
+    ActivationSource same;
+    same.kind = ActivationSource::Kind::InverseSameK;
+    const ForwardResult a = runForward(s.model, s.params, {s.stride}, {0.5}, noExo, o, 0.0);
+    const ForwardResult b = runForward(s.model, s.params, {s.stride}, {0.5}, same, o, 0.0);
+    const ForwardRun& zero = a.strides[0].conditions.at(0).triceps.soleus;
+    const ForwardRun& pushed = a.strides[0].conditions.at(1).triceps.soleus;
+    const ForwardRun& matched = b.strides[0].conditions.at(1).triceps.soleus;
+    std::size_t engaged = 0;
+    for (const IntegratorEvent& e : pushed.events)
+        engaged += e.event.kind == SystemEventKind::ClutchEngaged;
+    EXPECT_GE(engaged, 1u);
+    std::printf(
+        "split free, K = 0.5 K_SEE: max |dtheta| %.3f deg (no-exo activation), %.3f deg "
+        "(activation at K), %.3f deg at K = 0\n",
+        pushed.maxAngleDeviation[0] / kDeg, matched.maxAngleDeviation[0] / kDeg,
+        zero.maxAngleDeviation[0] / kDeg);
+    EXPECT_GT(pushed.maxAngleDeviation[0], 2.0 * kDeg);
+    EXPECT_GT(pushed.maxAngleDeviation[0], 4.0 * matched.maxAngleDeviation[0]);
+    // plantarflexed off the data: the exo adds to the units' moment
+    const StrideSeries& x = pushed.strides.at(0);
+    double lowest = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        lowest = std::min(lowest, x.angle[i] - s.stride.angle[i]);
+    EXPECT_LT(lowest, -2.0 * kDeg);
+}
+
+// The lumped free run beside the split is the lumped free run alone, bit for bit.
+TEST(ForwardTriceps, TheLumpedFreeRunIsTheSameWithTheSplitBesideIt) {
+    const SplitForward s;
+    ForwardOptions lumpedOptions;
+    lumpedOptions.mode = ForwardMode::Free;
+    ForwardOptions splitOptions = s.options();
+    splitOptions.mode = ForwardMode::Free;
+    ActivationSource source;
+    const std::vector<double> k = {0.0, 0.5};
+    const ForwardResult lumped =
+        runForward(s.model, s.params, {s.stride}, k, source, lumpedOptions, 0.0);
+    const ForwardResult split =
+        runForward(s.model, s.params, {s.stride}, k, source, splitOptions, 0.0);
+    for (std::size_t j = 0; j < k.size(); ++j) {
+        const ForwardCondition& a = lumped.strides[0].conditions[j];
+        const ForwardCondition& b = split.strides[0].conditions[j];
+        EXPECT_TRUE(a.soleusSummaries.empty());
+        EXPECT_FALSE(b.soleusSummaries.empty());
+        for (const SummaryField& member : strideSummaryFields())
+            EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0])) << member.name;
+        EXPECT_EQ(a.run.strides[0].angle, b.run.strides[0].angle);
+        EXPECT_EQ(a.run.maxAngleDeviation, b.run.maxAngleDeviation);
+    }
+}
+
 TEST(ForwardTriceps, RefusesWhatItCannotSimulate) {
     const SplitForward s;
     ActivationSource source;
     source.kind = ActivationSource::Kind::InverseSameK;
-    ForwardOptions free = s.options();
-    free.mode = ForwardMode::Free;
-    EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, free, 0.0), SettingError);
+    ForwardOptions simbodyFree = s.options();
+    simbodyFree.mode = ForwardMode::Free;
+    simbodyFree.engine = ForwardEngine::Simbody;
+    EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, simbodyFree, 0.0),
+                 SettingError);
     ForwardOptions noKnee = s.options();
     noKnee.triceps.kneeAngle.clear();
     EXPECT_THROW(runForward(s.model, s.params, {s.stride}, {0.0}, source, noKnee, 0.0),

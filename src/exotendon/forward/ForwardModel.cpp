@@ -43,8 +43,7 @@ ForwardModel::ForwardModel(ForwardModelConfig config, std::shared_ptr<const Path
 
 double ForwardModel::mtuLengthAt(const CubicSpline::Point& p, double angle,
                                  double angularVelocity) const {
-    return config_.unitPath ? config_.unitPath->calcPath(p, angle, angularVelocity).length
-                            : path_->calcPath(angle).length;
+    return calcUnitPathValue(*path_, config_.unitPath.get(), p, angle, angularVelocity).length;
 }
 
 std::string ForwardModel::getStateName(std::size_t i) const {
@@ -88,23 +87,16 @@ ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly)
     } else {
         s.angle = data.angle, s.angularVelocity = data.angularVelocity;
     }
-    if (config_.unitPath) {
-        const UnitPath::Value u = config_.unitPath->calcPath(point, s.angle, s.angularVelocity);
-        s.mtuLength = u.length, s.momentArm = u.momentArm, s.mtuVelocity = u.velocity;
-    }
-    PathTable::Value path{};
     try {
-        if (!config_.unitPath) path = path_->calcPath(s.angle);
+        const UnitPath::Value u =
+            calcUnitPathValue(*path_, config_.unitPath.get(), point, s.angle, s.angularVelocity);
+        s.mtuLength = u.length, s.momentArm = u.momentArm, s.mtuVelocity = u.velocity;
     } catch (const NumericalError& e) {  // say when, and in what state
         throw NumericalError(std::string(e.what()) + " at t = " + formatValue("%.6f", t) +
                              " s (ankle velocity " + formatValue("%.4g", s.angularVelocity) +
                              " rad/s, L_CE/L_CE0 " + formatValue("%.4g", y[fascicleIndex_]) + ", " +
                              (config_.mode == ForwardMode::Free ? "free" : "prescribed") +
                              " mode)");
-    }
-    if (!config_.unitPath) {
-        s.mtuLength = path.length, s.momentArm = path.momentArm;
-        s.mtuVelocity = path.momentArm * s.angularVelocity;
     }
     s.fascicleLength = y[fascicleIndex_] * p.optimalFascicleLength;
     const double input = neuralAt(t, point);
@@ -166,18 +158,18 @@ void ForwardModel::calcWitnesses(double t, const double* y, double* g) {
         config_.muscle, config_.contraction, branch_, activation,
         y[fascicleIndex_] * config_.muscle.optimalFascicleLength, mtuLengthAt(p, angle, velocity));
     for (int k = 0; k < kContractionWitnessCount; ++k) g[1 + k] = w[k];
-    int k = 1 + kContractionWitnessCount;
-    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage})
-        if ((event == ClutchEvent::Engage
-                 ? config_.clutch.engageKind
-                 : config_.clutch.disengageKind) == ClutchEventSpec::Kind::Angle)
-            g[k++] = calcClutchAngleWitness(config_.clutch, event, angle);
+    calcClutchAngleWitnesses(config_.clutch, angle, g + 1 + kContractionWitnessCount);
 }
 
-namespace {
-// The event record of a clutch transition at a sample taken before it (`slackLength` L_EXO0 after
-// an engagement [m]).
-SystemEvent clutchEvent(ClutchTransition tr, const ForwardSample& before, double slackLength) {
+void calcClutchAngleWitnesses(const ClutchEventRule& rule, double angle, double* g) {
+    int k = 0;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage})
+        if ((event == ClutchEvent::Engage ? rule.engageKind : rule.disengageKind) ==
+            ClutchEventSpec::Kind::Angle)
+            g[k++] = calcClutchAngleWitness(rule, event, angle);
+}
+
+SystemEvent clutchEvent(ClutchTransition tr, const ClutchSample& before, double slackLength) {
     SystemEvent e;
     e.angle = before.angle;
     if (tr == ClutchTransition::Engaged) {
@@ -189,17 +181,80 @@ SystemEvent clutchEvent(ClutchTransition tr, const ForwardSample& before, double
     }
     return e;
 }
-}  // namespace
+
+void applyClutchTurn(const ClutchEventRule& rule, ClutchEventState& state, double t, int direction,
+                     const ClutchSample& s, std::vector<SystemEvent>& acted) {
+    if (direction == 0) return;
+    const ClutchTransition tr = applyAngleTurn(rule, state, t, direction, s.angle, s.mtuLength);
+    if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, state.slackLength));
+}
+
+void applyClutchAngleCrossings(const ClutchEventRule& rule, ClutchEventState& state, double t,
+                               const int* crossing, const ClutchSample& s,
+                               std::vector<SystemEvent>& acted) {
+    std::size_t k = 0;
+    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage}) {
+        if ((event == ClutchEvent::Engage ? rule.engageKind : rule.disengageKind) !=
+            ClutchEventSpec::Kind::Angle)
+            continue;
+        const int direction = crossing[k++];
+        if (direction == 0) continue;
+        const ClutchTransition tr =
+            applyAngleCrossing(rule, state, t, event, direction, s.mtuLength);
+        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, state.slackLength));
+    }
+}
+
+double calcNextScheduledTime(const ClutchEventRule& rule, const ClutchEventState& state,
+                             const StrideSignals& signals, double t) {
+    const double clutchTime = calcNextClutchTime(rule, state, t);
+    if (!signals.isPeriodic()) return clutchTime;
+    return std::min(clutchTime,
+                    calcNextHeelStrike(signals.getStartTime(), signals.getPeriod(), t, false));
+}
+
+std::vector<SystemEvent> applyScheduledClutchEvents(const ClutchEventRule& rule,
+                                                    ClutchEventState& state,
+                                                    const StrideSignals& signals, double t,
+                                                    const ClutchSample& s) {
+    std::vector<SystemEvent> acted;
+    // a clutch event placed by percentage, if one is due at t (before a heel strike at the same
+    // instant: it belongs to the stride now ending)
+    const ClutchTransition tr = applyClutchTime(rule, state, t, s.mtuLength);
+    if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, state.slackLength));
+    const bool heelStrike =
+        signals.isPeriodic() && calcNextHeelStrike(signals.getStartTime(), signals.getPeriod(), t,
+                                                   true) <= t + 1e-9 * signals.getPeriod();
+    if (heelStrike) {
+        SystemEvent e;
+        e.kind = SystemEventKind::HeelStrike;
+        e.angle = s.angle;
+        e.clutch = applyHeelStrike(rule, state, t, s.angle, s.mtuLength);
+        if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = state.slackLength;
+        acted.push_back(e);
+    }
+    return acted;
+}
+
+bool clutchChangesFreeDynamics(const SystemEvent& event) {
+    switch (event.kind) {
+        case SystemEventKind::ClutchEngaged:
+        case SystemEventKind::ClutchReleased:
+            return true;
+        case SystemEventKind::HeelStrike:
+            return event.clutch != ClutchTransition::None;
+        default:
+            return false;
+    }
+}
+
+ClutchSample clutchSampleOf(const ForwardSample& s) { return {s.angle, s.mtuLength, s.exoForce}; }
 
 std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
                                                            const std::vector<int>& crossing) {
     std::vector<SystemEvent> acted;
     const ForwardSample s = calcSample(t, y);
-    if (crossing[0] != 0) {
-        const ClutchTransition tr =
-            applyAngleTurn(config_.clutch, clutch_, t, crossing[0], s.angle, s.mtuLength);
-        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
-    }
+    applyClutchTurn(config_.clutch, clutch_, t, crossing[0], clutchSampleOf(s), acted);
     const std::array<int, 3> muscleCrossing = {crossing[1], crossing[2], crossing[3]};
     if (muscleCrossing != std::array<int, 3>{0, 0, 0}) {
         const ContractionBranch next =
@@ -210,59 +265,26 @@ std::vector<SystemEvent> ForwardModel::handleWitnessEvents(double t, double* y,
             acted.push_back(branchSwitchEvent(next, muscleCrossing));
         }
     }
-    std::size_t k = 1 + kContractionWitnessCount;
-    for (ClutchEvent event : {ClutchEvent::Engage, ClutchEvent::Disengage}) {
-        if ((event == ClutchEvent::Engage
-                 ? config_.clutch.engageKind
-                 : config_.clutch.disengageKind) != ClutchEventSpec::Kind::Angle)
-            continue;
-        const int direction = crossing[k++];
-        if (direction == 0) continue;
-        const ClutchTransition tr =
-            applyAngleCrossing(config_.clutch, clutch_, t, event, direction, s.mtuLength);
-        if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
-    }
+    applyClutchAngleCrossings(config_.clutch, clutch_, t,
+                              crossing.data() + 1 + kContractionWitnessCount, clutchSampleOf(s),
+                              acted);
     return acted;
 }
 
 double ForwardModel::getNextScheduledTime(double t) const {
-    const double clutchTime = calcNextClutchTime(config_.clutch, clutch_, t);
-    if (!signals_->isPeriodic()) return clutchTime;
-    return std::min(clutchTime,
-                    calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t, false));
+    return calcNextScheduledTime(config_.clutch, clutch_, *signals_, t);
 }
 
 std::vector<SystemEvent> ForwardModel::handleScheduledEvent(double t, double* y) {
-    const ForwardSample s = calcSample(t, y);
-    std::vector<SystemEvent> acted;
-    // a clutch event placed by percentage, if one is due at t (before a heel strike at the same
-    // instant: it belongs to the stride now ending)
-    const ClutchTransition tr = applyClutchTime(config_.clutch, clutch_, t, s.mtuLength);
-    if (tr != ClutchTransition::None) acted.push_back(clutchEvent(tr, s, clutch_.slackLength));
-    const bool heelStrike = signals_->isPeriodic() &&
-                            calcNextHeelStrike(signals_->getStartTime(), signals_->getPeriod(), t,
-                                               true) <= t + 1e-9 * signals_->getPeriod();
-    if (heelStrike) {
-        SystemEvent e;
-        e.kind = SystemEventKind::HeelStrike;
-        e.angle = s.angle;
-        e.clutch = applyHeelStrike(config_.clutch, clutch_, t, s.angle, s.mtuLength);
-        if (e.clutch == ClutchTransition::Engaged) e.exoSlackLength = clutch_.slackLength;
-        acted.push_back(e);
-    }
-    return acted;
+    return applyScheduledClutchEvents(config_.clutch, clutch_, *signals_, t,
+                                      clutchSampleOf(calcSample(t, y)));
 }
 
 bool ForwardModel::changesDynamics(const SystemEvent& event) const {
-    switch (event.kind) {
-        case SystemEventKind::ClutchEngaged:
-        case SystemEventKind::ClutchReleased:
-            return config_.mode == ForwardMode::Free;
-        case SystemEventKind::HeelStrike:
-            return config_.mode == ForwardMode::Free && event.clutch != ClutchTransition::None;
-        default:
-            return true;
-    }
+    const bool clutch = event.kind == SystemEventKind::ClutchEngaged ||
+                        event.kind == SystemEventKind::ClutchReleased ||
+                        event.kind == SystemEventKind::HeelStrike;
+    return clutch ? config_.mode == ForwardMode::Free && clutchChangesFreeDynamics(event) : true;
 }
 
 std::vector<double> ForwardModel::initialize(double t0, double fascicleLength, double activation) {

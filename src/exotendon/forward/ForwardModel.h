@@ -136,4 +136,37 @@ class ForwardModel : public OdeSystem {
 /// The event of a switch to contraction branch `to`, the witnesses that crossed `crossing`.
 SystemEvent branchSwitchEvent(ContractionBranch to, const std::array<int, 3>& crossing);
 
+/// The clutch's pieces of a forward model with the foot (ForwardModel, TricepsForwardModel): what
+/// its events read of a sample, the exo's line (§5) at the foot's angle.
+struct ClutchSample {
+    double angle;      ///< θ [rad]
+    double mtuLength;  ///< L_MTU of the line the exo acts along [m]
+    double exoForce;   ///< F_EXO [N]
+};
+ClutchSample clutchSampleOf(const ForwardSample& s);
+/// The event record of a clutch transition at a sample taken before it (`slackLength` L_EXO0
+/// after an engagement [m]).
+SystemEvent clutchEvent(ClutchTransition tr, const ClutchSample& before, double slackLength);
+/// θ − θ_engage and θ − θ_disengage into g[0..] for the clutch events placed by angle
+/// (rule.angleWitnessCount() of them).
+void calcClutchAngleWitnesses(const ClutchEventRule& rule, double angle, double* g);
+/// The turning-point witness crossed in `direction` (0: not) at t [s]; a transition joins `acted`.
+void applyClutchTurn(const ClutchEventRule& rule, ClutchEventState& state, double t, int direction,
+                     const ClutchSample& s, std::vector<SystemEvent>& acted);
+/// The angle witnesses' crossings `crossing[0..]` (as calcClutchAngleWitnesses orders them).
+void applyClutchAngleCrossings(const ClutchEventRule& rule, ClutchEventState& state, double t,
+                               const int* crossing, const ClutchSample& s,
+                               std::vector<SystemEvent>& acted);
+/// The next clutch event placed by percentage or heel strike (periodic stride) after t [s].
+double calcNextScheduledTime(const ClutchEventRule& rule, const ClutchEventState& state,
+                             const StrideSignals& signals, double t);
+/// The scheduled clutch event and heel strike due at t [s], acted on.
+std::vector<SystemEvent> applyScheduledClutchEvents(const ClutchEventRule& rule,
+                                                    ClutchEventState& state,
+                                                    const StrideSignals& signals, double t,
+                                                    const ClutchSample& s);
+/// Whether a clutch event changes the free foot's right-hand side (a heel strike that only
+/// re-arms does not); false for events of other kinds.
+bool clutchChangesFreeDynamics(const SystemEvent& event);
+
 }  // namespace exotendon

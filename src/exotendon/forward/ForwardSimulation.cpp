@@ -1,6 +1,7 @@
 #include "exotendon/forward/ForwardSimulation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,7 @@
 #include "exotendon/core/Format.h"
 #include "exotendon/core/Muscle.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
+#include "exotendon/forward/TricepsForwardModel.h"
 #include "exotendon/forward/UnitPath.h"
 #include "exotendon/inverse/DorsiflexorDemand.h"
 #include "exotendon/inverse/StridePreparation.h"
@@ -190,35 +192,55 @@ auto withFastModel(ForwardModelConfig config, std::shared_ptr<const PathTable> p
     return use(model, integrator);
 }
 
-// The strides of one run: `integrator` taken through the stride's samples (shifted by k·T for
-// the k-th stride in a row) in one integrate() call, `sampleAt(t, y)` giving every quantity at a
-// sample; a periodic run ends at the next heel strike (the first sample of the stride after).
-template <typename SampleAt>
-ForwardRun collectStrides(CvodeIntegrator& integrator, const SampleAt& sampleAt,
-                          const MuscleParams& muscle, const Stride& stride, double exoStiffness,
-                          const ForwardOptions& options) {
-    ForwardRun run;
+// The strides of one run of N units on one foot: `integrator` taken through the stride's
+// samples (shifted by k·T for the k-th stride in a row) in one integrate() call, `sampleAt(t, y)`
+// giving every quantity of each unit at a sample (`muscles` theirs); a periodic run ends at the
+// next heel strike (the first sample of the stride after). Each unit's run has the run's
+// statistics, events and the foot's angle deviations.
+template <std::size_t N, typename SampleAt>
+std::array<ForwardRun, N> collectUnitStrides(CvodeIntegrator& integrator, const SampleAt& sampleAt,
+                                             const std::array<const MuscleParams*, N>& muscles,
+                                             const Stride& stride, double exoStiffness,
+                                             const ForwardOptions& options) {
+    std::array<ForwardRun, N> runs;
     const std::size_t n = stride.size();
     const RunTimes times = runTimesOf(stride, static_cast<std::size_t>(options.strideCount));
-    std::vector<ForwardSample> samples(n);
+    std::array<std::vector<ForwardSample>, N> samples;
+    for (auto& unit : samples) unit.resize(n);
     double maxDev = 0, maxDevTime = 0, sumSq = 0;
     integrator.integrate(times.outputs, times.end, [&](std::size_t j, double t, const double* y) {
         const std::size_t i = j % n;
         if (i == 0) maxDev = 0, maxDevTime = t, sumSq = 0;
-        samples[i] = sampleAt(t, y);
-        const double dev = samples[i].angle - stride.angle[i];
+        const std::array<ForwardSample, N> x = sampleAt(t, y);
+        for (std::size_t u = 0; u < N; ++u) samples[u][i] = x[u];
+        const double dev = x[0].angle - stride.angle[i];
         if (std::abs(dev) > maxDev) maxDev = std::abs(dev), maxDevTime = t;
         sumSq += dev * dev;
         if (i + 1 < n) return;
-        run.strides.push_back(makeStrideSeries(samples, muscle, stride.periodic, stride.period,
-                                               exoStiffness, options.passiveExcess));
-        run.maxAngleDeviation.push_back(maxDev);
-        run.maxAngleDeviationTime.push_back(maxDevTime);
-        run.rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(n)));
+        for (std::size_t u = 0; u < N; ++u) {
+            runs[u].strides.push_back(makeStrideSeries(samples[u], *muscles[u], stride.periodic,
+                                                       stride.period, exoStiffness,
+                                                       options.passiveExcess));
+            runs[u].maxAngleDeviation.push_back(maxDev);
+            runs[u].maxAngleDeviationTime.push_back(maxDevTime);
+            runs[u].rmsAngleDeviation.push_back(std::sqrt(sumSq / static_cast<double>(n)));
+        }
     });
-    run.stats = integrator.getStats();
-    run.events = integrator.getEvents();
-    return run;
+    for (ForwardRun& run : runs)
+        run.stats = integrator.getStats(), run.events = integrator.getEvents();
+    return runs;
+}
+
+// The strides of one run of one unit (collectUnitStrides with N = 1).
+template <typename SampleAt>
+ForwardRun collectStrides(CvodeIntegrator& integrator, const SampleAt& sampleAt,
+                          const MuscleParams& muscle, const Stride& stride, double exoStiffness,
+                          const ForwardOptions& options) {
+    const auto one = [&](double t, const double* y) {
+        return std::array<ForwardSample, 1>{sampleAt(t, y)};
+    };
+    return std::move(
+        collectUnitStrides<1>(integrator, one, {&muscle}, stride, exoStiffness, options)[0]);
 }
 
 }  // namespace
@@ -380,7 +402,8 @@ TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
                                   const ForwardOptions& options) {
     if (options.mode != ForwardMode::Prescribed)
         throw SettingError("triceps", "split",
-                           "the split triceps is simulated under prescribed kinematics only");
+                           "simulateTriceps is the split triceps under prescribed kinematics; "
+                           "the free foot's is simulateTricepsFree");
     checkStrideCount(stride, options);
     const auto gastrocnemiusPath =
         std::make_shared<const UnitPath>(triceps.gastrocnemiusPath, stride, kneeFlexion);
@@ -390,6 +413,52 @@ TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
     run.gastrocnemius = simulateUnit(triceps.gastrocnemius, soleusPath, gastrocnemiusPath, stride,
                                      clutch, inverse.gastrocnemius, options);
     return run;
+}
+
+namespace {
+/// One unit of the split triceps on the free foot, driven by its inverse `inverse`
+TricepsForwardUnit freeUnit(const MuscleParams& muscle, std::shared_ptr<const PathTable> path,
+                            std::shared_ptr<const UnitPath> unitPath, const Stride& stride,
+                            const StrideSeries& inverse) {
+    TricepsForwardUnit u;
+    u.muscle = muscle;
+    u.path = std::move(path);
+    u.unitPath = std::move(unitPath);
+    u.activation = NeuralSignal(NeuralSignalKind::Activation, stride.time, inverse.activation,
+                                stride.periodic, stride.period);
+    return u;
+}
+}  // namespace
+
+TricepsForwardRun simulateTricepsFree(const TricepsParams& triceps,
+                                      std::shared_ptr<const PathTable> soleusPath,
+                                      std::shared_ptr<const PathTable> exoLine,
+                                      const Stride& stride, const std::vector<double>& kneeFlexion,
+                                      const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                      double footInertia, double exoStiffness,
+                                      const ForwardOptions& options,
+                                      std::shared_ptr<const StrideSignals> signals) {
+    checkStrideCount(stride, options);
+    ForwardOptions free = options;
+    free.mode = ForwardMode::Free;
+    if (!signals) signals = std::make_shared<const StrideSignals>(stride);
+    const auto gastrocnemiusPath =
+        std::make_shared<const UnitPath>(triceps.gastrocnemiusPath, stride, kneeFlexion);
+    TricepsForwardModel model(
+        makeConfig(triceps.soleus, stride, clutch, footInertia, NeuralSignal(),
+                   ExoDevice::linearSpring(exoStiffness), free),
+        {freeUnit(triceps.soleus, std::move(soleusPath), nullptr, stride, inverse.soleus),
+         freeUnit(triceps.gastrocnemius, nullptr, gastrocnemiusPath, stride,
+                  inverse.gastrocnemius)},
+        std::move(exoLine), std::move(signals));
+    CvodeIntegrator integrator(model, integratorOptionsFor(free));
+    const double t0 = stride.time.front();
+    integrator.initialize(t0, model.initialize(t0, {inverse.soleus.fascicleLength.front(),
+                                                    inverse.gastrocnemius.fascicleLength.front()}));
+    std::array<ForwardRun, 2> runs = collectUnitStrides<2>(
+        integrator, [&](double t, const double* y) { return model.calcSample(t, y).units; },
+        {&triceps.soleus, &triceps.gastrocnemius}, stride, 0.0, free);
+    return {std::move(runs[0]), std::move(runs[1])};
 }
 
 namespace {
@@ -479,10 +548,9 @@ ForwardRun simulateCondition(const ModelParams& params, const PreparedStride& pr
 /// Refuses a split triceps that runForward cannot simulate (SettingError `triceps`)
 void checkTricepsForward(const ForwardOptions& options, const ActivationSource& source,
                          std::size_t strideCount) {
-    if (options.mode != ForwardMode::Prescribed || options.engine != ForwardEngine::Fast)
+    if (options.engine != ForwardEngine::Fast)
         throw SettingError("triceps", "split",
-                           "the split triceps is simulated under prescribed kinematics on the "
-                           "fast engine only");
+                           "the split triceps is simulated on the fast engine only");
     if (source.kind == ActivationSource::Kind::Signal)
         throw SettingError("triceps", "split",
                            "each unit is driven by the split inverse replay's activation; a "
@@ -496,16 +564,28 @@ void checkTricepsForward(const ForwardOptions& options, const ActivationSource& 
 
 /// The split triceps of condition `c`: both units replayed on the demand of `drive` (the lumped
 /// drive's replay), simulated, and summarised per simulated stride
+/// (free mode: on the free foot, `foot` the lumped unit's path the exo acts along, the foot's
+/// inertia and the stride's signals)
+struct FreeFoot {
+    std::shared_ptr<const PathTable> exoLine;
+    double inertia = 0;
+    std::shared_ptr<const StrideSignals> signals;
+};
 void addTricepsCondition(ForwardCondition& c, const ForwardOptions& options,
                          std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
                          const std::vector<double>& kneeAngle, const TricepsPaths& paths,
                          const ClutchTiming& clutch, const StrideSeries& drive,
-                         const ModelParams& params) {
+                         const ModelParams& params, const FreeFoot& foot) {
     const TricepsParams& t = options.triceps.params;
     const TricepsSeries inverse =
         replayTriceps(t, stride, drive, paths, clutch, options.passiveExcess);
-    c.triceps =
-        simulateTriceps(t, std::move(soleusPath), stride, kneeAngle, clutch, inverse, options);
+    c.triceps = options.mode == ForwardMode::Free
+                    ? simulateTricepsFree(t, std::move(soleusPath), foot.exoLine, stride, kneeAngle,
+                                          clutch, inverse, foot.inertia,
+                                          c.kFraction * params.muscle.tendonStiffness, options,
+                                          foot.signals)
+                    : simulateTriceps(t, std::move(soleusPath), stride, kneeAngle, clutch, inverse,
+                                      options);
     const auto summarize = [&](const StrideSeries& s, const MuscleParams& m) {
         return summarizeStride(s, m, c.kFraction, 0, 0, params.body.mass, 0);
     };
@@ -577,9 +657,10 @@ ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
             if (split) {  // the lumped drive's replay again (the same bits), its demand shared
                 const double kExo = kFrac * params.muscle.tendonStiffness;
                 const StrideSeries inverse = replay.run(kExo, options.passiveExcess);
-                addTricepsCondition(
-                    c, options, soleusPath, stride, options.triceps.kneeAngle[si], tricepsPaths,
-                    fs.clutch, driveOf(source, replay, inverse, kExo, params, options), params);
+                addTricepsCondition(c, options, soleusPath, stride, options.triceps.kneeAngle[si],
+                                    tricepsPaths, fs.clutch,
+                                    driveOf(source, replay, inverse, kExo, params, options), params,
+                                    {path, footInertia, signals});
             }
             ++done;
             if (progress)

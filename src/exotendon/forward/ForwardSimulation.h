@@ -70,7 +70,7 @@ struct ForwardOptions {
     ClutchOptions clutch;  ///< §5 (prominence 1°, 30 %: ClutchOptions' defaults)
     int strideCount = 1;   ///< strides in a row (> 1 needs a periodic stride)
     PassiveExcessPolicy passiveExcess = PassiveExcessPolicy::Deviate;  ///< §6.4, §8
-    ForwardTriceps triceps{};  ///< §13.2 (split: prescribed kinematics, fast engine)
+    ForwardTriceps triceps{};  ///< §13.2 (split: the fast engine, either mode)
 };
 
 /// One forward run of one input stride at one stiffness.
@@ -165,12 +165,29 @@ struct TricepsForwardRun {
 /// `kneeFlexion` [rad] (UnitPath). A unit's demand is its equal-stress share of the inverse
 /// (pfMomentTotal of its series: the exo acts on the lumped unit's line, §13.2, and does not
 /// enter a unit's prescribed contraction); each starts at its inverse's first fascicle length.
-/// Throws SettingError (`triceps`) in free mode.
+/// Throws SettingError (`triceps`) in free mode (simulateTricepsFree).
 TricepsForwardRun simulateTriceps(const TricepsParams& triceps,
                                   std::shared_ptr<const PathTable> soleusPath, const Stride& stride,
                                   const std::vector<double>& kneeFlexion,
                                   const ClutchTiming& clutch, const TricepsSeries& inverse,
                                   const ForwardOptions& options);
+
+/// The same on the free foot (§8 mode b; forward/TricepsForwardModel.h): both units pull on the
+/// foot through their own ankle moment arms, the knee prescribed, the exo K_EXO = `exoStiffness`
+/// [N/m] on the lumped unit's line `exoLine` (§13.2) with the clutch of `clutch` and
+/// options.clutch, M_DF and M_ext the lumped free mode's (forward/StrideSignals.h) with the
+/// stride's m_PF and the foot's inertia `footInertia` [kg·m²]. Each unit's run holds its series
+/// (its share of the demand as under prescribed kinematics, no exo on its line) and the run's
+/// statistics, events and the foot's angle deviations (one integration). `signals` as
+/// simulateStrides'.
+TricepsForwardRun simulateTricepsFree(const TricepsParams& triceps,
+                                      std::shared_ptr<const PathTable> soleusPath,
+                                      std::shared_ptr<const PathTable> exoLine,
+                                      const Stride& stride, const std::vector<double>& kneeFlexion,
+                                      const ClutchTiming& clutch, const TricepsSeries& inverse,
+                                      double footInertia, double exoStiffness,
+                                      const ForwardOptions& options,
+                                      std::shared_ptr<const StrideSignals> signals = nullptr);
 
 /// The soleus's path of `triceps` tabulated from the Simbody skeleton of `params` (its rest
 /// length and muscle in place of the lumped unit's, as calcSoleusGeometry).
@@ -228,8 +245,9 @@ using ForwardProgress = std::function<void(std::size_t, std::size_t, const std::
 
 /// Forward simulations of every stride at every stiffness fraction of `kFractions`. With
 /// options.triceps.split, also the split triceps at every condition (simulateTriceps, driven by
-/// the split replay of the lumped drive's demand); it needs prescribed kinematics, the fast
-/// engine, an inverse activation source and one knee series per stride (SettingError
+/// the split replay of the lumped drive's demand; in free mode on a free foot of its own,
+/// simulateTricepsFree, beside the lumped unit's); it needs the fast engine, an inverse activation
+/// source and one knee series per stride (SettingError
 /// `triceps` otherwise).
 ForwardResult runForward(const AnkleModel& model, const ModelParams& params,
                          const std::vector<Stride>& strides, const std::vector<double>& kFractions,

@@ -101,13 +101,21 @@ inline double calcAnkleAcceleration(double footInertia, double momentArm, double
            footInertia;
 }
 
+/// θ̈ [rad/s²] of the free ankle from the plantarflexors' moment Σ r_i·F_SEE,i [N·m] (one unit or
+/// the split triceps's two) and the device's moment m_EXO [N·m]:
+/// (−Σ r_i·F_SEE,i − m_EXO + M_DF + M_ext)/I_foot.
+inline double calcAnkleAccelerationOfMoments(double footInertia, double plantarflexorMoment,
+                                             double exoMoment, const AnkleMoments& m) {
+    return (-plantarflexorMoment - exoMoment + m.dfBaseline + m.dfCompensation + m.external) /
+           footInertia;
+}
+
 /// θ̈ [rad/s²] of the free ankle with a device of §11 (core/ExoDevice.h), whose moment m_EXO
 /// [N·m] is not r·F_EXO (a lever, a powered torque): (−r·F_SEE − m_EXO + M_DF + M_ext)/I_foot.
 inline double calcAnkleAccelerationWithExoMoment(double footInertia, double momentArm,
                                                  double tendonForce, double exoMoment,
                                                  const AnkleMoments& m) {
-    return (-momentArm * tendonForce - exoMoment + m.dfBaseline + m.dfCompensation + m.external) /
-           footInertia;
+    return calcAnkleAccelerationOfMoments(footInertia, momentArm * tendonForce, exoMoment, m);
 }
 
 }  // namespace exotendon

@@ -29,4 +29,12 @@ UnitPath::Value UnitPath::calcPath(const CubicSpline::Point& p, double angle,
             g.ankleMomentArm * angularVelocity - g.kneeMomentArm * knee_.derivativeAt(p)};
 }
 
+UnitPath::Value calcUnitPathValue(const PathTable& table, const UnitPath* unit,
+                                  const CubicSpline::Point& p, double angle,
+                                  double angularVelocity) {
+    if (unit) return unit->calcPath(p, angle, angularVelocity);
+    const PathTable::Value path = table.calcPath(angle);
+    return {path.length, path.momentArm, path.momentArm * angularVelocity};
+}
+
 }  // namespace exotendon

@@ -13,6 +13,7 @@
 #include "exotendon/core/CubicSpline.h"
 #include "exotendon/core/Stride.h"
 #include "exotendon/core/Triceps.h"
+#include "exotendon/forward/PathTable.h"
 
 namespace exotendon {
 
@@ -38,5 +39,12 @@ class UnitPath {
     GastrocnemiusPath path_;
     CubicSpline knee_;
 };
+
+/// A forward unit's path at the stride's located point `p`, ankle angle θ [rad] and rate θ̇
+/// [rad/s]: the gastrocnemius's `unit` when given, else the tabulated path `table` of θ alone
+/// (V = r·θ̇). Throws NumericalError as PathTable::calcPath.
+UnitPath::Value calcUnitPathValue(const PathTable& table, const UnitPath* unit,
+                                  const CubicSpline::Point& p, double angle,
+                                  double angularVelocity);
 
 }  // namespace exotendon
