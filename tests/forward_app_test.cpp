@@ -66,10 +66,33 @@ TEST(ForwardApp, TricepsSplitWritesPerUnitColumnsAndSeries) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_EQ(test::readText(lumped + "/strides.csv").find("soleus_"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(lumped + "/series/stride1_k01_0.500_n1_soleus.sto"));
-    r = test::runApp("forward --triceps split --mode free --stiffness 0 --out " +
-                     test::quote(tmp / "free"));
-    EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.output.find("prescribed kinematics"), std::string::npos) << r.output;
+    EXPECT_EQ(test::readText(lumped + "/strides.csv").find("triceps_max_angle_deviation_deg"),
+              std::string::npos);
+}
+
+// --triceps split --mode free (§8 b): the foot free under both units; strides.csv gains the split
+// foot's angle deviation beside the units' columns. At K_EXO = 0 under compensate (the soleus's
+// passive excess held, forward_triceps_test.cpp) the foot follows the data within 0.5°; with the
+// exo driven by the no-exo activation it departs.
+TEST(ForwardApp, TricepsSplitInFreeMode) {
+    test::TempDir tmp("exotendon-forward");
+    const std::string out = tmp / "free";
+    const test::AppRun r = test::runApp(
+        "forward --triceps split --mode free --passive-excess compensate --stiffness 0,0.5 --out " +
+        test::quote(out));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string strides = test::readText(out + "/strides.csv");
+    const std::vector<std::string> dev =
+        test::csvColumnCells(strides, "triceps_max_angle_deviation_deg");
+    ASSERT_EQ(dev.size(), 2u);
+    EXPECT_LE(std::stod(dev[0]), 0.5);
+    EXPECT_GT(std::stod(dev[1]), 2.0);
+    for (const char* unit : {"soleus", "gastrocnemius"})
+        EXPECT_GT(std::stod(test::csvColumnCells(strides, std::string(unit) + "_w_met_J").at(0)),
+                  1.0)
+            << unit;
+    EXPECT_EQ(nlohmann::json::parse(test::readText(out + "/summary.json"))["options"]["mode"],
+              "free");
 }
 
 // --triceps split on an OpenSim trial: the knee of its IK file, cut at the heel strikes and
@@ -91,6 +114,23 @@ TEST(ForwardApp, TricepsSplitOnAnOpenSimTrial) {
         ASSERT_EQ(wMet.size(), 2u) << unit;  // K_EXO = 0 and 0.5
         EXPECT_GT(std::stod(wMet[0]), 0.0) << unit;
     }
+    // and in free mode, the foot under both units: at K_EXO = 0 under compensate it follows the
+    // trial within 0.5°; the exo, on the no-exo activation, moves it off
+    const test::AppRun free = test::runApp(
+        "forward --triceps split --mode free --passive-excess compensate --stiffness 0,0.5 "
+        "--kinematics " +
+        test::quote(raj + "coordinates.sto") + " --moments " + test::quote(raj + "id_walk.sto") +
+        " --heel-strikes 0.45,1.4112 --resample 500 --model " +
+        test::quote(test::sourceFile("models/baseline.json")) + " --out " +
+        test::quote(tmp / "trial-free"));
+    ASSERT_EQ(free.exitCode, 0) << free.output;
+    const std::string freeStrides = test::readText(tmp / "trial-free" + "/strides.csv");
+    const std::vector<std::string> dev =
+        test::csvColumnCells(freeStrides, "triceps_max_angle_deviation_deg");
+    ASSERT_EQ(dev.size(), 2u);
+    EXPECT_LE(std::stod(dev[0]), 0.5);
+    EXPECT_GT(std::stod(dev[1]), 2.0);
+    EXPECT_GT(std::stod(test::csvColumnCells(freeStrides, "gastrocnemius_w_met_J").at(0)), 0.0);
 }
 
 // --engage/--disengage place the clutch events as in the sweep (stride % or ankle angle), for

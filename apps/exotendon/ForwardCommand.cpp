@@ -240,8 +240,9 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
                     "lumped: the one plantarflexor (the paper); split: also the soleus and the "
                     "gastrocnemius of Rajagopal et al. 2016 (models/triceps_rajagopal2016.json), "
                     "each driven by the split inverse replay's activation, the knee angle "
-                    "prescribed from the stride CSV; prescribed mode, fast engine; per-unit "
-                    "columns in strides.csv and series (docs/model.md §13.2)")
+                    "prescribed from the input; either mode (free: a foot of their own under both "
+                    "units and the exo), fast engine; per-unit columns in strides.csv and series, "
+                    "the figure triceps (docs/model.md §13.2)")
         ->capture_default_str()
         ->check(CLI::IsMember({"lumped", "split"}));
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")

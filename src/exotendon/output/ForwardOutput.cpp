@@ -220,12 +220,24 @@ const std::vector<SummaryField>& unitFields() {
 
 const char* const kUnitNames[] = {"soleus", "gastrocnemius"};
 
+/// the angle deviations of the split triceps's own foot (free mode; 0 under prescribed
+/// kinematics), after the units' columns
+const char* const kTricepsDeviationNames[] = {"triceps_max_angle_deviation_deg",
+                                              "triceps_rms_angle_deviation_deg",
+                                              "triceps_max_angle_deviation_time_s"};
+
 /// the split triceps's cells of repeat `s` of condition `c` (strides.csv, after the lumped ones)
 void appendUnitCells(std::vector<std::string>& row, const ForwardCondition& c, std::size_t s,
-                     const std::string& path) {
+                     bool free, const std::string& path) {
     for (const std::vector<StrideSummary>* unit : {&c.soleusSummaries, &c.gastrocnemiusSummaries})
         for (const SummaryField& f : unitFields())
             row.push_back(numberCell(f(unit->at(s)), path, f.name));
+    const ForwardRun& foot = c.triceps.soleus;  // the units share the foot
+    const double values[3] = {free ? foot.maxAngleDeviation.at(s) / kDeg : 0.0,
+                              free ? foot.rmsAngleDeviation.at(s) / kDeg : 0.0,
+                              free ? foot.maxAngleDeviationTime.at(s) : 0.0};
+    for (int v = 0; v < 3; ++v)
+        row.push_back(numberCell(values[v], path, kTricepsDeviationNames[v]));
 }
 
 /// strides.csv's row of repeat `s` of condition `c` of stride `stride`
@@ -243,7 +255,7 @@ std::vector<std::string> forwardStrideRow(int stride, const ForwardCondition& c,
     for (int v = 0; v < 3; ++v)
         row.push_back(
             numberCell(values3[v], path, head[head.size() - 3 + static_cast<std::size_t>(v)]));
-    if (!c.soleusSummaries.empty()) appendUnitCells(row, c, s, path);
+    if (!c.soleusSummaries.empty()) appendUnitCells(row, c, s, free, path);
     return row;
 }
 
@@ -258,10 +270,12 @@ void writeForwardStridesAndEvents(AtomicDirectory& dir, const ForwardResult& r, 
     head.push_back("max_angle_deviation_time_s");
     const bool split = !r.strides.empty() && !r.strides[0].conditions.empty() &&
                        !r.strides[0].conditions[0].soleusSummaries.empty();
-    if (split)  // per-unit columns only with the split triceps
+    if (split) {  // per-unit columns only with the split triceps
         for (const char* unit : kUnitNames)
             for (const SummaryField& f : unitFields())
                 head.push_back(std::string(unit) + "_" + f.name);
+        for (const char* name : kTricepsDeviationNames) head.push_back(name);
+    }
     std::vector<std::vector<std::string>> rows, events;
     for (const ForwardStrideResult& fs : r.strides)
         for (const ForwardCondition& c : fs.conditions) {
