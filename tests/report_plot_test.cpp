@@ -343,6 +343,30 @@ TEST(ReportPlot, ForwardFolderGivesTheSweepFiguresOfItsFirstStrideInARow) {
     EXPECT_EQ(leftovers(out), std::vector<std::string>{"events.csv"});  // the forward's own file
 }
 
+// forward --triceps split: the figure `triceps` shows both units' W_met and peak force versus
+// stiffness (scripts/plot_triceps.py, from strides.csv's units' columns), one line per unit and
+// quantity, a point per stiffness; the lumped forward folder has no such figure.
+TEST(ReportPlot, ForwardSplitFolderGivesTheTricepsFigure) {
+    TempDir tmp("exotendon_report_plot_forward_split");
+    const fs::path split = tmp.path() / "split", lumped = tmp.path() / "lumped";
+    for (const auto& [out, triceps] : {std::pair{split, "split"}, std::pair{lumped, "lumped"}}) {
+        const test::AppRun run = runApp("forward --mode free --stiffness 0,0.5,1 --triceps " +
+                                        std::string(triceps) + " --out " + quote(out.string()));
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        const test::AppRun plot = runApp("plot --svg " + quote(out.string()));
+        ASSERT_EQ(plot.exitCode, 0) << plot.output;
+        checkFigureFiles(out);
+    }
+    EXPECT_FALSE(fs::exists(lumped / "figures" / "triceps.svg"));
+    EXPECT_EQ(readText((lumped / "report.html").string()).find("triceps.png"), std::string::npos);
+    const std::string svg = readText((split / "figures" / "triceps.svg").string());
+    for (const char* line :
+         {"line_sol_w_met", "line_gas_w_met", "line_sol_peak_force", "line_gas_peak_force"})
+        EXPECT_GE(countIds(svg, line), 1) << line;  // the line (and its error bars)
+    EXPECT_TRUE(fs::is_regular_file(split / "figures" / "triceps.png"));
+    EXPECT_NE(readText((split / "report.html").string()).find("triceps.png"), std::string::npos);
+}
+
 /// The names of the files in `dir` ending in `extension`.
 std::set<std::string> filesEndingIn(const fs::path& dir, const std::string& extension) {
     std::set<std::string> names;
