@@ -5,8 +5,6 @@ W_comp,knee beside the ankle's W_comp. A `forward --triceps split` folder has th
 in strides.csv (`soleus_…`, `gastrocnemius_…`) and no knee compensation: its figure is A and B,
 the means over its simulated strides (± SD). Every data line carries an SVG id line_<name>."""
 
-import numpy as np
-
 # the columns the figure needs (written only by a split run)
 COLUMNS = ("sol_w_met_J", "gas_w_met_J", "sol_peak_force_N", "gas_peak_force_N",
            "w_comp_J", "w_comp_knee_J")
@@ -38,6 +36,7 @@ def _sweep_values(sweep, column):
 
 def _forward_values(sweep, column):
     """Mean and SD over a forward folder's simulated strides (strides.csv) at each stiffness."""
+    import numpy as np  # here: plot_sweep.py imports this module before it checks for numpy
     k = np.asarray(sweep.strides_table["k_frac"], dtype=float)
     v = np.asarray(sweep.strides_table[column], dtype=float)
     rows = [v[np.abs(k - kk) < 1e-9] for kk in sweep.k]

@@ -117,6 +117,7 @@
 #include "exotendon/forward/ShortVectorOps.h"
 #include "exotendon/forward/SimbodyForwardModel.h"
 #include "exotendon/forward/StrideSignals.h"
+#include "exotendon/forward/TricepsForwardModel.h"
 #include "exotendon/forward/UnitPath.h"
 
 // design/: the design map of §11, its optimiser and the optimum's forward check

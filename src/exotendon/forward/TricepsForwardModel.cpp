@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "exotendon/core/Errors.h"
-#include "exotendon/core/Format.h"
 #include "exotendon/core/Triceps.h"
 
 namespace exotendon {

@@ -70,8 +70,8 @@ class TricepsForwardModel : public OdeSystem {
     std::vector<double> initialize(double t0, const std::array<double, kUnits>& fascicleLength);
 
     /// Every quantity at (t, y): each unit's sample (its path, contraction, activation and its
-    /// share's moments; the exo 0: it is on neither unit's line) and the foot's (the exo's line
-    /// and force, M_DF, M_ext; its muscle fields the units' sums of force and moment).
+    /// share's moments; the exo 0: it is on neither unit's line) and the foot's (θ, θ̇, the exo's
+    /// line and its force, moment and power, M_DF, M_ext; its muscle fields 0).
     struct Sample {
         std::array<ForwardSample, kUnits> units;
         ForwardSample foot;
