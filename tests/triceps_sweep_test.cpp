@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ using test::AppRun;
 using test::quote;
 using test::runApp;
 using test::TempDir;
+
+nlohmann::json readJson(const std::string& path) {
+    return nlohmann::json::parse(test::readText(path));
+}
 
 ModelParams calibratedModel() {
     return loadModelFile(test::sourceFile("models/default_stride_calibrated.json"));
@@ -304,6 +309,39 @@ TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsButDesignRefusesSplit) {
     EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon design"),
               std::string::npos)
         << refused.output;
+}
+
+// validate.json and summary.json record the split, its knee pricing and the triceps file read
+// (as the command line gives it); the lumped record keeps exactly its old keys.
+TEST(TricepsSweep, ValidateAndSweepRecordTheTricepsChoiceAndFile) {
+    TempDir tmp("exotendon-triceps");
+    const std::string file = tmp / "t.json";
+    std::filesystem::copy_file(test::sourceFile("models/triceps_rajagopal2016.json"), file);
+    const std::string validate =
+        "validate --experiment collins2015 --compensation constant --metabolics "
+        "minetti-alexander --no-plots --out ";
+    const AppRun lumped = runApp(validate + quote(tmp / "lumped"));
+    ASSERT_EQ(lumped.exitCode, 0) << lumped.output;
+    const nlohmann::json record = readJson(tmp / "lumped/validation.json");
+    std::vector<std::string> keys;
+    for (const auto& item : record["inputs"].items()) keys.push_back(item.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"command", "default_stride", "description", "files",
+                                              "model_file", "model_name"}));
+    const std::string split =
+        " --triceps split --knee-compensation constant --triceps-file " + quote(file);
+    const AppRun run = runApp(validate + quote(tmp / "split") + split);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json in = readJson(tmp / "split/validation.json")["inputs"];
+    EXPECT_EQ(in["triceps"], "split");
+    EXPECT_EQ(in["knee_compensation"], "constant");
+    EXPECT_EQ(in["triceps_file"], file);
+    const AppRun sweep =
+        runApp("sweep --stiffness 0,0.5 --no-plots --out " + quote(tmp / "sweep") + split);
+    ASSERT_EQ(sweep.exitCode, 0) << sweep.output;
+    EXPECT_EQ(readJson(tmp / "sweep/summary.json")["inputs"]["triceps_file"], file);
+    const AppRun plain = runApp("sweep --stiffness 0,0.5 --no-plots --out " + quote(tmp / "plain"));
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_FALSE(readJson(tmp / "plain/summary.json")["inputs"].contains("triceps_file"));
 }
 
 }  // namespace

@@ -156,6 +156,9 @@ void addTricepsOptions(CLI::App& app, SweepModelChoices& choices);
 /// Sets options.triceps.split and .knee from `choices`; refuses (SettingError) a knee
 /// compensation or a triceps file without `--triceps split`. Part of applySweepModelOptions.
 void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options);
+/// The triceps file `--triceps split` reads (--triceps-file, else the installed
+/// models/triceps_rajagopal2016.json); empty with the lumped unit.
+std::string tricepsFilePath(const SweepModelChoices& choices, const Context& context);
 /// `--triceps split` (§13.2): the triceps file (--triceps-file, else the installed
 /// models/triceps_rajagopal2016.json) read for `params`, and the knee of every stride of
 /// `loaded` into options.triceps; refuses (SettingError of `triceps`) strides without a knee,

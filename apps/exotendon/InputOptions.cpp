@@ -168,6 +168,12 @@ void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options
         throw SettingError("", "", "--triceps-file needs {triceps} split");
 }
 
+std::string tricepsFilePath(const SweepModelChoices& choices, const Context& context) {
+    if (choices.triceps != "split") return "";
+    return choices.tricepsFile.empty() ? findResource(kDefaultTricepsFile, context.argv0)
+                                       : choices.tricepsFile;
+}
+
 void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
                         const ModelParams& params, const Context& context, SweepOptions& options) {
     if (!options.triceps.split) return;
@@ -175,10 +181,7 @@ void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Lo
         throw SettingError(
             "triceps", "split",
             "needs the knee angle and moment of every stride: " + loaded.kneeMissing);
-    options.triceps.params = loadTricepsFile(choices.tricepsFile.empty()
-                                                 ? findResource(kDefaultTricepsFile, context.argv0)
-                                                 : choices.tricepsFile,
-                                             params);
+    options.triceps.params = loadTricepsFile(tricepsFilePath(choices, context), params);
     options.triceps.kneeAngle.clear();
     options.triceps.kneeMoment.clear();
     for (const Stride& k : loaded.knees) {

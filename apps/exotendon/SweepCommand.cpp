@@ -19,30 +19,44 @@
 namespace exotendon::app {
 
 namespace {
+/// `files` and `file` (when not empty): the inputs an output folder may not hold
+std::vector<std::string> withFile(std::vector<std::string> files, const std::string& file) {
+    if (!file.empty()) files.push_back(file);
+    return files;
+}
+
+/// sweep --calibrate: `params` fitted to the strides of `loaded` first (§9), the fitted model and
+/// the calibration's record put into `inputs` (written beside the results)
+void calibrateFirst(ModelParams& params, const InputOptions::Loaded& loaded, SweepInputs& inputs,
+                    std::ostream& log, std::ostream& warn) {
+    log << "calibrating " << params.name << " on " << loaded.strides.size()
+        << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
+        << std::flush;
+    const CalibrationOptions co;
+    const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
+    printWarnings(fit.warnings, warn);
+    log << describeCalibration(fit);
+    params = fit.fitted;
+    params.description += "; fitted to " + loaded.description;
+    inputs.fittedModelJson = modelToJson(params);
+    // the calibration's record: the sweep's (strides, start model, command)
+    inputs.calibrationJson = calibrationJson(fit, co, inputs);
+}
+
 std::string sweepJob(const SweepCliOptions& so, const Context& context, const std::string& command,
                      std::ostream& log, std::ostream& warn) {
     const std::string modelPath = so.in.modelPath(context, so.calibrate);
     ModelParams params = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
     // Before any work (a calibration takes seconds): may `--out` be written?
-    const std::string out = checkOutputFolder(so.out, "sweep", loaded.inputFiles(modelPath));
+    const std::string tricepsFile = tricepsFilePath(so.model, context);
+    const std::string out =
+        checkOutputFolder(so.out, "sweep", withFile(loaded.inputFiles(modelPath), tricepsFile));
     // the model file: with --calibrate the start; the fitted one is written as model.json
     SweepInputs inputs = so.in.describeInputs(loaded, modelPath, params, context);
+    inputs.tricepsFile = tricepsFile;
     inputs.command = command;  // a batch trial records its own sweep command
-    if (so.calibrate) {
-        log << "calibrating " << params.name << " on " << loaded.strides.size()
-            << " stride(s) first (docs/model.md §9; exotendon calibrate --help for the options)\n"
-            << std::flush;
-        const CalibrationOptions co;
-        const CalibrationResult fit = calibrate(params, loaded.strides, nullptr, co);
-        printWarnings(fit.warnings, warn);
-        log << describeCalibration(fit);
-        params = fit.fitted;
-        params.description += "; fitted to " + loaded.description;
-        inputs.fittedModelJson = modelToJson(params);
-        // the calibration's record: the sweep's (strides, start model, command)
-        inputs.calibrationJson = calibrationJson(fit, co, inputs);
-    }
+    if (so.calibrate) calibrateFirst(params, loaded, inputs, log, warn);
     const AnkleModel model(params);
     SweepOptions options;
     if (so.stiffnessRot.empty())

@@ -44,8 +44,10 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     const InputOptions::Loaded loaded = vo.in.loadStrides(params, context);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     for (const Experiment& e : experiments) inputs.push_back(e.file);
-    const std::string out = checkOutputFolder(vo.out, "validate", inputs);
     SweepInputs described = vo.in.describeInputs(loaded, modelPath, params, context);
+    described.tricepsFile = tricepsFilePath(vo.triceps, context);
+    if (!described.tricepsFile.empty()) inputs.push_back(described.tricepsFile);
+    const std::string out = checkOutputFolder(vo.out, "validate", inputs);
     options.curveGrid = defaultCurveGrid();
     options.sweep.pfShare = vo.pfShare;
     options.sweep.clutch.prominenceThreshold = units::fromDegrees(vo.prominenceDeg);

@@ -190,6 +190,7 @@ nlohmann::json sweepInputsJson(const SweepResult& r, const ModelParams& params,
     if (r.tricepsSplit) {  // §13.2 (the lumped default's record is the paper's, unchanged)
         model["triceps"] = "split";
         model["knee_compensation"] = toString(r.kneeCompensation);
+        if (!inputs.tricepsFile.empty()) model["triceps_file"] = inputs.tricepsFile;
     }
     return runInputsJson(inputs, RunKind::Sweep, model);
 }
@@ -283,6 +284,7 @@ Warnings writeSweep(const std::string& outDir, const SweepResult& r, const Model
                     const SweepInputs& inputs) {
     std::vector<std::string> files = inputs.files;
     files.push_back(inputs.modelFile);
+    if (r.tricepsSplit && !inputs.tricepsFile.empty()) files.push_back(inputs.tricepsFile);
     return writeOutputFolder(outDir, {"sweep", inputs.command, files, {"figures", "report.html"}},
                              [&](AtomicDirectory& dir) { writeFiles(dir, r, params, inputs); });
 }

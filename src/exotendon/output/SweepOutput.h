@@ -29,6 +29,8 @@ struct SweepInputs : RunInputs {
     /// the prediction beside the studies of data/experiments (summary.json "evidence", when
     /// available)
     EvidenceComparison evidence;
+    /// `--triceps split`: the triceps file read (§13.2; recorded with the split only)
+    std::string tricepsFile;
 };
 
 /// The sweep written to `outDir` (replacing an existing folder whole). Returns the warnings of

@@ -126,6 +126,11 @@ nlohmann::json validationJson(const ValidationResult& r, const ModelParams& para
     j["inputs"] = {{"description", inputs.description}, {"files", inputs.files},
                    {"model_file", inputs.modelFile},    {"model_name", params.name},
                    {"command", inputs.command},         {"default_stride", defaultStride}};
+    if (r.tricepsSplit) {  // §13.2, as the sweep records it (the lumped record is unchanged)
+        j["inputs"]["triceps"] = "split";
+        j["inputs"]["knee_compensation"] = toString(r.kneeCompensation);
+        if (!inputs.tricepsFile.empty()) j["inputs"]["triceps_file"] = inputs.tricepsFile;
+    }
     j["calibration"] = calibrationStatement(inputs, defaultStride);
     j["mean_moment_arm_m"] = r.meanMomentArm;
     j["tendon_stiffness_N_per_m"] = r.tendonStiffness;
@@ -145,6 +150,7 @@ Warnings writeValidation(const std::string& outDir, const ValidationResult& r,
                          const ModelParams& params, const SweepInputs& inputs, bool defaultStride) {
     std::vector<std::string> files = inputs.files;
     files.push_back(inputs.modelFile);
+    if (r.tricepsSplit && !inputs.tricepsFile.empty()) files.push_back(inputs.tricepsFile);
     for (const Experiment& e : r.experiments) files.push_back(e.file);
     return writeOutputFolder(
         outDir, {"validate", inputs.command, files, {"figures", "report.html"}},

@@ -127,6 +127,8 @@ ValidationResult runValidation(const AnkleModel& model, const ModelParams& param
 
     ValidationResult v;
     v.experiments = experiments;
+    v.tricepsSplit = options.sweep.triceps.split;
+    v.kneeCompensation = options.sweep.triceps.knee;
     const std::vector<ModelChoice> choices =
         options.choices.empty() ? modelChoices(params.hasDorsiflexor) : options.choices;
     for (const ModelChoice& choice : choices) {

@@ -72,7 +72,9 @@ struct ValidationResult {
     std::vector<ComparisonRow> rows;
     double meanMomentArm = 0;    ///< r̄ [m] of the sweep
     double tendonStiffness = 0;  ///< K_SEE [N/m]
-    Warnings warnings;           ///< of the sweeps (each once)
+    bool tricepsSplit = false;   ///< the sweeps split the triceps (§13.2; options.sweep.triceps)
+    KneeCompensation kneeCompensation = KneeCompensation::None;  ///< §13.3, with the split
+    Warnings warnings;                                           ///< of the sweeps (each once)
 };
 
 /// The choices of modelChoices(hasDorsiflexor) with compensation `compensation` and metabolic
