@@ -18,6 +18,7 @@
 #include "exotendon/gait/StrideKnee.h"
 #include "exotendon/gait/Trial.h"
 #include "exotendon/io/CsvFile.h"
+#include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/Table.h"
 #include "exotendon/io/TricepsFile.h"
@@ -309,6 +310,29 @@ TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsButDesignRefusesSplit) {
     EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon design"),
               std::string::npos)
         << refused.output;
+}
+
+// The memory estimate counts both units' series beside the lumped unit's at every stiffness
+// (sweep, and so batch's trials; validate); the lumped estimate is the one it always was.
+TEST(TricepsSweep, TheMemoryEstimateCountsBothUnitsSeries) {
+    TempDir tmp("exotendon-triceps");
+    const auto estimate = [&](const std::string& command) {  // the refusal's "about X"
+        const AppRun run =
+            runApp(command + " --max-memory 1M --no-plots --out " + quote(tmp / "refused"));
+        EXPECT_EQ(run.exitCode, 2) << run.output;
+        const std::size_t at = run.output.find("would need about ");
+        EXPECT_NE(at, std::string::npos) << run.output;
+        if (at == std::string::npos) return std::string();
+        return run.output.substr(at + 17, run.output.find(" of memory", at) - at - 17);
+    };
+    const std::string sweep = "sweep --stiffness 0:0.01:1";
+    const std::string lumped = estimate(sweep);
+    EXPECT_EQ(lumped,
+              MemoryBudget::format(MemoryBudget::seriesBytes(test::defaultStride().size(), 101)));
+    EXPECT_GT(std::stod(estimate(sweep + " --triceps split")), std::stod(lumped));
+    const std::string validate = "validate --compensation constant --metabolics minetti-alexander";
+    EXPECT_GT(std::stod(estimate(validate + " --triceps split")), std::stod(estimate(validate)));
+    EXPECT_FALSE(std::filesystem::exists(tmp / "refused"));
 }
 
 // validate.json and summary.json record the split, its knee pricing and the triceps file read

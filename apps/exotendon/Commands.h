@@ -220,9 +220,14 @@ CLI::Validator relativeTolerance();
 inline constexpr unsigned long long kMaxResample = 1000000;
 
 /// Refuses a run whose time series would not fit the memory budget (--max-memory or half the
-/// physical memory): `samples` summed over the strides, at `conditions` stiffnesses × repeats.
+/// physical memory): `samples` summed over the strides, at `conditions` stiffnesses × repeats,
+/// `seriesPerCondition` series at each (seriesPerStiffness).
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
-                       std::size_t conditions, const std::string& what);
+                       std::size_t conditions, const std::string& what,
+                       std::size_t seriesPerCondition = 1);
+/// The series a sweep with `options` holds at each stiffness of a stride: 1, or 3 with
+/// `--triceps split` and the series kept (the lumped unit's and both units').
+std::size_t seriesPerStiffness(const SweepOptions& options);
 /// The samples of `strides`, summed (what the memory estimates count).
 std::uint64_t sampleCount(const std::vector<Stride>& strides);
 /// The budget of `in` (--max-memory, or half the physical memory).

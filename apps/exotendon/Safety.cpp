@@ -13,6 +13,7 @@
 #include "exotendon/io/AtomicDirectory.h"
 #include "exotendon/io/MemoryBudget.h"
 #include "exotendon/io/Table.h"
+#include "exotendon/sweep/Sweep.h"
 
 namespace exotendon::app {
 
@@ -172,14 +173,26 @@ MemoryBudget memoryBudgetOf(const InputOptions& in) {
                                 : MemoryBudget::parse(in.maxMemory, "--max-memory");
 }
 
+std::size_t seriesPerStiffness(const SweepOptions& options) {
+    // sweepTriceps keeps each unit's series (a StrideSeries and the knee's three vectors, within
+    // kSeriesVectors) beside the lumped unit's
+    return options.triceps.split && options.keepSeries ? 3 : 1;
+}
+
 void checkSeriesMemory(const InputOptions& in, const std::vector<Stride>& strides,
-                       std::size_t conditions, const std::string& what) {
+                       std::size_t conditions, const std::string& what,
+                       std::size_t seriesPerCondition) {
     const MemoryBudget budget = memoryBudgetOf(in);
     const std::uint64_t samples = sampleCount(strides);
-    budget.check(MemoryBudget::seriesBytes(samples, conditions),
+    const std::string each =
+        seriesPerCondition > 1
+            ? ", " + std::to_string(seriesPerCondition) +
+                  " series each: the lumped unit's, the soleus's and the gastrocnemius's"
+            : "";
+    budget.check(MemoryBudget::seriesBytes(samples, conditions * seriesPerCondition),
                  what + " (" + std::to_string(strides.size()) + " stride(s), " +
                      std::to_string(samples) + " samples, " + std::to_string(conditions) +
-                     " conditions)");
+                     " conditions" + each + ")");
 }
 
 }  // namespace exotendon::app

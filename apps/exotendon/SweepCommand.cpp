@@ -73,7 +73,7 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
         normalizeStiffnessGrid(so.stiffnessRot.empty() ? options.stiffnessFractions
                                                        : options.stiffnessRotational)
             .size();
-    checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep");
+    checkSeriesMemory(so.in, loaded.strides, stiffnesses, "the sweep", seriesPerStiffness(options));
     log << "sweeping " << loaded.strides.size() << " stride(s) over " << stiffnesses
         << " stiffnesses\n";
     SweepResult result = runSweep(model, params, loaded.strides, options);

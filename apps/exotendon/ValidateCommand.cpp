@@ -59,7 +59,8 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     applyTricepsOptions(vo.triceps, options.sweep);
     applyTricepsInputs(vo.triceps, loaded, params, context, options.sweep);
     const std::size_t grid = studyStiffnesses(experiments).size() + options.curveGrid.size();
-    checkSeriesMemory(vo.in, loaded.strides, grid, "the validation's sweeps");
+    checkSeriesMemory(vo.in, loaded.strides, grid, "the validation's sweeps",
+                      seriesPerStiffness(options.sweep));
     std::cout << "validating against " << experiments.size() << " stud"
               << (experiments.size() == 1 ? "y" : "ies") << " on " << loaded.strides.size()
               << " stride(s), " << options.choices.size() << " model choices"
