@@ -85,8 +85,10 @@ struct InputOptions {
             return all;
         }
     };
-    /// The strides to analyse, resampled and scaled as the options say.
-    Loaded loadStrides(const ModelParams& params, const Context& context) const;
+    /// The strides to analyse, resampled and scaled as the options say; the knee columns read
+    /// with `kneeFlexionSign` (positive or negative: --knee-flexion-sign, §13.2).
+    Loaded loadStrides(const ModelParams& params, const Context& context,
+                       const std::string& kneeFlexionSign = "positive") const;
     /// What a run on `loaded` with the model `params` read from `modelPath` was given, for its
     /// summary.json: description, files, heel strikes, model file, command line, moment scale,
     /// resampling (the command adds its own: speed, clutch options, …).
@@ -107,6 +109,7 @@ struct SweepModelChoices {
     std::string triceps = "lumped";                ///< --triceps lumped|split (§13.2)
     std::string kneeCompensation = "none";         ///< --knee-compensation (§13.3)
     std::string tricepsFile;  ///< --triceps-file; empty: models/triceps_rajagopal2016.json
+    std::string kneeFlexionSign = "positive";  ///< --knee-flexion-sign (§13.2, loadStrides)
 };
 
 /// The options of `exotendon sweep` (also what `exotendon batch` runs for each trial).
@@ -150,11 +153,16 @@ void addSpeedOption(CLI::App& app, double& speed);
 void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices);
 /// Sets the sweep's model choices of `options` from `choices` (addSweepModelOptions).
 void applySweepModelOptions(const SweepModelChoices& choices, SweepOptions& options);
-/// `--triceps`, `--knee-compensation` and `--triceps-file` (§13.2, §13.3) alone, for a command
-/// with model choices of its own (validate); part of addSweepModelOptions.
+/// `--triceps`, `--knee-compensation`, `--triceps-file` and `--knee-flexion-sign` (§13.2,
+/// §13.3) alone, for a command with model choices of its own (validate); part of
+/// addSweepModelOptions.
 void addTricepsOptions(CLI::App& app, SweepModelChoices& choices);
+/// `--knee-flexion-sign positive|negative` (§13.2: how the input's knee columns are signed;
+/// negative for gait2392-derived models), stored in `sign`, its default shown.
+void addKneeFlexionSignOption(CLI::App& app, std::string& sign);
 /// Sets options.triceps.split and .knee from `choices`; refuses (SettingError) a knee
-/// compensation or a triceps file without `--triceps split`. Part of applySweepModelOptions.
+/// compensation, a triceps file or a knee flexion sign negative without `--triceps split`. Part
+/// of applySweepModelOptions.
 void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options);
 /// The triceps file `--triceps split` reads (--triceps-file, else the installed
 /// models/triceps_rajagopal2016.json); empty with the lumped unit.

@@ -42,7 +42,8 @@ struct ForwardCliOptions {
     std::string passiveExcess = "deviate";
     std::string engine = "fast";
     std::string engage = "auto", disengage = "auto";
-    std::string triceps = "lumped";  ///< --triceps: forward's own (§13.2)
+    std::string triceps = "lumped";            ///< --triceps: forward's own (§13.2)
+    std::string kneeFlexionSign = "positive";  ///< --knee-flexion-sign (§13.2)
 };
 
 ForwardOptions forwardOptions(const ForwardCliOptions& fo) {
@@ -113,6 +114,9 @@ void applyForwardTriceps(const ForwardCliOptions& fo, const InputOptions::Loaded
                          const ModelParams& params, const Context& context,
                          ForwardOptions& options) {
     options.triceps.split = fo.triceps == "split";
+    if (!options.triceps.split && fo.kneeFlexionSign != "positive")
+        throw SettingError("kneeFlexionSign", fo.kneeFlexionSign,
+                           "signs the knee columns that {triceps} split reads");
     if (!options.triceps.split) return;
     if (loaded.knees.size() != loaded.strides.size())
         throw SettingError("triceps", "split",
@@ -156,7 +160,7 @@ int runForwardCommand(const ForwardCliOptions& fo, const Context& context) {
     const ModelParams params = loadModelFile(modelPath);
     const AnkleModel model(params);
     ForwardOptions options = forwardOptions(fo);
-    const InputOptions::Loaded loaded = fo.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded = fo.in.loadStrides(params, context, fo.kneeFlexionSign);
     applyForwardTriceps(fo, loaded, params, context, options);
     std::vector<std::string> inputFiles = loaded.inputFiles(modelPath);
     inputFiles.push_back(fo.activationFile);
@@ -244,6 +248,7 @@ Command addForwardCommand(CLI::App& app, const Context& context) {
                     "columns in strides.csv and series (docs/model.md §13.2)")
         ->capture_default_str()
         ->check(CLI::IsMember({"lumped", "split"}));
+    addKneeFlexionSignOption(*cli, fo->kneeFlexionSign);
     cli->add_option("--out", fo->out, "output folder (replaced whole when complete)")
         ->capture_default_str();
     return {cli, [fo, &context] { return runForwardCommand(*fo, context); }};

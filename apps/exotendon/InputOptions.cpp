@@ -50,6 +50,7 @@ std::string optionName(const std::string& parameter) {
         {"triceps", "--triceps"},
         {"kneeCompensation", "--knee-compensation"},
         {"knee-compensation", "--knee-compensation"},
+        {"kneeFlexionSign", "--knee-flexion-sign"},
         {"memoryBudget", "--max-memory"},
         {"calibrate", "--calibrate (or exotendon calibrate, then --model)"},
         {"out", "--out"}};
@@ -122,6 +123,17 @@ void addTricepsOptions(CLI::App& app, SweepModelChoices& choices) {
     app.add_option("--triceps-file", choices.tricepsFile,
                    "the soleus and gastrocnemius parameters for --triceps split (default "
                    "models/triceps_rajagopal2016.json)");
+    addKneeFlexionSignOption(app, choices.kneeFlexionSign);
+}
+
+void addKneeFlexionSignOption(CLI::App& app, std::string& sign) {
+    app.add_option("--knee-flexion-sign", sign,
+                   "how the input's knee columns are signed, for --triceps split: positive "
+                   "(flexion positive, Rajagopal et al. 2016's knee_angle_r) or negative (gait2392 "
+                   "and the models derived from it, e.g. OpenSim's subject01: the knee angle and "
+                   "moment are negated on reading); never guessed (docs/model.md §13.2)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"positive", "negative"}));
 }
 
 void addSweepModelOptions(CLI::App& app, SweepModelChoices& choices) {
@@ -166,6 +178,11 @@ void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options
                            "(the lumped unit crosses the ankle only)");
     if (!options.triceps.split && !choices.tricepsFile.empty())
         throw SettingError("", "", "--triceps-file needs {triceps} split");
+    if (!options.triceps.split &&
+        parseKneeFlexionSign(choices.kneeFlexionSign) == KneeFlexionSign::Negative)
+        throw SettingError("kneeFlexionSign", choices.kneeFlexionSign,
+                           "signs the knee columns that {triceps} split reads (the lumped unit "
+                           "crosses the ankle only)");
 }
 
 std::string tricepsFilePath(const SweepModelChoices& choices, const Context& context) {
@@ -213,6 +230,8 @@ std::string sweepModelArguments(const SweepModelChoices& choices) {
     if (choices.kneeCompensation != defaults.kneeCompensation)
         o += " --knee-compensation " + choices.kneeCompensation;
     if (!choices.tricepsFile.empty()) o += " --triceps-file " + shellWord(choices.tricepsFile);
+    if (choices.kneeFlexionSign != defaults.kneeFlexionSign)
+        o += " --knee-flexion-sign " + choices.kneeFlexionSign;
     return o;
 }
 
@@ -283,8 +302,8 @@ SweepInputs InputOptions::describeInputs(const Loaded& loaded, const std::string
     return inputs;
 }
 
-InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
-                                               const Context& context) const {
+InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params, const Context& context,
+                                               const std::string& kneeFlexionSign) const {
     setStage("reading the inputs");
     StrideFiles files;  // the façade reads them (api/Inputs.h)
     files.stride = stride;
@@ -296,6 +315,7 @@ InputOptions::Loaded InputOptions::loadStrides(const ModelParams& params,
     files.side = side[0];
     files.angleColumn = angleColumn;
     files.momentColumn = momentColumn;
+    files.kneeFlexionSign = parseKneeFlexionSign(kneeFlexionSign);
     files.cutting.periodic = periodic;
     if (!heelStrikes.empty())
         files.cutting.heelStrikes = parseNumberList(heelStrikes, "--heel-strikes");

@@ -47,7 +47,8 @@ std::string sweepJob(const SweepCliOptions& so, const Context& context, const st
                      std::ostream& log, std::ostream& warn) {
     const std::string modelPath = so.in.modelPath(context, so.calibrate);
     ModelParams params = loadModelFile(modelPath);
-    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded =
+        so.in.loadStrides(params, context, so.model.kneeFlexionSign);
     // Before any work (a calibration takes seconds): may `--out` be written?
     const std::string tricepsFile = tricepsFilePath(so.model, context);
     const std::string out =

@@ -210,7 +210,8 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     const SweepCliOptions& so = uo.sweep;
     const std::string modelPath = so.in.modelPath(context);
     const ModelParams params = loadModelFile(modelPath);
-    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded =
+        so.in.loadStrides(params, context, so.model.kneeFlexionSign);
     const UncertaintySpec spec = readUncertaintySpec(uo.spec, params);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     inputs.push_back(uo.spec);

@@ -41,7 +41,8 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     const ModelParams params = loadModelFile(modelPath);
     ValidationOptions options;
     options.choices = selectModelChoices(params.hasDorsiflexor, vo.compensation, vo.metabolics);
-    const InputOptions::Loaded loaded = vo.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded =
+        vo.in.loadStrides(params, context, vo.triceps.kneeFlexionSign);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     for (const Experiment& e : experiments) inputs.push_back(e.file);
     SweepInputs described = vo.in.describeInputs(loaded, modelPath, params, context);

@@ -99,6 +99,7 @@ void loadTrialStrides(const StrideFiles& f, LoadedStrides& out) {
     columns.side = f.side;
     columns.angleColumn = f.angleColumn;
     columns.momentColumn = f.momentColumn;
+    columns.kneeSign = f.kneeFlexionSign;
     const Trial trial = loadTrial(f.kinematics, f.moments, columns);
     out.warningTexts = trial.warnings;
     out.files = {f.kinematics, f.moments};
@@ -112,25 +113,38 @@ void loadTrialStrides(const StrideFiles& f, LoadedStrides& out) {
     cutTrial(trial, f.cutting, out);
 }
 
+/// The knee columns of the stride CSV `path` (gait/StrideKnee.h), read with `sign`, into
+/// out.knees beside its stride; else why not into out.kneeMissing
+void loadStrideFileKnee(const std::string& path, KneeFlexionSign sign, LoadedStrides& out) {
+    try {  // a fault of the knee columns matters to --triceps split only, which names it
+        std::optional<StrideKnee> knee = loadStrideKnee(path, out.strides.back());
+        if (!knee) {
+            out.kneeMissing =
+                path + " has no columns knee_angle (or knee_angle_deg) and knee_moment";
+            return;
+        }
+        applyKneeFlexionSign(sign, knee->angle, knee->moment);
+        const std::string mismatch = kneeSignMismatch(knee->angle, sign);
+        if (!mismatch.empty()) {
+            out.kneeMissing = path + ", column knee_angle: " + mismatch;
+            return;
+        }
+        Stride k = out.strides.back();  // the knee's series in the places of the ankle's
+        k.angle = knee->angle;
+        k.pfMoment = knee->moment;
+        out.knees.push_back(std::move(k));
+    } catch (const InputError& e) {
+        out.kneeMissing = e.what();
+    }
+}
+
 /// The stride of files.stride, or the embedded default stride
 void loadStrideFile(const StrideFiles& f, LoadedStrides& out) {
     const bool useDefault = f.stride.empty();
     const std::string path =
         useDefault ? findResource("data/default_stride.csv", f.argv0) : f.stride;
     out.strides.push_back(loadStrideCsv(path, useDefault || f.cutting.periodic, out.warningTexts));
-    try {  // a fault of the knee columns matters to --triceps split only, which names it
-        if (const std::optional<StrideKnee> knee = loadStrideKnee(path, out.strides.back())) {
-            Stride k = out.strides.back();  // the knee's series in the places of the ankle's
-            k.angle = knee->angle;
-            k.pfMoment = knee->moment;
-            out.knees.push_back(std::move(k));
-        } else {
-            out.kneeMissing =
-                path + " has no columns knee_angle (or knee_angle_deg) and knee_moment";
-        }
-    } catch (const InputError& e) {
-        out.kneeMissing = e.what();
-    }
+    loadStrideFileKnee(path, f.kneeFlexionSign, out);
     out.files = {path};
     out.description = useDefault ? "default stride (data/default_stride.csv: Rajagopal et al. "
                                    "2016 trial, 1.25 m/s, scaled to 70 kg)"

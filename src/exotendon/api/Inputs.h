@@ -85,6 +85,9 @@ struct StrideFiles {
     double grfThreshold = kDefaults.grfThreshold;  ///< [N]
     char side = kDefaults.side;                    ///< 'r' or 'l'
     std::string angleColumn, momentColumn;         ///< override the OpenSim column names
+    /// how the knee columns are signed (§13.2; gait/StrideKnee.h): Negative negates the knee
+    /// angle and moment of an OpenSim trial or a stride CSV on reading
+    KneeFlexionSign kneeFlexionSign = KneeFlexionSign::Positive;
     StrideCutting cutting;
     /// the calling program's argv[0], to find the installed default stride (may be empty)
     std::string argv0;

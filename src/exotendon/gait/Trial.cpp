@@ -118,14 +118,9 @@ void checkMomentPerBodyMass(const std::vector<double>& time, const std::vector<d
 }
 
 namespace {
-// A walking knee flexes 60-70 deg in swing: a knee angle whose largest magnitude is a flexion
-// of more than this below zero has flexion negative (the program's threshold, not a published
-// value).
-constexpr double kMinKneeFlexionDeg = 20.0;
-
 // The knee's series of `trial` (its samples: the kinematics rows `use`), or why not;
 // `sameBase`: the moment file's samples are the kinematics' (else interpolated, cubic).
-void loadTrialKnee(const Table& kin, const Table& id, const std::string& side,
+void loadTrialKnee(const Table& kin, const Table& id, const std::string& side, KneeFlexionSign sign,
                    const std::vector<bool>& use, bool sameBase, Trial& trial) {
     const std::string angleName = "knee_angle_" + side, momentName = angleName + "_moment";
     if (!kin.hasColumn(angleName) || !id.hasColumn(momentName)) {
@@ -138,19 +133,16 @@ void loadTrialKnee(const Table& kin, const Table& id, const std::string& side,
     const std::vector<double>& moment = id.column(momentName);
     std::optional<CubicSpline> spline;
     if (!sameBase) spline.emplace(id.time(), moment);
-    double extreme = 0;
     for (std::size_t i = 0; i < use.size(); ++i) {
         if (!use[i]) continue;
         trial.kneeAngle.push_back(angle[i]);
         trial.kneeMoment.push_back(sameBase ? moment[i] : (*spline)(kin.time()[i]));
-        if (std::abs(angle[i]) > std::abs(extreme)) extreme = angle[i];
     }
-    if (units::toDegrees(extreme) < -kMinKneeFlexionDeg) {  // refused by --triceps split only
-        trial.kneeMissing = kin.source + ", column " + kin.labels[kin.columnIndex(angleName)] +
-                            ": the knee angle reaches " +
-                            formatValue("%.1f", units::toDegrees(extreme)) +
-                            " deg, flexion negative (gait2392's convention); the knee is read "
-                            "flexion positive (Rajagopal2016's knee_angle_r)";
+    applyKneeFlexionSign(sign, trial.kneeAngle, trial.kneeMoment);
+    const std::string mismatch = kneeSignMismatch(trial.kneeAngle, sign);
+    if (!mismatch.empty()) {  // refused by --triceps split only
+        trial.kneeMissing =
+            kin.source + ", column " + kin.labels[kin.columnIndex(angleName)] + ": " + mismatch;
         trial.kneeAngle.clear();
         trial.kneeMoment.clear();
     }
@@ -218,7 +210,7 @@ Trial loadTrial(const std::string& kinematicsPath, const std::string& momentsPat
                          "fewer than 4 samples where kinematics and moments overlap");
     checkPlantarflexionSign(trial.time, trial.pfMoment, momentsPath,
                             id.labels[id.columnIndex(momentName)], true);
-    loadTrialKnee(kin, id, side, used, sameBase, trial);
+    loadTrialKnee(kin, id, side, columns.kneeSign, used, sameBase, trial);
     trial.timeFile = kinematicsPath;
     trial.source = kinematicsPath + " [" + kin.labels[kin.columnIndex(angleName)] + "], " +
                    momentsPath + " [" + id.labels[id.columnIndex(momentName)] + "]";

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/gait/StrideKnee.h"
 
 namespace exotendon {
 
@@ -31,7 +32,9 @@ struct Trial {
     /// §13.2: the knee flexion θ_K [rad] (`knee_angle_<side>`, OpenSim's Rajagopal2016 sign:
     /// flexion positive; degrees converted by the file's inDegrees) and the net knee moment m_K
     /// [N·m] (`knee_angle_<side>_moment`, the generalized force in the coordinate's direction:
-    /// flexion positive), one per sample; empty when either file lacks its column
+    /// flexion positive), both negated with TrialColumns::kneeSign Negative, one per sample;
+    /// empty when either file lacks its column or the angle does not read flexion positive
+    /// (kneeSignMismatch)
     std::vector<double> kneeAngle, kneeMoment;
     /// why the knee series are empty: the file and the column it lacks (empty when present)
     std::string kneeMissing;
@@ -44,6 +47,8 @@ struct TrialColumns {
     char side = 'r';           ///< 'r' or 'l'
     std::string angleColumn;   ///< overrides the angle column name
     std::string momentColumn;  ///< overrides the moment column name
+    /// how the knee columns are signed (§13.2): Negative negates the knee angle and moment
+    KneeFlexionSign kneeSign = KneeFlexionSign::Positive;
 };
 
 /// The smallest range [deg] an ankle angle column claimed in degrees may span over a whole file:
