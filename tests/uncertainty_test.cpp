@@ -13,8 +13,10 @@
 #include <sstream>
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/gait/StrideKnee.h"
 #include "exotendon/gait/Strides.h"
 #include "exotendon/io/ModelFile.h"
+#include "exotendon/io/TricepsFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/sweep/Sweep.h"
 #include "support/Paths.h"
@@ -374,6 +376,81 @@ TEST(AppUncertainty, SplitDrawsSweepBothUnitsAndTheKnee) {
     const auto summary = nlohmann::json::parse(test::readText(tmp / "sweep/summary.json"));
     EXPECT_DOUBLE_EQ(summary["sweet_spot"]["refined"]["percent_k_see"].get<double>(), s[1][2]);
     EXPECT_DOUBLE_EQ(summary["sweet_spot"]["refined"]["k_rot_Nm_per_rad"].get<double>(), s[1][3]);
+}
+
+// The triceps file's own keys (io/TricepsFile.h) drawn with `--triceps split`: each draw's
+// sweep is the split sweep with the units' parameters so set, exactly; draws.csv and sobol.csv
+// name the key; with the lumped unit the key is refused, naming it; a range the triceps file's
+// rules refuse is refused before any sweep.
+TEST(Uncertainty, ATricepsKeyDrawsTheUnitsOwnParameters) {
+    const ModelParams params = calibrated();
+    const AnkleModel model(params);
+    const Stride stride = test::defaultStride();
+    const StrideKnee knee = *loadStrideKnee(test::sourceFile("data/default_stride.csv"), stride);
+    SweepOptions options;
+    options.stiffnessFractions = {0, 0.25, 0.5, 0.75, 1};
+    options.keepSeries = false;
+    options.section12 = false;
+    options.triceps.split = true;
+    options.triceps.params =
+        loadTricepsFile(test::sourceFile("models/triceps_rajagopal2016.json"), params);
+    options.triceps.kneeAngle = {knee.angle};
+    options.triceps.kneeMoment = {knee.moment};
+    const std::string key = "soleus.max_isometric_force_N";
+    const SweetSpotModel draws(model, params, {stride}, options, {key});
+    SweepOptions direct = options;
+    direct.triceps.params.soleus.maxIsometricForce = 3000;
+    const SweepResult r = runSweep(model, params, {stride}, direct);
+    const SweetSpotOutput weak = draws({3000});
+    EXPECT_EQ(weak.percentKSee, 100 * r.sweetSpot.refinedKFraction);
+    EXPECT_EQ(weak.saving, 100 * (1 - r.sweetSpot.refinedCostRelative));
+    const SweetSpotOutput strong = draws({9000});
+    EXPECT_NE(weak.saving, strong.saving);  // the units' shares and costs changed
+    EXPECT_NE(weak.percentKSee, strong.percentKSee);
+    EXPECT_EQ(draws.tricepsFor({9000}).soleus.maxIsometricForce, 9000);
+    EXPECT_EQ(draws.paramsFor({9000}).muscle.maxIsometricForce, params.muscle.maxIsometricForce);
+    SweepOptions lumped = options;
+    lumped.triceps = TricepsChoice{};
+    try {
+        SweetSpotModel refused(model, params, {stride}, lumped, {key});
+        ADD_FAILURE() << "a triceps key with the lumped unit was taken";
+    } catch (const SettingError& e) {
+        EXPECT_NE(std::string(e.what()).find("draws soleus.max_isometric_force_N, a key of the "
+                                             "triceps file"),
+                  std::string::npos)
+            << e.what();
+    }
+    const UncertaintySpec bad = parseUncertaintySpec(
+        spec(R"("soleus.tendon_slack_length_m": {"distribution": "uniform", "min": 0.1,
+            "max": 0.28})"),
+        "u.json", params);
+    EXPECT_THROW(checkTricepsRanges(bad, options.triceps.params), InputError);
+}
+
+TEST(AppUncertainty, ATricepsKeyIsNamedInTheDrawsAndTheIndices) {
+    TempDir tmp("exotendon-uncertainty");
+    std::ofstream(tmp / "u.json") << R"({"format": "exotendon-uncertainty-1", "seed": 7,
+        "draws": 3, "sobol": {"base_samples": 2, "bootstrap": 10}, "parameters": {
+        "gastrocnemius.optimal_fascicle_length_m": {"distribution": "uniform", "min": 0.045,
+        "max": 0.06}, "muscle.tendon_stiffness_N_per_m": {"distribution": "uniform",
+        "min": 250000, "max": 300000}}})";
+    const std::string grid = " --stiffness 0:0.1:1 --no-plots --out ";
+    const auto run = runApp("uncertainty " + quote(tmp / "u.json") + " --triceps split" + grid +
+                            quote(tmp / "s"));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const std::string draws = test::readText(tmp / "s/draws.csv");
+    EXPECT_EQ(draws.rfind("draw,gastrocnemius.optimal_fascicle_length_m,", 0), 0u) << draws;
+    EXPECT_NE(test::readText(tmp / "s/sobol.csv")
+                  .find("saving_percent,gastrocnemius.optimal_fascicle_length_m,"),
+              std::string::npos);
+    EXPECT_NE(run.output.find("gastrocnemius.optimal_fascicle_length_m"), std::string::npos);
+    const auto lumped = runApp("uncertainty " + quote(tmp / "u.json") + grid + quote(tmp / "l"));
+    EXPECT_EQ(lumped.exitCode, 2) << lumped.output;
+    EXPECT_NE(lumped.output.find("--triceps lumped: the uncertainty file draws "
+                                 "gastrocnemius.optimal_fascicle_length_m"),
+              std::string::npos)
+        << lumped.output;
+    EXPECT_FALSE(std::filesystem::exists(tmp / "l"));
 }
 
 }  // namespace

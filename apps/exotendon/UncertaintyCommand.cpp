@@ -222,6 +222,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     std::vector<std::string> keys;
     for (const auto& p : spec.parameters) keys.push_back(p.first);
     const SweetSpotModel sweeps(model, params, loaded.strides, options, keys);
+    if (options.triceps.split) checkTricepsRanges(spec, options.triceps.params);
     printWarnings(sweeps.drawNotes());
     const Shard shard = !uo.shard.empty()
                             ? parseShard(uo.shard, "--shard")

@@ -17,6 +17,7 @@
 #include "exotendon/io/ModelFile.h"
 #include "exotendon/io/StrictJson.h"
 #include "exotendon/io/Table.h"
+#include "exotendon/io/TricepsFile.h"
 #include "exotendon/model/AnkleModel.h"
 #include "exotendon/output/JsonRecords.h"
 #include "exotendon/output/OutputFiles.h"
@@ -134,9 +135,13 @@ UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string&
     if (!j.contains("parameters") || !j["parameters"].is_object() || j["parameters"].empty())
         bad(source, "parameters", "missing: at least one model parameter with a distribution");
     for (const auto& item : j["parameters"].items()) {
+        const Distribution d = distribution(item.value(), source, "parameters." + item.key());
+        if (isTricepsKey(item.key())) {  // its range: checkTricepsRanges, with the triceps file
+            s.parameters.emplace_back(item.key(), d);
+            continue;
+        }
         ModelParams p = base;
         modelNumber(p, item.key());  // a numeric key of the model file
-        const Distribution d = distribution(item.value(), source, "parameters." + item.key());
         for (double end : {d.quantile(1e-12), d.quantile(1 - 1e-12)}) {
             modelNumber(p, item.key()) = end;
             try {
@@ -161,6 +166,26 @@ UncertaintySpec readUncertaintySpec(const std::string& path, const ModelParams& 
     return parseUncertaintySpec(detail::readText(path), path, base);
 }
 
+void checkTricepsRanges(const UncertaintySpec& spec, const TricepsParams& triceps) {
+    for (const auto& [key, d] : spec.parameters) {
+        if (!isTricepsKey(key)) continue;
+        TricepsParams t = triceps;
+        tricepsNumber(t, key);  // the file has the key (a knee muscle's only with those blocks)
+        for (double end : {d.quantile(1e-12), d.quantile(1 - 1e-12)}) {
+            tricepsNumber(t, key) = end;
+            try {
+                validateTriceps(t, triceps.name);
+            } catch (const ParameterError& e) {
+                bad(spec.source, "parameters." + key,
+                    "the range reaches " + formatNumber(end) +
+                        ", which the triceps file's rules "
+                        "refuse (" +
+                        e.what() + "); give min and max within the parameter's valid range");
+            }
+        }
+    }
+}
+
 const std::vector<std::string>& sweetSpotOutputNames() {
     static const std::vector<std::string> names = {"sweet_spot_percent_k_see",
                                                    "sweet_spot_k_rot_Nm_per_rad", "saving_percent"};
@@ -174,6 +199,15 @@ namespace {
 bool inheritedBySplitUnits(const std::string& key) {
     return key.rfind("muscle.curves.", 0) == 0 || key == "geometry.insertion_posterior_m" ||
            key == "body.shank_length_m";
+}
+/// A triceps-file key (soleus.…, gastrocnemius.…) drawn with the lumped unit: nothing to act on.
+void refuseTricepsKeysWhenLumped(const std::vector<std::string>& keys) {
+    for (const std::string& k : keys)
+        if (isTricepsKey(k))
+            throw SettingError("triceps", "lumped",
+                               "the uncertainty file draws " + k +
+                                   ", a key of the triceps file, which only {triceps} split reads "
+                                   "(docs/batch.md)");
 }
 void refuseInheritedKeys(const std::vector<std::string>& keys) {
     for (const std::string& k : keys)
@@ -195,8 +229,12 @@ SweetSpotModel::SweetSpotModel(const AnkleModel& model, const ModelParams& base,
     // unless one of them prices the cost: then the summaries-only replay serves.
     options_.section12 = !(options_.metabolics == MetabolicModel::MinettiAlexander &&
                            options_.compensation == Compensation::Constant);
-    for (const std::string& k : keys_) muscleOnly_ = muscleOnly_ && k.rfind("muscle.", 0) == 0;
-    if (options_.triceps.split) refuseInheritedKeys(keys_);
+    for (const std::string& k : keys_)  // the triceps file's keys leave the skeleton as it is
+        muscleOnly_ = muscleOnly_ && (k.rfind("muscle.", 0) == 0 || isTricepsKey(k));
+    if (options_.triceps.split)
+        refuseInheritedKeys(keys_);
+    else
+        refuseTricepsKeysWhenLumped(keys_);
     if (muscleOnly_)
         geometry_ = prepareStrideGeometry(model_, strides_, options_.clutch, warnings_);
 }
@@ -206,29 +244,45 @@ Warnings SweetSpotModel::drawNotes() const {
     for (const std::string& k : keys_)
         if (k.rfind("muscle.", 0) == 0) lumped += (lumped.empty() ? "" : ", ") + k;
     if (!options_.triceps.split || lumped.empty()) return {};
-    return {"with {triceps} split the drawn muscle parameters (" + lumped +
-            ") are the lumped unit's and leave the soleus's and the gastrocnemius's (the triceps "
-            "file's) as they are; they act through the lumped replay the split starts from: K_SEE "
-            "scales the grid (K_EXO = k_frac K_SEE) and the N m/rad, and C of section 7 (the "
-            "lumped W_met(0) per integral of m_PF,MTU) prices W_comp and the constant W_comp,knee "
-            "(docs/batch.md)"};
+    return {
+        "with {triceps} split the drawn muscle parameters (" + lumped +
+        ") are the lumped unit's and leave the soleus's and the gastrocnemius's (the triceps "
+        "file's) as they are; they act through the lumped replay the split starts from: K_SEE "
+        "scales the grid (K_EXO = k_frac K_SEE) and the N m/rad, and C of section 7 (the "
+        "lumped W_met(0) per integral of m_PF,MTU) prices W_comp and the constant W_comp,knee; "
+        "the units' own are the triceps file's keys (soleus.*, gastrocnemius.*: docs/batch.md)"};
 }
 
 ModelParams SweetSpotModel::paramsFor(const std::vector<double>& values) const {
     ModelParams p = base_;
-    for (std::size_t i = 0; i < keys_.size(); ++i) modelNumber(p, keys_[i]) = values.at(i);
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+        if (!isTricepsKey(keys_[i])) modelNumber(p, keys_[i]) = values.at(i);
     validateModel(p, "the drawn model");
     return p;
 }
 
+TricepsParams SweetSpotModel::tricepsFor(const std::vector<double>& values) const {
+    TricepsParams t = options_.triceps.params;
+    bool drawn = false;
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+        if (isTricepsKey(keys_[i])) {
+            tricepsNumber(t, keys_[i]) = values.at(i);
+            drawn = true;
+        }
+    if (drawn) validateTriceps(t, "the drawn triceps");
+    return t;
+}
+
 SweetSpotOutput SweetSpotModel::operator()(const std::vector<double>& values) const {
     const ModelParams p = paramsFor(values);
+    SweepOptions options = options_;
+    if (options.triceps.split) options.triceps.params = tricepsFor(values);
     SweepResult r;
     if (muscleOnly_) {
-        r = runSweep(geometry_, p, options_);
+        r = runSweep(geometry_, p, options);
     } else {
         const AnkleModel model(p);
-        r = runSweep(model, p, strides_, options_);
+        r = runSweep(model, p, strides_, options);
     }
     const double rr = r.meanMomentArm * r.meanMomentArm;
     SweetSpotOutput o;

@@ -15,7 +15,9 @@
 ///   "sobol": {"base_samples": 256,      // N of the Saltelli design (0 = no indices);
 ///             "bootstrap": 200,         //   N·(d + 2) sweeps
 ///             "confidence": 0.95},      // optional; these are the defaults but base_samples 0
-///   "parameters": {                     // model-file keys (numbers), at least one
+///   "parameters": {                     // model-file keys (numbers), at least one; with
+///                                       //   --triceps split also the triceps file's
+///                                       //   (io/TricepsFile.h: "soleus.max_isometric_force_N")
 ///     "muscle.tendon_stiffness_N_per_m":
 ///       {"distribution": "lognormal", "median": 390000, "gsd": 1.4, "min": 190000, "max": 800000},
 ///     "muscle.max_isometric_force_N": {"distribution": "normal", "mean": 6000, "sd": 600,
@@ -63,6 +65,10 @@ UncertaintySpec parseUncertaintySpec(const std::string& text, const std::string&
                                      const ModelParams& base);
 /// reads and parses the file `path`
 UncertaintySpec readUncertaintySpec(const std::string& path, const ModelParams& base);
+/// The ranges of the triceps file's keys of `spec` (io/TricepsFile.h: soleus.…, gastrocnemius.…,
+/// drawn with `--triceps split`) checked against `triceps` as parseUncertaintySpec checks the
+/// model's: both ends give a valid triceps (InputError naming the spec file and the key).
+void checkTricepsRanges(const UncertaintySpec& spec, const TricepsParams& triceps);
 
 /// The outputs of one sweep.
 struct SweetSpotOutput {
@@ -85,12 +91,17 @@ class SweetSpotModel {
                    const std::vector<std::string>& keys);
     /// the sweet spot with `values` (one per key) in place of the base's [their units]
     SweetSpotOutput operator()(const std::vector<double>& values) const;
-    /// the model parameters used for `values` (validated)
+    /// the model parameters used for `values` (validated; the triceps file's keys left out)
     ModelParams paramsFor(const std::vector<double>& values) const;
+    /// with `--triceps split`, both units' parameters used for `values`: the triceps file's
+    /// keys (soleus.…, gastrocnemius.…, io/TricepsFile.h) set in options.triceps.params,
+    /// validated as the file is
+    TricepsParams tricepsFor(const std::vector<double>& values) const;
     /// With `--triceps split` (options.triceps.split): what the drawn `muscle.` keys do there (the
     /// lumped unit's, not the soleus's or gastrocnemius's), one warning; else none. (The keys
     /// the units inherit from the model, `muscle.curves.*`, `geometry.insertion_posterior_m`
-    /// and `body.shank_length_m`, are refused by the constructor with a SettingError.)
+    /// and `body.shank_length_m`, are refused by the constructor with a SettingError, and so
+    /// are the triceps file's keys without split.)
     Warnings drawNotes() const;
 
   private:

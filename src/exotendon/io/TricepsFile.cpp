@@ -160,7 +160,54 @@ void checkUnloadedFascicle(const char* key, const MuscleParams& m, double neutra
                              file);
 }
 
+/// The relations between the values of `t` (each value's own rule checked already).
+void validateTricepsRelations(const TricepsParams& t, const std::string& sourceName) {
+    if (!(t.soleusPath.mtuRestLength > t.soleusPath.insertionPosterior))
+        throw ParameterError("soleus.mtu_rest_length_m",
+                             "must exceed the insertion's distance from the ankle, " +
+                                 formatNumber(t.soleusPath.insertionPosterior) + " m",
+                             sourceName);
+    checkUnloadedFascicle("soleus.tendon_slack_length_m", t.soleus, t.soleusPath.mtuRestLength,
+                          sourceName);
+    const double gasNeutral = gastrocnemiusGeometry(t.gastrocnemiusPath, 0, 0).length;
+    checkUnloadedFascicle("gastrocnemius.tendon_slack_length_m", t.gastrocnemius, gasNeutral,
+                          sourceName);
+    if (t.hasKneeMuscles) {
+        checkUnloadedFascicle("knee_flexor.tendon_slack_length_m", t.kneeFlexor.muscle,
+                              t.kneeFlexor.lengthAtExtension, sourceName);
+        checkUnloadedFascicle("knee_extensor.tendon_slack_length_m", t.kneeExtensor.muscle,
+                              t.kneeExtensor.lengthAtExtension, sourceName);
+    }
+}
+
+/// The key named `name` (knee keys only where `t` has the knee muscles), or nullptr.
+const Key* findKey(const std::string& name, const TricepsParams* t) {
+    for (const Key& key : keys())
+        if (key.name == name && (!t || !key.knee || t->hasKneeMuscles)) return &key;
+    return nullptr;
+}
+
 }  // namespace
+
+bool isTricepsKey(const std::string& key) { return findKey(key, nullptr) != nullptr; }
+
+double& tricepsNumber(TricepsParams& t, const std::string& key) {
+    const Key* k = findKey(key, &t);
+    if (!k)
+        throw ParameterError(key,
+                             isTricepsKey(key) ? "the triceps file has no knee_flexor and "
+                                                 "knee_extensor blocks"
+                                               : "not a numeric key of a triceps file",
+                             t.name);
+    return k->value(t);
+}
+
+void validateTriceps(const TricepsParams& t, const std::string& sourceName) {
+    TricepsParams copy = t;  // the key table reads through a non-const reference
+    for (const Key& key : keys())
+        if (!key.knee || t.hasKneeMuscles) checkRule(key, key.value(copy), sourceName);
+    validateTricepsRelations(t, sourceName);
+}
 
 TricepsParams parseTricepsJson(const std::string& text, const std::string& sourceName,
                                const ModelParams& model) {
@@ -183,26 +230,12 @@ TricepsParams parseTricepsJson(const std::string& text, const std::string& sourc
         key.value(t) = v;
     }
     t.soleus.curves = t.gastrocnemius.curves = model.muscle.curves;  // §4: the lumped unit's
+    if (t.hasKneeMuscles)
+        t.kneeFlexor.muscle.curves = t.kneeExtensor.muscle.curves = model.muscle.curves;
     t.soleusPath.insertionPosterior = model.geometry.insertionPosterior;
     t.gastrocnemiusPath.insertionPosterior = model.geometry.insertionPosterior;
     t.gastrocnemiusPath.kneeHeight = model.body.shankLength;
-    if (!(t.soleusPath.mtuRestLength > t.soleusPath.insertionPosterior))
-        throw ParameterError("soleus.mtu_rest_length_m",
-                             "must exceed the insertion's distance from the ankle, " +
-                                 formatNumber(t.soleusPath.insertionPosterior) + " m",
-                             sourceName);
-    checkUnloadedFascicle("soleus.tendon_slack_length_m", t.soleus, t.soleusPath.mtuRestLength,
-                          sourceName);
-    const double gasNeutral = gastrocnemiusGeometry(t.gastrocnemiusPath, 0, 0).length;
-    checkUnloadedFascicle("gastrocnemius.tendon_slack_length_m", t.gastrocnemius, gasNeutral,
-                          sourceName);
-    if (t.hasKneeMuscles) {
-        t.kneeFlexor.muscle.curves = t.kneeExtensor.muscle.curves = model.muscle.curves;
-        checkUnloadedFascicle("knee_flexor.tendon_slack_length_m", t.kneeFlexor.muscle,
-                              t.kneeFlexor.lengthAtExtension, sourceName);
-        checkUnloadedFascicle("knee_extensor.tendon_slack_length_m", t.kneeExtensor.muscle,
-                              t.kneeExtensor.lengthAtExtension, sourceName);
-    }
+    validateTricepsRelations(t, sourceName);
     return t;
 }
 

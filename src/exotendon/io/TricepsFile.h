@@ -31,6 +31,19 @@ inline constexpr const char* kDefaultTricepsFile = "models/triceps_rajagopal2016
 TricepsParams parseTricepsJson(const std::string& text, const std::string& sourceName,
                                const ModelParams& model);
 
+/// Whether `key` is a numeric key of a triceps file (dotted, e.g. "soleus.max_isometric_force_N",
+/// "gastrocnemius.optimal_fascicle_length_m"; the knee muscles' too).
+bool isTricepsKey(const std::string& key);
+
+/// The value of numeric key `key` in `t`, to read or set; ParameterError for a key a triceps
+/// file does not have (or a knee muscle's where `t` has none).
+double& tricepsNumber(TricepsParams& t, const std::string& key);
+
+/// The checks of a file's values (each key's rule and the relations between them, as on load)
+/// asked of `t`, e.g. after tricepsNumber set some; ParameterError naming the key and
+/// `sourceName`.
+void validateTriceps(const TricepsParams& t, const std::string& sourceName);
+
 /// Reads and validates a triceps file for `model`; InputError if it cannot be read or is not
 /// JSON, ParameterError for a bad parameter.
 TricepsParams loadTricepsFile(const std::string& path, const ModelParams& model);
