@@ -210,7 +210,8 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     const SweepCliOptions& so = uo.sweep;
     const std::string modelPath = so.in.modelPath(context);
     const ModelParams params = loadModelFile(modelPath);
-    const InputOptions::Loaded loaded = so.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded =
+        so.in.loadStrides(params, context, so.model.kneeFlexionSign);
     const UncertaintySpec spec = readUncertaintySpec(uo.spec, params);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     inputs.push_back(uo.spec);
@@ -221,6 +222,7 @@ int runUncertaintyCommand(const UncertaintyCliOptions& uo, const Context& contex
     std::vector<std::string> keys;
     for (const auto& p : spec.parameters) keys.push_back(p.first);
     const SweetSpotModel sweeps(model, params, loaded.strides, options, keys);
+    if (options.triceps.split) checkTricepsRanges(spec, options.triceps.params);
     printWarnings(sweeps.drawNotes());
     const Shard shard = !uo.shard.empty()
                             ? parseShard(uo.shard, "--shard")

@@ -41,11 +41,14 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     const ModelParams params = loadModelFile(modelPath);
     ValidationOptions options;
     options.choices = selectModelChoices(params.hasDorsiflexor, vo.compensation, vo.metabolics);
-    const InputOptions::Loaded loaded = vo.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded =
+        vo.in.loadStrides(params, context, vo.triceps.kneeFlexionSign);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     for (const Experiment& e : experiments) inputs.push_back(e.file);
-    const std::string out = checkOutputFolder(vo.out, "validate", inputs);
     SweepInputs described = vo.in.describeInputs(loaded, modelPath, params, context);
+    described.tricepsFile = tricepsFilePath(vo.triceps, context);
+    if (!described.tricepsFile.empty()) inputs.push_back(described.tricepsFile);
+    const std::string out = checkOutputFolder(vo.out, "validate", inputs);
     options.curveGrid = defaultCurveGrid();
     options.sweep.pfShare = vo.pfShare;
     options.sweep.clutch.prominenceThreshold = units::fromDegrees(vo.prominenceDeg);
@@ -57,7 +60,8 @@ int runValidateCommand(const ValidateCliOptions& vo, const Context& context) {
     applyTricepsOptions(vo.triceps, options.sweep);
     applyTricepsInputs(vo.triceps, loaded, params, context, options.sweep);
     const std::size_t grid = studyStiffnesses(experiments).size() + options.curveGrid.size();
-    checkSeriesMemory(vo.in, loaded.strides, grid, "the validation's sweeps");
+    checkSeriesMemory(vo.in, loaded.strides, grid, "the validation's sweeps",
+                      seriesPerStiffness(options.sweep));
     std::cout << "validating against " << experiments.size() << " stud"
               << (experiments.size() == 1 ? "y" : "ies") << " on " << loaded.strides.size()
               << " stride(s), " << options.choices.size() << " model choices"
