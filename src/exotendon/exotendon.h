@@ -107,6 +107,7 @@
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/inverse/StrideSummarizer.h"
 #include "exotendon/inverse/TricepsReplay.h"
+#include "exotendon/inverse/TricepsSplit.h"
 
 // forward/: the CVODE integrator and the forward simulation of a stride
 #include "exotendon/forward/CvodeIntegrator.h"

@@ -167,4 +167,22 @@ double kneeCompensationConstant(const std::vector<double>& time,
     return costPerMomentTime * integrateTrapezoid(time, extra, periodic, period);
 }
 
+void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides) {
+    if (!choice.split) {
+        if (choice.knee != KneeCompensation::None)
+            throw SettingError("kneeCompensation", toString(choice.knee),
+                               "prices the gastrocnemius's knee moment, which needs {triceps} "
+                               "split (the lumped unit crosses the ankle only)");
+        return;
+    }
+    if (choice.kneeAngle.size() != strides.size() || choice.kneeMoment.size() != strides.size())
+        throw SettingError("triceps", "split", "needs the knee angle and moment of every stride");
+    for (std::size_t i = 0; i < strides.size(); ++i)
+        if (choice.kneeAngle[i].size() != strides[i]->size() ||
+            choice.kneeMoment[i].size() != strides[i]->size())
+            throw SettingError("triceps", "split",
+                               "the knee series of stride " + std::to_string(strides[i]->index) +
+                                   " have another length than the stride");
+}
+
 }  // namespace exotendon

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "exotendon/core/ModelParams.h"
+#include "exotendon/core/Stride.h"
 
 namespace exotendon {
 
@@ -153,5 +154,22 @@ double kneeCompensationConstant(const std::vector<double>& time,
                                 const std::vector<double>& withoutExo,
                                 const std::vector<double>& withExo, bool periodic, double period,
                                 double costPerMomentTime);
+
+/// The triceps choice of a run that sweeps or designs (§13.2, §13.3).
+struct TricepsChoice {
+    bool split = false;                              ///< false: the lumped unit (the paper)
+    KneeCompensation knee = KneeCompensation::None;  ///< prices W_comp,knee (split only)
+    TricepsParams params;                            ///< both units (split only)
+    /// per stride of the run, one value per sample (split only): knee flexion θ_K [rad] and
+    /// the net knee moment m_K [N·m], both flexion positive
+    std::vector<std::vector<double>> kneeAngle, kneeMoment;
+    /// where the knee series come from (for messages), per stride
+    std::vector<std::string> kneeSource;
+};
+
+/// Refuses a choice that cannot work (SettingError naming the option): knee compensation
+/// other than none with the lumped unit; split without one knee series per stride, or with a
+/// series of another length than its stride.
+void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides);
 
 }  // namespace exotendon

@@ -14,28 +14,12 @@
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/inverse/StrideSummarizer.h"
 #include "exotendon/inverse/TricepsReplay.h"
+#include "exotendon/inverse/TricepsSplit.h"
 
 namespace exotendon {
 
-/// The triceps choice of a sweep.
-struct TricepsChoice {
-    bool split = false;                              ///< false: the lumped unit (the paper)
-    KneeCompensation knee = KneeCompensation::None;  ///< prices W_comp,knee (split only)
-    TricepsParams params;                            ///< both units (split only)
-    /// per stride of the sweep, one value per sample (split only): knee flexion θ_K [rad] and
-    /// the net knee moment m_K [N·m], both flexion positive
-    std::vector<std::vector<double>> kneeAngle, kneeMoment;
-    /// where the knee series come from (for messages), per stride
-    std::vector<std::string> kneeSource;
-};
-
 /// "lumped" or "split"; otherwise a SettingError of `triceps`.
 bool parseTricepsSplit(const std::string& name);
-
-/// Refuses a choice that cannot work (SettingError naming the option): knee compensation
-/// other than none with the lumped unit; split without one knee series per stride, or with a
-/// series of another length than its stride.
-void checkTricepsChoice(const TricepsChoice& choice, const std::vector<const Stride*>& strides);
 
 /// Both units' replays of one stride at every stiffness.
 struct StrideTriceps {
