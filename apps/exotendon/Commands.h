@@ -162,9 +162,6 @@ void applyTricepsOptions(const SweepModelChoices& choices, SweepOptions& options
 /// naming the file and the missing column. Nothing with the lumped unit.
 void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Loaded& loaded,
                         const ModelParams& params, const Context& context, SweepOptions& options);
-/// Refuses `--triceps split` (and a knee compensation) on a command whose pipeline does not
-/// replay the two units yet (design), naming the option and `command`.
-void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& command);
 /// The options that give `choices`, those that differ from the defaults only, each " --opt VALUE"
 /// (what a batch records of the sweep its trials run).
 std::string sweepModelArguments(const SweepModelChoices& choices);

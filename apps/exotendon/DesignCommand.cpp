@@ -183,12 +183,12 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
     spec.speed = o.speed;
     SweepOptions choices;  // the model choices as a sweep takes them
     applySweepModelOptions(o.model, choices);
-    refuseTricepsSplit(o.model, "design");
     spec.passiveExcess = choices.passiveExcess;
     spec.metabolics = choices.metabolics;
     spec.compensation = choices.compensation;
     spec.pfShare = choices.pfShare;
     spec.deviceMass = choices.deviceMass;
+    spec.triceps = choices.triceps;  // the knee series come with the strides (designTriceps)
     validate(spec, o.designFile.empty() ? "options" : o.designFile);
     return spec;
 }
@@ -228,16 +228,28 @@ EvidenceComparison designEvidence(const AnkleModel& model, const ModelParams& pa
     options.pfShare = spec.pfShare;
     options.passiveExcess = spec.passiveExcess;
     options.deviceMass = spec.deviceMass;
+    options.triceps = spec.triceps;
     options.clutch.prominenceThreshold = spec.prominenceThreshold;
     const SweepResult linear = runSweep(model, params, strides, options);
     return evidenceOf(model, params, strides, options, linear, context);
 }
 
+// `--triceps split` (§13.2): the triceps file and every stride's knee into spec.triceps, as a
+// sweep takes them (applyTricepsInputs)
+void designTriceps(const DesignCliOptions& o, const InputOptions::Loaded& loaded,
+                   const ModelParams& params, const Context& context, DesignSpec& spec) {
+    SweepOptions options;
+    options.triceps = spec.triceps;
+    applyTricepsInputs(o.model, loaded, params, context, options);
+    spec.triceps = std::move(options.triceps);
+}
+
 int runDesignCommand(const DesignCliOptions& o, const Context& context) {
-    const DesignSpec spec = buildSpec(o);
+    DesignSpec spec = buildSpec(o);
     const std::string modelPath = o.in.modelPath(context);
     const ModelParams params = loadModelFile(modelPath);
     const InputOptions::Loaded loaded = o.in.loadStrides(params, context);
+    designTriceps(o, loaded, params, context, spec);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     if (!o.designFile.empty()) inputs.push_back(o.designFile);
     const std::string out = checkOutputFolder(o.out, "design", inputs);

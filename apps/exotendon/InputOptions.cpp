@@ -187,14 +187,6 @@ void applyTricepsInputs(const SweepModelChoices& choices, const InputOptions::Lo
     }
 }
 
-void refuseTricepsSplit(const SweepModelChoices& choices, const std::string& command) {
-    if (choices.triceps != "lumped")
-        throw SettingError("triceps", choices.triceps,
-                           "is not built for exotendon " + command +
-                               " yet (its pipeline replays the lumped unit only); use it with "
-                               "sweep, batch, validate or uncertainty");
-}
-
 std::string sweepModelArguments(const SweepModelChoices& choices) {
     const SweepModelChoices defaults;
     std::string o;

@@ -31,6 +31,7 @@
 #include "exotendon/core/ExoDevice.h"
 #include "exotendon/core/Metabolics.h"
 #include "exotendon/core/PassiveExcess.h"
+#include "exotendon/core/Triceps.h"
 
 namespace exotendon {
 
@@ -166,6 +167,10 @@ struct DesignSpec {
     Compensation compensation = Compensation::Constant;
     double pfShare = kDefaultPfShare;
     double deviceMass = 0;  ///< §13.4: the device's mass per leg [kg], 0 = not worn
+    /// §13.2, §13.3: the lumped unit (default) or soleus + gastrocnemius with the knee's price
+    /// and the knee series of every stride (checkTricepsChoice); with split each design's
+    /// per-stride summary is the split's (inverse/TricepsSplit.h)
+    TricepsChoice triceps;
     /// figures only: designs.csv columns to draw a heat map of each over the first two mapped
     /// dimensions (checked against designs.csv's columns by output/DesignOutput.h)
     std::vector<std::string> heatmaps;

@@ -11,7 +11,21 @@
 
 namespace exotendon {
 
+void ConstrainedValues::takeWorst(const ConstrainedValues& o) {
+    maxFascicleStrain = std::max(maxFascicleStrain, o.maxFascicleStrain);
+    maxPassiveExcessMoment = std::max(maxPassiveExcessMoment, o.maxPassiveExcessMoment);
+    maxForceDeficit = std::max(maxForceDeficit, o.maxForceDeficit);
+}
+
 namespace {
+// The split's constrained quantities: each unit's fascicle strain and force deficit, the lumped
+// replay's passive excess (`lumped`)
+ConstrainedValues unitValues(const TricepsSummary& u, const StrideSummary& lumped) {
+    return {std::max(u.soleus.maxFascicleStrain, u.gastrocnemius.maxFascicleStrain),
+            lumped.maxPassiveExcessMoment,
+            std::max(u.soleus.maxForceDeficit, u.gastrocnemius.maxForceDeficit)};
+}
+
 ClutchEventSpec eventSpec(ClutchEventSpec::Kind kind, double value) {
     ClutchEventSpec e;
     e.kind = kind;
@@ -54,7 +68,37 @@ DesignEvaluator::DesignEvaluator(const AnkleModel& model, const ModelParams& par
             p.dfMomentArm, options));
         noExo_.push_back(summarizers_.back()->noExo());
     }
+    if (spec_.triceps.split) addSplits(options);
+    ConstrainedValues worst;
+    for (std::size_t j = 0; j < strides_.size(); ++j) worst.takeWorst(noExoValues(j));
     noExoStatistics_ = summarizeStrides(noExo_);
+    noExoEvaluation_.valid = true;
+    noExoEvaluation_.statistics = noExoStatistics_;
+    noExoEvaluation_.margins = marginsOf(0.0, worst);
+    noExoEvaluation_.feasible =
+        std::all_of(noExoEvaluation_.margins.begin(), noExoEvaluation_.margins.end(),
+                    [](double m) { return m >= 0; });
+}
+
+void DesignEvaluator::addSplits(const SummarizerOptions& options) {
+    const TricepsChoice& t = spec_.triceps;
+    std::vector<const Stride*> strides;
+    for (const PreparedStride& p : strides_) strides.push_back(&p.stride());
+    checkTricepsChoice(t, strides);
+    for (std::size_t j = 0; j < strides_.size(); ++j) {
+        const StrideSummarizer& s = *summarizers_[j];
+        splits_.push_back(std::make_unique<TricepsSplit>(
+            params_, t.params, strides_[j].replay, t.kneeAngle[j], t.kneeMoment[j], t.knee, options,
+            s.compensationCost(), s.noExoSeries(), s.noExo()));
+        noExo_[j] = splits_.back()->noExo();
+    }
+}
+
+ConstrainedValues DesignEvaluator::noExoValues(std::size_t j) const {
+    const StrideSummary& s = noExo_[j];
+    if (splits_.empty()) return {s.maxFascicleStrain, s.maxPassiveExcessMoment, s.maxForceDeficit};
+    const TricepsSummary& u = splits_[j]->noExoUnitSummary();
+    return unitValues(u, s);
 }
 
 const ClutchTiming& DesignEvaluator::timing(std::size_t j, const ClutchEventSpec& engage,
@@ -157,31 +201,44 @@ DesignEvaluation DesignEvaluator::evaluate(const Design& design) const {
     return evaluate(design, scratch);
 }
 
+ConstrainedValues DesignEvaluator::strideSummary(std::size_t j, double kFraction,
+                                                 Scratch& scratch) const {
+    scratch.summaries.push_back(summarizers_[j]->summarize(scratch.exo, kFraction, scratch.replay));
+    StrideSummary& s = scratch.summaries.back();
+    if (splits_.empty()) return {s.maxFascicleStrain, s.maxPassiveExcessMoment, s.maxForceDeficit};
+    strides_[j].replay.run(scratch.exo, spec_.passiveExcess, scratch.lumped);
+    splits_[j]->price(scratch.lumped, s, &scratch.units);
+    return unitValues(scratch.units, s);
+}
+
+std::vector<double> DesignEvaluator::marginsOf(double peakExoMoment,
+                                               const ConstrainedValues& v) const {
+    const DesignConstraints& c = spec_.constraints;
+    std::vector<double> margins;
+    if (!std::isnan(c.maxExoTorque)) margins.push_back(c.maxExoTorque - peakExoMoment);
+    if (!std::isnan(c.maxFascicleStrain))
+        margins.push_back(c.maxFascicleStrain - v.maxFascicleStrain);
+    if (!std::isnan(c.maxPassiveExcessMoment))
+        margins.push_back(c.maxPassiveExcessMoment - v.maxPassiveExcessMoment);
+    if (c.noForceDeficit) margins.push_back(-v.maxForceDeficit);
+    return margins;
+}
+
 DesignEvaluation DesignEvaluator::evaluate(const Design& d, Scratch& scratch) const {
     DesignEvaluation e;
     e.invalid = checkDesign(spec_, d);
     e.valid = e.invalid.empty();
     if (!e.valid) return e;
-    const DesignConstraints& c = spec_.constraints;
-    double strain = 0, passive = 0, deficit = 0;
+    ConstrainedValues worst;
     scratch.summaries.clear();
     const double kFraction = spec_.family.hasStiffness() ? d[DesignParam::K] : 0.0;
     for (std::size_t j = 0; j < strides_.size(); ++j) {
         assistance(d, j, scratch);
-        scratch.summaries.push_back(
-            summarizers_[j]->summarize(scratch.exo, kFraction, scratch.replay));
-        const StrideSummary& s = scratch.summaries.back();
+        worst.takeWorst(strideSummary(j, kFraction, scratch));
         for (double m : scratch.exo.moment) e.peakExoMoment = std::max(e.peakExoMoment, m);
-        strain = std::max(strain, s.maxFascicleStrain);
-        passive = std::max(passive, s.maxPassiveExcessMoment);
-        deficit = std::max(deficit, s.maxForceDeficit);
     }
     e.statistics = summarizeStrides(scratch.summaries);
-    if (!std::isnan(c.maxExoTorque)) e.margins.push_back(c.maxExoTorque - e.peakExoMoment);
-    if (!std::isnan(c.maxFascicleStrain)) e.margins.push_back(c.maxFascicleStrain - strain);
-    if (!std::isnan(c.maxPassiveExcessMoment))
-        e.margins.push_back(c.maxPassiveExcessMoment - passive);
-    if (c.noForceDeficit) e.margins.push_back(-deficit);
+    e.margins = marginsOf(e.peakExoMoment, worst);
     e.feasible = std::all_of(e.margins.begin(), e.margins.end(), [](double m) { return m >= 0; });
     return e;
 }
@@ -194,6 +251,18 @@ std::vector<StrideSeries> DesignEvaluator::series(const Design& d) const {
     for (std::size_t j = 0; j < strides_.size(); ++j) {
         assistance(d, j, scratch);
         strides_[j].replay.run(scratch.exo, spec_.passiveExcess, out[j]);
+    }
+    return out;
+}
+
+std::vector<TricepsSeries> DesignEvaluator::tricepsSeries(const Design& d) const {
+    std::vector<TricepsSeries> out;
+    if (splits_.empty()) return out;
+    const std::vector<StrideSeries> lumped = series(d);
+    for (std::size_t j = 0; j < strides_.size(); ++j) {
+        StrideSummary ignored;
+        out.push_back(splits_[j]->price(lumped[j], ignored));
+        out.back().netKneeMoment = splits_[j]->kneeMoment();
     }
     return out;
 }

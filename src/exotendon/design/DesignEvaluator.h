@@ -15,6 +15,15 @@
 /// its StrideSummarizer's (inverse/StrideSummarizer.h: every §12 column, the spec's metabolic
 /// model and compensation; the replay run only where the device acts).
 ///
+/// With `spec.triceps.split` (§13.2, §13.3) each stride's summary is the split's, priced by the
+/// sweep's own code (inverse/TricepsSplit.h): the lumped replay with the design's device in full
+/// (InverseReplay::run), both units replayed on its demand and priced with the knee against the
+/// no-exo units, W_total, W_dev and the whole-body estimate repriced from the split W_total(0).
+/// The constraints on the muscle then hold for each unit: max L_CE/L_CE0 is the larger of the
+/// soleus's and the gastrocnemius's, the force deficit the larger of theirs (each real muscle's
+/// fascicle limit and force); the passive-excess moment stays the lumped replay's, as W_comp
+/// (the dorsiflexors' compensation of §6.4) does.
+///
 /// evaluate() is safe to call from several threads at once, each with its own Scratch.
 
 #include <map>
@@ -31,6 +40,7 @@
 #include "exotendon/energetics/SweepStatistics.h"
 #include "exotendon/inverse/StridePreparation.h"
 #include "exotendon/inverse/StrideSummarizer.h"
+#include "exotendon/inverse/TricepsSplit.h"
 
 namespace exotendon {
 
@@ -46,6 +56,15 @@ struct DesignEvaluation {
     bool feasible = false;         ///< valid and every margin ≥ 0
 };
 
+/// The quantities a design's constraints bound, on one stride or the worst of them.
+struct ConstrainedValues {
+    double maxFascicleStrain = 0;       ///< max L_CE/L_CE0 [-] (split: of either unit)
+    double maxPassiveExcessMoment = 0;  ///< [N·m] (the lumped replay's)
+    double maxForceDeficit = 0;         ///< [N] (split: of either unit)
+    /// the larger of each
+    void takeWorst(const ConstrainedValues& o);
+};
+
 class DesignEvaluator {
   public:
     /// Per-thread buffers.
@@ -54,13 +73,15 @@ class DesignEvaluator {
         StrideSummarizer::Scratch replay;
         std::vector<char> engaged;
         std::vector<StrideSummary> summaries;
+        StrideSeries lumped;   // the lumped replay with the device (split only)
+        TricepsSummary units;  // its units' summary (split only)
     };
 
     /// Prepares every stride (prepareStride with the automatic clutch and the spec's prominence
     /// threshold; warnings appended to `warnings`; the dorsiflexor's path when the model has one),
     /// replays it without exo (StrideSummarizer) and keeps the model for L_MTU(θ_on). Throws
     /// InputError for no strides or an invalid spec, SettingError for `compensation = muscle`
-    /// with a model that has no dorsiflexor.
+    /// with a model that has no dorsiflexor and for a triceps choice checkTricepsChoice refuses.
     DesignEvaluator(const AnkleModel& model, const ModelParams& params,
                     const std::vector<Stride>& strides, const DesignSpec& spec, Warnings& warnings);
 
@@ -80,6 +101,14 @@ class DesignEvaluator {
     /// the clutch timing each stride takes with `design` (ratchet families; else automatic)
     std::vector<ClutchTiming> clutchTimings(const Design& design) const;
 
+    /// Both units' replays of every stride with `design` (split only; empty with the lumped unit).
+    std::vector<TricepsSeries> tricepsSeries(const Design& design) const;
+    /// The no-exo condition as an evaluation: its summaries' mean ± SD and its margins (the
+    /// exo-torque margin the limit itself).
+    const DesignEvaluation& noExoEvaluation() const { return noExoEvaluation_; }
+    /// each stride's split (split only; else empty)
+    const std::vector<std::unique_ptr<TricepsSplit>>& splits() const { return splits_; }
+
     /// the no-exo summaries, one per stride
     const std::vector<StrideSummary>& noExo() const { return noExo_; }
     /// their mean ± SD over strides
@@ -97,6 +126,15 @@ class DesignEvaluator {
     const ClutchTiming& timing(std::size_t j, const ClutchEventSpec& engage,
                                const ClutchEventSpec& disengage) const;
     double slackAtAngle(double thetaOn) const;
+    // Stride j's summary with the assistance in scratch.exo appended to scratch.summaries;
+    // returns its constrained quantities.
+    ConstrainedValues strideSummary(std::size_t j, double kFraction, Scratch& scratch) const;
+    // spec.triceps.split: each stride's split, its summary the no-exo one (noExo_)
+    void addSplits(const SummarizerOptions& options);
+    // The constrained quantities of stride j without exo.
+    ConstrainedValues noExoValues(std::size_t j) const;
+    // The margins of `v` under the spec's constraints, with the peak exo moment `peakExoMoment`.
+    std::vector<double> marginsOf(double peakExoMoment, const ConstrainedValues& v) const;
 
     const AnkleModel& model_;
     ModelParams params_;
@@ -104,6 +142,8 @@ class DesignEvaluator {
     SpringLaw table_;  // the table law of the spec (scale 1)
     std::vector<PreparedStride> strides_;
     std::vector<std::unique_ptr<StrideSummarizer>> summarizers_;  // one per stride
+    std::vector<std::unique_ptr<TricepsSplit>> splits_;           // one per stride (split)
+    DesignEvaluation noExoEvaluation_;
     std::vector<std::vector<double>> angularVelocity_, percent_;
     std::vector<StrideSummary> noExo_;
     SummaryStatistics noExoStatistics_;

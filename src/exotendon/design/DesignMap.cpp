@@ -311,6 +311,7 @@ void compareBestLinear(DesignResult& r, const AnkleModel& model, const ModelPara
     r.bestLinear = linearRows[bestLinear];
     r.bestLinearSeries = linearEvaluator.series(r.bestLinear.design);
     r.bestLinearClutch = linearEvaluator.clutchTimings(r.bestLinear.design);
+    r.bestLinearTriceps = linearEvaluator.tricepsSeries(r.bestLinear.design);
 }
 }  // namespace
 
@@ -323,6 +324,7 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     const DesignEvaluator evaluator(model, params, strides, spec, r.warnings);
     r.noExo = evaluator.noExo();
     r.noExoStatistics = evaluator.noExoStatistics();
+    r.noExoEvaluation = evaluator.noExoEvaluation();
     const std::vector<Design> designs = admissibleDesigns(spec, r);
     if (designs.empty())
         throw InputError("design: no admissible design in the map (" + r.firstSkipReason + ")");
@@ -343,6 +345,7 @@ DesignResult runDesign(const AnkleModel& model, const ModelParams& params,
     warnAtMapEdge(r, spec);
     r.optimumSeries = evaluator.series(r.optimum.design);
     r.optimumClutch = evaluator.clutchTimings(r.optimum.design);
+    r.optimumTriceps = evaluator.tricepsSeries(r.optimum.design);
     compareBestLinear(r, model, params, strides, spec, options);
     return r;
 }
@@ -352,6 +355,12 @@ void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelPa
     Warnings ignored;  // the strides' warnings are already in r.warnings
     const DesignEvaluator evaluator(model, params, strides, r.spec, ignored);
     r.forwardMode = mode;
+    if (r.spec.triceps.split)
+        r.warnings.push_back(
+            "the forward check simulates the lumped unit with the optimum's device and compares "
+            "it with the lumped inverse replay; the soleus and the gastrocnemius of {triceps} "
+            "split are not simulated forward for a design (exotendon forward --triceps split "
+            "does it for linear springs)");
     try {
         ForwardOptions options;
         options.mode = mode;

@@ -76,9 +76,12 @@ struct DesignResult {
     bool bestLinearFeasible = false;  ///< false: none feasible; bestLinear is the cheapest
     std::vector<StrideSeries> optimumSeries, bestLinearSeries;  ///< per stride
     std::vector<ClutchTiming> optimumClutch, bestLinearClutch;  ///< per stride
-    std::vector<StrideSummary> noExo;                           ///< per stride
+    /// spec.triceps.split: both units' replays of the two designs per stride (else empty)
+    std::vector<TricepsSeries> optimumTriceps, bestLinearTriceps;
+    std::vector<StrideSummary> noExo;  ///< per stride
     SummaryStatistics noExoStatistics;
-    double tendonStiffness = 0;  ///< K_SEE [N/m]
+    DesignEvaluation noExoEvaluation;  ///< the no-exo condition's statistics and margins
+    double tendonStiffness = 0;        ///< K_SEE [N/m]
     /// the optimum's forward simulation (checkOptimumForward): per stride, its inverse and
     /// forward summaries; empty unless checked
     std::vector<StrideSummary> forwardInverse, forwardSummaries;

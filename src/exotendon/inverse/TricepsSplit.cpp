@@ -64,10 +64,9 @@ TricepsSplit::TricepsSplit(const ModelParams& model, const TricepsParams& tricep
     noExoUnits_ = replayTriceps(triceps_, replay_.stride(), noExoSeries, paths_, replay_.clutch(),
                                 options_.policy);
     // W_total(0) of the split prices the device and is the whole-body estimate's normal walking
-    setTricepsColumns(noExo_,
-                      summarizeTriceps(triceps_, noExoUnits_, noExoUnits_, kneeMoment_, knee_,
-                                       compensationCost_, options_.bodyMass, options_.metabolics),
-                      noExoUnits_, triceps_);
+    noExoUnitSummary_ = summarizeTriceps(triceps_, noExoUnits_, noExoUnits_, kneeMoment_, knee_,
+                                         compensationCost_, options_.bodyMass, options_.metabolics);
+    setTricepsColumns(noExo_, noExoUnitSummary_, noExoUnits_, triceps_);
     wTotalNoExo_ = totalWithoutDevice(noExo_);
     const SummarizerOptions& o = options_;
     setDeviceCost(noExo_, deviceMassWork(o.deviceMass, wTotalNoExo_, o.pfShare), o.bodyMass,

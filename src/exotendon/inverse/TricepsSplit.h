@@ -39,6 +39,8 @@ class TricepsSplit {
     const StrideSummary& noExo() const { return noExo_; }
     /// Both units replayed on the lumped no-exo demand: the knee's reference.
     const TricepsSeries& noExoUnits() const { return noExoUnits_; }
+    /// Their summary against themselves (their fascicle strains, force deficits; knee 0).
+    const TricepsSummary& noExoUnitSummary() const { return noExoUnitSummary_; }
     /// The net knee moment m_K per sample [N·m] (flexion positive).
     const std::vector<double>& kneeMoment() const { return kneeMoment_; }
 
@@ -62,6 +64,7 @@ class TricepsSplit {
     SummarizerOptions options_;
     double compensationCost_;
     TricepsSeries noExoUnits_;
+    TricepsSummary noExoUnitSummary_;
     StrideSummary noExo_;
     double wTotalNoExo_ = 0;  // the split W_total(0) without the device
 };

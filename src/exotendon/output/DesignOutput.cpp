@@ -65,9 +65,9 @@ Json designJson(const DesignSpec& spec, const Design& d) {
 }
 
 // every field of `s`, null where unknown (the cost per distance without a speed)
-Json summaryJson(const StrideSummary& s, bool speedKnown) {
+Json summaryJson(const StrideSummary& s, bool speedKnown, bool triceps) {
     Json j;
-    for (const SummaryField& f : strideSummaryFields())
+    for (const SummaryField& f : strideSummaryFields(triceps))
         j[f.name] = summaryValueJson(f, s, speedKnown);
     return j;
 }
@@ -92,7 +92,7 @@ Json rowJson(const DesignSpec& spec, const DesignRow& row, double noExoCost) {
     for (std::size_t k = 0; k < names.size(); ++k) margins[names[k]] = e.margins.at(k);
     j["constraint_margins"] = margins;
     j["feasible"] = e.feasible;
-    j["summary_mean"] = summaryJson(e.statistics.mean, spec.speed > 0);
+    j["summary_mean"] = summaryJson(e.statistics.mean, spec.speed > 0, spec.triceps.split);
     return j;
 }
 
@@ -127,7 +127,7 @@ std::string csvRow(const DesignSpec& spec, const std::vector<DesignParam>& param
         o << ',' << formatNumber(v);
     };
     for (DesignParam p : params) num(row.design[p]);
-    for (const SummaryField& f : strideSummaryFields()) {
+    for (const SummaryField& f : strideSummaryFields(spec.triceps.split)) {
         const double v = summaryValue(f, e.statistics.mean, spec.speed > 0);
         if (isUnknownCell(v))
             o << ',';  // unknown: an empty cell (unknownableSummaryColumns)
@@ -139,7 +139,6 @@ std::string csvRow(const DesignSpec& spec, const std::vector<DesignParam>& param
     num(noExoCost > 0 ? e.statistics.mean.wTotal / noExoCost : 1.0);
     num(e.peakExoMoment);
     for (double m : e.margins) num(m);
-    (void)spec;
     o << ',' << (e.feasible ? "yes" : "no");
     return o.str();
 }
@@ -173,34 +172,11 @@ void writeDesignsCsv(AtomicDirectory& dir, const DesignResult& r) {
     writeTextFile(dir.file("designs.csv"), csv.str());
 }
 
-/// The no-exo condition as a row: the margins are those of the muscle alone (torque margin =
-/// the limit)
+/// The no-exo condition as a row: the evaluator's (the margins of the muscle alone; torque
+/// margin = the limit)
 DesignRow noExoRow(const DesignResult& r) {
-    const DesignSpec& spec = r.spec;
     DesignRow noExo;
-    noExo.evaluation.valid = true;
-    noExo.evaluation.statistics = r.noExoStatistics;
-    noExo.evaluation.margins.assign(r.optimum.evaluation.margins.size(), 0.0);
-    noExo.evaluation.feasible = true;
-    {
-        const DesignConstraints& c = spec.constraints;
-        std::size_t k = 0;
-        if (!std::isnan(c.maxExoTorque)) noExo.evaluation.margins[k++] = c.maxExoTorque;
-        double strain = 0, passive = 0, deficit = 0;
-        for (const StrideSummary& s : r.noExo) {
-            strain = std::max(strain, s.maxFascicleStrain);
-            passive = std::max(passive, s.maxPassiveExcessMoment);
-            deficit = std::max(deficit, s.maxForceDeficit);
-        }
-        if (!std::isnan(c.maxFascicleStrain))
-            noExo.evaluation.margins[k++] = c.maxFascicleStrain - strain;
-        if (!std::isnan(c.maxPassiveExcessMoment))
-            noExo.evaluation.margins[k++] = c.maxPassiveExcessMoment - passive;
-        if (c.noForceDeficit) noExo.evaluation.margins[k++] = -deficit;
-        noExo.evaluation.feasible =
-            std::all_of(noExo.evaluation.margins.begin(), noExo.evaluation.margins.end(),
-                        [](double m) { return m >= 0; });
-    }
+    noExo.evaluation = r.noExoEvaluation;
     return noExo;
 }
 
@@ -217,7 +193,8 @@ void writeComparisonCsv(AtomicDirectory& dir, const DesignResult& r) {
     writeTextFile(dir.file("comparison.csv"), csv.str());
 }
 
-/// series/: the optimum's and the best linear spring's series per stride
+/// series/: the optimum's and the best linear spring's series per stride (with the split, each
+/// unit's beside them)
 void writeDesignSeries(AtomicDirectory& dir, const DesignResult& r) {
     std::filesystem::create_directories(dir.path() / "series");
     for (std::size_t j = 0; j < r.optimumSeries.size(); ++j) {
@@ -226,19 +203,30 @@ void writeDesignSeries(AtomicDirectory& dir, const DesignResult& r) {
                     "optimum");
         writeSeries(dir, "series/best_linear_stride" + std::to_string(index), r.bestLinearSeries[j],
                     index, "best_linear");
+        const auto units = [&](const std::vector<TricepsSeries>& t, const std::string& label) {
+            if (j < t.size())
+                writeTricepsSeriesFiles(dir, label + "_stride" + std::to_string(index), t[j],
+                                        {{"design", label}, {"stride", std::to_string(index)}});
+        };
+        units(r.optimumTriceps, "optimum");
+        units(r.bestLinearTriceps, "best_linear");
     }
 }
 
 /// optimum.json's "inputs": the run record and the model options of the map
 Json designInputsJson(const DesignResult& r, const ModelParams& params, const RunInputs& inputs) {
     const DesignSpec& spec = r.spec;
-    return runInputsJson(inputs, RunKind::Design,
-                         {{"model_name", params.name},
-                          {"passive_excess_policy", toString(spec.passiveExcess)},
-                          {"metabolics", metabolicModelName(spec.metabolics)},
-                          {"compensation", toString(spec.compensation)},
-                          {"pf_share", spec.pfShare},
-                          {"device_mass_kg_per_leg", spec.deviceMass}});
+    Json model = {{"model_name", params.name},
+                  {"passive_excess_policy", toString(spec.passiveExcess)},
+                  {"metabolics", metabolicModelName(spec.metabolics)},
+                  {"compensation", toString(spec.compensation)},
+                  {"pf_share", spec.pfShare},
+                  {"device_mass_kg_per_leg", spec.deviceMass}};
+    if (spec.triceps.split) {  // §13.2, as a sweep records it (the lumped record is unchanged)
+        model["triceps"] = "split";
+        model["knee_compensation"] = toString(spec.triceps.knee);
+    }
+    return runInputsJson(inputs, RunKind::Design, model);
 }
 
 /// optimum.json's device family, law and table
@@ -359,8 +347,9 @@ void writeOptimumJson(AtomicDirectory& dir, const DesignResult& r, const ModelPa
     addDeviceJson(j, spec);
     j["map"] = mapJson(r);
     j["constraints"] = constraintsJson(spec.constraints);
-    j["no_exo"] = {{"w_total_J", noExoCost},
-                   {"summary_mean", summaryJson(r.noExoStatistics.mean, spec.speed > 0)}};
+    j["no_exo"] = {
+        {"w_total_J", noExoCost},
+        {"summary_mean", summaryJson(r.noExoStatistics.mean, spec.speed > 0, spec.triceps.split)}};
     const bool haveBest = r.best < r.rows.size();
     j["grid_best"] = haveBest ? rowJson(spec, r.rows[r.best], noExoCost) : Json(nullptr);
     if (haveBest) j["grid_best"]["index"] = r.best;
@@ -394,7 +383,7 @@ std::vector<std::string> designColumnNames(const DesignSpec& spec, const Design&
 
 std::vector<std::string> designQuantityColumns(const DesignSpec& spec) {
     std::vector<std::string> out;
-    for (const SummaryField& f : strideSummaryFields()) out.push_back(f.name);
+    for (const SummaryField& f : strideSummaryFields(spec.triceps.split)) out.push_back(f.name);
     for (const char* n : {"n_strides", "w_total_J_sd", "w_total_rel", "peak_exo_moment_Nm"})
         out.push_back(n);
     for (const std::string& n : constraintNames(spec.constraints)) out.push_back(n);

@@ -19,6 +19,27 @@
 
 namespace exotendon {
 
+void writeTricepsSeriesFiles(AtomicDirectory& dir, const std::string& stem,
+                             const TricepsSeries& units,
+                             std::vector<std::pair<std::string, std::string>> header) {
+    const KneeDemandSeries knee = kneeDemands(units.netKneeMoment, units);
+    const std::vector<SeriesColumn> kneeColumns = {
+        {"knee_flexion_rad", &units.kneeFlexion},
+        {"knee_moment_Nm", &units.netKneeMoment},
+        {"gas_knee_moment_Nm", &units.gastrocnemiusKneeMoment},
+        {"knee_flexor_demand_Nm", &knee.flexors},
+        {"knee_extensor_demand_Nm", &knee.extensors}};
+    const std::pair<const char*, const StrideSeries*> files[] = {
+        {"_soleus", &units.soleus}, {"_gastrocnemius", &units.gastrocnemius}};
+    header.emplace_back("unit", "");
+    for (const auto& [suffix, series] : files) {
+        header.back().second = suffix + 1;
+        writeSeriesFiles(
+            dir, "series/" + stem + suffix, "exotendon_" + stem + suffix, *series, header,
+            series == &units.gastrocnemius ? kneeColumns : std::vector<SeriesColumn>{});
+    }
+}
+
 namespace {
 constexpr double kDeg = units::kRadiansPerDegree;
 
@@ -132,27 +153,12 @@ void writeStridesCsv(AtomicDirectory& dir, const SweepResult& r, bool speedKnown
     writeNumberTable(dir.file("strides.csv"), strideLabels, rows, unknownableSummaryColumns());
 }
 
-/// `--triceps split`: the soleus's and the gastrocnemius's series beside the lumped one's; the
-/// gastrocnemius's file adds the knee (§13.3): θ_K, m_K, m_K,GAS and the knee muscles' demands
 void writeTricepsSeries(AtomicDirectory& dir, const std::string& stem, const StrideSweep& s,
                         const TricepsSeries& units, double kFraction) {
-    const KneeDemandSeries knee = kneeDemands(units.netKneeMoment, units);
-    const std::vector<SeriesColumn> kneeColumns = {
-        {"knee_flexion_rad", &units.kneeFlexion},
-        {"knee_moment_Nm", &units.netKneeMoment},
-        {"gas_knee_moment_Nm", &units.gastrocnemiusKneeMoment},
-        {"knee_flexor_demand_Nm", &knee.flexors},
-        {"knee_extensor_demand_Nm", &knee.extensors}};
-    const std::pair<const char*, const StrideSeries*> files[] = {
-        {"_soleus", &units.soleus}, {"_gastrocnemius", &units.gastrocnemius}};
-    for (const auto& [suffix, series] : files)
-        writeSeriesFiles(
-            dir, "series/" + stem + suffix, "exotendon_" + stem + suffix, *series,
-            {{"k_frac", formatNumber(kFraction)},
-             {"stride", std::to_string(s.stride.index)},
-             {"periodic", s.stride.periodic ? "yes" : "no"},
-             {"unit", suffix + 1}},
-            series == &units.gastrocnemius ? kneeColumns : std::vector<SeriesColumn>{});
+    writeTricepsSeriesFiles(dir, stem, units,
+                            {{"k_frac", formatNumber(kFraction)},
+                             {"stride", std::to_string(s.stride.index)},
+                             {"periodic", s.stride.periodic ? "yes" : "no"}});
 }
 
 /// series/: the time series of every stride and stiffness

@@ -12,6 +12,7 @@
 /// The folder is written through an AtomicDirectory: complete, or not at all.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "exotendon/core/ModelParams.h"
@@ -20,6 +21,8 @@
 #include "exotendon/validate/Evidence.h"
 
 namespace exotendon {
+
+class AtomicDirectory;
 
 /// What the sweep was given (the run record, RunInputs.h), and the model fitted first.
 struct SweepInputs : RunInputs {
@@ -53,6 +56,14 @@ std::vector<std::string> stiffnessLabels(const std::vector<double>& kFractions);
 
 /// File name stem of the series of stride `strideIndex` at the grid point labelled
 /// `stiffnessLabel` (stiffnessLabels), e.g. "stride1_k03_0.5004".
+/// `--triceps split`: the soleus's and the gastrocnemius's series of `units` beside a lumped
+/// series `series/<stem>` (series/<stem>_soleus, series/<stem>_gastrocnemius, .sto and .csv),
+/// each with `header` and its `unit`; the gastrocnemius's adds the knee (§13.3): θ_K, m_K,
+/// m_K,GAS and the knee muscles' demands.
+void writeTricepsSeriesFiles(AtomicDirectory& dir, const std::string& stem,
+                             const TricepsSeries& units,
+                             std::vector<std::pair<std::string, std::string>> header);
+
 std::string seriesStem(int strideIndex, const std::string& stiffnessLabel);
 
 /// The human summary printed on stdout: clutch times, sweet spot, infeasible or passive-excess
