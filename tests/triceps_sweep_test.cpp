@@ -280,7 +280,7 @@ TEST(TricepsSweep, TheKneeIsResampledAndScaledAsTheStride) {
                 1e-9);
 }
 
-TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsButDesignRefusesSplit) {
+TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptions) {
     TempDir tmp("exotendon-triceps");
     std::ofstream(tmp / "m.csv") << "id,kinematics,moments,heel_strikes,resample,mass,speed\n"
                                     "d70,,,,200,,1.25\n";
@@ -299,11 +299,11 @@ TEST(TricepsSweep, EveryCommandThatSweepsTakesTheOptionsButDesignRefusesSplit) {
     const AppRun uncertainty = runApp("uncertainty " + quote(tmp / "u.json") +
                                       " --stiffness 0:0.5:1" + split + quote(tmp / "uncertainty"));
     EXPECT_EQ(uncertainty.exitCode, 0) << uncertainty.output;
-    const AppRun refused = runApp("design" + split + quote(tmp / "refused"));
-    EXPECT_EQ(refused.exitCode, 2) << refused.output;
-    EXPECT_NE(refused.output.find("--triceps split: is not built for exotendon design"),
-              std::string::npos)
-        << refused.output;
+    // design takes split too (tests/design_triceps_test.cpp checks what it computes)
+    const AppRun design = runApp("design --map k=0:0.5:1" + split + quote(tmp / "design"));
+    EXPECT_EQ(design.exitCode, 0) << design.output;
+    EXPECT_NE(test::readText(tmp / "design/designs.csv").find(",w_comp_knee_J,"),
+              std::string::npos);
 }
 
 }  // namespace
