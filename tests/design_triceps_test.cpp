@@ -205,7 +205,7 @@ TEST(DesignTriceps, TheProgramDesignsWithTheSplitOnTheDefaultStrideAndTheOpenSim
     TempDir tmp("exotendon-design-triceps");
     const AppRun run = runApp(
         "design --triceps split --knee-compensation constant --map k=0:0.2:1 "
-        "--max-strain 1.3 --no-plots --out " +
+        "--max-strain 1.3 --heatmap gas_max_ce_strain --no-plots --out " +
         quote(tmp / "default"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const CsvText d = readCsvText(tmp / "default/designs.csv");
@@ -222,6 +222,7 @@ TEST(DesignTriceps, TheProgramDesignsWithTheSplitOnTheDefaultStrideAndTheOpenSim
     EXPECT_EQ(j["inputs"]["triceps"], "split");
     EXPECT_EQ(j["inputs"]["knee_compensation"], "constant");
     EXPECT_TRUE(j["optimum"]["summary_mean"].contains("gas_w_met_J"));
+    EXPECT_EQ(j["heatmaps"], nlohmann::json::array({"gas_max_ce_strain"}));  // a unit's column
     EXPECT_TRUE(std::filesystem::exists(tmp / "default/series/optimum_stride1_gastrocnemius.sto"));
     EXPECT_TRUE(std::filesystem::exists(tmp / "default/series/best_linear_stride1_soleus.csv"));
 

@@ -172,6 +172,7 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
         readDesignOptions(o, spec);
     }
     spec.speed = o.speed;  // before the heat maps' check: the cost per distance needs it
+    spec.triceps.split = parseTricepsSplit(o.model.triceps);  // and the units' columns this
     if (!o.designFile.empty()) {
         const std::string problem = checkHeatmapQuantities(spec.heatmaps, spec);
         if (!problem.empty()) throw InputError(o.designFile, 0, "", "field 'heatmaps': " + problem);
@@ -355,7 +356,8 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     cli->add_flag("--forward", o->forward,
                   "simulate the optimum forward (prescribed kinematics, its inverse activation) "
                   "and report how closely it reproduces the inverse energetics (= --forward-check "
-                  "prescribed)");
+                  "prescribed; with --triceps split the lumped unit is simulated, not the soleus "
+                  "and gastrocnemius)");
     cli->add_option("--forward-check", o->forwardCheck,
                     "simulate the optimum forward with its inverse activation: prescribed "
                     "(kinematics of the data; reproduces the inverse energetics) or free (the "
