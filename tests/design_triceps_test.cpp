@@ -205,7 +205,7 @@ TEST(DesignTriceps, TheProgramDesignsWithTheSplitOnTheDefaultStrideAndTheOpenSim
     TempDir tmp("exotendon-design-triceps");
     const AppRun run = runApp(
         "design --triceps split --knee-compensation constant --map k=0:0.2:1 "
-        "--max-strain 1.3 --heatmap gas_max_ce_strain --no-plots --out " +
+        "--max-strain 1.3 --heatmap gas_max_ce_strain --forward --no-plots --out " +
         quote(tmp / "default"));
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const CsvText d = readCsvText(tmp / "default/designs.csv");
@@ -223,6 +223,14 @@ TEST(DesignTriceps, TheProgramDesignsWithTheSplitOnTheDefaultStrideAndTheOpenSim
     EXPECT_EQ(j["inputs"]["knee_compensation"], "constant");
     EXPECT_TRUE(j["optimum"]["summary_mean"].contains("gas_w_met_J"));
     EXPECT_EQ(j["heatmaps"], nlohmann::json::array({"gas_max_ce_strain"}));  // a unit's column
+    // the forward check simulates both units too, each within §8's 1 % of its inverse replay
+    const nlohmann::json& check = j["forward_check"]["strides"].at(0);
+    EXPECT_LE(check["max_relative_deviation"].get<double>(), 0.01);
+    for (const char* unit : {"soleus", "gastrocnemius"}) {
+        ASSERT_TRUE(check.contains(unit)) << unit;
+        EXPECT_LE(check[unit]["max_relative_deviation"].get<double>(), 0.01) << unit;
+        EXPECT_GT(check[unit]["w_met_J_forward"].get<double>(), 0.0) << unit;
+    }
     EXPECT_TRUE(std::filesystem::exists(tmp / "default/series/optimum_stride1_gastrocnemius.sto"));
     EXPECT_TRUE(std::filesystem::exists(tmp / "default/series/best_linear_stride1_soleus.csv"));
 
@@ -236,8 +244,8 @@ TEST(DesignTriceps, TheProgramDesignsWithTheSplitOnTheDefaultStrideAndTheOpenSim
     const CsvText t = readCsvText(tmp / "trial/comparison.csv");
     EXPECT_EQ(t.at(0, "n_strides"), "2");
     EXPECT_GT(std::stod(t.at(0, "gas_w_met_J")), 0.0);
-    EXPECT_NE(trial.output.find("the forward check simulates the lumped unit"), std::string::npos)
-        << trial.output;
+    const nlohmann::json t2 = nlohmann::json::parse(test::readText(tmp / "trial/optimum.json"));
+    EXPECT_TRUE(t2["forward_check"]["strides"].at(1).contains("gastrocnemius"));
 }
 
 }  // namespace

@@ -356,12 +356,12 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     cli->add_flag("--forward", o->forward,
                   "simulate the optimum forward (prescribed kinematics, its inverse activation) "
                   "and report how closely it reproduces the inverse energetics (= --forward-check "
-                  "prescribed; with --triceps split the lumped unit is simulated, not the soleus "
-                  "and gastrocnemius)");
+                  "prescribed; with --triceps split also the soleus and the gastrocnemius)");
     cli->add_option("--forward-check", o->forwardCheck,
                     "simulate the optimum forward with its inverse activation: prescribed "
-                    "(kinematics of the data; reproduces the inverse energetics) or free (the "
-                    "ankle answers to the muscle and the device; reports its departure)")
+                    "(kinematics of the data; reproduces the inverse energetics; with --triceps "
+                    "split both units too) or free (the ankle answers to the muscle and the "
+                    "device; reports its departure; the lumped unit only)")
         ->check(CLI::IsMember({"prescribed", "free"}));
     cli->add_option("--heatmap", o->heatmaps,
                     "also draw a heat map of each QUANTITY (designs.csv column names, e.g. "

@@ -1,9 +1,51 @@
 #include "exotendon/design/DesignForward.h"
 
 #include "exotendon/core/Errors.h"
+#include "exotendon/design/DesignMap.h"
 #include "exotendon/model/AnkleModel.h"
 
 namespace exotendon {
+
+namespace {
+double meanOf(const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+// The split's units on every stride of `evaluator` with `design`: simulated (prescribed) and
+// compared with their inverse replays, into `out`
+void simulateDesignTriceps(const DesignEvaluator& evaluator, const ModelParams& params,
+                           const Design& design, const ForwardOptions& fo,
+                           const std::vector<ClutchTiming>& timings, DesignForwardResult& out) {
+    const DesignSpec& spec = evaluator.spec();
+    const TricepsParams& t = spec.triceps.params;
+    const double kFraction = spec.family.hasStiffness() ? design[DesignParam::K] : 0.0;
+    const auto soleusPath = makeSoleusPathTable(params, t);
+    const std::vector<TricepsSeries> inverse = evaluator.tricepsSeries(design);
+    for (std::size_t j = 0; j < inverse.size(); ++j) {
+        const Stride& stride = evaluator.strides()[j].stride();
+        const TricepsForwardRun run = simulateTriceps(
+            t, soleusPath, stride, spec.triceps.kneeAngle.at(j), timings[j], inverse[j], fo);
+        const TricepsSeries& noExo = evaluator.splits().at(j)->noExoUnits();
+        const auto compare = [&](const StrideSeries& inv, const StrideSeries& fwd,
+                                 const StrideSeries& none, const MuscleParams& m,
+                                 UnitForwardCheck& check) {
+            const auto summarize = [&](const StrideSeries& s) {
+                return summarizeStride(s, m, kFraction, 0, 0, params.body.mass, 0, spec.metabolics);
+            };
+            check.inverse.push_back(summarize(inv));
+            check.forward.push_back(summarize(fwd));
+            check.deviation.push_back(maxRelativeDeviation(check.inverse.back(),
+                                                           check.forward.back(), summarize(none),
+                                                           stride.size(), meanOf(inv.momentArm)));
+        };
+        compare(inverse[j].soleus, run.soleus.strides.at(0), noExo.soleus, t.soleus, out.soleus);
+        compare(inverse[j].gastrocnemius, run.gastrocnemius.strides.at(0), noExo.gastrocnemius,
+                t.gastrocnemius, out.gastrocnemius);
+    }
+}
+}  // namespace
 
 DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const AnkleModel& model,
                                    const ModelParams& params, const Design& design,
@@ -46,6 +88,8 @@ DesignForwardResult simulateDesign(const DesignEvaluator& evaluator, const Ankle
         out.forward.push_back(summarize(run.strides.at(0)));
         out.runs.push_back(std::move(run));
     }
+    if (spec.triceps.split && fo.mode == ForwardMode::Prescribed)
+        simulateDesignTriceps(evaluator, params, design, fo, timings, out);
     return out;
 }
 

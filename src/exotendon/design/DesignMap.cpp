@@ -355,12 +355,11 @@ void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelPa
     Warnings ignored;  // the strides' warnings are already in r.warnings
     const DesignEvaluator evaluator(model, params, strides, r.spec, ignored);
     r.forwardMode = mode;
-    if (r.spec.triceps.split)
+    if (r.spec.triceps.split && mode == ForwardMode::Free)
         r.warnings.push_back(
-            "the forward check simulates the lumped unit with the optimum's device and compares "
-            "it with the lumped inverse replay; the soleus and the gastrocnemius of {triceps} "
-            "split are not simulated forward for a design (exotendon forward --triceps split "
-            "does it for linear springs)");
+            "the free-ankle forward check simulates the lumped unit with the optimum's device; "
+            "the soleus and the gastrocnemius of {triceps} split are simulated under prescribed "
+            "kinematics only (--forward-check prescribed)");
     try {
         ForwardOptions options;
         options.mode = mode;
@@ -368,6 +367,8 @@ void checkOptimumForward(DesignResult& r, const AnkleModel& model, const ModelPa
             simulateDesign(evaluator, model, params, r.optimum.design, options);
         r.forwardInverse = f.inverse;
         r.forwardSummaries = f.forward;
+        r.forwardSoleus = f.soleus;
+        r.forwardGastrocnemius = f.gastrocnemius;
         for (const PreparedStride& p : evaluator.strides())
             r.forwardMeanMomentArm.push_back(p.replay.meanMomentArm());
         for (const ForwardRun& run : f.runs) {

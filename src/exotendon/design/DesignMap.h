@@ -22,6 +22,7 @@
 
 #include "exotendon/core/DesignSpace.h"
 #include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/design/DesignForward.h"
 #include "exotendon/forward/ForwardModel.h"
 
 namespace exotendon {
@@ -89,6 +90,8 @@ struct DesignResult {
     ForwardMode forwardMode = ForwardMode::Prescribed;  ///< the forward check's kinematics
     /// per stride: max |θ − θ_data| of the forward check and where [rad, s] (0 when prescribed)
     std::vector<double> forwardMaxAngleDeviation, forwardMaxAngleDeviationTime;
+    /// spec.triceps.split, prescribed (else empty): each unit's forward check
+    UnitForwardCheck forwardSoleus, forwardGastrocnemius;
     std::string
         forwardError;  ///< why the forward check could not run ("" if it ran or was not asked)
     Warnings warnings;

@@ -307,6 +307,14 @@ void addOptimumJson(Json& j, const DesignResult& r) {
 }
 
 /// optimum.json's "forward_check": the optimum simulated forward against its inverse replay
+// `--triceps split`: one unit's forward check on stride `s` (nothing when it was not simulated)
+void addUnitForwardJson(Json& stride, const char* unit, const UnitForwardCheck& c, std::size_t s) {
+    if (s >= c.deviation.size()) return;
+    stride[unit] = {{"w_met_J_inverse", c.inverse[s].wMet},
+                    {"w_met_J_forward", c.forward[s].wMet},
+                    {"max_relative_deviation", c.deviation[s]}};
+}
+
 Json forwardCheckJson(const DesignResult& r) {
     Json f;
     const bool free = r.forwardMode == ForwardMode::Free;
@@ -330,6 +338,8 @@ Json forwardCheckJson(const DesignResult& r) {
                                    r.forwardMeanMomentArm.at(s))},
              {"max_angle_deviation_deg", units::toDegrees(r.forwardMaxAngleDeviation.at(s))},
              {"max_angle_deviation_time_s", r.forwardMaxAngleDeviationTime.at(s)}});
+        addUnitForwardJson(strides.back(), "soleus", r.forwardSoleus, s);
+        addUnitForwardJson(strides.back(), "gastrocnemius", r.forwardGastrocnemius, s);
     }
     f["strides"] = strides;
     return f;
