@@ -177,6 +177,23 @@ TEST(KneeFlexionSign, EveryCommandThatTakesTricepsTakesIt) {
         EXPECT_NE(help.output.find("--knee-flexion-sign"), std::string::npos) << command;
         EXPECT_NE(help.output.find("--triceps"), std::string::npos) << command;
     }
+    // design and forward read the knee with the sign given: a flexion-negative stride CSV is
+    // refused by default, naming the option, and runs with `negative`
+    TempDir tmp("exotendon-knee-sign");
+    const std::string csv = tmp / "stride_negated.csv";
+    writeNegatedKneeCsv(test::sourceFile("data/default_stride.csv"), csv);
+    const std::string stride = " --periodic --triceps split --stride " + quote(csv);
+    for (const std::string& command :
+         {std::string("design --map k=0:0.5:1 --no-plots"), std::string("forward --stiffness 0")}) {
+        const AppRun refused = runApp(command + stride + " --out " + quote(tmp / "refused"));
+        EXPECT_EQ(refused.exitCode, 2) << command << "\n" << refused.output;
+        EXPECT_NE(refused.output.find("give --knee-flexion-sign negative"), std::string::npos)
+            << command << "\n"
+            << refused.output;
+        const AppRun read = runApp(command + stride + " --knee-flexion-sign negative --out " +
+                                   quote(tmp / (command.substr(0, command.find(' ')))));
+        EXPECT_EQ(read.exitCode, 0) << command << "\n" << read.output;
+    }
 }
 
 }  // namespace

@@ -172,6 +172,7 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
         readDesignOptions(o, spec);
     }
     spec.speed = o.speed;  // before the heat maps' check: the cost per distance needs it
+    spec.triceps.split = parseTricepsSplit(o.model.triceps);  // and the units' columns this
     if (!o.designFile.empty()) {
         const std::string problem = checkHeatmapQuantities(spec.heatmaps, spec);
         if (!problem.empty()) throw InputError(o.designFile, 0, "", "field 'heatmaps': " + problem);
@@ -183,12 +184,12 @@ DesignSpec buildSpec(const DesignCliOptions& o) {
     spec.speed = o.speed;
     SweepOptions choices;  // the model choices as a sweep takes them
     applySweepModelOptions(o.model, choices);
-    refuseTricepsSplit(o.model, "design");
     spec.passiveExcess = choices.passiveExcess;
     spec.metabolics = choices.metabolics;
     spec.compensation = choices.compensation;
     spec.pfShare = choices.pfShare;
     spec.deviceMass = choices.deviceMass;
+    spec.triceps = choices.triceps;  // the knee series come with the strides (designTriceps)
     validate(spec, o.designFile.empty() ? "options" : o.designFile);
     return spec;
 }
@@ -204,7 +205,8 @@ void checkDesignMemory(const InputOptions& in, const DesignSpec& spec, std::uint
     const std::uint64_t perDesign = sizeof(DesignRow) + sizeof(Design) +
                                     8 * constraintNames(spec.constraints).size() + 3 * 16 * cells;
     const std::uint64_t samples = sampleCount(strides);
-    const std::uint64_t series = MemoryBudget::seriesBytes(samples, 4);
+    // the map's series of four conditions; with the split each also both units' (three series)
+    const std::uint64_t series = MemoryBudget::seriesBytes(samples, spec.triceps.split ? 12 : 4);
     const std::uint64_t rows =
         designs > (UINT64_MAX - series) / perDesign ? UINT64_MAX - series : designs * perDesign;
     memoryBudgetOf(in).check(rows + series,
@@ -228,16 +230,28 @@ EvidenceComparison designEvidence(const AnkleModel& model, const ModelParams& pa
     options.pfShare = spec.pfShare;
     options.passiveExcess = spec.passiveExcess;
     options.deviceMass = spec.deviceMass;
+    options.triceps = spec.triceps;
     options.clutch.prominenceThreshold = spec.prominenceThreshold;
     const SweepResult linear = runSweep(model, params, strides, options);
     return evidenceOf(model, params, strides, options, linear, context);
 }
 
+// `--triceps split` (§13.2): the triceps file and every stride's knee into spec.triceps, as a
+// sweep takes them (applyTricepsInputs)
+void designTriceps(const DesignCliOptions& o, const InputOptions::Loaded& loaded,
+                   const ModelParams& params, const Context& context, DesignSpec& spec) {
+    SweepOptions options;
+    options.triceps = spec.triceps;
+    applyTricepsInputs(o.model, loaded, params, context, options);
+    spec.triceps = std::move(options.triceps);
+}
+
 int runDesignCommand(const DesignCliOptions& o, const Context& context) {
-    const DesignSpec spec = buildSpec(o);
+    DesignSpec spec = buildSpec(o);
     const std::string modelPath = o.in.modelPath(context);
     const ModelParams params = loadModelFile(modelPath);
-    const InputOptions::Loaded loaded = o.in.loadStrides(params, context);
+    const InputOptions::Loaded loaded = o.in.loadStrides(params, context, o.model.kneeFlexionSign);
+    designTriceps(o, loaded, params, context, spec);
     std::vector<std::string> inputs = loaded.inputFiles(modelPath);
     if (!o.designFile.empty()) inputs.push_back(o.designFile);
     const std::string out = checkOutputFolder(o.out, "design", inputs);
@@ -343,11 +357,12 @@ Command addDesignCommand(CLI::App& app, const Context& context) {
     cli->add_flag("--forward", o->forward,
                   "simulate the optimum forward (prescribed kinematics, its inverse activation) "
                   "and report how closely it reproduces the inverse energetics (= --forward-check "
-                  "prescribed)");
+                  "prescribed; with --triceps split also the soleus and the gastrocnemius)");
     cli->add_option("--forward-check", o->forwardCheck,
                     "simulate the optimum forward with its inverse activation: prescribed "
-                    "(kinematics of the data; reproduces the inverse energetics) or free (the "
-                    "ankle answers to the muscle and the device; reports its departure)")
+                    "(kinematics of the data; reproduces the inverse energetics; with --triceps "
+                    "split both units too) or free (the ankle answers to the muscle and the "
+                    "device; reports its departure; the lumped unit only)")
         ->check(CLI::IsMember({"prescribed", "free"}));
     cli->add_option("--heatmap", o->heatmaps,
                     "also draw a heat map of each QUANTITY (designs.csv column names, e.g. "

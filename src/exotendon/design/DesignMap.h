@@ -22,6 +22,7 @@
 
 #include "exotendon/core/DesignSpace.h"
 #include "exotendon/design/DesignEvaluator.h"
+#include "exotendon/design/DesignForward.h"
 #include "exotendon/forward/ForwardModel.h"
 
 namespace exotendon {
@@ -76,9 +77,12 @@ struct DesignResult {
     bool bestLinearFeasible = false;  ///< false: none feasible; bestLinear is the cheapest
     std::vector<StrideSeries> optimumSeries, bestLinearSeries;  ///< per stride
     std::vector<ClutchTiming> optimumClutch, bestLinearClutch;  ///< per stride
-    std::vector<StrideSummary> noExo;                           ///< per stride
+    /// spec.triceps.split: both units' replays of the two designs per stride (else empty)
+    std::vector<TricepsSeries> optimumTriceps, bestLinearTriceps;
+    std::vector<StrideSummary> noExo;  ///< per stride
     SummaryStatistics noExoStatistics;
-    double tendonStiffness = 0;  ///< K_SEE [N/m]
+    DesignEvaluation noExoEvaluation;  ///< the no-exo condition's statistics and margins
+    double tendonStiffness = 0;        ///< K_SEE [N/m]
     /// the optimum's forward simulation (checkOptimumForward): per stride, its inverse and
     /// forward summaries; empty unless checked
     std::vector<StrideSummary> forwardInverse, forwardSummaries;
@@ -86,6 +90,8 @@ struct DesignResult {
     ForwardMode forwardMode = ForwardMode::Prescribed;  ///< the forward check's kinematics
     /// per stride: max |θ − θ_data| of the forward check and where [rad, s] (0 when prescribed)
     std::vector<double> forwardMaxAngleDeviation, forwardMaxAngleDeviationTime;
+    /// spec.triceps.split, prescribed (else empty): each unit's forward check
+    UnitForwardCheck forwardSoleus, forwardGastrocnemius;
     std::string
         forwardError;  ///< why the forward check could not run ("" if it ran or was not asked)
     Warnings warnings;
