@@ -358,6 +358,16 @@ TEST(AppUncertainty, SplitDrawsSweepBothUnitsAndTheKnee) {
         return at == std::string::npos ? 0.0 : std::stod(out.substr(at + 13));
     };
     EXPECT_GT(memory(run.output), memory(lumped.output)) << run.output << lumped.output;
+    // the record names the split, the knee's pricing and the triceps file; the lumped one not
+    const auto record = [&](const std::string& dir) {
+        return nlohmann::json::parse(test::readText(tmp / (dir + "/uncertainty.json")))["inputs"];
+    };
+    EXPECT_EQ(record("s").value("triceps", ""), "split");
+    EXPECT_EQ(record("s").value("knee_compensation", ""), "constant");
+    EXPECT_NE(record("s").value("triceps_file", "").find("triceps_rajagopal2016.json"),
+              std::string::npos);
+    for (const char* key : {"triceps", "knee_compensation", "triceps_file"})
+        EXPECT_FALSE(record("l").contains(key)) << key;
     const auto l = drawRows(tmp / "l/draws.csv"), s = drawRows(tmp / "s/draws.csv");
     ASSERT_EQ(s.size(), 3u);
     ASSERT_EQ(l.size(), 3u);

@@ -186,6 +186,11 @@ RunInputs uncertaintyRecord(const UncertaintyCliOptions& uo, const InputOptions:
     ui.specFile = uo.spec;
     ui.command = canonicalCommand(context, {"--out", "--jobs", "--shard"}, {"--no-plots", "--svg"});
     ui.kFractions = normalizeStiffnessGrid(options.stiffnessFractions);
+    if (options.triceps.split) {  // §13.2 (the lumped record is unchanged)
+        ui.triceps = "split";
+        ui.kneeCompensation = toString(options.triceps.knee);
+        ui.tricepsFile = tricepsFilePath(uo.sweep.model, context);
+    }
     return ui;
 }
 

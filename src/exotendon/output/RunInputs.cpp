@@ -15,10 +15,14 @@ struct InputKey {
     const char* name;
     std::function<Json(const RunInputs&)> value;
     std::vector<RunKind> kinds;
+    bool optional = false;  ///< left out of the record where its value is null
 };
 
 constexpr RunKind S = RunKind::Sweep, D = RunKind::Design, F = RunKind::Forward,
                   C = RunKind::Calibrate, U = RunKind::Uncertainty;
+
+/// `text`, or null (a key left out of the record) when empty
+Json textOrNull(const std::string& text) { return text.empty() ? Json(nullptr) : Json(text); }
 
 /// The record's keys in the order they are written (uncertainty.json keeps this order; the
 /// other records sort their keys).
@@ -47,6 +51,13 @@ const std::vector<InputKey>& inputKeys() {
         {"fascicle_normalized",
          [](const RunInputs& in) { return Json(in.fascicleNormalized); },
          {C}},
+        // the split triceps (§13.2): written only with it
+        {"triceps", [](const RunInputs& in) { return textOrNull(in.triceps); }, {U}, true},
+        {"knee_compensation",
+         [](const RunInputs& in) { return textOrNull(in.kneeCompensation); },
+         {U},
+         true},
+        {"triceps_file", [](const RunInputs& in) { return textOrNull(in.tricepsFile); }, {U}, true},
     };
     return keys;
 }
@@ -63,7 +74,9 @@ nlohmann::ordered_json runInputsJson(const RunInputs& inputs, RunKind kind,
     Json j = Json::object();
     for (const InputKey& key : inputKeys()) {
         if (!writtenBy(key, kind)) continue;
-        j[key.name] = key.value(inputs);
+        Json value = key.value(inputs);
+        if (key.optional && value.is_null()) continue;
+        j[key.name] = std::move(value);
         if (std::string(key.name) == "model_file")
             for (const auto& item : modelKeys.items()) j[item.key()] = item.value();
     }
@@ -78,6 +91,9 @@ RunInputs readUncertaintyRunInputs(const nlohmann::json& in) {
     r.specFile = in.value("uncertainty_file", "");
     r.command = in.value("command", "");
     r.kFractions = in.value("stiffness_fractions", std::vector<double>());
+    r.triceps = in.value("triceps", "");
+    r.kneeCompensation = in.value("knee_compensation", "");
+    r.tricepsFile = in.value("triceps_file", "");
     return r;
 }
 

@@ -28,6 +28,9 @@ struct RunInputs {
     bool fascicleNormalized = false;                  ///< calibrate: the fascicle column is L/L_OPT
     std::string specFile;                             ///< uncertainty: the uncertainty file
     std::vector<double> kFractions;                   ///< uncertainty: the stiffness grid
+    /// uncertainty with `--triceps split` (§13.2): "split", the knee's pricing and the triceps
+    /// file read; empty (and not written) with the lumped unit, whose record is unchanged
+    std::string triceps, kneeCompensation, tricepsFile;
 };
 
 /// The command whose record is written: it picks the keys (each command writes those it takes).
