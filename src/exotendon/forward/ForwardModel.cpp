@@ -109,12 +109,7 @@ ForwardSample ForwardModel::evaluate(double t, const double* y, bool muscleOnly)
     s.activeForce = c.activeForce, s.forceLength = c.forceLength, s.forceVelocity = c.forceVelocity;
     s.branch = branch_;
     if (muscleOnly) return s;
-    const double period = signals_->getPeriod();
-    const double percent = period > 0 ? 100.0 * (t - clutch_.strideStart) / period : 0.0;
-    const ExoOutput exo = calcExoOutput(config_.device, clutch_.isEngaged(), clutch_.slackLength,
-                                        s.angle, percent, s.mtuLength, s.momentArm, s.mtuVelocity);
-    s.exoEngaged = exo.engaged;
-    s.exoForce = exo.force, s.exoMoment = exo.moment, s.exoPower = exo.power;
+    applyExoOutput(config_.device, clutch_, signals_->getPeriod(), t, s);
     const AnkleMoments m = calcAnkleMoments(data, config_.footInertia, s.exoMoment,
                                             s.momentArm * s.passiveForce, config_.passiveExcess);
     s.pfMomentTotal = m.pfMomentTotal, s.dfBaseline = m.dfBaseline,
@@ -234,6 +229,15 @@ std::vector<SystemEvent> applyScheduledClutchEvents(const ClutchEventRule& rule,
         acted.push_back(e);
     }
     return acted;
+}
+
+void applyExoOutput(const ExoDevice& device, const ClutchEventState& state, double period, double t,
+                    ForwardSample& s) {
+    const double percent = period > 0 ? 100.0 * (t - state.strideStart) / period : 0.0;
+    const ExoOutput exo = calcExoOutput(device, state.isEngaged(), state.slackLength, s.angle,
+                                        percent, s.mtuLength, s.momentArm, s.mtuVelocity);
+    s.exoEngaged = exo.engaged;
+    s.exoForce = exo.force, s.exoMoment = exo.moment, s.exoPower = exo.power;
 }
 
 bool clutchChangesFreeDynamics(const SystemEvent& event) {

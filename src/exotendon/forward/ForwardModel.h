@@ -165,6 +165,11 @@ std::vector<SystemEvent> applyScheduledClutchEvents(const ClutchEventRule& rule,
                                                     ClutchEventState& state,
                                                     const StrideSignals& signals, double t,
                                                     const ClutchSample& s);
+/// The device's F_EXO, m_EXO, P_EXO and engagement at sample `s` (its angle, L_MTU, r and V_MTU
+/// of the exo's line set) and time t [s]: the stride percentage since `state`'s stride start
+/// (`period` [s]; 0: none) for a powered profile, the clutch's state for a ratchet spring.
+void applyExoOutput(const ExoDevice& device, const ClutchEventState& state, double period, double t,
+                    ForwardSample& s);
 /// Whether a clutch event changes the free foot's right-hand side (a heel strike that only
 /// re-arms does not); false for events of other kinds.
 bool clutchChangesFreeDynamics(const SystemEvent& event);

@@ -99,12 +99,7 @@ TricepsForwardModel::Sample TricepsForwardModel::calcSample(double t, const doub
     const PathTable::Value line = exoLine_->calcPath(f.angle);  // the exo's (§13.2)
     f.mtuLength = line.length, f.momentArm = line.momentArm;
     f.mtuVelocity = line.momentArm * f.angularVelocity;
-    const double period = signals_->getPeriod();
-    const double percent = period > 0 ? 100.0 * (t - clutch_.strideStart) / period : 0.0;
-    const ExoOutput exo = calcExoOutput(foot_.device, clutch_.isEngaged(), clutch_.slackLength,
-                                        f.angle, percent, f.mtuLength, f.momentArm, f.mtuVelocity);
-    f.exoEngaged = exo.engaged;
-    f.exoForce = exo.force, f.exoMoment = exo.moment, f.exoPower = exo.power;
+    applyExoOutput(foot_.device, clutch_, signals_->getPeriod(), t, f);
     addMoments(out, signals_->evaluateAt(p));
     return out;
 }
