@@ -228,28 +228,38 @@ TEST(ForwardTriceps, OnTheSimbodyEngineEachUnitReproducesItsSplitInverseReplayWi
                      "gastrocnemius", ks);
 }
 
+/// The lumped run under `lumpedOptions` equals, bit for bit, the lumped run of `splitOptions`
+/// (the same with the split simulated beside it) at K_EXO = 0 and 0.5 K_SEE
+void expectLumpedRunUnchanged(const SplitForward& s, const ActivationSource& source,
+                              const ForwardOptions& lumpedOptions,
+                              const ForwardOptions& splitOptions, const std::string& label) {
+    const std::vector<double> k = {0.0, 0.5};
+    const ForwardResult lumped =
+        runForward(s.model, s.params, {s.stride}, k, source, lumpedOptions, 0.0);
+    const ForwardResult split =
+        runForward(s.model, s.params, {s.stride}, k, source, splitOptions, 0.0);
+    for (std::size_t j = 0; j < k.size(); ++j) {
+        const ForwardCondition& a = lumped.strides[0].conditions[j];
+        const ForwardCondition& b = split.strides[0].conditions[j];
+        EXPECT_TRUE(a.soleusSummaries.empty()) << label;
+        EXPECT_FALSE(b.soleusSummaries.empty()) << label;
+        for (const SummaryField& member : strideSummaryFields())
+            EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0])) << member.name << label;
+        EXPECT_EQ(a.run.strides[0].angle, b.run.strides[0].angle) << label;
+        EXPECT_EQ(a.run.maxAngleDeviation, b.run.maxAngleDeviation) << label;
+    }
+}
+
 // The lumped run of either engine is the same, bit for bit, with the split simulated beside it.
 TEST(ForwardTriceps, TheLumpedRunIsTheSameWithTheSplitBesideIt) {
     const SplitForward s;
     ActivationSource source;
     source.kind = ActivationSource::Kind::InverseSameK;
-    const std::vector<double> k = {0.0, 0.5};
     for (ForwardEngine engine : {ForwardEngine::Fast, ForwardEngine::Simbody}) {
         ForwardOptions lumpedOptions, splitOptions = s.options();
         lumpedOptions.engine = splitOptions.engine = engine;
-        const ForwardResult lumped =
-            runForward(s.model, s.params, {s.stride}, k, source, lumpedOptions, 0.0);
-        const ForwardResult split =
-            runForward(s.model, s.params, {s.stride}, k, source, splitOptions, 0.0);
-        for (std::size_t j = 0; j < k.size(); ++j) {
-            const ForwardCondition& a = lumped.strides[0].conditions[j];
-            const ForwardCondition& b = split.strides[0].conditions[j];
-            EXPECT_TRUE(a.soleusSummaries.empty());
-            EXPECT_FALSE(b.soleusSummaries.empty());
-            for (const SummaryField& member : strideSummaryFields())
-                EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0]))
-                    << member.name << (engine == ForwardEngine::Simbody ? " (Simbody)" : "");
-        }
+        expectLumpedRunUnchanged(s, source, lumpedOptions, splitOptions,
+                                 engine == ForwardEngine::Simbody ? " (Simbody)" : " (fast)");
     }
 }
 
@@ -357,22 +367,7 @@ TEST(ForwardTriceps, TheLumpedFreeRunIsTheSameWithTheSplitBesideIt) {
     lumpedOptions.mode = ForwardMode::Free;
     ForwardOptions splitOptions = s.options();
     splitOptions.mode = ForwardMode::Free;
-    ActivationSource source;
-    const std::vector<double> k = {0.0, 0.5};
-    const ForwardResult lumped =
-        runForward(s.model, s.params, {s.stride}, k, source, lumpedOptions, 0.0);
-    const ForwardResult split =
-        runForward(s.model, s.params, {s.stride}, k, source, splitOptions, 0.0);
-    for (std::size_t j = 0; j < k.size(); ++j) {
-        const ForwardCondition& a = lumped.strides[0].conditions[j];
-        const ForwardCondition& b = split.strides[0].conditions[j];
-        EXPECT_TRUE(a.soleusSummaries.empty());
-        EXPECT_FALSE(b.soleusSummaries.empty());
-        for (const SummaryField& member : strideSummaryFields())
-            EXPECT_EQ(member(a.summaries[0]), member(b.summaries[0])) << member.name;
-        EXPECT_EQ(a.run.strides[0].angle, b.run.strides[0].angle);
-        EXPECT_EQ(a.run.maxAngleDeviation, b.run.maxAngleDeviation);
-    }
+    expectLumpedRunUnchanged(s, ActivationSource(), lumpedOptions, splitOptions, " (free)");
 }
 
 TEST(ForwardTriceps, RefusesWhatItCannotSimulate) {
